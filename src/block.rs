@@ -1,0 +1,322 @@
+//! Brake-block model, paper §4–§6, Eqs. (8)–(15).
+//!
+//! ```text
+//! m ÿ + c ẏ + k y = F_u,     F_u = μ(v_s) · N · sgn(v_rel),    y(0) = ẏ(0) = 0
+//! v_rel   = v_wheel − ẏ                                         (12)
+//! v_wheel = max(v₀ − a t, 0)                                    (13)
+//! v_s     = v_wheel   (friction_speed = wheel, the paper's §5.1, Eq. 11)
+//!         = v_rel     (friction_speed = relative, Eq. 9)
+//! ```
+//! The paper's model has no stick phase. While the block slides, sgn(v_rel) = +1 and
+//! the right-hand side is smooth; the run ends at the first time v_rel reaches zero,
+//! located on the dense output (`sticks = true`, `stick_time_s`). Carrying on past that
+//! point would reverse the friction force, which is not what a stuck block feels.
+//!
+//! With μ at the wheel speed the equation is a linear oscillator under a slowly rising
+//! force (no self-excitation). With μ at v_rel, linearising F_u about steady sliding
+//! adds −N dμ/dv to the damping: sliding is unstable where c < N |dμ/dv|.
+
+use crate::error::OdeError;
+use crate::friction::SpeedLaw;
+use crate::ode::{self, Control, DenseStep, OdeSystem, Options, Stats};
+use crate::scenario::FrictionSpeed;
+
+/// Parameters of Eq. (8) in SI units.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BlockModel {
+    /// m [kg].
+    pub mass_kg: f64,
+    /// c [N·s/m].
+    pub damping_ns_m: f64,
+    /// k [N/m].
+    pub stiffness_n_m: f64,
+    /// N [N].
+    pub normal_force_n: f64,
+    /// μ(v) at this N (speed in km/h).
+    pub law: SpeedLaw,
+    /// v₀ [m/s].
+    pub v0_m_s: f64,
+    /// a [m/s²].
+    pub decel_m_s2: f64,
+    /// Speed at which μ is evaluated.
+    pub speed: FrictionSpeed,
+}
+
+impl BlockModel {
+    /// Wheel tread speed [m/s] at `t_s` [s], Eq. (13).
+    #[inline]
+    pub fn wheel_speed(&self, t_s: f64) -> f64 {
+        (self.v0_m_s - self.decel_m_s2 * t_s).max(0.0)
+    }
+
+    /// Time the wheel stops [s].
+    pub fn wheel_stop_s(&self) -> f64 {
+        self.v0_m_s / self.decel_m_s2
+    }
+
+    /// μ [-] and sliding friction force F_u [N] at `t_s` [s] with block velocity `ydot` [m/s].
+    #[inline]
+    pub fn friction(&self, t_s: f64, ydot: f64) -> (f64, f64) {
+        let vw = self.wheel_speed(t_s);
+        let vs = match self.speed {
+            FrictionSpeed::Wheel => vw,
+            FrictionSpeed::Relative => vw - ydot,
+        };
+        let mu = self.law.mu(3.6 * vs);
+        (mu, mu * self.normal_force_n)
+    }
+
+    /// Undamped natural frequency √(k/m)/2π [Hz].
+    pub fn natural_frequency_hz(&self) -> f64 {
+        (self.stiffness_n_m / self.mass_kg).sqrt() / std::f64::consts::TAU
+    }
+
+    /// Damping ratio ζ = c / (2√(km)) [-].
+    pub fn damping_ratio(&self) -> f64 {
+        self.damping_ns_m / (2.0 * (self.stiffness_n_m * self.mass_kg).sqrt())
+    }
+}
+
+impl OdeSystem for BlockModel {
+    fn dim(&self) -> usize {
+        2
+    }
+
+    #[inline]
+    fn rhs(&self, t: f64, y: &[f64], dydt: &mut [f64]) {
+        let (_, f) = self.friction(t, y[1]);
+        dydt[0] = y[1];
+        dydt[1] = (f - self.damping_ns_m * y[1] - self.stiffness_n_m * y[0]) / self.mass_kg;
+    }
+}
+
+/// Uniformly resampled time series, one column per quantity (CSV column order).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Series {
+    /// t [s], t_k = k / f_s.
+    pub t_s: Vec<f64>,
+    /// Block displacement y [m].
+    pub y_m: Vec<f64>,
+    /// Block velocity ẏ [m/s].
+    pub ydot_m_s: Vec<f64>,
+    /// Wheel speed [m/s].
+    pub v_wheel_m_s: Vec<f64>,
+    /// Relative velocity v_rel [m/s].
+    pub v_rel_m_s: Vec<f64>,
+    /// Friction coefficient μ [-].
+    pub mu: Vec<f64>,
+    /// Friction force F_u [N].
+    pub friction_n: Vec<f64>,
+}
+
+impl Series {
+    fn with_capacity(n: usize) -> Self {
+        let v = || Vec::with_capacity(n);
+        Series { t_s: v(), y_m: v(), ydot_m_s: v(), v_wheel_m_s: v(), v_rel_m_s: v(), mu: v(), friction_n: v() }
+    }
+
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.t_s.len()
+    }
+
+    /// No samples.
+    pub fn is_empty(&self) -> bool {
+        self.t_s.is_empty()
+    }
+
+    fn push(&mut self, m: &BlockModel, t: f64, y: f64, ydot: f64) {
+        let vw = m.wheel_speed(t);
+        let (mu, f) = m.friction(t, ydot);
+        self.t_s.push(t);
+        self.y_m.push(y);
+        self.ydot_m_s.push(ydot);
+        self.v_wheel_m_s.push(vw);
+        self.v_rel_m_s.push(vw - ydot);
+        self.mu.push(mu);
+        self.friction_n.push(f);
+    }
+}
+
+/// The motion of the block over the run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Motion {
+    /// Uniform samples on [0, end).
+    pub series: Series,
+    /// v_rel reached zero: the block would stick.
+    pub sticks: bool,
+    /// When it did [s].
+    pub stick_time_s: Option<f64>,
+    /// End of the sliding record [s] (duration, or the stick time).
+    pub end_time_s: f64,
+    /// Solver work.
+    pub stats: Stats,
+}
+
+/// Finds the first t in (t0, t1] where g changes sign from > 0 to ≤ 0, by bisection.
+fn first_root(g: impl Fn(f64) -> f64, t0: f64, t1: f64) -> Option<f64> {
+    const PROBES: usize = 4;
+    let mut a = t0;
+    for p in 1..=PROBES {
+        let b = t0 + (t1 - t0) * p as f64 / PROBES as f64;
+        if g(b) <= 0.0 {
+            let mut lo = a;
+            let mut hi = b;
+            for _ in 0..200 {
+                let mid = 0.5 * (lo + hi);
+                if mid <= lo || mid >= hi {
+                    break;
+                }
+                if g(mid) > 0.0 {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            return Some(hi);
+        }
+        a = b;
+    }
+    None
+}
+
+/// Integrates the block over [0, `duration_s`), sampled at `sample_rate_hz`, stopping at
+/// the first stick. Splits the integration where the wheel stops (a kink in v_wheel).
+pub fn simulate(m: &BlockModel, duration_s: f64, sample_rate_hz: f64, opts: &Options) -> Result<Motion, OdeError> {
+    let n_total = (duration_s * sample_rate_hz + 1e-9).floor().max(1.0) as usize;
+    let mut series = Series::with_capacity(n_total);
+    let mut stats = Stats::default();
+    let mut stick: Option<f64> = None;
+    let mut next = 0usize;
+    let sample_t = |k: usize| k as f64 / sample_rate_hz;
+
+    if m.v0_m_s <= 0.0 {
+        // v_rel(0) = 0: the block starts stuck.
+        series.push(m, 0.0, 0.0, 0.0);
+        return Ok(Motion { series, sticks: true, stick_time_s: Some(0.0), end_time_s: 0.0, stats });
+    }
+
+    let t_stop = m.wheel_stop_s();
+    let mut bounds = vec![0.0];
+    if t_stop < duration_s {
+        bounds.push(t_stop);
+    }
+    bounds.push(duration_s);
+    let mut y = vec![0.0, 0.0];
+    let mut budget = *opts;
+    for w in bounds.windows(2) {
+        let (t0, t1) = (w[0], w[1]);
+        if t1 - t0 <= 1e-12 * t1.max(1.0) {
+            continue;
+        }
+        let outcome = ode::integrate(m, t0, &y, t1, &budget, |step: &DenseStep<'_>| {
+            let v_rel = |t: f64| m.wheel_speed(t) - step.component(1, t);
+            let end = match first_root(v_rel, step.t0, step.t1()) {
+                Some(ts) => {
+                    stick = Some(ts);
+                    ts
+                }
+                None => step.t1(),
+            };
+            while next < n_total && sample_t(next) <= end {
+                let t = sample_t(next);
+                series.push(m, t, step.component(0, t), step.component(1, t));
+                next += 1;
+            }
+            if stick.is_some() {
+                Control::Stop
+            } else {
+                Control::Continue
+            }
+        });
+        let outcome = outcome.map_err(|e| match e {
+            // The budget is for the whole run, not per segment.
+            OdeError::StepBudget { t_s, .. } => OdeError::StepBudget { max_steps: opts.max_steps, t_s, t_end_s: duration_s },
+            other => other,
+        })?;
+        stats.add(outcome.stats);
+        budget.max_steps = opts.max_steps.saturating_sub(stats.accepted + stats.rejected).max(1);
+        y = outcome.y;
+        if stick.is_some() {
+            break;
+        }
+    }
+    // The end point of the last step may sit a rounding error below the last sample.
+    while stick.is_none() && next < n_total && sample_t(next) < duration_s {
+        let t = sample_t(next);
+        series.push(m, t, y[0], y[1]);
+        next += 1;
+    }
+    let end_time_s = stick.unwrap_or(duration_s);
+    Ok(Motion { series, sticks: stick.is_some(), stick_time_s: stick, end_time_s, stats })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::friction::FrictionLaw;
+
+    fn constant_force_model(c: f64) -> BlockModel {
+        BlockModel {
+            mass_kg: 1.3177,
+            damping_ns_m: c,
+            stiffness_n_m: 6.604e5,
+            normal_force_n: 1000.0,
+            law: FrictionLaw::Constant { mu: 0.3 }.at_force(1.0),
+            v0_m_s: 11.11,
+            decel_m_s2: 3.92,
+            speed: FrictionSpeed::Wheel,
+        }
+    }
+
+    #[test]
+    fn step_response_matches_the_closed_form_damped_oscillator() {
+        // Constant μ: m ÿ + c ẏ + k y = F, y(0) = ẏ(0) = 0 ⇒ y = F/k (1 − e^{−ζωt}(cos ω_d t + ζ/√(1−ζ²) sin ω_d t)).
+        let m = constant_force_model(2.0 * 0.05 * (6.604e5f64 * 1.3177).sqrt());
+        let opts = Options { rtol: 1e-10, atol: 1e-13, ..Options::default() };
+        let motion = simulate(&m, 0.5, 20_000.0, &opts).unwrap();
+        let w = (m.stiffness_n_m / m.mass_kg).sqrt();
+        let z = m.damping_ratio();
+        let wd = w * (1.0 - z * z).sqrt();
+        let f = 0.3 * 1000.0;
+        let mut worst: f64 = 0.0;
+        for (i, &t) in motion.series.t_s.iter().enumerate() {
+            let e = (-z * w * t).exp();
+            let y = f / m.stiffness_n_m * (1.0 - e * ((wd * t).cos() + z / (1.0 - z * z).sqrt() * (wd * t).sin()));
+            let v = f / m.stiffness_n_m * e * (w / (1.0 - z * z).sqrt()) * (wd * t).sin();
+            worst = worst.max((motion.series.y_m[i] - y).abs() / (f / m.stiffness_n_m));
+            worst = worst.max((motion.series.ydot_m_s[i] - v).abs() / (f / m.stiffness_n_m * w));
+        }
+        assert!(worst < 1e-7, "worst relative deviation {worst:e}");
+        assert!(!motion.sticks);
+        assert_eq!(motion.series.len(), 10_000);
+    }
+
+    #[test]
+    fn undamped_oscillator_sticks_when_block_velocity_reaches_the_wheel_speed() {
+        // Wheel slowed to 0.2 m/s; the step response's peak velocity F/(k)·ω ≈ 0.32 m/s
+        // exceeds it, so v_rel = 0 at the first t with ẏ(t) = v_wheel(t).
+        let mut m = constant_force_model(0.0);
+        m.v0_m_s = 0.2;
+        m.decel_m_s2 = 0.0001;
+        let motion = simulate(&m, 0.1, 10_000.0, &Options { rtol: 1e-10, atol: 1e-13, ..Options::default() }).unwrap();
+        assert!(motion.sticks);
+        let ts = motion.stick_time_s.unwrap();
+        // Closed form: ẏ = (F/k) ω sin ωt; solve (F/k) ω sin ωt = v_w(t) near the start.
+        let w = (m.stiffness_n_m / m.mass_kg).sqrt();
+        let amp = 0.3 * 1000.0 / m.stiffness_n_m * w;
+        let g = |t: f64| m.wheel_speed(t) - amp * (w * t).sin();
+        assert!(g(ts).abs() < 1e-7, "g(stick) = {}", g(ts));
+        assert!(ts < std::f64::consts::PI / (2.0 * w));
+        assert!(motion.series.t_s.last().copied().unwrap_or(0.0) <= ts);
+    }
+
+    #[test]
+    fn starting_at_standstill_sticks_at_zero() {
+        let mut m = constant_force_model(1.0);
+        m.v0_m_s = 0.0;
+        let motion = simulate(&m, 1.0, 1000.0, &Options::default()).unwrap();
+        assert!(motion.sticks);
+        assert_eq!(motion.stick_time_s, Some(0.0));
+    }
+}

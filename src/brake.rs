@@ -1,0 +1,90 @@
+//! Brake force chain, paper §3, Eqs. (1)–(7).
+//!
+//! ```text
+//! A_P        = π (D_c/2)²                       (1)  piston area
+//! F_P        = A_P · P                          (2)  piston force
+//! MA         = r_L · n_L                        (3)  mechanical advantage per axle
+//! F_a        = F_P · MA                         (4)  theoretical force per axle
+//! F_c        = F_a · n_axles                    (5)  vehicle (the paper writes × 12)
+//! F_b,theo   = F_c / N_b                        (6)  per block
+//! F_b,actual = F_b,theo · η_c · η_r             (7)
+//! ```
+//! Table 3's 12.92 kN per block is 51.66 kN / 4, i.e. six axles and 24 blocks;
+//! Eq. (5)'s factor 12 would give twice that. brakevib uses `axles` (default 6) and
+//! exact π; [`paper_literal`] evaluates the equations exactly as printed.
+
+use serde::Serialize;
+
+use crate::scenario::Scenario;
+
+/// Forces of the brake rigging.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct BrakeForces {
+    /// Piston area A_P [mm²].
+    pub piston_area_mm2: f64,
+    /// Piston force F_P [kN].
+    pub piston_force_kn: f64,
+    /// Mechanical advantage per axle MA [-].
+    pub mechanical_advantage: f64,
+    /// Theoretical force per axle F_a [kN].
+    pub axle_force_kn: f64,
+    /// Theoretical force of the vehicle F_c [kN].
+    pub vehicle_force_kn: f64,
+    /// Theoretical force per block F_b,theo [kN].
+    pub block_force_theoretical_kn: f64,
+    /// Actual force per block F_b,actual [kN].
+    pub block_force_actual_kn: f64,
+}
+
+/// Computes Eqs. (1)–(7) with exact π and `axles` in Eq. (5).
+pub fn compute(s: &Scenario) -> BrakeForces {
+    forces(s, std::f64::consts::PI, s.leverage_ratio * f64::from(s.levers_per_axle), f64::from(s.axles))
+}
+
+/// Eqs. (1)–(7) exactly as printed: π = 3.14, MA rounded to 4.2, Eq. (5)'s × 12.
+pub fn paper_literal(s: &Scenario) -> BrakeForces {
+    let ma = (s.leverage_ratio * f64::from(s.levers_per_axle) * 10.0).round() / 10.0;
+    forces(s, 3.14, ma, 12.0)
+}
+
+fn forces(s: &Scenario, pi: f64, ma: f64, axle_factor: f64) -> BrakeForces {
+    let r_mm = s.cylinder_diameter_mm / 2.0;
+    let piston_area_mm2 = pi * r_mm * r_mm;
+    let piston_force_kn = piston_area_mm2 * s.cylinder_pressure_mpa / 1000.0;
+    let axle_force_kn = piston_force_kn * ma;
+    let vehicle_force_kn = axle_force_kn * axle_factor;
+    let block_force_theoretical_kn = vehicle_force_kn / f64::from(s.blocks);
+    BrakeForces {
+        piston_area_mm2,
+        piston_force_kn,
+        mechanical_advantage: ma,
+        axle_force_kn,
+        vehicle_force_kn,
+        block_force_theoretical_kn,
+        block_force_actual_kn: block_force_theoretical_kn * s.cylinder_efficiency * s.rigging_efficiency,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_3_within_the_papers_rounding() {
+        let b = compute(&Scenario::paper_cast_iron());
+        assert!((b.piston_area_mm2 - 32_365.47).abs() < 0.01, "{}", b.piston_area_mm2);
+        assert!((b.piston_force_kn - 12.3).abs() < 0.05);
+        assert!((b.mechanical_advantage - 4.2).abs() < 0.05);
+        assert!((b.axle_force_kn - 51.66).abs() / 51.66 < 0.002);
+        assert!((b.block_force_theoretical_kn - 12.92).abs() / 12.92 < 0.002);
+        assert!((b.block_force_actual_kn - 10.46).abs() / 10.46 < 0.002);
+    }
+
+    #[test]
+    fn literal_reading_reproduces_the_printed_area_and_eq5_doubles_the_block_force() {
+        let b = paper_literal(&Scenario::paper_cast_iron());
+        assert!((b.piston_area_mm2 - 32_349.0).abs() < 0.5, "{}", b.piston_area_mm2);
+        assert!((b.axle_force_kn - 51.66).abs() < 0.05);
+        assert!((b.block_force_theoretical_kn - 25.83).abs() < 0.02, "{}", b.block_force_theoretical_kn);
+    }
+}

@@ -1,0 +1,215 @@
+//! `brakevib run | presets | keys | bench`: the native command line over the core.
+
+use std::io::Write;
+use std::time::Instant;
+
+use brakevib::scenario::{Kind, Scenario, KEYS, PRESETS};
+use brakevib::{Engine, Results};
+
+const USAGE: &str = "usage:
+  brakevib run [--preset NAME] [--set KEY=VALUE]... [--json | --csv]
+  brakevib bench [--preset NAME] [--set KEY=VALUE]... [--repeat N]
+  brakevib presets        # names and one-line descriptions
+  brakevib keys           # every scenario key: unit, range, default";
+
+/// Runs the CLI; returns the process exit code.
+pub fn main(args: Vec<String>) -> i32 {
+    match dispatch(&args) {
+        Ok(()) => 0,
+        Err(msg) => {
+            eprintln!("brakevib: {msg}");
+            2
+        }
+    }
+}
+
+struct Common {
+    scenario: Scenario,
+    format: Format,
+    repeat: usize,
+}
+
+#[derive(PartialEq)]
+enum Format {
+    Text,
+    Json,
+    Csv,
+}
+
+fn parse_common(args: &[String], bench: bool) -> Result<Common, String> {
+    let mut scenario = Scenario::default();
+    let mut pairs: Vec<(String, String)> = Vec::new();
+    let mut format = Format::Text;
+    let mut repeat = 200usize;
+    let mut it = args.iter();
+    let mut preset_seen = false;
+    while let Some(a) = it.next() {
+        let mut value = |flag: &str| it.next().cloned().ok_or_else(|| format!("{flag} needs a value\n{USAGE}"));
+        match a.as_str() {
+            "--preset" => {
+                if preset_seen {
+                    return Err("--preset given twice".into());
+                }
+                preset_seen = true;
+                scenario = Scenario::preset(&value("--preset")?).map_err(|e| e.to_string())?;
+            }
+            "--set" => {
+                let v = value("--set")?;
+                let (k, val) = Scenario::split_pair(&v).map_err(|e| e.to_string())?;
+                pairs.push((k.to_owned(), val.to_owned()));
+            }
+            "--json" if !bench => format = Format::Json,
+            "--csv" if !bench => format = Format::Csv,
+            "--repeat" if bench => {
+                let v = value("--repeat")?;
+                repeat = v.parse().ok().filter(|n| (1..=100_000).contains(n)).ok_or_else(|| format!("--repeat = `{v}`: a whole number in 1..=100000"))?;
+            }
+            "-h" | "--help" => return Err(USAGE.into()),
+            other => return Err(format!("unknown argument `{other}`\n{USAGE}")),
+        }
+    }
+    scenario.apply_pairs(pairs.iter().map(|(k, v)| (k.as_str(), v.as_str()))).map_err(|e| e.to_string())?;
+    if format == Format::Json && args.iter().any(|a| a == "--csv") {
+        return Err("--json and --csv exclude each other".into());
+    }
+    Ok(Common { scenario, format, repeat })
+}
+
+fn dispatch(args: &[String]) -> Result<(), String> {
+    let (cmd, rest) = args.split_first().ok_or_else(|| USAGE.to_owned())?;
+    match cmd.as_str() {
+        "run" => {
+            let c = parse_common(rest, false)?;
+            let results = Engine::default().run(&c.scenario).map_err(|e| e.to_string())?;
+            let out = match c.format {
+                Format::Json => serde_json::to_string_pretty(&results).map_err(|e| e.to_string())? + "\n",
+                Format::Csv => csv(&results),
+                Format::Text => text(&results),
+            };
+            write_out(&out)
+        }
+        "bench" => bench(parse_common(rest, true)?),
+        "presets" => {
+            let mut out = String::new();
+            for p in PRESETS {
+                out += &format!("{:<18} {}\n", p.name, p.description);
+            }
+            write_out(&out)
+        }
+        "keys" => {
+            let d = Scenario::default();
+            let mut out = format!("{:<26} {:<8} {:<40} {:<14} {}\n", "key", "unit", "range", "default", "meaning");
+            for k in KEYS {
+                let unit = if k.unit.is_empty() { "-" } else { k.unit };
+                let range = match k.kind {
+                    Kind::Choice(_) => k.range_text(),
+                    _ => k.range_text().replace(&format!(" {}", k.unit), ""),
+                };
+                out += &format!("{:<26} {:<8} {:<40} {:<14} {} — {}\n", k.key, unit, range, k.get_text(&d), k.label, k.note);
+            }
+            write_out(&out)
+        }
+        "-h" | "--help" | "help" => write_out(&format!("{USAGE}\n")),
+        other => Err(format!("unknown command `{other}`\n{USAGE}")),
+    }
+}
+
+fn write_out(s: &str) -> Result<(), String> {
+    let mut o = std::io::stdout().lock();
+    // A closed pipe (`| head`) is not an error worth a message.
+    let _ = o.write_all(s.as_bytes());
+    let _ = o.flush();
+    Ok(())
+}
+
+fn csv(r: &Results) -> String {
+    let s = &r.series;
+    let mut out = String::with_capacity(s.len() * 120);
+    out.push_str("t_s,y_m,ydot_m_s,v_wheel_m_s,v_rel_m_s,mu,friction_n\n");
+    for i in 0..s.len() {
+        out += &format!(
+            "{},{:e},{:e},{:e},{:e},{:e},{:e}\n",
+            s.t_s[i], s.y_m[i], s.ydot_m_s[i], s.v_wheel_m_s[i], s.v_rel_m_s[i], s.mu[i], s.friction_n[i]
+        );
+    }
+    out
+}
+
+fn text(r: &Results) -> String {
+    let mut o = String::new();
+    o += "Reproduction of the paper (printed → brakevib, deviation, why)\n";
+    for row in &r.reproduction {
+        o += &format!(
+            "  {:<14} {:<44} {:>10.4} → {:>10.4} {:<5} {:>+7.2} %  {}\n",
+            row.source, row.quantity, row.paper, row.computed, row.unit, row.deviation_percent, row.reason
+        );
+    }
+    let rs = &r.response;
+    o += &format!(
+        "\nBlock: f_n = {:.2} Hz, ζ = {:.4}, c = {:.1} N·s/m; steps {} accepted, {} rejected, {} RHS calls\n",
+        rs.natural_frequency_hz, rs.damping_ratio, rs.damping_ns_m, rs.steps_accepted, rs.steps_rejected, rs.rhs_evaluations
+    );
+    o += &format!(
+        "Spectrum of {:?}: resolution 1/T = {:.4} Hz, raw peak {:.4} Hz{}, analysed peak {}\n",
+        rs.spectrum_signal,
+        rs.resolution_hz,
+        rs.raw_peak_hz,
+        if rs.raw_peak_in_first_bin { " (bin 1: record-length artifact)" } else { "" },
+        rs.peak_hz.map_or("none".into(), |f| format!("{f:.3} Hz"))
+    );
+    o += "Modes:";
+    for m in &r.modes {
+        o += &format!(" {}:{:.1} Hz ({:?})", m.index, m.frequency_hz, m.kind);
+    }
+    o += "\n\nNotes\n";
+    for n in &r.notes {
+        o += &format!("- {}: {}\n", n.title, n.text);
+    }
+    o += "\nResonant pairs\n";
+    let mut any = false;
+    for row in r.resonance.iter().filter(|x| x.verdict == "resonant") {
+        any = true;
+        o += &format!(
+            "  {} {:.2} Hz vs mode {} {:.2} Hz: {:+.2} %, amplification {:.2}\n",
+            row.excitation, row.excitation_hz, row.mode_index, row.mode_hz, row.margin_percent, row.amplification
+        );
+    }
+    if !any {
+        o += "  none\n";
+    }
+    o
+}
+
+fn bench(c: Common) -> Result<(), String> {
+    let mut engine = Engine::uncached();
+    let origin = Instant::now();
+    let now = move || origin.elapsed().as_secs_f64() * 1e3;
+    // One warm-up run plans the FFTs and checks that the scenario solves.
+    let (first, _) = engine.run_timed(&c.scenario, &now).map_err(|e| e.to_string())?;
+    let mut times = Vec::with_capacity(c.repeat);
+    for _ in 0..c.repeat {
+        let (_, t) = engine.run_timed(&c.scenario, &now).map_err(|e| e.to_string())?;
+        times.push(t);
+    }
+    let stat = |f: fn(&brakevib::StageTimes) -> f64| {
+        let mut v: Vec<f64> = times.iter().map(f).collect();
+        v.sort_by(f64::total_cmp);
+        serde_json::json!({ "median_ms": v[v.len() / 2], "min_ms": v[0] })
+    };
+    let out = serde_json::json!({
+        "repeat": c.repeat,
+        "chain": stat(|t| t.total_ms),
+        "stages": {
+            "brake": stat(|t| t.brake_ms),
+            "ode": stat(|t| t.ode_ms),
+            "spectrum": stat(|t| t.spectrum_ms),
+            "modal": stat(|t| t.modal_ms),
+            "resonance": stat(|t| t.resonance_ms),
+        },
+        "steps_accepted": first.response.steps_accepted,
+        "steps_rejected": first.response.steps_rejected,
+        "rhs_evaluations": first.response.rhs_evaluations,
+        "samples": first.response.samples,
+    });
+    write_out(&(serde_json::to_string_pretty(&out).map_err(|e| e.to_string())? + "\n"))
+}

@@ -1,0 +1,166 @@
+//! Typed errors of every stage. Messages name the key, its unit and its allowed range,
+//! or the time and quantity at which a solve failed, and what to change.
+
+use thiserror::Error;
+
+/// A scenario could not be read or is out of range.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ScenarioError {
+    /// The key is not a scenario key.
+    #[error("unknown key `{key}`{}; `brakevib keys` lists them", hint.as_ref().map(|h| format!(" (did you mean {h}?)")).unwrap_or_default())]
+    UnknownKey {
+        /// The key as given.
+        key: String,
+        /// The closest known key, if any is close.
+        hint: Option<String>,
+    },
+    /// The preset is not known.
+    #[error("unknown preset `{name}`; known presets: {known}")]
+    UnknownPreset {
+        /// The name as given.
+        name: String,
+        /// The known names.
+        known: String,
+    },
+    /// The value is not of the key's type (or not finite).
+    #[error("{key} = `{value}` is not a valid value: {label} must be in {range}")]
+    Parse {
+        /// The key.
+        key: &'static str,
+        /// Label with symbol.
+        label: &'static str,
+        /// The text given.
+        value: String,
+        /// Allowed range with unit.
+        range: String,
+    },
+    /// The value is outside the key's range.
+    #[error("{key} = {value} is out of range: {label} must be in {range}")]
+    OutOfRange {
+        /// The key.
+        key: &'static str,
+        /// Label with symbol.
+        label: &'static str,
+        /// The value given.
+        value: String,
+        /// Allowed range with unit.
+        range: String,
+    },
+    /// Both ways of giving the damping were used.
+    #[error("damping_ratio [-] and damping_ns_m [N·s/m] give the same quantity: set one of them, not both")]
+    BothDamping,
+    /// An argument is not `KEY=VALUE` or a query part is badly escaped.
+    #[error("`{item}` is not of the form KEY=VALUE (or has a bad %-escape)")]
+    Malformed {
+        /// The item as given.
+        item: String,
+    },
+    /// Duration × sample rate is too large a record.
+    #[error("duration_s × sample_rate_hz = {samples:.0} samples exceeds the limit of {max}: lower sample_rate_hz [Hz] or duration_s [s]")]
+    TooManySamples {
+        /// Samples requested.
+        samples: f64,
+        /// The limit.
+        max: usize,
+    },
+}
+
+/// The ODE solver could not finish.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum OdeError {
+    /// The step budget was used up.
+    #[error("the ODE solver used its budget of {max_steps} steps at t = {t_s:.6} s of {t_end_s:.6} s; raise max_steps, loosen rtol/atol, or shorten duration_s")]
+    StepBudget {
+        /// Budget.
+        max_steps: u32,
+        /// Time reached [s].
+        t_s: f64,
+        /// Intended end time [s].
+        t_end_s: f64,
+    },
+    /// The step size fell below what floating point resolves.
+    #[error("the ODE step size fell to {h_s:e} s at t = {t_s:.6} s; the problem is too stiff or singular there")]
+    StepSizeUnderflow {
+        /// Time [s].
+        t_s: f64,
+        /// Step [s].
+        h_s: f64,
+    },
+    /// The explicit method was found stiff (Hairer's test) and would not finish in budget.
+    #[error("the problem is stiff at t = {t_s:.6} s (h·λ ≈ {h_lambda:.2} at the stability limit of the explicit method): lower stiffness_n_m, raise block_mass_kg, lower damping, or shorten duration_s")]
+    Stiff {
+        /// Time [s].
+        t_s: f64,
+        /// Estimated |h λ|.
+        h_lambda: f64,
+    },
+    /// The right-hand side produced a NaN or infinity.
+    #[error("the solution became non-finite at t = {t_s:.6} s")]
+    NonFinite {
+        /// Time [s].
+        t_s: f64,
+    },
+    /// The solver options are invalid.
+    #[error("invalid solver option: {0}")]
+    Options(&'static str),
+}
+
+/// The spectrum could not be computed.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SpectrumError {
+    /// Too few samples.
+    #[error("the record has {samples} samples ({duration_s:.6} s of sliding); a spectrum needs at least {min}: raise sample_rate_hz or duration_s, or avoid an immediate stick")]
+    TooShort {
+        /// Samples available.
+        samples: usize,
+        /// Length of the record [s].
+        duration_s: f64,
+        /// Samples needed.
+        min: usize,
+    },
+    /// The samples are not finite.
+    #[error("the signal contains non-finite samples")]
+    NonFinite,
+}
+
+/// The modal analysis could not be done.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ModalError {
+    /// No free degree of freedom remains after the supports.
+    #[error("{boundary} with {elements} element(s) leaves no free degree of freedom: use more elements")]
+    NoFreeDof {
+        /// Boundary name.
+        boundary: &'static str,
+        /// Element count.
+        elements: u32,
+    },
+    /// The mass or stiffness matrix is not positive definite.
+    #[error("the {matrix} matrix is not positive definite")]
+    NotPositiveDefinite {
+        /// Which matrix.
+        matrix: &'static str,
+    },
+    /// Subspace iteration did not converge.
+    #[error("subspace iteration did not converge in {iterations} iterations")]
+    NotConverged {
+        /// Iterations done.
+        iterations: usize,
+    },
+}
+
+/// Any failure of the chain.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum Error {
+    /// Bad scenario.
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    /// ODE failure.
+    #[error(transparent)]
+    Ode(#[from] OdeError),
+    /// Spectrum failure.
+    #[error(transparent)]
+    Spectrum(#[from] SpectrumError),
+    /// Modal failure.
+    #[error(transparent)]
+    Modal(#[from] ModalError),
+}

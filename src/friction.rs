@@ -1,0 +1,173 @@
+//! Friction laws of the brake shoe, paper Eqs. (16), (17) and Fig. 8.
+//!
+//! ```text
+//! Karwatzki:  μ(T, v) = k1 · (T + k2)/(T + k3) · (v + k4)/(v + k5)
+//!             T = shoe (normal) force [kN], v = speed [km/h] (|v| is used)
+//! cast iron:  0.6 (1.6T+100)/(8T+100) · (v+100)/(5v+100)  = k (0.024, 62.5, 12.5, 100, 20)
+//! composite:  0.44 (0.1T+20)/(0.4T+20) · (v+150)/(2v+150) = k (0.055, 200, 50, 150, 75)
+//! ```
+//! With μ at the relative speed, the slope dμ/dv < 0 acts as a negative damping
+//! N |dμ/dv| [N·s/m]: steady sliding is unstable when the block's c is smaller.
+
+use serde::Serialize;
+
+use crate::scenario::{Material, Scenario, CAST_IRON_K, COMPOSITE_K};
+
+/// A friction law μ(T, v).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "kebab-case", tag = "law")]
+pub enum FrictionLaw {
+    /// Karwatzki form with coefficients k1…k5 (k2, k3 in kN; k4, k5 in km/h).
+    Karwatzki {
+        /// Coefficients k1…k5.
+        k: [f64; 5],
+    },
+    /// Constant μ.
+    Constant {
+        /// Coefficient [-].
+        mu: f64,
+    },
+}
+
+/// A law at a fixed shoe force: μ(v) = scale · (v + k4)/(v + k5), v in km/h.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpeedLaw {
+    /// Force-dependent factor k1 (T+k2)/(T+k3) [-].
+    pub scale: f64,
+    /// k4 [km/h].
+    pub k4: f64,
+    /// k5 [km/h].
+    pub k5: f64,
+}
+
+impl SpeedLaw {
+    /// μ at speed `v_kmh` [km/h] (|v| used).
+    #[inline]
+    pub fn mu(&self, v_kmh: f64) -> f64 {
+        let v = v_kmh.abs();
+        self.scale * (v + self.k4) / (v + self.k5)
+    }
+
+    /// dμ/d|v| [1/(km/h)].
+    #[inline]
+    pub fn dmu_dv_kmh(&self, v_kmh: f64) -> f64 {
+        let d = v_kmh.abs() + self.k5;
+        self.scale * (self.k5 - self.k4) / (d * d)
+    }
+
+    /// dμ/d|v| [1/(m/s)] at speed `v_m_s` [m/s].
+    #[inline]
+    pub fn dmu_dv_m_s(&self, v_m_s: f64) -> f64 {
+        3.6 * self.dmu_dv_kmh(3.6 * v_m_s)
+    }
+}
+
+impl FrictionLaw {
+    /// The law a scenario selects.
+    pub fn from_scenario(s: &Scenario) -> Self {
+        match s.material {
+            Material::CastIron => FrictionLaw::Karwatzki { k: CAST_IRON_K },
+            Material::Composite => FrictionLaw::Karwatzki { k: COMPOSITE_K },
+            Material::Custom => FrictionLaw::Karwatzki { k: s.mu_coefficients },
+            Material::Constant => FrictionLaw::Constant { mu: s.mu_constant },
+        }
+    }
+
+    /// The law at shoe force `t_kn` [kN].
+    pub fn at_force(&self, t_kn: f64) -> SpeedLaw {
+        match *self {
+            FrictionLaw::Karwatzki { k } => SpeedLaw { scale: k[0] * (t_kn + k[1]) / (t_kn + k[2]), k4: k[3], k5: k[4] },
+            FrictionLaw::Constant { mu } => SpeedLaw { scale: mu, k4: 1.0, k5: 1.0 },
+        }
+    }
+
+    /// μ at shoe force `t_kn` [kN] and speed `v_kmh` [km/h].
+    pub fn mu(&self, t_kn: f64, v_kmh: f64) -> f64 {
+        self.at_force(t_kn).mu(v_kmh)
+    }
+}
+
+/// The paper's Eq. (16), as printed, for checks.
+pub fn paper_eq16(t_kn: f64, v_kmh: f64) -> f64 {
+    0.6 * (1.6 * t_kn + 100.0) / (8.0 * t_kn + 100.0) * (v_kmh + 100.0) / (5.0 * v_kmh + 100.0)
+}
+
+/// The paper's Eq. (17), as printed, for checks.
+pub fn paper_eq17(t_kn: f64, v_kmh: f64) -> f64 {
+    0.44 * (0.1 * t_kn + 20.0) / (0.4 * t_kn + 20.0) * (v_kmh + 150.0) / (2.0 * v_kmh + 150.0)
+}
+
+/// μ and the negative damping along the braking, for the summary and the stability view.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct FrictionSummary {
+    /// Shoe force used [kN].
+    pub normal_force_kn: f64,
+    /// μ at the initial speed [-].
+    pub mu_start: f64,
+    /// μ at standstill [-].
+    pub mu_standstill: f64,
+    /// N |dμ/dv| at the initial speed [N·s/m].
+    pub negative_damping_start_n_s_m: f64,
+    /// N |dμ/dv| at standstill [N·s/m].
+    pub negative_damping_standstill_n_s_m: f64,
+}
+
+impl FrictionSummary {
+    /// Summary at shoe force `t_kn` [kN] between `v0_kmh` [km/h] and standstill.
+    pub fn new(law: &FrictionLaw, t_kn: f64, v0_kmh: f64) -> Self {
+        let l = law.at_force(t_kn);
+        let n = t_kn * 1000.0;
+        FrictionSummary {
+            normal_force_kn: t_kn,
+            mu_start: l.mu(v0_kmh),
+            mu_standstill: l.mu(0.0),
+            negative_damping_start_n_s_m: (n * l.dmu_dv_m_s(v0_kmh / 3.6)).abs(),
+            negative_damping_standstill_n_s_m: (n * l.dmu_dv_m_s(0.0)).abs(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const T: f64 = 9.5147;
+
+    #[test]
+    fn karwatzki_coefficients_equal_the_printed_equations() {
+        for v in [0.0, 5.0, 17.3, 40.0, 120.0] {
+            for t in [1.0, T, 10.46, 50.0] {
+                let ci = FrictionLaw::Karwatzki { k: CAST_IRON_K }.mu(t, v);
+                let co = FrictionLaw::Karwatzki { k: COMPOSITE_K }.mu(t, v);
+                assert!((ci - paper_eq16(t, v)).abs() < 1e-14);
+                assert!((co - paper_eq17(t, v)).abs() < 1e-14);
+            }
+        }
+    }
+
+    #[test]
+    fn fig_8_values_at_0_and_40_kmh() {
+        let ci = FrictionLaw::Karwatzki { k: CAST_IRON_K };
+        let co = FrictionLaw::Karwatzki { k: COMPOSITE_K };
+        assert!((ci.mu(T, 40.0) - 0.1832).abs() < 5e-4, "{}", ci.mu(T, 40.0));
+        assert!((ci.mu(T, 0.0) - 0.3925).abs() < 5e-4, "{}", ci.mu(T, 0.0));
+        assert!((co.mu(T, 40.0) - 0.3199).abs() < 5e-4, "{}", co.mu(T, 40.0));
+        assert!((co.mu(T, 0.0) - 0.3873).abs() < 5e-4, "{}", co.mu(T, 0.0));
+    }
+
+    #[test]
+    fn slope_matches_a_finite_difference_and_the_negative_damping_figures() {
+        let l = FrictionLaw::Karwatzki { k: CAST_IRON_K }.at_force(T);
+        let h = 1e-5;
+        for v in [0.5, 10.0, 40.0] {
+            let fd = (l.mu(v + h) - l.mu(v - h)) / (2.0 * h);
+            assert!((fd - l.dmu_dv_kmh(v)).abs() < 1e-9);
+        }
+        let s = FrictionSummary::new(&FrictionLaw::Karwatzki { k: CAST_IRON_K }, T, 40.0);
+        assert!((s.negative_damping_start_n_s_m - 60.0).abs() < 1.5, "{}", s.negative_damping_start_n_s_m);
+        assert!((s.negative_damping_standstill_n_s_m - 538.0).abs() < 2.0, "{}", s.negative_damping_standstill_n_s_m);
+        let c = FrictionSummary::new(&FrictionLaw::Karwatzki { k: COMPOSITE_K }, T, 40.0);
+        assert!((c.negative_damping_start_n_s_m - 38.0).abs() < 1.5);
+        assert!((c.negative_damping_standstill_n_s_m - 88.0).abs() < 1.5);
+    }
+}

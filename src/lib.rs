@@ -1,0 +1,35 @@
+//! brakevib: friction-induced vibration of a railway tread brake, after
+//! N. Kunla, A. Suebsomran, "An investigation on the friction-induced vibration in train
+//! brake blocks on slack adjuster compensator", *Sound & Vibration* 60(1) 3813, 2026.
+//!
+//! The chain, one module per stage:
+//!
+//! ```text
+//! brake ─► stopping ─► friction ─► block (ode) ─► spectrum ─┐
+//!                                                            ├─► resonance
+//!                                   modal (compensator) ─────┘
+//! ```
+//! A [`Scenario`] goes in, [`Results`] come out ([`run`] or an [`Engine`] that keeps
+//! FFT plans and the modal results between runs). The physics modules have no web
+//! dependency; the browser app lives in [`web`] (wasm32 only) and the CLI in
+//! `src/cli.rs`.
+
+pub mod block;
+pub mod brake;
+pub mod chain;
+pub mod error;
+pub mod friction;
+pub mod modal;
+pub mod ode;
+pub mod paper;
+pub mod resonance;
+pub mod scenario;
+pub mod spectrum;
+pub mod stopping;
+
+#[cfg(target_arch = "wasm32")]
+pub mod web;
+
+pub use chain::{run, Engine, Response, Results, StageTimes};
+pub use error::Error;
+pub use scenario::Scenario;

@@ -1,0 +1,482 @@
+//! Dormand–Prince 5(4) with Hairer's step-size control and dense output.
+//!
+//! ```text
+//! y' = f(t, y),  y(t0) = y0,  y ∈ ℝⁿ
+//! ```
+//! The method, its error estimate, the PI ("Lund-stabilised") step-size controller,
+//! the initial-step heuristic, the stiffness test and the 4th-order dense output follow
+//! `DOPRI5` by E. Hairer and G. Wanner [1, 2] line for line, so that step counts match
+//! the Fortran code's on the same problem (see `tests/ode_reference.rs`).
+//!
+//! The solver calls an observer after every accepted step with a [`DenseStep`], which
+//! can evaluate the continuous solution anywhere in the step. Uniform resampling and
+//! event location (the block's stick, where v_rel = 0) are done on it, so the step size
+//! is chosen by accuracy alone.
+//!
+//! References:
+//! 1. J. R. Dormand, P. J. Prince, "A family of embedded Runge–Kutta formulae",
+//!    J. Comput. Appl. Math. 6 (1980) 19–26. Table 2 (coefficients).
+//! 2. E. Hairer, S. P. Nørsett, G. Wanner, *Solving Ordinary Differential Equations I*,
+//!    2nd ed., Springer 1993: §II.4 (step control, Eq. 4.11–4.13, initial step),
+//!    §II.5 Table 5.2 (DOPRI5 tableau), §II.6 (dense output, Eq. 6.12), §IV.2 (stiffness
+//!    detection), and the code `dopri5.f` (version of 2004) in its appendix.
+
+use crate::error::OdeError;
+
+/// Nodes c_i of the Dormand–Prince 5(4) tableau [1, Table 2; 2, Table 5.2].
+#[rustfmt::skip]
+pub const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];
+
+/// Coupling coefficients a_ij (row i, lower triangle) [1, Table 2; 2, Table 5.2].
+#[rustfmt::skip]
+pub const A: [[f64; 6]; 7] = [
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [1.0 / 5.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
+    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
+    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+];
+
+/// 5th-order weights b_i (equal to the last row of A: first same as last) [2, Table 5.2].
+#[rustfmt::skip]
+pub const B: [f64; 7] = [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0, 0.0];
+
+/// 4th-order embedded weights b̂_i [2, Table 5.2].
+#[rustfmt::skip]
+pub const B_HAT: [f64; 7] = [
+    5179.0 / 57600.0, 0.0, 7571.0 / 16695.0, 393.0 / 640.0, -92097.0 / 339200.0, 187.0 / 2100.0, 1.0 / 40.0,
+];
+
+/// Error weights e_i = b_i − b̂_i, as `dopri5.f` writes them (E1 … E7).
+#[rustfmt::skip]
+pub const E: [f64; 7] = [
+    71.0 / 57600.0, 0.0, -71.0 / 16695.0, 71.0 / 1920.0, -17253.0 / 339200.0, 22.0 / 525.0, -1.0 / 40.0,
+];
+
+/// Dense-output coefficients d_i of `dopri5.f` (D1 … D7) [2, §II.6, Eq. 6.12].
+#[rustfmt::skip]
+pub const D: [f64; 7] = [
+    -12715105075.0 / 11282082432.0, 0.0, 87487479700.0 / 32700410799.0, -10690763975.0 / 1880347072.0,
+    701980252875.0 / 199316789632.0, -1453857185.0 / 822651844.0, 69997945.0 / 29380423.0,
+];
+
+/// A system of first-order ODEs.
+pub trait OdeSystem {
+    /// Dimension n of the state.
+    fn dim(&self) -> usize;
+    /// Writes f(t, y) into `dydt` (both of length n).
+    fn rhs(&self, t: f64, y: &[f64], dydt: &mut [f64]);
+}
+
+/// Options of [`integrate`]. Defaults are those of `dopri5.f`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Options {
+    /// Relative tolerance [-].
+    pub rtol: f64,
+    /// Absolute tolerance [state units].
+    pub atol: f64,
+    /// Initial step [time units]; `None` = Hairer's heuristic (costs one RHS call).
+    pub h_init: Option<f64>,
+    /// Largest step [time units]; `None` = the whole interval.
+    pub h_max: Option<f64>,
+    /// Budget of steps (accepted + rejected).
+    pub max_steps: u32,
+    /// Safety factor (0.9).
+    pub safety: f64,
+    /// Smallest step ratio h_new/h (0.2).
+    pub fac_min: f64,
+    /// Largest step ratio h_new/h (10).
+    pub fac_max: f64,
+    /// Lund stabilisation β (0.04).
+    pub beta: f64,
+    /// Run the stiffness test every this many accepted steps; `None` = off.
+    pub stiffness_test: Option<u32>,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            rtol: 1e-6,
+            atol: 1e-9,
+            h_init: None,
+            h_max: None,
+            max_steps: 100_000,
+            safety: 0.9,
+            fac_min: 0.2,
+            fac_max: 10.0,
+            beta: 0.04,
+            stiffness_test: Some(1000),
+        }
+    }
+}
+
+/// Work counters of a solve.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct Stats {
+    /// Accepted steps.
+    pub accepted: u32,
+    /// Rejected steps.
+    pub rejected: u32,
+    /// Right-hand-side evaluations.
+    pub rhs_evaluations: u32,
+}
+
+impl Stats {
+    /// Adds another solve's counters.
+    pub fn add(&mut self, o: Stats) {
+        self.accepted += o.accepted;
+        self.rejected += o.rejected;
+        self.rhs_evaluations += o.rhs_evaluations;
+    }
+}
+
+/// The continuous solution over one accepted step [t0, t0 + h].
+pub struct DenseStep<'a> {
+    /// Start of the step.
+    pub t0: f64,
+    /// Step size.
+    pub h: f64,
+    n: usize,
+    rcont: &'a [f64],
+}
+
+impl DenseStep<'_> {
+    /// End of the step.
+    pub fn t1(&self) -> f64 {
+        self.t0 + self.h
+    }
+
+    /// Component `i` of the solution at `t` (4th-order interpolant, `contd5`).
+    #[inline]
+    pub fn component(&self, i: usize, t: f64) -> f64 {
+        let s = (t - self.t0) / self.h;
+        let s1 = 1.0 - s;
+        let n = self.n;
+        let r = self.rcont;
+        r[i] + s * (r[n + i] + s1 * (r[2 * n + i] + s * (r[3 * n + i] + s1 * r[4 * n + i])))
+    }
+
+    /// The whole state at `t`.
+    pub fn eval(&self, t: f64, out: &mut [f64]) {
+        for (i, o) in out.iter_mut().enumerate().take(self.n) {
+            *o = self.component(i, t);
+        }
+    }
+}
+
+/// What the observer asks of the solver.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Control {
+    /// Go on.
+    Continue,
+    /// Stop after this step (an event was found).
+    Stop,
+}
+
+/// End state of a solve.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outcome {
+    /// Time reached: t_end, or the end of the step the observer stopped in.
+    pub t: f64,
+    /// State at `t`.
+    pub y: Vec<f64>,
+    /// Work counters.
+    pub stats: Stats,
+    /// The observer stopped the solve.
+    pub stopped: bool,
+}
+
+fn weighted_rms(n: usize, f: impl Fn(usize) -> f64) -> f64 {
+    let mut s = 0.0;
+    for i in 0..n {
+        let v = f(i);
+        s += v * v;
+    }
+    (s / n as f64).sqrt()
+}
+
+/// Integrates `sys` from `t0` to `t_end > t0`, calling `observer` after every accepted
+/// step. Returns the end state, or an error that names the time and the cause.
+pub fn integrate<S, F>(sys: &S, t0: f64, y0: &[f64], t_end: f64, opts: &Options, mut observer: F) -> Result<Outcome, OdeError>
+where
+    S: OdeSystem + ?Sized,
+    F: FnMut(&DenseStep<'_>) -> Control,
+{
+    let n = sys.dim();
+    if y0.len() != n {
+        return Err(OdeError::Options("y0 has the wrong length"));
+    }
+    if !(t_end > t0) || !t0.is_finite() || !t_end.is_finite() {
+        return Err(OdeError::Options("t_end must be finite and after t0"));
+    }
+    if !(opts.rtol > 0.0 && opts.atol >= 0.0) {
+        return Err(OdeError::Options("rtol must be > 0 and atol ≥ 0"));
+    }
+    let h_max = opts.h_max.unwrap_or(t_end - t0).abs();
+    let expo1 = 0.2 - opts.beta * 0.75;
+    let facc1 = 1.0 / opts.fac_min;
+    let facc2 = 1.0 / opts.fac_max;
+
+    // Work arrays: y, y1, k1..k7 (k[0] … k[6]), ysti, rcont (5n).
+    let mut y = y0.to_vec();
+    let mut y1 = vec![0.0; n];
+    let mut ysti = vec![0.0; n];
+    let mut k = vec![0.0; 7 * n];
+    let mut rcont = vec![0.0; 5 * n];
+    let mut stats = Stats::default();
+
+    let mut t = t0;
+    sys.rhs(t, &y, &mut k[..n]);
+    stats.rhs_evaluations += 1;
+
+    let mut h = match opts.h_init {
+        Some(h) if h > 0.0 => h.min(h_max),
+        _ => {
+            let (k1, work) = k.split_at_mut(n);
+            let h = initial_step(sys, t, &y, k1, h_max, opts, &mut work[..2 * n]);
+            stats.rhs_evaluations += 1;
+            h
+        }
+    };
+
+    let mut facold: f64 = 1e-4;
+    let mut last = false;
+    let mut reject = false;
+    let mut nonsti = 0u32;
+    let mut iasti = 0u32;
+    let mut steps = 0u32;
+    loop {
+        if steps >= opts.max_steps {
+            return Err(OdeError::StepBudget { max_steps: opts.max_steps, t_s: t, t_end_s: t_end });
+        }
+        if 0.1 * h.abs() <= t.abs() * f64::EPSILON {
+            return Err(OdeError::StepSizeUnderflow { t_s: t, h_s: h });
+        }
+        if (t + 1.01 * h - t_end) > 0.0 {
+            h = t_end - t;
+            last = true;
+        }
+        steps += 1;
+
+        // Stages 2…6 and the 5th-order solution.
+        for s in 1..6 {
+            for i in 0..n {
+                let mut acc = 0.0;
+                for (j, a) in A[s].iter().enumerate().take(s) {
+                    acc += a * k[j * n + i];
+                }
+                y1[i] = y[i] + h * acc;
+            }
+            sys.rhs(t + C[s] * h, &y1, &mut k[s * n..(s + 1) * n]);
+            if s == 5 {
+                ysti.copy_from_slice(&y1);
+            }
+        }
+        for i in 0..n {
+            let mut acc = 0.0;
+            for (j, b) in B.iter().enumerate().take(6) {
+                acc += b * k[j * n + i];
+            }
+            y1[i] = y[i] + h * acc;
+        }
+        let t_new = t + h;
+        sys.rhs(t_new, &y1, &mut k[6 * n..7 * n]);
+        stats.rhs_evaluations += 6;
+
+        // Error estimate (sk = atol + rtol·max(|y|, |y1|)).
+        let err = weighted_rms(n, |i| {
+            let mut e = 0.0;
+            for (j, ej) in E.iter().enumerate() {
+                e += ej * k[j * n + i];
+            }
+            h * e / (opts.atol + opts.rtol * y[i].abs().max(y1[i].abs()))
+        });
+        if !err.is_finite() {
+            // A non-finite stage: reject and shrink; the budget and the underflow test
+            // above end a solve that never recovers.
+            stats.rejected += 1;
+            h *= opts.fac_min;
+            reject = true;
+            last = false;
+            continue;
+        }
+
+        let fac11 = err.powf(expo1);
+        let fac = (fac11 / facold.powf(opts.beta) / opts.safety).clamp(facc2, facc1);
+        let mut h_new = h / fac;
+
+        if err <= 1.0 {
+            facold = err.max(1e-4);
+            stats.accepted += 1;
+
+            // Stiffness detection (Hairer's §IV.2 test).
+            if let Some(every) = opts.stiffness_test {
+                if stats.accepted % every == 0 || iasti > 0 {
+                    let (mut num, mut den) = (0.0, 0.0);
+                    for i in 0..n {
+                        let a = k[6 * n + i] - k[5 * n + i];
+                        let b = y1[i] - ysti[i];
+                        num += a * a;
+                        den += b * b;
+                    }
+                    if den > 0.0 {
+                        let h_lambda = h.abs() * (num / den).sqrt();
+                        if h_lambda > 3.25 {
+                            nonsti = 0;
+                            iasti += 1;
+                            if iasti == 15 {
+                                return Err(OdeError::Stiff { t_s: t, h_lambda });
+                            }
+                        } else {
+                            nonsti += 1;
+                            if nonsti == 6 {
+                                iasti = 0;
+                            }
+                        }
+                    }
+                }
+            }
+
+            // Dense output coefficients (rcont1 … rcont5 of dopri5.f).
+            for i in 0..n {
+                let ydiff = y1[i] - y[i];
+                let bspl = h * k[i] - ydiff;
+                rcont[i] = y[i];
+                rcont[n + i] = ydiff;
+                rcont[2 * n + i] = bspl;
+                rcont[3 * n + i] = ydiff - h * k[6 * n + i] - bspl;
+                let mut d = 0.0;
+                for (j, dj) in D.iter().enumerate() {
+                    d += dj * k[j * n + i];
+                }
+                rcont[4 * n + i] = h * d;
+            }
+
+            // FSAL: k7 becomes k1.
+            k.copy_within(6 * n..7 * n, 0);
+            y.copy_from_slice(&y1);
+            let step = DenseStep { t0: t, h, n, rcont: &rcont };
+            let control = observer(&step);
+            t = t_new;
+            if y.iter().any(|v| !v.is_finite()) {
+                return Err(OdeError::NonFinite { t_s: t });
+            }
+            if control == Control::Stop {
+                return Ok(Outcome { t, y, stats, stopped: true });
+            }
+            if last {
+                return Ok(Outcome { t, y, stats, stopped: false });
+            }
+            if h_new.abs() > h_max {
+                h_new = h_max;
+            }
+            if reject {
+                h_new = h_new.abs().min(h.abs());
+            }
+            reject = false;
+        } else {
+            h_new = h / facc1.min(fac11 / opts.safety);
+            reject = true;
+            if stats.accepted >= 1 {
+                stats.rejected += 1;
+            }
+            last = false;
+        }
+        h = h_new;
+    }
+}
+
+/// Hairer's initial step (`hinit` of dopri5.f, order 5): uses one extra RHS call.
+fn initial_step<S: OdeSystem + ?Sized>(sys: &S, t: f64, y: &[f64], f0: &[f64], h_max: f64, o: &Options, work: &mut [f64]) -> f64 {
+    let n = y.len();
+    let (y1, f1) = work.split_at_mut(n);
+    let sk = |i: usize| o.atol + o.rtol * y[i].abs();
+    let dnf = weighted_rms(n, |i| f0[i] / sk(i)).powi(2);
+    let dny = weighted_rms(n, |i| y[i] / sk(i)).powi(2);
+    let mut h = if dnf <= 1e-10 || dny <= 1e-10 { 1e-6 } else { (dny / dnf).sqrt() * 0.01 };
+    h = h.min(h_max);
+    for i in 0..n {
+        y1[i] = y[i] + h * f0[i];
+    }
+    sys.rhs(t + h, y1, f1);
+    let der2 = weighted_rms(n, |i| (f1[i] - f0[i]) / sk(i)) / h;
+    let der12 = der2.abs().max(dnf.sqrt());
+    let h1 = if der12 <= 1e-15 { (h * 1e-3).max(1e-6) } else { (0.01 / der12).powf(1.0 / 5.0) };
+    (100.0 * h).min(h1).min(h_max)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn order_conditions_of_the_tableau() {
+        // Row sums of A equal c.
+        for i in 0..7 {
+            let s: f64 = A[i].iter().sum();
+            assert!((s - C[i]).abs() < 1e-15, "row {i}");
+        }
+        // Order conditions up to 5 for b, up to 4 for b̂ (Hairer I, Table II.2.2).
+        let cond = |w: &[f64; 7], p: usize| -> Vec<f64> {
+            let mut r = vec![];
+            let ac = |v: &[f64; 7]| -> [f64; 7] {
+                let mut o = [0.0; 7];
+                for i in 0..7 {
+                    for j in 0..6 {
+                        o[i] += A[i][j] * v[j];
+                    }
+                }
+                o
+            };
+            let dot = |a: &[f64; 7], b: &[f64; 7]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+            let c2 = C.map(|c| c * c);
+            let c3 = C.map(|c| c * c * c);
+            let c4 = C.map(|c| c.powi(4));
+            r.push(w.iter().sum::<f64>() - 1.0);
+            r.push(dot(w, &C) - 0.5);
+            if p >= 3 {
+                r.push(dot(w, &c2) - 1.0 / 3.0);
+                r.push(dot(w, &ac(&C)) - 1.0 / 6.0);
+            }
+            if p >= 4 {
+                r.push(dot(w, &c3) - 0.25);
+                let cac: [f64; 7] = std::array::from_fn(|i| C[i] * ac(&C)[i]);
+                r.push(dot(w, &cac) - 1.0 / 8.0);
+                r.push(dot(w, &ac(&c2)) - 1.0 / 12.0);
+                r.push(dot(w, &ac(&ac(&C))) - 1.0 / 24.0);
+            }
+            if p >= 5 {
+                r.push(dot(w, &c4) - 0.2);
+                let c2ac: [f64; 7] = std::array::from_fn(|i| C[i] * C[i] * ac(&C)[i]);
+                r.push(dot(w, &c2ac) - 1.0 / 10.0);
+                let acac: [f64; 7] = std::array::from_fn(|i| ac(&C)[i] * ac(&C)[i]);
+                r.push(dot(w, &acac) - 1.0 / 20.0);
+                let cac2: [f64; 7] = std::array::from_fn(|i| C[i] * ac(&c2)[i]);
+                r.push(dot(w, &cac2) - 1.0 / 15.0);
+                r.push(dot(w, &ac(&c3)) - 1.0 / 20.0);
+                let cacac: [f64; 7] = std::array::from_fn(|i| C[i] * ac(&ac(&C))[i]);
+                r.push(dot(w, &cacac) - 1.0 / 30.0);
+                let c_ac: [f64; 7] = std::array::from_fn(|i| C[i] * ac(&C)[i]);
+                r.push(dot(w, &ac(&c_ac)) - 1.0 / 40.0);
+                r.push(dot(w, &ac(&ac(&c2))) - 1.0 / 60.0);
+                r.push(dot(w, &ac(&ac(&ac(&C)))) - 1.0 / 120.0);
+            }
+            r
+        };
+        for (i, r) in cond(&B, 5).iter().enumerate() {
+            assert!(r.abs() < 1e-14, "b condition {i}: {r}");
+        }
+        for (i, r) in cond(&B_HAT, 4).iter().enumerate() {
+            assert!(r.abs() < 1e-14, "b̂ condition {i}: {r}");
+        }
+        for i in 0..7 {
+            assert!((E[i] - (B[i] - B_HAT[i])).abs() < 1e-15, "e{i}");
+        }
+        // FSAL: b equals the last row of A.
+        for j in 0..6 {
+            assert_eq!(B[j], A[6][j]);
+        }
+    }
+}

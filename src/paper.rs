@@ -1,0 +1,223 @@
+//! The paper's printed numbers, brakevib's numbers beside them, and the explanations
+//! that depend on both. This is where brakevib says where the paper is right, where it
+//! is not, and why.
+
+use serde::Serialize;
+
+use crate::chain::Results;
+use crate::modal::ModeKind;
+use crate::scenario::{FrictionSpeed, Material, SpectrumSignal};
+
+/// One printed number against the computed one.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ReproRow {
+    /// Where in the paper.
+    pub source: &'static str,
+    /// What it is.
+    pub quantity: &'static str,
+    /// Unit.
+    pub unit: &'static str,
+    /// As printed.
+    pub paper: f64,
+    /// brakevib, current scenario.
+    pub computed: f64,
+    /// (computed − paper) / paper [%].
+    pub deviation_percent: f64,
+    /// Why they differ (empty when they agree within the paper's rounding).
+    pub reason: String,
+}
+
+/// A short explanation shown beside the results.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Note {
+    /// Stable id (also the `data-testid` suffix in the web page).
+    pub id: &'static str,
+    /// Heading.
+    pub title: &'static str,
+    /// Text with the current numbers.
+    pub text: String,
+}
+
+fn row(source: &'static str, quantity: &'static str, unit: &'static str, paper: f64, computed: f64, reason: String) -> ReproRow {
+    ReproRow { source, quantity, unit, paper, computed, deviation_percent: (computed - paper) / paper * 100.0, reason }
+}
+
+/// Table 3, Table 4, the dominant frequency and the first two modes.
+pub fn reproduction(r: &Results) -> Vec<ReproRow> {
+    let b = &r.brake;
+    let p = &r.brake_as_printed;
+    let st = &r.stopping;
+    let mut rows = vec![
+        row("Table 3", "Area of the piston A", "mm²", 32349.0, b.piston_area_mm2,
+            format!("the paper takes π = 3.14 ({:.0} mm² with it); brakevib uses exact π", p.piston_area_mm2)),
+        row("Table 3", "Piston force F_p", "kN", 12.3, b.piston_force_kn, "printed rounded to 0.1 kN".into()),
+        row("Table 3", "Mechanical advantage MA", "", 4.2, b.mechanical_advantage, "366/174 × 2 = 4.207, printed rounded to 4.2".into()),
+        row("Table 3", "Theoretical force on an axle F_a", "kN", 51.66, b.axle_force_kn, "the paper multiplies the rounded 12.3 × 4.2".into()),
+        row("Table 3", "Theoretical force on each block (F_b)theo", "kN", 12.92, b.block_force_theoretical_kn,
+            format!("Table 3 is 51.66 / 4 (six axles, 24 blocks); Eq. (5) as printed (× 12) would give {:.2} kN", p.block_force_theoretical_kn)),
+        row("Table 3", "Actual force on each block (F_b)actual", "kN", 10.46, b.block_force_actual_kn, "(F_b)theo × 0.9 × 0.9".into()),
+        row("Table 4", "Deceleration", "m/s²", 3.924, st.deceleration_m_s2,
+            format!("0.4 g, not derived from the brake force, which gives {:.3} m/s²; 0.4 g is above wheel–rail adhesion ({:.2} m/s² at the set limit)",
+                st.deceleration_from_brake_force_m_s2, st.adhesion_limit_m_s2)),
+        row("Table 4", "Stopping distance", "m", 15.73, st.stopping_distance_m,
+            format!("v₀²/2a at 0.4 g; from the brake force: {:.1} m", st.brake_force.stopping_distance_m)),
+        row("Table 4", "Braking time", "s", 2.832, st.braking_time_s,
+            format!("v₀/a at 0.4 g; from the brake force: {:.2} s", st.brake_force.braking_time_s)),
+    ];
+    let (paper_hz, mat) = match r.scenario.material {
+        Material::Composite => (0.3530, "composite"),
+        _ => (0.3531, "cast iron"),
+    };
+    let sp = &r.spectrum;
+    rows.push(row("§6, Figs. 13–14", if mat == "composite" { "Dominant frequency (composite)" } else { "Dominant frequency (cast iron)" }, "Hz", paper_hz, sp.raw_peak.freq_hz,
+        if sp.raw_peak_in_first_bin {
+            format!("bin 1 of the raw FFT = 1/T = 1/{:.4} s: the record length, not a vibration; the analysed spectrum peaks at {}",
+                sp.record_s, r.response.peak_hz.map_or("no frequency".into(), |f| format!("{f:.2} Hz")))
+        } else {
+            format!("raw peak in bin {} of the {}", sp.raw_peak.bin, signal_name(r.scenario.spectrum_signal))
+        }));
+    let bending: Vec<f64> = r.modes.iter().filter(|m| m.kind == ModeKind::Bending).map(|m| m.frequency_hz).collect();
+    let why_modes = "a plain 30 × 290 mm rod: the paper's 3-D geometry (threads, ends) is not published; its figures fit a rod of about 28 × 300 mm";
+    if let Some(&f1) = bending.first() {
+        rows.push(row("§7.3, Fig. 18", "Compensator mode 1", "Hz", 216.5, f1, why_modes.into()));
+    }
+    if let Some(&f2) = bending.get(1) {
+        rows.push(row("§7.3, Fig. 19", "Compensator mode 2", "Hz", 1298.3, f2, why_modes.into()));
+    }
+    rows
+}
+
+fn signal_name(s: SpectrumSignal) -> &'static str {
+    match s {
+        SpectrumSignal::BlockVelocity => "block velocity",
+        SpectrumSignal::RelativeVelocity => "relative velocity",
+        SpectrumSignal::FrictionForce => "friction force",
+    }
+}
+
+/// Explanations with the current numbers.
+pub fn notes(r: &Results) -> Vec<Note> {
+    let s = &r.scenario;
+    let rs = &r.response;
+    let sp = &r.spectrum;
+    let fr = &r.friction;
+    let mut notes = Vec::new();
+
+    let analysed = rs.peak_hz.map_or("finds no peak above 2/T".to_owned(), |f| format!("peaks at {f:.2} Hz"));
+    notes.push(Note {
+        id: "raw-peak",
+        title: "Why the paper's 0.353 Hz is 1/T",
+        text: if sp.raw_peak_in_first_bin {
+            format!(
+                "The raw FFT of the {} (no detrend, no window) over T = {:.4} s has its largest bin at bin 1, f = 1/T = {:.4} Hz. \
+                 The {} falls from {:.2} m/s towards zero over the record, and a ramp puts its energy into the lowest bins: \
+                 a peak in bin 1 says how long the record was, not how the block vibrates. \
+                 Detrended and Hann-windowed, the same signal {analysed}.",
+                signal_name(s.spectrum_signal), sp.record_s, sp.raw_peak.freq_hz,
+                signal_name(s.spectrum_signal), r.series.v_rel_m_s.first().copied().unwrap_or(0.0)
+            )
+        } else {
+            format!(
+                "The raw FFT of the {} peaks at {:.4} Hz (bin {}); the resolution is 1/T = {:.4} Hz. The analysed spectrum {analysed}.",
+                signal_name(s.spectrum_signal), sp.raw_peak.freq_hz, sp.raw_peak.bin, sp.resolution_hz
+            )
+        },
+    });
+    notes.push(Note {
+        id: "block-frequency",
+        title: "The block's own frequency",
+        text: format!(
+            "√(k/m)/2π = √({:.4e} N/m / {:.4} kg)/2π = {:.2} Hz (damped: {:.2} Hz). A step of friction force at the start of braking \
+             rings the block at this frequency; it is what the block-velocity spectrum shows, and its harmonics are what could excite the compensator.",
+            s.stiffness_n_m, s.block_mass_kg, rs.natural_frequency_hz, rs.damped_frequency_hz
+        ),
+    });
+    let c = rs.damping_ns_m;
+    notes.push(Note {
+        id: "negative-damping",
+        title: "When a falling μ–v curve acts as negative damping",
+        text: match s.friction_speed {
+            FrictionSpeed::Wheel => format!(
+                "μ is evaluated at the wheel speed (the paper's §5.1): the block's motion does not change μ, so the equation is a linear \
+                 oscillator under a slowly rising force and nothing feeds the vibration. With μ at the relative speed, the slope would add \
+                 −N dμ/dv to the damping: N|dμ/dv| = {:.0} N·s/m at {:.0} km/h and {:.0} N·s/m at standstill, against c = {c:.1} N·s/m.",
+                fr.negative_damping_start_n_s_m, s.initial_speed_kmh, fr.negative_damping_standstill_n_s_m
+            ),
+            FrictionSpeed::Relative => format!(
+                "μ is evaluated at v_rel: linearised, the friction adds −N dμ/dv to the damping. Effective damping c − N|dμ/dv| = {:.1} N·s/m at {:.0} km/h \
+                 and {:.1} N·s/m at standstill (c = {c:.1} N·s/m). Where it is negative, steady sliding is unstable and the vibration grows.",
+                c - fr.negative_damping_start_n_s_m, s.initial_speed_kmh, c - fr.negative_damping_standstill_n_s_m
+            ),
+        },
+    });
+    notes.push(Note {
+        id: "stick",
+        title: "Sliding or sticking",
+        text: match rs.stick_time_s {
+            Some(t) => format!(
+                "v_rel reached zero at t = {t:.5} s: the block would stick to the wheel. The paper's model has no stick phase, \
+                 so brakevib ends the run there instead of carrying on with a reversed friction force."
+            ),
+            None => format!("The block slides throughout: v_rel stays above {:.4} m/s.", rs.min_relative_velocity_m_s),
+        },
+    });
+    let st = &r.stopping;
+    notes.push(Note {
+        id: "stopping",
+        title: "Two readings of the stopping",
+        text: format!(
+            "Table 4 takes the deceleration as braking efficiency × g = {:.3} m/s² ({:.2} s, {:.2} m). The brake force of Table 3 gives \
+             {} × {} × {:.2} kN / {:.0} kg = {:.3} m/s² ({:.2} s, {:.1} m). Adhesion limit {:.2} g = {:.2} m/s²: {}.",
+            st.paper.deceleration_m_s2, st.paper.braking_time_s, st.paper.stopping_distance_m,
+            s.blocks, s.mu_design, r.brake.block_force_actual_kn, s.vehicle_mass_kg,
+            st.brake_force.deceleration_m_s2, st.brake_force.braking_time_s, st.brake_force.stopping_distance_m,
+            s.adhesion_limit, st.adhesion_limit_m_s2,
+            match (st.paper.exceeds_adhesion, st.brake_force.exceeds_adhesion) {
+                (true, true) => "both readings exceed it",
+                (true, false) => "the paper's reading exceeds it, the brake-force reading does not",
+                (false, true) => "the brake-force reading exceeds it",
+                (false, false) => "neither exceeds it",
+            }
+        ),
+    });
+    if let Damping::Ratio(_) = s.damping {
+        notes.push(Note {
+            id: "damping-assumed",
+            title: "Damping is an assumption",
+            text: format!(
+                "The paper gives no damping for the block. brakevib uses ζ = {:.3} (c = {c:.1} N·s/m); the default 0.02 is an assumption.",
+                rs.damping_ratio
+            ),
+        });
+    }
+    let nyquist = s.sample_rate_hz / 2.0;
+    if rs.natural_frequency_hz > nyquist {
+        notes.push(Note {
+            id: "nyquist",
+            title: "Sample rate too low",
+            text: format!(
+                "The block's {:.1} Hz is above the Nyquist frequency f_s/2 = {nyquist:.1} Hz: the spectrum cannot show it. Raise sample_rate_hz.",
+                rs.natural_frequency_hz
+            ),
+        });
+    }
+    let worst = r
+        .resonance
+        .iter()
+        .filter(|row| !row.excitation.starts_with("raw"))
+        .min_by(|a, b| a.margin_percent.abs().total_cmp(&b.margin_percent.abs()));
+    if let Some(w) = worst {
+        notes.push(Note {
+            id: "resonance",
+            title: "Resonance: two readings",
+            text: format!(
+                "The paper compares its 0.353 Hz with the first mode and finds them orders of magnitude apart. Against the block's own vibration \
+                 the closest pair is {} at {:.1} Hz and mode {} ({:?}) at {:.1} Hz: {:+.1} % apart, {} at the ±{:.0} % margin.",
+                w.excitation, w.excitation_hz, w.mode_index, w.mode_kind, w.mode_hz, w.margin_percent, w.verdict, s.resonance_margin_percent
+            ),
+        });
+    }
+    notes
+}
+
+use crate::scenario::Damping;
