@@ -112,7 +112,15 @@ pub struct Series {
 impl Series {
     fn with_capacity(n: usize) -> Self {
         let v = || Vec::with_capacity(n);
-        Series { t_s: v(), y_m: v(), ydot_m_s: v(), v_wheel_m_s: v(), v_rel_m_s: v(), mu: v(), friction_n: v() }
+        Series {
+            t_s: v(),
+            y_m: v(),
+            ydot_m_s: v(),
+            v_wheel_m_s: v(),
+            v_rel_m_s: v(),
+            mu: v(),
+            friction_n: v(),
+        }
     }
 
     /// Number of samples.
@@ -123,6 +131,27 @@ impl Series {
     /// No samples.
     pub fn is_empty(&self) -> bool {
         self.t_s.is_empty()
+    }
+
+    /// CSV with the header `t_s,y_m,ydot_m_s,v_wheel_m_s,v_rel_m_s,mu,friction_n`.
+    pub fn to_csv(&self) -> String {
+        use std::fmt::Write;
+        let mut out = String::with_capacity(self.len() * 120 + 64);
+        out.push_str("t_s,y_m,ydot_m_s,v_wheel_m_s,v_rel_m_s,mu,friction_n\n");
+        for i in 0..self.len() {
+            let _ = writeln!(
+                out,
+                "{},{:e},{:e},{:e},{:e},{:e},{:e}",
+                self.t_s[i],
+                self.y_m[i],
+                self.ydot_m_s[i],
+                self.v_wheel_m_s[i],
+                self.v_rel_m_s[i],
+                self.mu[i],
+                self.friction_n[i]
+            );
+        }
+        out
     }
 
     fn push(&mut self, m: &BlockModel, t: f64, y: f64, ydot: f64) {
@@ -182,7 +211,12 @@ fn first_root(g: impl Fn(f64) -> f64, t0: f64, t1: f64) -> Option<f64> {
 
 /// Integrates the block over [0, `duration_s`), sampled at `sample_rate_hz`, stopping at
 /// the first stick. Splits the integration where the wheel stops (a kink in v_wheel).
-pub fn simulate(m: &BlockModel, duration_s: f64, sample_rate_hz: f64, opts: &Options) -> Result<Motion, OdeError> {
+pub fn simulate(
+    m: &BlockModel,
+    duration_s: f64,
+    sample_rate_hz: f64,
+    opts: &Options,
+) -> Result<Motion, OdeError> {
     let n_total = (duration_s * sample_rate_hz + 1e-9).floor().max(1.0) as usize;
     let mut series = Series::with_capacity(n_total);
     let mut stats = Stats::default();
@@ -193,7 +227,13 @@ pub fn simulate(m: &BlockModel, duration_s: f64, sample_rate_hz: f64, opts: &Opt
     if m.v0_m_s <= 0.0 {
         // v_rel(0) = 0: the block starts stuck.
         series.push(m, 0.0, 0.0, 0.0);
-        return Ok(Motion { series, sticks: true, stick_time_s: Some(0.0), end_time_s: 0.0, stats });
+        return Ok(Motion {
+            series,
+            sticks: true,
+            stick_time_s: Some(0.0),
+            end_time_s: 0.0,
+            stats,
+        });
     }
 
     let t_stop = m.wheel_stop_s();
@@ -231,11 +271,30 @@ pub fn simulate(m: &BlockModel, duration_s: f64, sample_rate_hz: f64, opts: &Opt
         });
         let outcome = outcome.map_err(|e| match e {
             // The budget is for the whole run, not per segment.
-            OdeError::StepBudget { t_s, .. } => OdeError::StepBudget { max_steps: opts.max_steps, t_s, t_end_s: duration_s },
+            OdeError::StepBudget { t_s, .. } => OdeError::StepBudget {
+                max_steps: opts.max_steps,
+                t_s,
+                t_end_s: duration_s,
+            },
+            OdeError::Stiff {
+                since_s,
+                h_lambda,
+                t_s,
+                ..
+            } => OdeError::Stiff {
+                since_s: stats.stiff_since_s.unwrap_or(since_s),
+                h_lambda,
+                max_steps: opts.max_steps,
+                t_s,
+                t_end_s: duration_s,
+            },
             other => other,
         })?;
         stats.add(outcome.stats);
-        budget.max_steps = opts.max_steps.saturating_sub(stats.accepted + stats.rejected).max(1);
+        budget.max_steps = opts
+            .max_steps
+            .saturating_sub(stats.accepted + stats.rejected)
+            .max(1);
         y = outcome.y;
         if stick.is_some() {
             break;
@@ -248,7 +307,13 @@ pub fn simulate(m: &BlockModel, duration_s: f64, sample_rate_hz: f64, opts: &Opt
         next += 1;
     }
     let end_time_s = stick.unwrap_or(duration_s);
-    Ok(Motion { series, sticks: stick.is_some(), stick_time_s: stick, end_time_s, stats })
+    Ok(Motion {
+        series,
+        sticks: stick.is_some(),
+        stick_time_s: stick,
+        end_time_s,
+        stats,
+    })
 }
 
 #[cfg(test)]
@@ -273,7 +338,11 @@ mod tests {
     fn step_response_matches_the_closed_form_damped_oscillator() {
         // Constant μ: m ÿ + c ẏ + k y = F, y(0) = ẏ(0) = 0 ⇒ y = F/k (1 − e^{−ζωt}(cos ω_d t + ζ/√(1−ζ²) sin ω_d t)).
         let m = constant_force_model(2.0 * 0.05 * (6.604e5f64 * 1.3177).sqrt());
-        let opts = Options { rtol: 1e-10, atol: 1e-13, ..Options::default() };
+        let opts = Options {
+            rtol: 1e-10,
+            atol: 1e-13,
+            ..Options::default()
+        };
         let motion = simulate(&m, 0.5, 20_000.0, &opts).unwrap();
         let w = (m.stiffness_n_m / m.mass_kg).sqrt();
         let z = m.damping_ratio();
@@ -282,7 +351,8 @@ mod tests {
         let mut worst: f64 = 0.0;
         for (i, &t) in motion.series.t_s.iter().enumerate() {
             let e = (-z * w * t).exp();
-            let y = f / m.stiffness_n_m * (1.0 - e * ((wd * t).cos() + z / (1.0 - z * z).sqrt() * (wd * t).sin()));
+            let y = f / m.stiffness_n_m
+                * (1.0 - e * ((wd * t).cos() + z / (1.0 - z * z).sqrt() * (wd * t).sin()));
             let v = f / m.stiffness_n_m * e * (w / (1.0 - z * z).sqrt()) * (wd * t).sin();
             worst = worst.max((motion.series.y_m[i] - y).abs() / (f / m.stiffness_n_m));
             worst = worst.max((motion.series.ydot_m_s[i] - v).abs() / (f / m.stiffness_n_m * w));
@@ -299,7 +369,17 @@ mod tests {
         let mut m = constant_force_model(0.0);
         m.v0_m_s = 0.2;
         m.decel_m_s2 = 0.0001;
-        let motion = simulate(&m, 0.1, 10_000.0, &Options { rtol: 1e-10, atol: 1e-13, ..Options::default() }).unwrap();
+        let motion = simulate(
+            &m,
+            0.1,
+            10_000.0,
+            &Options {
+                rtol: 1e-10,
+                atol: 1e-13,
+                ..Options::default()
+            },
+        )
+        .unwrap();
         assert!(motion.sticks);
         let ts = motion.stick_time_s.unwrap();
         // Closed form: ẏ = (F/k) ω sin ωt; solve (F/k) ω sin ωt = v_w(t) near the start.

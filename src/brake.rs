@@ -38,13 +38,21 @@ pub struct BrakeForces {
 
 /// Computes Eqs. (1)–(7) with exact π and `axles` in Eq. (5).
 pub fn compute(s: &Scenario) -> BrakeForces {
-    forces(s, std::f64::consts::PI, s.leverage_ratio * f64::from(s.levers_per_axle), f64::from(s.axles))
+    forces(
+        s,
+        std::f64::consts::PI,
+        s.leverage_ratio * f64::from(s.levers_per_axle),
+        f64::from(s.axles),
+    )
 }
 
 /// Eqs. (1)–(7) exactly as printed: π = 3.14, MA rounded to 4.2, Eq. (5)'s × 12.
 pub fn paper_literal(s: &Scenario) -> BrakeForces {
+    /// The paper's value of π (32 349 mm² = 3.14 × 101.5²).
+    #[allow(clippy::approx_constant)]
+    const PAPER_PI: f64 = 3.14;
     let ma = (s.leverage_ratio * f64::from(s.levers_per_axle) * 10.0).round() / 10.0;
-    forces(s, 3.14, ma, 12.0)
+    forces(s, PAPER_PI, ma, 12.0)
 }
 
 fn forces(s: &Scenario, pi: f64, ma: f64, axle_factor: f64) -> BrakeForces {
@@ -61,7 +69,9 @@ fn forces(s: &Scenario, pi: f64, ma: f64, axle_factor: f64) -> BrakeForces {
         axle_force_kn,
         vehicle_force_kn,
         block_force_theoretical_kn,
-        block_force_actual_kn: block_force_theoretical_kn * s.cylinder_efficiency * s.rigging_efficiency,
+        block_force_actual_kn: block_force_theoretical_kn
+            * s.cylinder_efficiency
+            * s.rigging_efficiency,
     }
 }
 
@@ -72,7 +82,11 @@ mod tests {
     #[test]
     fn table_3_within_the_papers_rounding() {
         let b = compute(&Scenario::paper_cast_iron());
-        assert!((b.piston_area_mm2 - 32_365.47).abs() < 0.01, "{}", b.piston_area_mm2);
+        assert!(
+            (b.piston_area_mm2 - 32_365.47).abs() < 0.01,
+            "{}",
+            b.piston_area_mm2
+        );
         assert!((b.piston_force_kn - 12.3).abs() < 0.05);
         assert!((b.mechanical_advantage - 4.2).abs() < 0.05);
         assert!((b.axle_force_kn - 51.66).abs() / 51.66 < 0.002);
@@ -83,8 +97,16 @@ mod tests {
     #[test]
     fn literal_reading_reproduces_the_printed_area_and_eq5_doubles_the_block_force() {
         let b = paper_literal(&Scenario::paper_cast_iron());
-        assert!((b.piston_area_mm2 - 32_349.0).abs() < 0.5, "{}", b.piston_area_mm2);
+        assert!(
+            (b.piston_area_mm2 - 32_349.0).abs() < 0.5,
+            "{}",
+            b.piston_area_mm2
+        );
         assert!((b.axle_force_kn - 51.66).abs() < 0.05);
-        assert!((b.block_force_theoretical_kn - 25.83).abs() < 0.02, "{}", b.block_force_theoretical_kn);
+        assert!(
+            (b.block_force_theoretical_kn - 25.83).abs() < 0.02,
+            "{}",
+            b.block_force_theoretical_kn
+        );
     }
 }

@@ -43,6 +43,8 @@ pub struct Response {
     pub raw_peak_in_first_bin: bool,
     /// Largest analysed peak of the selected signal [Hz], if any.
     pub peak_hz: Option<f64>,
+    /// That peak has fewer than five periods in the record (slow drift).
+    pub peak_is_drift: bool,
     /// Smallest v_rel over the run [m/s].
     pub min_relative_velocity_m_s: f64,
     /// Largest |ẏ| over the run [m/s].
@@ -61,6 +63,8 @@ pub struct Response {
     pub rhs_evaluations: u32,
     /// Uniform samples.
     pub samples: usize,
+    /// From when the step size was held by stability (stiff), if it was [s].
+    pub stiff_since_s: Option<f64>,
 }
 
 /// Everything the chain computes.
@@ -115,12 +119,23 @@ pub struct StageTimes {
 }
 
 #[derive(Clone, Debug, PartialEq)]
-struct ModalKey([f64; 5], crate::scenario::Boundary, crate::scenario::BeamTheory, u32);
+struct ModalKey(
+    [f64; 5],
+    crate::scenario::Boundary,
+    crate::scenario::BeamTheory,
+    u32,
+);
 
 impl ModalKey {
     fn of(s: &Scenario) -> Self {
         ModalKey(
-            [s.compensator_diameter_mm, s.compensator_length_mm, s.youngs_modulus_gpa, s.density_kg_m3, s.poisson_ratio],
+            [
+                s.compensator_diameter_mm,
+                s.compensator_length_mm,
+                s.youngs_modulus_gpa,
+                s.density_kg_m3,
+                s.poisson_ratio,
+            ],
             s.boundary,
             s.beam_theory,
             s.elements,
@@ -145,7 +160,10 @@ pub fn run(s: &Scenario) -> Result<Results, Error> {
 impl Engine {
     /// An engine that recomputes every stage on every run (for benchmarks).
     pub fn uncached() -> Self {
-        Engine { no_cache: true, ..Engine::default() }
+        Engine {
+            no_cache: true,
+            ..Engine::default()
+        }
     }
 
     /// Runs the chain.
@@ -154,18 +172,28 @@ impl Engine {
     }
 
     /// Runs the chain, timing each stage with `now` (milliseconds from any origin).
-    pub fn run_timed(&mut self, s: &Scenario, now: &dyn Fn() -> f64) -> Result<(Results, StageTimes), Error> {
+    pub fn run_timed(
+        &mut self,
+        s: &Scenario,
+        now: &dyn Fn() -> f64,
+    ) -> Result<(Results, StageTimes), Error> {
         let t0 = now();
         s.validate()?;
         let brake = brake::compute(s);
         let brake_as_printed = brake::paper_literal(s);
         let stopping = stopping::compute(s, &brake);
-        let decel = s.deceleration_m_s2.unwrap_or(stopping.basis_deceleration_m_s2);
+        let decel = s
+            .deceleration_m_s2
+            .unwrap_or(stopping.basis_deceleration_m_s2);
         let v0 = s.initial_speed_kmh / 3.6;
         let duration = s.duration_s.unwrap_or(v0 / decel);
         let n = duration * s.sample_rate_hz;
         if n > MAX_SAMPLES as f64 {
-            return Err(ScenarioError::TooManySamples { samples: n, max: MAX_SAMPLES }.into());
+            return Err(ScenarioError::TooManySamples {
+                samples: n,
+                max: MAX_SAMPLES,
+            }
+            .into());
         }
         let normal_kn = s.normal_force_kn.unwrap_or(brake.block_force_actual_kn);
         let law = FrictionLaw::from_scenario(s);
@@ -182,7 +210,12 @@ impl Engine {
         };
         let t1 = now();
 
-        let opts = Options { rtol: s.rtol, atol: s.atol, max_steps: s.max_steps, ..Options::default() };
+        let opts = Options {
+            rtol: s.rtol,
+            atol: s.atol,
+            max_steps: s.max_steps,
+            ..Options::default()
+        };
         let motion = block::simulate(&model, duration, s.sample_rate_hz, &opts)?;
         let t2 = now();
 
@@ -208,7 +241,12 @@ impl Engine {
 
         let response = response(&model, &motion, &spectrum, s, duration, normal_kn);
         let excitations = excitations(&response, &spectrum);
-        let resonance = resonance::table(&excitations, &modes, response.damping_ratio, s.resonance_margin_percent);
+        let resonance = resonance::table(
+            &excitations,
+            &modes,
+            response.damping_ratio,
+            s.resonance_margin_percent,
+        );
         let mut results = Results {
             scenario: s.clone(),
             brake,
@@ -240,17 +278,32 @@ impl Engine {
     }
 }
 
-fn response(m: &BlockModel, motion: &Motion, sp: &Reading, s: &Scenario, duration: f64, normal_kn: f64) -> Response {
+fn response(
+    m: &BlockModel,
+    motion: &Motion,
+    sp: &Reading,
+    s: &Scenario,
+    duration: f64,
+    normal_kn: f64,
+) -> Response {
     let z = m.damping_ratio();
     let fold = |v: &[f64], f: fn(f64, f64) -> f64, init: f64| v.iter().copied().fold(init, f);
     let mut min_vrel = fold(&motion.series.v_rel_m_s, f64::min, f64::INFINITY);
     if motion.sticks {
         min_vrel = min_vrel.min(0.0);
     }
-    let max_v = motion.series.ydot_m_s.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let max_v = motion
+        .series
+        .ydot_m_s
+        .iter()
+        .fold(0.0f64, |a, v| a.max(v.abs()));
     Response {
         natural_frequency_hz: m.natural_frequency_hz(),
-        damped_frequency_hz: if z < 1.0 { m.natural_frequency_hz() * (1.0 - z * z).sqrt() } else { 0.0 },
+        damped_frequency_hz: if z < 1.0 {
+            m.natural_frequency_hz() * (1.0 - z * z).sqrt()
+        } else {
+            0.0
+        },
         damping_ratio: z,
         damping_ns_m: m.damping_ns_m,
         critical_damping_ns_m: 2.0 * (m.stiffness_n_m * m.mass_kg).sqrt(),
@@ -262,6 +315,7 @@ fn response(m: &BlockModel, motion: &Motion, sp: &Reading, s: &Scenario, duratio
         raw_peak_hz: sp.raw_peak.freq_hz,
         raw_peak_in_first_bin: sp.raw_peak_in_first_bin,
         peak_hz: sp.peaks.first().map(|p| p.freq_hz),
+        peak_is_drift: sp.peaks.first().is_some_and(|p| p.drift),
         min_relative_velocity_m_s: if min_vrel.is_finite() { min_vrel } else { 0.0 },
         max_block_velocity_m_s: max_v,
         sticks: motion.sticks,
@@ -271,17 +325,32 @@ fn response(m: &BlockModel, motion: &Motion, sp: &Reading, s: &Scenario, duratio
         steps_rejected: motion.stats.rejected,
         rhs_evaluations: motion.stats.rhs_evaluations,
         samples: motion.series.len(),
+        stiff_since_s: motion.stats.stiff_since_s,
     }
 }
 
 fn excitations(r: &Response, sp: &Reading) -> Vec<Excitation> {
-    let mut out = vec![Excitation { label: "block natural frequency".into(), hz: r.natural_frequency_hz }];
+    let mut out = vec![Excitation {
+        label: "block natural frequency".into(),
+        hz: r.natural_frequency_hz,
+    }];
     for (i, p) in sp.peaks.iter().enumerate() {
         for h in 1..=4u32 {
-            let label = if h == 1 { format!("analysed peak {}", i + 1) } else { format!("analysed peak {} ×{h}", i + 1) };
-            out.push(Excitation { label, hz: p.freq_hz * f64::from(h) });
+            let drift = if p.drift { " (drift)" } else { "" };
+            let label = if h == 1 {
+                format!("analysed peak {}{drift}", i + 1)
+            } else {
+                format!("analysed peak {}{drift} ×{h}", i + 1)
+            };
+            out.push(Excitation {
+                label,
+                hz: p.freq_hz * f64::from(h),
+            });
         }
     }
-    out.push(Excitation { label: "raw peak (paper's reading)".into(), hz: sp.raw_peak.freq_hz });
+    out.push(Excitation {
+        label: "raw peak (paper's reading)".into(),
+        hz: sp.raw_peak.freq_hz,
+    });
     out
 }

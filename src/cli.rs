@@ -44,7 +44,11 @@ fn parse_common(args: &[String], bench: bool) -> Result<Common, String> {
     let mut it = args.iter();
     let mut preset_seen = false;
     while let Some(a) = it.next() {
-        let mut value = |flag: &str| it.next().cloned().ok_or_else(|| format!("{flag} needs a value\n{USAGE}"));
+        let mut value = |flag: &str| {
+            it.next()
+                .cloned()
+                .ok_or_else(|| format!("{flag} needs a value\n{USAGE}"))
+        };
         match a.as_str() {
             "--preset" => {
                 if preset_seen {
@@ -62,17 +66,27 @@ fn parse_common(args: &[String], bench: bool) -> Result<Common, String> {
             "--csv" if !bench => format = Format::Csv,
             "--repeat" if bench => {
                 let v = value("--repeat")?;
-                repeat = v.parse().ok().filter(|n| (1..=100_000).contains(n)).ok_or_else(|| format!("--repeat = `{v}`: a whole number in 1..=100000"))?;
+                repeat = v
+                    .parse()
+                    .ok()
+                    .filter(|n| (1..=100_000).contains(n))
+                    .ok_or_else(|| format!("--repeat = `{v}`: a whole number in 1..=100000"))?;
             }
             "-h" | "--help" => return Err(USAGE.into()),
             other => return Err(format!("unknown argument `{other}`\n{USAGE}")),
         }
     }
-    scenario.apply_pairs(pairs.iter().map(|(k, v)| (k.as_str(), v.as_str()))).map_err(|e| e.to_string())?;
+    scenario
+        .apply_pairs(pairs.iter().map(|(k, v)| (k.as_str(), v.as_str())))
+        .map_err(|e| e.to_string())?;
     if format == Format::Json && args.iter().any(|a| a == "--csv") {
         return Err("--json and --csv exclude each other".into());
     }
-    Ok(Common { scenario, format, repeat })
+    Ok(Common {
+        scenario,
+        format,
+        repeat,
+    })
 }
 
 fn dispatch(args: &[String]) -> Result<(), String> {
@@ -80,10 +94,14 @@ fn dispatch(args: &[String]) -> Result<(), String> {
     match cmd.as_str() {
         "run" => {
             let c = parse_common(rest, false)?;
-            let results = Engine::default().run(&c.scenario).map_err(|e| e.to_string())?;
+            let results = Engine::default()
+                .run(&c.scenario)
+                .map_err(|e| e.to_string())?;
             let out = match c.format {
-                Format::Json => serde_json::to_string_pretty(&results).map_err(|e| e.to_string())? + "\n",
-                Format::Csv => csv(&results),
+                Format::Json => {
+                    serde_json::to_string_pretty(&results).map_err(|e| e.to_string())? + "\n"
+                }
+                Format::Csv => results.series.to_csv(),
                 Format::Text => text(&results),
             };
             write_out(&out)
@@ -98,14 +116,25 @@ fn dispatch(args: &[String]) -> Result<(), String> {
         }
         "keys" => {
             let d = Scenario::default();
-            let mut out = format!("{:<26} {:<8} {:<40} {:<14} {}\n", "key", "unit", "range", "default", "meaning");
+            let mut out = format!(
+                "{:<26} {:<8} {:<40} {:<14} {}\n",
+                "key", "unit", "range", "default", "meaning"
+            );
             for k in KEYS {
                 let unit = if k.unit.is_empty() { "-" } else { k.unit };
                 let range = match k.kind {
                     Kind::Choice(_) => k.range_text(),
                     _ => k.range_text().replace(&format!(" {}", k.unit), ""),
                 };
-                out += &format!("{:<26} {:<8} {:<40} {:<14} {} — {}\n", k.key, unit, range, k.get_text(&d), k.label, k.note);
+                out += &format!(
+                    "{:<26} {:<8} {:<40} {:<14} {} — {}\n",
+                    k.key,
+                    unit,
+                    range,
+                    k.get_text(&d),
+                    k.label,
+                    k.note
+                );
             }
             write_out(&out)
         }
@@ -122,26 +151,19 @@ fn write_out(s: &str) -> Result<(), String> {
     Ok(())
 }
 
-fn csv(r: &Results) -> String {
-    let s = &r.series;
-    let mut out = String::with_capacity(s.len() * 120);
-    out.push_str("t_s,y_m,ydot_m_s,v_wheel_m_s,v_rel_m_s,mu,friction_n\n");
-    for i in 0..s.len() {
-        out += &format!(
-            "{},{:e},{:e},{:e},{:e},{:e},{:e}\n",
-            s.t_s[i], s.y_m[i], s.ydot_m_s[i], s.v_wheel_m_s[i], s.v_rel_m_s[i], s.mu[i], s.friction_n[i]
-        );
-    }
-    out
-}
-
 fn text(r: &Results) -> String {
     let mut o = String::new();
     o += "Reproduction of the paper (printed → brakevib, deviation, why)\n";
     for row in &r.reproduction {
         o += &format!(
             "  {:<14} {:<44} {:>10.4} → {:>10.4} {:<5} {:>+7.2} %  {}\n",
-            row.source, row.quantity, row.paper, row.computed, row.unit, row.deviation_percent, row.reason
+            row.source,
+            row.quantity,
+            row.paper,
+            row.computed,
+            row.unit,
+            row.deviation_percent,
+            row.reason
         );
     }
     let rs = &r.response;
@@ -154,7 +176,11 @@ fn text(r: &Results) -> String {
         rs.spectrum_signal,
         rs.resolution_hz,
         rs.raw_peak_hz,
-        if rs.raw_peak_in_first_bin { " (bin 1: record-length artifact)" } else { "" },
+        if rs.raw_peak_in_first_bin {
+            " (bin 1: record-length artifact)"
+        } else {
+            ""
+        },
         rs.peak_hz.map_or("none".into(), |f| format!("{f:.3} Hz"))
     );
     o += "Modes:";
@@ -171,7 +197,12 @@ fn text(r: &Results) -> String {
         any = true;
         o += &format!(
             "  {} {:.2} Hz vs mode {} {:.2} Hz: {:+.2} %, amplification {:.2}\n",
-            row.excitation, row.excitation_hz, row.mode_index, row.mode_hz, row.margin_percent, row.amplification
+            row.excitation,
+            row.excitation_hz,
+            row.mode_index,
+            row.mode_hz,
+            row.margin_percent,
+            row.amplification
         );
     }
     if !any {
@@ -185,10 +216,14 @@ fn bench(c: Common) -> Result<(), String> {
     let origin = Instant::now();
     let now = move || origin.elapsed().as_secs_f64() * 1e3;
     // One warm-up run plans the FFTs and checks that the scenario solves.
-    let (first, _) = engine.run_timed(&c.scenario, &now).map_err(|e| e.to_string())?;
+    let (first, _) = engine
+        .run_timed(&c.scenario, &now)
+        .map_err(|e| e.to_string())?;
     let mut times = Vec::with_capacity(c.repeat);
     for _ in 0..c.repeat {
-        let (_, t) = engine.run_timed(&c.scenario, &now).map_err(|e| e.to_string())?;
+        let (_, t) = engine
+            .run_timed(&c.scenario, &now)
+            .map_err(|e| e.to_string())?;
         times.push(t);
     }
     let stat = |f: fn(&brakevib::StageTimes) -> f64| {

@@ -86,13 +86,19 @@ pub enum OdeError {
         /// Step [s].
         h_s: f64,
     },
-    /// The explicit method was found stiff (Hairer's test) and would not finish in budget.
-    #[error("the problem is stiff at t = {t_s:.6} s (h·λ ≈ {h_lambda:.2} at the stability limit of the explicit method): lower stiffness_n_m, raise block_mass_kg, lower damping, or shorten duration_s")]
+    /// The step budget ran out on a problem Hairer's test found stiff.
+    #[error("the problem is stiff from t = {since_s:.6} s on (h·λ ≈ {h_lambda:.2}, the explicit method's stability limit), and the solver used its budget of {max_steps} steps at t = {t_s:.6} s of {t_end_s:.6} s: lower stiffness_n_m, raise block_mass_kg, shorten duration_s, or raise max_steps")]
     Stiff {
-        /// Time [s].
-        t_s: f64,
+        /// Time the stiffness was detected [s].
+        since_s: f64,
         /// Estimated |h λ|.
         h_lambda: f64,
+        /// Budget.
+        max_steps: u32,
+        /// Time reached [s].
+        t_s: f64,
+        /// Intended end time [s].
+        t_end_s: f64,
     },
     /// The right-hand side produced a NaN or infinity.
     #[error("the solution became non-finite at t = {t_s:.6} s")]
@@ -127,7 +133,9 @@ pub enum SpectrumError {
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ModalError {
     /// No free degree of freedom remains after the supports.
-    #[error("{boundary} with {elements} element(s) leaves no free degree of freedom: use more elements")]
+    #[error(
+        "{boundary} with {elements} element(s) leaves no free degree of freedom: use more elements"
+    )]
     NoFreeDof {
         /// Boundary name.
         boundary: &'static str,

@@ -68,7 +68,9 @@ impl FrictionLaw {
         match s.material {
             Material::CastIron => FrictionLaw::Karwatzki { k: CAST_IRON_K },
             Material::Composite => FrictionLaw::Karwatzki { k: COMPOSITE_K },
-            Material::Custom => FrictionLaw::Karwatzki { k: s.mu_coefficients },
+            Material::Custom => FrictionLaw::Karwatzki {
+                k: s.mu_coefficients,
+            },
             Material::Constant => FrictionLaw::Constant { mu: s.mu_constant },
         }
     }
@@ -76,8 +78,16 @@ impl FrictionLaw {
     /// The law at shoe force `t_kn` [kN].
     pub fn at_force(&self, t_kn: f64) -> SpeedLaw {
         match *self {
-            FrictionLaw::Karwatzki { k } => SpeedLaw { scale: k[0] * (t_kn + k[1]) / (t_kn + k[2]), k4: k[3], k5: k[4] },
-            FrictionLaw::Constant { mu } => SpeedLaw { scale: mu, k4: 1.0, k5: 1.0 },
+            FrictionLaw::Karwatzki { k } => SpeedLaw {
+                scale: k[0] * (t_kn + k[1]) / (t_kn + k[2]),
+                k4: k[3],
+                k5: k[4],
+            },
+            FrictionLaw::Constant { mu } => SpeedLaw {
+                scale: mu,
+                k4: 1.0,
+                k5: 1.0,
+            },
         }
     }
 
@@ -164,8 +174,16 @@ mod tests {
             assert!((fd - l.dmu_dv_kmh(v)).abs() < 1e-9);
         }
         let s = FrictionSummary::new(&FrictionLaw::Karwatzki { k: CAST_IRON_K }, T, 40.0);
-        assert!((s.negative_damping_start_n_s_m - 60.0).abs() < 1.5, "{}", s.negative_damping_start_n_s_m);
-        assert!((s.negative_damping_standstill_n_s_m - 538.0).abs() < 2.0, "{}", s.negative_damping_standstill_n_s_m);
+        assert!(
+            (s.negative_damping_start_n_s_m - 60.0).abs() < 1.5,
+            "{}",
+            s.negative_damping_start_n_s_m
+        );
+        assert!(
+            (s.negative_damping_standstill_n_s_m - 538.0).abs() < 2.0,
+            "{}",
+            s.negative_damping_standstill_n_s_m
+        );
         let c = FrictionSummary::new(&FrictionLaw::Karwatzki { k: COMPOSITE_K }, T, 40.0);
         assert!((c.negative_damping_start_n_s_m - 38.0).abs() < 1.5);
         assert!((c.negative_damping_standstill_n_s_m - 88.0).abs() < 1.5);

@@ -22,6 +22,7 @@ pub mod friction;
 pub mod modal;
 pub mod ode;
 pub mod paper;
+pub mod plots;
 pub mod resonance;
 pub mod scenario;
 pub mod spectrum;

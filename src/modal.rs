@@ -126,7 +126,11 @@ pub struct Band {
 impl Band {
     /// Zero matrix of order `n` with half-bandwidth `b`.
     pub fn zeros(n: usize, b: usize) -> Self {
-        Band { n, b, data: vec![0.0; n * (b + 1)] }
+        Band {
+            n,
+            b,
+            data: vec![0.0; n * (b + 1)],
+        }
     }
     /// Order.
     pub fn order(&self) -> usize {
@@ -213,8 +217,13 @@ impl BandCholesky {
         }
         for i in (0..n).rev() {
             let mut s = x[i];
-            for k in (i + 1)..=(i + b).min(n - 1) {
-                s -= self.l.data[self.l.idx(k, i)] * x[k];
+            for (k, xk) in x
+                .iter()
+                .enumerate()
+                .take((i + b).min(n - 1) + 1)
+                .skip(i + 1)
+            {
+                s -= self.l.data[self.l.idx(k, i)] * xk;
             }
             x[i] = s / self.l.data[self.l.idx(i, i)];
         }
@@ -232,11 +241,18 @@ pub struct Eigen {
 
 /// Dense generalised eigenproblem by Cholesky reduction; all pairs, ascending.
 pub fn generalized_eigen(k: &DMatrix<f64>, m: &DMatrix<f64>) -> Result<Eigen, ModalError> {
-    let chol = m.clone().cholesky().ok_or(ModalError::NotPositiveDefinite { matrix: "mass" })?;
+    let chol = m
+        .clone()
+        .cholesky()
+        .ok_or(ModalError::NotPositiveDefinite { matrix: "mass" })?;
     let l = chol.l();
     // A = L⁻¹ K L⁻ᵀ, symmetrised against round-off.
-    let linv_k = l.solve_lower_triangular(k).ok_or(ModalError::NotPositiveDefinite { matrix: "mass" })?;
-    let a_t = l.solve_lower_triangular(&linv_k.transpose()).ok_or(ModalError::NotPositiveDefinite { matrix: "mass" })?;
+    let linv_k = l
+        .solve_lower_triangular(k)
+        .ok_or(ModalError::NotPositiveDefinite { matrix: "mass" })?;
+    let a_t = l
+        .solve_lower_triangular(&linv_k.transpose())
+        .ok_or(ModalError::NotPositiveDefinite { matrix: "mass" })?;
     let a = (&a_t + a_t.transpose()) * 0.5;
     let eig = a.symmetric_eigen();
     let mut order: Vec<usize> = (0..eig.eigenvalues.len()).collect();
@@ -246,10 +262,15 @@ pub fn generalized_eigen(k: &DMatrix<f64>, m: &DMatrix<f64>) -> Result<Eigen, Mo
     let lt = l.transpose();
     for (c, &i) in order.iter().enumerate() {
         let z = eig.eigenvectors.column(i).into_owned();
-        let phi = lt.solve_upper_triangular(&z).ok_or(ModalError::NotPositiveDefinite { matrix: "mass" })?;
+        let phi = lt
+            .solve_upper_triangular(&z)
+            .ok_or(ModalError::NotPositiveDefinite { matrix: "mass" })?;
         vectors.set_column(c, &phi);
     }
-    Ok(Eigen { values: order.iter().map(|&i| eig.eigenvalues[i]).collect(), vectors })
+    Ok(Eigen {
+        values: order.iter().map(|&i| eig.eigenvalues[i]).collect(),
+        vectors,
+    })
 }
 
 /// The `count` lowest eigenpairs of banded K, M (dense or subspace iteration).
@@ -269,6 +290,7 @@ pub fn lowest_modes(k: &Band, m: &Band, count: usize) -> Result<Eigen, ModalErro
 fn subspace_iteration(k: &Band, m: &Band, p: usize, q: usize) -> Result<Eigen, ModalError> {
     const MAX_ITER: usize = 200;
     const TOL: f64 = 1e-12;
+    const RES_TOL: f64 = 1e-10;
     let n = k.order();
     let kf = k.clone().cholesky("stiffness")?;
     // Start: diag(M) and deterministic pseudo-random vectors.
@@ -279,7 +301,9 @@ fn subspace_iteration(k: &Band, m: &Band, p: usize, q: usize) -> Result<Eigen, M
     }
     for j in 1..q {
         for i in 0..n {
-            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             x[(i, j)] = ((seed >> 11) as f64 / (1u64 << 53) as f64) - 0.5;
         }
     }
@@ -308,13 +332,39 @@ fn subspace_iteration(k: &Band, m: &Band, p: usize, q: usize) -> Result<Eigen, M
         let mr = (&mr + mr.transpose()) * 0.5;
         let small = generalized_eigen(&kr, &mr)?;
         x = &x * &small.vectors;
-        let done = (0..p).all(|i| (small.values[i] - old[i]).abs() <= TOL * small.values[i].abs());
+        let values_done = iter > 0
+            && (0..p).all(|i| (small.values[i] - old[i]).abs() <= TOL * small.values[i].abs());
         old.copy_from_slice(&small.values[..p]);
-        if done && iter > 0 {
-            return Ok(Eigen { values: small.values[..p].to_vec(), vectors: x.columns(0, p).into_owned() });
+        // Eigenvalues converge twice as fast as vectors: also ask for small residuals
+        // ‖K x − λ M x‖ / ‖K x‖, unless round-off keeps them from falling further.
+        if values_done
+            && (iter + 1 == MAX_ITER || residuals_below(k, m, &x, &small.values[..p], RES_TOL))
+        {
+            return Ok(Eigen {
+                values: small.values[..p].to_vec(),
+                vectors: x.columns(0, p).into_owned(),
+            });
         }
     }
-    Err(ModalError::NotConverged { iterations: MAX_ITER })
+    Err(ModalError::NotConverged {
+        iterations: MAX_ITER,
+    })
+}
+
+fn residuals_below(k: &Band, m: &Band, x: &DMatrix<f64>, values: &[f64], tol: f64) -> bool {
+    let n = k.order();
+    let (mut kx, mut mx) = (vec![0.0; n], vec![0.0; n]);
+    values.iter().enumerate().all(|(j, &lam)| {
+        let col: Vec<f64> = x.column(j).iter().copied().collect();
+        k.mul(&col, &mut kx);
+        m.mul(&col, &mut mx);
+        let (mut r, mut d) = (0.0, 0.0);
+        for i in 0..n {
+            r += (kx[i] - lam * mx[i]).powi(2);
+            d += kx[i] * kx[i];
+        }
+        r <= tol * tol * d
+    })
 }
 
 /// Which DOFs a support fixes: (bending w, bending θ, axial/torsion).
@@ -333,26 +383,44 @@ fn fixed(b: Boundary, end: usize) -> (bool, bool, bool) {
 }
 
 /// Assembled, constrained matrices and the map from full DOFs to free ones.
-struct System {
-    k: Band,
-    m: Band,
-    free: Vec<Option<usize>>,
+#[derive(Clone, Debug)]
+pub struct System {
+    /// Stiffness over the free DOFs.
+    pub k: Band,
+    /// Mass over the free DOFs.
+    pub m: Band,
+    /// Full DOF index → free DOF index (`None` where a support fixes it).
+    pub free: Vec<Option<usize>>,
 }
 
-fn assemble<const D: usize>(nodes: usize, per_node: usize, fixed_dof: &[bool], elem: impl Fn() -> ([[f64; D]; D], [[f64; D]; D])) -> System {
+fn assemble<const D: usize>(
+    nodes: usize,
+    per_node: usize,
+    fixed_dof: &[bool],
+    elem: impl Fn() -> ([[f64; D]; D], [[f64; D]; D]),
+) -> System {
     let mut free = Vec::with_capacity(nodes * per_node);
     let mut nfree = 0;
     for &f in fixed_dof {
-        free.push(if f { None } else { nfree += 1; Some(nfree - 1) });
+        free.push(if f {
+            None
+        } else {
+            nfree += 1;
+            Some(nfree - 1)
+        });
     }
     let (ke, me) = elem();
     let mut k = Band::zeros(nfree, 2 * per_node - 1);
     let mut m = Band::zeros(nfree, 2 * per_node - 1);
     for e in 0..nodes - 1 {
         for a in 0..D {
-            let Some(ia) = free[e * per_node + a] else { continue };
+            let Some(ia) = free[e * per_node + a] else {
+                continue;
+            };
             for bb in 0..=a {
-                let Some(ib) = free[e * per_node + bb] else { continue };
+                let Some(ib) = free[e * per_node + bb] else {
+                    continue;
+                };
                 k.add(ia, ib, ke[a][bb]);
                 m.add(ia, ib, me[a][bb]);
             }
@@ -363,10 +431,18 @@ fn assemble<const D: usize>(nodes: usize, per_node: usize, fixed_dof: &[bool], e
 
 /// Element matrices of a two-node bending element of length `le` [m] (DOFs w1 θ1 w2 θ2).
 pub fn bending_element(rod: &Rod, theory: BeamTheory, le: f64) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
-    let (e, rho, a, i) = (rod.youngs_pa, rod.density_kg_m3, rod.area_m2(), rod.second_moment_m4());
+    let (e, rho, a, i) = (
+        rod.youngs_pa,
+        rod.density_kg_m3,
+        rod.area_m2(),
+        rod.second_moment_m4(),
+    );
     let (phi, rotary) = match theory {
         BeamTheory::EulerBernoulli => (0.0, false),
-        BeamTheory::Timoshenko => (12.0 * e * i / (rod.cowper_kappa() * rod.shear_modulus_pa() * a * le * le), true),
+        BeamTheory::Timoshenko => (
+            12.0 * e * i / (rod.cowper_kappa() * rod.shear_modulus_pa() * a * le * le),
+            true,
+        ),
     };
     let l = le;
     let kc = e * i / (l.powi(3) * (1.0 + phi));
@@ -412,8 +488,8 @@ pub fn bending_element(rod: &Rod, theory: BeamTheory, le: f64) -> ([[f64; 4]; 4]
     (k, m)
 }
 
-/// The `count` lowest bending modes: (frequency [Hz], nodal w normalised), ascending.
-pub fn bending_modes(rod: &Rod, boundary: Boundary, theory: BeamTheory, elements: u32, count: usize) -> Result<Vec<(f64, Vec<f64>)>, ModalError> {
+/// The constrained bending system (DOFs w_i, θ_i per node) of `elements` equal elements.
+pub fn bending_system(rod: &Rod, boundary: Boundary, theory: BeamTheory, elements: u32) -> System {
     let ne = elements as usize;
     let nodes = ne + 1;
     let le = rod.length_m / ne as f64;
@@ -423,32 +499,81 @@ pub fn bending_modes(rod: &Rod, boundary: Boundary, theory: BeamTheory, elements
         fixed_dof[2 * node] |= w;
         fixed_dof[2 * node + 1] |= th;
     }
-    let sys = assemble::<4>(nodes, 2, &fixed_dof, || bending_element(rod, theory, le));
-    solve(sys, count, 2, boundary, elements)
+    assemble::<4>(nodes, 2, &fixed_dof, || bending_element(rod, theory, le))
 }
 
-/// The `count` lowest axial (`torsion = false`) or torsional modes.
-pub fn bar_modes(rod: &Rod, boundary: Boundary, torsion: bool, elements: u32, count: usize) -> Result<Vec<(f64, Vec<f64>)>, ModalError> {
+/// The `count` lowest bending modes: (frequency [Hz], nodal w normalised), ascending.
+pub fn bending_modes(
+    rod: &Rod,
+    boundary: Boundary,
+    theory: BeamTheory,
+    elements: u32,
+    count: usize,
+) -> Result<Vec<(f64, Vec<f64>)>, ModalError> {
+    solve(
+        bending_system(rod, boundary, theory, elements),
+        count,
+        2,
+        boundary,
+        elements,
+    )
+}
+
+/// The constrained axial (`torsion = false`) or torsional system, one DOF per node.
+pub fn bar_system(rod: &Rod, boundary: Boundary, torsion: bool, elements: u32) -> System {
     let ne = elements as usize;
     let nodes = ne + 1;
     let le = rod.length_m / ne as f64;
     let (stiff, inertia) = if torsion {
-        (rod.shear_modulus_pa() * rod.polar_moment_m4(), rod.density_kg_m3 * rod.polar_moment_m4())
+        (
+            rod.shear_modulus_pa() * rod.polar_moment_m4(),
+            rod.density_kg_m3 * rod.polar_moment_m4(),
+        )
     } else {
-        (rod.youngs_pa * rod.area_m2(), rod.density_kg_m3 * rod.area_m2())
+        (
+            rod.youngs_pa * rod.area_m2(),
+            rod.density_kg_m3 * rod.area_m2(),
+        )
     };
     let mut fixed_dof = vec![false; nodes];
     fixed_dof[0] = fixed(boundary, 0).2;
     fixed_dof[ne] |= fixed(boundary, 1).2;
     let k = stiff / le;
     let m = inertia * le / 6.0;
-    let sys = assemble::<2>(nodes, 1, &fixed_dof, || ([[k, -k], [-k, k]], [[2.0 * m, m], [m, 2.0 * m]]));
-    solve(sys, count, 1, boundary, elements)
+    assemble::<2>(nodes, 1, &fixed_dof, || {
+        ([[k, -k], [-k, k]], [[2.0 * m, m], [m, 2.0 * m]])
+    })
 }
 
-fn solve(sys: System, count: usize, per_node: usize, boundary: Boundary, elements: u32) -> Result<Vec<(f64, Vec<f64>)>, ModalError> {
+/// The `count` lowest axial (`torsion = false`) or torsional modes.
+pub fn bar_modes(
+    rod: &Rod,
+    boundary: Boundary,
+    torsion: bool,
+    elements: u32,
+    count: usize,
+) -> Result<Vec<(f64, Vec<f64>)>, ModalError> {
+    solve(
+        bar_system(rod, boundary, torsion, elements),
+        count,
+        1,
+        boundary,
+        elements,
+    )
+}
+
+fn solve(
+    sys: System,
+    count: usize,
+    per_node: usize,
+    boundary: Boundary,
+    elements: u32,
+) -> Result<Vec<(f64, Vec<f64>)>, ModalError> {
     if sys.k.order() == 0 {
-        return Err(ModalError::NoFreeDof { boundary: boundary.name(), elements });
+        return Err(ModalError::NoFreeDof {
+            boundary: boundary.name(),
+            elements,
+        });
     }
     let eig = lowest_modes(&sys.k, &sys.m, count)?;
     let nodes = sys.free.len() / per_node;
@@ -457,8 +582,13 @@ fn solve(sys: System, count: usize, per_node: usize, boundary: Boundary, element
         .iter()
         .enumerate()
         .map(|(c, &lam)| {
-            let mut shape: Vec<f64> = (0..nodes).map(|i| sys.free[i * per_node].map_or(0.0, |r| eig.vectors[(r, c)])).collect();
-            let big = shape.iter().copied().fold(0.0f64, |a, v| if v.abs() > a.abs() { v } else { a });
+            let mut shape: Vec<f64> = (0..nodes)
+                .map(|i| sys.free[i * per_node].map_or(0.0, |r| eig.vectors[(r, c)]))
+                .collect();
+            let big = shape
+                .iter()
+                .copied()
+                .fold(0.0f64, |a, v| if v.abs() > a.abs() { v } else { a });
             if big != 0.0 {
                 shape.iter_mut().for_each(|v| *v /= big);
             }
@@ -473,12 +603,27 @@ pub fn modes(s: &Scenario) -> Result<Vec<Mode>, ModalError> {
     let mut all = Vec::new();
     let mut push = |kind, list: Vec<(f64, Vec<f64>)>| {
         for (o, (f, shape)) in list.into_iter().enumerate() {
-            all.push(Mode { index: 0, frequency_hz: f, kind, order: o + 1, shape });
+            all.push(Mode {
+                index: 0,
+                frequency_hz: f,
+                kind,
+                order: o + 1,
+                shape,
+            });
         }
     };
-    push(ModeKind::Bending, bending_modes(&rod, s.boundary, s.beam_theory, s.elements, 4)?);
-    push(ModeKind::Axial, bar_modes(&rod, s.boundary, false, s.elements, 2)?);
-    push(ModeKind::Torsion, bar_modes(&rod, s.boundary, true, s.elements, 2)?);
+    push(
+        ModeKind::Bending,
+        bending_modes(&rod, s.boundary, s.beam_theory, s.elements, 4)?,
+    );
+    push(
+        ModeKind::Axial,
+        bar_modes(&rod, s.boundary, false, s.elements, 2)?,
+    );
+    push(
+        ModeKind::Torsion,
+        bar_modes(&rod, s.boundary, true, s.elements, 2)?,
+    );
     all.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
     for (i, m) in all.iter_mut().enumerate() {
         m.index = i + 1;
@@ -507,7 +652,11 @@ pub fn convergence(s: &Scenario) -> Vec<ConvergencePoint> {
         .iter()
         .filter_map(|&ne| {
             let m = bending_modes(&rod, s.boundary, s.beam_theory, ne, 2).ok()?;
-            Some(ConvergencePoint { elements: ne, f1_hz: m.first()?.0, f2_hz: m.get(1).map(|x| x.0) })
+            Some(ConvergencePoint {
+                elements: ne,
+                f1_hz: m.first()?.0,
+                f2_hz: m.get(1).map(|x| x.0),
+            })
         })
         .collect()
 }
@@ -540,16 +689,27 @@ mod tests {
 
     #[test]
     fn subspace_iteration_agrees_with_the_dense_solver() {
-        let rod = Rod { diameter_m: 0.03, length_m: 0.29, youngs_pa: 200e9, density_kg_m3: 7850.0, poisson: 0.29 };
+        let rod = Rod {
+            diameter_m: 0.03,
+            length_m: 0.29,
+            youngs_pa: 200e9,
+            density_kg_m3: 7850.0,
+            poisson: 0.29,
+        };
         let ne = 60usize; // 120 DOF > DENSE_MAX_DOF
-        let mut fixed_dof = vec![false; 2 * (ne + 1)];
-        fixed_dof[0] = true;
-        fixed_dof[1] = true;
-        let sys = assemble::<4>(ne + 1, 2, &fixed_dof, || bending_element(&rod, BeamTheory::Timoshenko, rod.length_m / ne as f64));
+        let sys = bending_system(
+            &rod,
+            Boundary::ClampedFree,
+            BeamTheory::Timoshenko,
+            ne as u32,
+        );
         let sub = lowest_modes(&sys.k, &sys.m, 5).unwrap();
         let dense = generalized_eigen(&sys.k.to_dense(), &sys.m.to_dense()).unwrap();
         for i in 0..5 {
-            assert!((sub.values[i] - dense.values[i]).abs() < 1e-9 * dense.values[i], "mode {i}");
+            assert!(
+                (sub.values[i] - dense.values[i]).abs() < 1e-9 * dense.values[i],
+                "mode {i}"
+            );
         }
     }
 }

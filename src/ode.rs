@@ -113,8 +113,11 @@ impl Default for Options {
 }
 
 /// Work counters of a solve.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
 pub struct Stats {
+    /// Time from which Hairer's test found the problem stiff (step size held by
+    /// stability, not accuracy), if it did.
+    pub stiff_since_s: Option<f64>,
     /// Accepted steps.
     pub accepted: u32,
     /// Rejected steps.
@@ -126,6 +129,7 @@ pub struct Stats {
 impl Stats {
     /// Adds another solve's counters.
     pub fn add(&mut self, o: Stats) {
+        self.stiff_since_s = self.stiff_since_s.or(o.stiff_since_s);
         self.accepted += o.accepted;
         self.rejected += o.rejected;
         self.rhs_evaluations += o.rhs_evaluations;
@@ -199,7 +203,14 @@ fn weighted_rms(n: usize, f: impl Fn(usize) -> f64) -> f64 {
 
 /// Integrates `sys` from `t0` to `t_end > t0`, calling `observer` after every accepted
 /// step. Returns the end state, or an error that names the time and the cause.
-pub fn integrate<S, F>(sys: &S, t0: f64, y0: &[f64], t_end: f64, opts: &Options, mut observer: F) -> Result<Outcome, OdeError>
+pub fn integrate<S, F>(
+    sys: &S,
+    t0: f64,
+    y0: &[f64],
+    t_end: f64,
+    opts: &Options,
+    mut observer: F,
+) -> Result<Outcome, OdeError>
 where
     S: OdeSystem + ?Sized,
     F: FnMut(&DenseStep<'_>) -> Control,
@@ -246,10 +257,24 @@ where
     let mut reject = false;
     let mut nonsti = 0u32;
     let mut iasti = 0u32;
+    let mut stiff_h_lambda = 0.0;
     let mut steps = 0u32;
     loop {
         if steps >= opts.max_steps {
-            return Err(OdeError::StepBudget { max_steps: opts.max_steps, t_s: t, t_end_s: t_end });
+            return Err(match stats.stiff_since_s {
+                Some(since) => OdeError::Stiff {
+                    since_s: since,
+                    h_lambda: stiff_h_lambda,
+                    max_steps: opts.max_steps,
+                    t_s: t,
+                    t_end_s: t_end,
+                },
+                None => OdeError::StepBudget {
+                    max_steps: opts.max_steps,
+                    t_s: t,
+                    t_end_s: t_end,
+                },
+            });
         }
         if 0.1 * h.abs() <= t.abs() * f64::EPSILON {
             return Err(OdeError::StepSizeUnderflow { t_s: t, h_s: h });
@@ -326,8 +351,12 @@ where
                         if h_lambda > 3.25 {
                             nonsti = 0;
                             iasti += 1;
-                            if iasti == 15 {
-                                return Err(OdeError::Stiff { t_s: t, h_lambda });
+                            if iasti == 15 && stats.stiff_since_s.is_none() {
+                                // Hairer's code stops here; brakevib goes on (the
+                                // explicit method stays stable at this step size) and
+                                // names the stiffness if the budget runs out.
+                                stats.stiff_since_s = Some(t);
+                                stiff_h_lambda = h_lambda;
                             }
                         } else {
                             nonsti += 1;
@@ -357,17 +386,32 @@ where
             // FSAL: k7 becomes k1.
             k.copy_within(6 * n..7 * n, 0);
             y.copy_from_slice(&y1);
-            let step = DenseStep { t0: t, h, n, rcont: &rcont };
+            let step = DenseStep {
+                t0: t,
+                h,
+                n,
+                rcont: &rcont,
+            };
             let control = observer(&step);
             t = t_new;
             if y.iter().any(|v| !v.is_finite()) {
                 return Err(OdeError::NonFinite { t_s: t });
             }
             if control == Control::Stop {
-                return Ok(Outcome { t, y, stats, stopped: true });
+                return Ok(Outcome {
+                    t,
+                    y,
+                    stats,
+                    stopped: true,
+                });
             }
             if last {
-                return Ok(Outcome { t, y, stats, stopped: false });
+                return Ok(Outcome {
+                    t,
+                    y,
+                    stats,
+                    stopped: false,
+                });
             }
             if h_new.abs() > h_max {
                 h_new = h_max;
@@ -389,13 +433,25 @@ where
 }
 
 /// Hairer's initial step (`hinit` of dopri5.f, order 5): uses one extra RHS call.
-fn initial_step<S: OdeSystem + ?Sized>(sys: &S, t: f64, y: &[f64], f0: &[f64], h_max: f64, o: &Options, work: &mut [f64]) -> f64 {
+fn initial_step<S: OdeSystem + ?Sized>(
+    sys: &S,
+    t: f64,
+    y: &[f64],
+    f0: &[f64],
+    h_max: f64,
+    o: &Options,
+    work: &mut [f64],
+) -> f64 {
     let n = y.len();
     let (y1, f1) = work.split_at_mut(n);
     let sk = |i: usize| o.atol + o.rtol * y[i].abs();
     let dnf = weighted_rms(n, |i| f0[i] / sk(i)).powi(2);
     let dny = weighted_rms(n, |i| y[i] / sk(i)).powi(2);
-    let mut h = if dnf <= 1e-10 || dny <= 1e-10 { 1e-6 } else { (dny / dnf).sqrt() * 0.01 };
+    let mut h = if dnf <= 1e-10 || dny <= 1e-10 {
+        1e-6
+    } else {
+        (dny / dnf).sqrt() * 0.01
+    };
     h = h.min(h_max);
     for i in 0..n {
         y1[i] = y[i] + h * f0[i];
@@ -403,7 +459,11 @@ fn initial_step<S: OdeSystem + ?Sized>(sys: &S, t: f64, y: &[f64], f0: &[f64], h
     sys.rhs(t + h, y1, f1);
     let der2 = weighted_rms(n, |i| (f1[i] - f0[i]) / sk(i)) / h;
     let der12 = der2.abs().max(dnf.sqrt());
-    let h1 = if der12 <= 1e-15 { (h * 1e-3).max(1e-6) } else { (0.01 / der12).powf(1.0 / 5.0) };
+    let h1 = if der12 <= 1e-15 {
+        (h * 1e-3).max(1e-6)
+    } else {
+        (0.01 / der12).powf(1.0 / 5.0)
+    };
     (100.0 * h).min(h1).min(h_max)
 }
 

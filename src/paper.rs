@@ -38,8 +38,23 @@ pub struct Note {
     pub text: String,
 }
 
-fn row(source: &'static str, quantity: &'static str, unit: &'static str, paper: f64, computed: f64, reason: String) -> ReproRow {
-    ReproRow { source, quantity, unit, paper, computed, deviation_percent: (computed - paper) / paper * 100.0, reason }
+fn row(
+    source: &'static str,
+    quantity: &'static str,
+    unit: &'static str,
+    paper: f64,
+    computed: f64,
+    reason: String,
+) -> ReproRow {
+    ReproRow {
+        source,
+        quantity,
+        unit,
+        paper,
+        computed,
+        deviation_percent: (computed - paper) / paper * 100.0,
+        reason,
+    }
 }
 
 /// Table 3, Table 4, the dominant frequency and the first two modes.
@@ -76,13 +91,32 @@ pub fn reproduction(r: &Results) -> Vec<ReproRow> {
         } else {
             format!("raw peak in bin {} of the {}", sp.raw_peak.bin, signal_name(r.scenario.spectrum_signal))
         }));
-    let bending: Vec<f64> = r.modes.iter().filter(|m| m.kind == ModeKind::Bending).map(|m| m.frequency_hz).collect();
+    let bending: Vec<f64> = r
+        .modes
+        .iter()
+        .filter(|m| m.kind == ModeKind::Bending)
+        .map(|m| m.frequency_hz)
+        .collect();
     let why_modes = "a plain 30 × 290 mm rod: the paper's 3-D geometry (threads, ends) is not published; its figures fit a rod of about 28 × 300 mm";
     if let Some(&f1) = bending.first() {
-        rows.push(row("§7.3, Fig. 18", "Compensator mode 1", "Hz", 216.5, f1, why_modes.into()));
+        rows.push(row(
+            "§7.3, Fig. 18",
+            "Compensator mode 1",
+            "Hz",
+            216.5,
+            f1,
+            why_modes.into(),
+        ));
     }
     if let Some(&f2) = bending.get(1) {
-        rows.push(row("§7.3, Fig. 19", "Compensator mode 2", "Hz", 1298.3, f2, why_modes.into()));
+        rows.push(row(
+            "§7.3, Fig. 19",
+            "Compensator mode 2",
+            "Hz",
+            1298.3,
+            f2,
+            why_modes.into(),
+        ));
     }
     rows
 }
@@ -103,7 +137,16 @@ pub fn notes(r: &Results) -> Vec<Note> {
     let fr = &r.friction;
     let mut notes = Vec::new();
 
-    let analysed = rs.peak_hz.map_or("finds no peak above 2/T".to_owned(), |f| format!("peaks at {f:.2} Hz"));
+    let analysed = match sp.peaks.first() {
+        None => "finds no peak above 2/T".to_owned(),
+        Some(p) if p.drift => format!(
+            "peaks at {:.2} Hz, only {:.1} periods in the record: the slow drift of the braking, not a vibration{}",
+            p.freq_hz,
+            p.periods_in_record,
+            sp.peaks.iter().find(|q| !q.drift).map_or(String::new(), |q| format!(" (the largest vibration peak is at {:.2} Hz)", q.freq_hz))
+        ),
+        Some(p) => format!("peaks at {:.2} Hz", p.freq_hz),
+    };
     notes.push(Note {
         id: "raw-peak",
         title: "Why the paper's 0.353 Hz is 1/T",
@@ -128,8 +171,14 @@ pub fn notes(r: &Results) -> Vec<Note> {
         title: "The block's own frequency",
         text: format!(
             "√(k/m)/2π = √({:.4e} N/m / {:.4} kg)/2π = {:.2} Hz (damped: {:.2} Hz). A step of friction force at the start of braking \
-             rings the block at this frequency; it is what the block-velocity spectrum shows, and its harmonics are what could excite the compensator.",
-            s.stiffness_n_m, s.block_mass_kg, rs.natural_frequency_hz, rs.damped_frequency_hz
+             rings the block at this frequency; it is what the block-velocity spectrum shows, and its harmonics are what could excite the compensator. \
+             The ringing decays as e^(−t/τ) with τ = 1/(ζω) = {}: the shorter τ is against the record, the less of it a windowed spectrum sees.",
+            s.stiffness_n_m, s.block_mass_kg, rs.natural_frequency_hz, rs.damped_frequency_hz,
+            if rs.damping_ratio > 0.0 {
+                format!("{:.4} s", 1.0 / (rs.damping_ratio * std::f64::consts::TAU * rs.natural_frequency_hz))
+            } else {
+                "∞ (no damping)".to_owned()
+            }
         ),
     });
     let c = rs.damping_ns_m;
@@ -187,6 +236,17 @@ pub fn notes(r: &Results) -> Vec<Note> {
             text: format!(
                 "The paper gives no damping for the block. brakevib uses ζ = {:.3} (c = {c:.1} N·s/m); the default 0.02 is an assumption.",
                 rs.damping_ratio
+            ),
+        });
+    }
+    if let Some(t) = rs.stiff_since_s {
+        notes.push(Note {
+            id: "stiff",
+            title: "The solver is held by stability",
+            text: format!(
+                "From t = {t:.4} s the vibration has died down but DOPRI5's step stays at its stability limit (h·ω ≈ 3.3): the problem is stiff there. \
+                 The result is still accurate; it costs {} steps. A very stiff mount over a long record can exhaust the step budget.",
+                rs.steps_accepted + rs.steps_rejected
             ),
         });
     }

@@ -60,7 +60,12 @@ pub fn amplification(r: f64, zeta: f64) -> f64 {
 }
 
 /// The table of every excitation against every mode.
-pub fn table(excitations: &[Excitation], modes: &[Mode], zeta: f64, margin_percent: f64) -> Vec<Row> {
+pub fn table(
+    excitations: &[Excitation],
+    modes: &[Mode],
+    zeta: f64,
+    margin_percent: f64,
+) -> Vec<Row> {
     let mut rows = Vec::with_capacity(excitations.len() * modes.len());
     for e in excitations {
         for m in modes {
@@ -75,7 +80,11 @@ pub fn table(excitations: &[Excitation], modes: &[Mode], zeta: f64, margin_perce
                 ratio,
                 margin_percent: margin,
                 amplification: amplification(ratio, zeta),
-                verdict: if margin.abs() <= margin_percent { "resonant" } else { "clear" },
+                verdict: if margin.abs() <= margin_percent {
+                    "resonant"
+                } else {
+                    "clear"
+                },
             });
         }
     }
@@ -96,12 +105,33 @@ mod tests {
 
     #[test]
     fn second_harmonic_of_the_block_is_near_the_papers_first_mode() {
-        let modes = [Mode { index: 1, frequency_hz: 216.5, kind: ModeKind::Bending, order: 1, shape: vec![] }];
-        let ex = [Excitation { label: "block ×2".into(), hz: 2.0 * 112.66 }];
+        let modes = [Mode {
+            index: 1,
+            frequency_hz: 216.5,
+            kind: ModeKind::Bending,
+            order: 1,
+            shape: vec![],
+        }];
+        let ex = [Excitation {
+            label: "block ×2".into(),
+            hz: 2.0 * 112.66,
+        }];
         let rows = table(&ex, &modes, 0.02, 10.0);
         assert_eq!(rows[0].verdict, "resonant");
-        assert!((rows[0].margin_percent - 4.07).abs() < 0.05, "{}", rows[0].margin_percent);
-        let far = table(&[Excitation { label: "paper".into(), hz: 0.3531 }], &modes, 0.02, 10.0);
+        assert!(
+            (rows[0].margin_percent - 4.07).abs() < 0.05,
+            "{}",
+            rows[0].margin_percent
+        );
+        let far = table(
+            &[Excitation {
+                label: "paper".into(),
+                hz: 0.3531,
+            }],
+            &modes,
+            0.02,
+            10.0,
+        );
         assert_eq!(far[0].verdict, "clear");
     }
 }

@@ -235,7 +235,10 @@ impl Scenario {
 
     /// The paper's composite case: as cast iron, with Eq. (17).
     pub fn paper_composite() -> Self {
-        Scenario { material: Material::Composite, ..Self::paper_cast_iron() }
+        Scenario {
+            material: Material::Composite,
+            ..Self::paper_cast_iron()
+        }
     }
 
     /// A named preset, or an error listing the known names.
@@ -246,7 +249,11 @@ impl Scenario {
             .map(|p| (p.build)())
             .ok_or_else(|| ScenarioError::UnknownPreset {
                 name: name.to_owned(),
-                known: PRESETS.iter().map(|p| p.name).collect::<Vec<_>>().join(", "),
+                known: PRESETS
+                    .iter()
+                    .map(|p| p.name)
+                    .collect::<Vec<_>>()
+                    .join(", "),
             })
     }
 
@@ -300,7 +307,9 @@ impl Scenario {
     pub fn split_pair(arg: &str) -> Result<(&str, &str), ScenarioError> {
         arg.split_once('=')
             .map(|(k, v)| (k.trim(), v.trim()))
-            .ok_or_else(|| ScenarioError::Malformed { item: arg.to_owned() })
+            .ok_or_else(|| ScenarioError::Malformed {
+                item: arg.to_owned(),
+            })
     }
 
     /// Checks every key's range and the constraints between keys.
@@ -311,7 +320,10 @@ impl Scenario {
         if let Some(t) = self.duration_s {
             let n = t * self.sample_rate_hz;
             if n > MAX_SAMPLES as f64 {
-                return Err(ScenarioError::TooManySamples { samples: n, max: MAX_SAMPLES });
+                return Err(ScenarioError::TooManySamples {
+                    samples: n,
+                    max: MAX_SAMPLES,
+                });
             }
         }
         Ok(())
@@ -322,7 +334,11 @@ impl Scenario {
         KEYS.iter()
             .filter_map(|spec| match (spec.get)(self) {
                 Value::Absent => None,
-                _ => Some(format!("{}={}", spec.key, encode_component(&spec.get_text(self)))),
+                _ => Some(format!(
+                    "{}={}",
+                    spec.key,
+                    encode_component(&spec.get_text(self))
+                )),
             })
             .collect::<Vec<_>>()
             .join("&")
@@ -405,7 +421,14 @@ pub enum Value {
 pub enum Kind {
     /// Real number in a range; `open_min`/`open_max` exclude the bound; `log` suggests a
     /// logarithmic slider; `auto` allows the text `auto`.
-    Real { min: f64, max: f64, open_min: bool, open_max: bool, log: bool, auto: bool },
+    Real {
+        min: f64,
+        max: f64,
+        open_min: bool,
+        open_max: bool,
+        log: bool,
+        auto: bool,
+    },
     /// Whole number in `min..=max`.
     Count { min: u32, max: u32 },
     /// One of the names.
@@ -491,17 +514,30 @@ impl fmt::Debug for KeySpec {
 impl KeySpec {
     /// Looks a key up by name.
     pub fn find(key: &str) -> Result<&'static KeySpec, ScenarioError> {
-        KEYS.iter().find(|s| s.key == key).ok_or_else(|| ScenarioError::UnknownKey {
-            key: key.to_owned(),
-            hint: closest_key(key).map(str::to_owned),
-        })
+        KEYS.iter()
+            .find(|s| s.key == key)
+            .ok_or_else(|| ScenarioError::UnknownKey {
+                key: key.to_owned(),
+                hint: closest_key(key).map(str::to_owned),
+            })
     }
 
     /// The allowed range as text, e.g. `(0, 1000] kg` or `cast-iron|composite`.
     pub fn range_text(&self) -> String {
-        let unit = if self.unit.is_empty() { String::new() } else { format!(" {}", self.unit) };
+        let unit = if self.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {}", self.unit)
+        };
         match self.kind {
-            Kind::Real { min, max, open_min, open_max, auto, .. } => format!(
+            Kind::Real {
+                min,
+                max,
+                open_min,
+                open_max,
+                auto,
+                ..
+            } => format!(
                 "{}{}, {}{}{}{}",
                 if open_min { "(" } else { "[" },
                 fmt_num(min),
@@ -559,7 +595,16 @@ impl KeySpec {
         match (self.kind, v) {
             (_, Value::Absent) => Ok(()),
             (Kind::Real { auto: true, .. }, Value::Auto) => Ok(()),
-            (Kind::Real { min, max, open_min, open_max, .. }, Value::Real(x)) => {
+            (
+                Kind::Real {
+                    min,
+                    max,
+                    open_min,
+                    open_max,
+                    ..
+                },
+                Value::Real(x),
+            ) => {
                 let lo = if open_min { x > min } else { x >= min };
                 let hi = if open_max { x < max } else { x <= max };
                 if x.is_finite() && lo && hi {
@@ -630,7 +675,9 @@ fn encode_component(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for b in s.bytes() {
         match b {
-            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'-' | b'_' | b'.' | b'~' => out.push(b as char),
+            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'-' | b'_' | b'.' | b'~' => {
+                out.push(b as char)
+            }
             _ => out.push_str(&format!("%{b:02X}")),
         }
     }
@@ -645,7 +692,9 @@ fn decode_component(s: &str) -> Result<String, ScenarioError> {
         match bytes[i] {
             b'+' => out.push(b' '),
             b'%' => {
-                let hex = bytes.get(i + 1..i + 3).and_then(|h| std::str::from_utf8(h).ok());
+                let hex = bytes
+                    .get(i + 1..i + 3)
+                    .and_then(|h| std::str::from_utf8(h).ok());
                 let byte = hex.and_then(|h| u8::from_str_radix(h, 16).ok());
                 match byte {
                     Some(b) => out.push(b),
@@ -670,7 +719,10 @@ pub trait Choice: Sized + Copy + 'static {
     fn name(self) -> &'static str;
     /// The variant with that name.
     fn from_name(name: &str) -> Option<Self> {
-        Self::NAMES.iter().position(|n| *n == name).map(|i| Self::ALL[i])
+        Self::NAMES
+            .iter()
+            .position(|n| *n == name)
+            .map(|i| Self::ALL[i])
     }
 }
 
@@ -699,10 +751,24 @@ choice_enum!(BeamTheory, [Timoshenko => "timoshenko", EulerBernoulli => "euler-b
 choice_enum!(StoppingBasis, [Efficiency => "efficiency", BrakeForce => "brake-force"]);
 
 const fn real(min: f64, max: f64, open_min: bool, open_max: bool, log: bool) -> Kind {
-    Kind::Real { min, max, open_min, open_max, log, auto: false }
+    Kind::Real {
+        min,
+        max,
+        open_min,
+        open_max,
+        log,
+        auto: false,
+    }
 }
 const fn real_auto(min: f64, max: f64, open_min: bool, open_max: bool, log: bool) -> Kind {
-    Kind::Real { min, max, open_min, open_max, log, auto: true }
+    Kind::Real {
+        min,
+        max,
+        open_min,
+        open_max,
+        log,
+        auto: true,
+    }
 }
 
 macro_rules! key {
@@ -757,18 +823,38 @@ pub static KEYS: &[KeySpec] = &[
     key!(real "block_mass_kg", Block, "Block mass m", "kg", real(0.0, 1000.0, true, false, true), "Table 5: 1.3177 kg", block_mass_kg),
     key!(real "stiffness_n_m", Block, "Stiffness k", "N/m", real(0.0, 1e10, true, false, true), "Table 5: 6.6040e5 N/m", stiffness_n_m),
     KeySpec {
-        key: "damping_ratio", group: Group::Block, label: "Damping ratio ζ", unit: "",
+        key: "damping_ratio",
+        group: Group::Block,
+        label: "Damping ratio ζ",
+        unit: "",
         kind: real(0.0, 10.0, false, false, false),
         note: "not in the paper: 0.02 assumed; give this or damping_ns_m, not both",
-        get: |s| match s.damping { Damping::Ratio(z) => Value::Real(z), Damping::Coefficient(_) => Value::Absent },
-        set: |s, v| if let Value::Real(z) = v { s.damping = Damping::Ratio(z) },
+        get: |s| match s.damping {
+            Damping::Ratio(z) => Value::Real(z),
+            Damping::Coefficient(_) => Value::Absent,
+        },
+        set: |s, v| {
+            if let Value::Real(z) = v {
+                s.damping = Damping::Ratio(z)
+            }
+        },
     },
     KeySpec {
-        key: "damping_ns_m", group: Group::Block, label: "Damping c", unit: "N·s/m",
+        key: "damping_ns_m",
+        group: Group::Block,
+        label: "Damping c",
+        unit: "N·s/m",
         kind: real(0.0, 1e8, false, false, false),
         note: "not in the paper; give this or damping_ratio, not both",
-        get: |s| match s.damping { Damping::Coefficient(c) => Value::Real(c), Damping::Ratio(_) => Value::Absent },
-        set: |s, v| if let Value::Real(c) = v { s.damping = Damping::Coefficient(c) },
+        get: |s| match s.damping {
+            Damping::Coefficient(c) => Value::Real(c),
+            Damping::Ratio(_) => Value::Absent,
+        },
+        set: |s, v| {
+            if let Value::Real(c) = v {
+                s.damping = Damping::Coefficient(c)
+            }
+        },
     },
     key!(opt "normal_force_kn", Block, "Normal force N", "kN", real_auto(0.0, 1000.0, true, false, false), "auto = actual block force (10.48 kN); presets: Fig. 8's 9.5147 kN", normal_force_kn),
     key!(choice "material", Friction, "Shoe material", Material, "cast-iron = Eq. 16, composite = Eq. 17", material),
@@ -826,19 +912,27 @@ mod tests {
             "normal_force_kn = 0 is out of range: Normal force N must be in (0, 1000] kN or auto"
         );
         let e = s.set("block_mass_kg", "nan").unwrap_err().to_string();
-        assert!(e.contains("block_mass_kg") && e.contains("kg") && e.contains("(0, 1000]"), "{e}");
+        assert!(
+            e.contains("block_mass_kg") && e.contains("kg") && e.contains("(0, 1000]"),
+            "{e}"
+        );
     }
 
     #[test]
     fn both_damping_keys_is_an_error() {
         let mut s = Scenario::default();
-        let e = s.apply_pairs([("damping_ratio", "0.1"), ("damping_ns_m", "10")]).unwrap_err();
+        let e = s
+            .apply_pairs([("damping_ratio", "0.1"), ("damping_ns_m", "10")])
+            .unwrap_err();
         assert!(matches!(e, ScenarioError::BothDamping));
     }
 
     #[test]
     fn unknown_key_suggests_the_closest() {
-        let e = Scenario::default().set("stifness_n_m", "1").unwrap_err().to_string();
+        let e = Scenario::default()
+            .set("stifness_n_m", "1")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("did you mean stiffness_n_m"), "{e}");
     }
 

@@ -9,7 +9,8 @@
 //! * **raw** — the paper's reading: rectangular window, no detrend, no zero-padding,
 //!   peak = the largest bin above DC, reported at its bin frequency. When that is bin 1
 //!   the "dominant frequency" is 1/T, the length of the record, not a vibration.
-//! * **analysed** — linear detrend, periodic Hann window (amplitude corrected by its
+//! * **analysed** — cubic least-squares detrend (the wheel's ramp and the slow
+//!   quasi-static drift), periodic Hann window (amplitude corrected by its
 //!   coherent gain Σw = L/2), zero-padded to a power of two ≥ 2L, peaks searched only at
 //!   f ≥ 2/T, each refined by a parabola through the log-amplitudes of the three
 //!   highest bins (exact for a Gaussian, within a small fraction of a bin for Hann).
@@ -52,6 +53,27 @@ pub struct Peak {
     pub amplitude: f64,
     /// Bin index in its spectrum.
     pub bin: usize,
+    /// Periods of this frequency in the record, f · T [-].
+    pub periods_in_record: f64,
+    /// Fewer than [`DRIFT_PERIODS`] periods in the record: slow drift, not a vibration
+    /// the record resolves.
+    pub drift: bool,
+}
+
+/// Peaks with fewer periods than this in the record are flagged as drift.
+pub const DRIFT_PERIODS: f64 = 5.0;
+
+impl Peak {
+    fn new(freq_hz: f64, amplitude: f64, bin: usize, record_s: f64) -> Self {
+        let periods_in_record = freq_hz * record_s;
+        Peak {
+            freq_hz,
+            amplitude,
+            bin,
+            periods_in_record,
+            drift: periods_in_record < DRIFT_PERIODS,
+        }
+    }
 }
 
 /// Both readings of one record.
@@ -81,6 +103,20 @@ pub struct Reading {
     pub peaks: Vec<Peak>,
 }
 
+impl Reading {
+    /// CSV of both spectra in long form: `reading,f_hz,amplitude`.
+    pub fn to_csv(&self) -> String {
+        use std::fmt::Write;
+        let mut out = String::from("reading,f_hz,amplitude\n");
+        for (name, s) in [("raw", &self.raw), ("analysed", &self.analysed)] {
+            for (k, a) in s.amplitude.iter().enumerate() {
+                let _ = writeln!(out, "{name},{},{a:e}", s.freq_hz(k));
+            }
+        }
+        out
+    }
+}
+
 /// Plans and buffers reused across records (keep one per thread or page).
 pub struct Analyser {
     planner: RealFftPlanner<f64>,
@@ -91,7 +127,12 @@ pub struct Analyser {
 
 impl Default for Analyser {
     fn default() -> Self {
-        Analyser { planner: RealFftPlanner::new(), input: Vec::new(), output: Vec::new(), scratch: Vec::new() }
+        Analyser {
+            planner: RealFftPlanner::new(),
+            input: Vec::new(),
+            output: Vec::new(),
+            scratch: Vec::new(),
+        }
     }
 }
 
@@ -108,11 +149,18 @@ impl Analyser {
         self.input.clear();
         self.input.extend_from_slice(x);
         self.input.resize(nfft, 0.0);
-        self.output.resize(plan.complex_len(), Complex::new(0.0, 0.0));
-        self.scratch.resize(plan.get_scratch_len(), Complex::new(0.0, 0.0));
+        self.output
+            .resize(plan.complex_len(), Complex::new(0.0, 0.0));
+        self.scratch
+            .resize(plan.get_scratch_len(), Complex::new(0.0, 0.0));
         // Lengths are set from the plan just above, so processing cannot fail.
-        if plan.process_with_scratch(&mut self.input, &mut self.output, &mut self.scratch).is_err() {
-            self.output.iter_mut().for_each(|c| *c = Complex::new(0.0, 0.0));
+        if plan
+            .process_with_scratch(&mut self.input, &mut self.output, &mut self.scratch)
+            .is_err()
+        {
+            self.output
+                .iter_mut()
+                .for_each(|c| *c = Complex::new(0.0, 0.0));
         }
         &self.output
     }
@@ -123,7 +171,10 @@ impl Analyser {
         let l = x.len();
         let spec = self.dft(x, l);
         let amplitude = single_sided(spec, l, l as f64);
-        Spectrum { bin_hz: sample_rate_hz / l as f64, amplitude }
+        Spectrum {
+            bin_hz: sample_rate_hz / l as f64,
+            amplitude,
+        }
     }
 
     /// Both readings of `x` sampled at `sample_rate_hz`.
@@ -131,7 +182,11 @@ impl Analyser {
         let l = x.len();
         let record_s = l as f64 / sample_rate_hz;
         if l < MIN_SAMPLES {
-            return Err(SpectrumError::TooShort { samples: l, duration_s: record_s, min: MIN_SAMPLES });
+            return Err(SpectrumError::TooShort {
+                samples: l,
+                duration_s: record_s,
+                min: MIN_SAMPLES,
+            });
         }
         if x.iter().any(|v| !v.is_finite()) {
             return Err(SpectrumError::NonFinite);
@@ -139,20 +194,24 @@ impl Analyser {
         let resolution_hz = sample_rate_hz / l as f64;
 
         let raw = self.amplitude(x, sample_rate_hz);
-        let (bin, amp) = raw
-            .amplitude
-            .iter()
-            .enumerate()
-            .skip(1)
-            .fold((1, f64::NEG_INFINITY), |best, (k, &a)| if a > best.1 { (k, a) } else { best });
-        let raw_peak = Peak { freq_hz: raw.freq_hz(bin), amplitude: amp, bin };
+        let (bin, amp) = raw.amplitude.iter().enumerate().skip(1).fold(
+            (1, f64::NEG_INFINITY),
+            |best, (k, &a)| if a > best.1 { (k, a) } else { best },
+        );
+        let raw_peak = Peak::new(raw.freq_hz(bin), amp, bin, record_s);
 
         let windowed = hann_detrended(x);
         let nfft = (2 * l).next_power_of_two();
         let spec = self.dft(&windowed, nfft);
-        let analysed = Spectrum { bin_hz: sample_rate_hz / nfft as f64, amplitude: single_sided(spec, nfft, l as f64 / 2.0) };
+        let analysed = Spectrum {
+            bin_hz: sample_rate_hz / nfft as f64,
+            amplitude: single_sided(spec, nfft, l as f64 / 2.0),
+        };
         let min_peak_hz = 2.0 * resolution_hz;
-        let peaks = find_peaks(&analysed, min_peak_hz, 3.0 * resolution_hz);
+        let mut peaks = find_peaks(&analysed, min_peak_hz, 3.0 * resolution_hz);
+        for p in &mut peaks {
+            *p = Peak::new(p.freq_hz, p.amplitude, p.bin, record_s);
+        }
 
         Ok(Reading {
             samples: l,
@@ -176,7 +235,7 @@ fn single_sided(spec: &[Complex<f64>], nfft: usize, gain: f64) -> Vec<f64> {
     (0..=half)
         .map(|k| {
             let a = spec[k].norm() / gain;
-            if k == 0 || (nfft % 2 == 0 && k == half) {
+            if k == 0 || (nfft.is_multiple_of(2) && k == half) {
                 a
             } else {
                 2.0 * a
@@ -185,26 +244,47 @@ fn single_sided(spec: &[Complex<f64>], nfft: usize, gain: f64) -> Vec<f64> {
         .collect()
 }
 
-/// Least-squares linear detrend followed by a periodic Hann window.
+/// Order of the least-squares polynomial removed before windowing.
+pub const DETREND_ORDER: usize = 3;
+
+/// Removes the least-squares polynomial of degree [`DETREND_ORDER`] (the slow drift of
+/// a braking record: the wheel's ramp and the quasi-static deflection), then applies a
+/// periodic Hann window.
 pub fn hann_detrended(x: &[f64]) -> Vec<f64> {
-    let n = x.len() as f64;
-    let t_mean = (n - 1.0) / 2.0;
-    let x_mean = x.iter().sum::<f64>() / n;
-    let (mut sxy, mut sxx) = (0.0, 0.0);
-    for (i, &v) in x.iter().enumerate() {
-        let dt = i as f64 - t_mean;
-        sxy += dt * (v - x_mean);
-        sxx += dt * dt;
-    }
-    let slope = if sxx > 0.0 { sxy / sxx } else { 0.0 };
-    let w = std::f64::consts::TAU / n;
-    x.iter()
-        .enumerate()
-        .map(|(i, &v)| {
-            let d = v - x_mean - slope * (i as f64 - t_mean);
-            d * 0.5 * (1.0 - (w * i as f64).cos())
+    let n = x.len();
+    let mut r = x.to_vec();
+    // Modified Gram–Schmidt on the sampled monomials of s ∈ [−1, 1].
+    let s: Vec<f64> = (0..n)
+        .map(|i| {
+            if n > 1 {
+                2.0 * i as f64 / (n - 1) as f64 - 1.0
+            } else {
+                0.0
+            }
         })
-        .collect()
+        .collect();
+    let mut basis: Vec<Vec<f64>> = Vec::with_capacity(DETREND_ORDER + 1);
+    for p in 0..=DETREND_ORDER.min(n.saturating_sub(1)) {
+        let mut q: Vec<f64> = s.iter().map(|v| v.powi(p as i32)).collect();
+        for b in &basis {
+            let d: f64 = q.iter().zip(b).map(|(a, c)| a * c).sum();
+            q.iter_mut().zip(b).for_each(|(a, c)| *a -= d * c);
+        }
+        let norm = q.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if norm > 0.0 {
+            q.iter_mut().for_each(|v| *v /= norm);
+            basis.push(q);
+        }
+    }
+    for b in &basis {
+        let d: f64 = r.iter().zip(b).map(|(a, c)| a * c).sum();
+        r.iter_mut().zip(b).for_each(|(a, c)| *a -= d * c);
+    }
+    let w = std::f64::consts::TAU / n as f64;
+    r.iter_mut()
+        .enumerate()
+        .for_each(|(i, v)| *v *= 0.5 * (1.0 - (w * i as f64).cos()));
+    r
 }
 
 /// Local maxima at f ≥ `min_hz`, largest first, at least `separation_hz` apart, refined
@@ -212,7 +292,9 @@ pub fn hann_detrended(x: &[f64]) -> Vec<f64> {
 fn find_peaks(s: &Spectrum, min_hz: f64, separation_hz: f64) -> Vec<Peak> {
     let a = &s.amplitude;
     let first = ((min_hz / s.bin_hz).ceil() as usize).max(1);
-    let mut cands: Vec<usize> = (first..a.len().saturating_sub(1)).filter(|&k| a[k] > a[k - 1] && a[k] >= a[k + 1]).collect();
+    let mut cands: Vec<usize> = (first..a.len().saturating_sub(1))
+        .filter(|&k| a[k] > a[k - 1] && a[k] >= a[k + 1])
+        .collect();
     cands.sort_by(|&i, &j| a[j].total_cmp(&a[i]));
     let top = cands.first().map_or(0.0, |&k| a[k]);
     if !(top > 0.0) {
@@ -224,7 +306,10 @@ fn find_peaks(s: &Spectrum, min_hz: f64, separation_hz: f64) -> Vec<Peak> {
             break;
         }
         let p = interpolate(s, k);
-        if out.iter().all(|q| (q.freq_hz - p.freq_hz).abs() >= separation_hz) {
+        if out
+            .iter()
+            .all(|q| (q.freq_hz - p.freq_hz).abs() >= separation_hz)
+        {
             out.push(p);
         }
     }
@@ -236,13 +321,17 @@ fn interpolate(s: &Spectrum, k: usize) -> Peak {
     let a = &s.amplitude;
     let (l, c, r) = (a[k - 1], a[k], a[k + 1]);
     if l <= 0.0 || r <= 0.0 {
-        return Peak { freq_hz: s.freq_hz(k), amplitude: c, bin: k };
+        return Peak::new(s.freq_hz(k), c, k, 0.0);
     }
     let (ll, lc, lr) = (l.ln(), c.ln(), r.ln());
     let den = ll - 2.0 * lc + lr;
-    let delta = if den < 0.0 { (0.5 * (ll - lr) / den).clamp(-0.5, 0.5) } else { 0.0 };
+    let delta = if den < 0.0 {
+        (0.5 * (ll - lr) / den).clamp(-0.5, 0.5)
+    } else {
+        0.0
+    };
     let amp = (lc - 0.25 * (ll - lr) * delta).exp();
-    Peak { freq_hz: (k as f64 + delta) * s.bin_hz, amplitude: amp, bin: k }
+    Peak::new((k as f64 + delta) * s.bin_hz, amp, k, 0.0)
 }
 
 #[cfg(test)]
@@ -264,6 +353,9 @@ mod tests {
 
     #[test]
     fn too_short_is_an_error() {
-        assert!(matches!(Analyser::default().analyse(&[1.0; 4], 10.0), Err(SpectrumError::TooShort { .. })));
+        assert!(matches!(
+            Analyser::default().analyse(&[1.0; 4], 10.0),
+            Err(SpectrumError::TooShort { .. })
+        ));
     }
 }

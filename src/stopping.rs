@@ -61,7 +61,8 @@ pub fn compute(s: &Scenario, brake: &BrakeForces) -> Stopping {
     let v0 = s.initial_speed_kmh / 3.6;
     let limit = s.adhesion_limit * G_M_S2;
     let paper = stop(v0, s.braking_efficiency * G_M_S2, limit);
-    let a_bf = f64::from(s.blocks) * s.mu_design * brake.block_force_actual_kn * 1000.0 / s.vehicle_mass_kg;
+    let a_bf = f64::from(s.blocks) * s.mu_design * brake.block_force_actual_kn * 1000.0
+        / s.vehicle_mass_kg;
     let brake_force = stop(v0, a_bf, limit);
     let basis = match s.stopping_basis {
         StoppingBasis::Efficiency => paper.deceleration_m_s2,

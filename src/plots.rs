@@ -1,0 +1,827 @@
+//! The six plots, drawn on any plotters `DrawingBackend`: an HTML canvas in the page,
+//! SVG in native tests. Drawing only: every number comes from [`Results`].
+//!
+//! Long series are decimated per pixel column (the minimum and maximum of the samples
+//! that fall into each column, in the order they occur), so that a 28 000-sample record
+//! costs two points per pixel and its envelope is drawn exactly.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::chain::Results;
+use crate::friction::FrictionLaw;
+use crate::modal::ModeKind;
+use crate::scenario::{CAST_IRON_K, COMPOSITE_K};
+
+/// Drawing failed (the backend's message).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("plot: {0}")]
+pub struct PlotError(pub String);
+
+fn err<E: std::fmt::Debug>(e: E) -> PlotError {
+    PlotError(format!("{e:?}"))
+}
+
+/// Scale of fonts and strokes (the device-pixel ratio in the page).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Style {
+    /// Multiplier for font sizes, strokes and margins.
+    pub scale: f64,
+    /// Logarithmic amplitude axis in the spectrum.
+    pub log_amplitude: bool,
+}
+
+impl Default for Style {
+    fn default() -> Self {
+        Style {
+            scale: 1.0,
+            log_amplitude: true,
+        }
+    }
+}
+
+impl Style {
+    fn px(&self, v: f64) -> u32 {
+        (v * self.scale).round().max(1.0) as u32
+    }
+    fn font(&self, size: f64) -> TextStyle<'static> {
+        ("sans-serif", size * self.scale).into_font().color(&INK)
+    }
+    fn line(&self, c: RGBColor, w: f64) -> ShapeStyle {
+        c.stroke_width(self.px(w))
+    }
+}
+
+/// Ink of axes and text.
+pub const INK: RGBColor = RGBColor(0x22, 0x2a, 0x35);
+/// Wheel speed, raw spectrum.
+pub const GREY: RGBColor = RGBColor(0x8a, 0x94, 0xa3);
+/// Block velocity, analysed spectrum, first mode series.
+pub const BLUE: RGBColor = RGBColor(0x1f, 0x6f, 0xd1);
+/// Relative velocity, μ.
+pub const ORANGE: RGBColor = RGBColor(0xe0, 0x7b, 0x16);
+/// Modes and resonance.
+pub const RED: RGBColor = RGBColor(0xc8, 0x2d, 0x3c);
+/// Composite, second series.
+pub const GREEN: RGBColor = RGBColor(0x2a, 0x9d, 0x5c);
+
+/// Min/max decimation of (x, y) into `columns` buckets over [x0, x1].
+pub fn decimate(x: &[f64], y: &[f64], x0: f64, x1: f64, columns: usize) -> Vec<(f64, f64)> {
+    let n = x.len().min(y.len());
+    let columns = columns.max(1);
+    if n <= 2 * columns || x1 <= x0 {
+        return x.iter().zip(y).map(|(&a, &b)| (a, b)).collect();
+    }
+    let mut out = Vec::with_capacity(2 * columns + 2);
+    let width = (x1 - x0) / columns as f64;
+    let mut i = 0;
+    while i < n {
+        let col = ((x[i] - x0) / width).floor();
+        let mut j = i;
+        let (mut lo, mut hi) = (i, i);
+        while j < n && ((x[j] - x0) / width).floor() == col {
+            if y[j] < y[lo] {
+                lo = j;
+            }
+            if y[j] > y[hi] {
+                hi = j;
+            }
+            j += 1;
+        }
+        let (a, b) = if lo <= hi { (lo, hi) } else { (hi, lo) };
+        out.push((x[a], y[a]));
+        if b != a {
+            out.push((x[b], y[b]));
+        }
+        i = j.max(i + 1);
+    }
+    out
+}
+
+/// Corner of the plotting area for a legend.
+#[derive(Clone, Copy)]
+enum Corner {
+    UpperLeft,
+    UpperRight,
+}
+
+/// A legend drawn in pixel space, sized with the backend's own text measurement (so a
+/// canvas backend never falls back to plotters' DOM-based font layout).
+fn legend<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    plot: (std::ops::Range<i32>, std::ops::Range<i32>),
+    entries: &[(&str, RGBColor)],
+    corner: Corner,
+    st: &Style,
+) -> Result<(), PlotError> {
+    let font = st.font(11.0);
+    let pad = st.px(6.0) as i32;
+    let swatch = st.px(16.0) as i32;
+    let line_h = st.px(15.0) as i32;
+    let mut w = 0i32;
+    for (name, _) in entries {
+        w = w.max(root.estimate_text_size(name, &font).map_err(err)?.0 as i32);
+    }
+    let bw = w + swatch + 3 * pad;
+    let bh = line_h * entries.len() as i32 + pad;
+    let (x0, y0) = match corner {
+        Corner::UpperLeft => (plot.0.start + pad, plot.1.start + pad),
+        Corner::UpperRight => (plot.0.end - pad - bw, plot.1.start + pad),
+    };
+    root.draw(&Rectangle::new(
+        [(x0, y0), (x0 + bw, y0 + bh)],
+        WHITE.mix(0.85).filled(),
+    ))
+    .map_err(err)?;
+    root.draw(&Rectangle::new(
+        [(x0, y0), (x0 + bw, y0 + bh)],
+        GREY.stroke_width(1),
+    ))
+    .map_err(err)?;
+    for (i, (name, c)) in entries.iter().enumerate() {
+        let y = y0 + pad / 2 + line_h * i as i32 + line_h / 2;
+        root.draw(&PathElement::new(
+            vec![(x0 + pad, y), (x0 + pad + swatch, y)],
+            c.stroke_width(st.px(2.0)),
+        ))
+        .map_err(err)?;
+        let style = font.clone().pos(plotters::style::text_anchor::Pos::new(
+            plotters::style::text_anchor::HPos::Left,
+            plotters::style::text_anchor::VPos::Center,
+        ));
+        root.draw(&Text::new(
+            name.to_string(),
+            (x0 + 2 * pad + swatch, y),
+            style,
+        ))
+        .map_err(err)?;
+    }
+    Ok(())
+}
+
+fn range(vals: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = vals
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    if !lo.is_finite() {
+        return (0.0, 1.0);
+    }
+    let pad = ((hi - lo) * 0.05).max(1e-12 * hi.abs().max(1.0));
+    (lo - pad, hi + pad)
+}
+
+fn columns<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>) -> usize {
+    root.dim_in_pixel().0 as usize
+}
+
+/// (1) Wheel speed, block velocity and relative velocity against time.
+pub fn velocities<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let s = &r.series;
+    let t1 = s.t_s.last().copied().unwrap_or(1.0).max(1e-9);
+    let (lo, hi) = range(
+        s.v_wheel_m_s
+            .iter()
+            .chain(&s.ydot_m_s)
+            .chain(&s.v_rel_m_s)
+            .copied(),
+    );
+    let mut chart = ChartBuilder::on(root)
+        .margin(st.px(8.0))
+        .caption("Velocities", st.font(14.0))
+        .x_label_area_size(st.px(34.0))
+        .y_label_area_size(st.px(48.0))
+        .build_cartesian_2d(0.0..t1, lo..hi)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("t [s]")
+        .y_desc("v [m/s]")
+        .label_style(st.font(11.0))
+        .axis_desc_style(st.font(12.0))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(err)?;
+    let cols = columns(root);
+    for (ys, c) in [
+        (&s.v_wheel_m_s, GREY),
+        (&s.v_rel_m_s, ORANGE),
+        (&s.ydot_m_s, BLUE),
+    ] {
+        chart
+            .draw_series(LineSeries::new(
+                decimate(&s.t_s, ys, 0.0, t1, cols),
+                st.line(c, 1.2),
+            ))
+            .map_err(err)?;
+    }
+    if let Some(ts) = r.response.stick_time_s {
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                vec![(ts, lo), (ts, hi)],
+                st.line(RED, 1.5),
+            )))
+            .map_err(err)?;
+    }
+    let mut entries = vec![
+        ("wheel v₁", GREY),
+        ("relative v_rel", ORANGE),
+        ("block ẏ", BLUE),
+    ];
+    if r.response.stick_time_s.is_some() {
+        entries.push(("stick (v_rel = 0)", RED));
+    }
+    legend(
+        root,
+        chart.plotting_area().get_pixel_range(),
+        &entries,
+        Corner::UpperRight,
+        st,
+    )?;
+    root.present().map_err(err)
+}
+
+/// (2) Friction force and μ against time (μ on the right axis).
+pub fn friction<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let s = &r.series;
+    let t1 = s.t_s.last().copied().unwrap_or(1.0).max(1e-9);
+    let (flo, fhi) = range(s.friction_n.iter().copied());
+    let (mlo, mhi) = range(s.mu.iter().copied());
+    let mut chart = ChartBuilder::on(root)
+        .margin(st.px(8.0))
+        .caption("Friction force F_u and coefficient μ", st.font(14.0))
+        .x_label_area_size(st.px(34.0))
+        .y_label_area_size(st.px(52.0))
+        .right_y_label_area_size(st.px(48.0))
+        .build_cartesian_2d(0.0..t1, flo..fhi)
+        .map_err(err)?
+        .set_secondary_coord(0.0..t1, mlo..mhi);
+    chart
+        .configure_mesh()
+        .x_desc("t [s]")
+        .y_desc("F_u [N]")
+        .label_style(st.font(11.0))
+        .axis_desc_style(st.font(12.0))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(err)?;
+    chart
+        .configure_secondary_axes()
+        .y_desc("μ [-]")
+        .label_style(st.font(11.0))
+        .axis_desc_style(st.font(12.0))
+        .draw()
+        .map_err(err)?;
+    let cols = columns(root);
+    chart
+        .draw_series(LineSeries::new(
+            decimate(&s.t_s, &s.friction_n, 0.0, t1, cols),
+            st.line(BLUE, 1.2),
+        ))
+        .map_err(err)?;
+    chart
+        .draw_secondary_series(LineSeries::new(
+            decimate(&s.t_s, &s.mu, 0.0, t1, cols),
+            st.line(ORANGE, 1.2),
+        ))
+        .map_err(err)?;
+    legend(
+        root,
+        chart.plotting_area().get_pixel_range(),
+        &[("F_u (left axis)", BLUE), ("μ (right axis)", ORANGE)],
+        Corner::UpperLeft,
+        st,
+    )?;
+    root.present().map_err(err)
+}
+
+/// Upper frequency of the spectrum plot [Hz]: the interesting band, below Nyquist.
+pub fn spectrum_fmax(r: &Results) -> f64 {
+    let nyq = r.spectrum.sample_rate_hz / 2.0;
+    let peak = r
+        .response
+        .peak_hz
+        .unwrap_or(r.response.natural_frequency_hz);
+    let mode2 = r
+        .modes
+        .iter()
+        .filter(|m| m.kind == ModeKind::Bending)
+        .nth(1)
+        .map_or(0.0, |m| m.frequency_hz);
+    (1.15 * (4.5 * peak).max(mode2).max(5.0 * r.spectrum.resolution_hz)).min(nyq)
+}
+
+/// (3) Raw and analysed single-sided amplitude spectra with peaks, resolution and modes.
+pub fn spectrum<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let sp = &r.spectrum;
+    let fmax = spectrum_fmax(r);
+    let cols = columns(root);
+    let pts = |s: &crate::spectrum::Spectrum| -> Vec<(f64, f64)> {
+        let n = ((fmax / s.bin_hz).ceil() as usize + 1).min(s.amplitude.len());
+        let f: Vec<f64> = (0..n).map(|k| s.freq_hz(k)).collect();
+        decimate(&f, &s.amplitude[..n], 0.0, fmax, cols)
+    };
+    let raw = pts(&sp.raw);
+    let ana = pts(&sp.analysed);
+    let top = raw
+        .iter()
+        .chain(&ana)
+        .map(|p| p.1)
+        .fold(0.0f64, f64::max)
+        .max(1e-300);
+    let title = format!(
+        "Amplitude spectrum of the {:?} — Δf = 1/T = {:.4} Hz",
+        r.scenario.spectrum_signal, sp.resolution_hz
+    );
+    let mut builder = ChartBuilder::on(root);
+    builder
+        .margin(st.px(8.0))
+        .caption(title, st.font(13.0))
+        .x_label_area_size(st.px(34.0))
+        .y_label_area_size(st.px(56.0));
+    let floor = top * 1e-7;
+    let clamp = |v: Vec<(f64, f64)>| -> Vec<(f64, f64)> {
+        v.into_iter().map(|(f, a)| (f, a.max(floor))).collect()
+    };
+    macro_rules! draw_body {
+        ($chart:ident, $ylo:expr, $yhi:expr) => {{
+            $chart
+                .configure_mesh()
+                .x_desc("f [Hz]")
+                .y_desc("amplitude")
+                .y_label_formatter(&|v| {
+                    if st.log_amplitude {
+                        format!("{v:.0e}")
+                    } else {
+                        format!("{v:.3}")
+                    }
+                })
+                .label_style(st.font(11.0))
+                .axis_desc_style(st.font(12.0))
+                .light_line_style(WHITE.mix(0.0))
+                .draw()
+                .map_err(err)?;
+            let band = r.scenario.resonance_margin_percent / 100.0;
+            for m in r.modes.iter().filter(|m| m.frequency_hz <= fmax) {
+                let (a, b) = (
+                    m.frequency_hz * (1.0 - band),
+                    (m.frequency_hz * (1.0 + band)).min(fmax),
+                );
+                $chart
+                    .draw_series(std::iter::once(Rectangle::new(
+                        [(a, $ylo), (b, $yhi)],
+                        RED.mix(0.08).filled(),
+                    )))
+                    .map_err(err)?;
+                $chart
+                    .draw_series(std::iter::once(PathElement::new(
+                        vec![(m.frequency_hz, $ylo), (m.frequency_hz, $yhi)],
+                        st.line(RED, 1.0),
+                    )))
+                    .map_err(err)?;
+                $chart
+                    .draw_series(std::iter::once(Text::new(
+                        format!("mode {} {:.0} Hz", m.index, m.frequency_hz),
+                        (m.frequency_hz, $yhi),
+                        st.font(10.0).color(&RED),
+                    )))
+                    .map_err(err)?;
+            }
+            $chart
+                .draw_series(LineSeries::new(clamp(raw), st.line(GREY, 1.0)))
+                .map_err(err)?;
+            $chart
+                .draw_series(LineSeries::new(clamp(ana), st.line(BLUE, 1.3)))
+                .map_err(err)?;
+            if let Some(p) = sp.peaks.first() {
+                $chart
+                    .draw_series(std::iter::once(Circle::new(
+                        (p.freq_hz, p.amplitude.max(floor)),
+                        st.px(4.0),
+                        BLUE.filled(),
+                    )))
+                    .map_err(err)?;
+                $chart
+                    .draw_series(std::iter::once(Text::new(
+                        format!(" analysed peak {:.2} Hz", p.freq_hz),
+                        (p.freq_hz, p.amplitude.max(floor)),
+                        st.font(11.0).color(&BLUE),
+                    )))
+                    .map_err(err)?;
+            }
+            let rp = &sp.raw_peak;
+            $chart
+                .draw_series(std::iter::once(Circle::new(
+                    (rp.freq_hz, rp.amplitude.max(floor)),
+                    st.px(4.0),
+                    INK.filled(),
+                )))
+                .map_err(err)?;
+            let tag = if sp.raw_peak_in_first_bin {
+                format!(" ← raw peak {:.4} Hz = 1/T (bin 1)", rp.freq_hz)
+            } else {
+                format!(" raw peak {:.2} Hz", rp.freq_hz)
+            };
+            $chart
+                .draw_series(std::iter::once(Text::new(
+                    tag,
+                    (rp.freq_hz, rp.amplitude.max(floor)),
+                    st.font(11.0),
+                )))
+                .map_err(err)?;
+            legend(
+                root,
+                $chart.plotting_area().get_pixel_range(),
+                &[
+                    ("raw (paper: rectangular, no detrend)", GREY),
+                    ("analysed (detrend, Hann, padded)", BLUE),
+                    ("compensator modes ± margin", RED),
+                ],
+                Corner::UpperRight,
+                st,
+            )?;
+        }};
+    }
+    if st.log_amplitude {
+        let mut chart = builder
+            .build_cartesian_2d(0.0..fmax, (floor..top * 3.0).log_scale())
+            .map_err(err)?;
+        draw_body!(chart, floor, top * 3.0);
+    } else {
+        let mut chart = builder
+            .build_cartesian_2d(0.0..fmax, 0.0..top * 1.08)
+            .map_err(err)?;
+        draw_body!(chart, 0.0, top * 1.08);
+    }
+    root.present().map_err(err)
+}
+
+/// (4) Compensator modes against the excitations and their harmonics, with the margin band.
+pub fn resonance<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let fs: Vec<f64> = r
+        .excitations
+        .iter()
+        .map(|e| e.hz)
+        .chain(r.modes.iter().map(|m| m.frequency_hz))
+        .filter(|f| *f > 0.0)
+        .collect();
+    let (lo, hi) = fs
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(a, b), &f| (a.min(f), b.max(f)));
+    let (lo, hi) = if lo.is_finite() {
+        (lo / 2.0, hi * 2.0)
+    } else {
+        (0.1, 1e4)
+    };
+    let mut chart = ChartBuilder::on(root)
+        .margin(st.px(8.0))
+        .caption(
+            format!(
+                "Excitations against compensator modes (±{:.0} % band)",
+                r.scenario.resonance_margin_percent
+            ),
+            st.font(13.0),
+        )
+        .x_label_area_size(st.px(34.0))
+        .y_label_area_size(st.px(40.0))
+        .build_cartesian_2d((lo..hi).log_scale(), 0.0..5.0)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("f [Hz] (log)")
+        .y_desc("harmonic")
+        .y_labels(6)
+        .label_style(st.font(11.0))
+        .axis_desc_style(st.font(12.0))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(err)?;
+    let band = r.scenario.resonance_margin_percent / 100.0;
+    for m in &r.modes {
+        chart
+            .draw_series(std::iter::once(Rectangle::new(
+                [
+                    (m.frequency_hz * (1.0 - band), 0.0),
+                    (m.frequency_hz * (1.0 + band), 5.0),
+                ],
+                RED.mix(0.1).filled(),
+            )))
+            .map_err(err)?;
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                vec![(m.frequency_hz, 0.0), (m.frequency_hz, 5.0)],
+                st.line(RED, 1.0),
+            )))
+            .map_err(err)?;
+        let kind = match m.kind {
+            ModeKind::Bending => "B",
+            ModeKind::Axial => "A",
+            ModeKind::Torsion => "T",
+        };
+        chart
+            .draw_series(std::iter::once(Text::new(
+                format!("{kind}{}", m.order),
+                (m.frequency_hz, 4.85),
+                st.font(10.0).color(&RED),
+            )))
+            .map_err(err)?;
+    }
+    let resonant = |hz: f64| {
+        r.resonance
+            .iter()
+            .any(|row| row.excitation_hz == hz && row.verdict == "resonant")
+    };
+    for e in &r.excitations {
+        let (y, c) = if e.label.starts_with("raw") {
+            (0.5, INK)
+        } else if e.label.starts_with("block") {
+            (1.0, GREEN)
+        } else {
+            let h = e
+                .label
+                .rsplit('×')
+                .next()
+                .and_then(|x| x.trim().parse::<f64>().ok())
+                .unwrap_or(1.0);
+            (h, BLUE)
+        };
+        let style = if resonant(e.hz) {
+            RED.filled()
+        } else {
+            c.filled()
+        };
+        chart
+            .draw_series(std::iter::once(Circle::new((e.hz, y), st.px(4.5), style)))
+            .map_err(err)?;
+        if y == 0.5 || y == 1.0 && c == GREEN || resonant(e.hz) {
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    format!(" {} {:.3} Hz", e.label, e.hz),
+                    (e.hz, y + 0.12),
+                    st.font(10.0),
+                )))
+                .map_err(err)?;
+        }
+    }
+    legend(
+        root,
+        chart.plotting_area().get_pixel_range(),
+        &[
+            ("mode (B bending, A axial, T torsion)", RED),
+            ("block natural frequency", GREEN),
+            ("analysed peak × harmonic", BLUE),
+            ("raw peak (paper)", INK),
+        ],
+        Corner::UpperLeft,
+        st,
+    )?;
+    root.present().map_err(err)
+}
+
+/// (5) The friction law μ(v) at the block's normal force (the paper's Fig. 8).
+pub fn friction_law<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let t = r.friction.normal_force_kn;
+    let vmax = r.scenario.initial_speed_kmh.max(40.0) * 1.1;
+    let current = FrictionLaw::from_scenario(&r.scenario);
+    let laws = [
+        (
+            FrictionLaw::Karwatzki { k: CAST_IRON_K },
+            GREY,
+            "cast iron, Eq. 16",
+        ),
+        (
+            FrictionLaw::Karwatzki { k: COMPOSITE_K },
+            GREEN,
+            "composite, Eq. 17",
+        ),
+        (current, BLUE, "selected"),
+    ];
+    let curve = |l: &FrictionLaw| -> Vec<(f64, f64)> {
+        (0..=200)
+            .map(|i| vmax * i as f64 / 200.0)
+            .map(|v| (v, l.mu(t, v)))
+            .collect()
+    };
+    let (lo, hi) = range(laws.iter().flat_map(|(l, _, _)| curve(l)).map(|p| p.1));
+    let mut chart = ChartBuilder::on(root)
+        .margin(st.px(8.0))
+        .caption(format!("Friction law μ(v) at N = {t:.4} kN"), st.font(13.0))
+        .x_label_area_size(st.px(34.0))
+        .y_label_area_size(st.px(48.0))
+        .build_cartesian_2d(0.0..vmax, lo.min(0.0).max(lo - 0.05)..hi)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("v [km/h]")
+        .y_desc("μ [-]")
+        .label_style(st.font(11.0))
+        .axis_desc_style(st.font(12.0))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(err)?;
+    let v0 = r.scenario.initial_speed_kmh;
+    chart
+        .draw_series(std::iter::once(Rectangle::new(
+            [(0.0, lo.min(0.0).max(lo - 0.05)), (v0, hi)],
+            BLUE.mix(0.05).filled(),
+        )))
+        .map_err(err)?;
+    for (l, c, name) in laws {
+        let w = if name == "selected" { 2.2 } else { 1.2 };
+        chart
+            .draw_series(LineSeries::new(curve(&l), st.line(c, w)))
+            .map_err(err)?;
+    }
+    legend(
+        root,
+        chart.plotting_area().get_pixel_range(),
+        &[
+            ("cast iron, Eq. 16", GREY),
+            ("composite, Eq. 17", GREEN),
+            ("selected", BLUE),
+        ],
+        Corner::UpperRight,
+        st,
+    )?;
+    root.present().map_err(err)
+}
+
+/// (6) Mesh convergence of the first two bending modes (the paper's Fig. 17).
+pub fn convergence<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let c = &r.convergence;
+    let n_max = c.last().map_or(128.0, |p| f64::from(p.elements)).max(2.0);
+    let (a_lo, a_hi) = range(c.iter().map(|p| p.f1_hz).chain([216.5]));
+    let (b_lo, b_hi) = range(c.iter().filter_map(|p| p.f2_hz).chain([1298.3]));
+    let mut chart = ChartBuilder::on(root)
+        .margin(st.px(8.0))
+        .caption("Mesh convergence of modes 1 and 2", st.font(13.0))
+        .x_label_area_size(st.px(34.0))
+        .y_label_area_size(st.px(52.0))
+        .right_y_label_area_size(st.px(52.0))
+        .build_cartesian_2d((1.0..n_max * 1.2).log_scale(), a_lo..a_hi)
+        .map_err(err)?
+        .set_secondary_coord((1.0..n_max * 1.2).log_scale(), b_lo..b_hi);
+    chart
+        .configure_mesh()
+        .x_desc("elements (log)")
+        .y_desc("f₁ [Hz]")
+        .label_style(st.font(11.0))
+        .axis_desc_style(st.font(12.0))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(err)?;
+    chart
+        .configure_secondary_axes()
+        .y_desc("f₂ [Hz]")
+        .label_style(st.font(11.0))
+        .axis_desc_style(st.font(12.0))
+        .draw()
+        .map_err(err)?;
+    let p1: Vec<(f64, f64)> = c.iter().map(|p| (f64::from(p.elements), p.f1_hz)).collect();
+    let p2: Vec<(f64, f64)> = c
+        .iter()
+        .filter_map(|p| Some((f64::from(p.elements), p.f2_hz?)))
+        .collect();
+    chart
+        .draw_series(LineSeries::new(p1.clone(), st.line(BLUE, 1.5)))
+        .map_err(err)?;
+    chart
+        .draw_series(
+            p1.iter()
+                .map(|&p| Circle::new(p, st.px(3.0), BLUE.filled())),
+        )
+        .map_err(err)?;
+    chart
+        .draw_secondary_series(LineSeries::new(p2.clone(), st.line(GREEN, 1.5)))
+        .map_err(err)?;
+    chart
+        .draw_secondary_series(
+            p2.iter()
+                .map(|&p| Circle::new(p, st.px(3.0), GREEN.filled())),
+        )
+        .map_err(err)?;
+    chart
+        .draw_series(std::iter::once(PathElement::new(
+            vec![(1.0, 216.5), (n_max * 1.2, 216.5)],
+            st.line(RED, 1.0),
+        )))
+        .map_err(err)?;
+    chart
+        .draw_secondary_series(std::iter::once(PathElement::new(
+            vec![(1.0, 1298.3), (n_max * 1.2, 1298.3)],
+            st.line(RED, 1.0),
+        )))
+        .map_err(err)?;
+    legend(
+        root,
+        chart.plotting_area().get_pixel_range(),
+        &[
+            ("f₁ (left axis)", BLUE),
+            ("f₂ (right axis)", GREEN),
+            ("paper: 216.5 / 1298.3 Hz", RED),
+        ],
+        Corner::UpperRight,
+        st,
+    )?;
+    root.present().map_err(err)
+}
+
+/// Every plot, by id, in page order.
+pub type PlotFn<DB> = fn(&DrawingArea<DB, Shift>, &Results, &Style) -> Result<(), PlotError>;
+
+/// Ids and titles of the six plots, in page order.
+pub const PLOTS: [(&str, &str); 6] = [
+    ("velocity", "Velocities"),
+    ("friction", "Friction"),
+    ("spectrum", "Spectrum"),
+    ("resonance", "Modes and excitations"),
+    ("friction-law", "Friction law"),
+    ("convergence", "Mesh convergence"),
+];
+
+/// The drawing function of plot `id`.
+pub fn by_id<DB: DrawingBackend>(id: &str) -> Option<PlotFn<DB>> {
+    Some(match id {
+        "velocity" => velocities::<DB>,
+        "friction" => friction::<DB>,
+        "spectrum" => spectrum::<DB>,
+        "resonance" => resonance::<DB>,
+        "friction-law" => friction_law::<DB>,
+        "convergence" => convergence::<DB>,
+        _ => return None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn decimation_keeps_the_envelope_and_bounds_the_size() {
+        let x: Vec<f64> = (0..28_320).map(|i| i as f64 / 10_000.0).collect();
+        let y: Vec<f64> = x
+            .iter()
+            .map(|t| (std::f64::consts::TAU * 112.6 * t).sin() * (-t).exp())
+            .collect();
+        let d = decimate(&x, &y, 0.0, 2.832, 500);
+        assert!(d.len() <= 2 * 500 + 2, "{}", d.len());
+        let max_d = d.iter().map(|p| p.1).fold(f64::MIN, f64::max);
+        let max_y = y.iter().copied().fold(f64::MIN, f64::max);
+        assert_eq!(max_d, max_y);
+        assert!(d.windows(2).all(|w| w[0].0 <= w[1].0), "x stays ordered");
+    }
+
+    #[test]
+    fn every_plot_draws_to_svg_with_its_labels() {
+        let r = crate::run(&crate::Scenario::paper_cast_iron()).unwrap();
+        for (id, _) in PLOTS {
+            let mut svg = String::new();
+            {
+                let root = SVGBackend::with_string(&mut svg, (800, 400)).into_drawing_area();
+                by_id(id).unwrap()(&root, &r, &Style::default()).unwrap();
+            }
+            assert!(
+                svg.contains("<svg") && svg.len() > 2000,
+                "{id}: {} bytes",
+                svg.len()
+            );
+            if id == "spectrum" {
+                assert!(
+                    svg.contains("1/T (bin 1)") && svg.contains("analysed peak 112.6"),
+                    "spectrum labels"
+                );
+            }
+        }
+    }
+}

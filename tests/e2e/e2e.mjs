@@ -1,0 +1,134 @@
+// End-to-end: the trunk-built dist/ served from a sub-path on 127.0.0.1, driven in
+// Debian's Chromium through playwright-core (no browser download).
+//
+//   node tests/e2e/e2e.mjs [dist-dir]     (scripts/test.sh runs it after `trunk build`)
+import { createServer } from 'node:http';
+import { readFile, mkdir } from 'node:fs/promises';
+import { extname, join, normalize, resolve, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { createRequire } from 'node:module';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const require = createRequire(join(here, '../../scripts/package.json'));
+const { chromium } = require('playwright-core');
+
+const dist = resolve(process.argv[2] ?? join(here, '../../dist'));
+const outDir = join(here, 'out');
+const base = '/some/sub/path/';
+const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.css': 'text/css', '.svg': 'image/svg+xml' };
+
+const server = createServer(async (req, res) => {
+  const url = new URL(req.url, 'http://127.0.0.1');
+  if (!url.pathname.startsWith(base)) { res.writeHead(404); res.end(); return; }
+  const rel = normalize(url.pathname.slice(base.length) || 'index.html');
+  if (rel.startsWith('..')) { res.writeHead(403); res.end(); return; }
+  try {
+    const body = await readFile(join(dist, rel));
+    res.writeHead(200, { 'content-type': types[extname(rel)] ?? 'application/octet-stream' });
+    res.end(body);
+  } catch { res.writeHead(404); res.end(); }
+});
+await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
+const origin = `http://127.0.0.1:${server.address().port}`;
+
+let passed = 0, failed = 0;
+const check = (name, cond, detail = '') => {
+  if (cond) { passed++; console.log(`ok   ${name}`); } else { failed++; console.log(`FAIL ${name} ${detail}`); }
+};
+
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+  args: ['--no-sandbox', '--headless', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
+    '--disable-sync', '--no-first-run', '--disable-quic'],
+});
+try {
+  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 }, deviceScaleFactor: 2 });
+  const problems = [];
+  const warnings = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error') problems.push(`console error: ${m.text()}`);
+    else if (m.type() === 'warning') warnings.push(m.text());
+  });
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()}`));
+  const offsite = [];
+  page.on('request', (r) => { if (!r.url().startsWith(origin) && !r.url().startsWith('data:') && !r.url().startsWith('blob:')) offsite.push(r.url()); });
+
+  const t0 = Date.now();
+  await page.goto(origin + base, { waitUntil: 'load' });
+  const raw = page.getByTestId('readout-raw-peak');
+  await raw.filter({ hasText: '0.3531 Hz = 1/T' }).waitFor({ timeout: 15000 });
+  const firstResultMs = Date.now() - t0;
+  check('raw reading 0.3531 Hz = 1/T shown', true);
+  check('analysed reading ≈ 112.6 Hz shown', (await page.getByTestId('readout-peak').textContent()).startsWith('112.6'));
+  for (const id of ['velocity', 'friction', 'spectrum', 'resonance', 'friction-law', 'convergence']) {
+    await page.waitForFunction((id) => Number(document.querySelector(`[data-testid=canvas-${id}]`)?.dataset.draws ?? 0) >= 1, id, { timeout: 5000 }).catch(() => {});
+    const c = page.getByTestId(`canvas-${id}`);
+    const [draws, w, cw] = await c.evaluate((el) => [Number(el.dataset.draws), el.width, el.clientWidth]);
+    check(`plot ${id} drawn at device-pixel resolution`, draws >= 1 && w >= 2 * cw - 2, `draws=${draws} width=${w} css=${cw}`);
+  }
+  check('first result within a second of load', firstResultMs < 1000, `${firstResultMs} ms`);
+  const computeMs = await page.getByTestId('compute-ms').textContent();
+  check('compute time shown', /\d+(\.\d+)? ms/.test(computeMs), computeMs);
+  check('the explanation of 1/T is on the page', (await page.getByTestId('note-raw-peak').textContent()).includes('1/T'));
+
+  // Drag the stiffness slider: readouts and plots follow while dragging.
+  const slider = page.getByTestId('slider-stiffness_n_m');
+  await slider.scrollIntoViewIfNeeded();
+  const box = await slider.boundingBox();
+  const fnBefore = await page.getByTestId('readout-natural-hz').textContent();
+  const drawsBefore = Number(await page.getByTestId('canvas-spectrum').getAttribute('data-draws'));
+  await page.mouse.move(box.x + box.width * 0.55, box.y + box.height / 2);
+  await page.mouse.down();
+  const seen = new Set();
+  for (let i = 1; i <= 6; i++) {
+    await page.mouse.move(box.x + box.width * (0.55 + i * 0.04), box.y + box.height / 2);
+    await page.waitForTimeout(80);
+    seen.add(await page.getByTestId('readout-natural-hz').textContent());
+  }
+  await page.mouse.up();
+  check('natural frequency follows the drag', seen.size >= 3 && !seen.has(fnBefore), [...seen].join(' | '));
+  const drawsAfter = Number(await page.getByTestId('canvas-spectrum').getAttribute('data-draws'));
+  check('spectrum redrawn while dragging', drawsAfter >= drawsBefore + 3, `${drawsBefore} → ${drawsAfter}`);
+  const url = page.url();
+  check('URL carries the scenario', url.includes('stiffness_n_m=') && url.includes('material=cast-iron'), url);
+
+  // Keyboard: the damping slider moves with the arrow keys.
+  const zBefore = await page.getByTestId('input-damping_ratio').inputValue();
+  await page.getByTestId('slider-damping_ratio').focus();
+  for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowRight');
+  await page.waitForTimeout(100);
+  check('keyboard moves a slider', (await page.getByTestId('input-damping_ratio').inputValue()) !== zBefore);
+
+  // Invalid entry: message at the field, last good plots stay, no error in the console.
+  const fnGood = await page.getByTestId('readout-natural-hz').textContent();
+  await page.getByTestId('input-block_mass_kg').fill('-1');
+  await page.getByTestId('input-block_mass_kg').press('Enter');
+  await page.waitForTimeout(100);
+  const msg = await page.getByTestId('error-block_mass_kg').textContent();
+  check('invalid entry explained at the field', msg.includes('block_mass_kg') && msg.includes('kg'), msg);
+  check('last good result kept', (await page.getByTestId('readout-natural-hz').textContent()) === fnGood);
+
+  // The link reproduces the state in a fresh page.
+  const shared = page.url();
+  const page2 = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  page2.on('pageerror', (e) => problems.push(`pageerror (2): ${e.message}`));
+  await page2.goto(shared, { waitUntil: 'load' });
+  await page2.getByTestId('readout-natural-hz').filter({ hasText: 'Hz' }).waitFor({ timeout: 15000 });
+  check('a copied link reproduces the readouts', (await page2.getByTestId('readout-natural-hz').textContent()) === fnGood);
+
+  await mkdir(outDir, { recursive: true });
+  await page.screenshot({ path: join(outDir, 'page.png'), fullPage: true });
+  for (const w of new Set(warnings)) console.log(`note: console warning: ${w.slice(0, 200)}`);
+  check('no console errors, page errors or failed requests', problems.length === 0,
+    `${problems.length} problem(s), first: ${problems.slice(0, 3).map((p) => p.slice(0, 240)).join(' | ')}`);
+  check('no request left 127.0.0.1', offsite.length === 0, offsite.join(' '));
+} catch (e) {
+  failed++;
+  console.log(`FAIL e2e aborted: ${e.stack ?? e}`);
+} finally {
+  await browser.close();
+  server.close();
+}
+console.log(`e2e: ${passed} passed, ${failed} failed`);
+process.exit(failed === 0 ? 0 : 1);

@@ -1,0 +1,204 @@
+//! The page in headless Chromium: mount the app in a fresh node, drive it by
+//! `data-testid` as a user would, and check readouts, canvases and the URL.
+#![cfg(target_arch = "wasm32")]
+#![allow(clippy::unwrap_used)] // test helpers: a failed DOM call is a failed test
+
+use brakevib::web::App;
+use leptos::mount::mount_to;
+use leptos::prelude::*;
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_test::*;
+
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn document() -> web_sys::Document {
+    web_sys::window()
+        .and_then(|w| w.document())
+        .expect("a document")
+}
+
+/// Lets effects, observers and a frame run.
+async fn settle() {
+    for _ in 0..3 {
+        leptos::task::tick().await;
+        let p = js_sys::Promise::new(&mut |resolve, _| {
+            let _ = web_sys::window()
+                .unwrap()
+                .set_timeout_with_callback_and_timeout_and_arguments_0(&resolve, 30);
+        });
+        let _ = wasm_bindgen_futures::JsFuture::from(p).await;
+    }
+}
+
+struct Page {
+    root: web_sys::Element,
+    _handle: leptos::mount::UnmountHandle<leptos::tachys::view::any_view::AnyViewState>,
+}
+
+impl Page {
+    fn by(&self, id: &str) -> web_sys::Element {
+        self.root
+            .query_selector(&format!("[data-testid='{id}']"))
+            .ok()
+            .flatten()
+            .unwrap_or_else(|| panic!("no element {id}"))
+    }
+    fn text(&self, id: &str) -> String {
+        self.by(id).text_content().unwrap_or_default()
+    }
+    fn draws(&self, plot: &str) -> u32 {
+        self.by(&format!("canvas-{plot}"))
+            .get_attribute("data-draws")
+            .and_then(|d| d.parse().ok())
+            .unwrap_or(0)
+    }
+    fn input(&self, id: &str, value: &str, event: &str) {
+        let el: web_sys::HtmlInputElement = self.by(id).unchecked_into();
+        el.set_value(value);
+        let ev = web_sys::Event::new_with_event_init_dict(event, &{
+            let init = web_sys::EventInit::new();
+            init.set_bubbles(true);
+            init
+        })
+        .unwrap();
+        el.dispatch_event(&ev).unwrap();
+    }
+}
+
+async fn mount_page(query: &str) -> Page {
+    let w = web_sys::window().unwrap();
+    w.history()
+        .unwrap()
+        .replace_state_with_url(&JsValue::NULL, "", Some(&format!("?{query}")))
+        .unwrap();
+    let root = document().create_element("section").unwrap();
+    // Plots need a size: give the test node a desktop width.
+    root.set_attribute("class", "test-root").unwrap();
+    document().body().unwrap().append_child(&root).unwrap();
+    let handle = mount_to(root.clone().unchecked_into(), || {
+        view! { <App/> }.into_any()
+    });
+    settle().await;
+    Page {
+        root,
+        _handle: handle,
+    }
+}
+
+fn search() -> String {
+    web_sys::window().unwrap().location().search().unwrap()
+}
+
+#[wasm_bindgen_test]
+async fn the_paper_preset_shows_both_readings_and_draws_every_plot() {
+    let page = mount_page("").await;
+    assert_eq!(page.text("readout-raw-peak"), "0.3531 Hz = 1/T");
+    assert!(
+        page.text("readout-peak").starts_with("112.6"),
+        "{}",
+        page.text("readout-peak")
+    );
+    assert_eq!(page.text("readout-natural-hz"), "112.67 Hz");
+    assert!(page.text("compute-ms").ends_with(" ms"));
+    for id in [
+        "velocity",
+        "friction",
+        "spectrum",
+        "resonance",
+        "friction-law",
+        "convergence",
+    ] {
+        assert!(page.draws(id) >= 1, "plot {id} not drawn");
+    }
+    assert!(page.text("note-raw-peak").contains("1/T"));
+    assert!(page.text("repro-table").contains("32349"));
+}
+
+#[wasm_bindgen_test]
+async fn moving_the_stiffness_slider_recomputes_and_redraws() {
+    let page = mount_page("").await;
+    let before = page.text("readout-natural-hz");
+    let draws = page.draws("velocity");
+    page.input("slider-stiffness_n_m", "900", "input");
+    settle().await;
+    assert_eq!(page.text("run-error"), "", "the new scenario solves");
+    let after = page.text("readout-natural-hz");
+    assert_ne!(after, before, "the natural frequency follows the slider");
+    assert!(
+        page.draws("velocity") > draws && page.draws("spectrum") > 1,
+        "canvases redrawn"
+    );
+    assert!(
+        search().contains("stiffness_n_m="),
+        "URL follows: {}",
+        search()
+    );
+    assert!(!search().contains("stiffness_n_m=660400"));
+}
+
+#[wasm_bindgen_test]
+async fn a_link_reproduces_the_state() {
+    let page = mount_page(
+        "preset=paper-composite&stiffness_n_m=1000000&damping_ns_m=50&friction_speed=relative",
+    )
+    .await;
+    let v: web_sys::HtmlInputElement = page.by("input-stiffness_n_m").unchecked_into();
+    assert_eq!(v.value(), "1000000");
+    let m: web_sys::HtmlSelectElement = page.by("input-material").unchecked_into();
+    assert_eq!(m.value(), "composite");
+    assert_eq!(page.text("readout-natural-hz"), "138.65 Hz");
+    let q = search();
+    assert!(
+        q.contains("damping_ns_m=50") && !q.contains("damping_ratio="),
+        "{q}"
+    );
+    // The page's own link loads back into the same scenario.
+    let again = brakevib::Scenario::from_query(&q).unwrap();
+    assert_eq!(again.stiffness_n_m, 1e6);
+    assert_eq!(again.material, brakevib::scenario::Material::Composite);
+}
+
+#[wasm_bindgen_test]
+async fn an_invalid_entry_shows_the_message_at_the_field_and_keeps_the_plots() {
+    let page = mount_page("").await;
+    let before = page.text("readout-natural-hz");
+    let draws = page.draws("spectrum");
+    page.input("input-block_mass_kg", "0", "change");
+    settle().await;
+    let msg = page.text("error-block_mass_kg");
+    assert!(
+        msg.contains("block_mass_kg") && msg.contains("kg") && msg.contains("(0, 1000]"),
+        "{msg}"
+    );
+    assert_eq!(
+        page.text("readout-natural-hz"),
+        before,
+        "last good results stay"
+    );
+    assert_eq!(page.draws("spectrum"), draws);
+    page.input("input-block_mass_kg", "2.5", "change");
+    settle().await;
+    assert_eq!(page.text("error-block_mass_kg"), "");
+    assert_ne!(page.text("readout-natural-hz"), before);
+}
+
+#[wasm_bindgen_test]
+async fn a_broken_link_says_why_and_falls_back_to_the_paper() {
+    let page = mount_page("stiffness_n_m=abc").await;
+    let banner = page.text("run-error");
+    assert!(
+        banner.contains("stiffness_n_m") && banner.contains("N/m"),
+        "{banner}"
+    );
+    assert_eq!(page.text("readout-raw-peak"), "0.3531 Hz = 1/T");
+}
+
+#[wasm_bindgen_test]
+async fn a_solve_over_budget_is_reported_not_frozen() {
+    let page = mount_page("").await;
+    page.input("input-max_steps", "100", "change");
+    settle().await;
+    let banner = page.text("run-error");
+    assert!(banner.contains("budget of 100 steps"), "{banner}");
+    assert_eq!(page.text("readout-raw-peak"), "0.3531 Hz = 1/T");
+}
