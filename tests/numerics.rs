@@ -3,7 +3,11 @@
 //! The same bodies run natively (`cargo test`) and in wasm32 (`cargo test --target
 //! wasm32-unknown-unknown`, under Node via wasm-bindgen-test), so the two builds are
 //! held to the same numbers.
-#![allow(clippy::excessive_precision, clippy::needless_range_loop, clippy::unwrap_used)] // published constants; index loops read like the maths; test code
+#![allow(
+    clippy::excessive_precision,
+    clippy::needless_range_loop,
+    clippy::unwrap_used
+)] // published constants; index loops read like the maths; test code
 
 use brakevib::block::{self, BlockModel};
 use brakevib::friction::FrictionLaw;
