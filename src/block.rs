@@ -86,7 +86,10 @@ impl OdeSystem for BlockModel {
     fn rhs(&self, t: f64, y: &[f64], dydt: &mut [f64]) {
         let (_, f) = self.friction(t, y[1]);
         dydt[0] = y[1];
-        dydt[1] = (f - self.damping_ns_m * y[1] - self.stiffness_n_m * y[0]) / self.mass_kg;
+        // 1/m does not depend on the state, so the division leaves the stages'
+        // dependency chain (it is what bounds the speed of a 2-state RK step).
+        let inv_m = 1.0 / self.mass_kg;
+        dydt[1] = (f - self.damping_ns_m * y[1] - self.stiffness_n_m * y[0]) * inv_m;
     }
 }
 
@@ -154,16 +157,32 @@ impl Series {
         out
     }
 
-    fn push(&mut self, m: &BlockModel, t: f64, y: f64, ydot: f64) {
-        let vw = m.wheel_speed(t);
-        let (mu, f) = m.friction(t, ydot);
+    fn push_state(&mut self, t: f64, y: f64, ydot: f64) {
         self.t_s.push(t);
         self.y_m.push(y);
         self.ydot_m_s.push(ydot);
-        self.v_wheel_m_s.push(vw);
-        self.v_rel_m_s.push(vw - ydot);
-        self.mu.push(mu);
-        self.friction_n.push(f);
+    }
+
+    /// Fills wheel speed, v_rel, μ and F_u from t and ẏ (one pass the compiler can
+    /// vectorise, kept out of the solver's step loop).
+    pub fn derive(&mut self, m: &BlockModel) {
+        let n = self.len();
+        self.v_wheel_m_s = self.t_s.iter().map(|&t| m.wheel_speed(t)).collect();
+        self.v_rel_m_s = self
+            .v_wheel_m_s
+            .iter()
+            .zip(&self.ydot_m_s)
+            .map(|(w, v)| w - v)
+            .collect();
+        let mut mu = Vec::with_capacity(n);
+        let mut f = Vec::with_capacity(n);
+        for i in 0..n {
+            let (a, b) = m.friction(self.t_s[i], self.ydot_m_s[i]);
+            mu.push(a);
+            f.push(b);
+        }
+        self.mu = mu;
+        self.friction_n = f;
     }
 }
 
@@ -210,8 +229,22 @@ fn first_root(g: impl Fn(f64) -> f64, t0: f64, t1: f64) -> Option<f64> {
 }
 
 /// Integrates the block over [0, `duration_s`), sampled at `sample_rate_hz`, stopping at
-/// the first stick. Splits the integration where the wheel stops (a kink in v_wheel).
+/// the first stick, with every column of the [`Series`].
 pub fn simulate(
+    m: &BlockModel,
+    duration_s: f64,
+    sample_rate_hz: f64,
+    opts: &Options,
+) -> Result<Motion, OdeError> {
+    let mut motion = simulate_state(m, duration_s, sample_rate_hz, opts)?;
+    motion.series.derive(m);
+    Ok(motion)
+}
+
+/// The solve and its uniform resampling only: t, y and ẏ of the [`Series`] (the
+/// other columns empty; [`Series::derive`] fills them). Splits the integration where
+/// the wheel stops (a kink in v_wheel).
+pub fn simulate_state(
     m: &BlockModel,
     duration_s: f64,
     sample_rate_hz: f64,
@@ -226,7 +259,8 @@ pub fn simulate(
 
     if m.v0_m_s <= 0.0 {
         // v_rel(0) = 0: the block starts stuck.
-        series.push(m, 0.0, 0.0, 0.0);
+        series.push_state(0.0, 0.0, 0.0);
+        series.derive(m);
         return Ok(Motion {
             series,
             sticks: true,
@@ -251,7 +285,16 @@ pub fn simulate(
         }
         let outcome = ode::integrate(m, t0, &y, t1, &budget, |step: &DenseStep<'_>| {
             let v_rel = |t: f64| m.wheel_speed(t) - step.component(1, t);
-            let end = match first_root(v_rel, step.t0, step.t1()) {
+            // Within a segment v_wheel is linear, so v_rel leaves its chord by at most
+            // the dense output's bound: no root is possible above it.
+            let (a, b) = (v_rel(step.t0), v_rel(step.t1()));
+            let clear = a.min(b) > step.chord_deviation_bound(1);
+            let root = if clear {
+                None
+            } else {
+                first_root(v_rel, step.t0, step.t1())
+            };
+            let end = match root {
                 Some(ts) => {
                     stick = Some(ts);
                     ts
@@ -260,7 +303,7 @@ pub fn simulate(
             };
             while next < n_total && sample_t(next) <= end {
                 let t = sample_t(next);
-                series.push(m, t, step.component(0, t), step.component(1, t));
+                series.push_state(t, step.component(0, t), step.component(1, t));
                 next += 1;
             }
             if stick.is_some() {
@@ -303,7 +346,7 @@ pub fn simulate(
     // The end point of the last step may sit a rounding error below the last sample.
     while stick.is_none() && next < n_total && sample_t(next) < duration_s {
         let t = sample_t(next);
-        series.push(m, t, y[0], y[1]);
+        series.push_state(t, y[0], y[1]);
         next += 1;
     }
     let end_time_s = stick.unwrap_or(duration_s);

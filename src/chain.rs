@@ -152,6 +152,77 @@ pub struct Engine {
     pub no_cache: bool,
 }
 
+/// The stages before the ODE: forces, stopping, friction and the block model.
+#[derive(Clone, Debug)]
+pub struct Setup {
+    /// Eqs. (1)–(7).
+    pub brake: BrakeForces,
+    /// Eqs. (1)–(7) as printed.
+    pub brake_as_printed: BrakeForces,
+    /// Table 4, two readings.
+    pub stopping: Stopping,
+    /// Friction summary.
+    pub friction: FrictionSummary,
+    /// Eq. (8) in SI units.
+    pub model: BlockModel,
+    /// Simulated time [s].
+    pub duration_s: f64,
+    /// Normal force [kN].
+    pub normal_force_kn: f64,
+    /// Solver options.
+    pub options: Options,
+}
+
+/// Validates the scenario and builds everything the ODE stage needs.
+pub fn setup(s: &Scenario) -> Result<Setup, Error> {
+    s.validate()?;
+    let brake = brake::compute(s);
+    let brake_as_printed = brake::paper_literal(s);
+    let stopping = stopping::compute(s, &brake);
+    let decel = s
+        .deceleration_m_s2
+        .unwrap_or(stopping.basis_deceleration_m_s2);
+    let v0 = s.initial_speed_kmh / 3.6;
+    let duration_s = s.duration_s.unwrap_or(v0 / decel);
+    let n = duration_s * s.sample_rate_hz;
+    if n > MAX_SAMPLES as f64 {
+        return Err(ScenarioError::TooManySamples {
+            samples: n,
+            max: MAX_SAMPLES,
+        }
+        .into());
+    }
+    let normal_force_kn = s.normal_force_kn.unwrap_or(brake.block_force_actual_kn);
+    let law = FrictionLaw::from_scenario(s);
+    let friction = FrictionSummary::new(&law, normal_force_kn, s.initial_speed_kmh);
+    let model = BlockModel {
+        mass_kg: s.block_mass_kg,
+        damping_ns_m: s.damping_ns_m(),
+        stiffness_n_m: s.stiffness_n_m,
+        normal_force_n: normal_force_kn * 1000.0,
+        law: law.at_force(normal_force_kn),
+        v0_m_s: v0,
+        decel_m_s2: decel,
+        speed: s.friction_speed,
+    };
+    let options = Options {
+        rtol: s.rtol,
+        atol: s.atol,
+        max_steps: s.max_steps,
+        ..Options::default()
+    };
+    Ok(Setup {
+        brake,
+        brake_as_printed,
+        stopping,
+        friction,
+        model,
+        duration_s,
+        normal_force_kn,
+        options,
+    })
+}
+
 /// Runs the chain once.
 pub fn run(s: &Scenario) -> Result<Results, Error> {
     Engine::default().run(s)
@@ -178,44 +249,17 @@ impl Engine {
         now: &dyn Fn() -> f64,
     ) -> Result<(Results, StageTimes), Error> {
         let t0 = now();
-        s.validate()?;
-        let brake = brake::compute(s);
-        let brake_as_printed = brake::paper_literal(s);
-        let stopping = stopping::compute(s, &brake);
-        let decel = s
-            .deceleration_m_s2
-            .unwrap_or(stopping.basis_deceleration_m_s2);
-        let v0 = s.initial_speed_kmh / 3.6;
-        let duration = s.duration_s.unwrap_or(v0 / decel);
-        let n = duration * s.sample_rate_hz;
-        if n > MAX_SAMPLES as f64 {
-            return Err(ScenarioError::TooManySamples {
-                samples: n,
-                max: MAX_SAMPLES,
-            }
-            .into());
-        }
-        let normal_kn = s.normal_force_kn.unwrap_or(brake.block_force_actual_kn);
-        let law = FrictionLaw::from_scenario(s);
-        let friction = FrictionSummary::new(&law, normal_kn, s.initial_speed_kmh);
-        let model = BlockModel {
-            mass_kg: s.block_mass_kg,
-            damping_ns_m: s.damping_ns_m(),
-            stiffness_n_m: s.stiffness_n_m,
-            normal_force_n: normal_kn * 1000.0,
-            law: law.at_force(normal_kn),
-            v0_m_s: v0,
-            decel_m_s2: decel,
-            speed: s.friction_speed,
-        };
+        let Setup {
+            brake,
+            brake_as_printed,
+            stopping,
+            friction,
+            model,
+            duration_s: duration,
+            normal_force_kn: normal_kn,
+            options: opts,
+        } = setup(s)?;
         let t1 = now();
-
-        let opts = Options {
-            rtol: s.rtol,
-            atol: s.atol,
-            max_steps: s.max_steps,
-            ..Options::default()
-        };
         let motion = block::simulate(&model, duration, s.sample_rate_hz, &opts)?;
         let t2 = now();
 

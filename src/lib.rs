@@ -31,6 +31,6 @@ pub mod stopping;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
-pub use chain::{run, Engine, Response, Results, StageTimes};
+pub use chain::{run, setup, Engine, Response, Results, Setup, StageTimes};
 pub use error::Error;
 pub use scenario::Scenario;

@@ -30,7 +30,7 @@
 //!    four engineering theories", J. Sound Vib. 225 (1999) 935–988 (closed forms used
 //!    in the tests).
 
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 use serde::Serialize;
 
 use crate::error::ModalError;
@@ -162,14 +162,19 @@ impl Band {
     }
     /// y = A x.
     pub fn mul(&self, x: &[f64], y: &mut [f64]) {
-        for (i, yi) in y.iter_mut().enumerate().take(self.n) {
-            let lo = i.saturating_sub(self.b);
-            let hi = (i + self.b).min(self.n - 1);
-            let mut s = 0.0;
-            for (j, xj) in x.iter().enumerate().take(hi + 1).skip(lo) {
-                s += self.get(i, j) * xj;
+        let (n, b) = (self.n, self.b);
+        y[..n].iter_mut().for_each(|v| *v = 0.0);
+        for i in 0..n {
+            let row = &self.data[i * (b + 1)..(i + 1) * (b + 1)];
+            let lo = i.saturating_sub(b);
+            // Row i holds a(i, j) for j = i − b … i at offset j + b − i.
+            let mut acc = row[b] * x[i];
+            for j in lo..i {
+                let a = row[j + b - i];
+                acc += a * x[j];
+                y[j] += a * x[i];
             }
-            *yi = s;
+            y[i] += acc;
         }
     }
     /// In-place Cholesky A = L Lᵀ (L in the band); error if not positive definite.
@@ -308,24 +313,26 @@ fn subspace_iteration(k: &Band, m: &Band, p: usize, q: usize) -> Result<Eigen, M
         }
     }
     let mut old = vec![0.0; p];
-    let mut buf = vec![0.0; n];
     let mut y = DMatrix::zeros(n, q);
+    let mut mx = DMatrix::zeros(n, q);
+    let mut last_res = f64::INFINITY;
     for iter in 0..MAX_ITER {
-        // Y = M X;  X̄ = K⁻¹ Y.
+        // Y = M X;  X̄ = K⁻¹ Y  (columns are contiguous in nalgebra's storage).
         for j in 0..q {
-            let col: Vec<f64> = x.column(j).iter().copied().collect();
-            m.mul(&col, &mut buf);
-            y.set_column(j, &DVector::from_column_slice(&buf));
-            kf.solve(&mut buf);
-            x.set_column(j, &DVector::from_column_slice(&buf));
+            let col = j * n..(j + 1) * n;
+            m.mul(
+                &x.as_slice()[col.clone()],
+                &mut y.as_mut_slice()[col.clone()],
+            );
+            let xs = &mut x.as_mut_slice()[col.clone()];
+            xs.copy_from_slice(&y.as_slice()[col]);
+            kf.solve(xs);
         }
         // Rayleigh–Ritz: K_r = X̄ᵀ K X̄ = X̄ᵀ Y,  M_r = X̄ᵀ M X̄.
         let kr = x.transpose() * &y;
-        let mut mx = DMatrix::zeros(n, q);
         for j in 0..q {
-            let col: Vec<f64> = x.column(j).iter().copied().collect();
-            m.mul(&col, &mut buf);
-            mx.set_column(j, &DVector::from_column_slice(&buf));
+            let col = j * n..(j + 1) * n;
+            m.mul(&x.as_slice()[col.clone()], &mut mx.as_mut_slice()[col]);
         }
         let mr = x.transpose() * &mx;
         let kr = (&kr + kr.transpose()) * 0.5;
@@ -335,15 +342,17 @@ fn subspace_iteration(k: &Band, m: &Band, p: usize, q: usize) -> Result<Eigen, M
         let values_done = iter > 0
             && (0..p).all(|i| (small.values[i] - old[i]).abs() <= TOL * small.values[i].abs());
         old.copy_from_slice(&small.values[..p]);
-        // Eigenvalues converge twice as fast as vectors: also ask for small residuals
-        // ‖K x − λ M x‖ / ‖K x‖, unless round-off keeps them from falling further.
-        if values_done
-            && (iter + 1 == MAX_ITER || residuals_below(k, m, &x, &small.values[..p], RES_TOL))
-        {
-            return Ok(Eigen {
-                values: small.values[..p].to_vec(),
-                vectors: x.columns(0, p).into_owned(),
-            });
+        // Eigenvalues converge twice as fast as vectors: also wait for small residuals
+        // ‖K x − λ M x‖ / ‖K x‖, or until round-off stops them falling (stagnation).
+        if values_done {
+            let res = max_residual(k, m, &x, &small.values[..p]);
+            if res <= RES_TOL || res > 0.5 * last_res || iter + 1 == MAX_ITER {
+                return Ok(Eigen {
+                    values: small.values[..p].to_vec(),
+                    vectors: x.columns(0, p).into_owned(),
+                });
+            }
+            last_res = res;
         }
     }
     Err(ModalError::NotConverged {
@@ -351,20 +360,22 @@ fn subspace_iteration(k: &Band, m: &Band, p: usize, q: usize) -> Result<Eigen, M
     })
 }
 
-fn residuals_below(k: &Band, m: &Band, x: &DMatrix<f64>, values: &[f64], tol: f64) -> bool {
+fn max_residual(k: &Band, m: &Band, x: &DMatrix<f64>, values: &[f64]) -> f64 {
     let n = k.order();
     let (mut kx, mut mx) = (vec![0.0; n], vec![0.0; n]);
-    values.iter().enumerate().all(|(j, &lam)| {
-        let col: Vec<f64> = x.column(j).iter().copied().collect();
-        k.mul(&col, &mut kx);
-        m.mul(&col, &mut mx);
+    let mut worst = 0.0f64;
+    for (j, &lam) in values.iter().enumerate() {
+        let col = &x.as_slice()[j * n..(j + 1) * n];
+        k.mul(col, &mut kx);
+        m.mul(col, &mut mx);
         let (mut r, mut d) = (0.0, 0.0);
         for i in 0..n {
             r += (kx[i] - lam * mx[i]).powi(2);
             d += kx[i] * kx[i];
         }
-        r <= tol * tol * d
-    })
+        worst = worst.max((r / d.max(f64::MIN_POSITIVE)).sqrt());
+    }
+    worst
 }
 
 /// Which DOFs a support fixes: (bending w, bending θ, axial/torsion).
@@ -643,7 +654,7 @@ pub struct ConvergencePoint {
 }
 
 /// Element counts of the convergence series.
-pub const CONVERGENCE_ELEMENTS: [u32; 8] = [1, 2, 4, 8, 16, 32, 64, 128];
+pub const CONVERGENCE_ELEMENTS: [u32; 7] = [1, 2, 4, 8, 16, 32, 64];
 
 /// First two bending frequencies against the element count.
 pub fn convergence(s: &Scenario) -> Vec<ConvergencePoint> {
@@ -664,6 +675,7 @@ pub fn convergence(s: &Scenario) -> Vec<ConvergencePoint> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::DVector;
 
     #[test]
     fn band_cholesky_solves_like_dense() {

@@ -153,13 +153,23 @@ impl DenseStep<'_> {
     }
 
     /// Component `i` of the solution at `t` (4th-order interpolant, `contd5`).
-    #[inline]
+    #[inline(always)]
     pub fn component(&self, i: usize, t: f64) -> f64 {
         let s = (t - self.t0) / self.h;
         let s1 = 1.0 - s;
         let n = self.n;
         let r = self.rcont;
         r[i] + s * (r[n + i] + s1 * (r[2 * n + i] + s * (r[3 * n + i] + s1 * r[4 * n + i])))
+    }
+
+    /// Bound on how far component `i` departs from the chord between its end values
+    /// inside the step: the interpolant is chord + θ(1−θ)(r₃ + θ(r₄ + (1−θ) r₅)), and
+    /// θ(1−θ) ≤ ¼ (used to rule out an event in a step without probing it).
+    #[inline]
+    pub fn chord_deviation_bound(&self, i: usize) -> f64 {
+        let n = self.n;
+        let r = self.rcont;
+        0.25 * (r[2 * n + i].abs() + r[3 * n + i].abs() + r[4 * n + i].abs())
     }
 
     /// The whole state at `t`.
@@ -209,7 +219,7 @@ pub fn integrate<S, F>(
     y0: &[f64],
     t_end: f64,
     opts: &Options,
-    mut observer: F,
+    observer: F,
 ) -> Result<Outcome, OdeError>
 where
     S: OdeSystem + ?Sized,
@@ -225,34 +235,100 @@ where
     if !(opts.rtol > 0.0 && opts.atol >= 0.0) {
         return Err(OdeError::Options("rtol must be > 0 and atol ≥ 0"));
     }
+    // Small systems run on fixed-size arrays: the compiler then knows every length,
+    // drops the bounds checks and unrolls the stage loops (about twice as fast for the
+    // block's n = 2). Any other size runs the same code on vectors.
+    match n {
+        1 => run::<[f64; 1], S, F>(sys, t0, y0, t_end, opts, observer),
+        2 => run::<[f64; 2], S, F>(sys, t0, y0, t_end, opts, observer),
+        3 => run::<[f64; 3], S, F>(sys, t0, y0, t_end, opts, observer),
+        4 => run::<[f64; 4], S, F>(sys, t0, y0, t_end, opts, observer),
+        _ => run::<Vec<f64>, S, F>(sys, t0, y0, t_end, opts, observer),
+    }
+}
+
+/// State storage of the stepper: a fixed-size array or a vector.
+trait Buf: Clone {
+    fn zeros(n: usize) -> Self;
+    fn s(&self) -> &[f64];
+    fn m(&mut self) -> &mut [f64];
+}
+
+impl<const N: usize> Buf for [f64; N] {
+    #[inline(always)]
+    fn zeros(_: usize) -> Self {
+        [0.0; N]
+    }
+    #[inline(always)]
+    fn s(&self) -> &[f64] {
+        self
+    }
+    #[inline(always)]
+    fn m(&mut self) -> &mut [f64] {
+        self
+    }
+}
+
+impl Buf for Vec<f64> {
+    fn zeros(n: usize) -> Self {
+        vec![0.0; n]
+    }
+    #[inline(always)]
+    fn s(&self) -> &[f64] {
+        self
+    }
+    #[inline(always)]
+    fn m(&mut self) -> &mut [f64] {
+        self
+    }
+}
+
+fn run<B, S, F>(
+    sys: &S,
+    t0: f64,
+    y0: &[f64],
+    t_end: f64,
+    opts: &Options,
+    mut observer: F,
+) -> Result<Outcome, OdeError>
+where
+    B: Buf,
+    S: OdeSystem + ?Sized,
+    F: FnMut(&DenseStep<'_>) -> Control,
+{
+    let n = y0.len();
     let h_max = opts.h_max.unwrap_or(t_end - t0).abs();
     let expo1 = 0.2 - opts.beta * 0.75;
     let facc1 = 1.0 / opts.fac_min;
     let facc2 = 1.0 / opts.fac_max;
 
     // Work arrays: y, y1, k1..k7 (k[0] … k[6]), ysti, rcont (5n).
-    let mut y = y0.to_vec();
-    let mut y1 = vec![0.0; n];
-    let mut ysti = vec![0.0; n];
-    let mut k = vec![0.0; 7 * n];
+    let mut y = B::zeros(n);
+    y.m().copy_from_slice(y0);
+    let mut y1_buf = B::zeros(n);
+    let mut ysti = B::zeros(n);
+    // k[0] … k[6] are the stage derivatives k1 … k7 of dopri5.f.
+    let mut k: [B; 7] = std::array::from_fn(|_| B::zeros(n));
     let mut rcont = vec![0.0; 5 * n];
     let mut stats = Stats::default();
 
     let mut t = t0;
-    sys.rhs(t, &y, &mut k[..n]);
+    sys.rhs(t, y.s(), k[0].m());
     stats.rhs_evaluations += 1;
 
     let mut h = match opts.h_init {
         Some(h) if h > 0.0 => h.min(h_max),
         _ => {
-            let (k1, work) = k.split_at_mut(n);
-            let h = initial_step(sys, t, &y, k1, h_max, opts, &mut work[..2 * n]);
+            let [k1, k2, k3, ..] = &mut k;
+            let h = initial_step(sys, t, y.s(), k1.s(), h_max, opts, k2.m(), k3.m());
             stats.rhs_evaluations += 1;
             h
         }
     };
 
-    let mut facold: f64 = 1e-4;
+    // Hairer's controller: fac = err^expo1 / facold^β, with the power of facold kept
+    // from the step that set it (one ln and two exp per step instead of two powf).
+    let mut facold_pow = (1e-4f64).powf(opts.beta);
     let mut last = false;
     let mut reject = false;
     let mut nonsti = 0u32;
@@ -285,39 +361,67 @@ where
         }
         steps += 1;
 
-        // Stages 2…6 and the 5th-order solution.
-        for s in 1..6 {
-            for i in 0..n {
-                let mut acc = 0.0;
-                for (j, a) in A[s].iter().enumerate().take(s) {
-                    acc += a * k[j * n + i];
-                }
-                y1[i] = y[i] + h * acc;
-            }
-            sys.rhs(t + C[s] * h, &y1, &mut k[s * n..(s + 1) * n]);
-            if s == 5 {
-                ysti.copy_from_slice(&y1);
-            }
-        }
+        // The six stages and the 5th-order solution, written out as in dopri5.f
+        // (zero coefficients skipped) so the loops run without indirection.
+        let [k1, k2, k3, k4, k5, k6, k7] = &mut k;
+        let (k1, y0s) = (k1.s(), y.s());
+        let y1 = y1_buf.m();
+        let ysti = ysti.m();
         for i in 0..n {
-            let mut acc = 0.0;
-            for (j, b) in B.iter().enumerate().take(6) {
-                acc += b * k[j * n + i];
-            }
-            y1[i] = y[i] + h * acc;
+            y1[i] = y0s[i] + h * A[1][0] * k1[i];
+        }
+        sys.rhs(t + C[1] * h, y1, k2.m());
+        for i in 0..n {
+            y1[i] = y0s[i] + h * (A[2][0] * k1[i] + A[2][1] * k2.s()[i]);
+        }
+        sys.rhs(t + C[2] * h, y1, k3.m());
+        for i in 0..n {
+            y1[i] = y0s[i] + h * (A[3][0] * k1[i] + A[3][1] * k2.s()[i] + A[3][2] * k3.s()[i]);
+        }
+        sys.rhs(t + C[3] * h, y1, k4.m());
+        for i in 0..n {
+            y1[i] = y0s[i]
+                + h * (A[4][0] * k1[i]
+                    + A[4][1] * k2.s()[i]
+                    + A[4][2] * k3.s()[i]
+                    + A[4][3] * k4.s()[i]);
+        }
+        sys.rhs(t + C[4] * h, y1, k5.m());
+        for i in 0..n {
+            ysti[i] = y0s[i]
+                + h * (A[5][0] * k1[i]
+                    + A[5][1] * k2.s()[i]
+                    + A[5][2] * k3.s()[i]
+                    + A[5][3] * k4.s()[i]
+                    + A[5][4] * k5.s()[i]);
         }
         let t_new = t + h;
-        sys.rhs(t_new, &y1, &mut k[6 * n..7 * n]);
+        sys.rhs(t_new, ysti, k6.m());
+        for i in 0..n {
+            y1[i] = y0s[i]
+                + h * (B[0] * k1[i]
+                    + B[2] * k3.s()[i]
+                    + B[3] * k4.s()[i]
+                    + B[4] * k5.s()[i]
+                    + B[5] * k6.s()[i]);
+        }
+        sys.rhs(t_new, y1, k7.m());
         stats.rhs_evaluations += 6;
 
         // Error estimate (sk = atol + rtol·max(|y|, |y1|)).
-        let err = weighted_rms(n, |i| {
-            let mut e = 0.0;
-            for (j, ej) in E.iter().enumerate() {
-                e += ej * k[j * n + i];
-            }
-            h * e / (opts.atol + opts.rtol * y[i].abs().max(y1[i].abs()))
-        });
+        let mut err = 0.0;
+        for i in 0..n {
+            let e = h
+                * (E[0] * k1[i]
+                    + E[2] * k3.s()[i]
+                    + E[3] * k4.s()[i]
+                    + E[4] * k5.s()[i]
+                    + E[5] * k6.s()[i]
+                    + E[6] * k7.s()[i]);
+            let sk = opts.atol + opts.rtol * y0s[i].abs().max(y1[i].abs());
+            err += (e / sk) * (e / sk);
+        }
+        let err = (err / n as f64).sqrt();
         if !err.is_finite() {
             // A non-finite stage: reject and shrink; the budget and the underflow test
             // above end a solve that never recovers.
@@ -328,12 +432,13 @@ where
             continue;
         }
 
-        let fac11 = err.powf(expo1);
-        let fac = (fac11 / facold.powf(opts.beta) / opts.safety).clamp(facc2, facc1);
+        let ln_err = err.ln();
+        let fac11 = (expo1 * ln_err).exp();
+        let fac = (fac11 / facold_pow / opts.safety).clamp(facc2, facc1);
         let mut h_new = h / fac;
 
         if err <= 1.0 {
-            facold = err.max(1e-4);
+            facold_pow = (opts.beta * ln_err.max(1e-4f64.ln())).exp();
             stats.accepted += 1;
 
             // Stiffness detection (Hairer's §IV.2 test).
@@ -341,7 +446,7 @@ where
                 if stats.accepted % every == 0 || iasti > 0 {
                     let (mut num, mut den) = (0.0, 0.0);
                     for i in 0..n {
-                        let a = k[6 * n + i] - k[5 * n + i];
+                        let a = k7.s()[i] - k6.s()[i];
                         let b = y1[i] - ysti[i];
                         num += a * a;
                         den += b * b;
@@ -370,22 +475,24 @@ where
 
             // Dense output coefficients (rcont1 … rcont5 of dopri5.f).
             for i in 0..n {
-                let ydiff = y1[i] - y[i];
-                let bspl = h * k[i] - ydiff;
-                rcont[i] = y[i];
+                let ydiff = y1[i] - y0s[i];
+                let bspl = h * k1[i] - ydiff;
+                rcont[i] = y0s[i];
                 rcont[n + i] = ydiff;
                 rcont[2 * n + i] = bspl;
-                rcont[3 * n + i] = ydiff - h * k[6 * n + i] - bspl;
-                let mut d = 0.0;
-                for (j, dj) in D.iter().enumerate() {
-                    d += dj * k[j * n + i];
-                }
-                rcont[4 * n + i] = h * d;
+                rcont[3 * n + i] = ydiff - h * k7.s()[i] - bspl;
+                rcont[4 * n + i] = h
+                    * (D[0] * k1[i]
+                        + D[2] * k3.s()[i]
+                        + D[3] * k4.s()[i]
+                        + D[4] * k5.s()[i]
+                        + D[5] * k6.s()[i]
+                        + D[6] * k7.s()[i]);
             }
 
             // FSAL: k7 becomes k1.
-            k.copy_within(6 * n..7 * n, 0);
-            y.copy_from_slice(&y1);
+            k.swap(0, 6);
+            std::mem::swap(&mut y, &mut y1_buf);
             let step = DenseStep {
                 t0: t,
                 h,
@@ -394,13 +501,13 @@ where
             };
             let control = observer(&step);
             t = t_new;
-            if y.iter().any(|v| !v.is_finite()) {
+            if y.s().iter().any(|v| !v.is_finite()) {
                 return Err(OdeError::NonFinite { t_s: t });
             }
             if control == Control::Stop {
                 return Ok(Outcome {
                     t,
-                    y,
+                    y: y.s().to_vec(),
                     stats,
                     stopped: true,
                 });
@@ -408,7 +515,7 @@ where
             if last {
                 return Ok(Outcome {
                     t,
-                    y,
+                    y: y.s().to_vec(),
                     stats,
                     stopped: false,
                 });
@@ -433,6 +540,7 @@ where
 }
 
 /// Hairer's initial step (`hinit` of dopri5.f, order 5): uses one extra RHS call.
+#[allow(clippy::too_many_arguments)]
 fn initial_step<S: OdeSystem + ?Sized>(
     sys: &S,
     t: f64,
@@ -440,10 +548,10 @@ fn initial_step<S: OdeSystem + ?Sized>(
     f0: &[f64],
     h_max: f64,
     o: &Options,
-    work: &mut [f64],
+    y1: &mut [f64],
+    f1: &mut [f64],
 ) -> f64 {
     let n = y.len();
-    let (y1, f1) = work.split_at_mut(n);
     let sk = |i: usize| o.atol + o.rtol * y[i].abs();
     let dnf = weighted_rms(n, |i| f0[i] / sk(i)).powi(2);
     let dny = weighted_rms(n, |i| y[i] / sk(i)).powi(2);

@@ -251,40 +251,50 @@ pub const DETREND_ORDER: usize = 3;
 /// a braking record: the wheel's ramp and the quasi-static deflection), then applies a
 /// periodic Hann window.
 pub fn hann_detrended(x: &[f64]) -> Vec<f64> {
+    const P: usize = DETREND_ORDER + 1;
     let n = x.len();
-    let mut r = x.to_vec();
-    // Modified Gram–Schmidt on the sampled monomials of s ∈ [−1, 1].
-    let s: Vec<f64> = (0..n)
-        .map(|i| {
-            if n > 1 {
-                2.0 * i as f64 / (n - 1) as f64 - 1.0
-            } else {
-                0.0
+    if n < 2 * P {
+        return x.to_vec();
+    }
+    // Normal equations of the fit in s ∈ [−1, 1] (well conditioned for degree 3):
+    // G c = r with G_jk = Σ s^(j+k), r_j = Σ s^j x.
+    let scale = 2.0 / (n - 1) as f64;
+    let mut moments = [0.0; 2 * P - 1];
+    let mut rhs = [0.0; P];
+    for (i, &v) in x.iter().enumerate() {
+        let s = i as f64 * scale - 1.0;
+        let mut p = 1.0;
+        for (k, m) in moments.iter_mut().enumerate() {
+            *m += p;
+            if k < P {
+                rhs[k] += p * v;
             }
-        })
-        .collect();
-    let mut basis: Vec<Vec<f64>> = Vec::with_capacity(DETREND_ORDER + 1);
-    for p in 0..=DETREND_ORDER.min(n.saturating_sub(1)) {
-        let mut q: Vec<f64> = s.iter().map(|v| v.powi(p as i32)).collect();
-        for b in &basis {
-            let d: f64 = q.iter().zip(b).map(|(a, c)| a * c).sum();
-            q.iter_mut().zip(b).for_each(|(a, c)| *a -= d * c);
-        }
-        let norm = q.iter().map(|v| v * v).sum::<f64>().sqrt();
-        if norm > 0.0 {
-            q.iter_mut().for_each(|v| *v /= norm);
-            basis.push(q);
+            p *= s;
         }
     }
-    for b in &basis {
-        let d: f64 = r.iter().zip(b).map(|(a, c)| a * c).sum();
-        r.iter_mut().zip(b).for_each(|(a, c)| *a -= d * c);
-    }
-    let w = std::f64::consts::TAU / n as f64;
-    r.iter_mut()
+    let g = nalgebra::SMatrix::<f64, P, P>::from_fn(|j, k| moments[j + k]);
+    let coef: [f64; P] = g.cholesky().map_or([0.0; P], |ch| {
+        let sol = ch.solve(&nalgebra::SVector::<f64, P>::from_column_slice(&rhs));
+        std::array::from_fn(|k| sol[k])
+    });
+    // Hann window 0.5 (1 − cos(2π i / n)) with cos by rotation: no trig per sample.
+    let (sin_w, cos_w) = (std::f64::consts::TAU / n as f64).sin_cos();
+    let (mut c, mut sn) = (1.0f64, 0.0f64);
+    x.iter()
         .enumerate()
-        .for_each(|(i, v)| *v *= 0.5 * (1.0 - (w * i as f64).cos()));
-    r
+        .map(|(i, &v)| {
+            let s = i as f64 * scale - 1.0;
+            let trend = horner(&coef, s);
+            let out = (v - trend) * 0.5 * (1.0 - c);
+            (c, sn) = (c * cos_w - sn * sin_w, sn * cos_w + c * sin_w);
+            out
+        })
+        .collect()
+}
+
+#[inline]
+fn horner(coef: &[f64], s: f64) -> f64 {
+    coef.iter().rev().fold(0.0, |acc, ck| acc * s + ck)
 }
 
 /// Local maxima at f ≥ `min_hz`, largest first, at least `separation_hz` apart, refined

@@ -1,0 +1,115 @@
+#![allow(clippy::unwrap_used, clippy::expect_used)] // benchmark set-up: a failure is a failed benchmark
+//! brakevib's DOPRI5 against the `ode_solvers` crate's Dopri5 on the paper's block
+//! problem: same rtol/atol, dense output at the same 10 kHz, and the same accuracy
+//! check (largest deviation of ẏ from a run at rtol = atol = 1e-12, printed before the
+//! timings). Both solvers are ports of Hairer's DOPRI5 and take the same steps, so the
+//! timings compare the cost per step and of the resampling.  `cargo bench --bench peer`
+use brakevib::block::{self, BlockModel};
+use brakevib::ode::OdeSystem;
+use brakevib::Scenario;
+use criterion::{criterion_group, criterion_main, Criterion};
+use ode_solvers::{Dopri5, Vector2};
+
+struct Peer(BlockModel);
+
+impl ode_solvers::System<f64, Vector2<f64>> for Peer {
+    fn system(&self, t: f64, y: &Vector2<f64>, dy: &mut Vector2<f64>) {
+        let mut d = [0.0; 2];
+        self.0.rhs(t, y.as_slice(), &mut d);
+        dy[0] = d[0];
+        dy[1] = d[1];
+    }
+}
+
+const FS: f64 = 10_000.0;
+
+fn peer_dopri5(m: BlockModel, t_end: f64, rtol: f64, atol: f64) -> Vec<f64> {
+    let mut s = Dopri5::new(
+        Peer(m),
+        0.0,
+        t_end,
+        1.0 / FS,
+        Vector2::new(0.0, 0.0),
+        rtol,
+        atol,
+    );
+    s.integrate()
+        .map(|_| s.y_out().iter().map(|y| y[1]).collect())
+        .unwrap_or_default()
+}
+
+fn reference(m: BlockModel, t_end: f64) -> Vec<f64> {
+    // The peer's DOP853 stops on this problem (its stiffness test fires at t ≈ 2 ms even
+    // at tight tolerances), so the reference is brakevib's DOPRI5 at rtol = atol = 1e-12;
+    // scripts/scipy_compare.py checks both against SciPy's DOP853 independently.
+    let opts = brakevib::ode::Options {
+        rtol: 1e-12,
+        atol: 1e-12,
+        max_steps: 10_000_000,
+        ..brakevib::ode::Options::default()
+    };
+    block::simulate_state(&m, t_end, FS, &opts)
+        .expect("the reference run finishes")
+        .series
+        .ydot_m_s
+}
+
+fn max_dev(a: &[f64], b: &[f64]) -> f64 {
+    assert!(
+        a.len().min(b.len()) + 1 >= a.len().max(b.len()),
+        "both runs sample the same grid"
+    );
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+fn bench(c: &mut Criterion) {
+    let s = Scenario::paper_cast_iron();
+    let st = brakevib::setup(&s).unwrap();
+    let (m, t_end) = (st.model, st.duration_s);
+    let reference = reference(m, t_end);
+    let mut g = c.benchmark_group("ode-vs-peer");
+    for (rtol, atol) in [(1e-6, 1e-9), (1e-8, 1e-11)] {
+        let opts = brakevib::ode::Options {
+            rtol,
+            atol,
+            ..st.options
+        };
+        let ours = block::simulate_state(&m, t_end, FS, &opts).unwrap();
+        let mut peer = Dopri5::new(
+            Peer(m),
+            0.0,
+            t_end,
+            1.0 / FS,
+            Vector2::new(0.0, 0.0),
+            rtol,
+            atol,
+        );
+        let peer_stats = peer.integrate().unwrap();
+        let peer_v: Vec<f64> = peer.y_out().iter().map(|y| y[1]).collect();
+        eprintln!(
+            "rtol {rtol:e}: brakevib {} accepted / {} rejected / {} RHS, max |Δẏ| = {:.3e} m/s; ode_solvers {} accepted / {} rejected / {} RHS, max |Δẏ| = {:.3e} m/s",
+            ours.stats.accepted,
+            ours.stats.rejected,
+            ours.stats.rhs_evaluations,
+            max_dev(&ours.series.ydot_m_s, &reference),
+            peer_stats.accepted_steps,
+            peer_stats.rejected_steps,
+            peer_stats.num_eval,
+            max_dev(&peer_v, &reference),
+        );
+        // Equal work: the solve and y, ẏ on the uniform grid (the peer stores the same).
+        g.bench_function(format!("brakevib/rtol={rtol:e}"), |b| {
+            b.iter(|| block::simulate_state(&m, t_end, FS, &opts).map(|x| x.series.len()))
+        });
+        g.bench_function(format!("ode_solvers/rtol={rtol:e}"), |b| {
+            b.iter(|| peer_dopri5(m, t_end, rtol, atol).len())
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

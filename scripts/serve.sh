@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Sets everything up, builds the page and serves it on http://127.0.0.1:${PORT:-8080}/.
+set -euo pipefail
+source "$(dirname "$0")/env.sh"
+cd "$ROOT"
+bash scripts/setup.sh
+trunk build --release
+port="${PORT:-8080}"
+echo
+echo "brakevib is served at  http://127.0.0.1:$port/   (Ctrl-C stops it)"
+echo "dist/ is a static site: any file server, at any sub-path, serves it the same way."
+command -v xdg-open >/dev/null && [ -n "${DISPLAY:-}" ] && (sleep 1; xdg-open "http://127.0.0.1:$port/" >/dev/null 2>&1 &)
+exec python3 -m http.server "$port" --bind 127.0.0.1 --directory dist

@@ -1,0 +1,271 @@
+//! Property tests over the whole scenario space, extremes included: every run ends
+//! with finite results or a typed error that names the cause, never a panic, and the
+//! solver never takes more steps than its budget. About 11 000 cases in all (counts
+//! per test below), inside the normal `cargo test`.
+#![cfg(not(target_arch = "wasm32"))]
+
+use brakevib::scenario::{KeySpec, Kind, Scenario, KEYS};
+use proptest::prelude::*;
+
+/// A value for `spec`: either bound, the default, or anywhere in between (log-uniform
+/// for wide ranges), as text the CLI and URL parser accept.
+fn value_for(spec: &'static KeySpec, pick: u8, u: f64) -> String {
+    let d = Scenario::default();
+    match spec.kind {
+        Kind::Real {
+            min,
+            max,
+            open_min,
+            open_max,
+            auto,
+            ..
+        } => {
+            let lo = if open_min {
+                if min == 0.0 {
+                    1e-9_f64.max(max * 1e-12)
+                } else {
+                    min * (1.0 + 1e-12)
+                }
+            } else {
+                min
+            };
+            let hi = if open_max { max * (1.0 - 1e-12) } else { max };
+            match pick % 6 {
+                0 => brakevib::scenario::fmt_num(lo),
+                1 => brakevib::scenario::fmt_num(hi),
+                2 => spec.get_text(&d),
+                3 if auto => "auto".into(),
+                _ => {
+                    let v = if lo > 0.0 && hi / lo > 100.0 {
+                        (lo.ln() + u * (hi.ln() - lo.ln())).exp()
+                    } else {
+                        lo + u * (hi - lo)
+                    };
+                    brakevib::scenario::fmt_num(v.clamp(lo, hi))
+                }
+            }
+        }
+        Kind::Count { min, max } => match pick % 4 {
+            0 => min.to_string(),
+            1 => max.to_string(),
+            2 => spec.get_text(&d),
+            _ => ((f64::from(min) + u * f64::from(max - min)).round() as u32).to_string(),
+        },
+        Kind::Choice(names) => names[pick as usize % names.len()].to_owned(),
+    }
+}
+
+/// Keys whose extremes make a single run long (sample count, step budget, mesh size)
+/// are kept to sizes a test suite can afford; their own extremes are tested below.
+fn affordable(s: &mut Scenario) {
+    s.max_steps = s.max_steps.min(30_000);
+    s.elements = s.elements.min(120);
+    if let Some(t) = s.duration_s {
+        s.sample_rate_hz = s.sample_rate_hz.min(60_000.0 / t.max(1e-3));
+    } else {
+        s.sample_rate_hz = s.sample_rate_hz.min(2_000.0);
+    }
+}
+
+fn all_finite(v: &serde_json::Value, path: &str, bad: &mut Vec<String>) {
+    match v {
+        serde_json::Value::Null => {
+            // Options that may be absent by design.
+            let ok = [
+                "stick_time_s",
+                "peak_hz",
+                "f2_hz",
+                "stiff_since_s",
+                "deceleration_m_s2",
+                "duration_s",
+                "normal_force_kn",
+            ];
+            if !ok.iter().any(|k| path.ends_with(k)) {
+                bad.push(path.to_owned());
+            }
+        }
+        serde_json::Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .for_each(|(i, x)| all_finite(x, &format!("{path}/{i}"), bad)),
+        serde_json::Value::Object(o) => o
+            .iter()
+            .for_each(|(k, x)| all_finite(x, &format!("{path}/{k}"), bad)),
+        _ => {}
+    }
+}
+
+fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
+    match brakevib::run(s) {
+        Ok(r) => {
+            // serde_json writes NaN and ±∞ as null: a null in a number field is a bug.
+            let v = serde_json::to_value(&r).map_err(|e| TestCaseError::fail(e.to_string()))?;
+            let mut bad = Vec::new();
+            all_finite(&v, "", &mut bad);
+            prop_assert!(
+                bad.is_empty(),
+                "non-finite output at {bad:?} for {}",
+                s.to_query()
+            );
+            let series = &r.series;
+            for col in [
+                &series.t_s,
+                &series.y_m,
+                &series.ydot_m_s,
+                &series.v_wheel_m_s,
+                &series.v_rel_m_s,
+                &series.mu,
+                &series.friction_n,
+            ] {
+                prop_assert!(col.iter().all(|x| x.is_finite()));
+                prop_assert_eq!(col.len(), series.len());
+            }
+            let rs = &r.response;
+            prop_assert!(
+                rs.steps_accepted + rs.steps_rejected <= s.max_steps,
+                "budget exceeded"
+            );
+            prop_assert!(r
+                .modes
+                .windows(2)
+                .all(|w| w[0].frequency_hz <= w[1].frequency_hz));
+            prop_assert!(r.modes.iter().all(|m| m.frequency_hz > 0.0));
+        }
+        Err(e) => {
+            let msg = e.to_string();
+            prop_assert!(!msg.is_empty());
+            let named = KEYS.iter().any(|k| msg.contains(k.key))
+                || msg.contains("record")
+                || msg.contains("element")
+                || msg.contains("positive definite")
+                || msg.contains("converge");
+            prop_assert!(named, "error names no cause: {msg}");
+        }
+    }
+    Ok(())
+}
+
+fn scenario_strategy() -> impl Strategy<Value = Scenario> {
+    let n = KEYS.len();
+    (
+        proptest::collection::vec(any::<u8>(), n),
+        proptest::collection::vec(0.0..1.0f64, n),
+        proptest::collection::vec(any::<bool>(), n),
+    )
+        .prop_map(|(picks, us, touch)| {
+            let mut s = Scenario::default();
+            for (i, spec) in KEYS.iter().enumerate() {
+                // Each key is varied with probability ½, so defaults and extremes mix.
+                if touch[i] {
+                    let text = value_for(spec, picks[i], us[i]);
+                    let _ = s.set(spec.key, &text);
+                }
+            }
+            affordable(&mut s);
+            s
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 1500, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn any_scenario_solves_or_names_its_error(s in scenario_strategy()) {
+        check_run(&s)?;
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 5000, failure_persistence: None, ..ProptestConfig::default() })]
+
+    /// The URL query is a faithful image of the scenario.
+    #[test]
+    fn query_round_trips(s in scenario_strategy()) {
+        let back = Scenario::from_query(&s.to_query()).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        prop_assert_eq!(back, s);
+    }
+
+    /// Arbitrary text never panics the parser, and an accepted value reads back as given.
+    #[test]
+    fn parser_never_panics(key_i in 0usize..KEYS.len(), text in "\\PC{0,24}") {
+        let mut s = Scenario::default();
+        if s.set(KEYS[key_i].key, &text).is_ok() {
+            prop_assert!(s.validate().is_ok());
+        }
+        let _ = Scenario::from_query(&text);
+        let _ = Scenario::split_pair(&text);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 3000, failure_persistence: None, ..ProptestConfig::default() })]
+
+    /// The brake and stopping stages are finite and consistent for every valid rigging.
+    #[test]
+    fn brake_and_stopping_are_consistent(s in scenario_strategy()) {
+        if s.validate().is_ok() {
+            let b = brakevib::brake::compute(&s);
+            let st = brakevib::stopping::compute(&s, &b);
+            prop_assert!(b.block_force_actual_kn > 0.0 && b.block_force_actual_kn <= b.block_force_theoretical_kn * (1.0 + 1e-12));
+            prop_assert!((b.block_force_theoretical_kn * f64::from(s.blocks) - b.vehicle_force_kn).abs() <= 1e-9 * b.vehicle_force_kn);
+            prop_assert!(st.deceleration_m_s2 > 0.0 && st.stopping_distance_m.is_finite() && st.braking_time_s.is_finite());
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 40, failure_persistence: None, ..ProptestConfig::default() })]
+
+    /// Meshes from one element to thousands, every support and theory.
+    #[test]
+    fn modal_from_one_to_thousands_of_elements(elements in prop_oneof![1u32..4, 4u32..200, 1000u32..5001], b in 0usize..4, eb in any::<bool>(), d in 1.0..500.0f64, l in 10.0..10_000.0f64) {
+        let mut s = Scenario::default();
+        s.elements = elements;
+        s.boundary = [brakevib::scenario::Boundary::ClampedFree, brakevib::scenario::Boundary::PinnedPinned, brakevib::scenario::Boundary::ClampedPinned, brakevib::scenario::Boundary::ClampedClamped][b];
+        s.beam_theory = if eb { brakevib::scenario::BeamTheory::EulerBernoulli } else { brakevib::scenario::BeamTheory::Timoshenko };
+        s.compensator_diameter_mm = d;
+        s.compensator_length_mm = l;
+        match brakevib::modal::modes(&s) {
+            Ok(m) => {
+                prop_assert!(!m.is_empty());
+                prop_assert!(m.iter().all(|x| x.frequency_hz.is_finite() && x.frequency_hz > 0.0));
+                prop_assert!(m.windows(2).all(|w| w[0].frequency_hz <= w[1].frequency_hz));
+            }
+            Err(e) => prop_assert!(e.to_string().contains("element") || e.to_string().contains("converge"), "{e}"),
+        }
+    }
+}
+
+#[test]
+fn extremes_that_the_random_cases_keep_small_still_end_cleanly() {
+    // Extreme stiffness over a long record: the explicit method runs out of budget and
+    // says what to change.
+    let mut s = Scenario::default();
+    s.set("stiffness_n_m", "1e10").unwrap();
+    s.set("duration_s", "100").unwrap();
+    s.set("sample_rate_hz", "1000").unwrap();
+    s.set("max_steps", "20000").unwrap();
+    let e = brakevib::run(&s).unwrap_err().to_string();
+    assert!(
+        e.contains("max_steps") && e.contains("stiffness_n_m"),
+        "{e}"
+    );
+    // Too many samples.
+    s.set("sample_rate_hz", "1e6").unwrap();
+    assert!(s
+        .validate()
+        .unwrap_err()
+        .to_string()
+        .contains("sample_rate_hz"));
+    // Zero damping, zero initial speed, duration far beyond the stop.
+    let mut z = Scenario::default();
+    z.set("damping_ratio", "0").unwrap();
+    assert!(brakevib::run(&z).is_ok());
+    z.set("initial_speed_kmh", "0").unwrap();
+    let e = brakevib::run(&z).unwrap_err().to_string();
+    assert!(e.contains("record") || e.contains("samples"), "{e}");
+    let mut far = Scenario::default();
+    far.set("duration_s", "30").unwrap();
+    let r = brakevib::run(&far).unwrap();
+    assert!(r.response.sticks && r.response.stick_time_s.unwrap() <= 11.11 / 3.92 + 1e-9);
+}
