@@ -219,12 +219,15 @@ proptest! {
     /// Meshes from one element to thousands, every support and theory.
     #[test]
     fn modal_from_one_to_thousands_of_elements(elements in prop_oneof![1u32..4, 4u32..200, 1000u32..5001], b in 0usize..4, eb in any::<bool>(), d in 1.0..500.0f64, l in 10.0..10_000.0f64) {
-        let mut s = Scenario::default();
-        s.elements = elements;
-        s.boundary = [brakevib::scenario::Boundary::ClampedFree, brakevib::scenario::Boundary::PinnedPinned, brakevib::scenario::Boundary::ClampedPinned, brakevib::scenario::Boundary::ClampedClamped][b];
-        s.beam_theory = if eb { brakevib::scenario::BeamTheory::EulerBernoulli } else { brakevib::scenario::BeamTheory::Timoshenko };
-        s.compensator_diameter_mm = d;
-        s.compensator_length_mm = l;
+        use brakevib::scenario::{BeamTheory, Boundary};
+        let s = Scenario {
+            elements,
+            boundary: [Boundary::ClampedFree, Boundary::PinnedPinned, Boundary::ClampedPinned, Boundary::ClampedClamped][b],
+            beam_theory: if eb { BeamTheory::EulerBernoulli } else { BeamTheory::Timoshenko },
+            compensator_diameter_mm: d,
+            compensator_length_mm: l,
+            ..Scenario::default()
+        };
         match brakevib::modal::modes(&s) {
             Ok(m) => {
                 prop_assert!(!m.is_empty());
