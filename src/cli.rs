@@ -212,39 +212,8 @@ fn text(r: &Results) -> String {
 }
 
 fn bench(c: Common) -> Result<(), String> {
-    let mut engine = Engine::uncached();
     let origin = Instant::now();
     let now = move || origin.elapsed().as_secs_f64() * 1e3;
-    // One warm-up run plans the FFTs and checks that the scenario solves.
-    let (first, _) = engine
-        .run_timed(&c.scenario, &now)
-        .map_err(|e| e.to_string())?;
-    let mut times = Vec::with_capacity(c.repeat);
-    for _ in 0..c.repeat {
-        let (_, t) = engine
-            .run_timed(&c.scenario, &now)
-            .map_err(|e| e.to_string())?;
-        times.push(t);
-    }
-    let stat = |f: fn(&brakevib::StageTimes) -> f64| {
-        let mut v: Vec<f64> = times.iter().map(f).collect();
-        v.sort_by(f64::total_cmp);
-        serde_json::json!({ "median_ms": v[v.len() / 2], "min_ms": v[0] })
-    };
-    let out = serde_json::json!({
-        "repeat": c.repeat,
-        "chain": stat(|t| t.total_ms),
-        "stages": {
-            "brake": stat(|t| t.brake_ms),
-            "ode": stat(|t| t.ode_ms),
-            "spectrum": stat(|t| t.spectrum_ms),
-            "modal": stat(|t| t.modal_ms),
-            "resonance": stat(|t| t.resonance_ms),
-        },
-        "steps_accepted": first.response.steps_accepted,
-        "steps_rejected": first.response.steps_rejected,
-        "rhs_evaluations": first.response.rhs_evaluations,
-        "samples": first.response.samples,
-    });
-    write_out(&(serde_json::to_string_pretty(&out).map_err(|e| e.to_string())? + "\n"))
+    let report = brakevib::chain::bench(&c.scenario, c.repeat, &now).map_err(|e| e.to_string())?;
+    write_out(&(serde_json::to_string_pretty(&report).map_err(|e| e.to_string())? + "\n"))
 }

@@ -26,6 +26,19 @@ pub fn mount() {
     leptos::mount::mount_to_body(App);
 }
 
+/// Times the chain in the page (`window.wasmBindings.bench_chain(query, repeat)`, used
+/// by scripts/bench.sh): the JSON of `brakevib bench`, or `{"error": …}`.
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn bench_chain(query: &str, repeat: u32) -> String {
+    let report = Scenario::from_query(query)
+        .map_err(crate::Error::from)
+        .and_then(|s| crate::chain::bench(&s, repeat as usize, &now_ms));
+    match report {
+        Ok(r) => serde_json::to_string(&r).unwrap_or_default(),
+        Err(e) => serde_json::json!({ "error": e.to_string() }).to_string(),
+    }
+}
+
 fn now_ms() -> f64 {
     web_sys::window()
         .and_then(|w| w.performance())

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The speed and size figures of the README, in one run:
+#   1. `brakevib bench` natively (release build),
+#   2. the same chain in headless Chromium (the release page's wasm),
+#   3. the release wasm's size, raw and gzipped.
+# Usage: scripts/bench.sh [QUERY] [REPEAT]   e.g. scripts/bench.sh preset=paper-composite 300
+set -euo pipefail
+source "$(dirname "$0")/env.sh"
+cd "$ROOT"
+bash scripts/setup.sh --browser >/dev/null
+query="${1:-preset=paper-cast-iron}"
+repeat="${2:-300}"
+args=()
+IFS='&' read -ra parts <<<"$query"
+for p in "${parts[@]}"; do
+  case "$p" in
+    preset=*) args+=(--preset "${p#preset=}") ;;
+    *=*) args+=(--set "$p") ;;
+  esac
+done
+cargo build --release --quiet
+native=$(target/release/brakevib bench "${args[@]}" --repeat "$repeat")
+trunk build --release >/dev/null 2>&1
+wasm=$(node scripts/wasm_bench.mjs dist "$query" "$repeat")
+file=$(ls dist/*_bg.wasm)
+raw=$(stat -c %s "$file")
+gz=$(gzip -9 -c "$file" | wc -c)
+python3 - "$native" "$wasm" "$raw" "$gz" "$query" <<'PY'
+import json, sys
+n, w = json.loads(sys.argv[1]), json.loads(sys.argv[2])
+raw, gz, q = int(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
+if "error" in w:
+    sys.exit("wasm bench failed: " + w["error"])
+print(f"scenario: {q}; {n['repeat']} runs; ODE {n['steps_accepted']} accepted / {n['steps_rejected']} rejected steps, {n['rhs_evaluations']} RHS, {n['samples']} samples")
+print(f"{'median [ms]':<34}{'native':>10}{'Chromium':>10}")
+rows = [("whole chain (every stage)", n["chain"], w["chain"]), ("whole chain (modal reused)", n["chain_modal_cached"], w["chain_modal_cached"])]
+rows += [(f"  {k}", n["stages"][k], w["stages"][k]) for k in ["brake", "ode", "spectrum", "modal", "resonance"]]
+for name, a, b in rows:
+    print(f"{name:<34}{a['median_ms']:>10.3f}{b['median_ms']:>10.3f}")
+print(f"release wasm: {raw/1024:.0f} KiB raw, {gz/1024:.0f} KiB gzipped")
+print("(Chromium's performance.now() is coarsened to 0.1 ms; medians over many runs)")
+PY
