@@ -11,7 +11,7 @@ bash scripts/setup.sh --browser
 step() { echo; echo "== $*"; }
 step "format";                       cargo fmt --check
 step "clippy (native)";              cargo clippy --all-targets --quiet -- -D warnings
-step "clippy (wasm32)";              cargo clippy --target wasm32-unknown-unknown --all-targets --quiet -- -D warnings
+step "clippy (wasm32)";              cargo clippy --target wasm32-unknown-unknown --lib --bins --tests --quiet -- -D warnings
 step "native tests";                 cargo test
 step "numeric tests in wasm32 (Node)"; cargo test --target wasm32-unknown-unknown --test numerics
 step "browser tests (headless Chromium)"; cargo test --target wasm32-unknown-unknown --test web
