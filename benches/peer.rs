@@ -23,7 +23,13 @@ impl ode_solvers::System<f64, Vector2<f64>> for Peer {
 
 const FS: f64 = 10_000.0;
 
-fn peer_dopri5(m: BlockModel, t_end: f64, rtol: f64, atol: f64) -> Vec<f64> {
+/// The peer's solve with dense output on the grid: its statistics and ẏ samples.
+fn peer_dopri5(
+    m: BlockModel,
+    t_end: f64,
+    rtol: f64,
+    atol: f64,
+) -> (ode_solvers::dop_shared::Stats, Vec<f64>) {
     let mut s = Dopri5::new(
         Peer(m),
         0.0,
@@ -33,9 +39,8 @@ fn peer_dopri5(m: BlockModel, t_end: f64, rtol: f64, atol: f64) -> Vec<f64> {
         rtol,
         atol,
     );
-    s.integrate()
-        .map(|_| s.y_out().iter().map(|y| y[1]).collect())
-        .unwrap_or_default()
+    let stats = s.integrate().expect("the peer's run finishes");
+    (stats, s.y_out().iter().map(|y| y[1]).collect())
 }
 
 fn reference(m: BlockModel, t_end: f64) -> Vec<f64> {
@@ -78,17 +83,7 @@ fn bench(c: &mut Criterion) {
             ..st.options
         };
         let ours = block::simulate_state(&m, t_end, FS, &opts).unwrap();
-        let mut peer = Dopri5::new(
-            Peer(m),
-            0.0,
-            t_end,
-            1.0 / FS,
-            Vector2::new(0.0, 0.0),
-            rtol,
-            atol,
-        );
-        let peer_stats = peer.integrate().unwrap();
-        let peer_v: Vec<f64> = peer.y_out().iter().map(|y| y[1]).collect();
+        let (peer_stats, peer_v) = peer_dopri5(m, t_end, rtol, atol);
         eprintln!(
             "rtol {rtol:e}: brakevib {} accepted / {} rejected / {} RHS, max |Δẏ| = {:.3e} m/s; ode_solvers {} accepted / {} rejected / {} RHS, max |Δẏ| = {:.3e} m/s",
             ours.stats.accepted,
@@ -105,7 +100,7 @@ fn bench(c: &mut Criterion) {
             b.iter(|| block::simulate_state(&m, t_end, FS, &opts).map(|x| x.series.len()))
         });
         g.bench_function(format!("ode_solvers/rtol={rtol:e}"), |b| {
-            b.iter(|| peer_dopri5(m, t_end, rtol, atol).len())
+            b.iter(|| peer_dopri5(m, t_end, rtol, atol).1.len())
         });
     }
     g.finish();

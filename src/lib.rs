@@ -10,9 +10,22 @@
 //!                                   modal (compensator) ─────┘
 //! ```
 //! A [`Scenario`] goes in, [`Results`] come out ([`run`] or an [`Engine`] that keeps
-//! FFT plans and the modal results between runs). The physics modules have no web
-//! dependency; the browser app lives in [`web`] (wasm32 only) and the CLI in
-//! `src/cli.rs`.
+//! FFT plans and the modal results between runs):
+//!
+//! ```
+//! let mut s = brakevib::Scenario::preset("paper-cast-iron")?;
+//! s.set("damping_ratio", "0.05")?;
+//! let r = brakevib::run(&s)?;
+//! // The paper's 0.3531 Hz is the raw spectrum's first bin, 1/T:
+//! assert!(r.response.raw_peak_in_first_bin);
+//! assert!((r.response.raw_peak_hz - 1.0 / 2.832).abs() < 1e-9);
+//! // The block rings at its own frequency, √(k/m)/2π:
+//! assert!((r.response.peak_hz.unwrap() - r.response.natural_frequency_hz).abs() < 0.5);
+//! # Ok::<(), brakevib::Error>(())
+//! ```
+//!
+//! The physics modules have no web dependency; the browser app lives in `web`
+//! (wasm32 only) and the CLI in `src/cli.rs`.
 
 pub mod block;
 pub mod brake;

@@ -5,7 +5,9 @@
 //! that fall into each column, in the order they occur), so that a 28 000-sample record
 //! costs two points per pixel and its envelope is drawn exactly.
 
-use plotters::coord::Shift;
+use plotters::chart::DualCoordChartContext;
+use plotters::coord::ranged1d::ValueFormatter;
+use plotters::coord::{CoordTranslate, Shift};
 use plotters::prelude::*;
 
 use crate::chain::Results;
@@ -159,6 +161,50 @@ fn legend<DB: DrawingBackend>(
     Ok(())
 }
 
+/// Axes, labels and tick styles shared by every plot (no minor grid).
+fn axes<DB, X, Y>(
+    chart: &mut ChartContext<'_, DB, Cartesian2d<X, Y>>,
+    x_desc: &str,
+    y_desc: &str,
+    st: &Style,
+) -> Result<(), PlotError>
+where
+    DB: DrawingBackend,
+    X: Ranged + ValueFormatter<X::ValueType>,
+    Y: Ranged + ValueFormatter<Y::ValueType>,
+{
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .label_style(st.font(11.0))
+        .axis_desc_style(st.font(12.0))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(err)
+}
+
+/// The right-hand axis of a plot with two value axes.
+fn secondary_axis<DB, CT, X, Y>(
+    chart: &mut DualCoordChartContext<'_, DB, CT, Cartesian2d<X, Y>>,
+    y_desc: &str,
+    st: &Style,
+) -> Result<(), PlotError>
+where
+    DB: DrawingBackend,
+    CT: CoordTranslate,
+    X: Ranged + ValueFormatter<X::ValueType>,
+    Y: Ranged + ValueFormatter<Y::ValueType>,
+{
+    chart
+        .configure_secondary_axes()
+        .y_desc(y_desc)
+        .label_style(st.font(11.0))
+        .axis_desc_style(st.font(12.0))
+        .draw()
+        .map_err(err)
+}
+
 fn range(vals: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = vals
         .filter(|v| v.is_finite())
@@ -199,15 +245,7 @@ pub fn velocities<DB: DrawingBackend>(
         .y_label_area_size(st.px(48.0))
         .build_cartesian_2d(0.0..t1, lo..hi)
         .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("t [s]")
-        .y_desc("v [m/s]")
-        .label_style(st.font(11.0))
-        .axis_desc_style(st.font(12.0))
-        .light_line_style(WHITE.mix(0.0))
-        .draw()
-        .map_err(err)?;
+    axes(&mut chart, "t [s]", "v [m/s]", st)?;
     let cols = columns(root);
     for (ys, c) in [
         (&s.v_wheel_m_s, GREY),
@@ -267,22 +305,8 @@ pub fn friction<DB: DrawingBackend>(
         .build_cartesian_2d(0.0..t1, flo..fhi)
         .map_err(err)?
         .set_secondary_coord(0.0..t1, mlo..mhi);
-    chart
-        .configure_mesh()
-        .x_desc("t [s]")
-        .y_desc("F_u [N]")
-        .label_style(st.font(11.0))
-        .axis_desc_style(st.font(12.0))
-        .light_line_style(WHITE.mix(0.0))
-        .draw()
-        .map_err(err)?;
-    chart
-        .configure_secondary_axes()
-        .y_desc("μ [-]")
-        .label_style(st.font(11.0))
-        .axis_desc_style(st.font(12.0))
-        .draw()
-        .map_err(err)?;
+    axes(&mut chart, "t [s]", "F_u [N]", st)?;
+    secondary_axis(&mut chart, "μ [-]", st)?;
     let cols = columns(root);
     chart
         .draw_series(LineSeries::new(
@@ -636,15 +660,7 @@ pub fn friction_law<DB: DrawingBackend>(
         .y_label_area_size(st.px(48.0))
         .build_cartesian_2d(0.0..vmax, lo.min(0.0).max(lo - 0.05)..hi)
         .map_err(err)?;
-    chart
-        .configure_mesh()
-        .x_desc("v [km/h]")
-        .y_desc("μ [-]")
-        .label_style(st.font(11.0))
-        .axis_desc_style(st.font(12.0))
-        .light_line_style(WHITE.mix(0.0))
-        .draw()
-        .map_err(err)?;
+    axes(&mut chart, "v [km/h]", "μ [-]", st)?;
     let v0 = r.scenario.initial_speed_kmh;
     chart
         .draw_series(std::iter::once(Rectangle::new(
@@ -692,22 +708,8 @@ pub fn convergence<DB: DrawingBackend>(
         .build_cartesian_2d((1.0..n_max * 1.2).log_scale(), a_lo..a_hi)
         .map_err(err)?
         .set_secondary_coord((1.0..n_max * 1.2).log_scale(), b_lo..b_hi);
-    chart
-        .configure_mesh()
-        .x_desc("elements (log)")
-        .y_desc("f₁ [Hz]")
-        .label_style(st.font(11.0))
-        .axis_desc_style(st.font(12.0))
-        .light_line_style(WHITE.mix(0.0))
-        .draw()
-        .map_err(err)?;
-    chart
-        .configure_secondary_axes()
-        .y_desc("f₂ [Hz]")
-        .label_style(st.font(11.0))
-        .axis_desc_style(st.font(12.0))
-        .draw()
-        .map_err(err)?;
+    axes(&mut chart, "elements (log)", "f₁ [Hz]", st)?;
+    secondary_axis(&mut chart, "f₂ [Hz]", st)?;
     let p1: Vec<(f64, f64)> = c.iter().map(|p| (f64::from(p.elements), p.f1_hz)).collect();
     let p2: Vec<(f64, f64)> = c
         .iter()
