@@ -14,7 +14,7 @@
 //!
 //! ```
 //! let mut s = brakevib::Scenario::preset("paper-cast-iron")?;
-//! s.set("damping_ratio", "0.05")?;
+//! s.set("elements", "80")?; // any key, as on the CLI: KEY=VALUE text, checked
 //! let r = brakevib::run(&s)?;
 //! // The paper's 0.3531 Hz is the raw spectrum's first bin, 1/T:
 //! assert!(r.response.raw_peak_in_first_bin);
