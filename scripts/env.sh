@@ -8,3 +8,6 @@ export CHROMEDRIVER="${CHROMEDRIVER:-/usr/bin/chromedriver}"
 export WASM_BINDGEN_TEST_TIMEOUT="${WASM_BINDGEN_TEST_TIMEOUT:-180}"
 TRUNK_VERSION=0.21.14
 WASM_BINDGEN_VERSION=0.2.130
+# Property tests run a fixed sample of the scenario space so CI is repeatable;
+# PROPTEST_RNG_SEED=<any u64> explores another.
+export PROPTEST_RNG_SEED="${PROPTEST_RNG_SEED:-20261214}"

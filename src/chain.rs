@@ -194,6 +194,19 @@ pub fn setup(s: &Scenario) -> Result<Setup, Error> {
     }
     let normal_force_kn = s.normal_force_kn.unwrap_or(brake.block_force_actual_kn);
     let law = FrictionLaw::from_scenario(s);
+    // μ(v) is monotonic in v at a fixed force: its extremes over the braking are at
+    // standstill and at the initial speed.
+    for v_kmh in [0.0, s.initial_speed_kmh] {
+        let mu = law.mu(normal_force_kn, v_kmh);
+        if !(mu > 0.0 && mu <= 2.0) {
+            return Err(ScenarioError::FrictionOutOfRange {
+                mu,
+                v_kmh,
+                normal_force_kn,
+            }
+            .into());
+        }
+    }
     let friction = FrictionSummary::new(&law, normal_force_kn, s.initial_speed_kmh);
     let model = BlockModel {
         mass_kg: s.block_mass_kg,

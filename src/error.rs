@@ -55,6 +55,16 @@ pub enum ScenarioError {
         /// The item as given.
         item: String,
     },
+    /// The friction law leaves (0, 2] within the braking.
+    #[error("the friction law gives μ = {mu:.4} at {v_kmh:.1} km/h and N = {normal_force_kn:.3} kN; μ must stay in (0, 2] from standstill to initial_speed_kmh: with material = custom, raise mu_k5 [km/h] or lower mu_k1 [-] or mu_k4 [km/h]")]
+    FrictionOutOfRange {
+        /// μ found [-].
+        mu: f64,
+        /// At speed [km/h].
+        v_kmh: f64,
+        /// Normal force [kN].
+        normal_force_kn: f64,
+    },
     /// Duration × sample rate is too large a record.
     #[error("duration_s × sample_rate_hz = {samples:.0} samples exceeds the limit of {max}: lower sample_rate_hz [Hz] or duration_s [s]")]
     TooManySamples {
@@ -79,7 +89,7 @@ pub enum OdeError {
         t_end_s: f64,
     },
     /// The step size fell below what floating point resolves.
-    #[error("the ODE step size fell to {h_s:e} s at t = {t_s:.6} s; the problem is too stiff or singular there")]
+    #[error("the ODE step size fell to {h_s:e} s at t = {t_s:.6} s: the problem is too stiff or singular there; loosen rtol, lower stiffness_n_m [N/m] or raise block_mass_kg [kg]")]
     StepSizeUnderflow {
         /// Time [s].
         t_s: f64,

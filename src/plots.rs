@@ -708,7 +708,24 @@ pub fn convergence<DB: DrawingBackend>(
         .build_cartesian_2d((1.0..n_max * 1.2).log_scale(), a_lo..a_hi)
         .map_err(err)?
         .set_secondary_coord((1.0..n_max * 1.2).log_scale(), b_lo..b_hi);
-    axes(&mut chart, "elements (log)", "f₁ [Hz]", st)?;
+    // Label the meshes that were computed (powers of two), not every log tick.
+    chart
+        .configure_mesh()
+        .x_desc("elements (log)")
+        .y_desc("f₁ [Hz]")
+        .x_label_formatter(&|v| {
+            let n = v.round();
+            if (v - n).abs() < 1e-6 && n >= 1.0 && (n as u64).is_power_of_two() {
+                format!("{n:.0}")
+            } else {
+                String::new()
+            }
+        })
+        .label_style(st.font(11.0))
+        .axis_desc_style(st.font(12.0))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(err)?;
     secondary_axis(&mut chart, "f₂ [Hz]", st)?;
     let p1: Vec<(f64, f64)> = c.iter().map(|p| (f64::from(p.elements), p.f1_hz)).collect();
     let p2: Vec<(f64, f64)> = c

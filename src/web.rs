@@ -399,7 +399,10 @@ fn Control(spec: &'static KeySpec) -> impl IntoView {
     };
     view! {
         <div class="control" class:invalid=move || error().is_some()>
-            <label for=id class="label" title=spec.note>{spec.label}<span class="unit">{unit.clone()}</span></label>
+            <div class="label-row">
+                <label for=id class="label" title=spec.note>{spec.label}<span class="unit">{unit.clone()}</span></label>
+                <span class="range" data-testid=format!("range-{}", spec.key)>{spec.range_text()}</span>
+            </div>
             <div class="inputs">
                 {input}
                 <button class="reset" title="Reset to the preset's value" aria-label=format!("Reset {}", spec.label) on:click=reset>"↺"</button>

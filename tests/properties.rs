@@ -134,9 +134,8 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
         Err(e) => {
             let msg = e.to_string();
             prop_assert!(!msg.is_empty());
+            // Every error names a key to change, or (modal) the numerical cause.
             let named = KEYS.iter().any(|k| msg.contains(k.key))
-                || msg.contains("record")
-                || msg.contains("element")
                 || msg.contains("positive definite")
                 || msg.contains("converge");
             prop_assert!(named, "error names no cause: {msg}");
@@ -253,6 +252,16 @@ fn extremes_that_the_random_cases_keep_small_still_end_cleanly() {
         e.contains("max_steps") && e.contains("stiffness_n_m"),
         "{e}"
     );
+    // A custom law that is singular at standstill (k5 → 0) is refused with what to change.
+    let mut c = Scenario::default();
+    c.apply_pairs([
+        ("material", "custom"),
+        ("mu_k5", "1e-9"),
+        ("friction_speed", "relative"),
+    ])
+    .unwrap();
+    let e = brakevib::run(&c).unwrap_err().to_string();
+    assert!(e.contains("mu_k5") && e.contains("(0, 2]"), "{e}");
     // Too many samples.
     s.set("sample_rate_hz", "1e6").unwrap();
     assert!(s

@@ -112,6 +112,7 @@ async fn the_paper_preset_shows_both_readings_and_draws_every_plot() {
     }
     assert!(page.text("note-raw-peak").contains("1/T"));
     assert!(page.text("repro-table").contains("32349"));
+    assert_eq!(page.text("range-normal_force_kn"), "(0, 1000] kN or auto");
 }
 
 #[wasm_bindgen_test]
