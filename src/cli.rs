@@ -117,17 +117,18 @@ fn dispatch(args: &[String]) -> Result<(), String> {
         "keys" => {
             let d = Scenario::default();
             let mut out = format!(
-                "{:<26} {:<8} {:<40} {:<14} {}\n",
+                "{:<26} {:<8} {:<40} {:<18} {}\n",
                 "key", "unit", "range", "default", "meaning"
             );
             for k in KEYS {
                 let unit = if k.unit.is_empty() { "-" } else { k.unit };
                 let range = match k.kind {
                     Kind::Choice(_) => k.range_text(),
-                    _ => k.range_text().replace(&format!(" {}", k.unit), ""),
+                    _ if !k.unit.is_empty() => k.range_text().replace(&format!(" {}", k.unit), ""),
+                    _ => k.range_text(),
                 };
                 out += &format!(
-                    "{:<26} {:<8} {:<40} {:<14} {} — {}\n",
+                    "{:<26} {:<8} {:<40} {:<18} {} — {}\n",
                     k.key,
                     unit,
                     range,
