@@ -6,7 +6,7 @@ use serde::Serialize;
 
 use crate::chain::Results;
 use crate::modal::ModeKind;
-use crate::scenario::{FrictionSpeed, Material, SpectrumSignal};
+use crate::scenario::{Damping, FrictionSpeed, Material, SpectrumSignal};
 
 /// One printed number against the computed one.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -261,23 +261,26 @@ pub fn notes(r: &Results) -> Vec<Note> {
             ),
         });
     }
-    let worst = r
+    // The closest pair among the block's own vibration (not the raw reading, not drift).
+    let closest = r
         .resonance
         .iter()
-        .filter(|row| !row.excitation.starts_with("raw"))
+        .filter(|row| !row.excitation.starts_with("raw") && !row.excitation.contains("drift"))
         .min_by(|a, b| a.margin_percent.abs().total_cmp(&b.margin_percent.abs()));
-    if let Some(w) = worst {
+    if let Some(w) = closest {
+        // The paper's own first mode against the block's second harmonic.
+        let h2 = 2.0 * rs.natural_frequency_hz;
         notes.push(Note {
             id: "resonance",
             title: "Resonance: two readings",
             text: format!(
                 "The paper compares its 0.353 Hz with the first mode and finds them orders of magnitude apart. Against the block's own vibration \
-                 the closest pair is {} at {:.1} Hz and mode {} ({:?}) at {:.1} Hz: {:+.1} % apart, {} at the ±{:.0} % margin.",
-                w.excitation, w.excitation_hz, w.mode_index, w.mode_kind, w.mode_hz, w.margin_percent, w.verdict, s.resonance_margin_percent
+                 the closest pair is {} at {:.1} Hz and mode {} ({:?}) at {:.1} Hz: {:+.1} % apart, {} at the ±{:.0} % margin. \
+                 Against the paper's own 216.5 Hz, the block's second harmonic 2 f_n = {h2:.1} Hz is {:+.1} % away.",
+                w.excitation, w.excitation_hz, w.mode_index, w.mode_kind, w.mode_hz, w.margin_percent, w.verdict, s.resonance_margin_percent,
+                (h2 / 216.5 - 1.0) * 100.0
             ),
         });
     }
     notes
 }
-
-use crate::scenario::Damping;

@@ -571,10 +571,10 @@ pub fn resonance<DB: DrawingBackend>(
             )))
             .map_err(err)?;
     }
-    let resonant = |hz: f64| {
+    let resonant = |label: &str| {
         r.resonance
             .iter()
-            .any(|row| row.excitation_hz == hz && row.verdict == "resonant")
+            .any(|row| row.excitation == label && row.verdict == "resonant")
     };
     for e in &r.excitations {
         let (y, c) = if e.label.starts_with("raw") {
@@ -590,7 +590,7 @@ pub fn resonance<DB: DrawingBackend>(
                 .unwrap_or(1.0);
             (h, BLUE)
         };
-        let style = if resonant(e.hz) {
+        let style = if resonant(&e.label) {
             RED.filled()
         } else {
             c.filled()
@@ -598,7 +598,7 @@ pub fn resonance<DB: DrawingBackend>(
         chart
             .draw_series(std::iter::once(Circle::new((e.hz, y), st.px(4.5), style)))
             .map_err(err)?;
-        if y == 0.5 || y == 1.0 && c == GREEN || resonant(e.hz) {
+        if y == 0.5 || y == 1.0 && c == GREEN || resonant(&e.label) {
             chart
                 .draw_series(std::iter::once(Text::new(
                     format!(" {} {:.3} Hz", e.label, e.hz),

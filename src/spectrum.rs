@@ -208,10 +208,7 @@ impl Analyser {
             amplitude: single_sided(spec, nfft, l as f64 / 2.0),
         };
         let min_peak_hz = 2.0 * resolution_hz;
-        let mut peaks = find_peaks(&analysed, min_peak_hz, 3.0 * resolution_hz);
-        for p in &mut peaks {
-            *p = Peak::new(p.freq_hz, p.amplitude, p.bin, record_s);
-        }
+        let peaks = find_peaks(&analysed, min_peak_hz, 3.0 * resolution_hz, record_s);
 
         Ok(Reading {
             samples: l,
@@ -299,7 +296,7 @@ fn horner(coef: &[f64], s: f64) -> f64 {
 
 /// Local maxima at f ≥ `min_hz`, largest first, at least `separation_hz` apart, refined
 /// by log-parabolic interpolation.
-fn find_peaks(s: &Spectrum, min_hz: f64, separation_hz: f64) -> Vec<Peak> {
+fn find_peaks(s: &Spectrum, min_hz: f64, separation_hz: f64, record_s: f64) -> Vec<Peak> {
     let a = &s.amplitude;
     let first = ((min_hz / s.bin_hz).ceil() as usize).max(1);
     let mut cands: Vec<usize> = (first..a.len().saturating_sub(1))
@@ -315,7 +312,7 @@ fn find_peaks(s: &Spectrum, min_hz: f64, separation_hz: f64) -> Vec<Peak> {
         if a[k] < PEAK_FLOOR * top || out.len() == MAX_PEAKS {
             break;
         }
-        let p = interpolate(s, k);
+        let p = interpolate(s, k, record_s);
         if out
             .iter()
             .all(|q| (q.freq_hz - p.freq_hz).abs() >= separation_hz)
@@ -327,11 +324,11 @@ fn find_peaks(s: &Spectrum, min_hz: f64, separation_hz: f64) -> Vec<Peak> {
 }
 
 /// Parabola through ln A at bins k−1, k, k+1 (Gaussian interpolation).
-fn interpolate(s: &Spectrum, k: usize) -> Peak {
+fn interpolate(s: &Spectrum, k: usize, record_s: f64) -> Peak {
     let a = &s.amplitude;
     let (l, c, r) = (a[k - 1], a[k], a[k + 1]);
     if l <= 0.0 || r <= 0.0 {
-        return Peak::new(s.freq_hz(k), c, k, 0.0);
+        return Peak::new(s.freq_hz(k), c, k, record_s);
     }
     let (ll, lc, lr) = (l.ln(), c.ln(), r.ln());
     let den = ll - 2.0 * lc + lr;
@@ -341,7 +338,7 @@ fn interpolate(s: &Spectrum, k: usize) -> Peak {
         0.0
     };
     let amp = (lc - 0.25 * (ll - lr) * delta).exp();
-    Peak::new((k as f64 + delta) * s.bin_hz, amp, k, 0.0)
+    Peak::new((k as f64 + delta) * s.bin_hz, amp, k, record_s)
 }
 
 #[cfg(test)]

@@ -48,6 +48,19 @@ fn json_reproduces_tables_3_and_4_and_both_spectrum_readings() {
         Some(&serde_json::Value::Bool(false))
     );
     assert!(v.pointer("/response/stick_time_s").is_some());
+    let note = v["notes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|n| n["id"] == "resonance")
+        .unwrap()["text"]
+        .as_str()
+        .unwrap()
+        .to_owned();
+    assert!(
+        note.contains("216.5 Hz") && note.contains("+4.1 %"),
+        "{note}"
+    );
     let modes = v["modes"].as_array().unwrap();
     assert!(
         modes.iter().any(|m| m["kind"] == "bending")
