@@ -5,8 +5,10 @@
 //! ```
 //! The method, its error estimate, the PI ("Lund-stabilised") step-size controller,
 //! the initial-step heuristic, the stiffness test and the 4th-order dense output follow
-//! `DOPRI5` by E. Hairer and G. Wanner [1, 2] line for line, so that step counts match
-//! the Fortran code's on the same problem (see `tests/ode_reference.rs`).
+//! `DOPRI5` by E. Hairer and G. Wanner [1, 2], so that step counts match the Fortran
+//! code's on the same problem (`tests/numerics.rs`: the Arenstorf orbit's reference run).
+//! Where this code departs from `dopri5.f` it says so: the stiffness test reports
+//! instead of stopping, a non-finite error estimate rejects the step.
 //!
 //! The solver calls an observer after every accepted step with a [`DenseStep`], which
 //! can evaluate the continuous solution anywhere in the step. Uniform resampling and
@@ -61,6 +63,73 @@ pub const D: [f64; 7] = [
     -12715105075.0 / 11282082432.0, 0.0, 87487479700.0 / 32700410799.0, -10690763975.0 / 1880347072.0,
     701980252875.0 / 199316789632.0, -1453857185.0 / 822651844.0, 69997945.0 / 29380423.0,
 ];
+
+/// Coefficients of the stability polynomial R(z) = 1 + Σ_k z^(k+1) bᵀA^k𝟙 of the
+/// 5th-order solution, from the tableau (index = power of z): 1, 1, 1/2, 1/6, 1/24,
+/// 1/120, 1/600, 0 — R is e^z's Taylor polynomial to z⁵ plus z⁶/600 [2, §IV.2].
+pub fn stability_polynomial() -> [f64; 8] {
+    let mut out = [0.0; 8];
+    out[0] = 1.0;
+    let mut v = [1.0; 7];
+    for coef in out.iter_mut().skip(1) {
+        *coef = (0..7).map(|i| B[i] * v[i]).sum();
+        let mut next = [0.0; 7];
+        for (i, n) in next.iter_mut().enumerate() {
+            *n = (0..6).map(|j| A[i][j] * v[j]).sum();
+        }
+        v = next;
+    }
+    out
+}
+
+/// |R(z)| of the 5th-order solution at z = r·e^{iθ}.
+fn stability_modulus(p: &[f64; 8], r: f64, theta: f64) -> f64 {
+    // Horner in complex arithmetic: acc ← acc·z + c, z = r e^{iθ}.
+    let (zr, zi) = (r * theta.cos(), r * theta.sin());
+    let (mut re, mut im) = (0.0, 0.0);
+    for c in p.iter().rev() {
+        (re, im) = (re * zr - im * zi + c, re * zi + im * zr);
+    }
+    re.hypot(im)
+}
+
+/// Largest r such that the method is stable, |R(s·e^{iθ})| ≤ 1, for every 0 < s ≤ r:
+/// the limit of h·|λ| for an eigenvalue λ of direction θ = arg λ ∈ [π/2, π]
+/// (3.307 on the negative real axis, 2.08 along the ray of damping ratio 0.02).
+/// Found by scanning s in steps of 10⁻³ and bisecting the first crossing to 10⁻¹².
+pub fn stability_radius(theta: f64) -> f64 {
+    let p = stability_polynomial();
+    let unstable = |s: f64| stability_modulus(&p, s, theta) > 1.0 + 1e-14;
+    const STEP: f64 = 1e-3;
+    let mut s = STEP;
+    while s < 10.0 {
+        if unstable(s) {
+            let (mut lo, mut hi) = (s - STEP, s);
+            while hi - lo > 1e-12 {
+                let mid = 0.5 * (lo + hi);
+                if unstable(mid) {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            return lo;
+        }
+        s += STEP;
+    }
+    10.0
+}
+
+/// Largest step [time units] at which the method is stable for all of `eigenvalues`
+/// (re, im) [1/time units] with re < 0: min over λ of stability_radius(arg λ)/|λ|.
+/// `None` if no eigenvalue has a negative real part.
+pub fn stable_step(eigenvalues: &[(f64, f64)]) -> Option<f64> {
+    eigenvalues
+        .iter()
+        .filter(|(re, _)| *re < 0.0)
+        .map(|&(re, im)| stability_radius(im.abs().atan2(re)) / re.hypot(im))
+        .min_by(f64::total_cmp)
+}
 
 /// A system of first-order ODEs.
 pub trait OdeSystem {
@@ -200,15 +269,6 @@ pub struct Outcome {
     pub stats: Stats,
     /// The observer stopped the solve.
     pub stopped: bool,
-}
-
-fn weighted_rms(n: usize, f: impl Fn(usize) -> f64) -> f64 {
-    let mut s = 0.0;
-    for i in 0..n {
-        let v = f(i);
-        s += v * v;
-    }
-    (s / n as f64).sqrt()
 }
 
 /// Integrates `sys` from `t0` to `t_end > t0`, calling `observer` after every accepted
@@ -539,9 +599,19 @@ where
     }
 }
 
-/// Hairer's initial step (`hinit` of dopri5.f, order 5): uses one extra RHS call.
+/// Hairer's initial step, `hinit` of dopri5.f with IORD = 5, ITOL = 0: uses one extra
+/// RHS call. As in the Fortran code, the norms are plain root sums of squares
+/// (‖v‖ = √Σ (v_i/sk_i)², sk_i = atol + rtol·|y_i|), not the RMS norms of the error
+/// estimate; for n > 1 the two differ by √n, which changes the guess.
+///
+/// ```text
+/// h₀ = 0.01 ‖y₀‖/‖f₀‖            (1e-6 if ‖f₀‖² or ‖y₀‖² ≤ 1e-10), h₀ ≤ h_max
+/// d₂ = ‖f(t+h₀, y₀+h₀f₀) − f₀‖ / h₀
+/// h₁ = (0.01 / max(d₂, ‖f₀‖))^(1/5)   (max(1e-6, 1e-3 h₀) if that max ≤ 1e-15)
+/// h  = min(100 h₀, h₁, h_max)
+/// ```
 #[allow(clippy::too_many_arguments)]
-fn initial_step<S: OdeSystem + ?Sized>(
+pub(crate) fn initial_step<S: OdeSystem + ?Sized>(
     sys: &S,
     t: f64,
     y: &[f64],
@@ -553,8 +623,9 @@ fn initial_step<S: OdeSystem + ?Sized>(
 ) -> f64 {
     let n = y.len();
     let sk = |i: usize| o.atol + o.rtol * y[i].abs();
-    let dnf = weighted_rms(n, |i| f0[i] / sk(i)).powi(2);
-    let dny = weighted_rms(n, |i| y[i] / sk(i)).powi(2);
+    let sum_sq = |f: &dyn Fn(usize) -> f64| (0..n).map(|i| f(i) * f(i)).sum::<f64>();
+    let dnf = sum_sq(&|i| f0[i] / sk(i));
+    let dny = sum_sq(&|i| y[i] / sk(i));
     let mut h = if dnf <= 1e-10 || dny <= 1e-10 {
         1e-6
     } else {
@@ -565,7 +636,7 @@ fn initial_step<S: OdeSystem + ?Sized>(
         y1[i] = y[i] + h * f0[i];
     }
     sys.rhs(t + h, y1, f1);
-    let der2 = weighted_rms(n, |i| (f1[i] - f0[i]) / sk(i)) / h;
+    let der2 = sum_sq(&|i| (f1[i] - f0[i]) / sk(i)).sqrt() / h;
     let der12 = der2.abs().max(dnf.sqrt());
     let h1 = if der12 <= 1e-15 {
         (h * 1e-3).max(1e-6)
@@ -578,6 +649,94 @@ fn initial_step<S: OdeSystem + ?Sized>(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// y' = (y₂, −y₁): the harmonic oscillator, for the initial-step check.
+    struct Oscillator;
+    impl OdeSystem for Oscillator {
+        fn dim(&self) -> usize {
+            2
+        }
+        fn rhs(&self, _t: f64, y: &[f64], d: &mut [f64]) {
+            d[0] = y[1];
+            d[1] = -y[0];
+        }
+    }
+
+    #[test]
+    fn initial_step_is_hinit_worked_by_hand() {
+        // y₀ = (1, 0), rtol = atol = 1e-6: sk = (2e-6, 1e-6), f₀ = (0, −1).
+        // HINIT: DNF = (1/1e-6)² = 1e12, DNY = (1/2e-6)² = 2.5e11,
+        //   h₀ = 0.01·√(DNY/DNF) = 0.005; y₁ = (1, −0.005), f₁ = (−0.005, −1),
+        //   DER2 = √((0.005/2e-6)²)/h₀ = 5e5, DER12 = max(5e5, √DNF = 1e6) = 1e6,
+        //   h₁ = (0.01/1e6)^(1/5) = 10^(−1.6), h = min(100 h₀ = 0.5, h₁, h_max = 1) = h₁.
+        // (RMS norms would give DER12 = 1e6/√2 and h = 0.026929.)
+        let o = Options {
+            rtol: 1e-6,
+            atol: 1e-6,
+            ..Options::default()
+        };
+        let (y, f0) = ([1.0, 0.0], [0.0, -1.0]);
+        let (mut y1, mut f1) = ([0.0; 2], [0.0; 2]);
+        let h = initial_step(&Oscillator, 0.0, &y, &f0, 1.0, &o, &mut y1, &mut f1);
+        let by_hand = 10f64.powf(-1.6);
+        assert!(
+            (h - by_hand).abs() < 1e-15,
+            "h = {h:e}, by hand {by_hand:e}"
+        );
+        // With h_max binding and the 100·h₀ cap binding.
+        let h = initial_step(&Oscillator, 0.0, &y, &f0, 0.01, &o, &mut y1, &mut f1);
+        assert!((h - 0.01).abs() < 1e-17, "{h}");
+        // f₀ = 0: h₀ = 1e-6, DER2 = 0 ⇒ h₁ = max(1e-6, 1e-9) and h = min(1e-4, 1e-6).
+        let h = initial_step(
+            &Oscillator,
+            0.0,
+            &[0.0, 0.0],
+            &[0.0, 0.0],
+            1.0,
+            &o,
+            &mut y1,
+            &mut f1,
+        );
+        assert!((h - 1e-6).abs() < 1e-20, "{h}");
+    }
+
+    #[test]
+    fn stability_polynomial_and_region() {
+        let p = stability_polynomial();
+        let expect = [
+            1.0,
+            1.0,
+            0.5,
+            1.0 / 6.0,
+            1.0 / 24.0,
+            1.0 / 120.0,
+            1.0 / 600.0,
+            0.0,
+        ];
+        for (k, (a, b)) in p.iter().zip(expect).enumerate() {
+            assert!((a - b).abs() < 1e-15, "z^{k}: {a} vs {b}");
+        }
+        // Negative real axis: |1 − x + x²/2 − … + x⁶/600| = 1 at x ≈ 3.3066 (Hairer's 3.3).
+        let r = stability_radius(std::f64::consts::PI);
+        let poly = |x: f64| p.iter().rev().fold(0.0, |acc, c| acc * x + c);
+        assert!(
+            (poly(-r).abs() - 1.0).abs() < 1e-9,
+            "R(−{r}) = {}",
+            poly(-r)
+        );
+        assert!(poly(-r - 1e-6).abs() > 1.0 && poly(-0.5 * r).abs() < 1.0);
+        assert!((r - 3.3066).abs() < 1e-3, "{r}");
+        // Along the ray of ζ = 0.02 the boundary is at |hλ| ≈ 2.08, where |R| = 1.
+        let theta = std::f64::consts::PI - 0.02f64.acos();
+        let r = stability_radius(theta);
+        assert!((r - 2.08).abs() < 0.01, "{r}");
+        assert!((stability_modulus(&p, r, theta) - 1.0).abs() < 1e-9);
+        assert!(stability_modulus(&p, 0.5 * r, theta) < 1.0);
+        // Overdamped pair: the larger |λ| sets the step.
+        let h = stable_step(&[(-10.0, 0.0), (-1000.0, 0.0)]).unwrap();
+        assert!((h - stability_radius(std::f64::consts::PI) / 1000.0).abs() < 1e-15);
+        assert_eq!(stable_step(&[(1.0, 2.0)]), None);
+    }
 
     #[test]
     fn order_conditions_of_the_tableau() {
