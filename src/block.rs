@@ -75,6 +75,130 @@ impl BlockModel {
     pub fn damping_ratio(&self) -> f64 {
         self.damping_ns_m / (2.0 * (self.stiffness_n_m * self.mass_kg).sqrt())
     }
+
+    /// The block's quasi-static velocity ẏ_qs [m/s] at `t_s` [s]: the rate at which the
+    /// static deflection F/k follows the friction force as the wheel slows,
+    /// ẏ_qs = (dF/dt)/k = −N a μ'(v_wheel)/k (0 once the wheel has stopped). The damping's
+    /// lag and the vibration are left out: this is the velocity the block creeps at.
+    pub fn quasi_static_velocity(&self, t_s: f64) -> f64 {
+        let vw = self.wheel_speed(t_s);
+        if vw <= 0.0 {
+            return 0.0;
+        }
+        -self.normal_force_n * self.decel_m_s2 * self.law.dmu_dv_m_s(vw) / self.stiffness_n_m
+    }
+
+    /// The eigenvalues (re, im) [1/s] of the free block, m λ² + c λ + k = 0.
+    pub fn eigenvalues(&self) -> [(f64, f64); 2] {
+        let w = (self.stiffness_n_m / self.mass_kg).sqrt();
+        let z = self.damping_ratio();
+        if z < 1.0 {
+            let wd = w * (1.0 - z * z).sqrt();
+            [(-z * w, wd), (-z * w, -wd)]
+        } else {
+            let r = (z * z - 1.0).sqrt();
+            [(-w * (z - r), 0.0), (-w * (z + r), 0.0)]
+        }
+    }
+}
+
+/// The block's free vibration as the velocity record shows it: the envelope of the
+/// oscillation of ẏ, fitted from its extrema.
+///
+/// ```text
+/// a_j = |ẏ(e_{j+1}) − ẏ(e_j)| / 2    half the swing between successive extrema
+/// ln a_j ≈ ln a₀ + σ t_j               least squares over the swings above 10⁻³ of the largest
+/// τ = −1/σ  (σ < 0),   f = 1 / (2 · mean spacing of the extrema)
+/// ```
+/// For the paper's block the brake force is applied as a step at t = 0, so this is the
+/// start-up ring-down: a₀ is its real amplitude (≈ 1.9 m/s for the paper preset), while
+/// the Hann-windowed spectrum, whose window is nearly zero in the first τ, sees almost
+/// none of it.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct RingDown {
+    /// Amplitude of ẏ's oscillation at t = 0 from the fitted envelope, a₀ [m/s].
+    pub initial_amplitude_m_s: f64,
+    /// Largest measured half swing of ẏ [m/s].
+    pub largest_swing_m_s: f64,
+    /// Fitted envelope rate σ [1/s]: negative decays, positive grows.
+    pub envelope_rate_1_s: f64,
+    /// Measured decay time τ = −1/σ [s]; `None` if the envelope does not decay.
+    pub decay_time_s: Option<f64>,
+    /// The model's τ = 1/(ζω) [s]; `None` without damping.
+    pub decay_time_model_s: Option<f64>,
+    /// Frequency of the swings [Hz].
+    pub frequency_hz: f64,
+    /// Half swings in the fit [-].
+    pub swings: usize,
+}
+
+/// Fewest half swings [`ring_down`] fits.
+pub const RING_DOWN_MIN_SWINGS: usize = 4;
+
+/// Measures the oscillation envelope of `ydot_m_s` sampled at `t_s` (see [`RingDown`]);
+/// `None` if it has fewer than [`RING_DOWN_MIN_SWINGS`] clear swings.
+pub fn ring_down(m: &BlockModel, t_s: &[f64], ydot_m_s: &[f64]) -> Option<RingDown> {
+    let v = ydot_m_s;
+    let n = v.len().min(t_s.len());
+    if n < 3 {
+        return None;
+    }
+    let scale = v.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    let noise = 1e-9 * scale + 1e-15;
+    let mut ext: Vec<usize> = Vec::new();
+    for i in 1..n - 1 {
+        let (d0, d1) = (v[i] - v[i - 1], v[i + 1] - v[i]);
+        if d0 != 0.0 && d0 * d1 <= 0.0 {
+            ext.push(i);
+        }
+    }
+    let swings: Vec<(f64, f64)> = ext
+        .windows(2)
+        .map(|w| {
+            (
+                0.5 * (t_s[w[0]] + t_s[w[1]]),
+                0.5 * (v[w[1]] - v[w[0]]).abs(),
+            )
+        })
+        .collect();
+    let largest = swings.iter().fold(0.0f64, |a, s| a.max(s.1));
+    if !(largest > noise) {
+        return None;
+    }
+    // The swings from the start while they stay above 10⁻³ of the largest.
+    let fit: Vec<(f64, f64)> = swings
+        .iter()
+        .copied()
+        .take_while(|s| s.1 >= 1e-3 * largest && s.1 > noise)
+        .collect();
+    if fit.len() < RING_DOWN_MIN_SWINGS {
+        return None;
+    }
+    let k = fit.len() as f64;
+    let (st, sy) = fit
+        .iter()
+        .fold((0.0, 0.0), |(a, b), (t, y)| (a + t, b + y.ln()));
+    let (mt, my) = (st / k, sy / k);
+    let (sxy, sxx) = fit.iter().fold((0.0, 0.0), |(a, b), (t, y)| {
+        (a + (t - mt) * (y.ln() - my), b + (t - mt) * (t - mt))
+    });
+    if !(sxx > 0.0) {
+        return None;
+    }
+    let sigma = sxy / sxx;
+    let ln_a0 = my - sigma * mt;
+    let span = fit[fit.len() - 1].0 - fit[0].0;
+    let z = m.damping_ratio();
+    let w = (m.stiffness_n_m / m.mass_kg).sqrt();
+    Some(RingDown {
+        initial_amplitude_m_s: ln_a0.exp(),
+        largest_swing_m_s: largest,
+        envelope_rate_1_s: sigma,
+        decay_time_s: (sigma < 0.0).then(|| -1.0 / sigma),
+        decay_time_model_s: (z > 0.0).then(|| 1.0 / (z * w)),
+        frequency_hz: (fit.len() - 1) as f64 / (2.0 * span),
+        swings: fit.len(),
+    })
 }
 
 impl OdeSystem for BlockModel {
@@ -432,6 +556,66 @@ mod tests {
         assert!(g(ts).abs() < 1e-7, "g(stick) = {}", g(ts));
         assert!(ts < std::f64::consts::PI / (2.0 * w));
         assert!(motion.series.t_s.last().copied().unwrap_or(0.0) <= ts);
+    }
+
+    #[test]
+    fn ring_down_measures_the_closed_form_envelope() {
+        // Constant μ, ζ = 0.02: ẏ = (F/k) ω/√(1−ζ²) e^{−ζωt} sin ω_d t exactly.
+        let k = 6.604e5f64;
+        let m = constant_force_model(2.0 * 0.02 * (k * 1.3177).sqrt());
+        let motion = simulate(
+            &m,
+            0.5,
+            10_000.0,
+            &Options {
+                rtol: 1e-9,
+                atol: 1e-12,
+                ..Options::default()
+            },
+        )
+        .unwrap();
+        let rd = ring_down(&m, &motion.series.t_s, &motion.series.ydot_m_s).unwrap();
+        let w = (k / m.mass_kg).sqrt();
+        let z = m.damping_ratio();
+        let a0 = 300.0 / k * w / (1.0 - z * z).sqrt();
+        let tau = 1.0 / (z * w);
+        assert!(
+            (rd.decay_time_s.unwrap() / tau - 1.0).abs() < 0.01,
+            "{rd:?} τ = {tau}"
+        );
+        assert!((rd.decay_time_model_s.unwrap() - tau).abs() < 1e-12);
+        assert!(
+            (rd.initial_amplitude_m_s / a0 - 1.0).abs() < 0.01,
+            "{rd:?} a0 = {a0}"
+        );
+        let fd = w * (1.0 - z * z).sqrt() / std::f64::consts::TAU;
+        assert!(
+            (rd.frequency_hz / fd - 1.0).abs() < 0.002,
+            "{} vs {fd}",
+            rd.frequency_hz
+        );
+        // No damping: no decay time.
+        let m0 = constant_force_model(0.0);
+        let motion = simulate(&m0, 0.2, 10_000.0, &Options::default()).unwrap();
+        let rd = ring_down(&m0, &motion.series.t_s, &motion.series.ydot_m_s).unwrap();
+        assert!(rd.envelope_rate_1_s.abs() < 0.5, "{rd:?}");
+        assert!(rd.decay_time_model_s.is_none());
+    }
+
+    #[test]
+    fn quasi_static_velocity_is_the_rate_of_the_static_deflection() {
+        let mut m = constant_force_model(1.0);
+        m.law = FrictionLaw::Karwatzki {
+            k: crate::scenario::CAST_IRON_K,
+        }
+        .at_force(9.5147);
+        m.normal_force_n = 9514.7;
+        // Central difference of F(v_wheel(t))/k.
+        let t = 1.0;
+        let f = |t: f64| m.law.mu(3.6 * m.wheel_speed(t)) * m.normal_force_n / m.stiffness_n_m;
+        let fd = (f(t + 1e-5) - f(t - 1e-5)) / 2e-5;
+        assert!((m.quasi_static_velocity(t) / fd - 1.0).abs() < 1e-6);
+        assert_eq!(m.quasi_static_velocity(10.0), 0.0);
     }
 
     #[test]

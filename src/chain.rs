@@ -2,14 +2,16 @@
 
 use serde::Serialize;
 
-use crate::block::{self, BlockModel, Motion, Series};
+use crate::block::{self, BlockModel, Motion, RingDown, Series};
 use crate::brake::{self, BrakeForces};
 use crate::error::{Error, ScenarioError};
 use crate::friction::{FrictionLaw, FrictionSummary};
 use crate::modal::{self, ConvergencePoint, Mode};
-use crate::ode::Options;
+use crate::ode::{self, Options};
 use crate::paper::{self, Note, ReproRow};
-use crate::resonance::{self, Excitation, Row};
+use crate::resonance::{
+    self, Excitation, Force, Row, Source, MAX_HARMONIC, MIN_RELATIVE_AMPLITUDE,
+};
 use crate::scenario::{Scenario, SpectrumSignal, MAX_SAMPLES};
 use crate::spectrum::{Analyser, Reading};
 use crate::stopping::{self, Stopping};
@@ -49,10 +51,27 @@ pub struct Response {
     pub min_relative_velocity_m_s: f64,
     /// Largest |ẏ| over the run [m/s].
     pub max_block_velocity_m_s: f64,
-    /// v_rel reached zero.
+    /// When v_rel is least [s].
+    pub min_relative_velocity_time_s: f64,
+    /// v_rel reached zero (the run ends there: the block model has no stick phase).
     pub sticks: bool,
     /// When [s].
     pub stick_time_s: Option<f64>,
+    /// When the wheel stops, v₀/a [s] (may lie beyond the record).
+    pub wheel_stop_s: f64,
+    /// v_rel reached zero while the wheel still turned faster than twice the block's
+    /// quasi-static velocity: the vibration, not the end of the stop, brought the block
+    /// to the wheel's speed. (At the end of every stop v_rel reaches zero when the
+    /// wheel's speed falls to the block's quasi-static velocity: that is not a stick.)
+    pub sticks_while_turning: bool,
+    /// The block's quasi-static velocity ẏ_qs where v_rel is least or reaches zero [m/s].
+    pub quasi_static_velocity_m_s: f64,
+    /// The start-up ring-down of the block velocity, measured from the time series.
+    pub ring_down: Option<RingDown>,
+    /// DOPRI5's stability limit on h·|λ| along the direction of the block's eigenvalues [-].
+    pub stability_h_lambda: f64,
+    /// The largest step DOPRI5 is stable at for the block's eigenvalues [s].
+    pub stable_step_s: Option<f64>,
     /// End of the record [s].
     pub end_time_s: f64,
     /// Accepted ODE steps.
@@ -236,6 +255,35 @@ pub fn setup(s: &Scenario) -> Result<Setup, Error> {
     })
 }
 
+/// What a run will cost, estimated before it starts (so that the page can ask before a
+/// run that would block it).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct CostEstimate {
+    /// ODE steps (accepted and rejected) expected, at most the budget [-].
+    pub ode_steps: f64,
+    /// Uniform samples [-].
+    pub samples: f64,
+    /// Beam elements [-].
+    pub elements: u32,
+    /// The modal results of the last run can be reused.
+    pub modal_cached: bool,
+    /// Estimated wall time on the reference machine (native, 2 cores) [ms].
+    pub native_ms: f64,
+}
+
+/// Cost coefficients of [`Engine::estimate`], from `brakevib bench` on this project's
+/// 2-core machine (README, Performance): ODE time per step [ms] …
+pub const COST_MS_PER_STEP: f64 = 1.4e-4;
+/// … resampling and derived columns per sample, plus both spectra per sample [ms] …
+pub const COST_MS_PER_SAMPLE: f64 = 6.5e-5;
+/// … the modal stage's fixed part (8 modes, the convergence series) [ms] …
+pub const COST_MS_MODAL: f64 = 0.7;
+/// … and its part per beam element [ms].
+pub const COST_MS_PER_ELEMENT: f64 = 0.0135;
+/// Steps per period of the block's vibration that DOPRI5 takes at rtol = 10⁻⁶ (3412
+/// accepted + 344 rejected over 319 periods for the paper preset: 11.8) [-].
+pub const STEPS_PER_PERIOD: f64 = 11.8;
+
 /// Runs the chain once.
 pub fn run(s: &Scenario) -> Result<Results, Error> {
     Engine::default().run(s)
@@ -248,6 +296,44 @@ impl Engine {
             no_cache: true,
             ..Engine::default()
         }
+    }
+
+    /// Estimates what [`Engine::run`] of `s` will cost, without running it.
+    ///
+    /// ```text
+    /// steps = min(max_steps, max(T·f_n·11.8·(10⁻⁶/rtol)^(1/5),  T·|λ|max / r_stab))
+    /// ms    = 1.4e-4·steps + 6.5e-5·samples + [0.7 + 0.0135·elements unless cached]
+    /// ```
+    /// with T the simulated time up to the wheel's stop, the first term the accuracy-bound
+    /// step count (5th order: h ∝ rtol^(1/5)) and the second the stability-bound one
+    /// ([`crate::ode::stability_radius`]). It errs high for a ring-down that dies early.
+    pub fn estimate(&self, s: &Scenario) -> Result<CostEstimate, Error> {
+        let st = setup(s)?;
+        let m = &st.model;
+        let t = st.duration_s.min(m.wheel_stop_s());
+        let eig = m.eigenvalues();
+        let lambda = eig.iter().map(|(re, im)| re.hypot(*im)).fold(0.0, f64::max);
+        let r = ode::stability_radius(eig[0].1.abs().atan2(eig[0].0));
+        let accuracy = t * m.natural_frequency_hz() * STEPS_PER_PERIOD * (1e-6 / s.rtol).powf(0.2);
+        let stability = t * lambda / r.max(1e-3);
+        let ode_steps = accuracy.max(stability).min(f64::from(s.max_steps));
+        let samples = (st.duration_s * s.sample_rate_hz).floor().max(1.0);
+        let modal_cached = self
+            .modal
+            .as_ref()
+            .is_some_and(|(k, _, _)| *k == ModalKey::of(s) && !self.no_cache);
+        let modal_ms = if modal_cached {
+            0.0
+        } else {
+            COST_MS_MODAL + COST_MS_PER_ELEMENT * f64::from(s.elements)
+        };
+        Ok(CostEstimate {
+            ode_steps,
+            samples,
+            elements: s.elements,
+            modal_cached,
+            native_ms: COST_MS_PER_STEP * ode_steps + COST_MS_PER_SAMPLE * samples + modal_ms,
+        })
     }
 
     /// Runs the chain.
@@ -301,7 +387,7 @@ impl Engine {
         let resonance = resonance::table(
             &excitations,
             &modes,
-            response.damping_ratio,
+            s.compensator_damping_ratio,
             s.resonance_margin_percent,
         );
         let mut results = Results {
@@ -354,6 +440,20 @@ fn response(
         .ydot_m_s
         .iter()
         .fold(0.0f64, |a, v| a.max(v.abs()));
+    let min_at = motion
+        .series
+        .v_rel_m_s
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(b.1))
+        .map_or(0.0, |(i, _)| motion.series.t_s[i]);
+    let at = motion.stick_time_s.unwrap_or(min_at);
+    let qs = m.quasi_static_velocity(at);
+    let sticks_while_turning = motion
+        .stick_time_s
+        .is_some_and(|t| m.wheel_speed(t) > 2.0 * qs.abs());
+    let eig = m.eigenvalues();
+    let stability_h_lambda = ode::stability_radius(eig[0].1.abs().atan2(eig[0].0));
     Response {
         natural_frequency_hz: m.natural_frequency_hz(),
         damped_frequency_hz: if z < 1.0 {
@@ -375,8 +475,15 @@ fn response(
         peak_is_drift: sp.peaks.first().is_some_and(|p| p.drift),
         min_relative_velocity_m_s: if min_vrel.is_finite() { min_vrel } else { 0.0 },
         max_block_velocity_m_s: max_v,
+        min_relative_velocity_time_s: min_at,
         sticks: motion.sticks,
         stick_time_s: motion.stick_time_s,
+        wheel_stop_s: m.wheel_stop_s(),
+        sticks_while_turning,
+        quasi_static_velocity_m_s: qs,
+        ring_down: block::ring_down(m, &motion.series.t_s, &motion.series.ydot_m_s),
+        stability_h_lambda,
+        stable_step_s: ode::stable_step(&eig),
         end_time_s: motion.end_time_s,
         steps_accepted: motion.stats.accepted,
         steps_rejected: motion.stats.rejected,
@@ -386,29 +493,81 @@ fn response(
     }
 }
 
+/// Half-width of the window in which a line is looked for at `f_hz` [Hz]: the Hann
+/// main lobe's 2/T plus 0.5 % of f for the spread of the fundamental's estimate.
+fn line_tolerance_hz(sp: &Reading, f_hz: f64) -> f64 {
+    2.0 * sp.resolution_hz + 0.005 * f_hz
+}
+
+/// The measured excitations (see [`crate::resonance`] for the rule).
 fn excitations(r: &Response, sp: &Reading) -> Vec<Excitation> {
-    let mut out = vec![Excitation {
-        label: "block natural frequency".into(),
-        hz: r.natural_frequency_hz,
-    }];
+    let top = sp.peaks.first().map_or(0.0, |p| p.amplitude);
+    let rel = |a: f64| if top > 0.0 { a / top } else { 0.0 };
+    let mut out: Vec<Excitation> = Vec::new();
+    let taken = |out: &[Excitation], f: f64| {
+        out.iter()
+            .any(|e| (e.frequency_hz - f).abs() <= line_tolerance_hz(sp, f))
+    };
     for (i, p) in sp.peaks.iter().enumerate() {
-        for h in 1..=4u32 {
-            let drift = if p.drift { " (drift)" } else { "" };
-            let label = if h == 1 {
-                format!("analysed peak {}{drift}", i + 1)
-            } else {
-                format!("analysed peak {}{drift} ×{h}", i + 1)
-            };
-            out.push(Excitation {
-                label,
-                hz: p.freq_hz * f64::from(h),
-            });
+        if p.drift || taken(&out, p.freq_hz) {
+            continue;
+        }
+        let source = Source::AnalysedPeak { rank: i + 1 };
+        out.push(Excitation::new(
+            source,
+            1,
+            p.freq_hz,
+            p.amplitude,
+            rel(p.amplitude),
+            Force::Tangential,
+        ));
+    }
+    let fundamentals: Vec<(Source, f64)> = out.iter().map(|e| (e.source, e.frequency_hz)).collect();
+    for (source, f) in fundamentals {
+        for h in 2..=MAX_HARMONIC {
+            let fh = f * f64::from(h);
+            if taken(&out, fh) {
+                continue;
+            }
+            let line = sp
+                .analysed
+                .line_near(fh, line_tolerance_hz(sp, fh), sp.record_s);
+            if let Some(l) = line.filter(|l| rel(l.amplitude) >= MIN_RELATIVE_AMPLITUDE) {
+                out.push(Excitation::new(
+                    source,
+                    h,
+                    l.freq_hz,
+                    l.amplitude,
+                    rel(l.amplitude),
+                    Force::Tangential,
+                ));
+            }
         }
     }
-    out.push(Excitation {
-        label: "raw peak (paper's reading)".into(),
-        hz: sp.raw_peak.freq_hz,
-    });
+    let fn_hz = r.natural_frequency_hz;
+    if !taken(&out, fn_hz) {
+        let line = sp
+            .analysed
+            .line_near(fn_hz, line_tolerance_hz(sp, fn_hz), sp.record_s);
+        if let Some(l) = line.filter(|l| rel(l.amplitude) >= MIN_RELATIVE_AMPLITUDE) {
+            out.push(Excitation::new(
+                Source::BlockNatural,
+                1,
+                l.freq_hz,
+                l.amplitude,
+                rel(l.amplitude),
+                Force::Tangential,
+            ));
+        }
+    }
+    out.push(Excitation::new(
+        Source::RawPeak,
+        1,
+        sp.raw_peak.freq_hz,
+        sp.raw_peak.amplitude,
+        1.0,
+        Force::Tangential,
+    ));
     out
 }
 
@@ -499,4 +658,46 @@ pub fn bench(s: &Scenario, repeat: usize, now: &dyn Fn() -> f64) -> Result<Bench
         rhs_evaluations: first.response.rhs_evaluations,
         samples: first.response.samples,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_estimate_flags_the_runs_that_would_block_a_page() {
+        let mut e = Engine::default();
+        let paper = Scenario::paper_cast_iron();
+        let est = e.estimate(&paper).unwrap();
+        // 3756 steps measured; the estimate is within 10 % and the run well under 50 ms.
+        assert!((est.ode_steps / 3756.0 - 1.0).abs() < 0.1, "{est:?}");
+        assert!(est.native_ms < 10.0 && !est.modal_cached, "{est:?}");
+        e.run(&paper).unwrap();
+        let cached = e.estimate(&paper).unwrap();
+        assert!(cached.modal_cached && cached.native_ms < est.native_ms);
+        let heavy = |pairs: &[(&str, &str)]| {
+            let mut s = paper.clone();
+            s.apply_pairs(pairs.iter().copied()).unwrap();
+            Engine::default().estimate(&s).unwrap().native_ms
+        };
+        assert!(heavy(&[("elements", "5000")]) > 50.0);
+        assert!(heavy(&[("duration_s", "1"), ("sample_rate_hz", "1e6")]) > 50.0);
+        // Stiffness bounds the step by stability: 46 400 steps measured at 1e10 N/m, 1 s.
+        let mut s = paper.clone();
+        s.apply_pairs([
+            ("stiffness_n_m", "1e10"),
+            ("duration_s", "1"),
+            ("sample_rate_hz", "1000"),
+        ])
+        .unwrap();
+        let est = Engine::default().estimate(&s).unwrap();
+        assert!(
+            est.ode_steps > 40_000.0 && est.ode_steps <= f64::from(s.max_steps),
+            "{est:?}"
+        );
+        // An invalid scenario is an error, not an estimate.
+        let mut bad = paper;
+        bad.block_mass_kg = -1.0;
+        assert!(Engine::default().estimate(&bad).is_err());
+    }
 }

@@ -3,7 +3,8 @@
 use std::io::Write;
 use std::time::Instant;
 
-use brakevib::scenario::{Kind, Scenario, KEYS, PRESETS};
+use brakevib::resonance::Verdict;
+use brakevib::scenario::{Choice, Kind, Scenario, KEYS, PRESETS};
 use brakevib::{Engine, Results};
 
 const USAGE: &str = "usage:
@@ -79,7 +80,7 @@ fn parse_common(args: &[String], bench: bool) -> Result<Common, String> {
     scenario
         .apply_pairs(pairs.iter().map(|(k, v)| (k.as_str(), v.as_str())))
         .map_err(|e| e.to_string())?;
-    if format == Format::Json && args.iter().any(|a| a == "--csv") {
+    if args.iter().any(|a| a == "--json") && args.iter().any(|a| a == "--csv") {
         return Err("--json and --csv exclude each other".into());
     }
     Ok(Common {
@@ -173,8 +174,8 @@ fn text(r: &Results) -> String {
         rs.natural_frequency_hz, rs.damping_ratio, rs.damping_ns_m, rs.steps_accepted, rs.steps_rejected, rs.rhs_evaluations
     );
     o += &format!(
-        "Spectrum of {:?}: resolution 1/T = {:.4} Hz, raw peak {:.4} Hz{}, analysed peak {}\n",
-        rs.spectrum_signal,
+        "Spectrum of the {}: resolution 1/T = {:.4} Hz, raw peak {:.4} Hz{}, analysed peak {}\n",
+        rs.spectrum_signal.label(),
         rs.resolution_hz,
         rs.raw_peak_hz,
         if rs.raw_peak_in_first_bin {
@@ -186,21 +187,30 @@ fn text(r: &Results) -> String {
     );
     o += "Modes:";
     for m in &r.modes {
-        o += &format!(" {}:{:.1} Hz ({:?})", m.index, m.frequency_hz, m.kind);
+        o += &format!(" {}:{:.1} Hz ({})", m.index, m.frequency_hz, m.kind);
     }
     o += "\n\nNotes\n";
     for n in &r.notes {
         o += &format!("- {}: {}\n", n.title, n.text);
     }
-    o += "\nResonant pairs\n";
+    o += &format!(
+        "\nResonant pairs (measured excitations against the modes their force can drive; ζ_c = {})\n",
+        r.scenario.compensator_damping_ratio
+    );
     let mut any = false;
-    for row in r.resonance.iter().filter(|x| x.verdict == "resonant") {
+    for row in r
+        .resonance
+        .iter()
+        .filter(|x| x.verdict == Verdict::Resonant)
+    {
         any = true;
         o += &format!(
-            "  {} {:.2} Hz vs mode {} {:.2} Hz: {:+.2} %, amplification {:.2}\n",
+            "  {} {:.2} Hz ({:.3} % of the strongest peak) vs mode {} ({}) {:.2} Hz: {:+.2} %, amplification {:.2}\n",
             row.excitation,
             row.excitation_hz,
+            row.relative_amplitude * 100.0,
             row.mode_index,
+            row.mode_kind,
             row.mode_hz,
             row.margin_percent,
             row.amplification

@@ -173,19 +173,29 @@ mod tests {
             let fd = (l.mu(v + h) - l.mu(v - h)) / (2.0 * h);
             assert!((fd - l.dmu_dv_kmh(v)).abs() < 1e-9);
         }
-        let s = FrictionSummary::new(&FrictionLaw::Karwatzki { k: CAST_IRON_K }, T, 40.0);
-        assert!(
-            (s.negative_damping_start_n_s_m - 60.0).abs() < 1.5,
-            "{}",
-            s.negative_damping_start_n_s_m
-        );
-        assert!(
-            (s.negative_damping_standstill_n_s_m - 538.0).abs() < 2.0,
-            "{}",
-            s.negative_damping_standstill_n_s_m
-        );
-        let c = FrictionSummary::new(&FrictionLaw::Karwatzki { k: COMPOSITE_K }, T, 40.0);
-        assert!((c.negative_damping_start_n_s_m - 38.0).abs() < 1.5);
-        assert!((c.negative_damping_standstill_n_s_m - 88.0).abs() < 1.5);
+        // N|dμ/dv| [N·s/m] against finite differences of the printed Eqs. (16), (17) in
+        // m/s: central at 40 km/h, one-sided 2nd order at standstill (μ uses |v|).
+        let n = T * 1000.0;
+        let h = 1e-4;
+        for (law, eq) in [
+            (CAST_IRON_K, paper_eq16 as fn(f64, f64) -> f64),
+            (COMPOSITE_K, paper_eq17),
+        ] {
+            let mu = |v_m_s: f64| eq(T, 3.6 * v_m_s);
+            let s = FrictionSummary::new(&FrictionLaw::Karwatzki { k: law }, T, 40.0);
+            let v0 = 40.0 / 3.6;
+            let start = n * ((mu(v0 + h) - mu(v0 - h)) / (2.0 * h)).abs();
+            let still = n * ((-3.0 * mu(0.0) + 4.0 * mu(h) - mu(2.0 * h)) / (2.0 * h)).abs();
+            assert!(
+                (s.negative_damping_start_n_s_m / start - 1.0).abs() < 1e-6,
+                "{} vs {start}",
+                s.negative_damping_start_n_s_m
+            );
+            assert!(
+                (s.negative_damping_standstill_n_s_m / still - 1.0).abs() < 1e-6,
+                "{} vs {still}",
+                s.negative_damping_standstill_n_s_m
+            );
+        }
     }
 }

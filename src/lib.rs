@@ -34,6 +34,7 @@ pub mod error;
 pub mod friction;
 pub mod modal;
 pub mod ode;
+pub mod page;
 pub mod paper;
 pub mod plots;
 pub mod resonance;

@@ -99,6 +99,16 @@ pub enum ModeKind {
     Torsion,
 }
 
+impl std::fmt::Display for ModeKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            ModeKind::Bending => "bending",
+            ModeKind::Axial => "axial",
+            ModeKind::Torsion => "torsion",
+        })
+    }
+}
+
 /// A natural mode of the rod.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Mode {

@@ -6,7 +6,8 @@ use serde::Serialize;
 
 use crate::chain::Results;
 use crate::modal::ModeKind;
-use crate::scenario::{Damping, FrictionSpeed, Material, SpectrumSignal};
+use crate::resonance::Verdict;
+use crate::scenario::{Choice, Damping, FrictionSpeed, Material, SpectrumSignal};
 
 /// One printed number against the computed one.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -86,8 +87,9 @@ pub fn reproduction(r: &Results) -> Vec<ReproRow> {
     let sp = &r.spectrum;
     rows.push(row("§6, Figs. 13–14", if mat == "composite" { "Dominant frequency (composite)" } else { "Dominant frequency (cast iron)" }, "Hz", paper_hz, sp.raw_peak.freq_hz,
         if sp.raw_peak_in_first_bin {
-            format!("bin 1 of the raw FFT = 1/T = 1/{:.4} s: the record length, not a vibration; the analysed spectrum peaks at {}",
-                sp.record_s, r.response.peak_hz.map_or("no frequency".into(), |f| format!("{f:.2} Hz")))
+            format!("bin 1 of the raw FFT = 1/T = 1/{:.4} s: the record length, not a vibration; the analysed spectrum peaks at {}{}",
+                sp.record_s, r.response.peak_hz.map_or("no frequency".into(), |f| format!("{f:.2} Hz")),
+                if peak_is_ring_down(r) { ", the block's start-up ring-down" } else { "" })
         } else {
             format!("raw peak in bin {} of the {}", sp.raw_peak.bin, signal_name(r.scenario.spectrum_signal))
         }));
@@ -122,10 +124,44 @@ pub fn reproduction(r: &Results) -> Vec<ReproRow> {
 }
 
 fn signal_name(s: SpectrumSignal) -> &'static str {
-    match s {
-        SpectrumSignal::BlockVelocity => "block velocity",
-        SpectrumSignal::RelativeVelocity => "relative velocity",
-        SpectrumSignal::FrictionForce => "friction force",
+    s.label()
+}
+
+/// The spectrum's signal as recorded, and its unit.
+fn signal_series(r: &Results) -> (&[f64], &'static str) {
+    match r.scenario.spectrum_signal {
+        SpectrumSignal::BlockVelocity => (&r.series.ydot_m_s, "m/s"),
+        SpectrumSignal::RelativeVelocity => (&r.series.v_rel_m_s, "m/s"),
+        SpectrumSignal::FrictionForce => (&r.series.friction_n, "N"),
+    }
+}
+
+/// A value with its unit, to 4 significant figures.
+fn with_unit(v: f64, unit: &str) -> String {
+    let mag = if v == 0.0 {
+        0.0
+    } else {
+        v.abs().log10().floor()
+    };
+    if !(-3.0..=5.0).contains(&mag) {
+        format!("{v:.3e} {unit}")
+    } else {
+        let decimals = (3.0 - mag).max(0.0) as usize;
+        format!("{v:.decimals$} {unit}")
+    }
+}
+
+/// The analysed peak is the block's start-up ring-down: a peak within 2 % of the damped
+/// frequency while the velocity record shows a decaying ring.
+fn peak_is_ring_down(r: &Results) -> bool {
+    let rs = &r.response;
+    match (rs.peak_hz, rs.ring_down) {
+        (Some(f), Some(rd)) => {
+            rs.damped_frequency_hz > 0.0
+                && (f / rs.damped_frequency_hz - 1.0).abs() < 0.02
+                && rd.decay_time_s.is_some()
+        }
+        _ => false,
     }
 }
 
@@ -136,6 +172,12 @@ pub fn notes(r: &Results) -> Vec<Note> {
     let sp = &r.spectrum;
     let fr = &r.friction;
     let mut notes = Vec::new();
+    let ring = peak_is_ring_down(r);
+    let ring_words = if ring {
+        " — the block's start-up ring-down (see \"The start-up ring-down\")"
+    } else {
+        ""
+    };
 
     let analysed = match sp.peaks.first() {
         None => "finds no peak above 2/T".to_owned(),
@@ -145,24 +187,29 @@ pub fn notes(r: &Results) -> Vec<Note> {
             p.periods_in_record,
             sp.peaks.iter().find(|q| !q.drift).map_or(String::new(), |q| format!(" (the largest vibration peak is at {:.2} Hz)", q.freq_hz))
         ),
-        Some(p) => format!("peaks at {:.2} Hz", p.freq_hz),
+        Some(p) => format!("peaks at {:.2} Hz{ring_words}", p.freq_hz),
     };
+    let (sig, unit) = signal_series(r);
+    let (first, last) = (
+        sig.first().copied().unwrap_or(0.0),
+        sig.last().copied().unwrap_or(0.0),
+    );
+    let name = signal_name(s.spectrum_signal);
     notes.push(Note {
         id: "raw-peak",
         title: "Why the paper's 0.353 Hz is 1/T",
         text: if sp.raw_peak_in_first_bin {
             format!(
-                "The raw FFT of the {} (no detrend, no window) over T = {:.4} s has its largest bin at bin 1, f = 1/T = {:.4} Hz. \
-                 The {} falls from {:.2} m/s towards zero over the record, and a ramp puts its energy into the lowest bins: \
-                 a peak in bin 1 says how long the record was, not how the block vibrates. \
+                "The raw FFT of the {name} (no detrend, no window) over T = {:.4} s has its largest bin at bin 1, f = 1/T = {:.4} Hz. \
+                 Over the record the {name} goes from {} to {}; a trend of that size puts its energy into the lowest bins, \
+                 so a peak in bin 1 says how long the record was, not how the block vibrates. \
                  Detrended and Hann-windowed, the same signal {analysed}.",
-                signal_name(s.spectrum_signal), sp.record_s, sp.raw_peak.freq_hz,
-                signal_name(s.spectrum_signal), r.series.v_rel_m_s.first().copied().unwrap_or(0.0)
+                sp.record_s, sp.raw_peak.freq_hz, with_unit(first, unit), with_unit(last, unit)
             )
         } else {
             format!(
-                "The raw FFT of the {} peaks at {:.4} Hz (bin {}); the resolution is 1/T = {:.4} Hz. The analysed spectrum {analysed}.",
-                signal_name(s.spectrum_signal), sp.raw_peak.freq_hz, sp.raw_peak.bin, sp.resolution_hz
+                "The raw FFT of the {name} peaks at {:.4} Hz (bin {}); the resolution is 1/T = {:.4} Hz. The analysed spectrum {analysed}.",
+                sp.raw_peak.freq_hz, sp.raw_peak.bin, sp.resolution_hz
             )
         },
     });
@@ -170,17 +217,42 @@ pub fn notes(r: &Results) -> Vec<Note> {
         id: "block-frequency",
         title: "The block's own frequency",
         text: format!(
-            "√(k/m)/2π = √({:.4e} N/m / {:.4} kg)/2π = {:.2} Hz (damped: {:.2} Hz). A step of friction force at the start of braking \
-             rings the block at this frequency; it is what the block-velocity spectrum shows, and its harmonics are what could excite the compensator. \
-             The ringing decays as e^(−t/τ) with τ = 1/(ζω) = {}: the shorter τ is against the record, the less of it a windowed spectrum sees.",
+            "√(k/m)/2π = √({:.4e} N/m / {:.4} kg)/2π = {:.2} Hz (damped: {:.2} Hz). {}",
             s.stiffness_n_m, s.block_mass_kg, rs.natural_frequency_hz, rs.damped_frequency_hz,
-            if rs.damping_ratio > 0.0 {
-                format!("{:.4} s", 1.0 / (rs.damping_ratio * std::f64::consts::TAU * rs.natural_frequency_hz))
-            } else {
-                "∞ (no damping)".to_owned()
+            match s.friction_speed {
+                FrictionSpeed::Wheel => "With μ at the wheel speed Eq. (8) is linear: the block vibrates at this frequency alone, excited by the step of \
+                    friction force at the start of braking, and makes no harmonics — a linear oscillator responds only at its own frequency and at the \
+                    frequencies of its force, here a slow ramp. Twice or three times f_n is not an excitation of this model.",
+                FrictionSpeed::Relative => "With μ at the relative speed Eq. (8) is nonlinear: harmonics of the vibration are possible, and the resonance \
+                    table lists those that stand clearly above the spectrum's leakage floor.",
             }
         ),
     });
+    if let Some(rd) = rs.ring_down {
+        let tau = |t: Option<f64>| {
+            t.map_or("none (it does not decay)".to_owned(), |t| {
+                format!("{t:.4} s")
+            })
+        };
+        let amp = sp.peaks.first().map(|p| with_unit(p.amplitude, unit));
+        notes.push(Note {
+            id: "ring-down",
+            title: "The start-up ring-down",
+            text: format!(
+                "The brake force is applied as a step at t = 0, so the block starts ringing at {:.2} Hz. Measured from the block-velocity record: \
+                 amplitude {:.3} m/s at t = 0 (largest swing {:.3} m/s), envelope rate {:.2} 1/s, decay time τ = {} (the model's 1/(ζω): {}), over {} half swings. {}",
+                rd.frequency_hz, rd.initial_amplitude_m_s, rd.largest_swing_m_s, rd.envelope_rate_1_s, tau(rd.decay_time_s), tau(rd.decay_time_model_s), rd.swings,
+                match (ring, amp) {
+                    (true, Some(a)) => format!(
+                        "The analysed spectrum's peak at {:.2} Hz is this ring-down. Its Hann window is nearly zero over the first τ, so the peak's \
+                         tone-corrected amplitude ({a}) says where the block rings, not how strongly: the real swing is {:.3} m/s.",
+                        rs.peak_hz.unwrap_or(0.0), rd.largest_swing_m_s
+                    ),
+                    _ => "The analysed spectrum's largest peak is not this ring-down.".to_owned(),
+                }
+            ),
+        });
+    }
     let c = rs.damping_ns_m;
     notes.push(Note {
         id: "negative-damping",
@@ -199,15 +271,33 @@ pub fn notes(r: &Results) -> Vec<Note> {
             ),
         },
     });
+    let ms = |dt: f64| format!("{:.2} ms", dt * 1e3);
+    let qs = format!("{:.2} mm/s", rs.quasi_static_velocity_m_s * 1e3);
     notes.push(Note {
         id: "stick",
-        title: "Sliding or sticking",
+        title: "Sliding, sticking, and the wheel's stop",
         text: match rs.stick_time_s {
-            Some(t) => format!(
-                "v_rel reached zero at t = {t:.5} s: the block would stick to the wheel. The paper's model has no stick phase, \
-                 so brakevib ends the run there instead of carrying on with a reversed friction force."
+            Some(t) if rs.sticks_while_turning => format!(
+                "v_rel reached zero at t = {t:.5} s while the wheel still turned at {:.3} m/s (the block's quasi-static velocity there: {qs}): \
+                 the vibration brought the block to the wheel's speed, and it would stick. The paper's model has no stick phase, \
+                 so brakevib ends the run there instead of carrying on with a reversed friction force.",
+                (rs.wheel_stop_s - t).max(0.0) * rs.deceleration_m_s2
             ),
-            None => format!("The block slides throughout: v_rel stays above {:.4} m/s.", rs.min_relative_velocity_m_s),
+            Some(t) => format!(
+                "v_rel reached zero at t = {t:.5} s, {} before the wheel stops (t = {:.5} s), when the wheel's speed fell to the block's \
+                 quasi-static velocity of {qs}: that is the end of the stop, not a stick while the wheel turns. The run ends there.",
+                ms(rs.wheel_stop_s - t), rs.wheel_stop_s
+            ),
+            None if rs.wheel_stop_s > rs.end_time_s => format!(
+                "The block slides throughout the record: v_rel stays above {:.2} mm/s (its least, at t = {:.5} s), {} before the wheel stops at \
+                 t = {:.5} s, after the record's end. Near the wheel's stop v_rel reaches zero when the wheel's speed falls to the block's \
+                 quasi-static velocity ({qs} here): that would be the end of the stop, not a stick.",
+                rs.min_relative_velocity_m_s * 1e3, rs.min_relative_velocity_time_s, ms(rs.wheel_stop_s - rs.min_relative_velocity_time_s), rs.wheel_stop_s
+            ),
+            None => format!(
+                "The block slides throughout the record: v_rel stays above {:.2} mm/s (its least, at t = {:.5} s); the wheel stops at t = {:.5} s.",
+                rs.min_relative_velocity_m_s * 1e3, rs.min_relative_velocity_time_s, rs.wheel_stop_s
+            ),
         },
     });
     let st = &r.stopping;
@@ -240,12 +330,16 @@ pub fn notes(r: &Results) -> Vec<Note> {
         });
     }
     if let Some(t) = rs.stiff_since_s {
+        let h = rs
+            .stable_step_s
+            .map_or("no limit".to_owned(), |h| format!("h ≤ {h:.3e} s"));
         notes.push(Note {
             id: "stiff",
             title: "The solver is held by stability",
             text: format!(
-                "From t = {t:.4} s the vibration has died down but DOPRI5's step stays at its stability limit (h·ω ≈ 3.3): the problem is stiff there. \
-                 The result is still accurate; it costs {} steps. A very stiff mount over a long record can exhaust the step budget.",
+                "From t = {t:.4} s the vibration has died down but DOPRI5's step stays at its stability limit: the problem is stiff there. Along the direction of the block's eigenvalues the method is stable for h·|λ| ≤ {:.2} (with |λ| = ω = {:.0} 1/s: {h}). The result is still accurate; it costs {} steps. A very stiff mount over a long record can exhaust the step budget.",
+                rs.stability_h_lambda,
+                rs.natural_frequency_hz * std::f64::consts::TAU,
                 rs.steps_accepted + rs.steps_rejected
             ),
         });
@@ -261,26 +355,90 @@ pub fn notes(r: &Results) -> Vec<Note> {
             ),
         });
     }
-    // The closest pair among the block's own vibration (not the raw reading, not drift).
+    notes.push(resonance_note(r));
+    notes
+}
+
+fn resonance_note(r: &Results) -> Note {
+    let s = &r.scenario;
+    let rs = &r.response;
+    let pct = |row: &crate::resonance::Row| format!("{:.3} %", row.relative_amplitude * 100.0);
+    let driven = |row: &&crate::resonance::Row| row.verdict != Verdict::NotDriven;
+    let raw = r
+        .resonance
+        .iter()
+        .filter(driven)
+        .filter(|row| {
+            r.excitations
+                .get(row.excitation_index)
+                .is_some_and(|e| e.is_raw())
+        })
+        .min_by(|a, b| a.margin_percent.abs().total_cmp(&b.margin_percent.abs()));
+    let mut text = match raw {
+        Some(w) => format!(
+            "The paper's reading: its {:.4} Hz against mode {} ({}) at {:.1} Hz is {:+.1} % away — {}. ",
+            w.excitation_hz, w.mode_index, w.mode_kind, w.mode_hz, w.margin_percent, w.verdict
+        ),
+        None => String::new(),
+    };
     let closest = r
         .resonance
         .iter()
-        .filter(|row| !row.excitation.starts_with("raw") && !row.excitation.contains("drift"))
+        .filter(driven)
+        .filter(|row| {
+            r.excitations
+                .get(row.excitation_index)
+                .is_some_and(|e| !e.is_raw())
+        })
         .min_by(|a, b| a.margin_percent.abs().total_cmp(&b.margin_percent.abs()));
-    if let Some(w) = closest {
-        // The paper's own first mode against the block's second harmonic.
-        let h2 = 2.0 * rs.natural_frequency_hz;
-        notes.push(Note {
-            id: "resonance",
-            title: "Resonance: two readings",
-            text: format!(
-                "The paper compares its 0.353 Hz with the first mode and finds them orders of magnitude apart. Against the block's own vibration \
-                 the closest pair is {} at {:.1} Hz and mode {} ({:?}) at {:.1} Hz: {:+.1} % apart, {} at the ±{:.0} % margin. \
-                 Against the paper's own 216.5 Hz, the block's second harmonic 2 f_n = {h2:.1} Hz is {:+.1} % away.",
-                w.excitation, w.excitation_hz, w.mode_index, w.mode_kind, w.mode_hz, w.margin_percent, w.verdict, s.resonance_margin_percent,
-                (h2 / 216.5 - 1.0) * 100.0
-            ),
-        });
+    match closest {
+        Some(w) => text += &format!(
+            "The measured reading: of the block's own vibration the closest pair of a force and a mode it can drive is {} at {:.1} Hz ({} of the strongest peak) and mode {} ({}) at {:.1} Hz: {:+.1} % apart, {} at the ±{:.0} % margin; amplification {:.2} with the compensator's assumed damping ζ_c = {}. ",
+            w.excitation, w.excitation_hz, pct(w), w.mode_index, w.mode_kind, w.mode_hz, w.margin_percent, w.verdict,
+            s.resonance_margin_percent, w.amplification, s.compensator_damping_ratio
+        ),
+        None => text += "The analysed spectrum shows no vibration to set against the modes. ",
     }
-    notes
+    let harmonics: Vec<String> = r
+        .excitations
+        .iter()
+        .filter(|e| e.harmonic > 1)
+        .map(|e| {
+            format!(
+                "{} at {:.1} Hz ({:.3} % of the strongest peak)",
+                e.label,
+                e.frequency_hz,
+                e.relative_amplitude * 100.0
+            )
+        })
+        .collect();
+    let h2 = 2.0 * rs.natural_frequency_hz;
+    if harmonics.is_empty() {
+        text += &format!(
+            "No harmonic stands above the spectrum's leakage floor{}: 2 f_n = {h2:.1} Hz lies {:+.1} % from the paper's own 216.5 Hz, but the model puts no force there, so that closeness is no resonance.",
+            if s.friction_speed == FrictionSpeed::Wheel { " (the model is linear and makes none)" } else { "" },
+            (h2 / 216.5 - 1.0) * 100.0
+        );
+    } else {
+        text += &format!("Harmonics measured: {}.", harmonics.join("; "));
+    }
+    let undriven: Vec<String> = r
+        .modes
+        .iter()
+        .filter(|m| !crate::resonance::Force::Tangential.drives(m.kind))
+        .map(|m| format!("{} {} at {:.0} Hz", m.kind, m.order, m.frequency_hz))
+        .collect();
+    if !undriven.is_empty() {
+        text += &format!(
+            " Not driven, shown apart: {} — {}; {}.",
+            undriven.join(", "),
+            crate::resonance::Force::Tangential.reason(ModeKind::Axial),
+            crate::resonance::Force::Tangential.reason(ModeKind::Torsion)
+        );
+    }
+    Note {
+        id: "resonance",
+        title: "Resonance: two readings",
+        text,
+    }
 }

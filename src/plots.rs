@@ -13,7 +13,8 @@ use plotters::prelude::*;
 use crate::chain::Results;
 use crate::friction::FrictionLaw;
 use crate::modal::ModeKind;
-use crate::scenario::{CAST_IRON_K, COMPOSITE_K};
+use crate::resonance::{Source, Verdict};
+use crate::scenario::{Choice, CAST_IRON_K, COMPOSITE_K};
 
 /// Drawing failed (the backend's message).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -370,8 +371,9 @@ pub fn spectrum<DB: DrawingBackend>(
         .fold(0.0f64, f64::max)
         .max(1e-300);
     let title = format!(
-        "Amplitude spectrum of the {:?} — Δf = 1/T = {:.4} Hz",
-        r.scenario.spectrum_signal, sp.resolution_hz
+        "Amplitude spectrum of the {} — Δf = 1/T = {:.4} Hz",
+        r.scenario.spectrum_signal.label(),
+        sp.resolution_hz
     );
     let mut builder = ChartBuilder::on(root);
     builder
@@ -388,7 +390,7 @@ pub fn spectrum<DB: DrawingBackend>(
             $chart
                 .configure_mesh()
                 .x_desc("f [Hz]")
-                .y_desc("amplitude")
+                .y_desc(format!("amplitude [{}]", r.scenario.spectrum_signal.unit()))
                 .y_label_formatter(&|v| {
                     if st.log_amplitude {
                         format!("{v:.0e}")
@@ -506,7 +508,7 @@ pub fn resonance<DB: DrawingBackend>(
     let fs: Vec<f64> = r
         .excitations
         .iter()
-        .map(|e| e.hz)
+        .map(|e| e.frequency_hz)
         .chain(r.modes.iter().map(|m| m.frequency_hz))
         .filter(|f| *f > 0.0)
         .collect();
@@ -571,38 +573,34 @@ pub fn resonance<DB: DrawingBackend>(
             )))
             .map_err(err)?;
     }
-    let resonant = |label: &str| {
+    let resonant = |i: usize| {
         r.resonance
             .iter()
-            .any(|row| row.excitation == label && row.verdict == "resonant")
+            .any(|row| row.excitation_index == i && row.verdict == Verdict::Resonant)
     };
-    for e in &r.excitations {
-        let (y, c) = if e.label.starts_with("raw") {
-            (0.5, INK)
-        } else if e.label.starts_with("block") {
-            (1.0, GREEN)
-        } else {
-            let h = e
-                .label
-                .rsplit('×')
-                .next()
-                .and_then(|x| x.trim().parse::<f64>().ok())
-                .unwrap_or(1.0);
-            (h, BLUE)
+    for (i, e) in r.excitations.iter().enumerate() {
+        let (y, c) = match e.source {
+            Source::RawPeak => (0.5, INK),
+            Source::BlockNatural => (1.0, GREEN),
+            Source::AnalysedPeak { .. } => (f64::from(e.harmonic), BLUE),
         };
-        let style = if resonant(&e.label) {
+        let style = if resonant(i) {
             RED.filled()
         } else {
             c.filled()
         };
         chart
-            .draw_series(std::iter::once(Circle::new((e.hz, y), st.px(4.5), style)))
+            .draw_series(std::iter::once(Circle::new(
+                (e.frequency_hz, y),
+                st.px(4.5),
+                style,
+            )))
             .map_err(err)?;
-        if y == 0.5 || y == 1.0 && c == GREEN || resonant(&e.label) {
+        if e.harmonic == 1 || resonant(i) {
             chart
                 .draw_series(std::iter::once(Text::new(
-                    format!(" {} {:.3} Hz", e.label, e.hz),
-                    (e.hz, y + 0.12),
+                    format!(" {} {:.3} Hz", e.label, e.frequency_hz),
+                    (e.frequency_hz, y + 0.12),
                     st.font(10.0),
                 )))
                 .map_err(err)?;
@@ -614,7 +612,7 @@ pub fn resonance<DB: DrawingBackend>(
         &[
             ("mode (B bending, A axial, T torsion)", RED),
             ("block natural frequency", GREEN),
-            ("analysed peak × harmonic", BLUE),
+            ("analysed peak, harmonic (measured lines only)", BLUE),
             ("raw peak (paper)", INK),
         ],
         Corner::UpperLeft,
@@ -821,20 +819,55 @@ mod tests {
         assert!(d.windows(2).all(|w| w[0].0 <= w[1].0), "x stays ordered");
     }
 
+    /// Points of each `<polyline>` in an SVG that plotters wrote.
+    fn polylines(svg: &str) -> Vec<usize> {
+        svg.split("<polyline")
+            .skip(1)
+            .filter_map(|p| {
+                let pts = p.split("points=\"").nth(1)?.split('"').next()?;
+                Some(pts.split_whitespace().count())
+            })
+            .collect()
+    }
+
+    /// Draws plot `id` of `r` into an SVG string.
+    pub(crate) fn svg_of(id: &str, r: &Results) -> String {
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, (800, 400)).into_drawing_area();
+            by_id(id).unwrap()(&root, r, &Style::default()).unwrap();
+        }
+        svg
+    }
+
     #[test]
-    fn every_plot_draws_to_svg_with_its_labels() {
+    fn every_plot_draws_its_series_and_its_axes_with_units() {
         let r = crate::run(&crate::Scenario::paper_cast_iron()).unwrap();
-        for (id, _) in PLOTS {
-            let mut svg = String::new();
-            {
-                let root = SVGBackend::with_string(&mut svg, (800, 400)).into_drawing_area();
-                by_id(id).unwrap()(&root, &r, &Style::default()).unwrap();
+        // (plot, axis labels it must carry, fewest points of its longest line)
+        let expect: [(&str, &[&str], usize); 6] = [
+            ("velocity", &["t [s]", "v [m/s]"], 400),
+            ("friction", &["t [s]", "F_u [N]", "μ [-]"], 400),
+            ("spectrum", &["f [Hz]", "amplitude [m/s]"], 400),
+            ("resonance", &["f [Hz] (log)", "harmonic"], 0),
+            ("friction-law", &["v [km/h]", "μ [-]"], 50),
+            ("convergence", &["elements (log)", "f₁ [Hz]"], 5),
+        ];
+        for (id, labels, points) in expect {
+            let svg = svg_of(id, &r);
+            for l in labels {
+                assert!(svg.contains(l), "{id}: no axis label {l}");
             }
+            let longest = polylines(&svg).into_iter().max().unwrap_or(0);
             assert!(
-                svg.contains("<svg") && svg.len() > 2000,
-                "{id}: {} bytes",
-                svg.len()
+                longest >= points,
+                "{id}: longest line has {longest} points, want ≥ {points}"
             );
+        }
+        // The resonance plot marks each excitation with a circle.
+        let svg = svg_of("resonance", &r);
+        assert!(svg.matches("<circle").count() >= r.excitations.len());
+        for (id, _) in PLOTS {
+            let svg = svg_of(id, &r);
             if id == "spectrum" {
                 assert!(
                     svg.contains("1/T (bin 1)") && svg.contains("analysed peak 112.6"),

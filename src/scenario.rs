@@ -57,6 +57,16 @@ pub enum SpectrumSignal {
     FrictionForce,
 }
 
+impl SpectrumSignal {
+    /// Unit of the signal.
+    pub fn unit(self) -> &'static str {
+        match self {
+            SpectrumSignal::BlockVelocity | SpectrumSignal::RelativeVelocity => "m/s",
+            SpectrumSignal::FrictionForce => "N",
+        }
+    }
+}
+
 /// Supports of the compensator rod.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -181,7 +191,20 @@ pub struct Scenario {
     pub elements: u32,
     /// Margin within which an excitation counts as resonant [%], 0 < margin ≤ 100.
     pub resonance_margin_percent: f64,
+    /// Modal damping ratio of the compensator ζ_c [-], 0 ≤ ζ_c ≤ 0.5; used for the
+    /// amplification of each excitation–mode pair. Not in the paper: 0.005 assumed (see
+    /// [`COMPENSATOR_DAMPING_RATIO`]).
+    pub compensator_damping_ratio: f64,
 }
+
+/// The assumed modal damping ratio of the compensator rod [-].
+///
+/// Steel's own material damping is a loss factor η of about 10⁻⁴–10⁻³ (ζ = η/2); a rod
+/// in a brake rigging also loses energy at its threads, pins and clamped end, which
+/// typically brings bolted or clamped steel members to ζ ≈ 0.002–0.02. 0.005 sits low
+/// in that range on purpose: less damping means a higher peak amplification, so the
+/// verdict errs on the safe side. It is an assumption, shown wherever it is used.
+pub const COMPENSATOR_DAMPING_RATIO: f64 = 0.005;
 
 /// Cast-iron Karwatzki coefficients (k1…k5) equivalent to the paper's Eq. (16).
 pub const CAST_IRON_K: [f64; 5] = [0.024, 62.5, 12.5, 100.0, 20.0];
@@ -230,6 +253,7 @@ impl Scenario {
             beam_theory: BeamTheory::Timoshenko,
             elements: 40,
             resonance_margin_percent: 10.0,
+            compensator_damping_ratio: COMPENSATOR_DAMPING_RATIO,
         }
     }
 
@@ -717,6 +741,8 @@ pub trait Choice: Sized + Copy + 'static {
     const ALL: &'static [Self];
     /// The variant's name.
     fn name(self) -> &'static str;
+    /// The variant as a reader sees it ("relative velocity").
+    fn label(self) -> &'static str;
     /// The variant with that name.
     fn from_name(name: &str) -> Option<Self> {
         Self::NAMES
@@ -727,12 +753,15 @@ pub trait Choice: Sized + Copy + 'static {
 }
 
 macro_rules! choice_enum {
-    ($t:ty, [$($v:ident => $n:literal),+ $(,)?]) => {
+    ($t:ty, [$($v:ident => $n:literal : $l:literal),+ $(,)?]) => {
         impl Choice for $t {
             const NAMES: &'static [&'static str] = &[$($n),+];
             const ALL: &'static [Self] = &[$(<$t>::$v),+];
             fn name(self) -> &'static str {
                 match self { $(<$t>::$v => $n),+ }
+            }
+            fn label(self) -> &'static str {
+                match self { $(<$t>::$v => $l),+ }
             }
         }
         impl fmt::Display for $t {
@@ -743,12 +772,12 @@ macro_rules! choice_enum {
     };
 }
 
-choice_enum!(Material, [CastIron => "cast-iron", Composite => "composite", Constant => "constant", Custom => "custom"]);
-choice_enum!(FrictionSpeed, [Wheel => "wheel", Relative => "relative"]);
-choice_enum!(SpectrumSignal, [BlockVelocity => "block-velocity", RelativeVelocity => "relative-velocity", FrictionForce => "friction-force"]);
-choice_enum!(Boundary, [ClampedFree => "clamped-free", PinnedPinned => "pinned-pinned", ClampedPinned => "clamped-pinned", ClampedClamped => "clamped-clamped"]);
-choice_enum!(BeamTheory, [Timoshenko => "timoshenko", EulerBernoulli => "euler-bernoulli"]);
-choice_enum!(StoppingBasis, [Efficiency => "efficiency", BrakeForce => "brake-force"]);
+choice_enum!(Material, [CastIron => "cast-iron": "cast iron (Eq. 16)", Composite => "composite": "composite (Eq. 17)", Constant => "constant": "constant μ", Custom => "custom": "custom Karwatzki law"]);
+choice_enum!(FrictionSpeed, [Wheel => "wheel": "wheel speed", Relative => "relative": "relative speed"]);
+choice_enum!(SpectrumSignal, [BlockVelocity => "block-velocity": "block velocity", RelativeVelocity => "relative-velocity": "relative velocity", FrictionForce => "friction-force": "friction force"]);
+choice_enum!(Boundary, [ClampedFree => "clamped-free": "clamped–free", PinnedPinned => "pinned-pinned": "pinned–pinned", ClampedPinned => "clamped-pinned": "clamped–pinned", ClampedClamped => "clamped-clamped": "clamped–clamped"]);
+choice_enum!(BeamTheory, [Timoshenko => "timoshenko": "Timoshenko", EulerBernoulli => "euler-bernoulli": "Euler–Bernoulli"]);
+choice_enum!(StoppingBasis, [Efficiency => "efficiency": "braking efficiency × g", BrakeForce => "brake-force": "from the brake force"]);
 
 const fn real(min: f64, max: f64, open_min: bool, open_max: bool, log: bool) -> Kind {
     Kind::Real {
@@ -879,6 +908,7 @@ pub static KEYS: &[KeySpec] = &[
     key!(choice "beam_theory", Compensator, "Beam theory", BeamTheory, "timoshenko: shear (Cowper κ) and rotary inertia", beam_theory),
     key!(count "elements", Compensator, "Elements", Kind::Count { min: 1, max: 5000 }, "beam elements along the rod", elements),
     key!(real "resonance_margin_percent", Resonance, "Resonance margin", "%", real(0.0, 100.0, true, false, false), "|f_exc − f_mode| / f_mode within this is resonant", resonance_margin_percent),
+    key!(real "compensator_damping_ratio", Resonance, "Compensator damping ζ_c", "", real(0.0, 0.5, false, false, false), "not in the paper: 0.005 assumed (steel rod with clamped end and threads); sets the amplification", compensator_damping_ratio),
 ];
 
 #[cfg(test)]

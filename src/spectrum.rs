@@ -37,10 +37,76 @@ pub struct Spectrum {
     pub amplitude: Vec<f64>,
 }
 
+/// How far a line must stand above the leakage floor around it to count [-] (20 dB).
+pub const LINE_PROMINENCE: f64 = 10.0;
+/// Half-width of the band whose median is the leakage floor, as a fraction of f [-].
+pub const FLOOR_BAND: f64 = 0.2;
+/// Fewest bins on each side of the search window that the floor's band spans.
+pub const FLOOR_MIN_BINS: usize = 8;
+
+/// A spectral line found near a frequency, with the floor it stands on.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Line {
+    /// Interpolated frequency [Hz].
+    pub freq_hz: f64,
+    /// Interpolated amplitude [signal units].
+    pub amplitude: f64,
+    /// Leakage floor: the median of the local maxima (the window's sidelobes) in the band
+    /// around the line, the line's own window excluded [signal units].
+    pub floor: f64,
+}
+
 impl Spectrum {
     /// Frequency of bin `k` [Hz].
     pub fn freq_hz(&self, k: usize) -> f64 {
         k as f64 * self.bin_hz
+    }
+
+    /// The line near `f_hz`, if the spectrum has one that stands clearly above its
+    /// leakage floor.
+    ///
+    /// ```text
+    /// window  W = [f − tol, f + tol]
+    /// line    the largest bin in W, which must be a local maximum inside W (not its edge)
+    /// floor   median of the local maxima (the sidelobes) in [f − b, f + b] outside W,
+    ///         b = max(0.2 f, tol + 8 bins)
+    /// listed  if  A_line ≥ LINE_PROMINENCE · floor   (20 dB above the floor)
+    /// ```
+    /// A smooth tail (window leakage of a line elsewhere, or a broadband decay) has its
+    /// largest value at an edge of W, or no more than a few times its neighbours: it is
+    /// no line. `record_s` gives the peak its periods in the record.
+    pub fn line_near(&self, f_hz: f64, tol_hz: f64, record_s: f64) -> Option<Line> {
+        let a = &self.amplitude;
+        if !(f_hz > 0.0 && tol_hz > 0.0 && self.bin_hz > 0.0) || a.len() < 3 {
+            return None;
+        }
+        let bin = |f: f64| (f / self.bin_hz).round().max(0.0) as usize;
+        let (lo, hi) = (bin(f_hz - tol_hz).max(1), bin(f_hz + tol_hz));
+        if hi + 1 >= a.len() || hi <= lo {
+            return None;
+        }
+        let k = (lo..=hi).max_by(|&i, &j| a[i].total_cmp(&a[j]))?;
+        if k == lo || k == hi || !(a[k] > a[k - 1] && a[k] >= a[k + 1]) {
+            return None;
+        }
+        let half = (FLOOR_BAND * f_hz).max(tol_hz + FLOOR_MIN_BINS as f64 * self.bin_hz);
+        let (b_lo, b_hi) = (bin(f_hz - half).max(1), bin(f_hz + half).min(a.len() - 1));
+        // The leakage floor is the level of the band's sidelobes: its local maxima.
+        let mut band: Vec<f64> = (b_lo.max(1)..=b_hi.min(a.len() - 2))
+            .filter(|&i| (i < lo || i > hi) && a[i] > a[i - 1] && a[i] >= a[i + 1])
+            .map(|i| a[i])
+            .collect();
+        if band.is_empty() {
+            return None;
+        }
+        band.sort_by(f64::total_cmp);
+        let floor = band[band.len() / 2];
+        let p = interpolate(self, k, record_s);
+        (p.amplitude >= LINE_PROMINENCE * floor && p.amplitude > 0.0).then_some(Line {
+            freq_hz: p.freq_hz,
+            amplitude: p.amplitude,
+            floor,
+        })
     }
 }
 
@@ -356,6 +422,50 @@ mod tests {
         assert!((r.raw_peak.freq_hz - 1.0 / 2.832).abs() < 1e-9);
         let top = r.peaks.first().map_or(0.0, |p| p.amplitude);
         assert!(top < 1e-9 * 5.0, "detrended ramp leaves {top}");
+    }
+
+    #[test]
+    fn lines_are_found_where_there_are_tones_and_not_on_a_decaying_tail() {
+        // Tones at 50 Hz (1.0) and 100 Hz (0.01, 40 dB down) and none at 150 Hz.
+        let fs = 2000.0;
+        let x: Vec<f64> = (0..4000)
+            .map(|i| {
+                let t = i as f64 / fs;
+                (std::f64::consts::TAU * 50.0 * t).sin()
+                    + 0.01 * (std::f64::consts::TAU * 100.0 * t).sin()
+            })
+            .collect();
+        let r = Analyser::default().analyse(&x, fs).unwrap();
+        let tol = 2.0 * r.resolution_hz;
+        let l2 = r.analysed.line_near(100.0, tol, r.record_s).unwrap();
+        assert!(
+            (l2.freq_hz - 100.0).abs() < 0.05 && (l2.amplitude - 0.01).abs() < 2e-4,
+            "{l2:?}"
+        );
+        assert!(r.analysed.line_near(150.0, tol, r.record_s).is_none());
+        // A decaying ring-down under the Hann window: a line at f only, no harmonics.
+        let ring: Vec<f64> = (0..28_320)
+            .map(|i| {
+                let t = i as f64 / 10_000.0;
+                (-t / 0.07).exp() * (std::f64::consts::TAU * 112.6 * t).sin()
+            })
+            .collect();
+        let r = Analyser::default().analyse(&ring, 10_000.0).unwrap();
+        let tol = 2.0 * r.resolution_hz;
+        assert!(
+            (r.peaks[0].freq_hz - 112.6).abs() < 0.05,
+            "{:?}",
+            r.peaks[0]
+        );
+        for h in 2..=4 {
+            let f = 112.6 * h as f64;
+            assert!(
+                r.analysed
+                    .line_near(f, tol + 0.005 * f, r.record_s)
+                    .is_none(),
+                "h = {h}"
+            );
+        }
     }
 
     #[test]

@@ -15,8 +15,8 @@ use plotters_backend::{
 use plotters_canvas::CanvasBackend;
 use wasm_bindgen::{JsCast, JsValue};
 
-use crate::modal::ModeKind;
 use crate::plots::{self, Style, PLOTS};
+use crate::resonance::{Row, Verdict};
 use crate::scenario::{Damping, Group, KeySpec, Kind, Scenario, Value, KEYS, PRESETS};
 use crate::{Engine, Results};
 
@@ -43,6 +43,24 @@ fn now_ms() -> f64 {
     web_sys::window()
         .and_then(|w| w.performance())
         .map_or(0.0, |p| p.now())
+}
+
+/// Longest run the page starts on its own, in page time [ms]: the long-task threshold,
+/// so that a slider drag never blocks the page for longer.
+const LIVE_BUDGET_MS: f64 = 50.0;
+/// Page milliseconds per estimated native millisecond before any run has been timed.
+const INITIAL_SPEED: f64 = 1.5;
+
+/// What makes a run expensive, in words.
+fn cost_words(e: &crate::chain::CostEstimate) -> String {
+    let mut parts = vec![
+        format!("{:.0} solver steps", e.ode_steps),
+        format!("{:.0} samples", e.samples),
+    ];
+    if !e.modal_cached {
+        parts.push(format!("{} beam elements", e.elements));
+    }
+    parts.join(", ")
 }
 
 /// Slider range (lo, hi, logarithmic) for a key: a practical span inside the valid one.
@@ -81,6 +99,7 @@ fn slider_range(spec: &KeySpec) -> (f64, f64, bool) {
         "poisson_ratio" => (0.0, 0.49, false),
         "elements" => (1.0, 400.0, true),
         "resonance_margin_percent" => (1.0, 50.0, false),
+        "compensator_damping_ratio" => (0.0, 0.05, false),
         _ => match spec.kind {
             Kind::Real { min, max, .. } => (min, max, false),
             Kind::Count { min, max } => (f64::from(min), f64::from(max), false),
@@ -161,21 +180,8 @@ fn initial_scenario() -> (Scenario, &'static str, Option<String>) {
     let search = web_sys::window()
         .and_then(|w| w.location().search().ok())
         .unwrap_or_default();
-    if search.trim_start_matches('?').is_empty() {
-        return (Scenario::default(), "paper-cast-iron", None);
-    }
-    let preset = PRESETS
-        .iter()
-        .find(|p| search.contains(&format!("preset={}", p.name)))
-        .map_or("paper-cast-iron", |p| p.name);
-    match Scenario::from_query(&search) {
-        Ok(s) => (s, preset, None),
-        Err(e) => (
-            Scenario::default(),
-            "paper-cast-iron",
-            Some(format!("The link's parameters were not used: {e}")),
-        ),
-    }
+    let p = crate::page::PageState::from_query(&search);
+    (p.scenario, p.preset, p.notice)
 }
 
 fn set_url(s: &Scenario) {
@@ -200,13 +206,44 @@ pub fn App() -> impl IntoView {
     let run_error = RwSignal::new(None::<String>);
     let notice = RwSignal::new(url_error);
     let engine = Rc::new(RefCell::new(Engine::default()));
+    // A run estimated above the budget waits for a click: (estimate [ms], what it costs).
+    let pending = RwSignal::new(None::<(f64, String)>);
+    let approvals = RwSignal::new(0u64);
+    let approved_seen = Rc::new(std::cell::Cell::new(0u64));
+    // Page time per estimated native millisecond, learnt from the runs so far.
+    let speed = Rc::new(std::cell::Cell::new(INITIAL_SPEED));
     provide_context(ctx);
 
     Effect::new(move |_| {
         let s = ctx.scenario.get();
+        let approval = approvals.get();
+        let approved = approval != approved_seen.get();
+        approved_seen.set(approval);
+        let estimate = engine.borrow().estimate(&s);
+        let est = match estimate {
+            Ok(e) => e,
+            Err(e) => {
+                pending.set(None);
+                run_error.set(Some(format!(
+                    "Not computed: {e}. The plots show the last good result."
+                )));
+                return;
+            }
+        };
+        let page_ms = est.native_ms * speed.get();
+        if page_ms > LIVE_BUDGET_MS && !approved {
+            pending.set(Some((page_ms, cost_words(&est))));
+            return;
+        }
+        pending.set(None);
         let t0 = now_ms();
         let res = engine.borrow_mut().run(&s);
         let ms = now_ms() - t0;
+        if est.native_ms > 1.0 {
+            // A running mean of the ratio, kept within sane bounds.
+            let ratio = (ms / est.native_ms).clamp(0.3, 30.0);
+            speed.set(0.7 * speed.get() + 0.3 * ratio);
+        }
         match res {
             Ok(r) => {
                 ctx.out.set(Some(Out {
@@ -269,6 +306,13 @@ pub fn App() -> impl IntoView {
         </header>
         <div class="error-banner" data-testid="run-error" role="alert" class:hidden=move || run_error.get().is_none() && notice.get().is_none()>
             {move || [notice.get(), run_error.get()].into_iter().flatten().collect::<Vec<_>>().join(" ")}
+        </div>
+        <div class="confirm-banner" data-testid="confirm-run" role="status" class:hidden=move || pending.get().is_none()>
+            {move || pending.get().map(|(ms, what)| format!(
+                "This run would take about {} ({what}), longer than the page computes while you drag. The plots show the last result. ",
+                if ms >= 1000.0 { format!("{:.1} s", ms / 1000.0) } else { format!("{ms:.0} ms") }
+            )).unwrap_or_default()}
+            <button data-testid="run-now" on:click=move |_| approvals.update(|n| *n += 1)>"Run it"</button>
         </div>
         <main class="layout">
             <aside class="params" aria-label="Parameters">
@@ -548,26 +592,24 @@ fn Tables() -> impl IntoView {
         ctx.out.with(|o| {
             o.as_ref().map(|o| {
                 let r = &o.results;
-                // The closest mode for every excitation.
-                let mut rows: Vec<&crate::resonance::Row> = Vec::new();
-                for e in &r.excitations {
-                    if let Some(best) = r.resonance.iter().filter(|x| x.excitation == e.label).min_by(|a, b| a.margin_percent.abs().total_cmp(&b.margin_percent.abs())) {
-                        rows.push(best);
-                    }
-                }
+                // For every excitation, the closest mode its force can drive.
+                let rows: Vec<&Row> = (0..r.excitations.len())
+                    .filter_map(|i| {
+                        r.resonance
+                            .iter()
+                            .filter(|x| x.excitation_index == i && x.verdict != Verdict::NotDriven)
+                            .min_by(|a, b| a.margin_percent.abs().total_cmp(&b.margin_percent.abs()))
+                    })
+                    .collect();
                 rows.into_iter()
                     .map(|x| {
-                        let kind = match x.mode_kind {
-                            ModeKind::Bending => "bending",
-                            ModeKind::Axial => "axial",
-                            ModeKind::Torsion => "torsion",
-                        };
                         view! {
-                            <tr class:resonant=x.verdict == "resonant">
+                            <tr class:resonant=x.verdict == Verdict::Resonant>
                                 <td>{x.excitation.clone()}</td><td class="n">{format!("{:.3}", x.excitation_hz)}</td>
-                                <td class="n">{format!("{} ({kind})", x.mode_index)}</td><td class="n">{format!("{:.1}", x.mode_hz)}</td>
+                                <td class="n">{format!("{:.3} %", x.relative_amplitude * 100.0)}</td>
+                                <td class="n">{format!("{} ({})", x.mode_index, x.mode_kind)}</td><td class="n">{format!("{:.1}", x.mode_hz)}</td>
                                 <td class="n">{format!("{:.4}", x.ratio)}</td><td class="n">{format!("{:+.1} %", x.margin_percent)}</td>
-                                <td class="n">{format!("{:.2}", x.amplification)}</td><td class="verdict">{x.verdict}</td>
+                                <td class="n">{format!("{:.2}", x.amplification)}</td><td class="verdict">{x.verdict.to_string()}</td>
                             </tr>
                         }
                     })
@@ -575,6 +617,23 @@ fn Tables() -> impl IntoView {
             })
         })
     };
+    let undriven = move || {
+        ctx.out.with(|o| {
+            o.as_ref().map(|o| {
+                let r = &o.results;
+                r.modes
+                    .iter()
+                    .filter_map(|m| {
+                        let row = r.resonance.iter().find(|x| x.mode_index == m.index && x.verdict == Verdict::NotDriven)?;
+                        Some(view! {
+                            <tr><td class="n">{m.index}</td><td>{m.kind.to_string()}</td><td class="n">{format!("{:.1}", m.frequency_hz)}</td><td class="why">{row.drive}</td></tr>
+                        })
+                    })
+                    .collect_view()
+            })
+        })
+    };
+    let damping = move || ctx.scenario.with(|s| s.compensator_damping_ratio);
     view! {
         <section class="tables">
             <h2>"The paper against brakevib"</h2>
@@ -582,10 +641,16 @@ fn Tables() -> impl IntoView {
                 <thead><tr><th>"Source"</th><th>"Quantity"</th><th>"Paper"</th><th>"brakevib"</th><th>"Unit"</th><th>"Deviation"</th><th>"Why"</th></tr></thead>
                 <tbody>{repro}</tbody>
             </table>
-            <h2>"Resonance (closest mode for each excitation)"</h2>
+            <h2>"Resonance (for each measured excitation, the closest mode its force can drive)"</h2>
+            <p class="table-note">"Excitations are lines measured in the analysed spectrum (amplitude relative to its strongest peak); a harmonic is listed only where it stands 20 dB above the leakage floor. Amplification with the compensator's assumed damping ζ_c = "{damping}"."</p>
             <table data-testid="resonance-table">
-                <thead><tr><th>"Excitation"</th><th>"f [Hz]"</th><th>"Mode"</th><th>"f_mode [Hz]"</th><th>"Ratio"</th><th>"Margin"</th><th>"Amplification"</th><th>"Verdict"</th></tr></thead>
+                <thead><tr><th>"Excitation"</th><th>"f [Hz]"</th><th>"Amplitude"</th><th>"Mode"</th><th>"f_mode [Hz]"</th><th>"Ratio"</th><th>"Margin"</th><th>"Amplification"</th><th>"Verdict"</th></tr></thead>
                 <tbody>{resonance}</tbody>
+            </table>
+            <h2>"Modes the block's force cannot drive"</h2>
+            <table data-testid="undriven-table">
+                <thead><tr><th>"Mode"</th><th>"Kind"</th><th>"f [Hz]"</th><th>"Why not"</th></tr></thead>
+                <tbody>{undriven}</tbody>
             </table>
         </section>
     }

@@ -47,20 +47,67 @@ fn json_reproduces_tables_3_and_4_and_both_spectrum_readings() {
         v.pointer("/response/sticks"),
         Some(&serde_json::Value::Bool(false))
     );
-    assert!(v.pointer("/response/stick_time_s").is_some());
-    let note = v["notes"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|n| n["id"] == "resonance")
-        .unwrap()["text"]
-        .as_str()
-        .unwrap()
-        .to_owned();
+    // The paper preset slides through its record: no stick time, and the wheel's stop
+    // (v₀/a = 2.8345 s) lies 2.6 ms after the record's end.
+    assert_eq!(
+        v.pointer("/response/stick_time_s"),
+        Some(&serde_json::Value::Null)
+    );
+    assert_eq!(
+        v.pointer("/response/sticks_while_turning"),
+        Some(&serde_json::Value::Bool(false))
+    );
+    assert!((f("/response/wheel_stop_s") - 40.0 / 3.6 / 3.92).abs() < 1e-12);
+    assert!((f("/response/min_relative_velocity_m_s") - 6.88e-3).abs() < 0.05e-3);
+    // The ring-down measured from the velocity record against 1/(ζω) and (F/k)ω.
+    let tau = 1.0 / (0.02 * (6.604e5f64 / 1.3177).sqrt());
+    assert!((f("/response/ring_down/decay_time_s") / tau - 1.0).abs() < 0.01);
+    assert!((f("/response/ring_down/decay_time_model_s") - tau).abs() < 1e-9);
+    let a0 = f("/response/ring_down/initial_amplitude_m_s");
+    assert!((1.8..1.95).contains(&a0), "{a0}");
+    // DOPRI5's stability limit along the ζ = 0.02 ray.
+    assert!((f("/response/stability_h_lambda") - 2.08).abs() < 0.01);
+    let notes = v["notes"].as_array().unwrap();
+    let note = |id: &str| {
+        notes
+            .iter()
+            .find(|n| n["id"] == id)
+            .unwrap_or_else(|| panic!("no note {id}"))["text"]
+            .as_str()
+            .unwrap()
+            .to_owned()
+    };
+    let stick = note("stick");
     assert!(
-        note.contains("216.5 Hz") && note.contains("+4.1 %"),
+        stick.contains("6.88 mm/s") && stick.contains("2.57 ms before the wheel stops"),
+        "{stick}"
+    );
+    assert!(note("ring-down").contains("0.0706 s"));
+    assert!(note("raw-peak").contains("ring-down"));
+    // No harmonic is an excitation of the linear model; only measured lines are listed.
+    let ex = v["excitations"].as_array().unwrap();
+    assert!(ex.iter().all(|e| e["harmonic"] == 1), "{ex:?}");
+    assert_eq!(ex.len(), 2, "{ex:?}");
+    assert!(ex
+        .iter()
+        .all(|e| e["relative_amplitude"].as_f64().is_some()));
+    let note = note("resonance");
+    assert!(
+        note.contains("216.5 Hz") && note.contains("+4.1 %") && note.contains("no resonance"),
         "{note}"
     );
+    // Amplification with the compensator's own damping (0.005), not the block's 0.02.
+    for row in v["resonance"].as_array().unwrap() {
+        let r = row["ratio"].as_f64().unwrap();
+        let expect = 1.0 / ((1.0 - r * r).powi(2) + (2.0 * 0.005 * r).powi(2)).sqrt();
+        let got = row["amplification"].as_f64().unwrap();
+        assert!((got / expect - 1.0).abs() < 1e-12, "{row}");
+    }
+    // Torsion and axial modes are not driven by the tangential force.
+    for row in v["resonance"].as_array().unwrap() {
+        let driven = row["mode_kind"] == "bending";
+        assert_eq!(row["verdict"] == "not-driven", !driven, "{row}");
+    }
     let modes = v["modes"].as_array().unwrap();
     assert!(
         modes.iter().any(|m| m["kind"] == "bending")
@@ -71,6 +118,9 @@ fn json_reproduces_tables_3_and_4_and_both_spectrum_readings() {
     let row = &v["resonance"][0];
     for k in [
         "excitation",
+        "excitation_index",
+        "relative_amplitude",
+        "drive",
         "excitation_hz",
         "mode_index",
         "mode_hz",
@@ -104,6 +154,109 @@ fn csv_has_the_documented_header_and_one_row_per_sample() {
     let last: Vec<f64> = rows[2831].split(',').map(|x| x.parse().unwrap()).collect();
     assert_eq!(last.len(), 7);
     assert!((last[0] - 2.831).abs() < 1e-12);
+}
+
+#[test]
+fn json_and_csv_exclude_each_other_in_either_order() {
+    for args in [["run", "--json", "--csv"], ["run", "--csv", "--json"]] {
+        let (code, out, err) = brakevib(&args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(out.is_empty(), "{args:?} printed {out}");
+        assert!(err.contains("exclude each other"), "{err}");
+    }
+}
+
+#[test]
+fn a_stiff_mount_lists_no_drift_harmonics_and_no_torsion_match() {
+    // The case a new user tried: k = 1.84e7 N/m. The analysed spectrum's largest peak is
+    // the braking's drift (≈ 1.2 Hz): neither it nor its multiples are excitations, and
+    // the tangential excitation is never matched against a torsion mode.
+    let (code, out, err) = brakevib(&[
+        "run",
+        "--preset",
+        "paper-cast-iron",
+        "--set",
+        "stiffness_n_m=1.84e7",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    for e in v["excitations"].as_array().unwrap() {
+        let f = e["frequency_hz"].as_f64().unwrap();
+        assert!(f > 100.0 || e["source"]["kind"] == "raw-peak", "{e}");
+        assert!(!e["label"].as_str().unwrap().contains("drift"), "{e}");
+    }
+    for row in v["resonance"].as_array().unwrap() {
+        if row["mode_kind"] == "torsion" {
+            assert_eq!(row["verdict"], "not-driven", "{row}");
+        }
+    }
+    let text = serde_json::to_string(&v["notes"]).unwrap();
+    assert!(
+        !text.contains("RelativeVelocity") && !text.contains("Bending"),
+        "{text}"
+    );
+    // Hairer's 3.3 is not quoted: the limit along the block's eigenvalues is.
+    assert!(text.contains("h·|λ| ≤ 2.08"), "{text}");
+}
+
+#[test]
+fn the_wheels_stop_is_not_a_stick_and_a_stick_while_turning_is() {
+    let run = |sets: &[&str]| {
+        let mut args = vec!["run", "--preset", "paper-cast-iron", "--json"];
+        for s in sets {
+            args.extend(["--set", s]);
+        }
+        let (code, out, err) = brakevib(&args);
+        assert_eq!(code, 0, "{err}");
+        serde_json::from_str::<serde_json::Value>(&out).unwrap()
+    };
+    // Record to the braking time: v_rel reaches 0 just before the wheel stops.
+    let v = run(&["duration_s=auto"]);
+    let t = v["response"]["stick_time_s"].as_f64().unwrap();
+    let stop = v["response"]["wheel_stop_s"].as_f64().unwrap();
+    assert!(t < stop && stop - t < 0.01, "{t} {stop}");
+    assert_eq!(v["response"]["sticks_while_turning"], false);
+    // μ at v_rel: negative damping grows the vibration until v_rel = 0 at ≈ 0.15 s.
+    let v = run(&["friction_speed=relative"]);
+    let t = v["response"]["stick_time_s"].as_f64().unwrap();
+    assert!(t < 0.5, "{t}");
+    assert_eq!(v["response"]["sticks_while_turning"], true);
+    // A changed damping ratio of the compensator changes only the amplification.
+    let a = run(&["compensator_damping_ratio=0.05"]);
+    let b = run(&[]);
+    let amp = |v: &serde_json::Value| v["resonance"][0]["amplification"].as_f64().unwrap();
+    assert!(amp(&a) != amp(&b));
+    assert_eq!(a["response"], b["response"]);
+}
+
+#[test]
+fn the_raw_peak_note_speaks_of_the_signal_it_analyses() {
+    let (code, out, err) = brakevib(&[
+        "run",
+        "--preset",
+        "paper-cast-iron",
+        "--set",
+        "spectrum_signal=friction-force",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let note = v["notes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|n| n["id"] == "raw-peak")
+        .unwrap()["text"]
+        .as_str()
+        .unwrap()
+        .to_owned();
+    assert!(note.contains("friction force goes from"), "{note}");
+    assert!(note.contains(" N to ") && note.ends_with('.'), "{note}");
+    assert!(
+        !note.contains("m/s") && !note.contains("falls towards zero"),
+        "{note}"
+    );
 }
 
 #[test]

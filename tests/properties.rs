@@ -67,20 +67,31 @@ fn affordable(s: &mut Scenario) {
     }
 }
 
+/// Whole paths (array indices as `*`) whose value may be null by design: options that
+/// are absent (no stick, no analysed peak, no ring-down, …) or scenario keys at `auto`.
+/// Any other null is a NaN or ±∞ that serde_json wrote as null.
+const NULLABLE: &[&str] = &[
+    "/response/stick_time_s",
+    "/response/peak_hz",
+    "/response/stiff_since_s",
+    "/response/ring_down",
+    "/response/ring_down/decay_time_s",
+    "/response/ring_down/decay_time_model_s",
+    "/response/stable_step_s",
+    "/convergence/*/f2_hz",
+    "/scenario/deceleration_m_s2",
+    "/scenario/duration_s",
+    "/scenario/normal_force_kn",
+];
+
 fn all_finite(v: &serde_json::Value, path: &str, bad: &mut Vec<String>) {
     match v {
         serde_json::Value::Null => {
-            // Options that may be absent by design.
-            let ok = [
-                "stick_time_s",
-                "peak_hz",
-                "f2_hz",
-                "stiff_since_s",
-                "deceleration_m_s2",
-                "duration_s",
-                "normal_force_kn",
-            ];
-            if !ok.iter().any(|k| path.ends_with(k)) {
+            let shape: Vec<&str> = path
+                .split('/')
+                .map(|p| if p.parse::<usize>().is_ok() { "*" } else { p })
+                .collect();
+            if !NULLABLE.contains(&shape.join("/").as_str()) {
                 bad.push(path.to_owned());
             }
         }
@@ -93,6 +104,26 @@ fn all_finite(v: &serde_json::Value, path: &str, bad: &mut Vec<String>) {
             .for_each(|(k, x)| all_finite(x, &format!("{path}/{k}"), bad)),
         _ => {}
     }
+}
+
+#[test]
+fn the_null_whitelist_matches_whole_paths_only() {
+    let v = serde_json::json!({
+        "response": {"peak_hz": null, "raw_peak_hz": null, "duration_s": null},
+        "scenario": {"duration_s": null},
+        "convergence": [{"f2_hz": null, "f1_hz": null}],
+    });
+    let mut bad = Vec::new();
+    all_finite(&v, "", &mut bad);
+    bad.sort();
+    assert_eq!(
+        bad,
+        [
+            "/convergence/0/f1_hz",
+            "/response/duration_s",
+            "/response/raw_peak_hz"
+        ]
+    );
 }
 
 fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
@@ -130,6 +161,28 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
                 .windows(2)
                 .all(|w| w[0].frequency_hz <= w[1].frequency_hz));
             prop_assert!(r.modes.iter().all(|m| m.frequency_hz > 0.0));
+            // The page's plot code on the same results (SVG backend): every plot draws.
+            for (id, _) in brakevib::plots::PLOTS {
+                let mut svg = String::new();
+                {
+                    use plotters::prelude::IntoDrawingArea;
+                    let root = plotters::prelude::SVGBackend::with_string(&mut svg, (480, 240))
+                        .into_drawing_area();
+                    let draw = brakevib::plots::by_id(id).ok_or_else(|| TestCaseError::fail(id))?;
+                    let drawn = draw(&root, &r, &brakevib::plots::Style::default());
+                    prop_assert!(drawn.is_ok(), "plot {id}: {drawn:?} for {}", s.to_query());
+                }
+                prop_assert!(
+                    svg.contains("<svg") && !svg.contains("NaN"),
+                    "plot {id} for {}",
+                    s.to_query()
+                );
+            }
+            // The cost estimate exists for every scenario that runs.
+            let est = brakevib::Engine::default()
+                .estimate(s)
+                .map_err(|e| TestCaseError::fail(e.to_string()))?;
+            prop_assert!(est.native_ms.is_finite() && est.native_ms > 0.0);
         }
         Err(e) => {
             let msg = e.to_string();
@@ -199,15 +252,28 @@ proptest! {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 3000, failure_persistence: None, ..ProptestConfig::default() })]
 
-    /// The brake and stopping stages are finite and consistent for every valid rigging.
+    /// The brake and stopping stages against Eqs. (1)–(7) and the kinematics of a
+    /// uniform stop, each written out here in one expression from the inputs.
     #[test]
-    fn brake_and_stopping_are_consistent(s in scenario_strategy()) {
+    fn brake_and_stopping_follow_the_closed_forms(s in scenario_strategy()) {
         if s.validate().is_ok() {
             let b = brakevib::brake::compute(&s);
             let st = brakevib::stopping::compute(&s, &b);
-            prop_assert!(b.block_force_actual_kn > 0.0 && b.block_force_actual_kn <= b.block_force_theoretical_kn * (1.0 + 1e-12));
-            prop_assert!((b.block_force_theoretical_kn * f64::from(s.blocks) - b.vehicle_force_kn).abs() <= 1e-9 * b.vehicle_force_kn);
-            prop_assert!(st.deceleration_m_s2 > 0.0 && st.stopping_distance_m.is_finite() && st.braking_time_s.is_finite());
+            let close = |a: f64, e: f64| (a - e).abs() <= 1e-12 * e.abs().max(1e-300);
+            // F_b,actual = P·πD²/4 · r_L n_L · axles / N_b · η_c η_r  [N/mm²·mm² = N → kN].
+            let fb = s.cylinder_pressure_mpa * std::f64::consts::PI * s.cylinder_diameter_mm.powi(2) / 4.0
+                * s.leverage_ratio * f64::from(s.levers_per_axle) * f64::from(s.axles) / f64::from(s.blocks)
+                * s.cylinder_efficiency * s.rigging_efficiency / 1000.0;
+            prop_assert!(close(b.block_force_actual_kn, fb), "{} vs {fb}", b.block_force_actual_kn);
+            // Table 4: a = η g, d = v₀²/(2a), t = v₀/a; brake force: a = N_b μ F_b / m.
+            let v0 = s.initial_speed_kmh / 3.6;
+            let a = s.braking_efficiency * 9.81;
+            prop_assert!(close(st.deceleration_m_s2, a));
+            prop_assert!(close(st.stopping_distance_m, v0 * v0 / (2.0 * a)));
+            prop_assert!(close(st.braking_time_s, v0 / a));
+            let a_bf = f64::from(s.blocks) * s.mu_design * fb * 1000.0 / s.vehicle_mass_kg;
+            prop_assert!((st.deceleration_from_brake_force_m_s2 / a_bf - 1.0).abs() <= 1e-12);
+            prop_assert!((st.brake_force.stopping_distance_m - v0 * v0 / (2.0 * a_bf)).abs() <= 1e-9 * (1.0 + v0 * v0 / a_bf));
         }
     }
 }

@@ -203,3 +203,35 @@ async fn a_solve_over_budget_is_reported_not_frozen() {
     assert!(banner.contains("budget of 100 steps"), "{banner}");
     assert_eq!(page.text("readout-raw-peak"), "0.3531 Hz = 1/T");
 }
+
+#[wasm_bindgen_test]
+async fn a_run_above_the_frame_budget_waits_for_a_click_with_its_estimate() {
+    let page = mount_page("").await;
+    assert!(page.by("confirm-run").class_list().contains("hidden"));
+    let natural = page.text("readout-natural-hz");
+    // 5000 elements: estimated far above 50 ms; the page keeps the last result and asks.
+    page.input("input-elements", "5000", "change");
+    page.input("input-block_mass_kg", "2.5", "change");
+    settle().await;
+    let banner = page.by("confirm-run");
+    assert!(
+        !banner.class_list().contains("hidden"),
+        "no confirmation asked"
+    );
+    let text = page.text("confirm-run");
+    assert!(
+        text.contains("5000 beam elements") && text.contains("about"),
+        "{text}"
+    );
+    assert_eq!(
+        page.text("readout-natural-hz"),
+        natural,
+        "it ran without asking"
+    );
+    // The click runs it.
+    let button: web_sys::HtmlElement = page.by("run-now").unchecked_into();
+    button.click();
+    settle().await;
+    assert!(page.by("confirm-run").class_list().contains("hidden"));
+    assert_ne!(page.text("readout-natural-hz"), natural);
+}

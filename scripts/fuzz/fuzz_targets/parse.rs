@@ -1,9 +1,15 @@
-//! Arbitrary bytes through every text entry point of a scenario: the URL query, the
-//! CLI's `KEY=VALUE` pairs and single-key parsing. None may panic.
+//! Arbitrary bytes through every text entry point of a scenario — the URL query, the
+//! CLI's `KEY=VALUE` pairs and single-key parsing — and the URL query on through the
+//! whole page state: the state the page loads, the cost estimate, the chain (when it is
+//! cheap enough for a fuzzer's pace) and every plot drawn to SVG. None may panic.
 #![no_main]
 
+use brakevib::page::PageState;
+use brakevib::plots::{by_id, Style, PLOTS};
 use brakevib::scenario::{Scenario, KEYS};
+use brakevib::Engine;
 use libfuzzer_sys::fuzz_target;
+use plotters::prelude::{IntoDrawingArea, SVGBackend};
 
 fuzz_target!(|data: &[u8]| {
     let text = String::from_utf8_lossy(data);
@@ -14,5 +20,21 @@ fuzz_target!(|data: &[u8]| {
     if let Some(first) = data.first() {
         let spec = &KEYS[*first as usize % KEYS.len()];
         let _ = Scenario::default().set(spec.key, text.get(1..).unwrap_or(""));
+    }
+    // The page at load.
+    let page = PageState::from_query(&text);
+    let mut engine = Engine::default();
+    if let Ok(est) = engine.estimate(&page.scenario) {
+        if est.native_ms < 20.0 {
+            if let Ok(r) = engine.run(&page.scenario) {
+                for (id, _) in PLOTS {
+                    let mut svg = String::new();
+                    let root = SVGBackend::with_string(&mut svg, (320, 200)).into_drawing_area();
+                    if let Some(draw) = by_id(id) {
+                        let _ = draw(&root, &r, &Style::default());
+                    }
+                }
+            }
+        }
     }
 });
