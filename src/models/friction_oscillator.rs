@@ -1,0 +1,580 @@
+//! The brake block as a stick–slip friction oscillator on a moving surface.
+//!
+//! ```text
+//! m ÿ + c ẏ + k y = F,       y(0) = y₀, ẏ(0) = ẏ₀
+//! v_w(t) = max(v₀ − a t, 0)   (WheelMotion::Braking; kink at t = v₀/a)   [1, Eq. 13]
+//!        = v₀                 (WheelMotion::Constant: a belt)
+//! v_rel  = v_w − ẏ                                                        [1, Eq. 12]
+//! μ(v)   Karwatzki (v in km/h, converted from m/s)                        [1, Eq. 16]
+//!        constant μ
+//!        Stribeck: μ_C + (μ_S − μ_C) exp(−(|v|/v_S)^δ) + μ_v |v|   (v in m/s) [3]
+//! v_s    = v_w (FrictionSpeed::Wheel, the paper's §5.1) or v_rel (Relative)
+//! slip (phase Slip{d}, d = sgn v_rel):  F = d · μ(v_s) · N
+//! stick (phase Stick):  ẏ = v_w, ÿ = dv_w/dt,  F = R = m dv_w/dt + c v_w + k y
+//!   holds while |R| ≤ μ_s N,  μ_s = ratio · μ(0), ratio ≥ 1                [2, §3]
+//! events: slip → v_rel = 0 (crossing against d): stick if |R| ≤ μ_s N,
+//!                                               else slip in direction sgn R
+//!         stick → R = ±μ_s N: slip in direction ±1 (the net force's)
+//! ```
+//! `Contact::StopAtStick` is the paper's model [1]: no stick phase, the run ends at
+//! the first v_rel = 0. It takes the same steps and gives the same samples, bit for
+//! bit, as `block::simulate` (the slip right-hand side is evaluated by the same
+//! expressions). `Contact::StickSlip` carries on through stick and slip, also after the
+//! wheel has stopped (the block settles, stuck or sliding, to the end of the record).
+//!
+//! During stick the state's ẏ component is held and the outputs use ẏ = v_w(t) and
+//! v_rel = 0; the `mu` column is the mobilised coefficient R/N and `friction_n` is R.
+//! With `track_energy`, two more states integrate the friction work on the block
+//! W_f = ∫ F ẏ dt [J] and the energy the damper dissipates E_c = ∫ c ẏ² dt [J], so
+//! that W_f = Δ(½ m ẏ² + ½ k y²) + E_c can be checked to the solver's tolerance.
+//!
+//! References:
+//! 1. N. Kunla, A. Suebsomran, *Sound & Vibration* 60(1) 3813, 2026, §4–§6,
+//!    Eqs. (8)–(17).
+//! 2. R. I. Leine, D. H. van Campen, A. de Kraker, L. van den Steen, "Stick-slip
+//!    vibrations induced by alternate friction models", Nonlinear Dynamics 16 (1998)
+//!    41–54, §3 (switch model).
+//! 3. B. Armstrong-Hélouvry, P. Dupont, C. Canudas de Wit, "A survey of models,
+//!    analysis tools and compensation methods for the control of machines with
+//!    friction", Automatica 30 (1994) 1083–1138, Eq. (5) (Stribeck curve).
+//! 4. K. Popp, P. Stelter, "Stick-slip vibrations and chaos", Phil. Trans. R. Soc.
+//!    Lond. A 332 (1990) 89–105 (the belt-driven oscillator).
+
+use super::{Action, Column, Direction, Event, EventShape, Model, ModelError, Phase, Start};
+use crate::block::BlockModel;
+use crate::friction::SpeedLaw;
+use crate::scenario::FrictionSpeed;
+
+/// Motion of the surface the block rubs on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum WheelMotion {
+    /// v_w = max(v₀ − a t, 0): a braked wheel.
+    Braking {
+        /// v₀ [m/s], ≥ 0.
+        v0_m_s: f64,
+        /// a [m/s²], ≥ 0.
+        decel_m_s2: f64,
+    },
+    /// v_w = v₀: a belt at constant speed.
+    Constant {
+        /// v₀ [m/s], ≥ 0.
+        v_m_s: f64,
+    },
+}
+
+impl WheelMotion {
+    /// Surface speed v_w [m/s] at `t_s` [s].
+    #[inline]
+    pub fn speed_m_s(&self, t_s: f64) -> f64 {
+        match *self {
+            WheelMotion::Braking { v0_m_s, decel_m_s2 } => (v0_m_s - decel_m_s2 * t_s).max(0.0),
+            WheelMotion::Constant { v_m_s } => v_m_s,
+        }
+    }
+
+    /// dv_w/dt [m/s²] at `t_s` [s] (0 from the stop on).
+    #[inline]
+    pub fn accel_m_s2(&self, t_s: f64) -> f64 {
+        match *self {
+            WheelMotion::Braking { v0_m_s, decel_m_s2 } if v0_m_s - decel_m_s2 * t_s > 0.0 => {
+                -decel_m_s2
+            }
+            _ => 0.0,
+        }
+    }
+
+    /// Time the surface stops [s], if it does.
+    pub fn stop_s(&self) -> Option<f64> {
+        match *self {
+            WheelMotion::Braking { v0_m_s, decel_m_s2 } if decel_m_s2 > 0.0 => {
+                Some(v0_m_s / decel_m_s2)
+            }
+            _ => None,
+        }
+    }
+}
+
+/// A friction coefficient as a function of a sliding speed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FrictionCurve {
+    /// Karwatzki's law at a fixed shoe force (speed in km/h inside; this takes m/s).
+    Karwatzki(SpeedLaw),
+    /// Constant μ [-].
+    Constant {
+        /// μ [-], ≥ 0.
+        mu: f64,
+    },
+    /// μ_C + (μ_S − μ_C) exp(−(|v|/v_S)^δ) + μ_v |v| [3].
+    Stribeck {
+        /// Coulomb level μ_C [-], ≥ 0.
+        mu_coulomb: f64,
+        /// Level at zero speed μ_S [-], ≥ 0.
+        mu_static: f64,
+        /// Stribeck speed v_S [m/s], > 0.
+        stribeck_speed_m_s: f64,
+        /// Exponent δ [-], > 0 (δ ≥ 1 keeps dμ/dv finite at v = 0).
+        exponent: f64,
+        /// Viscous slope μ_v [s/m], ≥ 0.
+        viscous_s_m: f64,
+    },
+}
+
+impl FrictionCurve {
+    /// μ [-] at speed `v_m_s` [m/s] (|v| used).
+    #[inline]
+    pub fn mu(&self, v_m_s: f64) -> f64 {
+        match *self {
+            // 3.6 · v as `block.rs` writes it (same rounding).
+            FrictionCurve::Karwatzki(l) => l.mu(3.6 * v_m_s),
+            FrictionCurve::Constant { mu } => mu,
+            FrictionCurve::Stribeck {
+                mu_coulomb,
+                mu_static,
+                stribeck_speed_m_s,
+                exponent,
+                viscous_s_m,
+            } => {
+                let v = v_m_s.abs();
+                mu_coulomb
+                    + (mu_static - mu_coulomb) * (-(v / stribeck_speed_m_s).powf(exponent)).exp()
+                    + viscous_s_m * v
+            }
+        }
+    }
+
+    /// dμ/d|v| [s/m] at speed `v_m_s` [m/s] (closed form).
+    pub fn dmu_dv(&self, v_m_s: f64) -> f64 {
+        match *self {
+            FrictionCurve::Karwatzki(l) => l.dmu_dv_m_s(v_m_s),
+            FrictionCurve::Constant { .. } => 0.0,
+            FrictionCurve::Stribeck {
+                mu_coulomb,
+                mu_static,
+                stribeck_speed_m_s,
+                exponent,
+                viscous_s_m,
+            } => {
+                let x = v_m_s.abs() / stribeck_speed_m_s;
+                -(mu_static - mu_coulomb) * exponent / stribeck_speed_m_s
+                    * x.powf(exponent - 1.0)
+                    * (-x.powf(exponent)).exp()
+                    + viscous_s_m
+            }
+        }
+    }
+
+    fn validate(&self) -> Result<(), ModelError> {
+        match *self {
+            FrictionCurve::Karwatzki(l) => {
+                check("friction.scale", l.scale, l.scale.is_finite(), "finite")?;
+                check("friction.k4_kmh", l.k4, l.k4 > 0.0, "> 0 km/h")?;
+                check("friction.k5_kmh", l.k5, l.k5 > 0.0, "> 0 km/h")
+            }
+            FrictionCurve::Constant { mu } => check("friction.mu", mu, mu >= 0.0, "≥ 0"),
+            FrictionCurve::Stribeck {
+                mu_coulomb,
+                mu_static,
+                stribeck_speed_m_s,
+                exponent,
+                viscous_s_m,
+            } => {
+                check("friction.mu_coulomb", mu_coulomb, mu_coulomb >= 0.0, "≥ 0")?;
+                check("friction.mu_static", mu_static, mu_static >= 0.0, "≥ 0")?;
+                check(
+                    "friction.stribeck_speed_m_s",
+                    stribeck_speed_m_s,
+                    stribeck_speed_m_s > 0.0,
+                    "> 0 m/s",
+                )?;
+                check("friction.exponent", exponent, exponent > 0.0, "> 0")?;
+                check(
+                    "friction.viscous_s_m",
+                    viscous_s_m,
+                    viscous_s_m >= 0.0,
+                    "≥ 0 s/m",
+                )
+            }
+        }
+    }
+}
+
+/// How the contact treats v_rel = 0.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Contact {
+    /// The paper's model: the run ends at the first v_rel = 0 (as `block::simulate`).
+    StopAtStick,
+    /// Stick and slip with static coefficient μ_s = `static_ratio` · μ(0).
+    StickSlip {
+        /// μ_s / μ(0) [-], ≥ 1.
+        static_ratio: f64,
+    },
+}
+
+/// The block on the wheel (or a belt), Eq. (8) with stick–slip.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FrictionOscillator {
+    /// m [kg], > 0.
+    pub mass_kg: f64,
+    /// c [N·s/m], ≥ 0.
+    pub damping_ns_m: f64,
+    /// k [N/m], ≥ 0.
+    pub stiffness_n_m: f64,
+    /// N [N], ≥ 0.
+    pub normal_force_n: f64,
+    /// μ(v).
+    pub friction: FrictionCurve,
+    /// Speed μ is evaluated at.
+    pub speed: FrictionSpeed,
+    /// Surface motion.
+    pub wheel: WheelMotion,
+    /// Stick treatment.
+    pub contact: Contact,
+    /// y(0) [m].
+    pub y0_m: f64,
+    /// ẏ(0) [m/s].
+    pub ydot0_m_s: f64,
+    /// Record every maximum of y in slip (event `y_max`: ẏ falls through 0).
+    pub mark_turning_points: bool,
+    /// Integrate W_f [J] and E_c [J] as two more states (and columns).
+    pub track_energy: bool,
+}
+
+const STATE_Y: usize = 0;
+const STATE_V: usize = 1;
+
+impl FrictionOscillator {
+    /// The paper's block model ([`BlockModel`]) on the new driver, stopping at stick.
+    pub fn from_block(b: &BlockModel) -> Self {
+        FrictionOscillator {
+            mass_kg: b.mass_kg,
+            damping_ns_m: b.damping_ns_m,
+            stiffness_n_m: b.stiffness_n_m,
+            normal_force_n: b.normal_force_n,
+            friction: FrictionCurve::Karwatzki(b.law),
+            speed: b.speed,
+            wheel: WheelMotion::Braking {
+                v0_m_s: b.v0_m_s,
+                decel_m_s2: b.decel_m_s2,
+            },
+            contact: Contact::StopAtStick,
+            y0_m: 0.0,
+            ydot0_m_s: 0.0,
+            mark_turning_points: false,
+            track_energy: false,
+        }
+    }
+
+    /// Static coefficient μ_s [-] (μ(0) for `StopAtStick`).
+    pub fn static_mu(&self) -> f64 {
+        let ratio = match self.contact {
+            Contact::StopAtStick => 1.0,
+            Contact::StickSlip { static_ratio } => static_ratio,
+        };
+        ratio * self.friction.mu(0.0)
+    }
+
+    /// Sliding μ [-] at `t_s` [s] with block velocity `ydot_m_s` [m/s].
+    #[inline]
+    pub fn sliding_mu(&self, t_s: f64, ydot_m_s: f64) -> f64 {
+        let vw = self.wheel.speed_m_s(t_s);
+        let vs = match self.speed {
+            FrictionSpeed::Wheel => vw,
+            FrictionSpeed::Relative => vw - ydot_m_s,
+        };
+        self.friction.mu(vs)
+    }
+
+    /// Reaction R [N] the contact carries while stuck at `t_s` [s] with displacement
+    /// `y_m` [m]: m dv_w/dt + c v_w + k y.
+    #[inline]
+    pub fn reaction_n(&self, t_s: f64, y_m: f64) -> f64 {
+        self.mass_kg * self.wheel.accel_m_s2(t_s)
+            + self.damping_ns_m * self.wheel.speed_m_s(t_s)
+            + self.stiffness_n_m * y_m
+    }
+
+    /// Phase that holds at v_rel = 0 (Leine's transition conditions).
+    fn phase_at_zero_v_rel(&self, t_s: f64, y_m: f64) -> Phase {
+        let r = self.reaction_n(t_s, y_m);
+        if r.abs() <= self.static_mu() * self.normal_force_n {
+            Phase::Stick
+        } else {
+            Phase::Slip {
+                direction: if r > 0.0 { 1 } else { -1 },
+            }
+        }
+    }
+
+    fn slip_direction(d: i8) -> Direction {
+        if d > 0 {
+            Direction::Falling
+        } else {
+            Direction::Rising
+        }
+    }
+}
+
+fn check(field: &'static str, value: f64, ok: bool, range: &'static str) -> Result<(), ModelError> {
+    if ok && value.is_finite() {
+        Ok(())
+    } else {
+        Err(ModelError::OutOfRange {
+            field,
+            value,
+            range,
+        })
+    }
+}
+
+impl Model for FrictionOscillator {
+    fn dim(&self) -> usize {
+        if self.track_energy {
+            4
+        } else {
+            2
+        }
+    }
+
+    fn validate(&self) -> Result<(), ModelError> {
+        check("mass_kg", self.mass_kg, self.mass_kg > 0.0, "> 0 kg")?;
+        check(
+            "damping_ns_m",
+            self.damping_ns_m,
+            self.damping_ns_m >= 0.0,
+            "≥ 0 N·s/m",
+        )?;
+        check(
+            "stiffness_n_m",
+            self.stiffness_n_m,
+            self.stiffness_n_m >= 0.0,
+            "≥ 0 N/m",
+        )?;
+        check(
+            "normal_force_n",
+            self.normal_force_n,
+            self.normal_force_n >= 0.0,
+            "≥ 0 N",
+        )?;
+        check("y0_m", self.y0_m, true, "finite (m)")?;
+        check("ydot0_m_s", self.ydot0_m_s, true, "finite (m/s)")?;
+        match self.wheel {
+            WheelMotion::Braking { v0_m_s, decel_m_s2 } => {
+                check("wheel.v0_m_s", v0_m_s, v0_m_s >= 0.0, "≥ 0 m/s")?;
+                check(
+                    "wheel.decel_m_s2",
+                    decel_m_s2,
+                    decel_m_s2 >= 0.0,
+                    "≥ 0 m/s²",
+                )?;
+            }
+            WheelMotion::Constant { v_m_s } => {
+                check("wheel.v_m_s", v_m_s, v_m_s >= 0.0, "≥ 0 m/s")?;
+            }
+        }
+        if let Contact::StickSlip { static_ratio } = self.contact {
+            check(
+                "contact.static_ratio",
+                static_ratio,
+                static_ratio >= 1.0,
+                "≥ 1",
+            )?;
+        }
+        self.friction.validate()
+    }
+
+    fn initial_state(&self) -> Vec<f64> {
+        let mut y = vec![0.0; self.dim()];
+        y[STATE_Y] = self.y0_m;
+        y[STATE_V] = self.ydot0_m_s;
+        y
+    }
+
+    fn start(&self, y: &mut [f64]) -> Start {
+        let vw = self.wheel.speed_m_s(0.0);
+        let v_rel = vw - y[STATE_V];
+        let slip = |direction| Start {
+            phase: Phase::Slip { direction },
+            stop: false,
+        };
+        if v_rel > 0.0 {
+            return slip(1);
+        }
+        if v_rel < 0.0 {
+            return slip(-1);
+        }
+        match self.contact {
+            Contact::StopAtStick => Start {
+                phase: Phase::Stick,
+                stop: true,
+            },
+            Contact::StickSlip { .. } => {
+                y[STATE_V] = vw;
+                Start {
+                    phase: self.phase_at_zero_v_rel(0.0, y[STATE_Y]),
+                    stop: false,
+                }
+            }
+        }
+    }
+
+    #[inline]
+    fn rhs(&self, phase: Phase, t: f64, y: &[f64], dydt: &mut [f64]) {
+        match phase {
+            Phase::Slip { direction } => {
+                // The expressions of `BlockModel::rhs` (StopAtStick is bit-for-bit it).
+                let mu = self.sliding_mu(t, y[STATE_V]);
+                let f = mu * self.normal_force_n * if direction < 0 { -1.0 } else { 1.0 };
+                dydt[STATE_Y] = y[STATE_V];
+                let inv_m = 1.0 / self.mass_kg;
+                dydt[STATE_V] =
+                    (f - self.damping_ns_m * y[STATE_V] - self.stiffness_n_m * y[STATE_Y]) * inv_m;
+                if self.track_energy {
+                    dydt[2] = f * y[STATE_V];
+                    dydt[3] = self.damping_ns_m * y[STATE_V] * y[STATE_V];
+                }
+            }
+            Phase::Stick => {
+                let vw = self.wheel.speed_m_s(t);
+                dydt[STATE_Y] = vw;
+                dydt[STATE_V] = 0.0;
+                if self.track_energy {
+                    dydt[2] = self.reaction_n(t, y[STATE_Y]) * vw;
+                    dydt[3] = self.damping_ns_m * vw * vw;
+                }
+            }
+        }
+    }
+
+    fn events(&self, phase: Phase) -> Vec<Event> {
+        let mut ev = Vec::with_capacity(2);
+        match phase {
+            Phase::Slip { direction } => {
+                ev.push(Event {
+                    name: "v_rel_zero",
+                    direction: Self::slip_direction(direction),
+                    shape: EventShape::Affine {
+                        weights: vec![(STATE_V, -1.0)],
+                    },
+                });
+                if self.mark_turning_points {
+                    ev.push(Event {
+                        name: "y_max",
+                        direction: Direction::Falling,
+                        shape: EventShape::Affine {
+                            weights: vec![(STATE_V, 1.0)],
+                        },
+                    });
+                }
+            }
+            Phase::Stick => {
+                let k = self.stiffness_n_m;
+                ev.push(Event {
+                    name: "stick_limit_positive",
+                    direction: Direction::Falling,
+                    shape: EventShape::Affine {
+                        weights: vec![(STATE_Y, -k)],
+                    },
+                });
+                ev.push(Event {
+                    name: "stick_limit_negative",
+                    direction: Direction::Falling,
+                    shape: EventShape::Affine {
+                        weights: vec![(STATE_Y, k)],
+                    },
+                });
+            }
+        }
+        ev
+    }
+
+    #[inline]
+    fn event_value(&self, phase: Phase, index: usize, t: f64, y: &[f64]) -> f64 {
+        match (phase, index) {
+            (Phase::Slip { .. }, 0) => self.wheel.speed_m_s(t) - y[STATE_V],
+            (Phase::Slip { .. }, _) => y[STATE_V],
+            (Phase::Stick, 0) => {
+                self.static_mu() * self.normal_force_n - self.reaction_n(t, y[STATE_Y])
+            }
+            (Phase::Stick, _) => {
+                self.static_mu() * self.normal_force_n + self.reaction_n(t, y[STATE_Y])
+            }
+        }
+    }
+
+    fn on_event(&self, phase: Phase, index: usize, t: f64, y: &mut [f64]) -> Action {
+        match (phase, index, self.contact) {
+            (Phase::Slip { .. }, 0, Contact::StopAtStick) => Action::Stop,
+            (Phase::Slip { .. }, 0, Contact::StickSlip { .. }) => {
+                y[STATE_V] = self.wheel.speed_m_s(t);
+                Action::Switch(self.phase_at_zero_v_rel(t, y[STATE_Y]))
+            }
+            (Phase::Slip { .. }, _, _) => Action::Record,
+            (Phase::Stick, i, _) => {
+                y[STATE_V] = self.wheel.speed_m_s(t);
+                Action::Switch(Phase::Slip {
+                    direction: if i == 0 { 1 } else { -1 },
+                })
+            }
+        }
+    }
+
+    fn columns(&self) -> Vec<Column> {
+        let mut c = vec![
+            Column::new("y_m", "m", "block displacement y"),
+            Column::new("ydot_m_s", "m/s", "block velocity ẏ"),
+            Column::new("v_wheel_m_s", "m/s", "wheel speed v_w"),
+            Column::new("v_rel_m_s", "m/s", "relative velocity v_rel"),
+            Column::new("mu", "-", "friction coefficient μ"),
+            Column::new("friction_n", "N", "friction force F"),
+        ];
+        if self.track_energy {
+            c.push(Column::new(
+                "work_friction_j",
+                "J",
+                "friction work on the block W_f",
+            ));
+            c.push(Column::new(
+                "dissipated_j",
+                "J",
+                "energy dissipated by c, E_c",
+            ));
+        }
+        c
+    }
+
+    fn output(&self, phase: Phase, t: f64, y: &[f64], out: &mut [f64]) {
+        let vw = self.wheel.speed_m_s(t);
+        out[0] = y[STATE_Y];
+        out[2] = vw;
+        match phase {
+            Phase::Slip { direction } => {
+                let v = y[STATE_V];
+                // As `block::Series::derive`.
+                let mu = self.sliding_mu(t, v);
+                out[1] = v;
+                out[3] = vw - v;
+                out[4] = mu;
+                out[5] = mu * self.normal_force_n * if direction < 0 { -1.0 } else { 1.0 };
+            }
+            Phase::Stick => {
+                let r = self.reaction_n(t, y[STATE_Y]);
+                out[1] = vw;
+                out[3] = 0.0;
+                out[4] = if self.normal_force_n > 0.0 {
+                    r / self.normal_force_n
+                } else {
+                    0.0
+                };
+                out[5] = r;
+            }
+        }
+        if self.track_energy {
+            out[6] = y[2];
+            out[7] = y[3];
+        }
+    }
+
+    fn kinks_s(&self) -> Vec<f64> {
+        self.wheel.stop_s().into_iter().collect()
+    }
+}
