@@ -386,6 +386,17 @@ pub fn simulate<M: Model + ?Sized>(
                         }
                     };
                     let bound = chord_bound(&ev.shape, step);
+                    // Fast path of the zero-free test (most steps end here).
+                    if let (Some(b), true) = (bound, a0 == step.t0) {
+                        step.eval(a0, &mut buf);
+                        let h0 = s * model.event_value(phase, i, a0, &buf);
+                        let t1 = step.t1();
+                        step.eval(t1, &mut buf);
+                        let h1 = s * model.event_value(phase, i, t1, &buf);
+                        if h0 > 0.0 && h0.min(h1) > b {
+                            continue;
+                        }
+                    }
                     let mut hfn = |tt: f64| {
                         step.eval(tt, &mut buf);
                         s * model.event_value(phase, i, tt, &buf)
