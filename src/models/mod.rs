@@ -279,3 +279,33 @@ pub trait Model {
         Vec::new()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn series_looks_columns_up_by_name_and_writes_a_csv_header() {
+        let mut s = Series::with_columns(
+            vec![
+                Column::new("t_s", "s", "time t"),
+                Column::new("y_m", "m", "displacement y"),
+            ],
+            2,
+        );
+        s.push_row(&[0.0, 1.5e-3]);
+        s.push_row(&[0.5, -2.0]);
+        assert_eq!(s.len(), 2);
+        assert_eq!(s.get("y_m"), Some(&[1.5e-3, -2.0][..]));
+        assert_eq!(s.get("v_m_s"), None);
+        assert_eq!(s.to_csv(), "t_s,y_m\n0,1.5e-3\n0.5,-2e0\n");
+    }
+
+    #[test]
+    fn phase_codes_and_signs() {
+        assert_eq!(Phase::Stick.code(), 1.0);
+        assert_eq!(Phase::Slip { direction: -1 }.code(), 0.0);
+        assert_eq!(Phase::Slip { direction: -1 }.sign(), -1.0);
+        assert_eq!(Phase::Slip { direction: 1 }.sign(), 1.0);
+    }
+}
