@@ -33,6 +33,7 @@ pub mod chain;
 pub mod error;
 pub mod friction;
 pub mod modal;
+pub mod mode_coupling;
 pub mod ode;
 pub mod paper;
 pub mod plots;

@@ -1,0 +1,1271 @@
+//! Mode-coupling (flutter) instability of a block on the tread: the minimal model of
+//! Hoffmann, Fischer, Baillet & Gaul [1], with the damping effects of Hoffmann & Gaul [2].
+//!
+//! A block of mass m is pressed onto the wheel tread; x is tangential (the direction
+//! the tread moves), y normal (positive towards the wheel). Two springs k1, k2 tie it to
+//! the brake head at angles α1, α2 from the x-axis, a contact spring k_c models the
+//! tread, and a preload N0 presses the block in +y. Coordinates are measured from the
+//! unloaded spring position, where the contact reaction −N balances the preload:
+//!
+//! ```text
+//! N      = max(0, N0 + k_c y)                       normal force [N]
+//! v_rel  = v_wheel − ẋ                              sliding speed [m/s]
+//! m ẍ + c_x ẋ + k11 x + k12 y = μ(v_rel) N          (sliding, v_rel > 0)
+//! m ÿ + c_y ẏ + k21 x + k22 y = N0 − N
+//! k11 = k1 cos²α1 + k2 cos²α2,   k22 = k1 sin²α1 + k2 sin²α2
+//! k12 = k21 = k1 sinα1 cosα1 + k2 sinα2 cosα2
+//! ```
+//! Steady sliding at constant μ is the equilibrium K(μ) q_eq = (μ N0, 0); about it the
+//! motion is (exactly, while N > 0 and v_rel > 0) [1, Eq. 3]
+//!
+//! ```text
+//! M q̈ + C q̇ + K(μ) q = 0,   M = m I,   C = diag(c_x, c_y)
+//! K(μ) = ⎡ k11   k12 − μ k_c ⎤     (not symmetric for μ ≠ 0: the friction force
+//!        ⎣ k21   k22 + k_c   ⎦      μ k_c y couples y into x but not back)
+//! ```
+//! The eigenvalues λ of the first-order state matrix [[0, I], [−M⁻¹K, −M⁻¹C]] are the
+//! roots of the quartic
+//!
+//! ```text
+//! det(λ² M + λ C + K(μ)) = a4 λ⁴ + a3 λ³ + a2 λ² + a1 λ + a0 = 0
+//! a4 = m²,  a3 = m (c_x + c_y),  a2 = m S + c_x c_y,  a1 = c_x (k22 + k_c) + c_y k11
+//! a0 = det K(μ) = k11 (k22 + k_c) − k12 k21 + μ k_c k21,     S = k11 + k22 + k_c
+//! ```
+//! Only a0 depends on μ, linearly.
+//!
+//! # Undamped merging (flutter) point
+//! With C = 0, λ = iω and det(K(μ) − ω² m I) = 0 is a quadratic in Λ = m ω²:
+//!
+//! ```text
+//! Λ² − S Λ + a0(μ) = 0,    Λ = (S ± √D)/2
+//! D(μ) = S² − 4 a0(μ) = (k11 − k22 − k_c)² + 4 k12 k21 − 4 μ k_c k21
+//! D(μ*) = 0  ⇔  μ* = [(k11 − k22 − k_c)²/(4 k21) + k12] / k_c        (k21 > 0)
+//! ```
+//! For μ < μ* the two Λ are real and distinct (two neutral modes, λ = ±i√(Λ/m)); at μ*
+//! they merge at Λ = S/2; beyond, Λ is a complex pair, one λ has Re λ > 0 and the block
+//! flutters [1, Eq. 6]. Since k12 = k21, D(0) = (k11 − k22 − k_c)² + 4 k21² ≥ 0 and
+//! dD/dμ = −4 k_c k21: for k21 > 0, D falls through zero at μ* ≥ k12/k_c > 0; for
+//! k21 ≤ 0, D(μ) ≥ D(0) ≥ 0 for every μ ≥ 0 and the frequencies never merge
+//! ([`ModeCouplingInput::mu_critical_undamped`] returns `None`; equality only in the
+//! fixed double root k21 = 0, k11 = k22 + k_c, a Jordan pair that grows like t, not
+//! exponentially).
+//!
+//! *Merging at ω² ≤ 0 cannot happen here*: the merge is at m ω² = S/2, and
+//! S = k11 + k22 + k_c > 0 because k1, k2 ≥ 0 and k_c > 0 (enforced by
+//! [`ModeCouplingInput::validate`]). The other loss of stability, a real eigenvalue
+//! through zero (static *divergence*, Λ = 0, not flutter), needs a0(μ) = det K(μ) = 0.
+//! det K(0) = k11 (k22 + k_c) − k12² ≥ k11 k_c > 0 … ≥ 0 (Cauchy–Schwarz gives
+//! k11 k22 ≥ k12²), and a0 grows with μ when k21 > 0, so divergence needs k21 < 0, at
+//!
+//! ```text
+//! μ_div = [k11 (k22 + k_c) − k12²] / (k_c |k21|)                       (k21 < 0)
+//! ```
+//! which [`ModeCouplingInput::mu_divergence`] returns; a0 does not contain C, so μ_div is
+//! the same with and without damping. Past μ_div no steady sliding exists (the normal
+//! force at the equilibrium, N0 det K(0)/det K(μ), changes sign).
+//!
+//! # Damping
+//! With damping, [`ModeCouplingInput::mu_critical`] finds the smallest μ at which
+//! max Re λ crosses zero by a grid scan and bisection on the eigenvalues. (The
+//! Routh–Hurwitz boundary a3 a2 a1 − a4 a1² − a3² a0 = 0 gives the same point in closed
+//! form; the tests use it as an independent check.) In the limit of vanishing damping at
+//! a fixed ratio c_x : c_y, that boundary becomes [2]
+//!
+//! ```text
+//! a0(μ) = p (S − p),   p = [c_x (k22 + k_c) + c_y k11] / (c_x + c_y)
+//! ```
+//! and p (S − p) ≤ S²/4 with equality only for p = S/2 (c_x = c_y, or k11 = k22 + k_c):
+//! any *non-proportional* damping, however small, lowers the critical μ below the
+//! undamped μ* — the damping paradox [2]. Proportional damping (c_x = c_y here, M = m I)
+//! only raises it (boundary a0 = S²/4 + c² S/(2m)).
+//!
+//! # Growth rate of a time run
+//! [`run_sliding`] integrates the nonlinear sliding model from the steady-sliding
+//! equilibrium disturbed along the real part of the least stable mode, λ = σ + iω with
+//! eigenvector φ: q(0) = q_eq + ε Re φ, q̇(0) = ε Re(λ φ). Only that mode is then
+//! excited, so the coordinate with the larger |φ| component is s(t) = A e^{σt} cos(ωt −
+//! ϑ). Its extrema |s| lie at ωt − ϑ = atan(σ/ω) + kπ, where |s| = A cos(atan(σ/ω))
+//! e^{σt}: ln |s| at the peaks is exactly linear in t with slope σ. The peaks are found
+//! on the uniform samples, refined by a parabola through ln |s| at the three samples
+//! around each, and σ is the least-squares slope of ln |s_peak| against t_peak, over the
+//! peaks whose amplitude is at most [`SMALL_AMPLITUDE_FRACTION`] of the amplitude at
+//! which the model stops being linear (N reaching 0, v_rel reaching 0, or — for a
+//! speed-dependent μ — ẋ reaching the law's decay speed).
+//!
+//! References:
+//! 1. N. Hoffmann, M. Fischer, R. Allgaier, L. Gaul, "A minimal model for studying
+//!    properties of the mode-coupling type instability in friction induced
+//!    oscillations", Mech. Res. Commun. 29 (2002) 197–205 (the model, Fig. 1; the
+//!    linearisation, Eq. 3; the merging of the two frequencies).
+//! 2. N. Hoffmann, L. Gaul, "Effects of damping on mode-coupling instability in friction
+//!    induced oscillations", Z. Angew. Math. Mech. 83 (2003) 524–534 (destabilisation by
+//!    non-proportional damping, the vanishing-damping limit).
+//! 3. E. J. Routh, *A Treatise on the Stability of a Given State of Motion*, 1877;
+//!    A. Hurwitz, Math. Ann. 46 (1895) 273–284 (the quartic's stability conditions).
+
+use nalgebra::{Complex, Matrix4, Schur};
+use serde::Serialize;
+use thiserror::Error;
+
+use crate::error::OdeError;
+use crate::ode::{self, Control, DenseStep, OdeSystem, Options, Stats};
+
+/// Max Re λ counts as positive (unstable) above this fraction of the largest |λ| [-]:
+/// the eigenvalue solver's round-off on a neutral mode is far below it.
+pub const GROWTH_TOLERANCE: f64 = 1e-9;
+
+/// Grid intervals of [`ModeCouplingInput::mu_critical`]'s scan over [0, μ_max].
+pub const MU_SCAN_INTERVALS: usize = 1000;
+
+/// Bisection tolerance of [`ModeCouplingInput::mu_critical`] in μ [-] (absolute).
+pub const MU_TOLERANCE: f64 = 1e-8;
+
+/// The growth-rate fit uses peaks up to this fraction of the amplitude at which the
+/// model stops being linear [-].
+pub const SMALL_AMPLITUDE_FRACTION: f64 = 0.1;
+
+/// Fewest peaks the growth-rate fit accepts.
+pub const MIN_FIT_PEAKS: usize = 6;
+
+/// Fewest samples per period of the fastest mode a run accepts [-].
+pub const MIN_SAMPLES_PER_PERIOD: f64 = 16.0;
+
+/// Largest record a run produces [samples].
+pub const MAX_RUN_SAMPLES: usize = 1 << 22;
+
+/// A parameter or argument of the mode-coupling model is invalid.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ModeCouplingError {
+    /// A value lies outside its range.
+    #[error("{field} = {value} is out of range: {label} [{unit}] must be in {range}")]
+    OutOfRange {
+        /// Field name.
+        field: &'static str,
+        /// Label with symbol.
+        label: &'static str,
+        /// Unit.
+        unit: &'static str,
+        /// The value given.
+        value: f64,
+        /// Allowed range.
+        range: String,
+    },
+    /// det K(μ) ≤ 0: past static divergence there is no steady sliding.
+    #[error("no steady sliding at μ = {mu}: det K(μ) = {det_n2_m2:e} N²/m² ≤ 0 (static divergence from μ_div = {mu_divergence:?}); lower μ or change the spring angles so that k12 > 0")]
+    NoSteadySliding {
+        /// μ at the wheel speed [-].
+        mu: f64,
+        /// det K(μ) [N²/m²].
+        det_n2_m2: f64,
+        /// μ_div [-], if k21 < 0.
+        mu_divergence: Option<f64>,
+    },
+    /// The ODE solver failed.
+    #[error(transparent)]
+    Ode(#[from] OdeError),
+}
+
+fn out_of_range(
+    field: &'static str,
+    label: &'static str,
+    unit: &'static str,
+    value: f64,
+    range: impl Into<String>,
+) -> ModeCouplingError {
+    ModeCouplingError::OutOfRange {
+        field,
+        label,
+        unit,
+        value,
+        range: range.into(),
+    }
+}
+
+/// Parameters of the minimal model, SI units.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ModeCouplingInput {
+    /// Block mass m [kg], in (0, ∞).
+    pub mass_kg: f64,
+    /// Stiffness k1 of the first spring [N/m], in [0, ∞).
+    pub k1_n_m: f64,
+    /// Stiffness k2 of the second spring [N/m], in [0, ∞).
+    pub k2_n_m: f64,
+    /// Angle α1 of the first spring from the x-axis (tread direction) [deg], in [0, 180].
+    pub alpha1_deg: f64,
+    /// Angle α2 of the second spring from the x-axis [deg], in [0, 180].
+    pub alpha2_deg: f64,
+    /// Contact stiffness k_c of the tread [N/m], in (0, ∞).
+    pub contact_stiffness_n_m: f64,
+    /// Preload N0 pressing the block onto the tread [N], in (0, ∞) (only the time run
+    /// uses it; the eigenvalues do not depend on it).
+    pub preload_n: f64,
+    /// Tangential damping c_x [N·s/m], in [0, ∞).
+    pub damping_x_ns_m: f64,
+    /// Normal damping c_y [N·s/m], in [0, ∞).
+    pub damping_y_ns_m: f64,
+}
+
+/// One eigenvalue λ of the linearised state matrix.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Eigen {
+    /// Re λ, the growth rate (> 0 unstable) [1/s].
+    pub re_1_s: f64,
+    /// Im λ [rad/s].
+    pub im_rad_s: f64,
+    /// |Im λ| / 2π [Hz].
+    pub frequency_hz: f64,
+    /// −Re λ / |λ| [-] (0 for λ = 0).
+    pub damping_ratio: f64,
+}
+
+impl Eigen {
+    fn new(re_1_s: f64, im_rad_s: f64) -> Self {
+        let abs = re_1_s.hypot(im_rad_s);
+        Eigen {
+            re_1_s,
+            im_rad_s,
+            frequency_hz: im_rad_s.abs() / std::f64::consts::TAU,
+            damping_ratio: if abs > 0.0 { -re_1_s / abs } else { 0.0 },
+        }
+    }
+
+    fn nan() -> Self {
+        Eigen {
+            re_1_s: f64::NAN,
+            im_rad_s: f64::NAN,
+            frequency_hz: f64::NAN,
+            damping_ratio: f64::NAN,
+        }
+    }
+
+    /// |λ| [1/s].
+    pub fn modulus_1_s(&self) -> f64 {
+        self.re_1_s.hypot(self.im_rad_s)
+    }
+}
+
+/// The eigenvalues at one μ of a root locus.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LocusPoint {
+    /// Friction coefficient μ [-].
+    pub mu: f64,
+    /// The four eigenvalues, sorted as [`ModeCouplingInput::eigenvalues`] sorts them.
+    pub eigenvalues: [Eigen; 4],
+}
+
+/// Whether damping lowers the onset of instability (Hoffmann & Gaul's paradox [2]).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct DampingParadox {
+    /// Onset without damping [-]: the merging point μ*, or μ_div if the frequencies
+    /// never merge; `None` if neither exists.
+    pub mu_critical_undamped: Option<f64>,
+    /// Onset with the given damping, searched in [0, μ_max] [-].
+    pub mu_critical_damped: Option<f64>,
+    /// Onset in the limit of vanishing damping at the given c_x : c_y [-] (k21 > 0 and
+    /// some damping only).
+    pub mu_critical_vanishing_damping: Option<f64>,
+    /// The damped onset lies below the undamped one by more than 10 [`MU_TOLERANCE`]:
+    /// damping destabilises.
+    pub damping_destabilises: bool,
+}
+
+/// The linearised system with any (also negative) damping.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Linear {
+    m: f64,
+    k11: f64,
+    k12: f64,
+    k22: f64,
+    kc: f64,
+    cx: f64,
+    cy: f64,
+}
+
+impl Linear {
+    fn stiffness(&self, mu: f64) -> [[f64; 2]; 2] {
+        [
+            [self.k11, self.k12 - mu * self.kc],
+            [self.k12, self.k22 + self.kc],
+        ]
+    }
+
+    fn det_k(&self, mu: f64) -> f64 {
+        self.k11 * (self.k22 + self.kc) - self.k12 * self.k12 + mu * self.kc * self.k12
+    }
+
+    /// Time scale of the balancing: √(max(k11, k22 + k_c)/m) [rad/s].
+    fn omega_ref(&self) -> f64 {
+        (self.k11.max(self.k22 + self.kc) / self.m).sqrt()
+    }
+
+    fn eigenvalues(&self, mu: f64) -> [Eigen; 4] {
+        let w = self.omega_ref();
+        let fields = [
+            self.m, self.k11, self.k12, self.k22, self.kc, self.cx, self.cy,
+        ];
+        if !mu.is_finite() || !(w > 0.0) || !w.is_finite() || fields.iter().any(|v| !v.is_finite())
+        {
+            return [Eigen::nan(); 4];
+        }
+        // In the time τ = ω_ref t the stiffness and damping blocks are of order one, so
+        // the Schur iteration sees a balanced matrix; λ = ω_ref λ̃.
+        let k = self.stiffness(mu);
+        let sk = 1.0 / (self.m * w * w);
+        let sc = 1.0 / (self.m * w);
+        #[rustfmt::skip]
+        let a = Matrix4::new(
+            0.0, 0.0, 1.0, 0.0,
+            0.0, 0.0, 0.0, 1.0,
+            -k[0][0] * sk, -k[0][1] * sk, -self.cx * sc, 0.0,
+            -k[1][0] * sk, -k[1][1] * sk, 0.0, -self.cy * sc,
+        );
+        let Some(schur) = Schur::try_new(a, f64::EPSILON, 10_000) else {
+            return [Eigen::nan(); 4];
+        };
+        let ev = schur.complex_eigenvalues();
+        let mut out: [Eigen; 4] = std::array::from_fn(|i| Eigen::new(w * ev[i].re, w * ev[i].im));
+        out.sort_by(|a, b| {
+            a.im_rad_s
+                .total_cmp(&b.im_rad_s)
+                .then(a.re_1_s.total_cmp(&b.re_1_s))
+        });
+        out
+    }
+
+    fn growth_rate(&self, mu: f64) -> f64 {
+        self.eigenvalues(mu)
+            .iter()
+            .map(|e| e.re_1_s)
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// Max Re λ minus the tolerance: > 0 where unstable.
+    fn instability(&self, mu: f64) -> f64 {
+        let ev = self.eigenvalues(mu);
+        let re = ev
+            .iter()
+            .map(|e| e.re_1_s)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let abs = ev.iter().map(Eigen::modulus_1_s).fold(0.0, f64::max);
+        re - GROWTH_TOLERANCE * abs
+    }
+
+    /// The least stable eigenvalue with Im ≥ 0, and its eigenvector (x, y), the larger
+    /// component scaled to 1.
+    fn leading_mode(&self, mu: f64) -> (Complex<f64>, [Complex<f64>; 2]) {
+        let ev = self.eigenvalues(mu);
+        let mut lead = ev[3];
+        for e in ev {
+            if e.im_rad_s >= 0.0 && e.re_1_s > lead.re_1_s {
+                lead = e;
+            }
+        }
+        let l = Complex::new(lead.re_1_s, lead.im_rad_s);
+        let k = self.stiffness(mu);
+        // (λ² M + λ C + K) φ = 0, from whichever row is the larger.
+        let d1 = l * l * self.m + l * self.cx + k[0][0];
+        let d2 = l * l * self.m + l * self.cy + k[1][1];
+        let from_row1 = [Complex::new(-k[0][1], 0.0), d1];
+        let from_row2 = [d2, Complex::new(-k[1][0], 0.0)];
+        let norm = |v: &[Complex<f64>; 2]| v[0].norm().max(v[1].norm());
+        let mut phi = if norm(&from_row1) >= norm(&from_row2) {
+            from_row1
+        } else {
+            from_row2
+        };
+        let pivot = if phi[0].norm() >= phi[1].norm() {
+            phi[0]
+        } else {
+            phi[1]
+        };
+        if pivot.norm() > 0.0 {
+            phi = [phi[0] / pivot, phi[1] / pivot];
+        } else {
+            phi = [Complex::new(1.0, 0.0), Complex::new(0.0, 0.0)];
+        }
+        (l, phi)
+    }
+}
+
+impl ModeCouplingInput {
+    /// The default geometry: a 1 kg block, k1 = 1 MN/m at α1 = 30°, k2 = 0.5 MN/m at
+    /// α2 = 150°, k_c = 1 MN/m, N0 = 10 kN, c_x = 20 N·s/m, c_y = 5 N·s/m.
+    ///
+    /// These are this module's choice, not numbers printed in [1]: the mass, the
+    /// 10⁵–10⁶ N/m springs and the angles below 45° and above 135° are the
+    /// configuration [1] studies; k1 ≠ k2 makes k12 = (√3/4)(k1 − k2) > 0, the sign that
+    /// lets the modes merge. With these values K(0) has eigenvalues exactly 1.0 and
+    /// 1.5 MN/m (159.2 Hz and 194.9 Hz), they merge at S/2 = 1.25 MN/m (177.9 Hz) at
+    /// μ* = 0.2887 undamped. c_x, c_y are about 1 % and 0.25 % of critical; being
+    /// unequal they lower the onset to μ_crit ≈ 0.262 (the damping paradox). N0 is of
+    /// the order of the block force of the Kunla & Suebsomran scenario (10.46 kN).
+    pub fn preset() -> Self {
+        ModeCouplingInput {
+            mass_kg: 1.0,
+            k1_n_m: 1.0e6,
+            k2_n_m: 0.5e6,
+            alpha1_deg: 30.0,
+            alpha2_deg: 150.0,
+            contact_stiffness_n_m: 1.0e6,
+            preload_n: 10.0e3,
+            damping_x_ns_m: 20.0,
+            damping_y_ns_m: 5.0,
+        }
+    }
+
+    /// Checks every field against its range; the error names the field, unit and range.
+    pub fn validate(&self) -> Result<(), ModeCouplingError> {
+        let positive = |field, label, unit, v: f64| {
+            if v > 0.0 && v.is_finite() {
+                Ok(())
+            } else {
+                Err(out_of_range(field, label, unit, v, "(0, ∞)"))
+            }
+        };
+        let non_negative = |field, label, unit, v: f64| {
+            if v >= 0.0 && v.is_finite() {
+                Ok(())
+            } else {
+                Err(out_of_range(field, label, unit, v, "[0, ∞)"))
+            }
+        };
+        let angle = |field, label, v: f64| {
+            if (0.0..=180.0).contains(&v) {
+                Ok(())
+            } else {
+                Err(out_of_range(field, label, "deg", v, "[0, 180]"))
+            }
+        };
+        positive("mass_kg", "block mass m", "kg", self.mass_kg)?;
+        non_negative("k1_n_m", "spring stiffness k1", "N/m", self.k1_n_m)?;
+        non_negative("k2_n_m", "spring stiffness k2", "N/m", self.k2_n_m)?;
+        angle("alpha1_deg", "spring angle α1", self.alpha1_deg)?;
+        angle("alpha2_deg", "spring angle α2", self.alpha2_deg)?;
+        positive(
+            "contact_stiffness_n_m",
+            "contact stiffness k_c",
+            "N/m",
+            self.contact_stiffness_n_m,
+        )?;
+        positive("preload_n", "preload N0", "N", self.preload_n)?;
+        non_negative(
+            "damping_x_ns_m",
+            "tangential damping c_x",
+            "N·s/m",
+            self.damping_x_ns_m,
+        )?;
+        non_negative(
+            "damping_y_ns_m",
+            "normal damping c_y",
+            "N·s/m",
+            self.damping_y_ns_m,
+        )?;
+        Ok(())
+    }
+
+    /// (k11, k12 = k21, k22) of the two springs [N/m].
+    pub fn spring_stiffness_n_m(&self) -> (f64, f64, f64) {
+        let (s1, c1) = self.alpha1_deg.to_radians().sin_cos();
+        let (s2, c2) = self.alpha2_deg.to_radians().sin_cos();
+        let (k1, k2) = (self.k1_n_m, self.k2_n_m);
+        (
+            k1 * c1 * c1 + k2 * c2 * c2,
+            k1 * s1 * c1 + k2 * s2 * c2,
+            k1 * s1 * s1 + k2 * s2 * s2,
+        )
+    }
+
+    fn linear(&self) -> Linear {
+        let (k11, k12, k22) = self.spring_stiffness_n_m();
+        let valid = self.validate().is_ok();
+        let m = if valid { self.mass_kg } else { f64::NAN };
+        Linear {
+            m,
+            k11,
+            k12,
+            k22,
+            kc: self.contact_stiffness_n_m,
+            cx: self.damping_x_ns_m,
+            cy: self.damping_y_ns_m,
+        }
+    }
+
+    /// K(μ) of the linearised system [N/m]: [[k11, k12 − μ k_c], [k21, k22 + k_c]].
+    pub fn stiffness_matrix(&self, mu: f64) -> [[f64; 2]; 2] {
+        self.linear().stiffness(mu)
+    }
+
+    /// det K(μ) = a0 [N²/m²].
+    pub fn stiffness_determinant_n2_m2(&self, mu: f64) -> f64 {
+        self.linear().det_k(mu)
+    }
+
+    /// The undamped merging point μ* [-] (module doc): `Some` for k21 > 0, `None` where
+    /// the two frequencies never merge for μ ≥ 0 (k21 ≤ 0). Ignores the damping fields.
+    pub fn mu_critical_undamped(&self) -> Option<f64> {
+        let l = self.linear();
+        let k21 = l.k12;
+        if !(k21 > 0.0) || !l.m.is_finite() {
+            return None;
+        }
+        let d = l.k11 - l.k22 - l.kc;
+        Some((d * d / (4.0 * k21) + l.k12) / l.kc)
+    }
+
+    /// Frequency at which the undamped modes merge, √(S/2m)/2π [Hz]; `None` where they
+    /// never merge.
+    pub fn merge_frequency_hz(&self) -> Option<f64> {
+        self.mu_critical_undamped()?;
+        let l = self.linear();
+        Some(((l.k11 + l.k22 + l.kc) / (2.0 * l.m)).sqrt() / std::f64::consts::TAU)
+    }
+
+    /// μ_div [-] at which det K(μ) = 0 (static divergence, with or without damping);
+    /// `Some` only for k21 < 0.
+    pub fn mu_divergence(&self) -> Option<f64> {
+        let l = self.linear();
+        if !(l.k12 < 0.0) || !l.m.is_finite() {
+            return None;
+        }
+        Some(l.det_k(0.0).max(0.0) / (l.kc * -l.k12))
+    }
+
+    /// The undamped onset of instability in the limit of vanishing damping at the given
+    /// ratio c_x : c_y [-] (module doc, [2]); `None` for k21 ≤ 0 or no damping.
+    pub fn mu_critical_vanishing_damping(&self) -> Option<f64> {
+        let l = self.linear();
+        let c = l.cx + l.cy;
+        if !(l.k12 > 0.0) || !(c > 0.0) || !l.m.is_finite() {
+            return None;
+        }
+        let p = (l.cx * (l.k22 + l.kc) + l.cy * l.k11) / c;
+        let s = l.k11 + l.k22 + l.kc;
+        Some((p * (s - p) - l.det_k(0.0)) / (l.kc * l.k12))
+    }
+
+    /// The four eigenvalues of [[0, I], [−M⁻¹K(μ), −M⁻¹C]], sorted by Im λ, then Re λ
+    /// (ascending; conjugate pairs thus sit symmetrically about the middle). From
+    /// nalgebra's real Schur form of the matrix in the time ω_ref t,
+    /// ω_ref = √(max(k11, k22 + k_c)/m). All NaN if μ is not finite or the input is
+    /// invalid.
+    pub fn eigenvalues(&self, mu: f64) -> [Eigen; 4] {
+        self.linear().eigenvalues(mu)
+    }
+
+    /// max Re λ(μ) [1/s] (NaN as [`Self::eigenvalues`]).
+    pub fn max_growth_rate_1_s(&self, mu: f64) -> f64 {
+        self.linear().growth_rate(mu)
+    }
+
+    /// The smallest μ in [0, `mu_max`] at which max Re λ becomes positive (above
+    /// [`GROWTH_TOLERANCE`] |λ|): a scan of [`MU_SCAN_INTERVALS`] equal intervals for the
+    /// first unstable grid point, then bisection of that interval to [`MU_TOLERANCE`].
+    /// `None` if every grid point is stable (an instability window narrower than the
+    /// grid step can be missed), if `mu_max` is not finite and positive, or if the input
+    /// is invalid. Flutter and divergence are both found.
+    pub fn mu_critical(&self, mu_max: f64) -> Option<f64> {
+        let l = self.linear();
+        if !(mu_max > 0.0) || !mu_max.is_finite() || !l.m.is_finite() {
+            return None;
+        }
+        let grid = |i: usize| mu_max * i as f64 / MU_SCAN_INTERVALS as f64;
+        if l.instability(0.0) > 0.0 {
+            return Some(0.0);
+        }
+        let i = (1..=MU_SCAN_INTERVALS).find(|&i| l.instability(grid(i)) > 0.0)?;
+        let (mut lo, mut hi) = (grid(i - 1), grid(i));
+        while hi - lo > MU_TOLERANCE {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            if l.instability(mid) > 0.0 {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        Some(0.5 * (lo + hi))
+    }
+
+    /// The eigenvalues at `n` equally spaced μ from `mu_min` to `mu_max` (both included;
+    /// `n` = 1 gives `mu_min` alone, `n` = 0 nothing).
+    pub fn locus(&self, mu_min: f64, mu_max: f64, n: usize) -> Vec<LocusPoint> {
+        let l = self.linear();
+        (0..n)
+            .map(|i| {
+                let mu = if n == 1 {
+                    mu_min
+                } else {
+                    mu_min + (mu_max - mu_min) * i as f64 / (n - 1) as f64
+                };
+                LocusPoint {
+                    mu,
+                    eigenvalues: l.eigenvalues(mu),
+                }
+            })
+            .collect()
+    }
+
+    /// Compares the onset with this damping (searched in [0, `mu_max`]) with the
+    /// undamped one ([2]; see [`DampingParadox`]).
+    pub fn damping_paradox(&self, mu_max: f64) -> DampingParadox {
+        let undamped = self.mu_critical_undamped().or_else(|| self.mu_divergence());
+        let damped = self.mu_critical(mu_max);
+        let destabilises = match (damped, undamped) {
+            (Some(d), Some(u)) => d < u - 10.0 * MU_TOLERANCE,
+            (Some(_), None) => true,
+            _ => false,
+        };
+        DampingParadox {
+            mu_critical_undamped: undamped,
+            mu_critical_damped: damped,
+            mu_critical_vanishing_damping: self.mu_critical_vanishing_damping(),
+            damping_destabilises: destabilises,
+        }
+    }
+}
+
+/// Friction coefficient while sliding, as a function of v_rel.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "kebab-case", tag = "law")]
+pub enum SlidingFriction {
+    /// Constant μ [-].
+    Constant {
+        /// μ [-], in [0, 2].
+        mu: f64,
+    },
+    /// μ(v) = μ_k + (μ_s − μ_k) e^{−v/v_s}: falls from μ_s at rest to μ_k.
+    Exponential {
+        /// μ_s at v_rel = 0 [-], in [0, 2].
+        mu_static: f64,
+        /// μ_k as v_rel → ∞ [-], in [0, 2].
+        mu_kinetic: f64,
+        /// Decay speed v_s [m/s], in (0, ∞).
+        decay_speed_m_s: f64,
+    },
+}
+
+impl SlidingFriction {
+    /// μ at sliding speed `v_rel_m_s` [m/s].
+    #[inline]
+    pub fn mu(&self, v_rel_m_s: f64) -> f64 {
+        match *self {
+            SlidingFriction::Constant { mu } => mu,
+            SlidingFriction::Exponential {
+                mu_static,
+                mu_kinetic,
+                decay_speed_m_s,
+            } => mu_kinetic + (mu_static - mu_kinetic) * (-v_rel_m_s / decay_speed_m_s).exp(),
+        }
+    }
+
+    /// dμ/dv_rel [s/m] at `v_rel_m_s` [m/s].
+    pub fn dmu_dv_s_m(&self, v_rel_m_s: f64) -> f64 {
+        match *self {
+            SlidingFriction::Constant { .. } => 0.0,
+            SlidingFriction::Exponential {
+                mu_static,
+                mu_kinetic,
+                decay_speed_m_s,
+            } => -(mu_static - mu_kinetic) / decay_speed_m_s * (-v_rel_m_s / decay_speed_m_s).exp(),
+        }
+    }
+
+    fn validate(&self) -> Result<(), ModeCouplingError> {
+        let mu = |field, label, v: f64| {
+            if (0.0..=2.0).contains(&v) {
+                Ok(())
+            } else {
+                Err(out_of_range(field, label, "-", v, "[0, 2]"))
+            }
+        };
+        match *self {
+            SlidingFriction::Constant { mu: m } => mu("mu", "friction coefficient μ", m),
+            SlidingFriction::Exponential {
+                mu_static,
+                mu_kinetic,
+                decay_speed_m_s,
+            } => {
+                mu("mu_static", "static friction coefficient μ_s", mu_static)?;
+                mu("mu_kinetic", "kinetic friction coefficient μ_k", mu_kinetic)?;
+                if decay_speed_m_s > 0.0 && decay_speed_m_s.is_finite() {
+                    Ok(())
+                } else {
+                    Err(out_of_range(
+                        "decay_speed_m_s",
+                        "decay speed v_s",
+                        "m/s",
+                        decay_speed_m_s,
+                        "(0, ∞)",
+                    ))
+                }
+            }
+        }
+    }
+}
+
+/// The nonlinear sliding model as an ODE, state (x [m], y [m], ẋ [m/s], ẏ [m/s]) from
+/// the unloaded spring position (module doc). Valid while v_rel > 0; [`run_sliding`]
+/// stops where v_rel reaches 0.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SlidingModel {
+    /// m [kg].
+    pub mass_kg: f64,
+    /// k11 [N/m].
+    pub k11_n_m: f64,
+    /// k12 = k21 [N/m].
+    pub k12_n_m: f64,
+    /// k22 [N/m].
+    pub k22_n_m: f64,
+    /// k_c [N/m].
+    pub contact_stiffness_n_m: f64,
+    /// N0 [N].
+    pub preload_n: f64,
+    /// c_x [N·s/m].
+    pub damping_x_ns_m: f64,
+    /// c_y [N·s/m].
+    pub damping_y_ns_m: f64,
+    /// Tread speed v_wheel [m/s] (constant).
+    pub wheel_speed_m_s: f64,
+    /// μ(v_rel).
+    pub friction: SlidingFriction,
+}
+
+impl SlidingModel {
+    /// The model of `input` sliding at `wheel_speed_m_s` [m/s] under `friction`.
+    pub fn new(input: &ModeCouplingInput, friction: SlidingFriction, wheel_speed_m_s: f64) -> Self {
+        let (k11, k12, k22) = input.spring_stiffness_n_m();
+        SlidingModel {
+            mass_kg: input.mass_kg,
+            k11_n_m: k11,
+            k12_n_m: k12,
+            k22_n_m: k22,
+            contact_stiffness_n_m: input.contact_stiffness_n_m,
+            preload_n: input.preload_n,
+            damping_x_ns_m: input.damping_x_ns_m,
+            damping_y_ns_m: input.damping_y_ns_m,
+            wheel_speed_m_s,
+            friction,
+        }
+    }
+
+    /// N = max(0, N0 + k_c y) [N] at normal displacement `y_m` [m].
+    #[inline]
+    pub fn normal_force_n(&self, y_m: f64) -> f64 {
+        (self.preload_n + self.contact_stiffness_n_m * y_m).max(0.0)
+    }
+
+    /// Friction force μ(v_rel) N [N] on the block (along +x) at `y_m` [m] and block
+    /// velocity `xdot_m_s` [m/s].
+    #[inline]
+    pub fn friction_force_n(&self, y_m: f64, xdot_m_s: f64) -> f64 {
+        self.friction.mu(self.wheel_speed_m_s - xdot_m_s) * self.normal_force_n(y_m)
+    }
+
+    /// Steady-sliding equilibrium (x [m], y [m]) and its normal force [N]: K(μ) q =
+    /// (μ N0, 0) with μ at v_rel = v_wheel. Error where det K(μ) ≤ 0 (no steady
+    /// sliding; the equilibrium's N = N0 det K(0)/det K(μ) would be negative).
+    pub fn equilibrium(&self) -> Result<([f64; 2], f64), ModeCouplingError> {
+        let mu = self.friction.mu(self.wheel_speed_m_s);
+        let kc = self.contact_stiffness_n_m;
+        let k21 = self.k12_n_m;
+        let det = self.k11_n_m * (self.k22_n_m + kc) - k21 * (self.k12_n_m - mu * kc);
+        if !(det > 0.0) {
+            let mu_div = (k21 < 0.0).then(|| {
+                (self.k11_n_m * (self.k22_n_m + kc) - self.k12_n_m * self.k12_n_m) / (kc * -k21)
+            });
+            return Err(ModeCouplingError::NoSteadySliding {
+                mu,
+                det_n2_m2: det,
+                mu_divergence: mu_div,
+            });
+        }
+        let f = mu * self.preload_n;
+        let x = f * (self.k22_n_m + kc) / det;
+        let y = -k21 * f / det;
+        Ok(([x, y], self.normal_force_n(y)))
+    }
+
+    /// The linearisation about steady sliding: μ at v_wheel, and −N_eq dμ/dv_rel folded
+    /// into c_x (a falling μ(v) is negative damping).
+    fn linear(&self, normal_force_n: f64) -> (Linear, f64) {
+        let mu = self.friction.mu(self.wheel_speed_m_s);
+        let slope = self.friction.dmu_dv_s_m(self.wheel_speed_m_s);
+        (
+            Linear {
+                m: self.mass_kg,
+                k11: self.k11_n_m,
+                k12: self.k12_n_m,
+                k22: self.k22_n_m,
+                kc: self.contact_stiffness_n_m,
+                cx: self.damping_x_ns_m + slope * normal_force_n,
+                cy: self.damping_y_ns_m,
+            },
+            mu,
+        )
+    }
+}
+
+impl OdeSystem for SlidingModel {
+    fn dim(&self) -> usize {
+        4
+    }
+
+    #[inline]
+    fn rhs(&self, _t: f64, s: &[f64], dsdt: &mut [f64]) {
+        let (x, y, xd, yd) = (s[0], s[1], s[2], s[3]);
+        let n = self.normal_force_n(y);
+        let f = self.friction.mu(self.wheel_speed_m_s - xd) * n;
+        let inv_m = 1.0 / self.mass_kg;
+        dsdt[0] = xd;
+        dsdt[1] = yd;
+        dsdt[2] = (f - self.damping_x_ns_m * xd - self.k11_n_m * x - self.k12_n_m * y) * inv_m;
+        dsdt[3] =
+            (self.preload_n - n - self.damping_y_ns_m * yd - self.k12_n_m * x - self.k22_n_m * y)
+                * inv_m;
+    }
+}
+
+/// Settings of a time run of the sliding model.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SlidingRun {
+    /// μ(v_rel).
+    pub friction: SlidingFriction,
+    /// Tread speed v_wheel [m/s], in (0, ∞).
+    pub wheel_speed_m_s: f64,
+    /// Length of the run [s], in (0, ∞).
+    pub duration_s: f64,
+    /// Output sample rate [Hz], at least [`MIN_SAMPLES_PER_PERIOD`] per period of the
+    /// fastest mode and at most [`MAX_RUN_SAMPLES`] samples in all.
+    pub sample_rate_hz: f64,
+    /// Initial disturbance: amplitude of the least stable mode in its larger coordinate
+    /// [m], in (0, ∞).
+    pub disturbance_m: f64,
+    /// Solver options (defaults: rtol 1e-10, atol 1e-15).
+    pub ode: Options,
+}
+
+impl SlidingRun {
+    /// A 1 s run at 20 kHz from a 1 µm disturbance, tight tolerances.
+    pub fn new(friction: SlidingFriction, wheel_speed_m_s: f64) -> Self {
+        SlidingRun {
+            friction,
+            wheel_speed_m_s,
+            duration_s: 1.0,
+            sample_rate_hz: 20_000.0,
+            disturbance_m: 1e-6,
+            ode: Options {
+                rtol: 1e-10,
+                atol: 1e-15,
+                max_steps: 2_000_000,
+                ..Options::default()
+            },
+        }
+    }
+}
+
+/// A time run of the sliding model, uniformly sampled at t_k = k / f_s.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SlidingResponse {
+    /// t [s].
+    pub t_s: Vec<f64>,
+    /// Tangential displacement x [m] from the unloaded springs.
+    pub x_m: Vec<f64>,
+    /// Normal displacement y [m] from the unloaded springs.
+    pub y_m: Vec<f64>,
+    /// ẋ [m/s].
+    pub xdot_m_s: Vec<f64>,
+    /// ẏ [m/s].
+    pub ydot_m_s: Vec<f64>,
+    /// Normal force N [N].
+    pub normal_force_n: Vec<f64>,
+    /// Friction force μ N [N].
+    pub friction_force_n: Vec<f64>,
+    /// Steady-sliding x [m].
+    pub equilibrium_x_m: f64,
+    /// Steady-sliding y [m].
+    pub equilibrium_y_m: f64,
+    /// Steady-sliding N [N].
+    pub equilibrium_normal_force_n: f64,
+    /// μ at v_rel = v_wheel [-].
+    pub mu_steady: f64,
+    /// Re λ of the least stable mode of the linearisation [1/s] (the disturbed mode).
+    pub predicted_growth_rate_1_s: f64,
+    /// |Im λ|/2π of that mode [Hz].
+    pub predicted_frequency_hz: f64,
+    /// Growth rate fitted to the envelope while the amplitude is small [1/s] (module
+    /// doc); `None` with fewer than [`MIN_FIT_PEAKS`] peaks in the window.
+    pub measured_growth_rate_1_s: Option<f64>,
+    /// Peaks used by the fit.
+    pub fit_peaks: usize,
+    /// Time of the last peak used by the fit [s].
+    pub fit_end_s: Option<f64>,
+    /// First sample time with N = 0 (the block left the tread) [s].
+    pub contact_lost_s: Option<f64>,
+    /// Time v_rel reached 0, where the run stopped (stick is not modelled here) [s].
+    pub stick_time_s: Option<f64>,
+    /// End of the record [s].
+    pub end_time_s: f64,
+    /// Solver work.
+    pub stats: Stats,
+}
+
+/// First t in (t0, t1] where g falls from > 0 to ≤ 0, by bisection after 4 probes.
+fn first_root(g: impl Fn(f64) -> f64, t0: f64, t1: f64) -> Option<f64> {
+    const PROBES: usize = 4;
+    let mut a = t0;
+    for p in 1..=PROBES {
+        let b = t0 + (t1 - t0) * p as f64 / PROBES as f64;
+        if g(b) <= 0.0 {
+            let (mut lo, mut hi) = (a, b);
+            for _ in 0..200 {
+                let mid = 0.5 * (lo + hi);
+                if mid <= lo || mid >= hi {
+                    break;
+                }
+                if g(mid) > 0.0 {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            return Some(hi);
+        }
+        a = b;
+    }
+    None
+}
+
+/// Least-squares growth rate from the peaks of |s| (module doc): (σ [1/s], peaks used,
+/// time of the last peak [s]).
+fn fit_growth(t: &[f64], s: &[f64], limit: f64) -> (Option<f64>, usize, Option<f64>) {
+    let mut pts: Vec<(f64, f64)> = Vec::new();
+    for k in 1..s.len().saturating_sub(1) {
+        let (a, b, c) = (s[k - 1].abs(), s[k].abs(), s[k + 1].abs());
+        if !(b >= a && b > c) || !(a > 0.0) || !(c > 0.0) {
+            continue;
+        }
+        if b > limit {
+            break;
+        }
+        let (la, lb, lc) = (a.ln(), b.ln(), c.ln());
+        let den = la - 2.0 * lb + lc;
+        let (off, peak) = if den < 0.0 {
+            let off = 0.5 * (la - lc) / den;
+            (off, lb - 0.25 * (la - lc) * off)
+        } else {
+            (0.0, lb)
+        };
+        let dt = t[k + 1] - t[k];
+        pts.push((t[k] + off * dt, peak));
+    }
+    if pts.len() < MIN_FIT_PEAKS {
+        return (None, pts.len(), pts.last().map(|p| p.0));
+    }
+    let n = pts.len() as f64;
+    let tm = pts.iter().map(|p| p.0).sum::<f64>() / n;
+    let lm = pts.iter().map(|p| p.1).sum::<f64>() / n;
+    let (mut sxy, mut sxx) = (0.0, 0.0);
+    for &(ti, li) in &pts {
+        sxy += (ti - tm) * (li - lm);
+        sxx += (ti - tm) * (ti - tm);
+    }
+    (Some(sxy / sxx), pts.len(), pts.last().map(|p| p.0))
+}
+
+/// Runs the nonlinear sliding model from steady sliding disturbed along its least
+/// stable mode (module doc), sampled uniformly; stops early where v_rel reaches 0.
+pub fn run_sliding(
+    input: &ModeCouplingInput,
+    run: &SlidingRun,
+) -> Result<SlidingResponse, ModeCouplingError> {
+    input.validate()?;
+    run.friction.validate()?;
+    let positive = |field, label, unit, v: f64| {
+        if v > 0.0 && v.is_finite() {
+            Ok(())
+        } else {
+            Err(out_of_range(field, label, unit, v, "(0, ∞)"))
+        }
+    };
+    positive(
+        "wheel_speed_m_s",
+        "tread speed v_wheel",
+        "m/s",
+        run.wheel_speed_m_s,
+    )?;
+    positive("duration_s", "run length", "s", run.duration_s)?;
+    positive(
+        "disturbance_m",
+        "initial disturbance",
+        "m",
+        run.disturbance_m,
+    )?;
+
+    let model = SlidingModel::new(input, run.friction, run.wheel_speed_m_s);
+    let ([x_eq, y_eq], n_eq) = model.equilibrium()?;
+    let (lin, mu0) = model.linear(n_eq);
+    let f_max_hz = lin
+        .eigenvalues(mu0)
+        .iter()
+        .map(|e| e.modulus_1_s())
+        .fold(0.0, f64::max)
+        / std::f64::consts::TAU;
+    let min_rate = MIN_SAMPLES_PER_PERIOD * f_max_hz;
+    let max_rate = MAX_RUN_SAMPLES as f64 / run.duration_s;
+    if !(run.sample_rate_hz >= min_rate && run.sample_rate_hz <= max_rate) {
+        return Err(out_of_range(
+            "sample_rate_hz",
+            "output sample rate",
+            "Hz",
+            run.sample_rate_hz,
+            format!("[{min_rate:.1}, {max_rate:.1}] (at least {MIN_SAMPLES_PER_PERIOD} samples per period of the fastest mode, {f_max_hz:.2} Hz, and at most {MAX_RUN_SAMPLES} samples)"),
+        ));
+    }
+
+    let (lambda, phi) = lin.leading_mode(mu0);
+    let eps = run.disturbance_m;
+    let y0 = [
+        x_eq + eps * phi[0].re,
+        y_eq + eps * phi[1].re,
+        eps * (lambda * phi[0]).re,
+        eps * (lambda * phi[1]).re,
+    ];
+
+    let n_total = (run.duration_s * run.sample_rate_hz + 1e-9)
+        .floor()
+        .max(1.0) as usize;
+    let sample_t = |k: usize| k as f64 / run.sample_rate_hz;
+    let mut state: [Vec<f64>; 5] = std::array::from_fn(|_| Vec::with_capacity(n_total));
+    let mut next = 0usize;
+    let mut stick: Option<f64> = None;
+    let v_w = run.wheel_speed_m_s;
+    let outcome = ode::integrate(
+        &model,
+        0.0,
+        &y0,
+        run.duration_s,
+        &run.ode,
+        |step: &DenseStep<'_>| {
+            let v_rel = |t: f64| v_w - step.component(2, t);
+            let (a, b) = (v_rel(step.t0), v_rel(step.t1()));
+            let root = if a.min(b) > step.chord_deviation_bound(2) {
+                None
+            } else {
+                first_root(v_rel, step.t0, step.t1())
+            };
+            let end = match root {
+                Some(ts) => {
+                    stick = Some(ts);
+                    ts
+                }
+                None => step.t1(),
+            };
+            while next < n_total && sample_t(next) <= end {
+                let t = sample_t(next);
+                state[0].push(t);
+                for (i, col) in state[1..].iter_mut().enumerate() {
+                    col.push(step.component(i, t));
+                }
+                next += 1;
+            }
+            if stick.is_some() {
+                Control::Stop
+            } else {
+                Control::Continue
+            }
+        },
+    )?;
+    // The end of the last step may sit a rounding error below the last sample.
+    while stick.is_none() && next < n_total && sample_t(next) < run.duration_s {
+        state[0].push(sample_t(next));
+        for (i, col) in state[1..].iter_mut().enumerate() {
+            col.push(outcome.y[i]);
+        }
+        next += 1;
+    }
+    let [t_s, x_m, y_m, xdot_m_s, ydot_m_s] = state;
+    let normal_force_n: Vec<f64> = y_m.iter().map(|&y| model.normal_force_n(y)).collect();
+    let friction_force_n: Vec<f64> = y_m
+        .iter()
+        .zip(&xdot_m_s)
+        .map(|(&y, &xd)| model.friction_force_n(y, xd))
+        .collect();
+    let contact_lost_s = normal_force_n
+        .iter()
+        .position(|&n| n <= 0.0)
+        .map(|k| t_s[k]);
+
+    // Amplitude (in the mode's larger coordinate) at which the model stops being
+    // linear: N = 0, v_rel = 0, or ẋ of the order of μ(v)'s decay speed.
+    let mut a_lin = f64::INFINITY;
+    if phi[1].norm() > 0.0 {
+        a_lin = a_lin.min(n_eq / (lin.kc * phi[1].norm()));
+    }
+    let xdot_per_amp = (lambda * phi[0]).norm();
+    if xdot_per_amp > 0.0 {
+        a_lin = a_lin.min(v_w / xdot_per_amp);
+        if let SlidingFriction::Exponential {
+            decay_speed_m_s, ..
+        } = run.friction
+        {
+            a_lin = a_lin.min(decay_speed_m_s / xdot_per_amp);
+        }
+    }
+    let (signal, eq) = if phi[0].norm() >= phi[1].norm() {
+        (&x_m, x_eq)
+    } else {
+        (&y_m, y_eq)
+    };
+    let dev: Vec<f64> = signal.iter().map(|v| v - eq).collect();
+    let (measured, fit_peaks, fit_end_s) = fit_growth(&t_s, &dev, SMALL_AMPLITUDE_FRACTION * a_lin);
+
+    Ok(SlidingResponse {
+        equilibrium_x_m: x_eq,
+        equilibrium_y_m: y_eq,
+        equilibrium_normal_force_n: n_eq,
+        mu_steady: mu0,
+        predicted_growth_rate_1_s: lambda.re,
+        predicted_frequency_hz: lambda.im.abs() / std::f64::consts::TAU,
+        measured_growth_rate_1_s: measured,
+        fit_peaks,
+        fit_end_s,
+        contact_lost_s,
+        stick_time_s: stick,
+        end_time_s: stick.unwrap_or(run.duration_s),
+        stats: outcome.stats,
+        t_s,
+        x_m,
+        y_m,
+        xdot_m_s,
+        ydot_m_s,
+        normal_force_n,
+        friction_force_n,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn validate_names_field_unit_and_range() {
+        let mut p = ModeCouplingInput::preset();
+        assert_eq!(p.validate(), Ok(()));
+        p.mass_kg = -1.0;
+        assert_eq!(
+            p.validate().map_err(|e| e.to_string()),
+            Err("mass_kg = -1 is out of range: block mass m [kg] must be in (0, ∞)".into())
+        );
+        let mut p = ModeCouplingInput::preset();
+        p.alpha2_deg = 190.0;
+        assert_eq!(
+            p.validate().map_err(|e| e.to_string()),
+            Err(
+                "alpha2_deg = 190 is out of range: spring angle α2 [deg] must be in [0, 180]"
+                    .into()
+            )
+        );
+        let mut p = ModeCouplingInput::preset();
+        p.damping_y_ns_m = f64::NAN;
+        assert!(matches!(
+            p.validate(),
+            Err(ModeCouplingError::OutOfRange {
+                field: "damping_y_ns_m",
+                ..
+            })
+        ));
+        // Invalid input: NaN eigenvalues and no μ_crit, no panic or endless Schur loop.
+        assert!(p.eigenvalues(0.3).iter().all(|e| e.re_1_s.is_nan()));
+        assert_eq!(p.mu_critical(1.0), None);
+        assert!(ModeCouplingInput::preset().eigenvalues(f64::NAN)[0]
+            .re_1_s
+            .is_nan());
+    }
+
+    #[test]
+    fn preset_flutters_inside_the_unit_interval() {
+        let p = ModeCouplingInput::preset();
+        let (k11, k12, k22) = p.spring_stiffness_n_m();
+        assert!((k11 - 1.125e6).abs() < 1e-6 && (k22 - 0.375e6).abs() < 1e-6);
+        assert!((k12 - 3f64.sqrt() / 4.0 * 0.5e6).abs() < 1e-6);
+        let u = p.mu_critical_undamped().unwrap();
+        assert!((u - 0.288_675).abs() < 1e-6, "{u}");
+        let d = p.mu_critical(1.0).unwrap();
+        assert!(d > 0.0 && d < u, "{d}");
+        assert!(
+            (p.merge_frequency_hz().unwrap() - 1.25e6f64.sqrt() / std::f64::consts::TAU).abs()
+                < 1e-9
+        );
+        // K(0) has eigenvalues 1.0 and 1.5 MN/m (tr = 2.5e6, det = 1.5e12).
+        let k = p.stiffness_matrix(0.0);
+        assert!((k[0][0] + k[1][1] - 2.5e6).abs() < 1e-6);
+        assert!((k[0][0] * k[1][1] - k[0][1] * k[1][0] - 1.5e12).abs() < 1.0);
+    }
+
+    #[test]
+    fn eigenvalues_come_sorted_in_conjugate_pairs() {
+        let p = ModeCouplingInput::preset();
+        for mu in [0.0, 0.2, 0.4] {
+            let e = p.eigenvalues(mu);
+            for w in e.windows(2) {
+                assert!(w[0].im_rad_s <= w[1].im_rad_s);
+            }
+            for i in 0..2 {
+                let (a, b) = (e[i], e[3 - i]);
+                assert!((a.im_rad_s + b.im_rad_s).abs() < 1e-9 * b.modulus_1_s());
+                assert!((a.re_1_s - b.re_1_s).abs() < 1e-9 * b.modulus_1_s());
+                assert!((a.frequency_hz - b.im_rad_s / std::f64::consts::TAU).abs() < 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn equilibrium_is_a_rest_point_of_the_nonlinear_model() {
+        let p = ModeCouplingInput::preset();
+        let m = SlidingModel::new(&p, SlidingFriction::Constant { mu: 0.3 }, 5.0);
+        let ([x, y], n) = m.equilibrium().unwrap();
+        let mut d = [0.0; 4];
+        m.rhs(0.0, &[x, y, 0.0, 0.0], &mut d);
+        assert!(d.iter().all(|v| v.abs() < 1e-9), "{d:?}");
+        let det0 = p.stiffness_determinant_n2_m2(0.0);
+        let det = p.stiffness_determinant_n2_m2(0.3);
+        assert!((n - p.preload_n * det0 / det).abs() < 1e-9 * n);
+    }
+
+    #[test]
+    fn growth_fit_recovers_a_synthetic_envelope() {
+        let (sigma, w) = (3.0, 2.0 * std::f64::consts::PI * 150.0);
+        let t: Vec<f64> = (0..20_000).map(|k| k as f64 / 20_000.0).collect();
+        let s: Vec<f64> = t
+            .iter()
+            .map(|&t| 1e-6 * (sigma * t).exp() * (w * t + 0.3).cos())
+            .collect();
+        let (g, n, _) = fit_growth(&t, &s, 1.0);
+        assert!(n > 250);
+        assert!((g.unwrap() - sigma).abs() < 1e-3 * sigma, "{g:?}");
+        // The window ends at the limit.
+        let (_, n2, end) = fit_growth(&t, &s, 1e-6 * (sigma * 0.5).exp());
+        assert!(n2 < n && end.unwrap() <= 0.5);
+    }
+
+    #[test]
+    fn run_rejects_bad_settings() {
+        let p = ModeCouplingInput::preset();
+        let mut r = SlidingRun::new(SlidingFriction::Constant { mu: 0.3 }, 5.0);
+        r.sample_rate_hz = 100.0;
+        assert!(matches!(
+            run_sliding(&p, &r),
+            Err(ModeCouplingError::OutOfRange {
+                field: "sample_rate_hz",
+                ..
+            })
+        ));
+        let r = SlidingRun::new(SlidingFriction::Constant { mu: 2.5 }, 5.0);
+        assert!(matches!(
+            run_sliding(&p, &r),
+            Err(ModeCouplingError::OutOfRange { field: "mu", .. })
+        ));
+    }
+}
