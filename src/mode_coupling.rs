@@ -92,6 +92,23 @@
 //! which the model stops being linear (N reaching 0, v_rel reaching 0, or — for a
 //! speed-dependent μ — ẋ reaching the law's decay speed).
 //!
+//! ```
+//! use brakevib::mode_coupling::{run_sliding, ModeCouplingInput, SlidingFriction, SlidingRun};
+//! let p = ModeCouplingInput::preset();
+//! p.validate()?;
+//! let undamped = p.mu_critical_undamped(); // closed form, 0.2887
+//! let damped = p.mu_critical(1.0); // scan + bisection, 0.2633
+//! assert!(damped < undamped && p.damping_paradox(1.0).damping_destabilises);
+//! // Just above the damped onset a time run grows at max Re λ.
+//! let mu = 1.05 * damped.unwrap_or(1.0);
+//! let mut run = SlidingRun::new(SlidingFriction::Constant { mu }, 10.0);
+//! run.duration_s = 0.5;
+//! let r = run_sliding(&p, &run)?;
+//! let sigma = p.max_growth_rate_1_s(mu);
+//! assert!((r.measured_growth_rate_1_s.unwrap_or(0.0) - sigma).abs() < 0.02 * sigma);
+//! # Ok::<(), brakevib::mode_coupling::ModeCouplingError>(())
+//! ```
+//!
 //! References:
 //! 1. N. Hoffmann, M. Fischer, R. Allgaier, L. Gaul, "A minimal model for studying
 //!    properties of the mode-coupling type instability in friction induced
@@ -110,9 +127,16 @@ use thiserror::Error;
 use crate::error::OdeError;
 use crate::ode::{self, Control, DenseStep, OdeSystem, Options, Stats};
 
-/// Max Re λ counts as positive (unstable) above this fraction of the largest |λ| [-]:
-/// the eigenvalue solver's round-off on a neutral mode is far below it.
+/// Max Re λ counts as positive (unstable) above this fraction of the largest |λ| [-]
+/// where the system has a neutral mode: the eigenvalue solver's round-off on one is
+/// ~10⁻¹³ |λ| (see [`ModeCouplingInput::mu_critical`]).
 pub const GROWTH_TOLERANCE: f64 = 1e-9;
+
+/// |k12| up to this fraction of k1 + k2 is round-off of the angles and counts as 0 [-].
+pub const COUPLING_ROUND_OFF: f64 = 8.0 * f64::EPSILON;
+
+/// QR sweeps allowed per Schur attempt (a 4×4 converges in a few dozen).
+const SCHUR_MAX_ITERATIONS: usize = 1000;
 
 /// Grid intervals of [`ModeCouplingInput::mu_critical`]'s scan over [0, μ_max].
 pub const MU_SCAN_INTERVALS: usize = 1000;
@@ -293,37 +317,60 @@ impl Linear {
         self.k11 * (self.k22 + self.kc) - self.k12 * self.k12 + mu * self.kc * self.k12
     }
 
-    /// Time scale of the balancing: √(max(k11, k22 + k_c)/m) [rad/s].
+    /// Time scale of the balancing: √(S/2m), S = k11 + k22 + k_c, the merging
+    /// frequency [rad/s].
     fn omega_ref(&self) -> f64 {
-        (self.k11.max(self.k22 + self.kc) / self.m).sqrt()
+        ((self.k11 + self.k22 + self.kc) / (2.0 * self.m)).sqrt()
     }
 
     fn eigenvalues(&self, mu: f64) -> [Eigen; 4] {
-        let w = self.omega_ref();
         let fields = [
             self.m, self.k11, self.k12, self.k22, self.kc, self.cx, self.cy,
         ];
+        let w = self.omega_ref();
         if !mu.is_finite() || !(w > 0.0) || !w.is_finite() || fields.iter().any(|v| !v.is_finite())
         {
             return [Eigen::nan(); 4];
         }
-        // In the time τ = ω_ref t the stiffness and damping blocks are of order one, so
-        // the Schur iteration sees a balanced matrix; λ = ω_ref λ̃.
+        // In the time τ = ω t the stiffness and damping blocks are of order one, so the
+        // Schur iteration sees a balanced matrix; λ = ω λ̃. nalgebra's double-shift QR
+        // has no exceptional shifts and can stall (about 1 in 40 000 random geometries
+        // at ω² = max(k11, k22 + k_c)/m, none of 200 000 at S/2m); it is retried at
+        // that second time scale, then on the matrix turned by a fixed rotation.
         let k = self.stiffness(mu);
-        let sk = 1.0 / (self.m * w * w);
-        let sc = 1.0 / (self.m * w);
+        let state = |w: f64| {
+            let sk = 1.0 / (self.m * w * w);
+            let sc = 1.0 / (self.m * w);
+            #[rustfmt::skip]
+            let a = Matrix4::new(
+                0.0, 0.0, 1.0, 0.0,
+                0.0, 0.0, 0.0, 1.0,
+                -k[0][0] * sk, -k[0][1] * sk, -self.cx * sc, 0.0,
+                -k[1][0] * sk, -k[1][1] * sk, 0.0, -self.cy * sc,
+            );
+            a
+        };
+        let w2 = (self.k11.max(self.k22 + self.kc) / self.m).sqrt();
         #[rustfmt::skip]
-        let a = Matrix4::new(
-            0.0, 0.0, 1.0, 0.0,
-            0.0, 0.0, 0.0, 1.0,
-            -k[0][0] * sk, -k[0][1] * sk, -self.cx * sc, 0.0,
-            -k[1][0] * sk, -k[1][1] * sk, 0.0, -self.cy * sc,
+        let turn = Matrix4::new(
+            0.6, 0.0, 0.8, 0.0,
+            0.0, 0.6, 0.0, 0.8,
+            -0.8, 0.0, 0.6, 0.0,
+            0.0, -0.8, 0.0, 0.6,
         );
-        let Some(schur) = Schur::try_new(a, f64::EPSILON, 10_000) else {
+        let attempts = [
+            (w, state(w)),
+            (w2, state(w2)),
+            (w, turn * state(w) * turn.transpose()),
+        ];
+        let Some((scale, schur)) = attempts.into_iter().find_map(|(s, a)| {
+            Schur::try_new(a, f64::EPSILON, SCHUR_MAX_ITERATIONS).map(|t| (s, t))
+        }) else {
             return [Eigen::nan(); 4];
         };
         let ev = schur.complex_eigenvalues();
-        let mut out: [Eigen; 4] = std::array::from_fn(|i| Eigen::new(w * ev[i].re, w * ev[i].im));
+        let mut out: [Eigen; 4] =
+            std::array::from_fn(|i| Eigen::new(scale * ev[i].re, scale * ev[i].im));
         out.sort_by(|a, b| {
             a.im_rad_s
                 .total_cmp(&b.im_rad_s)
@@ -339,15 +386,20 @@ impl Linear {
             .fold(f64::NEG_INFINITY, f64::max)
     }
 
-    /// Max Re λ minus the tolerance: > 0 where unstable.
-    fn instability(&self, mu: f64) -> f64 {
+    /// (max Re λ [1/s], max |λ| [1/s]).
+    fn growth_and_scale(&self, mu: f64) -> (f64, f64) {
         let ev = self.eigenvalues(mu);
         let re = ev
             .iter()
             .map(|e| e.re_1_s)
             .fold(f64::NEG_INFINITY, f64::max);
-        let abs = ev.iter().map(Eigen::modulus_1_s).fold(0.0, f64::max);
-        re - GROWTH_TOLERANCE * abs
+        (re, ev.iter().map(Eigen::modulus_1_s).fold(0.0, f64::max))
+    }
+
+    /// Unstable at μ: max Re λ above `tolerance` |λ|.
+    fn unstable(&self, mu: f64, tolerance: f64) -> bool {
+        let (re, abs) = self.growth_and_scale(mu);
+        re > tolerance * abs
     }
 
     /// The least stable eigenvalue with Im ≥ 0, and its eigenvector (x, y), the larger
@@ -397,7 +449,8 @@ impl ModeCouplingInput {
     /// lets the modes merge. With these values K(0) has eigenvalues exactly 1.0 and
     /// 1.5 MN/m (159.2 Hz and 194.9 Hz), they merge at S/2 = 1.25 MN/m (177.9 Hz) at
     /// μ* = 0.2887 undamped. c_x, c_y are about 1 % and 0.25 % of critical; being
-    /// unequal they lower the onset to μ_crit ≈ 0.262 (the damping paradox). N0 is of
+    /// unequal they lower the onset to μ_crit = 0.2633 (the damping paradox; the
+    /// vanishing-damping limit at c_x : c_y = 4 is 0.2627). N0 is of
     /// the order of the block force of the Kunla & Suebsomran scenario (10.46 kN).
     pub fn preset() -> Self {
         ModeCouplingInput {
@@ -463,14 +516,23 @@ impl ModeCouplingInput {
         Ok(())
     }
 
-    /// (k11, k12 = k21, k22) of the two springs [N/m].
+    /// (k11, k12 = k21, k22) of the two springs [N/m]. A |k12| within
+    /// [`COUPLING_ROUND_OFF`] (k1 + k2) is the round-off of sin α cos α (cos 90° is
+    /// 6e-17 in floating point; k1 = k2 with α2 = 180° − α1 cancels only to ε) and is
+    /// set to 0: otherwise the merging point would come out as ~10¹⁶ instead of none.
     pub fn spring_stiffness_n_m(&self) -> (f64, f64, f64) {
         let (s1, c1) = self.alpha1_deg.to_radians().sin_cos();
         let (s2, c2) = self.alpha2_deg.to_radians().sin_cos();
         let (k1, k2) = (self.k1_n_m, self.k2_n_m);
+        let k12 = k1 * s1 * c1 + k2 * s2 * c2;
+        let k12 = if k12.abs() <= COUPLING_ROUND_OFF * (k1 + k2) {
+            0.0
+        } else {
+            k12
+        };
         (
             k1 * c1 * c1 + k2 * c2 * c2,
-            k1 * s1 * c1 + k2 * s2 * c2,
+            k12,
             k1 * s1 * s1 + k2 * s2 * s2,
         )
     }
@@ -546,7 +608,7 @@ impl ModeCouplingInput {
     /// The four eigenvalues of [[0, I], [−M⁻¹K(μ), −M⁻¹C]], sorted by Im λ, then Re λ
     /// (ascending; conjugate pairs thus sit symmetrically about the middle). From
     /// nalgebra's real Schur form of the matrix in the time ω_ref t,
-    /// ω_ref = √(max(k11, k22 + k_c)/m). All NaN if μ is not finite or the input is
+    /// ω_ref = √(S/2m) (retried at another scale if the QR iteration stalls). All NaN if μ is not finite or the input is
     /// invalid.
     pub fn eigenvalues(&self, mu: f64) -> [Eigen; 4] {
         self.linear().eigenvalues(mu)
@@ -557,9 +619,14 @@ impl ModeCouplingInput {
         self.linear().growth_rate(mu)
     }
 
-    /// The smallest μ in [0, `mu_max`] at which max Re λ becomes positive (above
-    /// [`GROWTH_TOLERANCE`] |λ|): a scan of [`MU_SCAN_INTERVALS`] equal intervals for the
-    /// first unstable grid point, then bisection of that interval to [`MU_TOLERANCE`].
+    /// The smallest μ in [0, `mu_max`] at which max Re λ becomes positive: a scan of
+    /// [`MU_SCAN_INTERVALS`] equal intervals for the first grid point with max Re λ >
+    /// [`GROWTH_TOLERANCE`] |λ|, then bisection of that interval to [`MU_TOLERANCE`].
+    /// The bisection tests max Re λ > 0 where the stable end of the interval is damped
+    /// (max Re λ < −[`GROWTH_TOLERANCE`] |λ|: a transversal crossing, found to round-off)
+    /// and keeps the tolerance where it is neutral (no damping, or a mode without a
+    /// damper: there the growth rises as √(μ − μ*), so the tolerance moves the result by
+    /// ~10⁻¹⁸; the round-off of Re λ next to the double root does, by up to a few 10⁻⁹ μ*).
     /// `None` if every grid point is stable (an instability window narrower than the
     /// grid step can be missed), if `mu_max` is not finite and positive, or if the input
     /// is invalid. Flutter and divergence are both found.
@@ -569,17 +636,23 @@ impl ModeCouplingInput {
             return None;
         }
         let grid = |i: usize| mu_max * i as f64 / MU_SCAN_INTERVALS as f64;
-        if l.instability(0.0) > 0.0 {
+        if l.unstable(0.0, GROWTH_TOLERANCE) {
             return Some(0.0);
         }
-        let i = (1..=MU_SCAN_INTERVALS).find(|&i| l.instability(grid(i)) > 0.0)?;
+        let i = (1..=MU_SCAN_INTERVALS).find(|&i| l.unstable(grid(i), GROWTH_TOLERANCE))?;
         let (mut lo, mut hi) = (grid(i - 1), grid(i));
+        let (re_lo, abs_lo) = l.growth_and_scale(lo);
+        let tolerance = if re_lo < -GROWTH_TOLERANCE * abs_lo {
+            0.0
+        } else {
+            GROWTH_TOLERANCE
+        };
         while hi - lo > MU_TOLERANCE {
             let mid = 0.5 * (lo + hi);
             if mid <= lo || mid >= hi {
                 break;
             }
-            if l.instability(mid) > 0.0 {
+            if l.unstable(mid, tolerance) {
                 hi = mid;
             } else {
                 lo = mid;
@@ -943,7 +1016,7 @@ fn fit_growth(t: &[f64], s: &[f64], limit: f64) -> (Option<f64>, usize, Option<f
     let mut pts: Vec<(f64, f64)> = Vec::new();
     for k in 1..s.len().saturating_sub(1) {
         let (a, b, c) = (s[k - 1].abs(), s[k].abs(), s[k + 1].abs());
-        if !(b >= a && b > c) || !(a > 0.0) || !(c > 0.0) {
+        if !(b >= a && b > c && a > 0.0 && c > 0.0) {
             continue;
         }
         if b > limit {
