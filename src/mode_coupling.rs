@@ -16,7 +16,7 @@
 //! k12 = k21 = k1 sinα1 cosα1 + k2 sinα2 cosα2
 //! ```
 //! Steady sliding at constant μ is the equilibrium K(μ) q_eq = (μ N0, 0); about it the
-//! motion is (exactly, while N > 0 and v_rel > 0) [1, Eq. 3]
+//! motion is (exactly, while N > 0 and v_rel > 0) [1]
 //!
 //! ```text
 //! M q̈ + C q̇ + K(μ) q = 0,   M = m I,   C = diag(c_x, c_y)
@@ -43,7 +43,7 @@
 //! ```
 //! For μ < μ* the two Λ are real and distinct (two neutral modes, λ = ±i√(Λ/m)); at μ*
 //! they merge at Λ = S/2; beyond, Λ is a complex pair, one λ has Re λ > 0 and the block
-//! flutters [1, Eq. 6]. Since k12 = k21, D(0) = (k11 − k22 − k_c)² + 4 k21² ≥ 0 and
+//! flutters [1]. Since k12 = k21, D(0) = (k11 − k22 − k_c)² + 4 k21² ≥ 0 and
 //! dD/dμ = −4 k_c k21: for k21 > 0, D falls through zero at μ* ≥ k12/k_c > 0; for
 //! k21 ≤ 0, D(μ) ≥ D(0) ≥ 0 for every μ ≥ 0 and the frequencies never merge
 //! ([`ModeCouplingInput::mu_critical_undamped`] returns `None`; equality only in the
@@ -54,8 +54,9 @@
 //! S = k11 + k22 + k_c > 0 because k1, k2 ≥ 0 and k_c > 0 (enforced by
 //! [`ModeCouplingInput::validate`]). The other loss of stability, a real eigenvalue
 //! through zero (static *divergence*, Λ = 0, not flutter), needs a0(μ) = det K(μ) = 0.
-//! det K(0) = k11 (k22 + k_c) − k12² ≥ k11 k_c > 0 … ≥ 0 (Cauchy–Schwarz gives
-//! k11 k22 ≥ k12²), and a0 grows with μ when k21 > 0, so divergence needs k21 < 0, at
+//! det K(0) = (k11 k22 − k12²) + k11 k_c ≥ 0 (Cauchy–Schwarz gives k11 k22 ≥ k12²;
+//! positive unless k11 = 0), and a0 grows with μ when k21 > 0, so divergence needs
+//! k21 < 0, at
 //!
 //! ```text
 //! μ_div = [k11 (k22 + k_c) − k12²] / (k_c |k21|)                       (k21 < 0)
@@ -69,7 +70,8 @@
 //! max Re λ crosses zero by a grid scan and bisection on the eigenvalues. (The
 //! Routh–Hurwitz boundary a3 a2 a1 − a4 a1² − a3² a0 = 0 gives the same point in closed
 //! form; the tests use it as an independent check.) In the limit of vanishing damping at
-//! a fixed ratio c_x : c_y, that boundary becomes [2]
+//! a fixed ratio c_x : c_y, that boundary becomes (derived here from it; [2] shows the
+//! destabilisation)
 //!
 //! ```text
 //! a0(μ) = p (S − p),   p = [c_x (k22 + k_c) + c_y k11] / (c_x + c_y)
@@ -112,8 +114,8 @@
 //! References:
 //! 1. N. Hoffmann, M. Fischer, R. Allgaier, L. Gaul, "A minimal model for studying
 //!    properties of the mode-coupling type instability in friction induced
-//!    oscillations", Mech. Res. Commun. 29 (2002) 197–205 (the model, Fig. 1; the
-//!    linearisation, Eq. 3; the merging of the two frequencies).
+//!    oscillations", Mech. Res. Commun. 29 (2002) 197–205 (the model, its linearisation
+//!    and the merging of the two frequencies).
 //! 2. N. Hoffmann, L. Gaul, "Effects of damping on mode-coupling instability in friction
 //!    induced oscillations", Z. Angew. Math. Mech. 83 (2003) 524–534 (destabilisation by
 //!    non-proportional damping, the vanishing-damping limit).

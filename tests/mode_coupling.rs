@@ -736,3 +736,43 @@ fn time_run_records_forces_and_stops_where_v_rel_reaches_zero() {
     let n_eq = p.preload_n * p.stiffness_determinant_n2_m2(0.0) / p.stiffness_determinant_n2_m2(mu);
     assert!((r.equilibrium_normal_force_n - n_eq).abs() < 1e-9 * n_eq);
 }
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn a_falling_friction_law_acts_as_negative_tangential_damping_in_the_run() {
+    // μ(v) = μ_k + (μ_s − μ_k) e^{−v/v_s}: about steady sliding the friction force
+    // μ(v_w − ẋ) N adds −N_eq μ'(v_w) ẋ, i.e. c_x → c_x + N_eq μ'(v_w) (μ' < 0).
+    let mut p = input(1.0, 1e6, 0.5e6, 30.0, 150.0, 1e6, 150.0, 5.0);
+    p.preload_n = 1000.0;
+    let (mu_s, mu_k, v_s, v_w) = (0.45, 0.2, 1.0, 1.5);
+    let law = SlidingFriction::Exponential {
+        mu_static: mu_s,
+        mu_kinetic: mu_k,
+        decay_speed_m_s: v_s,
+    };
+    let mu = mu_k + (mu_s - mu_k) * (-v_w / v_s).exp();
+    let slope = -(mu_s - mu_k) / v_s * (-v_w / v_s).exp();
+    let (k11, k12, k22) = springs(&p);
+    let kc = p.contact_stiffness_n_m;
+    let det = |mu: f64| k11 * (k22 + kc) - k12 * (k12 - mu * kc);
+    let n_eq = p.preload_n * det(0.0) / det(mu);
+    let mut eff = p.clone();
+    eff.damping_x_ns_m += n_eq * slope;
+    assert!(eff.damping_x_ns_m > 0.0 && eff.damping_x_ns_m < p.damping_x_ns_m - 10.0);
+    let sigma = eff.max_growth_rate_1_s(mu);
+    let mut run = SlidingRun::new(law, v_w);
+    run.duration_s = (4.0 / sigma.abs()).min(10.0);
+    let r = run_sliding(&p, &run).unwrap();
+    assert!((r.mu_steady - mu).abs() < 1e-15);
+    assert!((r.equilibrium_normal_force_n - n_eq).abs() < 1e-9 * n_eq);
+    assert!((r.predicted_growth_rate_1_s - sigma).abs() < 1e-9 * sigma.abs());
+    let g = r.measured_growth_rate_1_s.unwrap();
+    eprintln!("falling μ(v): predicted {sigma:.5} 1/s, fitted {g:.5} 1/s");
+    assert!((g - sigma).abs() < 0.02 * sigma.abs(), "{g} vs {sigma}");
+    // Friction force column uses μ(v_rel).
+    for k in (0..r.t_s.len()).step_by(97) {
+        let v = v_w - r.xdot_m_s[k];
+        let f = (mu_k + (mu_s - mu_k) * (-v / v_s).exp()) * r.normal_force_n[k];
+        assert!((r.friction_force_n[k] - f).abs() <= 1e-12 * p.preload_n);
+    }
+}
