@@ -25,9 +25,12 @@ fn scenarios() -> Vec<(&'static str, Scenario)> {
 fn whole_chain(c: &mut Criterion) {
     let mut g = c.benchmark_group("chain");
     for (name, s) in scenarios() {
-        let mut cold = Engine::uncached();
+        let mut cold = Engine::default();
         g.bench_with_input(BenchmarkId::new("cold", name), &s, |b, s| {
-            b.iter(|| cold.run(black_box(s)).map(|r| r.response.samples))
+            b.iter(|| {
+                cold.forget_modes();
+                cold.run(black_box(s)).map(|r| r.response.samples)
+            })
         });
         let mut warm = Engine::default();
         g.bench_with_input(BenchmarkId::new("modal-cached", name), &s, |b, s| {
@@ -72,8 +75,8 @@ fn stages(c: &mut Criterion) {
     g.bench_function("modal", |b| {
         b.iter(|| {
             (
-                modal::modes(black_box(&s)).map(|m| m.len()),
-                modal::convergence(&s).len(),
+                modal::modes(black_box(&brakevib::inputs::modal(&s))).map(|m| m.len()),
+                modal::convergence(&brakevib::inputs::modal(&s)).len(),
             )
         })
     });
@@ -133,7 +136,7 @@ fn growth(c: &mut Criterion) {
             ..Scenario::paper_cast_iron()
         };
         g.bench_with_input(BenchmarkId::new("elements", elements), &s, |b, s| {
-            b.iter(|| modal::modes(black_box(s)).map(|m| m.len()))
+            b.iter(|| modal::modes(black_box(&brakevib::inputs::modal(s))).map(|m| m.len()))
         });
     }
     g.finish();

@@ -17,9 +17,9 @@
 //! adds −N dμ/dv to the damping: sliding is unstable where c < N |dμ/dv|.
 
 use crate::error::OdeError;
+use crate::friction::FrictionSpeed;
 use crate::friction::SpeedLaw;
 use crate::ode::{self, Control, DenseStep, OdeSystem, Options, Stats};
-use crate::scenario::FrictionSpeed;
 
 /// Parameters of Eq. (8) in SI units.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -37,7 +37,7 @@ pub struct BlockModel {
     /// v₀ [m/s].
     pub v0_m_s: f64,
     /// a [m/s²].
-    pub decel_m_s2: f64,
+    pub deceleration_m_s2: f64,
     /// Speed at which μ is evaluated.
     pub speed: FrictionSpeed,
 }
@@ -46,12 +46,12 @@ impl BlockModel {
     /// Wheel tread speed [m/s] at `t_s` [s], Eq. (13).
     #[inline]
     pub fn wheel_speed(&self, t_s: f64) -> f64 {
-        (self.v0_m_s - self.decel_m_s2 * t_s).max(0.0)
+        (self.v0_m_s - self.deceleration_m_s2 * t_s).max(0.0)
     }
 
     /// Time the wheel stops [s].
     pub fn wheel_stop_s(&self) -> f64 {
-        self.v0_m_s / self.decel_m_s2
+        self.v0_m_s / self.deceleration_m_s2
     }
 
     /// μ [-] and sliding friction force F_u [N] at `t_s` [s] with block velocity `ydot` [m/s].
@@ -85,7 +85,7 @@ impl BlockModel {
         if vw <= 0.0 {
             return 0.0;
         }
-        -self.normal_force_n * self.decel_m_s2 * self.law.dmu_dv_m_s(vw) / self.stiffness_n_m
+        -self.normal_force_n * self.deceleration_m_s2 * self.law.dmu_dv_m_s(vw) / self.stiffness_n_m
     }
 
     /// The eigenvalues (re, im) [1/s] of the free block, m λ² + c λ + k = 0.
@@ -496,7 +496,7 @@ mod tests {
             normal_force_n: 1000.0,
             law: FrictionLaw::Constant { mu: 0.3 }.at_force(1.0),
             v0_m_s: 11.11,
-            decel_m_s2: 3.92,
+            deceleration_m_s2: 3.92,
             speed: FrictionSpeed::Wheel,
         }
     }
@@ -535,7 +535,7 @@ mod tests {
         // exceeds it, so v_rel = 0 at the first t with ẏ(t) = v_wheel(t).
         let mut m = constant_force_model(0.0);
         m.v0_m_s = 0.2;
-        m.decel_m_s2 = 0.0001;
+        m.deceleration_m_s2 = 0.0001;
         let motion = simulate(
             &m,
             0.1,
@@ -606,7 +606,7 @@ mod tests {
     fn quasi_static_velocity_is_the_rate_of_the_static_deflection() {
         let mut m = constant_force_model(1.0);
         m.law = FrictionLaw::Karwatzki {
-            k: crate::scenario::CAST_IRON_K,
+            k: crate::friction::CAST_IRON_K,
         }
         .at_force(9.5147);
         m.normal_force_n = 9514.7;

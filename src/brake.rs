@@ -15,9 +15,28 @@
 
 use serde::Serialize;
 
-use crate::scenario::Scenario;
-
 /// Forces of the brake rigging.
+/// Input of the brake stage: the rigging of Table 2 (built by [`crate::inputs::brake`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BrakeInput {
+    /// Brake cylinder diameter D_c [mm].
+    pub cylinder_diameter_mm: f64,
+    /// Brake cylinder pressure P [MPa = N/mm²].
+    pub cylinder_pressure_mpa: f64,
+    /// Leverage ratio r_L [-].
+    pub leverage_ratio: f64,
+    /// Levers per axle n_L [-].
+    pub levers_per_axle: u32,
+    /// Braked axles [-].
+    pub axles: u32,
+    /// Brake blocks N_b [-].
+    pub blocks: u32,
+    /// Brake cylinder efficiency η_c [-].
+    pub cylinder_efficiency: f64,
+    /// Rigging efficiency η_r [-].
+    pub rigging_efficiency: f64,
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct BrakeForces {
     /// Piston area A_P [mm²].
@@ -37,7 +56,7 @@ pub struct BrakeForces {
 }
 
 /// Computes Eqs. (1)–(7) with exact π and `axles` in Eq. (5).
-pub fn compute(s: &Scenario) -> BrakeForces {
+pub fn compute(s: &BrakeInput) -> BrakeForces {
     forces(
         s,
         std::f64::consts::PI,
@@ -47,7 +66,7 @@ pub fn compute(s: &Scenario) -> BrakeForces {
 }
 
 /// Eqs. (1)–(7) exactly as printed: π = 3.14, MA rounded to 4.2, Eq. (5)'s × 12.
-pub fn paper_literal(s: &Scenario) -> BrakeForces {
+pub fn paper_literal(s: &BrakeInput) -> BrakeForces {
     /// The paper's value of π (32 349 mm² = 3.14 × 101.5²).
     #[allow(clippy::approx_constant)]
     const PAPER_PI: f64 = 3.14;
@@ -55,7 +74,7 @@ pub fn paper_literal(s: &Scenario) -> BrakeForces {
     forces(s, PAPER_PI, ma, 12.0)
 }
 
-fn forces(s: &Scenario, pi: f64, ma: f64, axle_factor: f64) -> BrakeForces {
+fn forces(s: &BrakeInput, pi: f64, ma: f64, axle_factor: f64) -> BrakeForces {
     let r_mm = s.cylinder_diameter_mm / 2.0;
     let piston_area_mm2 = pi * r_mm * r_mm;
     let piston_force_kn = piston_area_mm2 * s.cylinder_pressure_mpa / 1000.0;
@@ -81,7 +100,7 @@ mod tests {
 
     #[test]
     fn table_3_within_the_papers_rounding() {
-        let b = compute(&Scenario::paper_cast_iron());
+        let b = compute(&crate::inputs::brake(&crate::Scenario::paper_cast_iron()));
         assert!(
             (b.piston_area_mm2 - 32_365.47).abs() < 0.01,
             "{}",
@@ -96,7 +115,7 @@ mod tests {
 
     #[test]
     fn literal_reading_reproduces_the_printed_area_and_eq5_doubles_the_block_force() {
-        let b = paper_literal(&Scenario::paper_cast_iron());
+        let b = paper_literal(&crate::inputs::brake(&crate::Scenario::paper_cast_iron()));
         assert!(
             (b.piston_area_mm2 - 32_349.0).abs() < 0.5,
             "{}",

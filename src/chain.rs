@@ -2,123 +2,20 @@
 
 use serde::Serialize;
 
-use crate::block::{self, BlockModel, Motion, RingDown, Series};
+use crate::block::{self, BlockModel};
 use crate::brake::{self, BrakeForces};
 use crate::error::{Error, ScenarioError};
-use crate::friction::{FrictionLaw, FrictionSummary};
-use crate::modal::{self, ConvergencePoint, Mode};
+use crate::friction::FrictionSummary;
+use crate::inputs;
+use crate::modal::{self, ConvergencePoint, ModalInput, Mode};
+use crate::models::{self, FrictionOscillator, Run};
 use crate::ode::{self, Options};
-use crate::paper::{self, Note, ReproRow};
-use crate::resonance::{
-    self, Excitation, Force, Row, Source, MAX_HARMONIC, MIN_RELATIVE_AMPLITUDE,
-};
-use crate::scenario::{Scenario, SpectrumSignal, MAX_SAMPLES};
+use crate::paper;
+use crate::resonance::{self, Excitation, Force, Source, MAX_HARMONIC, MIN_RELATIVE_AMPLITUDE};
+use crate::results::{Computed, Response, Results};
+use crate::scenario::{Scenario, MAX_SAMPLES};
 use crate::spectrum::{Analyser, Reading};
 use crate::stopping::{self, Stopping};
-
-/// The block's response and the spectrum's headline numbers.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Response {
-    /// Undamped natural frequency √(k/m)/2π [Hz].
-    pub natural_frequency_hz: f64,
-    /// Damped natural frequency [Hz] (0 when ζ ≥ 1).
-    pub damped_frequency_hz: f64,
-    /// Damping ratio ζ [-].
-    pub damping_ratio: f64,
-    /// Damping coefficient c [N·s/m].
-    pub damping_ns_m: f64,
-    /// Critical damping 2√(km) [N·s/m].
-    pub critical_damping_ns_m: f64,
-    /// Normal force used [kN].
-    pub normal_force_kn: f64,
-    /// Wheel deceleration used [m/s²].
-    pub deceleration_m_s2: f64,
-    /// Simulated time asked for [s].
-    pub duration_s: f64,
-    /// Signal of the spectrum.
-    pub spectrum_signal: SpectrumSignal,
-    /// Frequency resolution 1/T of the record [Hz].
-    pub resolution_hz: f64,
-    /// Raw (paper's) peak of the selected signal [Hz].
-    pub raw_peak_hz: f64,
-    /// The raw peak is bin 1 (= 1/T): a record-length artifact.
-    pub raw_peak_in_first_bin: bool,
-    /// Largest analysed peak of the selected signal [Hz], if any.
-    pub peak_hz: Option<f64>,
-    /// That peak has fewer than five periods in the record (slow drift).
-    pub peak_is_drift: bool,
-    /// Smallest v_rel over the run [m/s].
-    pub min_relative_velocity_m_s: f64,
-    /// Largest |ẏ| over the run [m/s].
-    pub max_block_velocity_m_s: f64,
-    /// When v_rel is least [s].
-    pub min_relative_velocity_time_s: f64,
-    /// v_rel reached zero (the run ends there: the block model has no stick phase).
-    pub sticks: bool,
-    /// When [s].
-    pub stick_time_s: Option<f64>,
-    /// When the wheel stops, v₀/a [s] (may lie beyond the record).
-    pub wheel_stop_s: f64,
-    /// v_rel reached zero while the wheel still turned faster than twice the block's
-    /// quasi-static velocity: the vibration, not the end of the stop, brought the block
-    /// to the wheel's speed. (At the end of every stop v_rel reaches zero when the
-    /// wheel's speed falls to the block's quasi-static velocity: that is not a stick.)
-    pub sticks_while_turning: bool,
-    /// The block's quasi-static velocity ẏ_qs where v_rel is least or reaches zero [m/s].
-    pub quasi_static_velocity_m_s: f64,
-    /// The start-up ring-down of the block velocity, measured from the time series.
-    pub ring_down: Option<RingDown>,
-    /// DOPRI5's stability limit on h·|λ| along the direction of the block's eigenvalues [-].
-    pub stability_h_lambda: f64,
-    /// The largest step DOPRI5 is stable at for the block's eigenvalues [s].
-    pub stable_step_s: Option<f64>,
-    /// End of the record [s].
-    pub end_time_s: f64,
-    /// Accepted ODE steps.
-    pub steps_accepted: u32,
-    /// Rejected ODE steps.
-    pub steps_rejected: u32,
-    /// RHS evaluations.
-    pub rhs_evaluations: u32,
-    /// Uniform samples.
-    pub samples: usize,
-    /// From when the step size was held by stability (stiff), if it was [s].
-    pub stiff_since_s: Option<f64>,
-}
-
-/// Everything the chain computes.
-#[derive(Clone, Debug, Serialize)]
-pub struct Results {
-    /// The inputs.
-    pub scenario: Scenario,
-    /// Eqs. (1)–(7), exact π and `axles`.
-    pub brake: BrakeForces,
-    /// Eqs. (1)–(7) as printed (π = 3.14, MA 4.2, × 12).
-    pub brake_as_printed: BrakeForces,
-    /// Table 4 in two readings.
-    pub stopping: Stopping,
-    /// Friction law summary.
-    pub friction: FrictionSummary,
-    /// Block response.
-    pub response: Response,
-    /// Both spectrum readings of the selected signal.
-    pub spectrum: Reading,
-    /// Compensator modes, ascending.
-    pub modes: Vec<Mode>,
-    /// Mesh convergence of the first two bending modes.
-    pub convergence: Vec<ConvergencePoint>,
-    /// Frequencies checked against the modes.
-    pub excitations: Vec<Excitation>,
-    /// Every excitation against every mode.
-    pub resonance: Vec<Row>,
-    /// The paper's printed numbers against brakevib's.
-    pub reproduction: Vec<ReproRow>,
-    /// Explanations that depend on the numbers.
-    pub notes: Vec<Note>,
-    /// The uniform time series (not in the JSON report).
-    #[serde(skip)]
-    pub series: Series,
-}
 
 /// Wall time of each stage [ms].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
@@ -137,38 +34,12 @@ pub struct StageTimes {
     pub total_ms: f64,
 }
 
-#[derive(Clone, Debug, PartialEq)]
-struct ModalKey(
-    [f64; 5],
-    crate::scenario::Boundary,
-    crate::scenario::BeamTheory,
-    u32,
-);
-
-impl ModalKey {
-    fn of(s: &Scenario) -> Self {
-        ModalKey(
-            [
-                s.compensator_diameter_mm,
-                s.compensator_length_mm,
-                s.youngs_modulus_gpa,
-                s.density_kg_m3,
-                s.poisson_ratio,
-            ],
-            s.boundary,
-            s.beam_theory,
-            s.elements,
-        )
-    }
-}
-
 /// Runs the chain, keeping FFT plans and the last modal results between runs.
 #[derive(Debug, Default)]
 pub struct Engine {
     analyser: Analyser,
-    modal: Option<(ModalKey, Vec<Mode>, Vec<ConvergencePoint>)>,
-    /// Recompute the modal stage every run (for benchmarks).
-    pub no_cache: bool,
+    /// The last modal results, keyed by the input that made them.
+    modal: Option<(ModalInput, Vec<Mode>, Vec<ConvergencePoint>)>,
 }
 
 /// The stages before the ODE: forces, stopping, friction and the block model.
@@ -195,14 +66,14 @@ pub struct Setup {
 /// Validates the scenario and builds everything the ODE stage needs.
 pub fn setup(s: &Scenario) -> Result<Setup, Error> {
     s.validate()?;
-    let brake = brake::compute(s);
-    let brake_as_printed = brake::paper_literal(s);
-    let stopping = stopping::compute(s, &brake);
+    let rigging = inputs::brake(s);
+    let brake = brake::compute(&rigging);
+    let brake_as_printed = brake::paper_literal(&rigging);
+    let stopping = stopping::compute(&inputs::stopping(s), &brake);
     let decel = s
         .deceleration_m_s2
         .unwrap_or(stopping.basis_deceleration_m_s2);
-    let v0 = s.initial_speed_kmh / 3.6;
-    let duration_s = s.duration_s.unwrap_or(v0 / decel);
+    let duration_s = s.duration_s.unwrap_or(s.initial_speed_kmh / 3.6 / decel);
     let n = duration_s * s.sample_rate_hz;
     if n > MAX_SAMPLES as f64 {
         return Err(ScenarioError::TooManySamples {
@@ -212,7 +83,7 @@ pub fn setup(s: &Scenario) -> Result<Setup, Error> {
         .into());
     }
     let normal_force_kn = s.normal_force_kn.unwrap_or(brake.block_force_actual_kn);
-    let law = FrictionLaw::from_scenario(s);
+    let law = inputs::friction_law(s);
     // μ(v) is monotonic in v at a fixed force: its extremes over the braking are at
     // standstill and at the initial speed.
     for v_kmh in [0.0, s.initial_speed_kmh] {
@@ -227,22 +98,8 @@ pub fn setup(s: &Scenario) -> Result<Setup, Error> {
         }
     }
     let friction = FrictionSummary::new(&law, normal_force_kn, s.initial_speed_kmh);
-    let model = BlockModel {
-        mass_kg: s.block_mass_kg,
-        damping_ns_m: s.damping_ns_m(),
-        stiffness_n_m: s.stiffness_n_m,
-        normal_force_n: normal_force_kn * 1000.0,
-        law: law.at_force(normal_force_kn),
-        v0_m_s: v0,
-        decel_m_s2: decel,
-        speed: s.friction_speed,
-    };
-    let options = Options {
-        rtol: s.rtol,
-        atol: s.atol,
-        max_steps: s.max_steps,
-        ..Options::default()
-    };
+    let model = inputs::block(s, normal_force_kn, decel);
+    let options = inputs::solver(s);
     Ok(Setup {
         brake,
         brake_as_printed,
@@ -290,12 +147,9 @@ pub fn run(s: &Scenario) -> Result<Results, Error> {
 }
 
 impl Engine {
-    /// An engine that recomputes every stage on every run (for benchmarks).
-    pub fn uncached() -> Self {
-        Engine {
-            no_cache: true,
-            ..Engine::default()
-        }
+    /// Forgets the kept modal results, so that the next run computes every stage.
+    pub fn forget_modes(&mut self) {
+        self.modal = None;
     }
 
     /// Estimates what [`Engine::run`] of `s` will cost, without running it.
@@ -318,10 +172,11 @@ impl Engine {
         let stability = t * lambda / r.max(1e-3);
         let ode_steps = accuracy.max(stability).min(f64::from(s.max_steps));
         let samples = (st.duration_s * s.sample_rate_hz).floor().max(1.0);
+        let modal_input = inputs::modal(s);
         let modal_cached = self
             .modal
             .as_ref()
-            .is_some_and(|(k, _, _)| *k == ModalKey::of(s) && !self.no_cache);
+            .is_some_and(|(k, _, _)| *k == modal_input);
         let modal_ms = if modal_cached {
             0.0
         } else {
@@ -359,23 +214,24 @@ impl Engine {
             options: opts,
         } = setup(s)?;
         let t1 = now();
-        let motion = block::simulate(&model, duration, s.sample_rate_hz, &opts)?;
+        let motion = models::simulate(
+            &FrictionOscillator::from_block(&model),
+            duration,
+            s.sample_rate_hz,
+            &opts,
+        )?;
         let t2 = now();
 
-        let signal = match s.spectrum_signal {
-            SpectrumSignal::BlockVelocity => &motion.series.ydot_m_s,
-            SpectrumSignal::RelativeVelocity => &motion.series.v_rel_m_s,
-            SpectrumSignal::FrictionForce => &motion.series.friction_n,
-        };
+        let signal = motion.series.col(s.spectrum_signal.column());
         let spectrum = self.analyser.analyse(signal, s.sample_rate_hz)?;
         let t3 = now();
 
-        let key = ModalKey::of(s);
+        let key = inputs::modal(s);
         let (modes, convergence) = match &self.modal {
-            Some((k, m, c)) if *k == key && !self.no_cache => (m.clone(), c.clone()),
+            Some((k, m, c)) if *k == key => (m.clone(), c.clone()),
             _ => {
-                let m = modal::modes(s)?;
-                let c = modal::convergence(s);
+                let m = modal::modes(&key)?;
+                let c = modal::convergence(&key);
                 self.modal = Some((key, m.clone(), c.clone()));
                 (m, c)
             }
@@ -390,7 +246,7 @@ impl Engine {
             s.compensator_damping_ratio,
             s.resonance_margin_percent,
         );
-        let mut results = Results {
+        let computed = Computed {
             scenario: s.clone(),
             brake,
             brake_as_printed,
@@ -402,12 +258,14 @@ impl Engine {
             convergence,
             excitations,
             resonance,
-            reproduction: Vec::new(),
-            notes: Vec::new(),
             series: motion.series,
         };
-        results.reproduction = paper::reproduction(&results);
-        results.notes = paper::notes(&results);
+        let (reproduction, notes) = paper::annotate(&computed);
+        let results = Results {
+            computed,
+            reproduction,
+            notes,
+        };
         let t5 = now();
         let times = StageTimes {
             brake_ms: t1 - t0,
@@ -423,7 +281,7 @@ impl Engine {
 
 fn response(
     m: &BlockModel,
-    motion: &Motion,
+    motion: &Run,
     sp: &Reading,
     s: &Scenario,
     duration: f64,
@@ -431,27 +289,26 @@ fn response(
 ) -> Response {
     let z = m.damping_ratio();
     let fold = |v: &[f64], f: fn(f64, f64) -> f64, init: f64| v.iter().copied().fold(init, f);
-    let mut min_vrel = fold(&motion.series.v_rel_m_s, f64::min, f64::INFINITY);
-    if motion.sticks {
+    let series = &motion.series;
+    let (t_s, v_rel, ydot) = (
+        series.col("t_s"),
+        series.col("v_rel_m_s"),
+        series.col("ydot_m_s"),
+    );
+    let stick_time_s = motion.stopped.then_some(motion.end_time_s);
+    let mut min_vrel = fold(v_rel, f64::min, f64::INFINITY);
+    if motion.stopped {
         min_vrel = min_vrel.min(0.0);
     }
-    let max_v = motion
-        .series
-        .ydot_m_s
-        .iter()
-        .fold(0.0f64, |a, v| a.max(v.abs()));
-    let min_at = motion
-        .series
-        .v_rel_m_s
+    let max_v = ydot.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let min_at = v_rel
         .iter()
         .enumerate()
         .min_by(|a, b| a.1.total_cmp(b.1))
-        .map_or(0.0, |(i, _)| motion.series.t_s[i]);
-    let at = motion.stick_time_s.unwrap_or(min_at);
+        .map_or(0.0, |(i, _)| t_s.get(i).copied().unwrap_or(0.0));
+    let at = stick_time_s.unwrap_or(min_at);
     let qs = m.quasi_static_velocity(at);
-    let sticks_while_turning = motion
-        .stick_time_s
-        .is_some_and(|t| m.wheel_speed(t) > 2.0 * qs.abs());
+    let sticks_while_turning = stick_time_s.is_some_and(|t| m.wheel_speed(t) > 2.0 * qs.abs());
     let eig = m.eigenvalues();
     let stability_h_lambda = ode::stability_radius(eig[0].1.abs().atan2(eig[0].0));
     Response {
@@ -465,7 +322,7 @@ fn response(
         damping_ns_m: m.damping_ns_m,
         critical_damping_ns_m: 2.0 * (m.stiffness_n_m * m.mass_kg).sqrt(),
         normal_force_kn: normal_kn,
-        deceleration_m_s2: m.decel_m_s2,
+        deceleration_m_s2: m.deceleration_m_s2,
         duration_s: duration,
         spectrum_signal: s.spectrum_signal,
         resolution_hz: sp.resolution_hz,
@@ -476,12 +333,12 @@ fn response(
         min_relative_velocity_m_s: if min_vrel.is_finite() { min_vrel } else { 0.0 },
         max_block_velocity_m_s: max_v,
         min_relative_velocity_time_s: min_at,
-        sticks: motion.sticks,
-        stick_time_s: motion.stick_time_s,
+        sticks: motion.stopped,
+        stick_time_s,
         wheel_stop_s: m.wheel_stop_s(),
         sticks_while_turning,
         quasi_static_velocity_m_s: qs,
-        ring_down: block::ring_down(m, &motion.series.t_s, &motion.series.ydot_m_s),
+        ring_down: block::ring_down(m, t_s, ydot),
         stability_h_lambda,
         stable_step_s: ode::stable_step(&eig),
         end_time_s: motion.end_time_s,
@@ -629,10 +486,11 @@ pub struct BenchReport {
 /// Runs the chain `repeat` times (after one warm-up run) and times it with `now` [ms].
 pub fn bench(s: &Scenario, repeat: usize, now: &dyn Fn() -> f64) -> Result<BenchReport, Error> {
     let repeat = repeat.max(1);
-    let mut cold = Engine::uncached();
+    let mut cold = Engine::default();
     let (first, _) = cold.run_timed(s, now)?;
     let mut times = Vec::with_capacity(repeat);
     for _ in 0..repeat {
+        cold.forget_modes();
         times.push(cold.run_timed(s, now)?.1);
     }
     let mut warm = Engine::default();

@@ -166,6 +166,32 @@ pub enum ModalError {
     },
 }
 
+/// A model's parameters or a run's request are out of range, or the solve failed.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ModelError {
+    /// A parameter is outside its range.
+    #[error("{field} = {value} is out of range: it must be {range}")]
+    OutOfRange {
+        /// Field name with unit suffix.
+        field: &'static str,
+        /// The value given.
+        value: f64,
+        /// Allowed range with unit.
+        range: &'static str,
+    },
+    /// The model's initial state has the wrong length.
+    #[error("the initial state has {got} components, the model declares {dim}")]
+    StateLength {
+        /// Declared dimension.
+        dim: usize,
+        /// Length of the initial state.
+        got: usize,
+    },
+    /// The ODE solver failed.
+    #[error(transparent)]
+    Ode(#[from] OdeError),
+}
+
 /// Any failure of the chain.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum Error {
@@ -181,4 +207,16 @@ pub enum Error {
     /// Modal failure.
     #[error(transparent)]
     Modal(#[from] ModalError),
+    /// A model's parameters (the solve's own failures are `Ode`).
+    #[error(transparent)]
+    Model(ModelError),
+}
+
+impl From<ModelError> for Error {
+    fn from(e: ModelError) -> Self {
+        match e {
+            ModelError::Ode(o) => Error::Ode(o),
+            other => Error::Model(other),
+        }
+    }
 }

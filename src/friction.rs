@@ -11,7 +11,38 @@
 
 use serde::Serialize;
 
-use crate::scenario::{Material, Scenario, CAST_IRON_K, COMPOSITE_K};
+/// Friction law of the brake shoe.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Material {
+    /// Karwatzki law for cast iron, paper Eq. (16).
+    CastIron,
+    /// Karwatzki law for composite shoes, paper Eq. (17).
+    Composite,
+    /// Constant coefficient `mu_constant`.
+    Constant,
+    /// Karwatzki form with the user's coefficients `mu_k1` … `mu_k5`.
+    Custom,
+}
+
+crate::choice_enum!(Material, [CastIron => "cast-iron": "cast iron (Eq. 16)", Composite => "composite": "composite (Eq. 17)", Constant => "constant": "constant μ", Custom => "custom": "custom Karwatzki law"]);
+
+/// At which speed the friction coefficient is evaluated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FrictionSpeed {
+    /// μ at the wheel tread speed: the paper's §5.1 and Eq. (11).
+    Wheel,
+    /// μ at the relative sliding speed v_rel = v_wheel − ẏ, as Eq. (9) writes it.
+    Relative,
+}
+
+crate::choice_enum!(FrictionSpeed, [Wheel => "wheel": "wheel speed", Relative => "relative": "relative speed"]);
+
+/// Cast-iron Karwatzki coefficients (k1…k5) equivalent to the paper's Eq. (16).
+pub const CAST_IRON_K: [f64; 5] = [0.024, 62.5, 12.5, 100.0, 20.0];
+/// Composite Karwatzki coefficients (k1…k5) equivalent to the paper's Eq. (17).
+pub const COMPOSITE_K: [f64; 5] = [0.055, 200.0, 50.0, 150.0, 75.0];
 
 /// A friction law μ(T, v).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -63,18 +94,6 @@ impl SpeedLaw {
 }
 
 impl FrictionLaw {
-    /// The law a scenario selects.
-    pub fn from_scenario(s: &Scenario) -> Self {
-        match s.material {
-            Material::CastIron => FrictionLaw::Karwatzki { k: CAST_IRON_K },
-            Material::Composite => FrictionLaw::Karwatzki { k: COMPOSITE_K },
-            Material::Custom => FrictionLaw::Karwatzki {
-                k: s.mu_coefficients,
-            },
-            Material::Constant => FrictionLaw::Constant { mu: s.mu_constant },
-        }
-    }
-
     /// The law at shoe force `t_kn` [kN].
     pub fn at_force(&self, t_kn: f64) -> SpeedLaw {
         match *self {
@@ -117,9 +136,9 @@ pub struct FrictionSummary {
     /// μ at standstill [-].
     pub mu_standstill: f64,
     /// N |dμ/dv| at the initial speed [N·s/m].
-    pub negative_damping_start_n_s_m: f64,
+    pub negative_damping_start_ns_m: f64,
     /// N |dμ/dv| at standstill [N·s/m].
-    pub negative_damping_standstill_n_s_m: f64,
+    pub negative_damping_standstill_ns_m: f64,
 }
 
 impl FrictionSummary {
@@ -131,8 +150,8 @@ impl FrictionSummary {
             normal_force_kn: t_kn,
             mu_start: l.mu(v0_kmh),
             mu_standstill: l.mu(0.0),
-            negative_damping_start_n_s_m: (n * l.dmu_dv_m_s(v0_kmh / 3.6)).abs(),
-            negative_damping_standstill_n_s_m: (n * l.dmu_dv_m_s(0.0)).abs(),
+            negative_damping_start_ns_m: (n * l.dmu_dv_m_s(v0_kmh / 3.6)).abs(),
+            negative_damping_standstill_ns_m: (n * l.dmu_dv_m_s(0.0)).abs(),
         }
     }
 }
@@ -187,14 +206,14 @@ mod tests {
             let start = n * ((mu(v0 + h) - mu(v0 - h)) / (2.0 * h)).abs();
             let still = n * ((-3.0 * mu(0.0) + 4.0 * mu(h) - mu(2.0 * h)) / (2.0 * h)).abs();
             assert!(
-                (s.negative_damping_start_n_s_m / start - 1.0).abs() < 1e-6,
+                (s.negative_damping_start_ns_m / start - 1.0).abs() < 1e-6,
                 "{} vs {start}",
-                s.negative_damping_start_n_s_m
+                s.negative_damping_start_ns_m
             );
             assert!(
-                (s.negative_damping_standstill_n_s_m / still - 1.0).abs() < 1e-6,
+                (s.negative_damping_standstill_ns_m / still - 1.0).abs() < 1e-6,
                 "{} vs {still}",
-                s.negative_damping_standstill_n_s_m
+                s.negative_damping_standstill_ns_m
             );
         }
     }

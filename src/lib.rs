@@ -30,8 +30,10 @@
 pub mod block;
 pub mod brake;
 pub mod chain;
+pub mod choice;
 pub mod error;
 pub mod friction;
+pub mod inputs;
 pub mod modal;
 pub mod mode_coupling;
 pub mod models;
@@ -40,6 +42,7 @@ pub mod page;
 pub mod paper;
 pub mod plots;
 pub mod resonance;
+pub mod results;
 pub mod scenario;
 pub mod spectrum;
 pub mod stopping;
@@ -47,6 +50,7 @@ pub mod stopping;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
-pub use chain::{run, setup, Engine, Response, Results, Setup, StageTimes};
+pub use chain::{run, setup, Engine, Setup, StageTimes};
 pub use error::Error;
+pub use results::{Computed, Response, Results};
 pub use scenario::Scenario;

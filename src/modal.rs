@@ -33,8 +33,59 @@
 use nalgebra::DMatrix;
 use serde::Serialize;
 
+use crate::choice::Choice;
 use crate::error::ModalError;
-use crate::scenario::{BeamTheory, Boundary, Choice, Scenario};
+
+/// Supports of the compensator rod.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Boundary {
+    /// Clamped at x = 0, free at x = L (the paper's "one end fixed").
+    ClampedFree,
+    /// Pinned at both ends.
+    PinnedPinned,
+    /// Clamped at x = 0, pinned at x = L.
+    ClampedPinned,
+    /// Clamped at both ends.
+    ClampedClamped,
+}
+
+crate::choice_enum!(Boundary, [ClampedFree => "clamped-free": "clamped–free", PinnedPinned => "pinned-pinned": "pinned–pinned", ClampedPinned => "clamped-pinned": "clamped–pinned", ClampedClamped => "clamped-clamped": "clamped–clamped"]);
+
+/// Beam theory of the compensator's bending elements.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BeamTheory {
+    /// Shear deformation (Cowper coefficient) and rotary inertia.
+    Timoshenko,
+    /// Classical thin-beam theory.
+    EulerBernoulli,
+}
+
+crate::choice_enum!(BeamTheory, [Timoshenko => "timoshenko": "Timoshenko", EulerBernoulli => "euler-bernoulli": "Euler–Bernoulli"]);
+
+/// Input of the modal stage: the compensator rod and its mesh (built by
+/// [`crate::inputs::modal`]). The chain keeps the last modes keyed by this value, so a
+/// change of any field recomputes them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModalInput {
+    /// Rod diameter d [mm].
+    pub compensator_diameter_mm: f64,
+    /// Rod length L [mm].
+    pub compensator_length_mm: f64,
+    /// Young's modulus E [GPa].
+    pub youngs_modulus_gpa: f64,
+    /// Density ρ [kg/m³].
+    pub density_kg_m3: f64,
+    /// Poisson's ratio ν [-].
+    pub poisson_ratio: f64,
+    /// Supports.
+    pub boundary: Boundary,
+    /// Beam theory of the bending elements.
+    pub beam_theory: BeamTheory,
+    /// Elements along the rod [-].
+    pub elements: u32,
+}
 
 /// Largest system solved densely [DOF]; larger ones use subspace iteration.
 pub const DENSE_MAX_DOF: usize = 48;
@@ -56,7 +107,7 @@ pub struct Rod {
 
 impl Rod {
     /// The scenario's compensator.
-    pub fn from_scenario(s: &Scenario) -> Self {
+    pub fn from_input(s: &ModalInput) -> Self {
         Rod {
             diameter_m: s.compensator_diameter_mm / 1000.0,
             length_m: s.compensator_length_mm / 1000.0,
@@ -619,8 +670,8 @@ fn solve(
 }
 
 /// Bending, axial and torsion modes of the scenario's rod, merged in ascending order.
-pub fn modes(s: &Scenario) -> Result<Vec<Mode>, ModalError> {
-    let rod = Rod::from_scenario(s);
+pub fn modes(s: &ModalInput) -> Result<Vec<Mode>, ModalError> {
+    let rod = Rod::from_input(s);
     let mut all = Vec::new();
     let mut push = |kind, list: Vec<(f64, Vec<f64>)>| {
         for (o, (f, shape)) in list.into_iter().enumerate() {
@@ -667,8 +718,8 @@ pub struct ConvergencePoint {
 pub const CONVERGENCE_ELEMENTS: [u32; 7] = [1, 2, 4, 8, 16, 32, 64];
 
 /// First two bending frequencies against the element count.
-pub fn convergence(s: &Scenario) -> Vec<ConvergencePoint> {
-    let rod = Rod::from_scenario(s);
+pub fn convergence(s: &ModalInput) -> Vec<ConvergencePoint> {
+    let rod = Rod::from_input(s);
     CONVERGENCE_ELEMENTS
         .iter()
         .filter_map(|&ne| {

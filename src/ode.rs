@@ -242,6 +242,7 @@ impl DenseStep<'_> {
     }
 
     /// The whole state at `t`.
+    #[inline(always)]
     pub fn eval(&self, t: f64, out: &mut [f64]) {
         for (i, o) in out.iter_mut().enumerate().take(self.n) {
             *o = self.component(i, t);

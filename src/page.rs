@@ -1,8 +1,78 @@
 //! The page's state as a URL carries it, apart from the page itself: the scenario, the
-//! preset it started from, and why a link's parameters were not used. Pure, so that the
-//! native tests and the fuzzer drive the same code the page runs at load.
+//! preset it started from, the view, and why a link's parameters were not used. Pure,
+//! so that the native tests and the fuzzer drive the same code the page runs at load.
 
-use crate::scenario::{Scenario, PRESETS};
+use crate::scenario::{query, Group, Scenario, PRESETS, PRESET_PARAM};
+
+/// A view of the page: a set of control groups and plots.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum View {
+    /// The paper's chain, stage by stage (the default).
+    Paper,
+    /// Friction and the block's response: the μ–v law, the friction force, the motion.
+    Friction,
+    /// The compensator: its modes, their convergence and the resonance verdict.
+    Compensator,
+}
+
+impl View {
+    /// Every view, in the order of the page's tabs.
+    pub const ALL: [View; 3] = [View::Paper, View::Friction, View::Compensator];
+
+    /// The name in the URL (`view=`).
+    pub fn name(self) -> &'static str {
+        match self {
+            View::Paper => "paper",
+            View::Friction => "friction",
+            View::Compensator => "compensator",
+        }
+    }
+
+    /// The tab's title.
+    pub fn title(self) -> &'static str {
+        match self {
+            View::Paper => "The paper's chain",
+            View::Friction => "Friction and the block",
+            View::Compensator => "The compensator",
+        }
+    }
+
+    /// The control groups the view shows.
+    pub fn groups(self) -> &'static [Group] {
+        match self {
+            View::Paper => &Group::ALL,
+            View::Friction => &[
+                Group::Friction,
+                Group::Block,
+                Group::Braking,
+                Group::Solver,
+                Group::Spectrum,
+            ],
+            View::Compensator => &[Group::Compensator, Group::Resonance, Group::Spectrum],
+        }
+    }
+
+    /// The plots (ids of [`crate::plots::PLOTS`]) the view shows, in order.
+    pub fn plots(self) -> &'static [&'static str] {
+        match self {
+            View::Paper => &[
+                "velocity",
+                "friction",
+                "spectrum",
+                "resonance",
+                "friction-law",
+                "convergence",
+            ],
+            View::Friction => &["friction-law", "friction", "velocity", "spectrum"],
+            View::Compensator => &["resonance", "convergence", "spectrum"],
+        }
+    }
+
+    /// The view named `name`.
+    pub fn from_name(name: &str) -> Option<View> {
+        View::ALL.into_iter().find(|v| v.name() == name)
+    }
+}
 
 /// What the page shows at load.
 #[derive(Clone, Debug, PartialEq)]
@@ -11,39 +81,76 @@ pub struct PageState {
     pub scenario: Scenario,
     /// The preset named by the link (`preset=`), or the default preset.
     pub preset: &'static str,
-    /// Why the link's parameters were not used, if they were not.
+    /// The view (`view=`).
+    pub view: View,
+    /// Logarithmic amplitude axis in the spectrum (`log_amplitude=1`).
+    pub log_amplitude: bool,
+    /// Why (part of) the link's parameters were not used, if they were not.
     pub notice: Option<String>,
 }
 
 impl PageState {
-    /// The state of a URL query (`?key=value&…`; a leading `?` is allowed). A query
-    /// that does not parse gives the default scenario and a notice that names the key.
+    /// The state of a URL query (`?key=value&…`; a leading `?` is allowed). Scenario
+    /// keys and page parameters may come in any order. A scenario that does not parse
+    /// gives the default scenario and a notice that names the key; an unknown view
+    /// gives the default view and a notice.
     pub fn from_query(query: &str) -> Self {
-        let q = query.trim_start_matches('?');
-        let default = || PageState {
+        let mut state = PageState {
             scenario: Scenario::default(),
             preset: PRESETS[0].name,
+            view: View::Paper,
+            log_amplitude: false,
             notice: None,
         };
-        if q.is_empty() {
-            return default();
+        let (pairs, page) = match query::split(query) {
+            Ok(x) => x,
+            Err(e) => {
+                state.notice = Some(format!("The link's parameters were not used: {e}"));
+                return state;
+            }
+        };
+        if let Some(p) = pairs
+            .iter()
+            .filter(|(k, _)| k == PRESET_PARAM)
+            .find_map(|(_, v)| PRESETS.iter().find(|p| p.name == v))
+        {
+            state.preset = p.name;
         }
-        let preset = q
-            .split('&')
-            .filter_map(|p| p.strip_prefix("preset="))
-            .find_map(|name| PRESETS.iter().find(|p| p.name == name))
-            .map_or(PRESETS[0].name, |p| p.name);
-        match Scenario::from_query(q) {
-            Ok(scenario) => PageState {
-                scenario,
-                preset,
-                notice: None,
-            },
-            Err(e) => PageState {
-                notice: Some(format!("The link's parameters were not used: {e}")),
-                ..default()
-            },
+        let mut notices = Vec::new();
+        match Scenario::from_query(query) {
+            Ok(s) => state.scenario = s,
+            Err(e) => {
+                state.preset = PRESETS[0].name;
+                notices.push(format!("The link's parameters were not used: {e}"));
+            }
         }
+        if let Some(v) = page.get("view") {
+            match View::from_name(v) {
+                Some(view) => state.view = view,
+                None => notices.push(format!(
+                    "The link's view `{v}` is not one of {}; showing {}.",
+                    View::ALL.map(View::name).join(", "),
+                    View::Paper.name()
+                )),
+            }
+        }
+        state.log_amplitude = page.get("log_amplitude").is_some_and(|v| v == "1");
+        if !notices.is_empty() {
+            state.notice = Some(notices.join(" "));
+        }
+        state
+    }
+
+    /// The page parameters as a query suffix (`&view=…`; empty for the defaults).
+    pub fn page_query(&self) -> String {
+        let mut out = String::new();
+        if self.view != View::Paper {
+            out += &format!("&view={}", self.view.name());
+        }
+        if self.log_amplitude {
+            out += "&log_amplitude=1";
+        }
+        out
     }
 }
 
@@ -61,5 +168,27 @@ mod tests {
         assert_eq!(bad.scenario, Scenario::default());
         assert!(bad.notice.unwrap().contains("stiffness_n_m"));
         assert_eq!(PageState::from_query("").scenario, Scenario::default());
+    }
+
+    #[test]
+    fn page_parameters_are_not_scenario_keys() {
+        let p = PageState::from_query("view=compensator&elements=12&log_amplitude=1");
+        assert_eq!(p.view, View::Compensator);
+        assert!(p.log_amplitude && p.notice.is_none());
+        assert_eq!(p.scenario.elements, 12);
+        assert_eq!(p.page_query(), "&view=compensator&log_amplitude=1");
+        // An unknown view is a notice, not a scenario error.
+        let q = PageState::from_query("view=nope&elements=12");
+        assert_eq!((q.view, q.scenario.elements), (View::Paper, 12));
+        assert!(q.notice.unwrap().contains("nope"));
+        // A typo of a scenario key is still an error.
+        assert!(PageState::from_query("elemnts=12").notice.is_some());
+        for v in View::ALL {
+            assert!(v
+                .plots()
+                .iter()
+                .all(|id| crate::plots::PLOTS.iter().any(|(p, _)| p == id)));
+            assert_eq!(View::from_name(v.name()), Some(v));
+        }
     }
 }

@@ -2,42 +2,10 @@
 //! that depend on both. This is where brakevib says where the paper is right, where it
 //! is not, and why.
 
-use serde::Serialize;
-
-use crate::chain::Results;
 use crate::modal::ModeKind;
 use crate::resonance::Verdict;
+use crate::results::{Computed as Results, Note, ReproRow};
 use crate::scenario::{Choice, Damping, FrictionSpeed, Material, SpectrumSignal};
-
-/// One printed number against the computed one.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct ReproRow {
-    /// Where in the paper.
-    pub source: &'static str,
-    /// What it is.
-    pub quantity: &'static str,
-    /// Unit.
-    pub unit: &'static str,
-    /// As printed.
-    pub paper: f64,
-    /// brakevib, current scenario.
-    pub computed: f64,
-    /// (computed − paper) / paper [%].
-    pub deviation_percent: f64,
-    /// Why they differ (empty when they agree within the paper's rounding).
-    pub reason: String,
-}
-
-/// A short explanation shown beside the results.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Note {
-    /// Stable id (also the `data-testid` suffix in the web page).
-    pub id: &'static str,
-    /// Heading.
-    pub title: &'static str,
-    /// Text with the current numbers.
-    pub text: String,
-}
 
 fn row(
     source: &'static str,
@@ -56,6 +24,12 @@ fn row(
         deviation_percent: (computed - paper) / paper * 100.0,
         reason,
     }
+}
+
+/// The paper's layer over a run: the reproduction table and the notes. Pure: it reads
+/// the computed results and returns text; nothing in the chain depends on it.
+pub fn annotate(r: &Results) -> (Vec<ReproRow>, Vec<Note>) {
+    (reproduction(r), notes(r))
 }
 
 /// Table 3, Table 4, the dominant frequency and the first two modes.
@@ -129,11 +103,8 @@ fn signal_name(s: SpectrumSignal) -> &'static str {
 
 /// The spectrum's signal as recorded, and its unit.
 fn signal_series(r: &Results) -> (&[f64], &'static str) {
-    match r.scenario.spectrum_signal {
-        SpectrumSignal::BlockVelocity => (&r.series.ydot_m_s, "m/s"),
-        SpectrumSignal::RelativeVelocity => (&r.series.v_rel_m_s, "m/s"),
-        SpectrumSignal::FrictionForce => (&r.series.friction_n, "N"),
-    }
+    let signal = r.scenario.spectrum_signal;
+    (r.series.col(signal.column()), signal.unit())
 }
 
 /// A value with its unit, to 4 significant figures.
@@ -262,12 +233,12 @@ pub fn notes(r: &Results) -> Vec<Note> {
                 "μ is evaluated at the wheel speed (the paper's §5.1): the block's motion does not change μ, so the equation is a linear \
                  oscillator under a slowly rising force and nothing feeds the vibration. With μ at the relative speed, the slope would add \
                  −N dμ/dv to the damping: N|dμ/dv| = {:.0} N·s/m at {:.0} km/h and {:.0} N·s/m at standstill, against c = {c:.1} N·s/m.",
-                fr.negative_damping_start_n_s_m, s.initial_speed_kmh, fr.negative_damping_standstill_n_s_m
+                fr.negative_damping_start_ns_m, s.initial_speed_kmh, fr.negative_damping_standstill_ns_m
             ),
             FrictionSpeed::Relative => format!(
                 "μ is evaluated at v_rel: linearised, the friction adds −N dμ/dv to the damping. Effective damping c − N|dμ/dv| = {:.1} N·s/m at {:.0} km/h \
                  and {:.1} N·s/m at standstill (c = {c:.1} N·s/m). Where it is negative, steady sliding is unstable and the vibration grows.",
-                c - fr.negative_damping_start_n_s_m, s.initial_speed_kmh, c - fr.negative_damping_standstill_n_s_m
+                c - fr.negative_damping_start_ns_m, s.initial_speed_kmh, c - fr.negative_damping_standstill_ns_m
             ),
         },
     });

@@ -10,10 +10,10 @@ use plotters::coord::ranged1d::ValueFormatter;
 use plotters::coord::{CoordTranslate, Shift};
 use plotters::prelude::*;
 
-use crate::chain::Results;
 use crate::friction::FrictionLaw;
 use crate::modal::ModeKind;
 use crate::resonance::{Source, Verdict};
+use crate::results::Results;
 use crate::scenario::{Choice, CAST_IRON_K, COMPOSITE_K};
 
 /// Drawing failed (the backend's message).
@@ -231,12 +231,12 @@ pub fn velocities<DB: DrawingBackend>(
 ) -> Result<(), PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let s = &r.series;
-    let t1 = s.t_s.last().copied().unwrap_or(1.0).max(1e-9);
+    let t1 = s.col("t_s").last().copied().unwrap_or(1.0).max(1e-9);
     let (lo, hi) = range(
-        s.v_wheel_m_s
+        s.col("v_wheel_m_s")
             .iter()
-            .chain(&s.ydot_m_s)
-            .chain(&s.v_rel_m_s)
+            .chain(s.col("ydot_m_s"))
+            .chain(s.col("v_rel_m_s"))
             .copied(),
     );
     let mut chart = ChartBuilder::on(root)
@@ -249,13 +249,13 @@ pub fn velocities<DB: DrawingBackend>(
     axes(&mut chart, "t [s]", "v [m/s]", st)?;
     let cols = columns(root);
     for (ys, c) in [
-        (&s.v_wheel_m_s, GREY),
-        (&s.v_rel_m_s, ORANGE),
-        (&s.ydot_m_s, BLUE),
+        (s.col("v_wheel_m_s"), GREY),
+        (s.col("v_rel_m_s"), ORANGE),
+        (s.col("ydot_m_s"), BLUE),
     ] {
         chart
             .draw_series(LineSeries::new(
-                decimate(&s.t_s, ys, 0.0, t1, cols),
+                decimate(s.col("t_s"), ys, 0.0, t1, cols),
                 st.line(c, 1.2),
             ))
             .map_err(err)?;
@@ -294,9 +294,9 @@ pub fn friction<DB: DrawingBackend>(
 ) -> Result<(), PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let s = &r.series;
-    let t1 = s.t_s.last().copied().unwrap_or(1.0).max(1e-9);
-    let (flo, fhi) = range(s.friction_n.iter().copied());
-    let (mlo, mhi) = range(s.mu.iter().copied());
+    let t1 = s.col("t_s").last().copied().unwrap_or(1.0).max(1e-9);
+    let (flo, fhi) = range(s.col("friction_n").iter().copied());
+    let (mlo, mhi) = range(s.col("mu").iter().copied());
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
         .caption("Friction force F_u and coefficient μ", st.font(14.0))
@@ -311,13 +311,13 @@ pub fn friction<DB: DrawingBackend>(
     let cols = columns(root);
     chart
         .draw_series(LineSeries::new(
-            decimate(&s.t_s, &s.friction_n, 0.0, t1, cols),
+            decimate(s.col("t_s"), s.col("friction_n"), 0.0, t1, cols),
             st.line(BLUE, 1.2),
         ))
         .map_err(err)?;
     chart
         .draw_secondary_series(LineSeries::new(
-            decimate(&s.t_s, &s.mu, 0.0, t1, cols),
+            decimate(s.col("t_s"), s.col("mu"), 0.0, t1, cols),
             st.line(ORANGE, 1.2),
         ))
         .map_err(err)?;
@@ -630,7 +630,7 @@ pub fn friction_law<DB: DrawingBackend>(
     root.fill(&WHITE).map_err(err)?;
     let t = r.friction.normal_force_kn;
     let vmax = r.scenario.initial_speed_kmh.max(40.0) * 1.1;
-    let current = FrictionLaw::from_scenario(&r.scenario);
+    let current = crate::inputs::friction_law(&r.scenario);
     let laws = [
         (
             FrictionLaw::Karwatzki { k: CAST_IRON_K },

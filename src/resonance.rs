@@ -46,6 +46,15 @@ use std::fmt;
 
 use crate::modal::{Mode, ModeKind};
 
+/// The assumed modal damping ratio of the compensator rod [-].
+///
+/// Steel's own material damping is a loss factor η of about 10⁻⁴–10⁻³ (ζ = η/2); a rod
+/// in a brake rigging also loses energy at its threads, pins and clamped end, which
+/// typically brings bolted or clamped steel members to ζ ≈ 0.002–0.02. 0.005 sits low
+/// in that range on purpose: less damping means a higher peak amplification, so the
+/// verdict errs on the safe side. It is an assumption, shown wherever it is used.
+pub const COMPENSATOR_DAMPING_RATIO: f64 = 0.005;
+
 /// Largest amplification reported [-].
 pub const AMPLIFICATION_CAP: f64 = 1e6;
 

@@ -21,6 +21,42 @@ use serde::Serialize;
 
 use crate::error::SpectrumError;
 
+/// Which signal the spectrum stage analyses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SpectrumSignal {
+    /// Block velocity ẏ [m/s] (the paper's §4.5 names this signal).
+    BlockVelocity,
+    /// Relative sliding velocity v_rel [m/s] (what reproduces the paper's 0.3531 Hz).
+    RelativeVelocity,
+    /// Friction force F_u [N].
+    FrictionForce,
+}
+
+crate::choice_enum!(SpectrumSignal, [BlockVelocity => "block-velocity": "block velocity", RelativeVelocity => "relative-velocity": "relative velocity", FrictionForce => "friction-force": "friction force"]);
+
+impl SpectrumSignal {
+    /// The name of the series column the signal is read from.
+    pub fn column(self) -> &'static str {
+        match self {
+            SpectrumSignal::BlockVelocity => "ydot_m_s",
+            SpectrumSignal::RelativeVelocity => "v_rel_m_s",
+            SpectrumSignal::FrictionForce => "friction_n",
+        }
+    }
+
+    /// Unit of the signal.
+    pub fn unit(self) -> &'static str {
+        match self {
+            SpectrumSignal::BlockVelocity | SpectrumSignal::RelativeVelocity => "m/s",
+            SpectrumSignal::FrictionForce => "N",
+        }
+    }
+}
+
+/// Largest uniform record the spectrum stage accepts [samples] (duration × rate).
+pub const MAX_SAMPLES: usize = 1 << 20;
+
 /// Fewest samples the spectrum stage accepts.
 pub const MIN_SAMPLES: usize = 16;
 /// Most analysed peaks reported.

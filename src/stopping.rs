@@ -11,7 +11,20 @@
 use serde::Serialize;
 
 use crate::brake::BrakeForces;
-use crate::scenario::{Scenario, StoppingBasis, G_M_S2};
+
+/// Where the deceleration of the vehicle comes from when it is not given.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum StoppingBasis {
+    /// The paper's Table 4: deceleration = braking efficiency × g.
+    Efficiency,
+    /// From the brake force: blocks × μ_design × F_b,actual / vehicle mass.
+    BrakeForce,
+}
+
+crate::choice_enum!(StoppingBasis, [Efficiency => "efficiency": "braking efficiency × g", BrakeForce => "brake-force": "from the brake force"]);
+/// Standard gravity g₀ [m/s²], the value behind the paper's 3.924 m/s² = 0.4 g.
+pub const G_M_S2: f64 = 9.81;
 
 /// Deceleration, distance and time of one reading.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -57,7 +70,27 @@ fn stop(v0_m_s: f64, a: f64, limit: f64) -> Stop {
 }
 
 /// Computes both readings.
-pub fn compute(s: &Scenario, brake: &BrakeForces) -> Stopping {
+/// Input of the stopping stage (built by [`crate::inputs::stopping`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StoppingInput {
+    /// Speed at the start of braking v₀ [km/h].
+    pub initial_speed_kmh: f64,
+    /// Wheel–rail adhesion limit as a fraction of g [-].
+    pub adhesion_limit: f64,
+    /// Braking efficiency η [-] (deceleration = η g).
+    pub braking_efficiency: f64,
+    /// Brake blocks N_b [-].
+    pub blocks: u32,
+    /// Design friction coefficient μ [-].
+    pub mu_design: f64,
+    /// Vehicle mass [kg].
+    pub vehicle_mass_kg: f64,
+    /// What sets the deceleration of the vibration model.
+    pub stopping_basis: StoppingBasis,
+}
+
+/// Table 4 in both readings.
+pub fn compute(s: &StoppingInput, brake: &BrakeForces) -> Stopping {
     let v0 = s.initial_speed_kmh / 3.6;
     let limit = s.adhesion_limit * G_M_S2;
     let paper = stop(v0, s.braking_efficiency * G_M_S2, limit);
@@ -87,8 +120,11 @@ mod tests {
 
     #[test]
     fn table_4_and_the_brake_force_reading() {
-        let s = Scenario::paper_cast_iron();
-        let st = compute(&s, &brake::compute(&s));
+        let s = crate::Scenario::paper_cast_iron();
+        let st = compute(
+            &crate::inputs::stopping(&s),
+            &brake::compute(&crate::inputs::brake(&s)),
+        );
         assert!((st.deceleration_m_s2 - 3.924).abs() < 1e-12);
         assert!((st.stopping_distance_m - 15.73).abs() < 0.005);
         assert!((st.braking_time_s - 2.832).abs() < 0.0005);

@@ -147,12 +147,13 @@ fn csv_has_the_documented_header_and_one_row_per_sample() {
     let mut lines = out.lines();
     assert_eq!(
         lines.next(),
-        Some("t_s,y_m,ydot_m_s,v_wheel_m_s,v_rel_m_s,mu,friction_n")
+        Some("t_s,y_m,ydot_m_s,v_wheel_m_s,v_rel_m_s,mu,friction_n,phase")
     );
     let rows: Vec<&str> = lines.collect();
     assert_eq!(rows.len(), 2832);
     let last: Vec<f64> = rows[2831].split(',').map(|x| x.parse().unwrap()).collect();
-    assert_eq!(last.len(), 7);
+    assert_eq!(last.len(), 8);
+    assert_eq!(last[7], 0.0, "the block slides: phase 0");
     assert!((last[0] - 2.831).abs() < 1e-12);
 }
 

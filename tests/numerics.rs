@@ -9,7 +9,7 @@
     clippy::unwrap_used
 )] // published constants; index loops read like the maths; test code
 
-use brakevib::block::{self, BlockModel};
+use brakevib::block::BlockModel;
 use brakevib::friction::FrictionLaw;
 use brakevib::modal::{self, lowest_modes, Rod};
 use brakevib::ode::{self, Control, OdeSystem, Options};
@@ -201,11 +201,12 @@ fn block_model_with_constant_mu_and_linear_ramp_matches_superposition() {
         normal_force_n: 9514.7,
         law: FrictionLaw::Constant { mu: 0.3 }.at_force(9.5147),
         v0_m_s: 11.11,
-        decel_m_s2: 3.92,
+        deceleration_m_s2: 3.92,
         speed: FrictionSpeed::Wheel,
     };
-    let motion = block::simulate(
-        &m,
+    // The chain's own path: the block on the model driver.
+    let motion = brakevib::models::simulate(
+        &brakevib::models::FrictionOscillator::from_block(&m),
         1.0,
         5000.0,
         &Options {
@@ -219,10 +220,10 @@ fn block_model_with_constant_mu_and_linear_ramp_matches_superposition() {
     let wd = w * (1.0 - z * z).sqrt();
     let ys = 0.3 * 9514.7 / m.stiffness_n_m;
     let mut worst: f64 = 0.0;
-    for (i, &t) in motion.series.t_s.iter().enumerate() {
+    for (i, &t) in motion.series.col("t_s").iter().enumerate() {
         let v = ys * w * w / wd * (-z * w * t).exp() * (wd * t).sin();
-        worst = worst.max((motion.series.ydot_m_s[i] - v).abs());
-        assert!((motion.series.v_wheel_m_s[i] - (11.11 - 3.92 * t)).abs() < 1e-12);
+        worst = worst.max((motion.series.col("ydot_m_s")[i] - v).abs());
+        assert!((motion.series.col("v_wheel_m_s")[i] - (11.11 - 3.92 * t)).abs() < 1e-12);
     }
     assert!(worst < 1e-6 * ys * w, "ẏ deviation {worst:e}");
 }
@@ -394,7 +395,7 @@ fn modes_are_m_orthonormal_ascending_and_satisfy_the_eigen_equation() {
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
 fn mesh_convergence_is_monotone_from_above() {
     let s = Scenario::paper_cast_iron();
-    let conv = modal::convergence(&s);
+    let conv = modal::convergence(&brakevib::inputs::modal(&s));
     assert!(conv.len() >= 7);
     for w in conv.windows(2) {
         assert!(
@@ -547,7 +548,7 @@ fn relative_friction_speed_with_little_damping_sticks() {
     );
     let ts = r.response.stick_time_s.unwrap();
     assert!(ts > 0.0 && ts < 2.832);
-    assert!(r.series.t_s.last().copied().unwrap() <= ts);
+    assert!(r.series.col("t_s").last().copied().unwrap() <= ts);
     // Well damped, it slides to the end of the record.
     s.damping = brakevib::scenario::Damping::Ratio(0.5);
     assert!(!brakevib::run(&s).unwrap().response.sticks);

@@ -4,11 +4,11 @@
 //! per test below), inside the normal `cargo test`.
 #![cfg(not(target_arch = "wasm32"))]
 
-use brakevib::scenario::{KeySpec, Kind, Scenario, KEYS};
+use brakevib::scenario::{KeySpec, Kind, Scale, Scenario, KEYS};
 use proptest::prelude::*;
 
 /// A value for `spec`: either bound, the default, or anywhere in between (log-uniform
-/// for wide ranges), as text the CLI and URL parser accept.
+/// where the key table's slider is logarithmic), as text the CLI and URL parser accept.
 fn value_for(spec: &'static KeySpec, pick: u8, u: f64) -> String {
     let d = Scenario::default();
     match spec.kind {
@@ -36,7 +36,8 @@ fn value_for(spec: &'static KeySpec, pick: u8, u: f64) -> String {
                 2 => spec.get_text(&d),
                 3 if auto => "auto".into(),
                 _ => {
-                    let v = if lo > 0.0 && hi / lo > 100.0 {
+                    // Log-uniform where the key table gives the key a log scale.
+                    let v = if spec.slider.scale == Scale::Log && lo > 0.0 {
                         (lo.ln() + u * (hi.ln() - lo.ln())).exp()
                     } else {
                         lo + u * (hi - lo)
@@ -140,13 +141,13 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
             );
             let series = &r.series;
             for col in [
-                &series.t_s,
-                &series.y_m,
-                &series.ydot_m_s,
-                &series.v_wheel_m_s,
-                &series.v_rel_m_s,
-                &series.mu,
-                &series.friction_n,
+                series.col("t_s"),
+                series.col("y_m"),
+                series.col("ydot_m_s"),
+                series.col("v_wheel_m_s"),
+                series.col("v_rel_m_s"),
+                series.col("mu"),
+                series.col("friction_n"),
             ] {
                 prop_assert!(col.iter().all(|x| x.is_finite()));
                 prop_assert_eq!(col.len(), series.len());
@@ -257,8 +258,8 @@ proptest! {
     #[test]
     fn brake_and_stopping_follow_the_closed_forms(s in scenario_strategy()) {
         if s.validate().is_ok() {
-            let b = brakevib::brake::compute(&s);
-            let st = brakevib::stopping::compute(&s, &b);
+            let b = brakevib::brake::compute(&brakevib::inputs::brake(&s));
+            let st = brakevib::stopping::compute(&brakevib::inputs::stopping(&s), &b);
             let close = |a: f64, e: f64| (a - e).abs() <= 1e-12 * e.abs().max(1e-300);
             // F_b,actual = P·πD²/4 · r_L n_L · axles / N_b · η_c η_r  [N/mm²·mm² = N → kN].
             let fb = s.cylinder_pressure_mpa * std::f64::consts::PI * s.cylinder_diameter_mm.powi(2) / 4.0
@@ -293,7 +294,7 @@ proptest! {
             compensator_length_mm: l,
             ..Scenario::default()
         };
-        match brakevib::modal::modes(&s) {
+        match brakevib::modal::modes(&brakevib::inputs::modal(&s)) {
             Ok(m) => {
                 prop_assert!(!m.is_empty());
                 prop_assert!(m.iter().all(|x| x.frequency_hz.is_finite() && x.frequency_hz > 0.0));

@@ -341,7 +341,7 @@ fn energy_balance_braking_wheel_with_damping() {
     );
     m.wheel = WheelMotion::Braking {
         v0_m_s: 0.3,
-        decel_m_s2: 0.1,
+        deceleration_m_s2: 0.1,
     };
     energy_balance(m, 5.0);
 }

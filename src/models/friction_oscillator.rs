@@ -42,8 +42,8 @@
 
 use super::{Action, Column, Direction, Event, EventShape, Model, ModelError, Phase, Start};
 use crate::block::BlockModel;
+use crate::friction::FrictionSpeed;
 use crate::friction::SpeedLaw;
-use crate::scenario::FrictionSpeed;
 
 /// Motion of the surface the block rubs on.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -53,7 +53,7 @@ pub enum WheelMotion {
         /// v₀ [m/s], ≥ 0.
         v0_m_s: f64,
         /// a [m/s²], ≥ 0.
-        decel_m_s2: f64,
+        deceleration_m_s2: f64,
     },
     /// v_w = v₀: a belt at constant speed.
     Constant {
@@ -67,7 +67,10 @@ impl WheelMotion {
     #[inline]
     pub fn speed_m_s(&self, t_s: f64) -> f64 {
         match *self {
-            WheelMotion::Braking { v0_m_s, decel_m_s2 } => (v0_m_s - decel_m_s2 * t_s).max(0.0),
+            WheelMotion::Braking {
+                v0_m_s,
+                deceleration_m_s2,
+            } => (v0_m_s - deceleration_m_s2 * t_s).max(0.0),
             WheelMotion::Constant { v_m_s } => v_m_s,
         }
     }
@@ -76,9 +79,10 @@ impl WheelMotion {
     #[inline]
     pub fn accel_m_s2(&self, t_s: f64) -> f64 {
         match *self {
-            WheelMotion::Braking { v0_m_s, decel_m_s2 } if v0_m_s - decel_m_s2 * t_s > 0.0 => {
-                -decel_m_s2
-            }
+            WheelMotion::Braking {
+                v0_m_s,
+                deceleration_m_s2,
+            } if v0_m_s - deceleration_m_s2 * t_s > 0.0 => -deceleration_m_s2,
             _ => 0.0,
         }
     }
@@ -86,9 +90,10 @@ impl WheelMotion {
     /// Time the surface stops [s], if it does.
     pub fn stop_s(&self) -> Option<f64> {
         match *self {
-            WheelMotion::Braking { v0_m_s, decel_m_s2 } if decel_m_s2 > 0.0 => {
-                Some(v0_m_s / decel_m_s2)
-            }
+            WheelMotion::Braking {
+                v0_m_s,
+                deceleration_m_s2,
+            } if deceleration_m_s2 > 0.0 => Some(v0_m_s / deceleration_m_s2),
             _ => None,
         }
     }
@@ -254,7 +259,7 @@ impl FrictionOscillator {
             speed: b.speed,
             wheel: WheelMotion::Braking {
                 v0_m_s: b.v0_m_s,
-                decel_m_s2: b.decel_m_s2,
+                deceleration_m_s2: b.deceleration_m_s2,
             },
             contact: Contact::StopAtStick,
             y0_m: 0.0,
@@ -358,12 +363,15 @@ impl Model for FrictionOscillator {
         check("y0_m", self.y0_m, true, "finite (m)")?;
         check("ydot0_m_s", self.ydot0_m_s, true, "finite (m/s)")?;
         match self.wheel {
-            WheelMotion::Braking { v0_m_s, decel_m_s2 } => {
+            WheelMotion::Braking {
+                v0_m_s,
+                deceleration_m_s2,
+            } => {
                 check("wheel.v0_m_s", v0_m_s, v0_m_s >= 0.0, "≥ 0 m/s")?;
                 check(
-                    "wheel.decel_m_s2",
-                    decel_m_s2,
-                    decel_m_s2 >= 0.0,
+                    "wheel.deceleration_m_s2",
+                    deceleration_m_s2,
+                    deceleration_m_s2 >= 0.0,
                     "≥ 0 m/s²",
                 )?;
             }
@@ -542,6 +550,7 @@ impl Model for FrictionOscillator {
         c
     }
 
+    #[inline]
     fn output(&self, phase: Phase, t: f64, y: &[f64], out: &mut [f64]) {
         let vw = self.wheel.speed_m_s(t);
         out[0] = y[STATE_Y];

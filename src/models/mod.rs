@@ -31,10 +31,6 @@
 pub mod driver;
 pub mod friction_oscillator;
 
-use thiserror::Error;
-
-use crate::error::OdeError;
-
 pub use driver::{simulate, EventRecord, PhaseInterval, Run};
 pub use friction_oscillator::{Contact, FrictionCurve, FrictionOscillator, WheelMotion};
 
@@ -182,6 +178,11 @@ impl Series {
         self.columns.iter().position(|c| c.name == name)
     }
 
+    /// Column `name`, or an empty slice if the series has no such column.
+    pub fn col(&self, name: &str) -> &[f64] {
+        self.get(name).unwrap_or(&[])
+    }
+
     /// The column named `name`.
     pub fn get(&self, name: &str) -> Option<&[f64]> {
         self.index(name).map(|j| self.data[j].as_slice())
@@ -217,31 +218,7 @@ impl Series {
     }
 }
 
-/// A model's parameters or a run's request are out of range, or the solve failed.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum ModelError {
-    /// A parameter is outside its range.
-    #[error("{field} = {value} is out of range: it must be {range}")]
-    OutOfRange {
-        /// Field name with unit suffix.
-        field: &'static str,
-        /// The value given.
-        value: f64,
-        /// Allowed range with unit.
-        range: &'static str,
-    },
-    /// The model's initial state has the wrong length.
-    #[error("the initial state has {got} components, the model declares {dim}")]
-    StateLength {
-        /// Declared dimension.
-        dim: usize,
-        /// Length of the initial state.
-        got: usize,
-    },
-    /// The ODE solver failed.
-    #[error(transparent)]
-    Ode(#[from] OdeError),
-}
+pub use crate::error::ModelError;
 
 /// A piecewise-smooth model with phases and events (see the module doc).
 ///

@@ -1,0 +1,166 @@
+//! What a run produces: the stages' outputs ([`Computed`]) and, on top, the paper's
+//! reproduction table and notes ([`Results`]). Types only; [`crate::chain`] fills
+//! them and [`crate::paper`] reads the computed part.
+
+use serde::Serialize;
+
+use crate::block::RingDown;
+use crate::brake::BrakeForces;
+use crate::friction::FrictionSummary;
+use crate::modal::{ConvergencePoint, Mode};
+use crate::models::Series;
+use crate::resonance::{Excitation, Row};
+use crate::scenario::Scenario;
+use crate::spectrum::{Reading, SpectrumSignal};
+use crate::stopping::Stopping;
+
+/// The block's response and the spectrum's headline numbers.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Response {
+    /// Undamped natural frequency √(k/m)/2π [Hz].
+    pub natural_frequency_hz: f64,
+    /// Damped natural frequency [Hz] (0 when ζ ≥ 1).
+    pub damped_frequency_hz: f64,
+    /// Damping ratio ζ [-].
+    pub damping_ratio: f64,
+    /// Damping coefficient c [N·s/m].
+    pub damping_ns_m: f64,
+    /// Critical damping 2√(km) [N·s/m].
+    pub critical_damping_ns_m: f64,
+    /// Normal force used [kN].
+    pub normal_force_kn: f64,
+    /// Wheel deceleration used [m/s²].
+    pub deceleration_m_s2: f64,
+    /// Simulated time asked for [s].
+    pub duration_s: f64,
+    /// Signal of the spectrum.
+    pub spectrum_signal: SpectrumSignal,
+    /// Frequency resolution 1/T of the record [Hz].
+    pub resolution_hz: f64,
+    /// Raw (paper's) peak of the selected signal [Hz].
+    pub raw_peak_hz: f64,
+    /// The raw peak is bin 1 (= 1/T): a record-length artifact.
+    pub raw_peak_in_first_bin: bool,
+    /// Largest analysed peak of the selected signal [Hz], if any.
+    pub peak_hz: Option<f64>,
+    /// That peak has fewer than five periods in the record (slow drift).
+    pub peak_is_drift: bool,
+    /// Smallest v_rel over the run [m/s].
+    pub min_relative_velocity_m_s: f64,
+    /// Largest |ẏ| over the run [m/s].
+    pub max_block_velocity_m_s: f64,
+    /// When v_rel is least [s].
+    pub min_relative_velocity_time_s: f64,
+    /// v_rel reached zero (the run ends there: the block model has no stick phase).
+    pub sticks: bool,
+    /// When [s].
+    pub stick_time_s: Option<f64>,
+    /// When the wheel stops, v₀/a [s] (may lie beyond the record).
+    pub wheel_stop_s: f64,
+    /// v_rel reached zero while the wheel still turned faster than twice the block's
+    /// quasi-static velocity: the vibration, not the end of the stop, brought the block
+    /// to the wheel's speed. (At the end of every stop v_rel reaches zero when the
+    /// wheel's speed falls to the block's quasi-static velocity: that is not a stick.)
+    pub sticks_while_turning: bool,
+    /// The block's quasi-static velocity ẏ_qs where v_rel is least or reaches zero [m/s].
+    pub quasi_static_velocity_m_s: f64,
+    /// The start-up ring-down of the block velocity, measured from the time series.
+    pub ring_down: Option<RingDown>,
+    /// DOPRI5's stability limit on h·|λ| along the direction of the block's eigenvalues [-].
+    pub stability_h_lambda: f64,
+    /// The largest step DOPRI5 is stable at for the block's eigenvalues [s].
+    pub stable_step_s: Option<f64>,
+    /// End of the record [s].
+    pub end_time_s: f64,
+    /// Accepted ODE steps.
+    pub steps_accepted: u32,
+    /// Rejected ODE steps.
+    pub steps_rejected: u32,
+    /// RHS evaluations.
+    pub rhs_evaluations: u32,
+    /// Uniform samples.
+    pub samples: usize,
+    /// From when the step size was held by stability (stiff), if it was [s].
+    pub stiff_since_s: Option<f64>,
+}
+
+/// Everything the stages compute, before the paper's layer reads it.
+#[derive(Clone, Debug, Serialize)]
+pub struct Computed {
+    /// The inputs.
+    pub scenario: Scenario,
+    /// Eqs. (1)–(7), exact π and `axles`.
+    pub brake: BrakeForces,
+    /// Eqs. (1)–(7) as printed (π = 3.14, MA 4.2, × 12).
+    pub brake_as_printed: BrakeForces,
+    /// Table 4 in two readings.
+    pub stopping: Stopping,
+    /// Friction law summary.
+    pub friction: FrictionSummary,
+    /// Block response.
+    pub response: Response,
+    /// Both spectrum readings of the selected signal.
+    pub spectrum: Reading,
+    /// Compensator modes, ascending.
+    pub modes: Vec<Mode>,
+    /// Mesh convergence of the first two bending modes.
+    pub convergence: Vec<ConvergencePoint>,
+    /// Frequencies checked against the modes.
+    pub excitations: Vec<Excitation>,
+    /// Every excitation against every mode.
+    pub resonance: Vec<Row>,
+    /// The uniform time series (not in the JSON report).
+    #[serde(skip)]
+    pub series: Series,
+}
+
+/// One printed number against the computed one.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ReproRow {
+    /// Where in the paper.
+    pub source: &'static str,
+    /// What it is.
+    pub quantity: &'static str,
+    /// Unit.
+    pub unit: &'static str,
+    /// As printed.
+    pub paper: f64,
+    /// brakevib, current scenario.
+    pub computed: f64,
+    /// (computed − paper) / paper [%].
+    pub deviation_percent: f64,
+    /// Why they differ (empty when they agree within the paper's rounding).
+    pub reason: String,
+}
+
+/// A short explanation shown beside the results.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Note {
+    /// Stable id (also the `data-testid` suffix in the web page).
+    pub id: &'static str,
+    /// Heading.
+    pub title: &'static str,
+    /// Text with the current numbers.
+    pub text: String,
+}
+
+/// A run's results: what the stages computed, the paper's printed numbers against
+/// them, and the notes that explain the difference. Reads like [`Computed`] (it
+/// dereferences to it); the JSON report is one flat object.
+#[derive(Clone, Debug, Serialize)]
+pub struct Results {
+    /// The stages' outputs.
+    #[serde(flatten)]
+    pub computed: Computed,
+    /// The paper's printed numbers against brakevib's.
+    pub reproduction: Vec<ReproRow>,
+    /// Explanations that depend on the numbers.
+    pub notes: Vec<Note>,
+}
+
+impl std::ops::Deref for Results {
+    type Target = Computed;
+    fn deref(&self) -> &Computed {
+        &self.computed
+    }
+}

@@ -1,0 +1,135 @@
+//! One control per scenario key — slider (span and scale from the key table), text
+//! field, `auto` box, reset — grouped as the key table groups them.
+
+use leptos::prelude::*;
+
+use super::Ctx;
+use crate::scenario::{Derived, Group, KeySpec, Kind, Scenario, Value, KEYS, SLIDER_STEPS};
+use crate::Results;
+
+/// The number a key shows: its own value, or the value derived from other stages.
+fn shown_value(spec: &KeySpec, s: &Scenario, r: Option<&Results>) -> Option<f64> {
+    match (spec.get)(s) {
+        Value::Real(x) => Some(x),
+        Value::Count(n) => Some(f64::from(n)),
+        Value::Choice(_) => None,
+        Value::Auto | Value::Absent => match spec.derived? {
+            Derived::DampingRatio => Some(s.damping_ratio()),
+            Derived::DampingCoefficient => Some(s.damping_ns_m()),
+            Derived::Deceleration => r.map(|r| r.response.deceleration_m_s2),
+            Derived::Duration => r.map(|r| r.response.duration_s),
+            Derived::NormalForce => r.map(|r| r.response.normal_force_kn),
+        },
+    }
+}
+
+/// Six significant digits: derived values (c from ζ, say) stay readable.
+fn fmt_shown(x: f64) -> String {
+    crate::scenario::fmt_num(format!("{x:.5e}").parse().unwrap_or(x))
+}
+
+#[component]
+pub(super) fn ParamGroup(group: Group) -> impl IntoView {
+    let keys: Vec<&'static KeySpec> = KEYS.iter().filter(|k| k.group == group).collect();
+    view! {
+        <details class="group" open=true>
+            <summary>{group.title()}</summary>
+            {keys.into_iter().map(|spec| view! { <Control spec=spec/> }).collect_view()}
+        </details>
+    }
+}
+
+fn apply(ctx: Ctx, spec: &'static KeySpec, text: &str) {
+    let mut next = ctx.scenario.get_untracked();
+    let res = next.set(spec.key, text).and_then(|_| next.validate());
+    ctx.field_errors.update(|m| {
+        match &res {
+            Ok(()) => m.remove(spec.key),
+            Err(e) => m.insert(spec.key, e.to_string()),
+        };
+    });
+    if res.is_ok() {
+        ctx.scenario.set(next);
+    }
+}
+
+#[component]
+fn Control(spec: &'static KeySpec) -> impl IntoView {
+    let ctx = expect_context::<Ctx>();
+    let id = format!("key-{}", spec.key);
+    let unit = if spec.unit.is_empty() {
+        String::new()
+    } else {
+        format!(" [{}]", spec.unit)
+    };
+    let error = move || ctx.field_errors.with(|m| m.get(spec.key).cloned());
+    let reset = move |_| {
+        if let Ok(p) = Scenario::preset(ctx.preset.get_untracked()) {
+            let mut next = ctx.scenario.get_untracked();
+            spec.reset(&mut next, &p);
+            ctx.field_errors.update(|m| {
+                m.remove(spec.key);
+            });
+            ctx.scenario.set(next);
+        }
+    };
+    let range_title = format!("{}: {}. {}", spec.key, spec.range_text(), spec.note);
+    let input = match spec.kind {
+        Kind::Choice(names) => view! {
+            <select id=id.clone() data-testid=format!("input-{}", spec.key) title=range_title.clone()
+                prop:value=move || spec.get_text(&ctx.scenario.get())
+                on:change=move |ev| apply(ctx, spec, &event_target_value(&ev))>
+                {names.iter().map(|n| view! { <option value=*n>{*n}</option> }).collect_view()}
+            </select>
+        }
+        .into_any(),
+        _ => {
+            let slider = spec.slider;
+            let count = matches!(spec.kind, Kind::Count { .. });
+            let auto_ok = matches!(spec.kind, Kind::Real { auto: true, .. });
+            let is_auto = move || matches!((spec.get)(&ctx.scenario.get()), Value::Auto);
+            let shown = move || {
+                let s = ctx.scenario.get();
+                let r = ctx.out.with(|o| o.as_ref().map(|o| o.results.clone()));
+                shown_value(spec, &s, r.as_deref())
+            };
+            view! {
+                <input type="range" min="0" max=SLIDER_STEPS.to_string() step="1" class="slider"
+                    aria-label=format!("{}{}", spec.label, unit) data-testid=format!("slider-{}", spec.key)
+                    prop:value=move || shown().map_or(0.0, |v| slider.position(v)).to_string()
+                    on:input=move |ev| {
+                        let pos: f64 = event_target_value(&ev).parse().unwrap_or(0.0);
+                        apply(ctx, spec, &crate::scenario::fmt_num(slider.value(pos, count)));
+                    }/>
+                <input type="text" inputmode="decimal" id=id.clone() class="num" title=range_title.clone()
+                    data-testid=format!("input-{}", spec.key)
+                    class:derived=move || matches!((spec.get)(&ctx.scenario.get()), Value::Auto | Value::Absent)
+                    prop:value=move || shown().map_or_else(|| "auto".to_owned(), fmt_shown)
+                    on:change=move |ev| apply(ctx, spec, &event_target_value(&ev))/>
+                {auto_ok.then(|| view! {
+                    <label class="auto"><input type="checkbox" data-testid=format!("auto-{}", spec.key)
+                        prop:checked=is_auto
+                        on:change=move |ev| {
+                            let on = event_target::<web_sys::HtmlInputElement>(&ev).checked();
+                            let text = if on { "auto".to_owned() } else { shown().map_or_else(|| "1".to_owned(), fmt_shown) };
+                            apply(ctx, spec, &text);
+                        }/>"auto"</label>
+                })}
+            }
+            .into_any()
+        }
+    };
+    view! {
+        <div class="control" class:invalid=move || error().is_some()>
+            <div class="label-row">
+                <label for=id class="label" title=spec.note>{spec.label}<span class="unit">{unit.clone()}</span></label>
+                <span class="range" data-testid=format!("range-{}", spec.key)>{spec.range_text()}</span>
+            </div>
+            <div class="inputs">
+                {input}
+                <button class="reset" title="Reset to the preset's value" aria-label=format!("Reset {}", spec.label) on:click=reset>"↺"</button>
+            </div>
+            <div class="field-error" data-testid=format!("error-{}", spec.key) role="alert">{move || error().unwrap_or_default()}</div>
+        </div>
+    }
+}

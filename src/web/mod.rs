@@ -1,0 +1,99 @@
+//! The browser page (wasm32 only): a thin leptos shell over the core.
+//!
+//! Inputs become a [`Scenario`] through the same key table as the CLI; [`Results`]
+//! become pixels through [`crate::plots`]. No physics here. The page is a set of views
+//! ([`crate::page::View`], `view=` in the URL), each a set of control groups and plots.
+//!
+//! * [`app`] — the page, its views, the run loop (with the cost gate) and the URL;
+//! * [`controls`] — one slider and text field per key, from the key table;
+//! * [`plots`] — the plot figures on canvases;
+//! * [`tables`] — the reproduction and resonance tables;
+//! * [`canvas`] — plotters' canvas backend with text measured by the canvas.
+
+mod app;
+mod canvas;
+mod controls;
+mod plots;
+mod tables;
+
+use std::collections::BTreeMap;
+use std::rc::Rc;
+
+use leptos::prelude::*;
+use wasm_bindgen::{JsCast, JsValue};
+
+use crate::page::View;
+use crate::scenario::Scenario;
+use crate::Results;
+
+pub use app::App;
+
+/// Mounts the app on `<body>` (the binary's `main` under wasm32).
+pub fn mount() {
+    console_error_panic_hook::set_once();
+    leptos::mount::mount_to_body(App);
+}
+
+/// Times the chain in the page (`window.wasmBindings.bench_chain(query, repeat)`, used
+/// by scripts/bench.sh): the JSON of `brakevib bench`, or `{"error": …}`.
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn bench_chain(query: &str, repeat: u32) -> String {
+    let report = Scenario::from_query(query)
+        .map_err(crate::Error::from)
+        .and_then(|s| crate::chain::bench(&s, repeat as usize, &now_ms));
+    match report {
+        Ok(r) => serde_json::to_string(&r).unwrap_or_default(),
+        Err(e) => serde_json::json!({ "error": e.to_string() }).to_string(),
+    }
+}
+
+pub(crate) fn now_ms() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
+}
+
+#[derive(Clone)]
+pub(crate) struct Out {
+    results: Rc<Results>,
+    ms: f64,
+}
+
+#[derive(Clone, Copy)]
+pub(crate) struct Ctx {
+    scenario: RwSignal<Scenario>,
+    preset: RwSignal<&'static str>,
+    out: RwSignal<Option<Out>, LocalStorage>,
+    field_errors: RwSignal<BTreeMap<&'static str, String>>,
+    view: RwSignal<View>,
+    log_amplitude: RwSignal<bool>,
+}
+
+pub(crate) fn download_url(name: &str, url: &str) {
+    let Some(doc) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    let Ok(el) = doc.create_element("a") else {
+        return;
+    };
+    let Ok(a) = el.dyn_into::<web_sys::HtmlAnchorElement>() else {
+        return;
+    };
+    a.set_href(url);
+    a.set_download(name);
+    a.click();
+}
+
+pub(crate) fn download_text(name: &str, text: &str) {
+    let parts = js_sys::Array::of1(&JsValue::from_str(text));
+    let opts = web_sys::BlobPropertyBag::new();
+    opts.set_type("text/csv");
+    let Ok(blob) = web_sys::Blob::new_with_str_sequence_and_options(&parts, &opts) else {
+        return;
+    };
+    let Ok(url) = web_sys::Url::create_object_url_with_blob(&blob) else {
+        return;
+    };
+    download_url(name, &url);
+    let _ = web_sys::Url::revoke_object_url(&url);
+}

@@ -1,0 +1,85 @@
+//! A plot figure: a canvas drawn by [`crate::plots`] through [`super::canvas::Canvas`],
+//! redrawn on new results and on resize, with a PNG download.
+
+use leptos::prelude::*;
+use plotters::prelude::IntoDrawingArea;
+use wasm_bindgen::JsCast;
+
+use super::canvas::Canvas;
+use super::{download_url, Ctx};
+use crate::plots::{self, Style};
+
+#[component]
+pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
+    let ctx = expect_context::<Ctx>();
+    let canvas = NodeRef::<leptos::html::Canvas>::new();
+    let log = ctx.log_amplitude;
+    let size_tick = RwSignal::new(0u32);
+    let draws = RwSignal::new(0u32);
+    let plot_error = RwSignal::new(None::<String>);
+
+    // Redraw when the container changes size.
+    Effect::new(move |_| {
+        let Some(el) = canvas.get() else { return };
+        let cb = wasm_bindgen::closure::Closure::<dyn FnMut(js_sys::Array)>::new(
+            move |_entries: js_sys::Array| {
+                size_tick.update(|t| *t = t.wrapping_add(1));
+            },
+        );
+        if let Ok(obs) = web_sys::ResizeObserver::new(cb.as_ref().unchecked_ref()) {
+            obs.observe(&el);
+        }
+        cb.forget();
+    });
+
+    Effect::new(move |_| {
+        size_tick.track();
+        let log_amplitude = log.get();
+        let Some(out) = ctx.out.get() else { return };
+        let Some(el) = canvas.get() else { return };
+        let c: web_sys::HtmlCanvasElement = el;
+        let dpr = web_sys::window()
+            .map_or(1.0, |w| w.device_pixel_ratio())
+            .max(1.0);
+        let (w, h) = (
+            c.client_width().max(300) as f64,
+            c.client_height().max(200) as f64,
+        );
+        c.set_width((w * dpr) as u32);
+        c.set_height((h * dpr) as u32);
+        let Some(backend) = Canvas::new(c.clone()) else {
+            return;
+        };
+        let root = backend.into_drawing_area();
+        let style = Style {
+            scale: dpr,
+            log_amplitude,
+        };
+        let res = plots::by_id::<Canvas>(id).map_or(Ok(()), |f| f(&root, &out.results, &style));
+        plot_error.set(res.err().map(|e| e.to_string()));
+        draws.update(|d| *d += 1);
+    });
+
+    let png = move |_| {
+        if let Some(c) = canvas.get_untracked() {
+            if let Ok(url) = c.to_data_url_with_type("image/png") {
+                download_url(&format!("brakevib-{id}.png"), &url);
+            }
+        }
+    };
+    view! {
+        <figure class="plot" data-testid=format!("plot-{id}")>
+            <figcaption>
+                <span>{title}</span>
+                {(id == "spectrum").then(|| view! {
+                    <label class="toggle"><input type="checkbox" data-testid="log-amplitude" prop:checked=move || log.get()
+                        on:change=move |ev| log.set(event_target::<web_sys::HtmlInputElement>(&ev).checked())/>"log amplitude"</label>
+                })}
+                <button class="png" data-testid=format!("png-{id}") on:click=png>"PNG"</button>
+            </figcaption>
+            <canvas node_ref=canvas data-testid=format!("canvas-{id}") data-draws=move || draws.get().to_string()
+                role="img" aria-label=title></canvas>
+            <div class="field-error">{move || plot_error.get().unwrap_or_default()}</div>
+        </figure>
+    }
+}
