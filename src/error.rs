@@ -79,7 +79,9 @@ pub enum ScenarioError {
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum OdeError {
     /// The step budget was used up.
-    #[error("the ODE solver used its budget of {max_steps} steps at t = {t_s:.6} s of {t_end_s:.6} s; raise max_steps, loosen rtol/atol, or shorten duration_s")]
+    #[error(
+        "the ODE solver used its budget of {max_steps} steps at t = {t_s:.6} s of {t_end_s:.6} s"
+    )]
     StepBudget {
         /// Budget.
         max_steps: u32,
@@ -89,7 +91,7 @@ pub enum OdeError {
         t_end_s: f64,
     },
     /// The step size fell below what floating point resolves.
-    #[error("the ODE step size fell to {h_s:e} s at t = {t_s:.6} s: the problem is too stiff or singular there; loosen rtol, lower stiffness_n_m [N/m] or raise block_mass_kg [kg]")]
+    #[error("the ODE step size fell to {h_s:e} s at t = {t_s:.6} s: the problem is too stiff or singular there")]
     StepSizeUnderflow {
         /// Time [s].
         t_s: f64,
@@ -97,7 +99,7 @@ pub enum OdeError {
         h_s: f64,
     },
     /// The step budget ran out on a problem Hairer's test found stiff.
-    #[error("the problem is stiff from t = {since_s:.6} s on (h·λ ≈ {h_lambda:.2}, the explicit method's stability limit), and the solver used its budget of {max_steps} steps at t = {t_s:.6} s of {t_end_s:.6} s: lower stiffness_n_m, raise block_mass_kg, shorten duration_s, or raise max_steps")]
+    #[error("the problem is stiff from t = {since_s:.6} s on (h·λ ≈ {h_lambda:.2}, the explicit method's stability limit), and the solver used its budget of {max_steps} steps at t = {t_s:.6} s of {t_end_s:.6} s")]
     Stiff {
         /// Time the stiffness was detected [s].
         since_s: f64,
@@ -125,7 +127,7 @@ pub enum OdeError {
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SpectrumError {
     /// Too few samples.
-    #[error("the record has {samples} samples ({duration_s:.6} s of sliding); a spectrum needs at least {min}: raise sample_rate_hz or duration_s, or avoid an immediate stick")]
+    #[error("the record has {samples} samples ({duration_s:.6} s of sliding); a spectrum needs at least {min}")]
     TooShort {
         /// Samples available.
         samples: usize,
@@ -192,18 +194,42 @@ pub enum ModelError {
     Ode(#[from] OdeError),
 }
 
+impl From<OdeError> for Error {
+    fn from(source: OdeError) -> Self {
+        let remedy = crate::scenario::keys::ode_remedy(&source);
+        Error::Ode { source, remedy }
+    }
+}
+
+impl From<SpectrumError> for Error {
+    fn from(source: SpectrumError) -> Self {
+        let remedy = crate::scenario::keys::spectrum_remedy(&source);
+        Error::Spectrum { source, remedy }
+    }
+}
+
 /// Any failure of the chain.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum Error {
     /// Bad scenario.
     #[error(transparent)]
     Scenario(#[from] ScenarioError),
-    /// ODE failure.
-    #[error(transparent)]
-    Ode(#[from] OdeError),
-    /// Spectrum failure.
-    #[error(transparent)]
-    Spectrum(#[from] SpectrumError),
+    /// ODE failure, with what to change (named by the key table).
+    #[error("{source}; {remedy}")]
+    Ode {
+        /// The solver's failure.
+        source: OdeError,
+        /// Which keys to change.
+        remedy: &'static str,
+    },
+    /// Spectrum failure, with what to change.
+    #[error("{source}; {remedy}")]
+    Spectrum {
+        /// The spectrum's failure.
+        source: SpectrumError,
+        /// Which keys to change.
+        remedy: &'static str,
+    },
     /// Modal failure.
     #[error(transparent)]
     Modal(#[from] ModalError),
@@ -215,7 +241,7 @@ pub enum Error {
 impl From<ModelError> for Error {
     fn from(e: ModelError) -> Self {
         match e {
-            ModelError::Ode(o) => Error::Ode(o),
+            ModelError::Ode(o) => o.into(),
             other => Error::Model(other),
         }
     }

@@ -65,6 +65,35 @@ pub enum Derived {
     NormalForce,
 }
 
+/// What to change when the ODE solver fails, naming the keys.
+pub fn ode_remedy(e: &crate::error::OdeError) -> &'static str {
+    use crate::error::OdeError;
+    match e {
+        OdeError::StepBudget { .. } => "raise max_steps, loosen rtol/atol, or shorten duration_s",
+        OdeError::StepSizeUnderflow { .. } => {
+            "loosen rtol, lower stiffness_n_m [N/m] or raise block_mass_kg [kg]"
+        }
+        OdeError::Stiff { .. } => {
+            "lower stiffness_n_m, raise block_mass_kg, shorten duration_s, or raise max_steps"
+        }
+        OdeError::NonFinite { .. } => {
+            "check stiffness_n_m, block_mass_kg and the friction law (material, mu_k1 … mu_k5)"
+        }
+        OdeError::Options(_) => "check rtol and atol",
+    }
+}
+
+/// What to change when the spectrum cannot be computed, naming the keys.
+pub fn spectrum_remedy(e: &crate::error::SpectrumError) -> &'static str {
+    use crate::error::SpectrumError;
+    match e {
+        SpectrumError::TooShort { .. } => {
+            "raise sample_rate_hz or duration_s, or avoid an immediate stick"
+        }
+        SpectrumError::NonFinite => "check stiffness_n_m, block_mass_kg and the friction law",
+    }
+}
+
 /// How a slider maps its position to a value.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
