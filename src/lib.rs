@@ -41,6 +41,7 @@ pub mod paper;
 pub mod plots;
 pub mod resonance;
 pub mod scenario;
+pub mod spectrogram;
 pub mod spectrum;
 pub mod stopping;
 
