@@ -43,6 +43,7 @@ pub mod resonance;
 pub mod scenario;
 pub mod spectrogram;
 pub mod spectrum;
+pub mod stability;
 pub mod stopping;
 
 #[cfg(target_arch = "wasm32")]
