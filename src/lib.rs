@@ -32,6 +32,7 @@ pub mod brake;
 pub mod chain;
 pub mod error;
 pub mod friction;
+pub mod map;
 pub mod modal;
 pub mod mode_coupling;
 pub mod models;
