@@ -57,6 +57,8 @@ use thiserror::Error;
 
 /// Fewest samples a frame may hold.
 pub const MIN_WINDOW_SAMPLES: usize = 16;
+/// Most samples a frame may hold (2²⁴: a 2²⁵-point FFT).
+pub const MAX_WINDOW_SAMPLES: usize = 1 << 24;
 /// Largest overlap fraction accepted [-].
 pub const MAX_OVERLAP: f64 = 0.95;
 /// Level that zero amplitude reads [dB re 1 signal unit].
@@ -169,28 +171,22 @@ impl SpectrogramInput {
     /// Samples per frame n and hop H, checked.
     pub fn frame_samples(&self) -> Result<(usize, usize), SpectrogramError> {
         self.validate()?;
-        let n_f = (self.window_s * self.sample_rate_hz).round();
-        let n = if n_f < usize::MAX as f64 {
-            n_f as usize
-        } else {
-            usize::MAX
-        };
-        if n < MIN_WINDOW_SAMPLES || n > (1 << 30) {
-            // More than 2³⁰ samples per frame would not fit a planned FFT.
-            return if n < MIN_WINDOW_SAMPLES {
-                Err(SpectrogramError::WindowTooShort {
-                    window_s: self.window_s,
-                    window_samples: n,
-                    sample_rate_hz: self.sample_rate_hz,
-                    min: MIN_WINDOW_SAMPLES,
-                })
-            } else {
-                Err(SpectrogramError::OutOfRange {
-                    field: "window_s",
-                    value: self.window_s,
-                    range: "at most 2^30 samples at sample_rate_hz",
-                })
-            };
+        // A saturating cast: both factors are finite and positive.
+        let n = (self.window_s * self.sample_rate_hz).round() as usize;
+        if n < MIN_WINDOW_SAMPLES {
+            return Err(SpectrogramError::WindowTooShort {
+                window_s: self.window_s,
+                window_samples: n,
+                sample_rate_hz: self.sample_rate_hz,
+                min: MIN_WINDOW_SAMPLES,
+            });
+        }
+        if n > MAX_WINDOW_SAMPLES {
+            return Err(SpectrogramError::OutOfRange {
+                field: "window_s",
+                value: self.window_s,
+                range: "at most 2^24 samples at sample_rate_hz",
+            });
         }
         let hop = ((n as f64 * (1.0 - self.overlap)).round() as usize).max(1);
         Ok((n, hop))
@@ -484,10 +480,10 @@ fn moments(s: &[f64]) -> (f64, f64) {
 #[inline]
 fn db_re_1(a: f64) -> f64 {
     const DB_PER_NEPER: f64 = 20.0 / std::f64::consts::LN_10;
-    // Clamped into the normal numbers (NaN, which a finite record cannot give, reads
-    // the floor): exponent and mantissa straight from the bits, no branch, so the loop
-    // over a frame vectorises.
-    let a = a.max(AMPLITUDE_FLOOR).min(f64::MAX);
+    // Clamped into the normal numbers: exponent and mantissa straight from the bits, no
+    // branch, so the loop over a frame vectorises. NaN (which a finite record cannot
+    // give) passes the clamp and reads the floor below.
+    let a = a.clamp(AMPLITUDE_FLOOR, f64::MAX);
     let bits = a.to_bits();
     let e = ((bits >> 52) & 0x7ff) as f64 - 1023.0;
     let m = f64::from_bits((bits & ((1u64 << 52) - 1)) | (1023u64 << 52));
@@ -664,6 +660,8 @@ mod tests {
         assert_eq!(db_re_1(0.0), DB_FLOOR);
         assert_eq!(db_re_1(1e-300), DB_FLOOR);
         assert_eq!(db_re_1(1.0), 0.0);
+        assert_eq!(db_re_1(f64::NAN), DB_FLOOR);
+        assert!((db_re_1(f64::INFINITY) - 20.0 * f64::MAX.log10()).abs() < 1e-9);
     }
 
     #[test]
@@ -868,6 +866,7 @@ mod tests {
         assert!(worst < 1e-13, "{worst}");
     }
 
+    #[cfg(not(target_arch = "wasm32"))] // std::time::Instant panics on wasm32-unknown-unknown
     #[test]
     #[ignore = "timing: cargo test --release --lib spectrogram -- --ignored --nocapture"]
     fn paper_record_cost() {
