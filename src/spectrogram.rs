@@ -306,6 +306,20 @@ impl std::fmt::Debug for Stft {
 }
 
 /// Spectrogram of `x` with a fresh [`Stft`] (see the module doc).
+///
+/// ```
+/// use brakevib::spectrogram::{spectrogram, SpectrogramInput};
+/// let fs = 10_000.0;
+/// let x: Vec<f64> = (0..28_320)
+///     .map(|i| 0.5 * (std::f64::consts::TAU * 112.6 * i as f64 / fs).sin())
+///     .collect();
+/// let s = spectrogram(&x, &SpectrogramInput::default_for(2.832, 112.6, fs))?;
+/// assert_eq!(s.frames(), 124);
+/// for p in &s.ridge {
+///     assert!((p.f_hz - 112.6).abs() < 0.01 && (p.amplitude - 0.5).abs() < 1e-3);
+/// }
+/// # Ok::<(), brakevib::spectrogram::SpectrogramError>(())
+/// ```
 pub fn spectrogram(x: &[f64], input: &SpectrogramInput) -> Result<Spectrogram, SpectrogramError> {
     Stft::default().compute(x, input)
 }

@@ -303,6 +303,27 @@ pub fn growth_rate_1_s(mass_kg: f64, c_ns_m: f64, stiffness_n_m: f64) -> f64 {
 }
 
 /// Frozen-speed stability with [`SIGMA_POINTS`] samples (see the module doc).
+///
+/// ```
+/// use brakevib::models::FrictionCurve;
+/// use brakevib::stability::{stability, StabilityInput};
+/// let s = StabilityInput {
+///     mass_kg: 1.3177,
+///     stiffness_n_m: 6.604e5,
+///     damping_ns_m: 0.0,
+///     normal_force_n: 1000.0,
+///     friction: FrictionCurve::Constant { mu: 0.3 },
+///     friction_at_relative_speed: true,
+///     v0_m_s: 10.0,
+///     decel_m_s2: 0.0,
+///     duration_s: 1.0,
+/// };
+/// // A flat curve feeds nothing back: no damping, no growth.
+/// let r = stability(&s)?;
+/// assert_eq!((r.max_growth_rate_1_s, r.e_folds), (0.0, 0.0));
+/// assert!(r.unstable_intervals.is_empty());
+/// # Ok::<(), brakevib::stability::StabilityError>(())
+/// ```
 pub fn stability(input: &StabilityInput) -> Result<Stability, StabilityError> {
     stability_with_points(input, SIGMA_POINTS)
 }
