@@ -34,6 +34,7 @@ pub mod choice;
 pub mod error;
 pub mod friction;
 pub mod inputs;
+pub mod map;
 pub mod modal;
 pub mod mode_coupling;
 pub mod models;
@@ -44,7 +45,9 @@ pub mod plots;
 pub mod resonance;
 pub mod results;
 pub mod scenario;
+pub mod spectrogram;
 pub mod spectrum;
+pub mod stability;
 pub mod stopping;
 
 #[cfg(target_arch = "wasm32")]
