@@ -181,7 +181,10 @@ fn step_budget_and_stiffness_stop_with_typed_errors() {
     // The solver names no scenario key; the chain's error adds what to change.
     assert!(!e.to_string().contains("stiffness_n_m"));
     let shown = brakevib::Error::from(e.clone()).to_string();
-    assert!(shown.contains("stiffness_n_m") && shown.contains("max_steps"), "{shown}");
+    assert!(
+        shown.contains("stiffness_n_m") && shown.contains("max_steps"),
+        "{shown}"
+    );
     // Within budget a stiff stretch is reported, not fatal.
     let opts = Options {
         max_steps: 1_000_000,
