@@ -17,9 +17,63 @@
 //! adds −N dμ/dv to the damping: sliding is unstable where c < N |dμ/dv|.
 
 use crate::error::OdeError;
+use crate::friction::FrictionCurve;
 use crate::friction::FrictionSpeed;
-use crate::friction::SpeedLaw;
 use crate::ode::{self, Control, DenseStep, OdeSystem, Options, Stats};
+
+/// Motion of the surface the block rubs on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum WheelMotion {
+    /// v_w = max(v₀ − a t, 0): a braked wheel.
+    Braking {
+        /// v₀ [m/s], ≥ 0.
+        v0_m_s: f64,
+        /// a [m/s²], ≥ 0.
+        deceleration_m_s2: f64,
+    },
+    /// v_w = v₀: a belt at constant speed.
+    Constant {
+        /// v₀ [m/s], ≥ 0.
+        v_m_s: f64,
+    },
+}
+
+impl WheelMotion {
+    /// Surface speed v_w [m/s] at `t_s` [s].
+    #[inline]
+    pub fn speed_m_s(&self, t_s: f64) -> f64 {
+        match *self {
+            WheelMotion::Braking {
+                v0_m_s,
+                deceleration_m_s2,
+            } => (v0_m_s - deceleration_m_s2 * t_s).max(0.0),
+            WheelMotion::Constant { v_m_s } => v_m_s,
+        }
+    }
+
+    /// dv_w/dt [m/s²] at `t_s` [s] (0 from the stop on).
+    #[inline]
+    pub fn accel_m_s2(&self, t_s: f64) -> f64 {
+        match *self {
+            WheelMotion::Braking {
+                v0_m_s,
+                deceleration_m_s2,
+            } if v0_m_s - deceleration_m_s2 * t_s > 0.0 => -deceleration_m_s2,
+            _ => 0.0,
+        }
+    }
+
+    /// Time the surface stops [s], if it does.
+    pub fn stop_s(&self) -> Option<f64> {
+        match *self {
+            WheelMotion::Braking {
+                v0_m_s,
+                deceleration_m_s2,
+            } if deceleration_m_s2 > 0.0 => Some(v0_m_s / deceleration_m_s2),
+            _ => None,
+        }
+    }
+}
 
 /// Parameters of Eq. (8) in SI units.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -32,12 +86,10 @@ pub struct BlockModel {
     pub stiffness_n_m: f64,
     /// N [N].
     pub normal_force_n: f64,
-    /// μ(v) at this N (speed in km/h).
-    pub law: SpeedLaw,
-    /// v₀ [m/s].
-    pub v0_m_s: f64,
-    /// a [m/s²].
-    pub deceleration_m_s2: f64,
+    /// μ(v) at this N (speed in m/s).
+    pub law: FrictionCurve,
+    /// The wheel tread's motion.
+    pub wheel: WheelMotion,
     /// Speed at which μ is evaluated.
     pub speed: FrictionSpeed,
 }
@@ -46,12 +98,12 @@ impl BlockModel {
     /// Wheel tread speed [m/s] at `t_s` [s], Eq. (13).
     #[inline]
     pub fn wheel_speed(&self, t_s: f64) -> f64 {
-        (self.v0_m_s - self.deceleration_m_s2 * t_s).max(0.0)
+        self.wheel.speed_m_s(t_s)
     }
 
-    /// Time the wheel stops [s].
+    /// Time the wheel stops [s] (∞ for a constant speed).
     pub fn wheel_stop_s(&self) -> f64 {
-        self.v0_m_s / self.deceleration_m_s2
+        self.wheel.stop_s().unwrap_or(f64::INFINITY)
     }
 
     /// μ [-] and sliding friction force F_u [N] at `t_s` [s] with block velocity `ydot` [m/s].
@@ -62,7 +114,7 @@ impl BlockModel {
             FrictionSpeed::Wheel => vw,
             FrictionSpeed::Relative => vw - ydot,
         };
-        let mu = self.law.mu(3.6 * vs);
+        let mu = self.law.mu(vs);
         (mu, mu * self.normal_force_n)
     }
 
@@ -85,7 +137,7 @@ impl BlockModel {
         if vw <= 0.0 {
             return 0.0;
         }
-        -self.normal_force_n * self.deceleration_m_s2 * self.law.dmu_dv_m_s(vw) / self.stiffness_n_m
+        self.normal_force_n * self.wheel.accel_m_s2(t_s) * self.law.dmu_dv(vw) / self.stiffness_n_m
     }
 
     /// The eigenvalues (re, im) [1/s] of the free block, m λ² + c λ + k = 0.
@@ -381,7 +433,7 @@ pub fn simulate_state(
     let mut next = 0usize;
     let sample_t = |k: usize| k as f64 / sample_rate_hz;
 
-    if m.v0_m_s <= 0.0 {
+    if m.wheel_speed(0.0) <= 0.0 {
         // v_rel(0) = 0: the block starts stuck.
         series.push_state(0.0, 0.0, 0.0);
         series.derive(m);
@@ -494,9 +546,11 @@ mod tests {
             damping_ns_m: c,
             stiffness_n_m: 6.604e5,
             normal_force_n: 1000.0,
-            law: FrictionLaw::Constant { mu: 0.3 }.at_force(1.0),
-            v0_m_s: 11.11,
-            deceleration_m_s2: 3.92,
+            law: FrictionCurve::Karwatzki(FrictionLaw::Constant { mu: 0.3 }.at_force(1.0)),
+            wheel: WheelMotion::Braking {
+                v0_m_s: 11.11,
+                deceleration_m_s2: 3.92,
+            },
             speed: FrictionSpeed::Wheel,
         }
     }
@@ -534,8 +588,10 @@ mod tests {
         // Wheel slowed to 0.2 m/s; the step response's peak velocity F/(k)·ω ≈ 0.32 m/s
         // exceeds it, so v_rel = 0 at the first t with ẏ(t) = v_wheel(t).
         let mut m = constant_force_model(0.0);
-        m.v0_m_s = 0.2;
-        m.deceleration_m_s2 = 0.0001;
+        m.wheel = WheelMotion::Braking {
+            v0_m_s: 0.2,
+            deceleration_m_s2: 0.0001,
+        };
         let motion = simulate(
             &m,
             0.1,
@@ -605,14 +661,16 @@ mod tests {
     #[test]
     fn quasi_static_velocity_is_the_rate_of_the_static_deflection() {
         let mut m = constant_force_model(1.0);
-        m.law = FrictionLaw::Karwatzki {
-            k: crate::friction::CAST_IRON_K,
-        }
-        .at_force(9.5147);
+        m.law = FrictionCurve::Karwatzki(
+            FrictionLaw::Karwatzki {
+                k: crate::friction::CAST_IRON_K,
+            }
+            .at_force(9.5147),
+        );
         m.normal_force_n = 9514.7;
         // Central difference of F(v_wheel(t))/k.
         let t = 1.0;
-        let f = |t: f64| m.law.mu(3.6 * m.wheel_speed(t)) * m.normal_force_n / m.stiffness_n_m;
+        let f = |t: f64| m.law.mu(m.wheel_speed(t)) * m.normal_force_n / m.stiffness_n_m;
         let fd = (f(t + 1e-5) - f(t - 1e-5)) / 2e-5;
         assert!((m.quasi_static_velocity(t) / fd - 1.0).abs() < 1e-6);
         assert_eq!(m.quasi_static_velocity(10.0), 0.0);
@@ -621,7 +679,10 @@ mod tests {
     #[test]
     fn starting_at_standstill_sticks_at_zero() {
         let mut m = constant_force_model(1.0);
-        m.v0_m_s = 0.0;
+        m.wheel = WheelMotion::Braking {
+            v0_m_s: 0.0,
+            deceleration_m_s2: 3.92,
+        };
         let motion = simulate(&m, 1.0, 1000.0, &Options::default()).unwrap();
         assert!(motion.sticks);
         assert_eq!(motion.stick_time_s, Some(0.0));

@@ -8,12 +8,14 @@ use crate::error::{Error, ScenarioError};
 use crate::friction::FrictionSummary;
 use crate::inputs;
 use crate::modal::{self, ConvergencePoint, ModalInput, Mode};
-use crate::models::{self, FrictionOscillator, Run};
+use crate::models::{self, Phase, Run};
 use crate::ode::{self, Options};
 use crate::paper;
 use crate::resonance::{self, Excitation, Force, Source, MAX_HARMONIC, MIN_RELATIVE_AMPLITUDE};
 use crate::results::{Computed, Response, Results};
+use crate::results::{PhaseSpan, SpectrogramSummary};
 use crate::scenario::{Scenario, MAX_SAMPLES};
+use crate::spectrogram::{SpectrogramInput, Stft};
 use crate::spectrum::{Analyser, Reading};
 use crate::stopping::{self, Stopping};
 
@@ -38,6 +40,7 @@ pub struct StageTimes {
 #[derive(Debug, Default)]
 pub struct Engine {
     analyser: Analyser,
+    stft: Stft,
     /// The last modal results, keyed by the input that made them.
     modal: Option<(ModalInput, Vec<Mode>, Vec<ConvergencePoint>)>,
 }
@@ -83,11 +86,11 @@ pub fn setup(s: &Scenario) -> Result<Setup, Error> {
         .into());
     }
     let normal_force_kn = s.normal_force_kn.unwrap_or(brake.block_force_actual_kn);
-    let law = inputs::friction_law(s);
-    // μ(v) is monotonic in v at a fixed force: its extremes over the braking are at
-    // standstill and at the initial speed.
+    let curve = inputs::friction_curve(s, normal_force_kn);
+    // μ(v) is monotonic in v at a fixed force (Karwatzki; Stribeck without a viscous
+    // term): its extremes over the braking are at standstill and at the initial speed.
     for v_kmh in [0.0, s.initial_speed_kmh] {
-        let mu = law.mu(normal_force_kn, v_kmh);
+        let mu = curve.mu(v_kmh / 3.6);
         if !(mu > 0.0 && mu <= 2.0) {
             return Err(ScenarioError::FrictionOutOfRange {
                 mu,
@@ -97,7 +100,7 @@ pub fn setup(s: &Scenario) -> Result<Setup, Error> {
             .into());
         }
     }
-    let friction = FrictionSummary::new(&law, normal_force_kn, s.initial_speed_kmh);
+    let friction = FrictionSummary::of_curve(&curve, normal_force_kn, s.initial_speed_kmh);
     let model = inputs::block(s, normal_force_kn, decel);
     let options = inputs::solver(s);
     Ok(Setup {
@@ -215,15 +218,16 @@ impl Engine {
         } = setup(s)?;
         let t1 = now();
         let motion = models::simulate(
-            &FrictionOscillator::from_block(&model),
+            &inputs::oscillator(s, &model),
             duration,
             s.sample_rate_hz,
             &opts,
         )?;
         let t2 = now();
 
-        let signal = motion.series.col(s.spectrum_signal.column());
-        let spectrum = self.analyser.analyse(signal, s.sample_rate_hz)?;
+        let spectrum = self
+            .analyser
+            .analyse(signal_of(&motion, s), s.sample_rate_hz)?;
         let t3 = now();
 
         let key = inputs::modal(s);
@@ -246,6 +250,34 @@ impl Engine {
             s.compensator_damping_ratio,
             s.resonance_margin_percent,
         );
+        let phases: Vec<PhaseSpan> = motion
+            .phases
+            .iter()
+            .map(|p| match p.kind {
+                Phase::Slip { direction } => PhaseSpan {
+                    kind: "slip",
+                    direction,
+                    start_s: p.start_s,
+                    end_s: p.end_s,
+                },
+                Phase::Stick => PhaseSpan {
+                    kind: "stick",
+                    direction: 0,
+                    start_s: p.start_s,
+                    end_s: p.end_s,
+                },
+            })
+            .collect();
+        let stability = crate::stability::stability(&inputs::stability(s, &model, duration)).ok();
+        let window =
+            SpectrogramInput::default_for(duration, model.natural_frequency_hz(), s.sample_rate_hz);
+        let grid = self.stft.compute(signal_of(&motion, s), &window).ok();
+        let spectrogram = grid.as_ref().map(|g| SpectrogramSummary {
+            window_s: g.window_s,
+            hop_s: g.hop_s,
+            bin_hz: g.bin_hz,
+            ridge: g.ridge.clone(),
+        });
         let computed = Computed {
             scenario: s.clone(),
             brake,
@@ -258,6 +290,10 @@ impl Engine {
             convergence,
             excitations,
             resonance,
+            phases,
+            stability,
+            spectrogram,
+            spectrogram_grid: grid,
             series: motion.series,
         };
         let (reproduction, notes) = paper::annotate(&computed);
@@ -295,9 +331,20 @@ fn response(
         series.col("v_rel_m_s"),
         series.col("ydot_m_s"),
     );
-    let stick_time_s = motion.stopped.then_some(motion.end_time_s);
+    let sticks: Vec<&models::PhaseInterval> = motion
+        .phases
+        .iter()
+        .filter(|p| p.kind == Phase::Stick)
+        .collect();
+    let stick_total_s = sticks.iter().map(|p| p.duration_s()).sum::<f64>().max(0.0);
+    // The first time v_rel reached zero and the block held: the first stick phase, or
+    // (stop-at-stick) where the run stopped.
+    let stick_time_s = sticks
+        .first()
+        .map(|p| p.start_s)
+        .or(motion.stopped.then_some(motion.end_time_s));
     let mut min_vrel = fold(v_rel, f64::min, f64::INFINITY);
-    if motion.stopped {
+    if stick_time_s.is_some() {
         min_vrel = min_vrel.min(0.0);
     }
     let max_v = ydot.iter().fold(0.0f64, |a, v| a.max(v.abs()));
@@ -322,7 +369,7 @@ fn response(
         damping_ns_m: m.damping_ns_m,
         critical_damping_ns_m: 2.0 * (m.stiffness_n_m * m.mass_kg).sqrt(),
         normal_force_kn: normal_kn,
-        deceleration_m_s2: m.deceleration_m_s2,
+        deceleration_m_s2: -m.wheel.accel_m_s2(0.0),
         duration_s: duration,
         spectrum_signal: s.spectrum_signal,
         resolution_hz: sp.resolution_hz,
@@ -333,9 +380,10 @@ fn response(
         min_relative_velocity_m_s: if min_vrel.is_finite() { min_vrel } else { 0.0 },
         max_block_velocity_m_s: max_v,
         min_relative_velocity_time_s: min_at,
-        sticks: motion.stopped,
+        sticks: stick_time_s.is_some(),
         stick_time_s,
-        wheel_stop_s: m.wheel_stop_s(),
+        wheel_stop_s: m.wheel.stop_s(),
+        wheel_speed_at_first_stick_m_s: stick_time_s.map(|t| m.wheel_speed(t)),
         sticks_while_turning,
         quasi_static_velocity_m_s: qs,
         ring_down: block::ring_down(m, t_s, ydot),
@@ -347,7 +395,15 @@ fn response(
         rhs_evaluations: motion.stats.rhs_evaluations,
         samples: motion.series.len(),
         stiff_since_s: motion.stats.stiff_since_s,
+        stick_count: sticks.len(),
+        stick_total_s,
+        first_stick_s: stick_time_s,
     }
+}
+
+/// The record of the spectrum's signal.
+fn signal_of<'a>(motion: &'a Run, s: &Scenario) -> &'a [f64] {
+    motion.series.col(s.spectrum_signal.column())
 }
 
 /// Half-width of the window in which a line is looked for at `f_hz` [Hz]: the Hann
@@ -356,31 +412,54 @@ fn line_tolerance_hz(sp: &Reading, f_hz: f64) -> f64 {
     2.0 * sp.resolution_hz + 0.005 * f_hz
 }
 
-/// The measured excitations (see [`crate::resonance`] for the rule).
+/// The harmonic number h ≥ 2 (up to 20) of `f0` that `f` is, if any.
+fn harmonic_of(sp: &Reading, f: f64, f0: f64) -> Option<u32> {
+    let h = (f / f0).round();
+    ((2.0..=20.0).contains(&h) && (f - h * f0).abs() <= line_tolerance_hz(sp, f))
+        .then_some(h as u32)
+}
+
+/// The measured excitations (see [`crate::resonance`] for the rule). Analysed peaks
+/// that are harmonics of a lower analysed peak are listed as that peak's harmonics.
 fn excitations(r: &Response, sp: &Reading) -> Vec<Excitation> {
     let top = sp.peaks.first().map_or(0.0, |p| p.amplitude);
     let rel = |a: f64| if top > 0.0 { a / top } else { 0.0 };
-    let mut out: Vec<Excitation> = Vec::new();
     let taken = |out: &[Excitation], f: f64| {
         out.iter()
             .any(|e| (e.frequency_hz - f).abs() <= line_tolerance_hz(sp, f))
     };
-    for (i, p) in sp.peaks.iter().enumerate() {
-        if p.drift || taken(&out, p.freq_hz) {
+    // Non-drift peaks from the lowest frequency up, each with its rank.
+    let mut peaks: Vec<(usize, &crate::spectrum::Peak)> = sp
+        .peaks
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| !p.drift)
+        .map(|(i, p)| (i + 1, p))
+        .collect();
+    peaks.sort_by(|a, b| a.1.freq_hz.total_cmp(&b.1.freq_hz));
+    let mut out: Vec<Excitation> = Vec::new();
+    let mut fundamentals: Vec<(Source, f64)> = Vec::new();
+    for (rank, p) in peaks {
+        if taken(&out, p.freq_hz) {
             continue;
         }
-        let source = Source::AnalysedPeak { rank: i + 1 };
+        let base = fundamentals
+            .iter()
+            .find_map(|&(src, f0)| harmonic_of(sp, p.freq_hz, f0).map(|h| (src, h)));
+        let (source, h) = base.unwrap_or((Source::AnalysedPeak { rank }, 1));
+        if h == 1 {
+            fundamentals.push((source, p.freq_hz));
+        }
         out.push(Excitation::new(
             source,
-            1,
+            h,
             p.freq_hz,
             p.amplitude,
             rel(p.amplitude),
             Force::Tangential,
         ));
     }
-    let fundamentals: Vec<(Source, f64)> = out.iter().map(|e| (e.source, e.frequency_hz)).collect();
-    for (source, f) in fundamentals {
+    for (source, f) in fundamentals.clone() {
         for h in 2..=MAX_HARMONIC {
             let fh = f * f64::from(h);
             if taken(&out, fh) {
@@ -402,7 +481,10 @@ fn excitations(r: &Response, sp: &Reading) -> Vec<Excitation> {
         }
     }
     let fn_hz = r.natural_frequency_hz;
-    if !taken(&out, fn_hz) {
+    let is_harmonic = fundamentals
+        .iter()
+        .any(|&(_, f0)| harmonic_of(sp, fn_hz, f0).is_some());
+    if !taken(&out, fn_hz) && !is_harmonic {
         let line = sp
             .analysed
             .line_near(fn_hz, line_tolerance_hz(sp, fn_hz), sp.record_s);
@@ -417,6 +499,7 @@ fn excitations(r: &Response, sp: &Reading) -> Vec<Excitation> {
             ));
         }
     }
+    out.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
     out.push(Excitation::new(
         Source::RawPeak,
         1,

@@ -10,6 +10,8 @@ use brakevib::{Engine, Results};
 const USAGE: &str = "usage:
   brakevib run [--preset NAME] [--set KEY=VALUE]... [--json | --csv]
   brakevib bench [--preset NAME] [--set KEY=VALUE]... [--repeat N]
+  brakevib map --x KEY=LO:HI:N --y KEY=LO:HI:N [--metric growth|amplitude|stick]
+               [--preset NAME] [--set KEY=VALUE]... [--csv | --json]
   brakevib presets        # names and one-line descriptions
   brakevib keys           # every scenario key: unit, range, default";
 
@@ -108,6 +110,7 @@ fn dispatch(args: &[String]) -> Result<(), String> {
             write_out(&out)
         }
         "bench" => bench(parse_common(rest, true)?),
+        "map" => map(rest),
         "presets" => {
             let mut out = String::new();
             for p in PRESETS {
@@ -227,4 +230,72 @@ fn bench(c: Common) -> Result<(), String> {
     let now = move || origin.elapsed().as_secs_f64() * 1e3;
     let report = brakevib::chain::bench(&c.scenario, c.repeat, &now).map_err(|e| e.to_string())?;
     write_out(&(serde_json::to_string_pretty(&report).map_err(|e| e.to_string())? + "\n"))
+}
+
+/// `brakevib map`: a metric over a grid of two keys, one row per point.
+fn map(args: &[String]) -> Result<(), String> {
+    use brakevib::scenario::Choice;
+    use brakevib::study::{self, Axis, Metric};
+    let (mut x, mut y, mut metric) = (None, None, Metric::Growth);
+    let mut rest = Vec::new();
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let mut value = |flag: &str| {
+            it.next()
+                .cloned()
+                .ok_or_else(|| format!("{flag} needs a value\n{USAGE}"))
+        };
+        match a.as_str() {
+            "--x" => x = Some(Axis::parse(&value("--x")?)?),
+            "--y" => y = Some(Axis::parse(&value("--y")?)?),
+            "--metric" => {
+                let v = value("--metric")?;
+                metric = Metric::from_name(&v).ok_or_else(|| {
+                    format!("--metric = `{v}`: one of {}", Metric::NAMES.join("|"))
+                })?;
+            }
+            _ => rest.push(a.clone()),
+        }
+    }
+    let (x, y) = match (x, y) {
+        (Some(x), Some(y)) => (x, y),
+        _ => return Err(format!("map needs --x and --y\n{USAGE}")),
+    };
+    if x.key.key == y.key.key {
+        return Err(format!("--x and --y name the same key {}", x.key.key));
+    }
+    let c = parse_common(&rest, false)?;
+    let total = x.values.len() * y.values.len();
+    let started = Instant::now();
+    let points = study::run_map(&c.scenario, &x, &y, metric, |done, total| {
+        // A progress bar on stderr for maps that take more than a moment.
+        if started.elapsed().as_secs_f64() > 0.5 || done == total {
+            let w = 30 * done / total.max(1);
+            eprint!("\r[{}{}] {done}/{total}", "#".repeat(w), " ".repeat(30 - w));
+            if done == total {
+                eprintln!();
+            }
+        }
+    });
+    let _ = total;
+    let out = match c.format {
+        Format::Json => {
+            let v = serde_json::json!({
+                "x": x.key.key,
+                "y": y.key.key,
+                "metric": metric.column(),
+                "points": points,
+            });
+            serde_json::to_string_pretty(&v).map_err(|e| e.to_string())? + "\n"
+        }
+        _ => {
+            let mut o = format!("{},{},{}\n", x.key.key, y.key.key, metric.column());
+            for p in &points {
+                let v = p.value.map_or("nan".to_owned(), |v| format!("{v:e}"));
+                o += &format!("{},{},{v}\n", p.x, p.y);
+            }
+            o
+        }
+    };
+    write_out(&out)
 }

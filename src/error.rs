@@ -233,6 +233,9 @@ pub enum Error {
     /// Modal failure.
     #[error(transparent)]
     Modal(#[from] ModalError),
+    /// A study's stage failed (the message says which).
+    #[error("{0}")]
+    Study(String),
     /// A model's parameters (the solve's own failures are `Ode`).
     #[error(transparent)]
     Model(ModelError),

@@ -23,9 +23,11 @@ pub enum Material {
     Constant,
     /// Karwatzki form with the user's coefficients `mu_k1` … `mu_k5`.
     Custom,
+    /// Stribeck's curve with the `stribeck_*` coefficients (independent of the force).
+    Stribeck,
 }
 
-crate::choice_enum!(Material, [CastIron => "cast-iron": "cast iron (Eq. 16)", Composite => "composite": "composite (Eq. 17)", Constant => "constant": "constant μ", Custom => "custom": "custom Karwatzki law"]);
+crate::choice_enum!(Material, [CastIron => "cast-iron": "cast iron (Eq. 16)", Composite => "composite": "composite (Eq. 17)", Constant => "constant": "constant μ", Custom => "custom": "custom Karwatzki law", Stribeck => "stribeck": "Stribeck curve"]);
 
 /// At which speed the friction coefficient is evaluated.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -116,6 +118,76 @@ impl FrictionLaw {
     }
 }
 
+/// A friction coefficient as a function of a sliding speed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FrictionCurve {
+    /// Karwatzki's law at a fixed shoe force (speed in km/h inside; this takes m/s).
+    Karwatzki(SpeedLaw),
+    /// Constant μ [-].
+    Constant {
+        /// μ [-], ≥ 0.
+        mu: f64,
+    },
+    /// μ_C + (μ_S − μ_C) exp(−(|v|/v_S)^δ) + μ_v |v| (Stribeck's curve with a viscous term).
+    Stribeck {
+        /// Coulomb level μ_C [-], ≥ 0.
+        mu_coulomb: f64,
+        /// Level at zero speed μ_S [-], ≥ 0.
+        mu_static: f64,
+        /// Stribeck speed v_S [m/s], > 0.
+        stribeck_speed_m_s: f64,
+        /// Exponent δ [-], > 0 (δ ≥ 1 keeps dμ/dv finite at v = 0).
+        exponent: f64,
+        /// Viscous slope μ_v [s/m], ≥ 0.
+        viscous_s_m: f64,
+    },
+}
+
+impl FrictionCurve {
+    /// μ [-] at speed `v_m_s` [m/s] (|v| used).
+    #[inline]
+    pub fn mu(&self, v_m_s: f64) -> f64 {
+        match *self {
+            // 3.6 · v as `block.rs` writes it (same rounding).
+            FrictionCurve::Karwatzki(l) => l.mu(3.6 * v_m_s),
+            FrictionCurve::Constant { mu } => mu,
+            FrictionCurve::Stribeck {
+                mu_coulomb,
+                mu_static,
+                stribeck_speed_m_s,
+                exponent,
+                viscous_s_m,
+            } => {
+                let v = v_m_s.abs();
+                mu_coulomb
+                    + (mu_static - mu_coulomb) * (-(v / stribeck_speed_m_s).powf(exponent)).exp()
+                    + viscous_s_m * v
+            }
+        }
+    }
+
+    /// dμ/d|v| [s/m] at speed `v_m_s` [m/s] (closed form).
+    pub fn dmu_dv(&self, v_m_s: f64) -> f64 {
+        match *self {
+            FrictionCurve::Karwatzki(l) => l.dmu_dv_m_s(v_m_s),
+            FrictionCurve::Constant { .. } => 0.0,
+            FrictionCurve::Stribeck {
+                mu_coulomb,
+                mu_static,
+                stribeck_speed_m_s,
+                exponent,
+                viscous_s_m,
+            } => {
+                let x = v_m_s.abs() / stribeck_speed_m_s;
+                -(mu_static - mu_coulomb) * exponent / stribeck_speed_m_s
+                    * x.powf(exponent - 1.0)
+                    * (-x.powf(exponent)).exp()
+                    + viscous_s_m
+            }
+        }
+    }
+}
+
 /// The paper's Eq. (16), as printed, for checks.
 pub fn paper_eq16(t_kn: f64, v_kmh: f64) -> f64 {
     0.6 * (1.6 * t_kn + 100.0) / (8.0 * t_kn + 100.0) * (v_kmh + 100.0) / (5.0 * v_kmh + 100.0)
@@ -144,14 +216,20 @@ pub struct FrictionSummary {
 impl FrictionSummary {
     /// Summary at shoe force `t_kn` [kN] between `v0_kmh` [km/h] and standstill.
     pub fn new(law: &FrictionLaw, t_kn: f64, v0_kmh: f64) -> Self {
-        let l = law.at_force(t_kn);
+        Self::of_curve(&FrictionCurve::Karwatzki(law.at_force(t_kn)), t_kn, v0_kmh)
+    }
+
+    /// Summary of curve `c` under shoe force `t_kn` [kN] between `v0_kmh` [km/h] and
+    /// standstill.
+    pub fn of_curve(c: &FrictionCurve, t_kn: f64, v0_kmh: f64) -> Self {
         let n = t_kn * 1000.0;
+        let v0 = v0_kmh / 3.6;
         FrictionSummary {
             normal_force_kn: t_kn,
-            mu_start: l.mu(v0_kmh),
-            mu_standstill: l.mu(0.0),
-            negative_damping_start_ns_m: (n * l.dmu_dv_m_s(v0_kmh / 3.6)).abs(),
-            negative_damping_standstill_ns_m: (n * l.dmu_dv_m_s(0.0)).abs(),
+            mu_start: c.mu(v0),
+            mu_standstill: c.mu(0.0),
+            negative_damping_start_ns_m: (n * c.dmu_dv(v0)).abs(),
+            negative_damping_standstill_ns_m: (n * c.dmu_dv(0.0)).abs(),
         }
     }
 }

@@ -3,12 +3,14 @@
 //! Stages never see the scenario: each takes its own input type, defined in its module,
 //! and this module fills it from the scenario's keys.
 
-use crate::block::BlockModel;
+use crate::block::{BlockModel, WheelMotion};
 use crate::brake::BrakeInput;
-use crate::friction::{FrictionLaw, Material, CAST_IRON_K, COMPOSITE_K};
+use crate::friction::{FrictionCurve, FrictionLaw, Material, CAST_IRON_K, COMPOSITE_K};
 use crate::modal::ModalInput;
+use crate::models::{Contact, ContactMode, FrictionOscillator, WheelMode};
 use crate::ode::Options;
 use crate::scenario::Scenario;
+use crate::stability::StabilityInput;
 use crate::stopping::StoppingInput;
 
 /// The brake stage's rigging.
@@ -38,16 +40,45 @@ pub fn stopping(s: &Scenario) -> StoppingInput {
     }
 }
 
-/// The friction law the scenario's material selects.
-pub fn friction_law(s: &Scenario) -> FrictionLaw {
-    match s.material {
+/// The force-dependent law the scenario's material selects; `None` for the Stribeck
+/// curve, which does not depend on the force.
+pub fn friction_law(s: &Scenario) -> Option<FrictionLaw> {
+    Some(match s.material {
         Material::CastIron => FrictionLaw::Karwatzki { k: CAST_IRON_K },
         Material::Composite => FrictionLaw::Karwatzki { k: COMPOSITE_K },
         Material::Custom => FrictionLaw::Karwatzki {
             k: s.mu_coefficients,
         },
         Material::Constant => FrictionLaw::Constant { mu: s.mu_constant },
+        Material::Stribeck => return None,
+    })
+}
+
+/// μ(v) of the scenario's material under normal force N [kN] (speed in m/s).
+pub fn friction_curve(s: &Scenario, normal_force_kn: f64) -> FrictionCurve {
+    match friction_law(s) {
+        Some(law) => FrictionCurve::Karwatzki(law.at_force(normal_force_kn)),
+        None => FrictionCurve::Stribeck {
+            mu_coulomb: s.stribeck_mu_coulomb,
+            mu_static: s.stribeck_mu_static,
+            stribeck_speed_m_s: s.stribeck_speed_m_s,
+            exponent: s.stribeck_exponent,
+            viscous_s_m: s.stribeck_viscous_s_m,
+        },
     }
+}
+
+/// The block on the wheel as the model driver runs it: Eq. (8) with the scenario's
+/// contact (stick–slip or the paper's stop at the first stick) and wheel motion.
+pub fn oscillator(s: &Scenario, block: &BlockModel) -> FrictionOscillator {
+    let mut o = FrictionOscillator::from_block(block);
+    o.contact = match s.contact {
+        ContactMode::StopAtStick => Contact::StopAtStick,
+        ContactMode::StickSlip => Contact::StickSlip {
+            static_ratio: s.mu_static_ratio,
+        },
+    };
+    o
 }
 
 /// The modal stage's rod and mesh.
@@ -82,9 +113,32 @@ pub fn block(s: &Scenario, normal_force_kn: f64, deceleration_m_s2: f64) -> Bloc
         damping_ns_m: s.damping_ns_m(),
         stiffness_n_m: s.stiffness_n_m,
         normal_force_n: normal_force_kn * 1000.0,
-        law: friction_law(s).at_force(normal_force_kn),
-        v0_m_s: s.initial_speed_kmh / 3.6,
-        deceleration_m_s2,
+        law: friction_curve(s, normal_force_kn),
+        wheel: match s.wheel_motion {
+            WheelMode::Braking => WheelMotion::Braking {
+                v0_m_s: s.initial_speed_kmh / 3.6,
+                deceleration_m_s2,
+            },
+            WheelMode::Constant => WheelMotion::Constant {
+                v_m_s: s.initial_speed_kmh / 3.6,
+            },
+        },
         speed: s.friction_speed,
+    }
+}
+
+/// The stability stage's input: the block, its friction and the wheel's motion over
+/// `duration_s` [s].
+pub fn stability(s: &Scenario, block: &BlockModel, duration_s: f64) -> StabilityInput {
+    StabilityInput {
+        mass_kg: block.mass_kg,
+        stiffness_n_m: block.stiffness_n_m,
+        damping_ns_m: block.damping_ns_m,
+        normal_force_n: block.normal_force_n,
+        friction: block.law,
+        friction_at_relative_speed: s.friction_speed == crate::friction::FrictionSpeed::Relative,
+        v0_m_s: block.wheel_speed(0.0),
+        deceleration_m_s2: -block.wheel.accel_m_s2(0.0),
+        duration_s,
     }
 }

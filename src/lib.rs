@@ -49,6 +49,7 @@ pub mod spectrogram;
 pub mod spectrum;
 pub mod stability;
 pub mod stopping;
+pub mod study;
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;

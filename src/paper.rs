@@ -244,31 +244,44 @@ pub fn notes(r: &Results) -> Vec<Note> {
     });
     let ms = |dt: f64| format!("{:.2} ms", dt * 1e3);
     let qs = format!("{:.2} mm/s", rs.quasi_static_velocity_m_s * 1e3);
+    let stop_words = |t: f64| match rs.wheel_stop_s {
+        Some(stop) => format!("{} before the wheel stops (t = {stop:.5} s)", ms(stop - t)),
+        None => "the wheel turning at constant speed".to_owned(),
+    };
+    let stick_slip = s.contact == crate::models::ContactMode::StickSlip;
     notes.push(Note {
         id: "stick",
         title: "Sliding, sticking, and the wheel's stop",
         text: match rs.stick_time_s {
+            Some(t) if rs.sticks_while_turning && stick_slip => format!(
+                "Stick–slip: v_rel first reached zero at t = {t:.5} s while the wheel turned at {:.3} m/s, and the contact could carry the force (static μ_s = {:.3} × μ(0)), so the block stuck. It sticks {} times, {:.4} s in all ({:.1} % of the record). In stick the friction force is the contact's reaction, not μN.",
+                rs.wheel_speed_at_first_stick_m_s.unwrap_or(0.0), s.mu_static_ratio, rs.stick_count, rs.stick_total_s,
+                100.0 * rs.stick_total_s / rs.end_time_s.max(1e-12)
+            ),
             Some(t) if rs.sticks_while_turning => format!(
                 "v_rel reached zero at t = {t:.5} s while the wheel still turned at {:.3} m/s (the block's quasi-static velocity there: {qs}): \
-                 the vibration brought the block to the wheel's speed, and it would stick. The paper's model has no stick phase, \
-                 so brakevib ends the run there instead of carrying on with a reversed friction force.",
-                (rs.wheel_stop_s - t).max(0.0) * rs.deceleration_m_s2
+                 the vibration brought the block to the wheel's speed, and it would stick. With contact = stop-at-stick (the paper's model, no stick \
+                 phase) brakevib ends the run there instead of carrying on with a reversed friction force.",
+                rs.wheel_speed_at_first_stick_m_s.unwrap_or(0.0)
             ),
             Some(t) => format!(
-                "v_rel reached zero at t = {t:.5} s, {} before the wheel stops (t = {:.5} s), when the wheel's speed fell to the block's \
-                 quasi-static velocity of {qs}: that is the end of the stop, not a stick while the wheel turns. The run ends there.",
-                ms(rs.wheel_stop_s - t), rs.wheel_stop_s
+                "v_rel reached zero at t = {t:.5} s, {}, when the wheel's speed fell to the block's quasi-static velocity of {qs}: that is \
+                 the end of the stop, not a stick while the wheel turns.{}",
+                stop_words(t),
+                if stick_slip { " The block then rests on the stopped wheel." } else { " The run ends there." }
             ),
-            None if rs.wheel_stop_s > rs.end_time_s => format!(
-                "The block slides throughout the record: v_rel stays above {:.2} mm/s (its least, at t = {:.5} s), {} before the wheel stops at \
-                 t = {:.5} s, after the record's end. Near the wheel's stop v_rel reaches zero when the wheel's speed falls to the block's \
-                 quasi-static velocity ({qs} here): that would be the end of the stop, not a stick.",
-                rs.min_relative_velocity_m_s * 1e3, rs.min_relative_velocity_time_s, ms(rs.wheel_stop_s - rs.min_relative_velocity_time_s), rs.wheel_stop_s
-            ),
-            None => format!(
-                "The block slides throughout the record: v_rel stays above {:.2} mm/s (its least, at t = {:.5} s); the wheel stops at t = {:.5} s.",
-                rs.min_relative_velocity_m_s * 1e3, rs.min_relative_velocity_time_s, rs.wheel_stop_s
-            ),
+            None => match rs.wheel_stop_s {
+                Some(stop) if stop > rs.end_time_s => format!(
+                    "The block slides throughout the record: v_rel stays above {:.2} mm/s (its least, at t = {:.5} s), {} before the wheel stops at \
+                     t = {stop:.5} s, after the record's end. Near the wheel's stop v_rel reaches zero when the wheel's speed falls to the block's \
+                     quasi-static velocity ({qs} here): that would be the end of the stop, not a stick.",
+                    rs.min_relative_velocity_m_s * 1e3, rs.min_relative_velocity_time_s, ms(stop - rs.min_relative_velocity_time_s)
+                ),
+                _ => format!(
+                    "The block slides throughout the record: v_rel stays above {:.2} mm/s (its least, at t = {:.5} s).",
+                    rs.min_relative_velocity_m_s * 1e3, rs.min_relative_velocity_time_s
+                ),
+            },
         },
     });
     let st = &r.stopping;

@@ -10,7 +10,7 @@ use plotters::coord::ranged1d::ValueFormatter;
 use plotters::coord::{CoordTranslate, Shift};
 use plotters::prelude::*;
 
-use crate::friction::FrictionLaw;
+use crate::friction::{FrictionCurve, FrictionLaw, FrictionSpeed};
 use crate::modal::ModeKind;
 use crate::resonance::{Source, Verdict};
 use crate::results::Results;
@@ -629,28 +629,40 @@ pub fn friction_law<DB: DrawingBackend>(
 ) -> Result<(), PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let t = r.friction.normal_force_kn;
-    let vmax = r.scenario.initial_speed_kmh.max(40.0) * 1.1;
-    let current = crate::inputs::friction_law(&r.scenario);
+    // The operating point over the run: μ against the speed it is evaluated at.
+    let speed = match r.scenario.friction_speed {
+        FrictionSpeed::Wheel => r.series.col("v_wheel_m_s"),
+        FrictionSpeed::Relative => r.series.col("v_rel_m_s"),
+    };
+    let v_run = speed.iter().fold(0.0f64, |a, v| a.max(v.abs())) * 3.6;
+    let vmax = r.scenario.initial_speed_kmh.max(v_run).max(1.0) * 1.1;
+    let karwatzki = |k| FrictionCurve::Karwatzki(FrictionLaw::Karwatzki { k }.at_force(t));
     let laws = [
+        (karwatzki(CAST_IRON_K), GREY, "cast iron, Eq. 16"),
+        (karwatzki(COMPOSITE_K), GREEN, "composite, Eq. 17"),
         (
-            FrictionLaw::Karwatzki { k: CAST_IRON_K },
-            GREY,
-            "cast iron, Eq. 16",
+            crate::inputs::friction_curve(&r.scenario, t),
+            BLUE,
+            "selected",
         ),
-        (
-            FrictionLaw::Karwatzki { k: COMPOSITE_K },
-            GREEN,
-            "composite, Eq. 17",
-        ),
-        (current, BLUE, "selected"),
     ];
-    let curve = |l: &FrictionLaw| -> Vec<(f64, f64)> {
+    let curve = |l: &FrictionCurve| -> Vec<(f64, f64)> {
         (0..=200)
             .map(|i| vmax * i as f64 / 200.0)
-            .map(|v| (v, l.mu(t, v)))
+            .map(|v| (v, l.mu(v / 3.6)))
             .collect()
     };
-    let (lo, hi) = range(laws.iter().flat_map(|(l, _, _)| curve(l)).map(|p| p.1));
+    let trace: Vec<(f64, f64)> = speed
+        .iter()
+        .zip(r.series.col("mu"))
+        .map(|(v, m)| (v * 3.6, *m))
+        .collect();
+    let (lo, hi) = range(
+        laws.iter()
+            .flat_map(|(l, _, _)| curve(l))
+            .map(|p| p.1)
+            .chain(trace.iter().map(|p| p.1)),
+    );
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
         .caption(format!("Friction law μ(v) at N = {t:.4} kN"), st.font(13.0))
@@ -672,6 +684,14 @@ pub fn friction_law<DB: DrawingBackend>(
             .draw_series(LineSeries::new(curve(&l), st.line(c, w)))
             .map_err(err)?;
     }
+    // The operating point's path over the run (stick: the vertical stretch at v = 0).
+    let step = (trace.len() / 2000).max(1);
+    chart
+        .draw_series(LineSeries::new(
+            trace.iter().step_by(step).copied(),
+            st.line(ORANGE, 1.0),
+        ))
+        .map_err(err)?;
     legend(
         root,
         chart.plotting_area().get_pixel_range(),
@@ -679,13 +699,13 @@ pub fn friction_law<DB: DrawingBackend>(
             ("cast iron, Eq. 16", GREY),
             ("composite, Eq. 17", GREEN),
             ("selected", BLUE),
+            ("operating point over the run", ORANGE),
         ],
         Corner::UpperRight,
         st,
     )?;
     root.present().map_err(err)
 }
-
 /// (6) Mesh convergence of the first two bending modes (the paper's Fig. 17).
 pub fn convergence<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,

@@ -11,7 +11,9 @@ use crate::modal::{ConvergencePoint, Mode};
 use crate::models::Series;
 use crate::resonance::{Excitation, Row};
 use crate::scenario::Scenario;
+use crate::spectrogram::{RidgePoint, Spectrogram};
 use crate::spectrum::{Reading, SpectrumSignal};
+use crate::stability::Stability;
 use crate::stopping::Stopping;
 
 /// The block's response and the spectrum's headline numbers.
@@ -55,8 +57,11 @@ pub struct Response {
     pub sticks: bool,
     /// When [s].
     pub stick_time_s: Option<f64>,
-    /// When the wheel stops, v₀/a [s] (may lie beyond the record).
-    pub wheel_stop_s: f64,
+    /// When the wheel stops, v₀/a [s] (may lie beyond the record; `None` for a wheel at
+    /// constant speed).
+    pub wheel_stop_s: Option<f64>,
+    /// The wheel's speed at the first stick [m/s].
+    pub wheel_speed_at_first_stick_m_s: Option<f64>,
     /// v_rel reached zero while the wheel still turned faster than twice the block's
     /// quasi-static velocity: the vibration, not the end of the stop, brought the block
     /// to the wheel's speed. (At the end of every stop v_rel reaches zero when the
@@ -82,6 +87,12 @@ pub struct Response {
     pub samples: usize,
     /// From when the step size was held by stability (stiff), if it was [s].
     pub stiff_since_s: Option<f64>,
+    /// Stick intervals in the record [-].
+    pub stick_count: usize,
+    /// Time spent in stick [s].
+    pub stick_total_s: f64,
+    /// Start of the first stick [s], `None` if the block never sticks.
+    pub first_stick_s: Option<f64>,
 }
 
 /// Everything the stages compute, before the paper's layer reads it.
@@ -109,9 +120,46 @@ pub struct Computed {
     pub excitations: Vec<Excitation>,
     /// Every excitation against every mode.
     pub resonance: Vec<Row>,
+    /// The record's slip and stick intervals, in time order.
+    pub phases: Vec<PhaseSpan>,
+    /// Frozen-speed stability of sliding along the braking (`None` if it cannot be
+    /// computed for this scenario).
+    pub stability: Option<Stability>,
+    /// The short-time spectrum's parameters and ridge (`None` for a record shorter
+    /// than two windows).
+    pub spectrogram: Option<SpectrogramSummary>,
+    /// The whole short-time spectrum (not in the JSON report).
+    #[serde(skip)]
+    pub spectrogram_grid: Option<Spectrogram>,
     /// The uniform time series (not in the JSON report).
     #[serde(skip)]
     pub series: Series,
+}
+
+/// A maximal interval of one contact phase.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct PhaseSpan {
+    /// `slip` or `stick`.
+    pub kind: &'static str,
+    /// For slip, the sign of v_rel (+1: the tread is faster than the block); 0 in stick.
+    pub direction: i8,
+    /// Start [s].
+    pub start_s: f64,
+    /// End [s].
+    pub end_s: f64,
+}
+
+/// The short-time spectrum in the JSON report: its parameters and its ridge.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SpectrogramSummary {
+    /// Window length [s].
+    pub window_s: f64,
+    /// Hop between frames [s].
+    pub hop_s: f64,
+    /// Bin spacing [Hz].
+    pub bin_hz: f64,
+    /// The dominant frequency of each frame.
+    pub ridge: Vec<RidgePoint>,
 }
 
 /// One printed number against the computed one.

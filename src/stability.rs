@@ -105,7 +105,7 @@ pub struct StabilityInput {
     /// Initial wheel speed v₀ [m/s], ≥ 0.
     pub v0_m_s: f64,
     /// Deceleration a [m/s²], ≥ 0 (0 = constant speed).
-    pub decel_m_s2: f64,
+    pub deceleration_m_s2: f64,
     /// Time span T looked at [s], > 0.
     pub duration_s: f64,
 }
@@ -194,9 +194,9 @@ impl StabilityInput {
         )?;
         check("v0_m_s", self.v0_m_s, self.v0_m_s >= 0.0, "≥ 0 m/s")?;
         check(
-            "decel_m_s2",
-            self.decel_m_s2,
-            self.decel_m_s2 >= 0.0,
+            "deceleration_m_s2",
+            self.deceleration_m_s2,
+            self.deceleration_m_s2 >= 0.0,
             "≥ 0 m/s² (0 = constant speed)",
         )?;
         check(
@@ -251,12 +251,12 @@ impl StabilityInput {
     /// Wheel speed v(t) = max(v₀ − a t, 0) [m/s] at `t_s` [s].
     #[inline]
     pub fn wheel_speed_m_s(&self, t_s: f64) -> f64 {
-        (self.v0_m_s - self.decel_m_s2 * t_s).max(0.0)
+        (self.v0_m_s - self.deceleration_m_s2 * t_s).max(0.0)
     }
 
     /// Time the wheel stops, v₀/a [s], if it does (a > 0).
     pub fn stop_s(&self) -> Option<f64> {
-        (self.decel_m_s2 > 0.0).then(|| self.v0_m_s / self.decel_m_s2)
+        (self.deceleration_m_s2 > 0.0).then(|| self.v0_m_s / self.deceleration_m_s2)
     }
 
     /// Effective damping c_eff [N·s/m] at wheel speed `v_m_s` [m/s]: c + N μ'(v) with μ
@@ -315,7 +315,7 @@ pub fn growth_rate_1_s(mass_kg: f64, c_ns_m: f64, stiffness_n_m: f64) -> f64 {
 ///     friction: FrictionCurve::Constant { mu: 0.3 },
 ///     friction_at_relative_speed: true,
 ///     v0_m_s: 10.0,
-///     decel_m_s2: 0.0,
+///     deceleration_m_s2: 0.0,
 ///     duration_s: 1.0,
 /// };
 /// // A flat curve feeds nothing back: no damping, no growth.
@@ -535,7 +535,7 @@ mod tests {
             ),
             friction_at_relative_speed: true,
             v0_m_s: 40.0 / 3.6,
-            decel_m_s2: 3.92,
+            deceleration_m_s2: 3.92,
             duration_s: 3.0,
         }
     }
@@ -651,7 +651,7 @@ mod tests {
     #[test]
     fn constant_speed_e_folds_are_sigma_times_duration() {
         let s = StabilityInput {
-            decel_m_s2: 0.0,
+            deceleration_m_s2: 0.0,
             v0_m_s: 2.0,
             duration_s: 2.5,
             ..paper(37.3)
@@ -689,7 +689,7 @@ mod tests {
         assert!(s.growth_rate_at_time_1_s(iv.start_s + 1e-6) > 0.0);
         // Underdamped throughout: σ = −(c + N μ'(v))/(2m), and with v = v₀ − a t,
         // ∫ −N μ'(v(t))/(2m) dt = N (μ(v(t₂)) − μ(v(t₁)))/(2 m a).
-        let (m, n, a, c) = (s.mass_kg, s.normal_force_n, s.decel_m_s2, 300.0);
+        let (m, n, a, c) = (s.mass_kg, s.normal_force_n, s.deceleration_m_s2, 300.0);
         let mu = |v: f64| s.friction.mu(v);
         let moving = n * (mu(0.0) - mu(s.wheel_speed_m_s(iv.start_s))) / (2.0 * m * a)
             - c * (stop - iv.start_s) / (2.0 * m);
@@ -782,13 +782,13 @@ mod tests {
             "mass_kg = 0 is out of range: it must be > 0 kg"
         );
         let s = StabilityInput {
-            decel_m_s2: f64::NAN,
+            deceleration_m_s2: f64::NAN,
             ..paper(1.0)
         };
         assert!(matches!(
             stability(&s),
             Err(StabilityError::OutOfRange {
-                field: "decel_m_s2",
+                field: "deceleration_m_s2",
                 ..
             })
         ));

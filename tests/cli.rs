@@ -216,6 +216,10 @@ fn the_wheels_stop_is_not_a_stick_and_a_stick_while_turning_is() {
     let v = run(&["duration_s=auto"]);
     let t = v["response"]["stick_time_s"].as_f64().unwrap();
     let stop = v["response"]["wheel_stop_s"].as_f64().unwrap();
+    assert_eq!(
+        v["response"]["stick_count"], 1,
+        "the block rests on the stopped wheel"
+    );
     assert!(t < stop && stop - t < 0.01, "{t} {stop}");
     assert_eq!(v["response"]["sticks_while_turning"], false);
     // μ at v_rel: negative damping grows the vibration until v_rel = 0 at ≈ 0.15 s.
@@ -376,4 +380,120 @@ fn bench_prints_the_stage_table() {
             "bench lacks {p}"
         );
     }
+}
+
+fn run_json(args: &[&str]) -> serde_json::Value {
+    let mut all = vec!["run"];
+    all.extend_from_slice(args);
+    all.push("--json");
+    let (code, out, err) = brakevib(&all);
+    assert_eq!(code, 0, "{err}");
+    serde_json::from_str(&out).expect("the report is JSON")
+}
+
+#[test]
+fn belt_stick_slip_follows_popp_and_stelter_through_the_whole_chain() {
+    // Δ = (μ_S − μ_K)N/k, stick 2Δ/v_b, slip (π + 2 atan(v_b/(ωΔ)))/ω.
+    let (m, k, n, mu_k, mu_s, vb): (f64, f64, f64, f64, f64, f64) =
+        (1.0, 1e4, 1000.0, 0.3, 0.45, 0.1);
+    let (w, d) = ((k / m).sqrt(), (mu_s - mu_k) * n / k);
+    let stick = 2.0 * d / vb;
+    let slip = (std::f64::consts::PI + 2.0 * (vb / (w * d)).atan()) / w;
+    let v = run_json(&["--preset", "belt-stick-slip"]);
+    let phases = v["phases"].as_array().unwrap();
+    let dur = |p: &serde_json::Value| p["end_s"].as_f64().unwrap() - p["start_s"].as_f64().unwrap();
+    // The first stick starts from rest; the cycles after it are the limit cycle.
+    let sticks: Vec<f64> = phases
+        .iter()
+        .filter(|p| p["kind"] == "stick")
+        .map(dur)
+        .collect();
+    let slips: Vec<f64> = phases
+        .iter()
+        .filter(|p| p["kind"] == "slip")
+        .map(dur)
+        .collect();
+    assert!(sticks.len() >= 5, "{phases:?}");
+    for &t in &sticks[1..sticks.len() - 1] {
+        assert!((t / stick - 1.0).abs() < 1e-6, "stick {t} vs {stick}");
+    }
+    for &t in &slips[1..slips.len() - 1] {
+        assert!((t / slip - 1.0).abs() < 1e-6, "slip {t} vs {slip}");
+    }
+    assert_eq!(
+        v["response"]["stick_count"].as_u64().unwrap() as usize,
+        sticks.len()
+    );
+    // Real harmonics of the cycle are measured excitations.
+    let ex = v["excitations"].as_array().unwrap();
+    let f0 = 1.0 / (stick + slip);
+    assert!(
+        ex.iter().any(|e| e["harmonic"] == 2
+            && (e["frequency_hz"].as_f64().unwrap() / (2.0 * f0) - 1.0).abs() < 0.01),
+        "{ex:?}"
+    );
+}
+
+#[test]
+fn stability_along_the_stop_against_the_closed_form() {
+    // μ at v_rel: c_eff = c − N|μ'(v)|; μ at the wheel: no effect, σ = −ζω throughout.
+    let v = run_json(&["--preset", "negative-damping"]);
+    let c = v["response"]["damping_ns_m"].as_f64().unwrap();
+    let st = &v["stability"];
+    let nd0 = v["friction"]["negative_damping_standstill_ns_m"]
+        .as_f64()
+        .unwrap();
+    let nd1 = v["friction"]["negative_damping_start_ns_m"]
+        .as_f64()
+        .unwrap();
+    let e0 = st["effective_damping_standstill_ns_m"].as_f64().unwrap();
+    let e1 = st["effective_damping_start_ns_m"].as_f64().unwrap();
+    assert!(
+        (e0 - (c - nd0)).abs() < 1e-9 * nd0 && (e1 - (c - nd1)).abs() < 1e-9 * nd0,
+        "{st}"
+    );
+    assert!(st["e_folds"].as_f64().unwrap() > 10.0);
+    assert!(!st["unstable_intervals"].as_array().unwrap().is_empty());
+    let p = run_json(&["--preset", "paper-cast-iron"]);
+    let zw = 0.02 * (6.604e5f64 / 1.3177).sqrt();
+    let g = p["stability"]["max_growth_rate_1_s"].as_f64().unwrap();
+    assert!((g + zw).abs() < 1e-9 * zw, "{g} vs −ζω = {}", -zw);
+    assert_eq!(p["stability"]["e_folds"], 0.0);
+    // The spectrogram's ridge follows the ring at f_n while it lasts.
+    let ridge = p["spectrogram"]["ridge"].as_array().unwrap();
+    let f = ridge[1]["f_hz"].as_f64().unwrap();
+    assert!((f - 112.65).abs() < 1.0, "{f}");
+}
+
+#[test]
+fn map_prints_one_row_per_point_with_the_metric_and_its_unit() {
+    let (code, out, err) = brakevib(&[
+        "map",
+        "--x",
+        "damping_ns_m=0:600:7",
+        "--y",
+        "normal_force_kn=5:15:3",
+        "--set",
+        "friction_speed=relative",
+        "--csv",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let mut lines = out.lines();
+    assert_eq!(
+        lines.next(),
+        Some("damping_ns_m,normal_force_kn,growth_1_s")
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 21);
+    // More damping, less growth; at c = 0 sliding is unstable for any N.
+    assert!(rows.iter().filter(|r| r[0] == 0.0).all(|r| r[2] > 0.0));
+    assert!(rows
+        .windows(2)
+        .filter(|w| w[0][1] == w[1][1])
+        .all(|w| w[1][2] < w[0][2]));
+    let (code, _, err) = brakevib(&["map", "--x", "material=0:1:2", "--y", "elements=1:2:2"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("choice"), "{err}");
 }

@@ -9,7 +9,8 @@
     clippy::unwrap_used
 )] // published constants; index loops read like the maths; test code
 
-use brakevib::block::BlockModel;
+use brakevib::block::{BlockModel, WheelMotion};
+use brakevib::friction::FrictionCurve;
 use brakevib::friction::FrictionLaw;
 use brakevib::modal::{self, lowest_modes, Rod};
 use brakevib::ode::{self, Control, OdeSystem, Options};
@@ -205,9 +206,11 @@ fn block_model_with_constant_mu_and_linear_ramp_matches_superposition() {
         damping_ns_m: 37.32,
         stiffness_n_m: 6.604e5,
         normal_force_n: 9514.7,
-        law: FrictionLaw::Constant { mu: 0.3 }.at_force(9.5147),
-        v0_m_s: 11.11,
-        deceleration_m_s2: 3.92,
+        law: FrictionCurve::Karwatzki(FrictionLaw::Constant { mu: 0.3 }.at_force(9.5147)),
+        wheel: WheelMotion::Braking {
+            v0_m_s: 11.11,
+            deceleration_m_s2: 3.92,
+        },
         speed: FrictionSpeed::Wheel,
     };
     // The chain's own path: the block on the model driver.
@@ -547,6 +550,8 @@ fn paper_presets_give_the_raw_0_3531_hz_and_the_block_frequency() {
 fn relative_friction_speed_with_little_damping_sticks() {
     let mut s = Scenario::paper_cast_iron();
     s.friction_speed = FrictionSpeed::Relative;
+    // The paper's model: the run ends where v_rel first reaches zero.
+    s.contact = brakevib::scenario::ContactMode::StopAtStick;
     let r = brakevib::run(&s).unwrap();
     assert!(
         r.response.sticks,

@@ -79,6 +79,11 @@ const NULLABLE: &[&str] = &[
     "/response/ring_down/decay_time_s",
     "/response/ring_down/decay_time_model_s",
     "/response/stable_step_s",
+    "/response/first_stick_s",
+    "/response/wheel_stop_s",
+    "/response/wheel_speed_at_first_stick_m_s",
+    "/stability",
+    "/spectrogram",
     "/convergence/*/f2_hz",
     "/scenario/deceleration_m_s2",
     "/scenario/duration_s",
@@ -341,6 +346,12 @@ fn extremes_that_the_random_cases_keep_small_still_end_cleanly() {
     z.set("damping_ratio", "0").unwrap();
     assert!(brakevib::run(&z).is_ok());
     z.set("initial_speed_kmh", "0").unwrap();
+    // Stick–slip: a wheel at rest holds the block at rest for the whole record.
+    let r = brakevib::run(&z).unwrap();
+    assert_eq!(r.response.stick_count, 1);
+    assert!((r.response.stick_total_s - r.response.end_time_s).abs() < 1e-12);
+    // The paper's stop-at-stick model has no record to analyse.
+    z.set("contact", "stop-at-stick").unwrap();
     let e = brakevib::run(&z).unwrap_err().to_string();
     assert!(e.contains("record") || e.contains("samples"), "{e}");
     let mut far = Scenario::default();

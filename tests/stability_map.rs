@@ -20,7 +20,7 @@ fn block(damping_ns_m: f64, normal_force_n: f64) -> StabilityInput {
         ),
         friction_at_relative_speed: true,
         v0_m_s: 40.0 / 3.6,
-        decel_m_s2: 3.92,
+        deceleration_m_s2: 3.92,
         duration_s: 3.0,
     }
 }

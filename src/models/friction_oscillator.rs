@@ -42,167 +42,44 @@
 
 use super::{Action, Column, Direction, Event, EventShape, Model, ModelError, Phase, Start};
 use crate::block::BlockModel;
+pub use crate::block::WheelMotion;
+pub use crate::friction::FrictionCurve;
 use crate::friction::FrictionSpeed;
-use crate::friction::SpeedLaw;
 
-/// Motion of the surface the block rubs on.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum WheelMotion {
-    /// v_w = max(v₀ − a t, 0): a braked wheel.
-    Braking {
-        /// v₀ [m/s], ≥ 0.
-        v0_m_s: f64,
-        /// a [m/s²], ≥ 0.
-        deceleration_m_s2: f64,
-    },
-    /// v_w = v₀: a belt at constant speed.
-    Constant {
-        /// v₀ [m/s], ≥ 0.
-        v_m_s: f64,
-    },
-}
-
-impl WheelMotion {
-    /// Surface speed v_w [m/s] at `t_s` [s].
-    #[inline]
-    pub fn speed_m_s(&self, t_s: f64) -> f64 {
-        match *self {
-            WheelMotion::Braking {
-                v0_m_s,
-                deceleration_m_s2,
-            } => (v0_m_s - deceleration_m_s2 * t_s).max(0.0),
-            WheelMotion::Constant { v_m_s } => v_m_s,
+/// The friction curve's parameters in range, as a model error naming the field.
+fn validate_curve(curve: &FrictionCurve) -> Result<(), ModelError> {
+    match *curve {
+        FrictionCurve::Karwatzki(l) => {
+            check("friction.scale", l.scale, l.scale.is_finite(), "finite")?;
+            check("friction.k4_kmh", l.k4, l.k4 > 0.0, "> 0 km/h")?;
+            check("friction.k5_kmh", l.k5, l.k5 > 0.0, "> 0 km/h")
         }
-    }
-
-    /// dv_w/dt [m/s²] at `t_s` [s] (0 from the stop on).
-    #[inline]
-    pub fn accel_m_s2(&self, t_s: f64) -> f64 {
-        match *self {
-            WheelMotion::Braking {
-                v0_m_s,
-                deceleration_m_s2,
-            } if v0_m_s - deceleration_m_s2 * t_s > 0.0 => -deceleration_m_s2,
-            _ => 0.0,
-        }
-    }
-
-    /// Time the surface stops [s], if it does.
-    pub fn stop_s(&self) -> Option<f64> {
-        match *self {
-            WheelMotion::Braking {
-                v0_m_s,
-                deceleration_m_s2,
-            } if deceleration_m_s2 > 0.0 => Some(v0_m_s / deceleration_m_s2),
-            _ => None,
-        }
-    }
-}
-
-/// A friction coefficient as a function of a sliding speed.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum FrictionCurve {
-    /// Karwatzki's law at a fixed shoe force (speed in km/h inside; this takes m/s).
-    Karwatzki(SpeedLaw),
-    /// Constant μ [-].
-    Constant {
-        /// μ [-], ≥ 0.
-        mu: f64,
-    },
-    /// μ_C + (μ_S − μ_C) exp(−(|v|/v_S)^δ) + μ_v |v| [3].
-    Stribeck {
-        /// Coulomb level μ_C [-], ≥ 0.
-        mu_coulomb: f64,
-        /// Level at zero speed μ_S [-], ≥ 0.
-        mu_static: f64,
-        /// Stribeck speed v_S [m/s], > 0.
-        stribeck_speed_m_s: f64,
-        /// Exponent δ [-], > 0 (δ ≥ 1 keeps dμ/dv finite at v = 0).
-        exponent: f64,
-        /// Viscous slope μ_v [s/m], ≥ 0.
-        viscous_s_m: f64,
-    },
-}
-
-impl FrictionCurve {
-    /// μ [-] at speed `v_m_s` [m/s] (|v| used).
-    #[inline]
-    pub fn mu(&self, v_m_s: f64) -> f64 {
-        match *self {
-            // 3.6 · v as `block.rs` writes it (same rounding).
-            FrictionCurve::Karwatzki(l) => l.mu(3.6 * v_m_s),
-            FrictionCurve::Constant { mu } => mu,
-            FrictionCurve::Stribeck {
-                mu_coulomb,
-                mu_static,
+        FrictionCurve::Constant { mu } => check("friction.mu", mu, mu >= 0.0, "≥ 0"),
+        FrictionCurve::Stribeck {
+            mu_coulomb,
+            mu_static,
+            stribeck_speed_m_s,
+            exponent,
+            viscous_s_m,
+        } => {
+            check("friction.mu_coulomb", mu_coulomb, mu_coulomb >= 0.0, "≥ 0")?;
+            check("friction.mu_static", mu_static, mu_static >= 0.0, "≥ 0")?;
+            check(
+                "friction.stribeck_speed_m_s",
                 stribeck_speed_m_s,
-                exponent,
+                stribeck_speed_m_s > 0.0,
+                "> 0 m/s",
+            )?;
+            check("friction.exponent", exponent, exponent > 0.0, "> 0")?;
+            check(
+                "friction.viscous_s_m",
                 viscous_s_m,
-            } => {
-                let v = v_m_s.abs();
-                mu_coulomb
-                    + (mu_static - mu_coulomb) * (-(v / stribeck_speed_m_s).powf(exponent)).exp()
-                    + viscous_s_m * v
-            }
-        }
-    }
-
-    /// dμ/d|v| [s/m] at speed `v_m_s` [m/s] (closed form).
-    pub fn dmu_dv(&self, v_m_s: f64) -> f64 {
-        match *self {
-            FrictionCurve::Karwatzki(l) => l.dmu_dv_m_s(v_m_s),
-            FrictionCurve::Constant { .. } => 0.0,
-            FrictionCurve::Stribeck {
-                mu_coulomb,
-                mu_static,
-                stribeck_speed_m_s,
-                exponent,
-                viscous_s_m,
-            } => {
-                let x = v_m_s.abs() / stribeck_speed_m_s;
-                -(mu_static - mu_coulomb) * exponent / stribeck_speed_m_s
-                    * x.powf(exponent - 1.0)
-                    * (-x.powf(exponent)).exp()
-                    + viscous_s_m
-            }
-        }
-    }
-
-    fn validate(&self) -> Result<(), ModelError> {
-        match *self {
-            FrictionCurve::Karwatzki(l) => {
-                check("friction.scale", l.scale, l.scale.is_finite(), "finite")?;
-                check("friction.k4_kmh", l.k4, l.k4 > 0.0, "> 0 km/h")?;
-                check("friction.k5_kmh", l.k5, l.k5 > 0.0, "> 0 km/h")
-            }
-            FrictionCurve::Constant { mu } => check("friction.mu", mu, mu >= 0.0, "≥ 0"),
-            FrictionCurve::Stribeck {
-                mu_coulomb,
-                mu_static,
-                stribeck_speed_m_s,
-                exponent,
-                viscous_s_m,
-            } => {
-                check("friction.mu_coulomb", mu_coulomb, mu_coulomb >= 0.0, "≥ 0")?;
-                check("friction.mu_static", mu_static, mu_static >= 0.0, "≥ 0")?;
-                check(
-                    "friction.stribeck_speed_m_s",
-                    stribeck_speed_m_s,
-                    stribeck_speed_m_s > 0.0,
-                    "> 0 m/s",
-                )?;
-                check("friction.exponent", exponent, exponent > 0.0, "> 0")?;
-                check(
-                    "friction.viscous_s_m",
-                    viscous_s_m,
-                    viscous_s_m >= 0.0,
-                    "≥ 0 s/m",
-                )
-            }
+                viscous_s_m >= 0.0,
+                "≥ 0 s/m",
+            )
         }
     }
 }
-
 /// How the contact treats v_rel = 0.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Contact {
@@ -255,12 +132,9 @@ impl FrictionOscillator {
             damping_ns_m: b.damping_ns_m,
             stiffness_n_m: b.stiffness_n_m,
             normal_force_n: b.normal_force_n,
-            friction: FrictionCurve::Karwatzki(b.law),
+            friction: b.law,
             speed: b.speed,
-            wheel: WheelMotion::Braking {
-                v0_m_s: b.v0_m_s,
-                deceleration_m_s2: b.deceleration_m_s2,
-            },
+            wheel: b.wheel,
             contact: Contact::StopAtStick,
             y0_m: 0.0,
             ydot0_m_s: 0.0,
@@ -387,7 +261,7 @@ impl Model for FrictionOscillator {
                 "≥ 1",
             )?;
         }
-        self.friction.validate()
+        validate_curve(&self.friction)
     }
 
     fn initial_state(&self) -> Vec<f64> {

@@ -32,6 +32,30 @@ pub mod driver;
 pub mod friction_oscillator;
 
 pub use driver::{simulate, EventRecord, PhaseInterval, Run};
+
+/// How the scenario's contact treats v_rel = 0 (the `contact` key).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ContactMode {
+    /// Stick while the contact can carry the force, slip again when it cannot.
+    StickSlip,
+    /// The paper's model: the run ends at the first v_rel = 0.
+    StopAtStick,
+}
+
+crate::choice_enum!(ContactMode, [StickSlip => "stick-slip": "stick and slip", StopAtStick => "stop-at-stick": "stop at the first stick"]);
+
+/// How the wheel tread moves (the `wheel_motion` key).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum WheelMode {
+    /// v_w = max(v₀ − a t, 0): the braking.
+    Braking,
+    /// v_w = v₀ for the whole record: the classic mass on a moving belt.
+    Constant,
+}
+
+crate::choice_enum!(WheelMode, [Braking => "braking": "braking wheel", Constant => "constant": "constant speed (belt)"]);
 pub use friction_oscillator::{Contact, FrictionCurve, FrictionOscillator, WheelMotion};
 
 /// The discrete state of a contact.

@@ -6,7 +6,8 @@ use serde::Serialize;
 use std::fmt;
 
 use super::{
-    BeamTheory, Boundary, Damping, FrictionSpeed, Material, Scenario, SpectrumSignal, StoppingBasis,
+    BeamTheory, Boundary, ContactMode, Damping, FrictionSpeed, Material, Scenario, SpectrumSignal,
+    StoppingBasis, WheelMode,
 };
 pub use crate::choice::Choice;
 use crate::error::ScenarioError;
@@ -530,6 +531,14 @@ pub static KEYS: &[KeySpec] = &[
     key!(real "mu_k4", Friction, "Karwatzki k4", "km/h", real(0.0, 1000.0, false, false), log(1.0, 500.0), "material = custom", mu_coefficients[3]),
     key!(real "mu_k5", Friction, "Karwatzki k5", "km/h", real(0.0, 1000.0, true, false), log(1.0, 500.0), "material = custom", mu_coefficients[4]),
     key!(choice "friction_speed", Friction, "Friction speed", FrictionSpeed, "wheel = the paper's §5.1; relative = μ(v_rel), Eq. 9", friction_speed),
+    key!(real "mu_static_ratio", Friction, "Static friction ratio μ_s/μ(0)", "", real(1.0, 5.0, false, false), lin(1.0, 2.0), "μ_s = ratio × μ(v_rel = 0) of the law; 1 = no static excess", mu_static_ratio),
+    key!(choice "contact", Friction, "Contact", ContactMode, "stick-slip: the block sticks while the contact carries the force; stop-at-stick: the paper's model, the run ends at the first v_rel = 0", contact),
+    key!(choice "wheel_motion", Braking, "Wheel motion", WheelMode, "braking: v₀ − a t; constant: v₀ throughout (mass on a moving belt)", wheel_motion),
+    key!(real "stribeck_mu_coulomb", Friction, "Stribeck μ_C", "", real(0.0, 2.0, true, false), lin(0.05, 0.6), "material = stribeck: μ = μ_C + (μ_S − μ_C) exp(−(|v|/v_S)^δ) + μ_v |v|", stribeck_mu_coulomb),
+    key!(real "stribeck_mu_static", Friction, "Stribeck μ_S", "", real(0.0, 2.0, true, false), lin(0.05, 0.8), "material = stribeck: μ at standstill", stribeck_mu_static),
+    key!(real "stribeck_speed_m_s", Friction, "Stribeck speed v_S", "m/s", real(0.001, 100.0, false, false), log(0.01, 20.0), "material = stribeck: where μ falls from μ_S to μ_C", stribeck_speed_m_s),
+    key!(real "stribeck_exponent", Friction, "Stribeck exponent δ", "", real(1.0, 5.0, false, false), lin(1.0, 3.0), "material = stribeck; δ ≥ 1 keeps dμ/dv finite at standstill", stribeck_exponent),
+    key!(real "stribeck_viscous_s_m", Friction, "Viscous slope μ_v", "s/m", real(0.0, 1.0, false, false), lin(0.0, 0.05), "material = stribeck: rising part of the curve", stribeck_viscous_s_m),
     key!(real "rtol", Solver, "Relative tolerance", "", real(1e-13, 0.1, false, false), log(1e-10, 0.001), "DOPRI5 rtol", rtol),
     key!(real "atol", Solver, "Absolute tolerance", "", real(1e-16, 1.0, false, false), log(1e-14, 1e-06), "DOPRI5 atol (m and m/s)", atol),
     key!(count "max_steps", Solver, "Step budget", Kind::Count { min: 100, max: 10_000_000 }, log(1000.0, 1000000.0), "accepted + rejected steps before the solver gives up", max_steps),

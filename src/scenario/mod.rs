@@ -22,6 +22,7 @@ use crate::error::ScenarioError;
 
 pub use crate::friction::{FrictionSpeed, Material, CAST_IRON_K, COMPOSITE_K};
 pub use crate::modal::{BeamTheory, Boundary};
+pub use crate::models::{ContactMode, WheelMode};
 pub use crate::resonance::COMPENSATOR_DAMPING_RATIO;
 pub use crate::spectrum::{SpectrumSignal, MAX_SAMPLES};
 pub use crate::stopping::{StoppingBasis, G_M_S2};
@@ -92,6 +93,22 @@ pub struct Scenario {
     pub mu_coefficients: [f64; 5],
     /// At which speed μ is evaluated.
     pub friction_speed: FrictionSpeed,
+    /// Static friction μ_s / μ(v_rel = 0) [-], 1 ≤ ratio ≤ 5.
+    pub mu_static_ratio: f64,
+    /// How the contact treats v_rel = 0.
+    pub contact: ContactMode,
+    /// How the wheel tread moves.
+    pub wheel_motion: WheelMode,
+    /// Stribeck Coulomb level μ_C [-], 0 < μ_C ≤ 2 (`material = stribeck`).
+    pub stribeck_mu_coulomb: f64,
+    /// Stribeck level at standstill μ_S [-], 0 < μ_S ≤ 2.
+    pub stribeck_mu_static: f64,
+    /// Stribeck speed v_S [m/s], 0.001 ≤ v_S ≤ 100.
+    pub stribeck_speed_m_s: f64,
+    /// Stribeck exponent δ [-], 1 ≤ δ ≤ 5 (δ ≥ 1 keeps dμ/dv finite at standstill).
+    pub stribeck_exponent: f64,
+    /// Viscous slope μ_v [s/m], 0 ≤ μ_v ≤ 1.
+    pub stribeck_viscous_s_m: f64,
     /// Relative tolerance of the ODE solver [-], 10⁻¹³ ≤ rtol ≤ 0.1.
     pub rtol: f64,
     /// Absolute tolerance of the ODE solver [m, m/s], 10⁻¹⁶ ≤ atol ≤ 1.
@@ -154,6 +171,14 @@ impl Scenario {
             mu_constant: 0.3,
             mu_coefficients: CAST_IRON_K,
             friction_speed: FrictionSpeed::Wheel,
+            mu_static_ratio: 1.0,
+            contact: ContactMode::StickSlip,
+            wheel_motion: WheelMode::Braking,
+            stribeck_mu_coulomb: 0.25,
+            stribeck_mu_static: 0.4,
+            stribeck_speed_m_s: 1.0,
+            stribeck_exponent: 2.0,
+            stribeck_viscous_s_m: 0.0,
             rtol: 1e-6,
             atol: 1e-9,
             max_steps: 200_000,
@@ -176,6 +201,41 @@ impl Scenario {
     pub fn paper_composite() -> Self {
         Scenario {
             material: Material::Composite,
+            ..Self::paper_cast_iron()
+        }
+    }
+
+    /// The classic limit cycle of a mass on a moving belt (Popp & Stelter 1990): a 1 kg
+    /// block on a 10⁴ N/m spring, no damping, Coulomb friction μ_K = 0.3 with μ_S = 0.45
+    /// (`mu_static_ratio` 1.5), N = 1 kN, the belt at a constant 0.1 m/s for 2 s. Stick
+    /// 2Δ/v_b = 0.3 s and slip 0.0327 s per cycle, Δ = (μ_S − μ_K)N/k = 15 mm.
+    pub fn belt_stick_slip() -> Self {
+        Scenario {
+            wheel_motion: WheelMode::Constant,
+            initial_speed_kmh: 0.36,
+            duration_s: Some(2.0),
+            block_mass_kg: 1.0,
+            stiffness_n_m: 1e4,
+            damping: Damping::Ratio(0.0),
+            normal_force_kn: Some(1.0),
+            material: Material::Constant,
+            mu_constant: 0.3,
+            mu_static_ratio: 1.5,
+            contact: ContactMode::StickSlip,
+            spectrum_signal: SpectrumSignal::BlockVelocity,
+            ..Self::paper_cast_iron()
+        }
+    }
+
+    /// The paper's block with μ at the relative speed and half its assumed damping
+    /// (ζ = 0.01): c = 18.6 N·s/m against N|dμ/dv| = 60–538 N·s/m, so sliding is unstable
+    /// all along the stop and the vibration grows until the block sticks and slips.
+    pub fn negative_damping() -> Self {
+        Scenario {
+            friction_speed: FrictionSpeed::Relative,
+            damping: Damping::Ratio(0.01),
+            contact: ContactMode::StickSlip,
+            spectrum_signal: SpectrumSignal::BlockVelocity,
             ..Self::paper_cast_iron()
         }
     }
@@ -296,6 +356,16 @@ pub const PRESETS: &[Preset] = &[
         name: "paper-composite",
         description: "Kunla & Suebsomran 2026, composite shoe (Eq. 17), otherwise as paper-cast-iron; damping ratio 0.02 assumed",
         build: Scenario::paper_composite,
+    },
+    Preset {
+        name: "belt-stick-slip",
+        description: "mass on a belt at 0.1 m/s, Coulomb μ_K = 0.3, μ_S = 0.45, no damping: the classic stick–slip limit cycle (watch the stick shading, the phase portrait and the harmonics of 3 Hz)",
+        build: Scenario::belt_stick_slip,
+    },
+    Preset {
+        name: "negative-damping",
+        description: "the paper's block with μ at v_rel and ζ = 0.01: the falling μ–v curve is negative damping, the ring grows into stick–slip during the stop (watch σ(t) and the spectrogram)",
+        build: Scenario::negative_damping,
     },
 ];
 
