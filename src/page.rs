@@ -32,7 +32,7 @@ impl View {
     pub fn title(self) -> &'static str {
         match self {
             View::Paper => "The paper's chain",
-            View::Friction => "Friction and the block",
+            View::Friction => "Friction, stick–slip and stability",
             View::Compensator => "The compensator",
         }
     }
@@ -63,7 +63,16 @@ impl View {
                 "friction-law",
                 "convergence",
             ],
-            View::Friction => &["friction-law", "friction", "velocity", "spectrum"],
+            View::Friction => &[
+                "friction-law",
+                "velocity",
+                "friction",
+                "phase-portrait",
+                "stability",
+                "stability-map",
+                "spectrogram",
+                "spectrum",
+            ],
             View::Compensator => &["resonance", "convergence", "spectrum"],
         }
     }

@@ -223,6 +223,24 @@ fn columns<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>) -> usize {
     root.dim_in_pixel().0 as usize
 }
 
+/// Shades every stick interval of the run over the plot's height.
+fn shade_sticks<DB: DrawingBackend, Y: Ranged<ValueType = f64>>(
+    chart: &mut ChartContext<'_, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, Y>>,
+    r: &Results,
+    lo: f64,
+    hi: f64,
+) -> Result<(), PlotError> {
+    chart
+        .draw_series(
+            r.phases
+                .iter()
+                .filter(|p| p.kind == "stick")
+                .map(|p| Rectangle::new([(p.start_s, lo), (p.end_s, hi)], RED.mix(0.12).filled())),
+        )
+        .map_err(err)?;
+    Ok(())
+}
+
 /// (1) Wheel speed, block velocity and relative velocity against time.
 pub fn velocities<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -247,6 +265,7 @@ pub fn velocities<DB: DrawingBackend>(
         .build_cartesian_2d(0.0..t1, lo..hi)
         .map_err(err)?;
     axes(&mut chart, "t [s]", "v [m/s]", st)?;
+    shade_sticks(&mut chart, r, lo, hi)?;
     let cols = columns(root);
     for (ys, c) in [
         (s.col("v_wheel_m_s"), GREY),
@@ -274,7 +293,7 @@ pub fn velocities<DB: DrawingBackend>(
         ("block ẏ", BLUE),
     ];
     if r.response.stick_time_s.is_some() {
-        entries.push(("stick (v_rel = 0)", RED));
+        entries.push(("first v_rel = 0; stick shaded", RED));
     }
     legend(
         root,
@@ -308,6 +327,7 @@ pub fn friction<DB: DrawingBackend>(
         .set_secondary_coord(0.0..t1, mlo..mhi);
     axes(&mut chart, "t [s]", "F_u [N]", st)?;
     secondary_axis(&mut chart, "μ [-]", st)?;
+    shade_sticks(&mut chart, r, flo, fhi)?;
     let cols = columns(root);
     chart
         .draw_series(LineSeries::new(
@@ -794,17 +814,397 @@ pub fn convergence<DB: DrawingBackend>(
     root.present().map_err(err)
 }
 
+/// (7) The frozen-speed growth rate σ(t) along the stop, unstable stretches shaded.
+pub fn stability<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let Some(stab) = &r.stability else {
+        return note(
+            root,
+            "The stability of sliding is not available for this scenario.",
+            st,
+        );
+    };
+    let pts: Vec<(f64, f64)> = stab.sigma.iter().map(|p| (p.t_s, p.sigma_1_s)).collect();
+    let t1 = pts.last().map_or(1.0, |p| p.0).max(1e-9);
+    let (lo, hi) = range(pts.iter().map(|p| p.1).chain([0.0]));
+    let mut chart = ChartBuilder::on(root)
+        .margin(st.px(8.0))
+        .caption(
+            format!(
+                "Growth rate σ(t) of sliding — {:.1} e-folds in the stop",
+                stab.e_folds
+            ),
+            st.font(13.0),
+        )
+        .x_label_area_size(st.px(34.0))
+        .y_label_area_size(st.px(52.0))
+        .build_cartesian_2d(0.0..t1, lo..hi)
+        .map_err(err)?;
+    axes(&mut chart, "t [s]", "σ [1/s]", st)?;
+    chart
+        .draw_series(
+            stab.unstable_intervals
+                .iter()
+                .map(|i| Rectangle::new([(i.start_s, lo), (i.end_s, hi)], RED.mix(0.12).filled())),
+        )
+        .map_err(err)?;
+    chart
+        .draw_series(std::iter::once(PathElement::new(
+            vec![(0.0, 0.0), (t1, 0.0)],
+            st.line(GREY, 1.0),
+        )))
+        .map_err(err)?;
+    chart
+        .draw_series(LineSeries::new(pts, st.line(BLUE, 1.6)))
+        .map_err(err)?;
+    legend(
+        root,
+        chart.plotting_area().get_pixel_range(),
+        &[
+            ("σ = max Re λ at the speed of t", BLUE),
+            ("σ > 0: sliding unstable", RED),
+        ],
+        Corner::UpperRight,
+        st,
+    )?;
+    root.present().map_err(err)
+}
+
+/// A plot that has nothing to show says why.
+fn note<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    text: &str,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.draw(&Text::new(
+        text.to_owned(),
+        (st.px(12.0) as i32, st.px(20.0) as i32),
+        st.font(12.0),
+    ))
+    .map_err(err)?;
+    root.present().map_err(err)
+}
+
+/// A dark-to-bright colour scale for amplitudes in dB (colour-blind safe: it varies
+/// in lightness, from dark blue through teal to yellow).
+fn heat(u: f64) -> RGBColor {
+    const STOPS: [(f64, (f64, f64, f64)); 4] = [
+        (0.0, (0.10, 0.08, 0.35)),
+        (0.4, (0.13, 0.45, 0.56)),
+        (0.75, (0.37, 0.79, 0.38)),
+        (1.0, (0.99, 0.91, 0.15)),
+    ];
+    let u = u.clamp(0.0, 1.0);
+    let i = STOPS
+        .iter()
+        .rposition(|s| s.0 <= u)
+        .unwrap_or(0)
+        .min(STOPS.len() - 2);
+    let (a, b) = (STOPS[i], STOPS[i + 1]);
+    let w = (u - a.0) / (b.0 - a.0);
+    let mix = |x: f64, y: f64| ((x + (y - x) * w) * 255.0).round() as u8;
+    RGBColor(
+        mix(a.1 .0, b.1 .0),
+        mix(a.1 .1, b.1 .1),
+        mix(a.1 .2, b.1 .2),
+    )
+}
+
+/// (8) The spectrogram: amplitude in dB over time and frequency, with f_n and the modes.
+pub fn spectrogram<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let Some(g) = &r.spectrogram_grid else {
+        return note(
+            root,
+            "The record is shorter than two spectrogram windows.",
+            st,
+        );
+    };
+    let (frames, bins) = (g.times_s.len(), g.freqs_hz.len());
+    if frames == 0 || bins < 2 {
+        return note(root, "The spectrogram is empty.", st);
+    }
+    // Up to 4 f_n (or the Nyquist frequency), in at most 160 rows (max of the bins in a row).
+    let f_top = (4.0 * r.response.natural_frequency_hz)
+        .min(g.freqs_hz[bins - 1])
+        .max(g.bin_hz * 4.0);
+    let k_top = ((f_top / g.bin_hz).ceil() as usize).min(bins - 1).max(2);
+    let per_row = k_top.div_ceil(160).max(1);
+    let rows = k_top.div_ceil(per_row);
+    let db_top =
+        g.db.iter()
+            .copied()
+            .filter(|v| v.is_finite())
+            .fold(f64::NEG_INFINITY, f64::max);
+    let db_floor = db_top - 80.0;
+    let t0 = g.times_s[0] - 0.5 * g.hop_s;
+    let t1 = g.times_s[frames - 1] + 0.5 * g.hop_s;
+    let mut chart = ChartBuilder::on(root)
+        .margin(st.px(8.0))
+        .caption(
+            format!(
+                "Spectrogram of the {} — window {:.0} ms, 80 dB scale",
+                r.scenario.spectrum_signal.label(),
+                g.window_s * 1e3
+            ),
+            st.font(13.0),
+        )
+        .x_label_area_size(st.px(34.0))
+        .y_label_area_size(st.px(52.0))
+        .build_cartesian_2d(t0..t1, 0.0..f_top)
+        .map_err(err)?;
+    axes(&mut chart, "t [s]", "f [Hz]", st)?;
+    let mut cells = Vec::with_capacity(frames * rows);
+    for (j, &t) in g.times_s.iter().enumerate() {
+        for row in 0..rows {
+            let (k0, k1) = (row * per_row, ((row + 1) * per_row).min(k_top));
+            let db = (k0..k1)
+                .map(|k| g.db[j * bins + k])
+                .fold(f64::NEG_INFINITY, f64::max);
+            let u = (db - db_floor) / 80.0;
+            cells.push(Rectangle::new(
+                [
+                    (t - 0.5 * g.hop_s, k0 as f64 * g.bin_hz),
+                    (t + 0.5 * g.hop_s, k1 as f64 * g.bin_hz),
+                ],
+                heat(u).filled(),
+            ));
+        }
+    }
+    chart.draw_series(cells).map_err(err)?;
+    let mut lines = vec![(r.response.natural_frequency_hz, WHITE)];
+    lines.extend(
+        r.modes
+            .iter()
+            .filter(|m| m.frequency_hz < f_top)
+            .map(|m| (m.frequency_hz, RED)),
+    );
+    for (f, c) in lines {
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                vec![(t0, f), (t1, f)],
+                st.line(c, 1.0),
+            )))
+            .map_err(err)?;
+    }
+    legend(
+        root,
+        chart.plotting_area().get_pixel_range(),
+        &[("block f_n", WHITE), ("compensator modes", RED)],
+        Corner::UpperRight,
+        st,
+    )?;
+    root.present().map_err(err)
+}
+
+/// (9) Phase portraits: the friction force against v_rel (the characteristic the motion
+/// traces; stick is the vertical stretch at v_rel = 0) and y against ẏ.
+pub fn phase_portrait<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let s = &r.series;
+    let step = (s.len() / 4000).max(1);
+    let pick = |a: &str, b: &str| -> Vec<(f64, f64)> {
+        s.col(a)
+            .iter()
+            .zip(s.col(b))
+            .step_by(step)
+            .map(|(x, y)| (*x, *y))
+            .collect()
+    };
+    let halves = root.split_evenly((1, 2));
+    for (area, (xs, ys, xd, yd, title, xscale, yscale)) in halves.iter().zip([
+        (
+            "v_rel_m_s",
+            "friction_n",
+            "v_rel [m/s]",
+            "F_u [N]",
+            "Friction force against v_rel",
+            1.0,
+            1.0,
+        ),
+        (
+            "ydot_m_s",
+            "y_m",
+            "ẏ [m/s]",
+            "y [mm]",
+            "Displacement against velocity",
+            1.0,
+            1e3,
+        ),
+    ]) {
+        let pts: Vec<(f64, f64)> = pick(xs, ys)
+            .into_iter()
+            .map(|(x, y)| (x * xscale, y * yscale))
+            .collect();
+        let (xlo, xhi) = range(pts.iter().map(|p| p.0));
+        let (ylo, yhi) = range(pts.iter().map(|p| p.1));
+        let mut chart = ChartBuilder::on(area)
+            .margin(st.px(8.0))
+            .caption(title, st.font(12.0))
+            .x_label_area_size(st.px(34.0))
+            .y_label_area_size(st.px(52.0))
+            .build_cartesian_2d(xlo..xhi, ylo..yhi)
+            .map_err(err)?;
+        axes(&mut chart, xd, yd, st)?;
+        chart
+            .draw_series(LineSeries::new(pts, st.line(BLUE, 1.0)))
+            .map_err(err)?;
+    }
+    root.present().map_err(err)
+}
+
+/// (10) The stability map: the frozen-speed growth rate over damping ratio × normal
+/// force (their slider spans), the boundary σ = 0 (c = N|dμ/dv|) and the scenario.
+pub fn stability_map<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    const N: usize = 24;
+    let Some((x, y)) = crate::study::default_axes(N) else {
+        return note(root, "No map axes.", st);
+    };
+    let pts = crate::study::growth_map(&r.scenario, &x, &y, 24);
+    let (x0, x1) = (x.values[0], x.values[N - 1]);
+    let (y0, y1) = (y.values[0], y.values[N - 1]);
+    let (dx, dy) = ((x1 - x0) / (N - 1) as f64, (y1 - y0) / (N - 1) as f64);
+    let smax = pts
+        .iter()
+        .filter_map(|p| p.value)
+        .map(f64::abs)
+        .fold(1e-12, f64::max);
+    let mut chart = ChartBuilder::on(root)
+        .margin(st.px(8.0))
+        .caption(
+            format!(
+                "Stability map: largest σ over the stop, μ at the {}",
+                r.scenario.friction_speed.label()
+            ),
+            st.font(13.0),
+        )
+        .x_label_area_size(st.px(34.0))
+        .y_label_area_size(st.px(52.0))
+        .build_cartesian_2d(
+            (x0 - dx / 2.0)..(x1 + dx / 2.0),
+            (y0 - dy / 2.0)..(y1 + dy / 2.0),
+        )
+        .map_err(err)?;
+    axes(
+        &mut chart,
+        &format!(
+            "{} [{}]",
+            x.key.label,
+            if x.key.unit.is_empty() {
+                "-"
+            } else {
+                x.key.unit
+            }
+        ),
+        &format!(
+            "{} [{}]",
+            y.key.label,
+            if y.key.unit.is_empty() {
+                "-"
+            } else {
+                y.key.unit
+            }
+        ),
+        st,
+    )?;
+    chart
+        .draw_series(pts.iter().map(|p| {
+            let c = match p.value {
+                None => GREY.mix(0.3),
+                Some(v) if v > 0.0 => RED.mix(0.15 + 0.85 * (v / smax).sqrt().min(1.0)),
+                Some(v) => BLUE.mix(0.15 + 0.85 * (-v / smax).sqrt().min(1.0)),
+            };
+            Rectangle::new(
+                [
+                    (p.x - dx / 2.0, p.y - dy / 2.0),
+                    (p.x + dx / 2.0, p.y + dy / 2.0),
+                ],
+                c.filled(),
+            )
+        }))
+        .map_err(err)?;
+    // The boundary σ = 0 between neighbouring cells of opposite sign.
+    let at = |i: usize, j: usize| pts.get(j * N + i).and_then(|p| p.value);
+    let mut edges = Vec::new();
+    for j in 0..N {
+        for i in 0..N {
+            let (xv, yv) = (x.values[i], y.values[j]);
+            if let (Some(a), Some(b)) = (at(i, j), if i + 1 < N { at(i + 1, j) } else { None }) {
+                if (a > 0.0) != (b > 0.0) {
+                    edges.push(vec![
+                        (xv + dx / 2.0, yv - dy / 2.0),
+                        (xv + dx / 2.0, yv + dy / 2.0),
+                    ]);
+                }
+            }
+            if let (Some(a), Some(b)) = (at(i, j), if j + 1 < N { at(i, j + 1) } else { None }) {
+                if (a > 0.0) != (b > 0.0) {
+                    edges.push(vec![
+                        (xv - dx / 2.0, yv + dy / 2.0),
+                        (xv + dx / 2.0, yv + dy / 2.0),
+                    ]);
+                }
+            }
+        }
+    }
+    chart
+        .draw_series(
+            edges
+                .into_iter()
+                .map(|e| PathElement::new(e, st.line(INK, 2.0))),
+        )
+        .map_err(err)?;
+    let here = (r.scenario.damping_ratio(), r.response.normal_force_kn);
+    chart
+        .draw_series(std::iter::once(Circle::new(here, st.px(5.0), INK.filled())))
+        .map_err(err)?;
+    legend(
+        root,
+        chart.plotting_area().get_pixel_range(),
+        &[
+            ("σ > 0: unstable", RED),
+            ("σ < 0: stable", BLUE),
+            ("σ = 0", INK),
+            ("this scenario", INK),
+        ],
+        Corner::UpperRight,
+        st,
+    )?;
+    root.present().map_err(err)
+}
+
 /// Every plot, by id, in page order.
 pub type PlotFn<DB> = fn(&DrawingArea<DB, Shift>, &Results, &Style) -> Result<(), PlotError>;
 
-/// Ids and titles of the six plots, in page order.
-pub const PLOTS: [(&str, &str); 6] = [
+/// Ids and titles of the plots, in page order.
+pub const PLOTS: [(&str, &str); 10] = [
     ("velocity", "Velocities"),
     ("friction", "Friction"),
     ("spectrum", "Spectrum"),
     ("resonance", "Modes and excitations"),
     ("friction-law", "Friction law"),
     ("convergence", "Mesh convergence"),
+    ("stability", "Growth rate along the stop"),
+    ("spectrogram", "Spectrogram"),
+    ("phase-portrait", "Phase portraits"),
+    ("stability-map", "Stability map"),
 ];
 
 /// The drawing function of plot `id`.
@@ -816,6 +1216,10 @@ pub fn by_id<DB: DrawingBackend>(id: &str) -> Option<PlotFn<DB>> {
         "resonance" => resonance::<DB>,
         "friction-law" => friction_law::<DB>,
         "convergence" => convergence::<DB>,
+        "stability" => stability::<DB>,
+        "spectrogram" => spectrogram::<DB>,
+        "phase-portrait" => phase_portrait::<DB>,
+        "stability-map" => stability_map::<DB>,
         _ => return None,
     })
 }
@@ -864,13 +1268,25 @@ mod tests {
     fn every_plot_draws_its_series_and_its_axes_with_units() {
         let r = crate::run(&crate::Scenario::paper_cast_iron()).unwrap();
         // (plot, axis labels it must carry, fewest points of its longest line)
-        let expect: [(&str, &[&str], usize); 6] = [
+        let expect: [(&str, &[&str], usize); 10] = [
             ("velocity", &["t [s]", "v [m/s]"], 400),
             ("friction", &["t [s]", "F_u [N]", "μ [-]"], 400),
             ("spectrum", &["f [Hz]", "amplitude [m/s]"], 400),
             ("resonance", &["f [Hz] (log)", "harmonic"], 0),
             ("friction-law", &["v [km/h]", "μ [-]"], 50),
             ("convergence", &["elements (log)", "f₁ [Hz]"], 5),
+            ("stability", &["t [s]", "σ [1/s]"], 100),
+            ("spectrogram", &["t [s]", "f [Hz]"], 2),
+            (
+                "phase-portrait",
+                &["v_rel [m/s]", "F_u [N]", "ẏ [m/s]", "y [mm]"],
+                1000,
+            ),
+            (
+                "stability-map",
+                &["Damping ratio ζ [-]", "Normal force N [kN]"],
+                0,
+            ),
         ];
         for (id, labels, points) in expect {
             let svg = svg_of(id, &r);
@@ -883,6 +1299,9 @@ mod tests {
                 "{id}: longest line has {longest} points, want ≥ {points}"
             );
         }
+        // The spectrogram is an image of cells; the map one cell per grid point.
+        assert!(svg_of("spectrogram", &r).matches("<rect").count() > 1000);
+        assert!(svg_of("stability-map", &r).matches("<rect").count() >= 24 * 24);
         // The resonance plot marks each excitation with a circle.
         let svg = svg_of("resonance", &r);
         assert!(svg.matches("<circle").count() >= r.excitations.len());

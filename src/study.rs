@@ -185,6 +185,52 @@ pub fn run_map(
     )
 }
 
+/// The frozen-speed growth map over two keys for the page's plot: σ_max of each grid
+/// point from `speeds` speeds of the stop (cheap: no ODE), `None` where a point does
+/// not set up.
+pub fn growth_map(base: &Scenario, x: &Axis, y: &Axis, speeds: usize) -> Vec<MapPoint> {
+    let mut out = Vec::with_capacity(x.values.len() * y.values.len());
+    for &yv in &y.values {
+        for &xv in &x.values {
+            let value = point_scenario(base, x, xv, y, yv)
+                .and_then(|s| {
+                    let st = setup(&s)?;
+                    let input = inputs::stability(&s, &st.model, st.duration_s);
+                    crate::stability::stability_with_points(&input, speeds)
+                        .map(|r| r.max_growth_rate_1_s)
+                        .map_err(|e| Error::Study(e.to_string()))
+                })
+                .ok();
+            out.push(MapPoint {
+                x: xv,
+                y: yv,
+                value,
+            });
+        }
+    }
+    out
+}
+
+/// An axis over a key's slider span (its practical range), `n` points on its scale.
+pub fn slider_axis(key: &'static KeySpec, n: usize) -> Axis {
+    let sl = key.slider;
+    let values = match sl.scale {
+        crate::scenario::Scale::Log if sl.lo > 0.0 => map::linspace(sl.lo.ln(), sl.hi.ln(), n)
+            .into_iter()
+            .map(f64::exp)
+            .collect(),
+        _ => map::linspace(sl.lo, sl.hi, n),
+    };
+    Axis { key, values }
+}
+
+/// The default axes of the stability map: damping ratio across, normal force up.
+pub fn default_axes(n: usize) -> Option<(Axis, Axis)> {
+    let x = KeySpec::find(crate::scenario::keys::MAP_AXES[0]).ok()?;
+    let y = KeySpec::find(crate::scenario::keys::MAP_AXES[1]).ok()?;
+    Some((slider_axis(x, n), slider_axis(y, n)))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -150,7 +150,7 @@ async fn a_link_reproduces_the_state() {
     assert_eq!(page.text("readout-natural-hz"), "138.65 Hz");
     let q = search();
     assert!(
-        q.contains("damping_ns_m=50") && !q.contains("damping_ratio="),
+        q.contains("damping_ns_m=50") && !q.contains("&damping_ratio="),
         "{q}"
     );
     // The page's own link loads back into the same scenario.

@@ -48,6 +48,9 @@ pub enum Kind {
 /// The query parameter that names a preset (`preset=paper-composite`).
 pub const PRESET_PARAM: &str = "preset";
 
+/// The default axes of the stability map (x, y).
+pub const MAP_AXES: [&str; 2] = ["damping_ratio", "normal_force_kn"];
+
 /// The two keys that give the block's damping (one or the other, not both).
 pub(super) const DAMPING_KEYS: [&str; 2] = ["damping_ratio", "damping_ns_m"];
 
