@@ -269,8 +269,12 @@ impl Engine {
             })
             .collect();
         let stability = crate::stability::stability(&inputs::stability(s, &model, duration)).ok();
-        let window =
+        let mut window =
             SpectrogramInput::default_for(duration, model.natural_frequency_hz(), s.sample_rate_hz);
+        if let Some(w) = s.spectrogram_window_s {
+            window.window_s = w;
+        }
+        window.overlap = s.spectrogram_overlap;
         let grid = self.stft.compute(signal_of(&motion, s), &window).ok();
         let spectrogram = grid.as_ref().map(|g| SpectrogramSummary {
             window_s: g.window_s,

@@ -242,6 +242,40 @@ pub fn notes(r: &Results) -> Vec<Note> {
             ),
         },
     });
+    if let Some(stab) = &r.stability {
+        let unstable: f64 = stab
+            .unstable_intervals
+            .iter()
+            .map(|i| i.end_s - i.start_s)
+            .sum();
+        notes.push(Note {
+            id: "stability",
+            title: "Stability of sliding along the stop",
+            text: match s.friction_speed {
+                FrictionSpeed::Wheel => format!(
+                    "With μ at the wheel speed the block's motion does not change μ, so the friction adds no damping: the frozen-speed growth rate \
+                     is σ = −c/(2m) = {:.2} 1/s all along the stop, and sliding is stable whatever the slope of μ(v). Set friction_speed = relative \
+                     to let the slope act.",
+                    stab.max_growth_rate_1_s
+                ),
+                FrictionSpeed::Relative => format!(
+                    "Frozen at each speed of the stop, the block is m ÿ + (c + N dμ/dv) ẏ + k y = 0: σ = {:.2} 1/s at the start, {:.2} 1/s at \
+                     standstill (c − N|dμ/dv| = {:.1} and {:.1} N·s/m). Sliding is unstable for {:.3} s of the record; there the vibration can \
+                     grow by e^{:.1}. {}",
+                    stab.growth_rate_start_1_s, stab.growth_rate_standstill_1_s,
+                    stab.effective_damping_start_ns_m, stab.effective_damping_standstill_ns_m,
+                    unstable, stab.e_folds,
+                    if rs.stick_count > 0 {
+                        format!("In the run it grew until the block stuck: {} stick phases.", rs.stick_count)
+                    } else if stab.e_folds > 0.0 {
+                        "In the run it did not grow to a stick.".to_owned()
+                    } else {
+                        "Sliding is stable throughout.".to_owned()
+                    }
+                ),
+            },
+        });
+    }
     let ms = |dt: f64| format!("{:.2} ms", dt * 1e3);
     let qs = format!("{:.2} mm/s", rs.quasi_static_velocity_m_s * 1e3);
     let stop_words = |t: f64| match rs.wheel_stop_s {

@@ -88,6 +88,7 @@ const NULLABLE: &[&str] = &[
     "/scenario/deceleration_m_s2",
     "/scenario/duration_s",
     "/scenario/normal_force_kn",
+    "/scenario/spectrogram_window_s",
 ];
 
 fn all_finite(v: &serde_json::Value, path: &str, bad: &mut Vec<String>) {

@@ -67,6 +67,8 @@ pub enum Derived {
     Duration,
     /// The normal force (the actual block force).
     NormalForce,
+    /// The spectrogram's window (10 periods of f_n).
+    SpectrogramWindow,
 }
 
 /// What to change when the ODE solver fails, naming the keys.
@@ -547,6 +549,8 @@ pub static KEYS: &[KeySpec] = &[
     key!(count "max_steps", Solver, "Step budget", Kind::Count { min: 100, max: 10_000_000 }, log(1000.0, 1000000.0), "accepted + rejected steps before the solver gives up", max_steps),
     key!(real "sample_rate_hz", Solver, "Sample rate f_s", "Hz", real(1.0, 1e6, false, false), log(500.0, 50000.0), "uniform resampling of the dense output", sample_rate_hz),
     key!(choice "spectrum_signal", Spectrum, "Spectrum signal", SpectrumSignal, "presets: relative-velocity, the signal behind the paper's 0.3531 Hz", spectrum_signal),
+    key!(opt "spectrogram_window_s", Spectrum, "Spectrogram window", "s", real_auto(0.005, 10.0, false, false), log(0.01, 1.0), "auto = 10 periods of f_n (≥ 50 ms, ≤ a quarter of the record): long enough to resolve f_n, short enough to follow a ring-down", spectrogram_window_s, SpectrogramWindow),
+    key!(real "spectrogram_overlap", Spectrum, "Spectrogram overlap", "", real(0.0, 0.95, false, false), lin(0.0, 0.95), "share of each window that the next one repeats", spectrogram_overlap),
     key!(real "compensator_diameter_mm", Compensator, "Rod diameter d", "mm", real(1.0, 500.0, false, false), lin(10.0, 60.0), "§7: 30 mm", compensator_diameter_mm),
     key!(real "compensator_length_mm", Compensator, "Rod length L", "mm", real(10.0, 10000.0, false, false), lin(100.0, 600.0), "§7: 290 mm", compensator_length_mm),
     key!(real "youngs_modulus_gpa", Compensator, "Young's modulus E", "GPa", real(1.0, 1000.0, false, false), lin(50.0, 400.0), "Table 6: 200 GPa", youngs_modulus_gpa),

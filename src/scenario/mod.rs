@@ -119,6 +119,11 @@ pub struct Scenario {
     pub sample_rate_hz: f64,
     /// Signal the spectrum stage analyses.
     pub spectrum_signal: SpectrumSignal,
+    /// Spectrogram window length [s], 0.005 ≤ T_w ≤ 10; `None` = 10 periods of f_n
+    /// (at least 50 ms, at most a quarter of the record).
+    pub spectrogram_window_s: Option<f64>,
+    /// Spectrogram frame overlap [-], 0 ≤ overlap ≤ 0.95.
+    pub spectrogram_overlap: f64,
     /// Compensator rod diameter [mm], 1 ≤ d ≤ 500.
     pub compensator_diameter_mm: f64,
     /// Compensator rod length [mm], 10 ≤ L ≤ 10000.
@@ -184,6 +189,8 @@ impl Scenario {
             max_steps: 200_000,
             sample_rate_hz: 10_000.0,
             spectrum_signal: SpectrumSignal::RelativeVelocity,
+            spectrogram_window_s: None,
+            spectrogram_overlap: 0.75,
             compensator_diameter_mm: 30.0,
             compensator_length_mm: 290.0,
             youngs_modulus_gpa: 200.0,

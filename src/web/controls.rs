@@ -19,6 +19,9 @@ fn shown_value(spec: &KeySpec, s: &Scenario, r: Option<&Results>) -> Option<f64>
             Derived::Deceleration => r.map(|r| r.response.deceleration_m_s2),
             Derived::Duration => r.map(|r| r.response.duration_s),
             Derived::NormalForce => r.map(|r| r.response.normal_force_kn),
+            Derived::SpectrogramWindow => {
+                r.and_then(|r| r.spectrogram.as_ref()).map(|g| g.window_s)
+            }
         },
     }
 }
