@@ -1,6 +1,6 @@
 //! Property tests over the whole scenario space, extremes included: every run ends
 //! with finite results or a typed error that names the cause, never a panic, and the
-//! solver never takes more steps than its budget. About 11 000 cases in all (counts
+//! solver never takes more steps than its budget. About 14 500 cases in all (counts
 //! per test below), inside the normal `cargo test`.
 #![cfg(not(target_arch = "wasm32"))]
 
