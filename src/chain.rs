@@ -175,6 +175,16 @@ impl Engine {
         let stability = t * lambda / r.max(1e-3);
         let ode_steps = accuracy.max(stability).min(f64::from(s.max_steps));
         let samples = (st.duration_s * s.sample_rate_hz).floor().max(1.0);
+        // The mode-coupling run: ≈ 30 steps per period of its stiffest mode at rtol 1e-8
+        // over min(1 s, the record), within the step budget.
+        let coupling_steps = if s.model == crate::models::ModelKind::ModeCoupling {
+            let w =
+                ((s.mc_k1_n_m + s.mc_k2_n_m + s.mc_contact_stiffness_n_m) / s.mc_mass_kg).sqrt();
+            (30.0 * st.duration_s.min(1.0) * w / std::f64::consts::TAU).min(f64::from(s.max_steps))
+        } else {
+            0.0
+        };
+        let ode_steps = ode_steps + coupling_steps;
         let modal_input = inputs::modal(s);
         let modal_cached = self
             .modal
@@ -282,6 +292,8 @@ impl Engine {
             bin_hz: g.bin_hz,
             ridge: g.ridge.clone(),
         });
+        let mode_coupling = (s.model == crate::models::ModelKind::ModeCoupling)
+            .then(|| mode_coupling_report(s, duration));
         let computed = Computed {
             scenario: s.clone(),
             brake,
@@ -298,6 +310,7 @@ impl Engine {
             stability,
             spectrogram,
             spectrogram_grid: grid,
+            mode_coupling,
             series: motion.series,
         };
         let (reproduction, notes) = paper::annotate(&computed);
@@ -402,6 +415,45 @@ fn response(
         stick_count: sticks.len(),
         stick_total_s,
         first_stick_s: stick_time_s,
+    }
+}
+
+/// Points of the mode-coupling locus over the friction slider's range.
+pub const LOCUS_POINTS: usize = 200;
+
+/// The mode-coupling analysis at the scenario's μ (at the wheel speed) and the
+/// nonlinear run from a small disturbance over min(1 s, the record).
+fn mode_coupling_report(s: &Scenario, duration_s: f64) -> crate::results::ModeCouplingReport {
+    use crate::mode_coupling::{run_sliding, SlidingFriction, SlidingRun};
+    let input = inputs::mode_coupling(s);
+    let v0 = s.initial_speed_kmh / 3.6;
+    let mu = inputs::friction_curve(s, s.mc_preload_kn).mu(v0);
+    let span = crate::scenario::keys::friction_coefficient_slider();
+    let paradox = input.damping_paradox(span.hi);
+    let mut run = SlidingRun::new(SlidingFriction::Constant { mu }, v0);
+    run.duration_s = duration_s.min(1.0);
+    run.sample_rate_hz = s.sample_rate_hz.min(20_000.0);
+    // Tolerances well below the 1 µm disturbance, loose enough for the page.
+    run.ode.rtol = 1e-8;
+    run.ode.atol = 1e-13;
+    run.ode.max_steps = s.max_steps;
+    let response = run_sliding(&input, &run);
+    crate::results::ModeCouplingReport {
+        mu,
+        stiffness_matrix_n_m: input.stiffness_matrix(mu),
+        mu_critical_undamped: input.mu_critical_undamped(),
+        mu_critical: input.mu_critical(span.hi),
+        damping_destabilises: paradox.damping_destabilises,
+        eigenvalues: input.eigenvalues(mu),
+        max_growth_rate_1_s: input.max_growth_rate_1_s(mu),
+        measured_growth_rate_1_s: response
+            .as_ref()
+            .ok()
+            .and_then(|r| r.measured_growth_rate_1_s),
+        contact_lost_s: response.as_ref().ok().and_then(|r| r.contact_lost_s),
+        response_error: response.as_ref().err().map(|e| e.to_string()),
+        locus: input.locus(span.lo, span.hi, LOCUS_POINTS),
+        response: response.ok(),
     }
 }
 

@@ -142,3 +142,18 @@ pub fn stability(s: &Scenario, block: &BlockModel, duration_s: f64) -> Stability
         duration_s,
     }
 }
+
+/// The mode-coupling model's input.
+pub fn mode_coupling(s: &Scenario) -> crate::mode_coupling::ModeCouplingInput {
+    crate::mode_coupling::ModeCouplingInput {
+        mass_kg: s.mc_mass_kg,
+        k1_n_m: s.mc_k1_n_m,
+        k2_n_m: s.mc_k2_n_m,
+        alpha1_deg: s.mc_alpha1_deg,
+        alpha2_deg: s.mc_alpha2_deg,
+        contact_stiffness_n_m: s.mc_contact_stiffness_n_m,
+        preload_n: s.mc_preload_kn * 1000.0,
+        damping_x_ns_m: s.mc_damping_x_ns_m,
+        damping_y_ns_m: s.mc_damping_y_ns_m,
+    }
+}

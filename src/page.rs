@@ -13,11 +13,18 @@ pub enum View {
     Friction,
     /// The compensator: its modes, their convergence and the resonance verdict.
     Compensator,
+    /// Mode coupling: the 2-DOF model's root locus, modes against μ and time response.
+    ModeCoupling,
 }
 
 impl View {
     /// Every view, in the order of the page's tabs.
-    pub const ALL: [View; 3] = [View::Paper, View::Friction, View::Compensator];
+    pub const ALL: [View; 4] = [
+        View::Paper,
+        View::Friction,
+        View::Compensator,
+        View::ModeCoupling,
+    ];
 
     /// The name in the URL (`view=`).
     pub fn name(self) -> &'static str {
@@ -25,6 +32,7 @@ impl View {
             View::Paper => "paper",
             View::Friction => "friction",
             View::Compensator => "compensator",
+            View::ModeCoupling => "mode-coupling",
         }
     }
 
@@ -34,6 +42,7 @@ impl View {
             View::Paper => "The paper's chain",
             View::Friction => "Friction, stick–slip and stability",
             View::Compensator => "The compensator",
+            View::ModeCoupling => "Mode coupling",
         }
     }
 
@@ -49,6 +58,7 @@ impl View {
                 Group::Spectrum,
             ],
             View::Compensator => &[Group::Compensator, Group::Resonance, Group::Spectrum],
+            View::ModeCoupling => &[Group::ModeCoupling, Group::Friction, Group::Braking],
         }
     }
 
@@ -74,6 +84,7 @@ impl View {
                 "spectrum",
             ],
             View::Compensator => &["resonance", "convergence", "spectrum"],
+            View::ModeCoupling => &["root-locus", "coupling-modes", "coupling-response"],
         }
     }
 

@@ -1171,9 +1171,12 @@ pub fn stability_map<DB: DrawingBackend>(
                 .map(|e| PathElement::new(e, st.line(INK, 2.0))),
         )
         .map_err(err)?;
+    // The scenario, where it lies on the map (a point far outside would overflow the
+    // backend's pixel coordinates).
     let here = (r.scenario.damping_ratio(), r.response.normal_force_kn);
+    let inside = (x0 - dx..=x1 + dx).contains(&here.0) && (y0 - dy..=y1 + dy).contains(&here.1);
     chart
-        .draw_series(std::iter::once(Circle::new(here, st.px(5.0), INK.filled())))
+        .draw_series(inside.then(|| Circle::new(here, st.px(5.0), INK.filled())))
         .map_err(err)?;
     legend(
         root,
@@ -1190,11 +1193,225 @@ pub fn stability_map<DB: DrawingBackend>(
     root.present().map_err(err)
 }
 
+/// (11) Root locus of the mode-coupling model: Re λ against Im λ as μ sweeps the
+/// friction slider's range, the scenario's μ marked, arrows towards rising μ.
+pub fn root_locus<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let Some(mc) = &r.mode_coupling else {
+        return note(root, "Set model = mode-coupling to see the root locus.", st);
+    };
+    let branch = |k: usize| -> Vec<(f64, f64)> {
+        mc.locus
+            .iter()
+            .map(|p| (p.eigenvalues[k].re_1_s, p.eigenvalues[k].im_rad_s))
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+            .collect()
+    };
+    let all: Vec<(f64, f64)> = (0..4).flat_map(branch).collect();
+    let (xlo, xhi) = range(all.iter().map(|p| p.0).chain([0.0]));
+    let (ylo, yhi) = range(all.iter().map(|p| p.1));
+    let mut chart = ChartBuilder::on(root)
+        .margin(st.px(8.0))
+        .caption(
+            format!(
+                "Root locus over μ — μ_crit = {} (undamped {})",
+                mc.mu_critical.map_or("none".into(), |m| format!("{m:.4}")),
+                mc.mu_critical_undamped
+                    .map_or("none".into(), |m| format!("{m:.4}"))
+            ),
+            st.font(13.0),
+        )
+        .x_label_area_size(st.px(34.0))
+        .y_label_area_size(st.px(60.0))
+        .build_cartesian_2d(xlo..xhi, ylo..yhi)
+        .map_err(err)?;
+    axes(&mut chart, "Re λ [1/s]", "Im λ [rad/s]", st)?;
+    chart
+        .draw_series(std::iter::once(PathElement::new(
+            vec![(0.0, ylo), (0.0, yhi)],
+            st.line(GREY, 1.0),
+        )))
+        .map_err(err)?;
+    for k in 0..4 {
+        let b = branch(k);
+        chart
+            .draw_series(LineSeries::new(b.clone(), st.line(BLUE, 1.4)))
+            .map_err(err)?;
+        // An arrowhead every quarter of the branch, pointing towards rising μ.
+        for w in b.windows(2).step_by((b.len() / 4).max(1)).skip(1) {
+            chart
+                .draw_series(std::iter::once(TriangleMarker::new(
+                    w[1],
+                    st.px(4.0),
+                    BLUE.filled(),
+                )))
+                .map_err(err)?;
+        }
+    }
+    chart
+        .draw_series(
+            mc.eigenvalues
+                .iter()
+                .map(|e| Circle::new((e.re_1_s, e.im_rad_s), st.px(5.0), RED.filled())),
+        )
+        .map_err(err)?;
+    legend(
+        root,
+        chart.plotting_area().get_pixel_range(),
+        &[("λ(μ), ▲ towards rising μ", BLUE), ("λ at this μ", RED)],
+        Corner::UpperLeft,
+        st,
+    )?;
+    root.present().map_err(err)
+}
+
+/// (12) The two modes' frequencies and damping ratios against μ: the frequencies merge
+/// where the damping ratios split.
+pub fn coupling_modes<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let Some(mc) = &r.mode_coupling else {
+        return note(
+            root,
+            "Set model = mode-coupling to see its modes against μ.",
+            st,
+        );
+    };
+    let halves = root.split_evenly((1, 2));
+    let mu_lo = mc.locus.first().map_or(0.0, |p| p.mu);
+    let mu_hi = mc.locus.last().map_or(1.0, |p| p.mu).max(mu_lo + 1e-9);
+    for (area, (title, ydesc, pick)) in halves.iter().zip([
+        (
+            "Frequencies",
+            "f [Hz]",
+            (|e: &crate::mode_coupling::Eigen| e.frequency_hz)
+                as fn(&crate::mode_coupling::Eigen) -> f64,
+        ),
+        (
+            "Damping ratios",
+            "ζ [-]",
+            |e: &crate::mode_coupling::Eigen| e.damping_ratio,
+        ),
+    ]) {
+        // The upper-half-plane eigenvalues (Im ≥ 0) are the two modes.
+        let series: Vec<Vec<(f64, f64)>> = (0..4)
+            .map(|k| {
+                mc.locus
+                    .iter()
+                    .filter(|p| p.eigenvalues[k].im_rad_s >= 0.0)
+                    .map(|p| (p.mu, pick(&p.eigenvalues[k])))
+                    .filter(|p| p.1.is_finite())
+                    .collect()
+            })
+            .collect();
+        let (lo, hi) = range(series.iter().flatten().map(|p| p.1));
+        let mut chart = ChartBuilder::on(area)
+            .margin(st.px(8.0))
+            .caption(title, st.font(12.0))
+            .x_label_area_size(st.px(34.0))
+            .y_label_area_size(st.px(52.0))
+            .build_cartesian_2d(mu_lo..mu_hi, lo..hi)
+            .map_err(err)?;
+        axes(&mut chart, "μ [-]", ydesc, st)?;
+        for line in series.into_iter().filter(|l| !l.is_empty()) {
+            chart
+                .draw_series(
+                    line.into_iter()
+                        .map(|p| Circle::new(p, st.px(1.5), BLUE.filled())),
+                )
+                .map_err(err)?;
+        }
+        for (m, c) in [(mc.mu_critical, RED), (Some(mc.mu), INK)] {
+            if let Some(m) = m.filter(|m| (mu_lo..=mu_hi).contains(m)) {
+                chart
+                    .draw_series(std::iter::once(PathElement::new(
+                        vec![(m, lo), (m, hi)],
+                        st.line(c, 1.2),
+                    )))
+                    .map_err(err)?;
+            }
+        }
+    }
+    root.present().map_err(err)
+}
+
+/// (13) The mode-coupling model's time response: x, y and the normal force N.
+pub fn coupling_response<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let Some(resp) = r.mode_coupling.as_ref().and_then(|m| m.response.as_ref()) else {
+        let why = r
+            .mode_coupling
+            .as_ref()
+            .and_then(|m| m.response_error.clone());
+        return note(
+            root,
+            &why.unwrap_or_else(|| "Set model = mode-coupling to see its time response.".into()),
+            st,
+        );
+    };
+    let t1 = resp.t_s.last().copied().unwrap_or(1.0).max(1e-9);
+    let cols = columns(root);
+    let um = |v: &[f64]| v.iter().map(|x| x * 1e6).collect::<Vec<f64>>();
+    let (x, y) = (um(&resp.x_m), um(&resp.y_m));
+    let halves = root.split_evenly((2, 1));
+    let (lo, hi) = range(x.iter().chain(&y).copied());
+    let mut chart = ChartBuilder::on(&halves[0])
+        .margin(st.px(8.0))
+        .caption("Displacements from the disturbance", st.font(12.0))
+        .x_label_area_size(st.px(30.0))
+        .y_label_area_size(st.px(56.0))
+        .build_cartesian_2d(0.0..t1, lo..hi)
+        .map_err(err)?;
+    axes(&mut chart, "t [s]", "x, y [µm]", st)?;
+    for (v, c) in [(&x, BLUE), (&y, ORANGE)] {
+        chart
+            .draw_series(LineSeries::new(
+                decimate(&resp.t_s, v, 0.0, t1, cols),
+                st.line(c, 1.0),
+            ))
+            .map_err(err)?;
+    }
+    legend(
+        root,
+        chart.plotting_area().get_pixel_range(),
+        &[("x tangential", BLUE), ("y normal", ORANGE)],
+        Corner::UpperLeft,
+        st,
+    )?;
+    let (nlo, nhi) = range(resp.normal_force_n.iter().copied());
+    let mut chart = ChartBuilder::on(&halves[1])
+        .margin(st.px(8.0))
+        .caption("Normal force N = max(0, N₀ + k_c y)", st.font(12.0))
+        .x_label_area_size(st.px(30.0))
+        .y_label_area_size(st.px(56.0))
+        .build_cartesian_2d(0.0..t1, nlo..nhi)
+        .map_err(err)?;
+    axes(&mut chart, "t [s]", "N [N]", st)?;
+    chart
+        .draw_series(LineSeries::new(
+            decimate(&resp.t_s, &resp.normal_force_n, 0.0, t1, cols),
+            st.line(GREEN, 1.0),
+        ))
+        .map_err(err)?;
+    root.present().map_err(err)
+}
+
 /// Every plot, by id, in page order.
 pub type PlotFn<DB> = fn(&DrawingArea<DB, Shift>, &Results, &Style) -> Result<(), PlotError>;
 
 /// Ids and titles of the plots, in page order.
-pub const PLOTS: [(&str, &str); 10] = [
+pub const PLOTS: [(&str, &str); 13] = [
     ("velocity", "Velocities"),
     ("friction", "Friction"),
     ("spectrum", "Spectrum"),
@@ -1205,6 +1422,9 @@ pub const PLOTS: [(&str, &str); 10] = [
     ("spectrogram", "Spectrogram"),
     ("phase-portrait", "Phase portraits"),
     ("stability-map", "Stability map"),
+    ("root-locus", "Root locus"),
+    ("coupling-modes", "Mode-coupling frequencies and damping"),
+    ("coupling-response", "Mode-coupling time response"),
 ];
 
 /// The drawing function of plot `id`.
@@ -1220,6 +1440,9 @@ pub fn by_id<DB: DrawingBackend>(id: &str) -> Option<PlotFn<DB>> {
         "spectrogram" => spectrogram::<DB>,
         "phase-portrait" => phase_portrait::<DB>,
         "stability-map" => stability_map::<DB>,
+        "root-locus" => root_locus::<DB>,
+        "coupling-modes" => coupling_modes::<DB>,
+        "coupling-response" => coupling_response::<DB>,
         _ => return None,
     })
 }
@@ -1299,6 +1522,21 @@ mod tests {
                 "{id}: longest line has {longest} points, want ≥ {points}"
             );
         }
+        // The mode-coupling plots on the model's preset.
+        let mc = crate::run(&crate::Scenario::mode_coupling()).unwrap();
+        for (id, labels, points) in [
+            ("root-locus", &["Re λ [1/s]", "Im λ [rad/s]"][..], 150),
+            ("coupling-modes", &["μ [-]", "f [Hz]", "ζ [-]"][..], 0),
+            ("coupling-response", &["x, y [µm]", "N [N]"][..], 400),
+        ] {
+            let svg = svg_of(id, &mc);
+            for l in labels {
+                assert!(svg.contains(l), "{id}: no axis label {l}");
+            }
+            let longest = polylines(&svg).into_iter().max().unwrap_or(0);
+            assert!(longest >= points, "{id}: longest line {longest} < {points}");
+        }
+        assert!(svg_of("coupling-modes", &mc).matches("<circle").count() > 300);
         // The spectrogram is an image of cells; the map one cell per grid point.
         assert!(svg_of("spectrogram", &r).matches("<rect").count() > 1000);
         assert!(svg_of("stability-map", &r).matches("<rect").count() >= 24 * 24);

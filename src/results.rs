@@ -128,6 +128,8 @@ pub struct Computed {
     /// The short-time spectrum's parameters and ridge (`None` for a record shorter
     /// than two windows).
     pub spectrogram: Option<SpectrogramSummary>,
+    /// The mode-coupling model (`model = mode-coupling`), else `None`.
+    pub mode_coupling: Option<ModeCouplingReport>,
     /// The whole short-time spectrum (not in the JSON report).
     #[serde(skip)]
     pub spectrogram_grid: Option<Spectrogram>,
@@ -160,6 +162,36 @@ pub struct SpectrogramSummary {
     pub bin_hz: f64,
     /// The dominant frequency of each frame.
     pub ridge: Vec<RidgePoint>,
+}
+
+/// The mode-coupling model's analysis at the scenario's μ and its time response.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ModeCouplingReport {
+    /// μ at the wheel speed [-].
+    pub mu: f64,
+    /// The linearised stiffness matrix K(μ), row-major [N/m].
+    pub stiffness_matrix_n_m: [[f64; 2]; 2],
+    /// Where the two undamped frequencies merge (closed form) [-].
+    pub mu_critical_undamped: Option<f64>,
+    /// Where max Re λ crosses 0 with the damping (bisection to 10⁻⁸) [-].
+    pub mu_critical: Option<f64>,
+    /// The damping lowers μ_crit below the undamped value (Hoffmann & Gaul 2003).
+    pub damping_destabilises: bool,
+    /// The four eigenvalues of the state matrix at μ.
+    pub eigenvalues: [crate::mode_coupling::Eigen; 4],
+    /// max Re λ at μ [1/s].
+    pub max_growth_rate_1_s: f64,
+    /// The growth rate fitted to the nonlinear run's envelope while small [1/s].
+    pub measured_growth_rate_1_s: Option<f64>,
+    /// When the block first left the tread in the run [s].
+    pub contact_lost_s: Option<f64>,
+    /// Why the time response is missing, if it is.
+    pub response_error: Option<String>,
+    /// The eigenvalues over μ on the friction slider's range.
+    pub locus: Vec<crate::mode_coupling::LocusPoint>,
+    /// The nonlinear run from a small disturbance (not in the JSON report).
+    #[serde(skip)]
+    pub response: Option<crate::mode_coupling::SlidingResponse>,
 }
 
 /// One printed number against the computed one.

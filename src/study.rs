@@ -186,8 +186,8 @@ pub fn run_map(
 }
 
 /// The frozen-speed growth map over two keys for the page's plot: σ_max of each grid
-/// point from `speeds` speeds of the stop (cheap: no ODE), `None` where a point does
-/// not set up.
+/// point over `speeds` speeds from standstill to v₀ (cheap: no ODE, no integral),
+/// `None` where a point does not set up.
 pub fn growth_map(base: &Scenario, x: &Axis, y: &Axis, speeds: usize) -> Vec<MapPoint> {
     let mut out = Vec::with_capacity(x.values.len() * y.values.len());
     for &yv in &y.values {
@@ -196,9 +196,11 @@ pub fn growth_map(base: &Scenario, x: &Axis, y: &Axis, speeds: usize) -> Vec<Map
                 .and_then(|s| {
                     let st = setup(&s)?;
                     let input = inputs::stability(&s, &st.model, st.duration_s);
-                    crate::stability::stability_with_points(&input, speeds)
-                        .map(|r| r.max_growth_rate_1_s)
-                        .map_err(|e| Error::Study(e.to_string()))
+                    let v0 = input.wheel_speed_m_s(0.0);
+                    Ok(map::linspace(0.0, v0, speeds.max(2))
+                        .into_iter()
+                        .map(|v| input.growth_rate_at_speed_1_s(v))
+                        .fold(f64::NEG_INFINITY, f64::max))
                 })
                 .ok();
             out.push(MapPoint {

@@ -497,3 +497,50 @@ fn map_prints_one_row_per_point_with_the_metric_and_its_unit() {
     assert_eq!(code, 2);
     assert!(err.contains("choice"), "{err}");
 }
+
+#[test]
+fn mode_coupling_reports_the_closed_form_critical_mu_and_the_measured_growth() {
+    let v = run_json(&["--preset", "mode-coupling"]);
+    let m = &v["mode_coupling"];
+    // k11 = k1 cos²α1 + k2 cos²α2, k22 = k1 sin²α1 + k2 sin²α2, k12 = k1 sα1 cα1 + k2 sα2 cα2.
+    let (k1, k2, a1, a2, kc): (f64, f64, f64, f64, f64) =
+        (1e6, 0.5e6, 30f64.to_radians(), 150f64.to_radians(), 1e6);
+    let k11 = k1 * a1.cos().powi(2) + k2 * a2.cos().powi(2);
+    let k22 = k1 * a1.sin().powi(2) + k2 * a2.sin().powi(2);
+    let k12 = k1 * a1.sin() * a1.cos() + k2 * a2.sin() * a2.cos();
+    let closed = ((k11 - k22 - kc).powi(2) / (4.0 * k12) + k12) / kc;
+    let got = m["mu_critical_undamped"].as_f64().unwrap();
+    assert!((got - closed).abs() < 1e-10 * closed, "{got} vs {closed}");
+    let mu = m["mu"].as_f64().unwrap();
+    let k = m["stiffness_matrix_n_m"].as_array().unwrap();
+    assert!((k[0][1].as_f64().unwrap() - (k12 - mu * kc)).abs() < 1e-6);
+    assert!((k[1][1].as_f64().unwrap() - (k22 + kc)).abs() < 1e-6);
+    // Damped μ_crit below the undamped one here (the damping paradox), μ above both.
+    let crit = m["mu_critical"].as_f64().unwrap();
+    assert!(crit < got && mu > crit && m["damping_destabilises"] == true);
+    let (pred, meas) = (
+        m["max_growth_rate_1_s"].as_f64().unwrap(),
+        m["measured_growth_rate_1_s"].as_f64().unwrap(),
+    );
+    assert!(
+        pred > 0.0 && (meas / pred - 1.0).abs() < 0.02,
+        "{meas} vs {pred}"
+    );
+    assert_eq!(m["locus"].as_array().unwrap().len(), 200);
+    // Symmetric springs (k1 = k2, α2 = 180° − α1): no flutter for any μ.
+    let s = run_json(&[
+        "--preset",
+        "mode-coupling",
+        "--set",
+        "mc_k2_n_m=1e6",
+        "--set",
+        "mc_alpha2_deg=150",
+    ]);
+    assert!(
+        s["mode_coupling"]["mu_critical_undamped"].is_null(),
+        "{}",
+        s["mode_coupling"]
+    );
+    // The block model has no mode-coupling section.
+    assert!(run_json(&[])["mode_coupling"].is_null());
+}

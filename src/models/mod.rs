@@ -45,6 +45,19 @@ pub enum ContactMode {
 
 crate::choice_enum!(ContactMode, [StickSlip => "stick-slip": "stick and slip", StopAtStick => "stop-at-stick": "stop at the first stick"]);
 
+/// Which model the scenario studies (the `model` key).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ModelKind {
+    /// The paper's block, Eq. (8), with stick and slip.
+    Block,
+    /// Hoffmann et al.'s two-degree-of-freedom mode-coupling model (the block's run is
+    /// kept for the chain; the mode-coupling analysis and its time response are added).
+    ModeCoupling,
+}
+
+crate::choice_enum!(ModelKind, [Block => "block": "the paper's block", ModeCoupling => "mode-coupling": "mode coupling (2 DOF)"]);
+
 /// How the wheel tread moves (the `wheel_motion` key).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]

@@ -6,8 +6,8 @@ use serde::Serialize;
 use std::fmt;
 
 use super::{
-    BeamTheory, Boundary, ContactMode, Damping, FrictionSpeed, Material, Scenario, SpectrumSignal,
-    StoppingBasis, WheelMode,
+    BeamTheory, Boundary, ContactMode, Damping, FrictionSpeed, Material, ModelKind, Scenario,
+    SpectrumSignal, StoppingBasis, WheelMode,
 };
 pub use crate::choice::Choice;
 use crate::error::ScenarioError;
@@ -47,6 +47,13 @@ pub enum Kind {
 
 /// The query parameter that names a preset (`preset=paper-composite`).
 pub const PRESET_PARAM: &str = "preset";
+
+/// The span of the constant friction coefficient's slider (the mode-coupling locus).
+pub fn friction_coefficient_slider() -> Slider {
+    KEYS.iter()
+        .find(|k| k.key == "mu_constant")
+        .map_or(lin(0.0, 1.0), |k| k.slider)
+}
 
 /// The default axes of the stability map (x, y).
 pub const MAP_AXES: [&str; 2] = ["damping_ratio", "normal_force_kn"];
@@ -174,11 +181,13 @@ pub enum Group {
     Compensator,
     /// Resonance verdict.
     Resonance,
+    /// The mode-coupling model.
+    ModeCoupling,
 }
 
 impl Group {
     /// Every group, in chain order.
-    pub const ALL: [Group; 8] = [
+    pub const ALL: [Group; 9] = [
         Group::Rigging,
         Group::Braking,
         Group::Friction,
@@ -187,6 +196,7 @@ impl Group {
         Group::Spectrum,
         Group::Compensator,
         Group::Resonance,
+        Group::ModeCoupling,
     ];
 
     /// Heading for the group.
@@ -200,6 +210,7 @@ impl Group {
             Group::Spectrum => "Spectrum",
             Group::Compensator => "Compensator",
             Group::Resonance => "Resonance",
+            Group::ModeCoupling => "Mode coupling",
         }
     }
 }
@@ -560,5 +571,15 @@ pub static KEYS: &[KeySpec] = &[
     key!(choice "beam_theory", Compensator, "Beam theory", BeamTheory, "timoshenko: shear (Cowper κ) and rotary inertia", beam_theory),
     key!(count "elements", Compensator, "Elements", Kind::Count { min: 1, max: 5000 }, log(1.0, 400.0), "beam elements along the rod", elements),
     key!(real "resonance_margin_percent", Resonance, "Resonance margin", "%", real(0.0, 100.0, true, false), lin(1.0, 50.0), "|f_exc − f_mode| / f_mode within this is resonant", resonance_margin_percent),
+    key!(choice "model", ModeCoupling, "Model", ModelKind, "block = the paper's; mode-coupling adds Hoffmann et al.'s 2-DOF analysis and its time response", model),
+    key!(real "mc_mass_kg", ModeCoupling, "Block mass m", "kg", real(0.0, 1000.0, true, false), log(0.1, 10.0), "mode coupling (preset: 1 kg)", mc_mass_kg),
+    key!(real "mc_k1_n_m", ModeCoupling, "Spring k₁", "N/m", real(0.0, 1e10, true, false), log(1e4, 1e8), "mode coupling: spring at α₁", mc_k1_n_m),
+    key!(real "mc_k2_n_m", ModeCoupling, "Spring k₂", "N/m", real(0.0, 1e10, true, false), log(1e4, 1e8), "mode coupling: spring at α₂", mc_k2_n_m),
+    key!(real "mc_alpha1_deg", ModeCoupling, "Angle α₁", "°", real(0.0, 180.0, false, false), lin(0.0, 180.0), "from the tangential axis x", mc_alpha1_deg),
+    key!(real "mc_alpha2_deg", ModeCoupling, "Angle α₂", "°", real(0.0, 180.0, false, false), lin(0.0, 180.0), "α₂ = 180° − α₁ with k₁ = k₂ is symmetric: no flutter", mc_alpha2_deg),
+    key!(real "mc_contact_stiffness_n_m", ModeCoupling, "Contact stiffness k_c", "N/m", real(0.0, 1e10, true, false), log(1e4, 1e8), "normal force N = N₀ + k_c y", mc_contact_stiffness_n_m),
+    key!(real "mc_preload_kn", ModeCoupling, "Preload N₀", "kN", real(0.0, 1000.0, true, false), lin(0.5, 40.0), "presses the block on the tread", mc_preload_kn),
+    key!(real "mc_damping_x_ns_m", ModeCoupling, "Damping c_x", "N·s/m", real(0.0, 1e6, false, false), lin(0.0, 200.0), "tangential; unequal c_x, c_y can lower μ_crit", mc_damping_x_ns_m),
+    key!(real "mc_damping_y_ns_m", ModeCoupling, "Damping c_y", "N·s/m", real(0.0, 1e6, false, false), lin(0.0, 200.0), "normal", mc_damping_y_ns_m),
     key!(real "compensator_damping_ratio", Resonance, "Compensator damping ζ_c", "", real(0.0, 0.5, false, false), lin(0.0, 0.05), "not in the paper: 0.005 assumed (steel rod with clamped end and threads); sets the amplification", compensator_damping_ratio),
 ];

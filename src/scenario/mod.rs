@@ -22,7 +22,7 @@ use crate::error::ScenarioError;
 
 pub use crate::friction::{FrictionSpeed, Material, CAST_IRON_K, COMPOSITE_K};
 pub use crate::modal::{BeamTheory, Boundary};
-pub use crate::models::{ContactMode, WheelMode};
+pub use crate::models::{ContactMode, ModelKind, WheelMode};
 pub use crate::resonance::COMPENSATOR_DAMPING_RATIO;
 pub use crate::spectrum::{SpectrumSignal, MAX_SAMPLES};
 pub use crate::stopping::{StoppingBasis, G_M_S2};
@@ -142,6 +142,26 @@ pub struct Scenario {
     pub elements: u32,
     /// Margin within which an excitation counts as resonant [%], 0 < margin ≤ 100.
     pub resonance_margin_percent: f64,
+    /// Which model: the paper's block, or the mode-coupling model beside it.
+    pub model: ModelKind,
+    /// Mode-coupling block mass m [kg], 0 < m ≤ 1000.
+    pub mc_mass_kg: f64,
+    /// Spring 1 stiffness k₁ [N/m], 0 < k₁ ≤ 10¹⁰.
+    pub mc_k1_n_m: f64,
+    /// Spring 2 stiffness k₂ [N/m], 0 < k₂ ≤ 10¹⁰.
+    pub mc_k2_n_m: f64,
+    /// Spring 1 angle α₁ from the tangential axis [°], 0 ≤ α₁ ≤ 180.
+    pub mc_alpha1_deg: f64,
+    /// Spring 2 angle α₂ [°], 0 ≤ α₂ ≤ 180.
+    pub mc_alpha2_deg: f64,
+    /// Contact stiffness k_c [N/m], 0 < k_c ≤ 10¹⁰.
+    pub mc_contact_stiffness_n_m: f64,
+    /// Preload N₀ [kN], 0 < N₀ ≤ 1000.
+    pub mc_preload_kn: f64,
+    /// Tangential damping c_x [N·s/m], 0 ≤ c_x ≤ 10⁶.
+    pub mc_damping_x_ns_m: f64,
+    /// Normal damping c_y [N·s/m], 0 ≤ c_y ≤ 10⁶.
+    pub mc_damping_y_ns_m: f64,
     /// Modal damping ratio of the compensator ζ_c [-], 0 ≤ ζ_c ≤ 0.5; used for the
     /// amplification of each excitation–mode pair. Not in the paper: 0.005 assumed (see
     /// [`COMPENSATOR_DAMPING_RATIO`]).
@@ -201,6 +221,16 @@ impl Scenario {
             elements: 40,
             resonance_margin_percent: 10.0,
             compensator_damping_ratio: COMPENSATOR_DAMPING_RATIO,
+            model: ModelKind::Block,
+            mc_mass_kg: 1.0,
+            mc_k1_n_m: 1.0e6,
+            mc_k2_n_m: 0.5e6,
+            mc_alpha1_deg: 30.0,
+            mc_alpha2_deg: 150.0,
+            mc_contact_stiffness_n_m: 1.0e6,
+            mc_preload_kn: 10.0,
+            mc_damping_x_ns_m: 20.0,
+            mc_damping_y_ns_m: 5.0,
         }
     }
 
@@ -243,6 +273,20 @@ impl Scenario {
             damping: Damping::Ratio(0.01),
             contact: ContactMode::StickSlip,
             spectrum_signal: SpectrumSignal::BlockVelocity,
+            ..Self::paper_cast_iron()
+        }
+    }
+
+    /// Hoffmann et al.'s mode-coupling model with springs k₁ = 1 MN/m at 30° and
+    /// k₂ = 0.5 MN/m at 150°, k_c = 1 MN/m, N₀ = 10 kN, c_x = 20 and c_y = 5 N·s/m, and
+    /// constant μ = 0.3: above the damped μ_crit = 0.263 (undamped 0.289), so one mode
+    /// grows. The numbers are chosen (not the paper's): modes at 159 and 195 Hz that
+    /// merge at 178 Hz inside the μ slider's range, N₀ of the order of the block force.
+    pub fn mode_coupling() -> Self {
+        Scenario {
+            model: ModelKind::ModeCoupling,
+            material: Material::Constant,
+            mu_constant: 0.3,
             ..Self::paper_cast_iron()
         }
     }
@@ -368,6 +412,11 @@ pub const PRESETS: &[Preset] = &[
         name: "belt-stick-slip",
         description: "mass on a belt at 0.1 m/s, Coulomb μ_K = 0.3, μ_S = 0.45, no damping: the classic stick–slip limit cycle (watch the stick shading, the phase portrait and the harmonics of 3 Hz)",
         build: Scenario::belt_stick_slip,
+    },
+    Preset {
+        name: "mode-coupling",
+        description: "Hoffmann et al.'s 2-DOF block on inclined springs, constant μ = 0.3 above the damped μ_crit = 0.263: two modes merge and one grows (watch the root locus and the frequencies against μ)",
+        build: Scenario::mode_coupling,
     },
     Preset {
         name: "negative-damping",
