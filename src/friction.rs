@@ -188,6 +188,58 @@ impl FrictionCurve {
     }
 }
 
+impl FrictionCurve {
+    /// The first parameter out of its range, as (field, value, range), or `None`.
+    /// `min_exponent` is the smallest Stribeck δ the caller accepts (1 where dμ/dv must
+    /// stay finite at standstill).
+    pub fn out_of_range(&self, min_exponent: f64) -> Option<(&'static str, f64, &'static str)> {
+        let checks: Vec<(&'static str, f64, bool, &'static str)> = match *self {
+            FrictionCurve::Karwatzki(l) => vec![
+                ("friction.scale", l.scale, true, "finite"),
+                ("friction.k4_kmh", l.k4, l.k4 > 0.0, "> 0 km/h"),
+                ("friction.k5_kmh", l.k5, l.k5 > 0.0, "> 0 km/h"),
+            ],
+            FrictionCurve::Constant { mu } => vec![("friction.mu", mu, mu >= 0.0, "≥ 0")],
+            FrictionCurve::Stribeck {
+                mu_coulomb,
+                mu_static,
+                stribeck_speed_m_s,
+                exponent,
+                viscous_s_m,
+            } => vec![
+                ("friction.mu_coulomb", mu_coulomb, mu_coulomb >= 0.0, "≥ 0"),
+                ("friction.mu_static", mu_static, mu_static >= 0.0, "≥ 0"),
+                (
+                    "friction.stribeck_speed_m_s",
+                    stribeck_speed_m_s,
+                    stribeck_speed_m_s > 0.0,
+                    "> 0 m/s",
+                ),
+                (
+                    "friction.exponent",
+                    exponent,
+                    exponent > 0.0 && exponent >= min_exponent,
+                    if min_exponent >= 1.0 {
+                        "≥ 1 (below, dμ/dv is infinite at v = 0)"
+                    } else {
+                        "> 0"
+                    },
+                ),
+                (
+                    "friction.viscous_s_m",
+                    viscous_s_m,
+                    viscous_s_m >= 0.0,
+                    "≥ 0 s/m",
+                ),
+            ],
+        };
+        checks
+            .into_iter()
+            .find(|(_, v, ok, _)| !(*ok && v.is_finite()))
+            .map(|(f, v, _, r)| (f, v, r))
+    }
+}
+
 /// The paper's Eq. (16), as printed, for checks.
 pub fn paper_eq16(t_kn: f64, v_kmh: f64) -> f64 {
     0.6 * (1.6 * t_kn + 100.0) / (8.0 * t_kn + 100.0) * (v_kmh + 100.0) / (5.0 * v_kmh + 100.0)

@@ -209,42 +209,14 @@ impl StabilityInput {
     }
 
     fn validate_friction(&self) -> Result<(), StabilityError> {
-        match self.friction {
-            FrictionCurve::Karwatzki(l) => {
-                check("friction.scale", l.scale, true, "finite")?;
-                check("friction.k4_kmh", l.k4, l.k4 > 0.0, "> 0 km/h")?;
-                check("friction.k5_kmh", l.k5, l.k5 > 0.0, "> 0 km/h")
-            }
-            FrictionCurve::Constant { mu } => check("friction.mu", mu, mu >= 0.0, "≥ 0"),
-            FrictionCurve::Stribeck {
-                mu_coulomb,
-                mu_static,
-                stribeck_speed_m_s,
-                exponent,
-                viscous_s_m,
-            } => {
-                check("friction.mu_coulomb", mu_coulomb, mu_coulomb >= 0.0, "≥ 0")?;
-                check("friction.mu_static", mu_static, mu_static >= 0.0, "≥ 0")?;
-                check(
-                    "friction.stribeck_speed_m_s",
-                    stribeck_speed_m_s,
-                    stribeck_speed_m_s > 0.0,
-                    "> 0 m/s",
-                )?;
-                // δ < 1 makes dμ/dv infinite at v = 0: σ would be too.
-                check(
-                    "friction.exponent",
-                    exponent,
-                    exponent >= 1.0,
-                    "≥ 1 (below, dμ/dv is infinite at v = 0)",
-                )?;
-                check(
-                    "friction.viscous_s_m",
-                    viscous_s_m,
-                    viscous_s_m >= 0.0,
-                    "≥ 0 s/m",
-                )
-            }
+        // δ < 1 makes dμ/dv infinite at v = 0: σ would be too.
+        match self.friction.out_of_range(1.0) {
+            Some((field, value, range)) => Err(StabilityError::OutOfRange {
+                field,
+                value,
+                range,
+            }),
+            None => Ok(()),
         }
     }
 

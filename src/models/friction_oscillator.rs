@@ -48,38 +48,16 @@ use crate::friction::FrictionSpeed;
 
 /// The friction curve's parameters in range, as a model error naming the field.
 fn validate_curve(curve: &FrictionCurve) -> Result<(), ModelError> {
-    match *curve {
-        FrictionCurve::Karwatzki(l) => {
-            check("friction.scale", l.scale, l.scale.is_finite(), "finite")?;
-            check("friction.k4_kmh", l.k4, l.k4 > 0.0, "> 0 km/h")?;
-            check("friction.k5_kmh", l.k5, l.k5 > 0.0, "> 0 km/h")
-        }
-        FrictionCurve::Constant { mu } => check("friction.mu", mu, mu >= 0.0, "≥ 0"),
-        FrictionCurve::Stribeck {
-            mu_coulomb,
-            mu_static,
-            stribeck_speed_m_s,
-            exponent,
-            viscous_s_m,
-        } => {
-            check("friction.mu_coulomb", mu_coulomb, mu_coulomb >= 0.0, "≥ 0")?;
-            check("friction.mu_static", mu_static, mu_static >= 0.0, "≥ 0")?;
-            check(
-                "friction.stribeck_speed_m_s",
-                stribeck_speed_m_s,
-                stribeck_speed_m_s > 0.0,
-                "> 0 m/s",
-            )?;
-            check("friction.exponent", exponent, exponent > 0.0, "> 0")?;
-            check(
-                "friction.viscous_s_m",
-                viscous_s_m,
-                viscous_s_m >= 0.0,
-                "≥ 0 s/m",
-            )
-        }
+    match curve.out_of_range(0.0) {
+        Some((field, value, range)) => Err(ModelError::OutOfRange {
+            field,
+            value,
+            range,
+        }),
+        None => Ok(()),
     }
 }
+
 /// How the contact treats v_rel = 0.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Contact {
