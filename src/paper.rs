@@ -126,9 +126,15 @@ fn with_unit(v: f64, unit: &str) -> String {
 /// frequency while the velocity record shows a decaying ring.
 fn peak_is_ring_down(r: &Results) -> bool {
     let rs = &r.response;
+    // Only a vibration that dies away is a ring-down: no stick, and sliding stable.
+    let decays = rs.stick_count == 0
+        && r.stability
+            .as_ref()
+            .is_none_or(|st| st.max_growth_rate_1_s < 0.0);
     match (rs.peak_hz, rs.ring_down) {
         (Some(f), Some(rd)) => {
-            rs.damped_frequency_hz > 0.0
+            decays
+                && rs.damped_frequency_hz > 0.0
                 && (f / rs.damped_frequency_hz - 1.0).abs() < 0.02
                 && rd.decay_time_s.is_some()
         }
