@@ -134,8 +134,10 @@ pub struct CostEstimate {
 /// Cost coefficients of [`Engine::estimate`], from `brakevib bench` on this project's
 /// 2-core machine (README, Performance): ODE time per step [ms] …
 pub const COST_MS_PER_STEP: f64 = 1.4e-4;
-/// … resampling and derived columns per sample, plus both spectra per sample [ms] …
-pub const COST_MS_PER_SAMPLE: f64 = 6.5e-5;
+/// … resampling and named columns, both spectra and the spectrogram per sample [ms] …
+pub const COST_MS_PER_SAMPLE: f64 = 1.6e-4;
+/// … the stability stage along the stop and the notes, per run [ms] …
+pub const COST_MS_FIXED: f64 = 3.0;
 /// … the modal stage's fixed part (8 modes, the convergence series) [ms] …
 pub const COST_MS_MODAL: f64 = 0.7;
 /// … and its part per beam element [ms].
@@ -159,7 +161,7 @@ impl Engine {
     ///
     /// ```text
     /// steps = min(max_steps, max(T·f_n·11.8·(10⁻⁶/rtol)^(1/5),  T·|λ|max / r_stab))
-    /// ms    = 1.4e-4·steps + 6.5e-5·samples + [0.7 + 0.0135·elements unless cached]
+    /// ms    = 1.4e-4·steps + 1.6e-4·samples + 3 + [0.7 + 0.0135·elements unless cached]
     /// ```
     /// with T the simulated time up to the wheel's stop, the first term the accuracy-bound
     /// step count (5th order: h ∝ rtol^(1/5)) and the second the stability-bound one
@@ -200,7 +202,10 @@ impl Engine {
             samples,
             elements: s.elements,
             modal_cached,
-            native_ms: COST_MS_PER_STEP * ode_steps + COST_MS_PER_SAMPLE * samples + modal_ms,
+            native_ms: COST_MS_PER_STEP * ode_steps
+                + COST_MS_PER_SAMPLE * samples
+                + COST_MS_FIXED
+                + modal_ms,
         })
     }
 
@@ -668,7 +673,7 @@ mod tests {
         let est = e.estimate(&paper).unwrap();
         // 3756 steps measured; the estimate is within 10 % and the run well under 50 ms.
         assert!((est.ode_steps / 3756.0 - 1.0).abs() < 0.1, "{est:?}");
-        assert!(est.native_ms < 10.0 && !est.modal_cached, "{est:?}");
+        assert!(est.native_ms < 20.0 && !est.modal_cached, "{est:?}");
         e.run(&paper).unwrap();
         let cached = e.estimate(&paper).unwrap();
         assert!(cached.modal_cached && cached.native_ms < est.native_ms);
