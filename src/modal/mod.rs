@@ -32,11 +32,13 @@
 
 mod beam;
 mod eigen;
+pub mod profile;
 
 use serde::Serialize;
 
 pub use beam::{bar_modes, bar_system, bending_element, bending_modes, bending_system, System};
 pub use eigen::{generalized_eigen, lowest_modes, Band, BandCholesky, Eigen, DENSE_MAX_DOF};
+pub use profile::{Segment, Segments};
 
 use crate::error::ModalError;
 
