@@ -63,6 +63,28 @@ impl WheelMotion {
         }
     }
 
+    /// Checks the speeds and the deceleration (finite, ≥ 0), naming the field.
+    pub fn validate(&self) -> Result<(), crate::error::ModelError> {
+        use crate::error::ModelError;
+        match *self {
+            WheelMotion::Braking {
+                v0_m_s,
+                deceleration_m_s2,
+            } => {
+                ModelError::require("wheel.v0_m_s", v0_m_s, v0_m_s >= 0.0, "≥ 0 m/s")?;
+                ModelError::require(
+                    "wheel.deceleration_m_s2",
+                    deceleration_m_s2,
+                    deceleration_m_s2 >= 0.0,
+                    "≥ 0 m/s²",
+                )
+            }
+            WheelMotion::Constant { v_m_s } => {
+                ModelError::require("wheel.v_m_s", v_m_s, v_m_s >= 0.0, "≥ 0 m/s")
+            }
+        }
+    }
+
     /// Time the surface stops [s], if it does.
     pub fn stop_s(&self) -> Option<f64> {
         match *self {

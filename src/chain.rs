@@ -275,8 +275,12 @@ impl Engine {
                     start_s: p.start_s,
                     end_s: p.end_s,
                 },
-                Phase::Stick => PhaseSpan {
-                    kind: "stick",
+                Phase::Stick | Phase::Separated => PhaseSpan {
+                    kind: if p.kind == Phase::Stick {
+                        "stick"
+                    } else {
+                        "separated"
+                    },
                     direction: 0,
                     start_s: p.start_s,
                     end_s: p.end_s,
@@ -298,7 +302,7 @@ impl Engine {
             ridge: g.ridge.clone(),
         });
         let mode_coupling = (s.model == crate::models::ModelKind::ModeCoupling)
-            .then(|| mode_coupling_report(s, duration));
+            .then(|| mode_coupling_report(s, model.wheel, duration));
         let computed = Computed {
             scenario: s.clone(),
             brake,
@@ -428,21 +432,18 @@ pub const LOCUS_POINTS: usize = 200;
 
 /// The mode-coupling analysis at the scenario's μ (at the wheel speed) and the
 /// nonlinear run from a small disturbance over min(1 s, the record).
-fn mode_coupling_report(s: &Scenario, duration_s: f64) -> crate::results::ModeCouplingReport {
-    use crate::mode_coupling::{run_sliding, SlidingFriction, SlidingRun};
+fn mode_coupling_report(
+    s: &Scenario,
+    wheel: crate::block::WheelMotion,
+    duration_s: f64,
+) -> crate::results::ModeCouplingReport {
     let input = inputs::mode_coupling(s);
-    let v0 = s.initial_speed_kmh / 3.6;
-    let mu = inputs::friction_curve(s, s.mc_preload_kn).mu(v0);
+    let run = inputs::coupling_run(s, wheel, duration_s);
+    let mu = run.friction.mu(run.wheel.speed_m_s(0.0));
     let span = crate::scenario::keys::friction_coefficient_slider();
     let paradox = input.damping_paradox(span.hi);
-    let mut run = SlidingRun::new(SlidingFriction::Constant { mu }, v0);
-    run.duration_s = duration_s.min(1.0);
-    run.sample_rate_hz = s.sample_rate_hz.min(20_000.0);
-    // Tolerances well below the 1 µm disturbance, loose enough for the page.
-    run.ode.rtol = 1e-8;
-    run.ode.atol = 1e-13;
-    run.ode.max_steps = s.max_steps;
-    let response = run_sliding(&input, &run);
+    let response = crate::mode_coupling::run_response(&input, &run);
+    let ok = response.as_ref().ok();
     crate::results::ModeCouplingReport {
         mu,
         stiffness_matrix_n_m: input.stiffness_matrix(mu),
@@ -451,11 +452,12 @@ fn mode_coupling_report(s: &Scenario, duration_s: f64) -> crate::results::ModeCo
         damping_destabilises: paradox.damping_destabilises,
         eigenvalues: input.eigenvalues(mu),
         max_growth_rate_1_s: input.max_growth_rate_1_s(mu),
-        measured_growth_rate_1_s: response
-            .as_ref()
-            .ok()
-            .and_then(|r| r.measured_growth_rate_1_s),
-        contact_lost_s: response.as_ref().ok().and_then(|r| r.contact_lost_s),
+        measured_growth_rate_1_s: ok.and_then(|r| r.measured_growth_rate_1_s),
+        contact_lost_s: ok.and_then(|r| r.contact_lost_s),
+        first_stick_s: ok.and_then(|r| r.first_stick_s),
+        stick_count: ok.map(|r| r.stick_count),
+        stick_fraction: ok.map(|r| r.stick_fraction),
+        separated_fraction: ok.map(|r| r.separated_fraction),
         response_error: response.as_ref().err().map(|e| e.to_string()),
         locus: input.locus(span.lo, span.hi, LOCUS_POINTS),
         response: response.ok(),

@@ -241,6 +241,27 @@ pub enum Error {
     Model(ModelError),
 }
 
+impl ModelError {
+    /// `Ok` if `value` is finite and `ok`, else the out-of-range error naming `field`
+    /// and its allowed `range` (with unit).
+    pub fn require(
+        field: &'static str,
+        value: f64,
+        ok: bool,
+        range: &'static str,
+    ) -> Result<(), ModelError> {
+        if ok && value.is_finite() {
+            Ok(())
+        } else {
+            Err(ModelError::OutOfRange {
+                field,
+                value,
+                range,
+            })
+        }
+    }
+}
+
 impl From<ModelError> for Error {
     fn from(e: ModelError) -> Self {
         match e {

@@ -157,3 +157,31 @@ pub fn mode_coupling(s: &Scenario) -> crate::mode_coupling::ModeCouplingInput {
         damping_y_ns_m: s.mc_damping_y_ns_m,
     }
 }
+
+/// The mode-coupling model's time run over min(1 s, `duration_s` [s]): the scenario's
+/// friction law (at the preload, for the force-dependent laws), the speed μ is taken at,
+/// the wheel's motion (that of the paper's block, `wheel`) and the contact (stick–slip
+/// or stop at the first stick).
+pub fn coupling_run(
+    s: &Scenario,
+    wheel: WheelMotion,
+    duration_s: f64,
+) -> crate::mode_coupling::CouplingRun {
+    let v0 = wheel.speed_m_s(0.0);
+    let mut run = crate::mode_coupling::CouplingRun::new(friction_curve(s, s.mc_preload_kn), v0);
+    run.speed = s.friction_speed;
+    run.wheel = wheel;
+    run.contact = match s.contact {
+        ContactMode::StopAtStick => Contact::StopAtStick,
+        ContactMode::StickSlip => Contact::StickSlip {
+            static_ratio: s.mu_static_ratio,
+        },
+    };
+    run.duration_s = duration_s.min(1.0);
+    run.sample_rate_hz = s.sample_rate_hz.min(20_000.0);
+    // Tolerances well below the 1 µm disturbance, loose enough for the page.
+    run.ode.rtol = 1e-8;
+    run.ode.atol = 1e-13;
+    run.ode.max_steps = s.max_steps;
+    run
+}

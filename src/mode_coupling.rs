@@ -82,7 +82,8 @@
 //! only raises it (boundary a0 = S²/4 + c² S/(2m)).
 //!
 //! # Growth rate of a time run
-//! [`run_sliding`] integrates the nonlinear sliding model from the steady-sliding
+//! [`run_response`] integrates the nonlinear model (on the model driver, with stick and
+//! loss of contact: [`crate::models::CoupledBlock`]) from the steady-sliding
 //! equilibrium disturbed along the real part of the least stable mode, λ = σ + iω with
 //! eigenvector φ: q(0) = q_eq + ε Re φ, q̇(0) = ε Re(λ φ). Only that mode is then
 //! excited, so the coordinate with the larger |φ| component is s(t) = A e^{σt} cos(ωt −
@@ -95,7 +96,8 @@
 //! speed-dependent μ — ẋ reaching the law's decay speed).
 //!
 //! ```
-//! use brakevib::mode_coupling::{run_sliding, ModeCouplingInput, SlidingFriction, SlidingRun};
+//! use brakevib::friction::FrictionCurve;
+//! use brakevib::mode_coupling::{run_response, CouplingRun, ModeCouplingInput};
 //! let p = ModeCouplingInput::preset();
 //! p.validate()?;
 //! let undamped = p.mu_critical_undamped(); // closed form, 0.2887
@@ -103,9 +105,9 @@
 //! assert!(damped < undamped && p.damping_paradox(1.0).damping_destabilises);
 //! // Just above the damped onset a time run grows at max Re λ.
 //! let mu = 1.05 * damped.unwrap_or(1.0);
-//! let mut run = SlidingRun::new(SlidingFriction::Constant { mu }, 10.0);
+//! let mut run = CouplingRun::new(FrictionCurve::Constant { mu }, 10.0);
 //! run.duration_s = 0.5;
-//! let r = run_sliding(&p, &run)?;
+//! let r = run_response(&p, &run)?;
 //! let sigma = p.max_growth_rate_1_s(mu);
 //! assert!((r.measured_growth_rate_1_s.unwrap_or(0.0) - sigma).abs() < 0.02 * sigma);
 //! # Ok::<(), brakevib::mode_coupling::ModeCouplingError>(())
@@ -126,8 +128,10 @@ use nalgebra::{Complex, Matrix4, Schur};
 use serde::Serialize;
 use thiserror::Error;
 
-use crate::error::OdeError;
-use crate::ode::{self, Control, DenseStep, OdeSystem, Options, Stats};
+use crate::error::{ModelError, OdeError};
+use crate::friction::{FrictionCurve, FrictionSpeed};
+use crate::models::{self, Contact, CoupledBlock, Phase, Run, WheelMotion};
+use crate::ode::Options;
 
 /// Max Re λ counts as positive (unstable) above this fraction of the largest |λ| [-]
 /// where the system has a neutral mode: the eigenvalue solver's round-off on one is
@@ -189,6 +193,9 @@ pub enum ModeCouplingError {
     /// The ODE solver failed.
     #[error(transparent)]
     Ode(#[from] OdeError),
+    /// The time run's model refused its parameters.
+    #[error(transparent)]
+    Model(ModelError),
 }
 
 fn out_of_range(
@@ -554,6 +561,47 @@ impl ModeCouplingInput {
         }
     }
 
+    /// Steady sliding at constant μ (x [m], y [m]) and its normal force [N]: K(μ) q =
+    /// (μ N0, 0). Error where det K(μ) ≤ 0 (no steady sliding; the equilibrium's
+    /// N = N0 det K(0)/det K(μ) would be negative).
+    pub fn equilibrium(&self, mu: f64) -> Result<([f64; 2], f64), ModeCouplingError> {
+        let (k11, k12, k22) = self.spring_stiffness_n_m();
+        let kc = self.contact_stiffness_n_m;
+        let det = k11 * (k22 + kc) - k12 * (k12 - mu * kc);
+        if !(det > 0.0) {
+            return Err(ModeCouplingError::NoSteadySliding {
+                mu,
+                det_n2_m2: det,
+                mu_divergence: self.mu_divergence(),
+            });
+        }
+        let f = mu * self.preload_n;
+        let x = f * (k22 + kc) / det;
+        let y = -k12 * f / det;
+        Ok(([x, y], (self.preload_n + kc * y).max(0.0)))
+    }
+
+    /// The nonlinear model of this geometry with the friction, wheel and contact of
+    /// `run`, starting from q(0) = `initial` (x [m], y [m], ẋ [m/s], ẏ [m/s]).
+    pub fn block(&self, run: &CouplingRun, initial: [f64; 4]) -> CoupledBlock {
+        let (k11, k12, k22) = self.spring_stiffness_n_m();
+        CoupledBlock {
+            mass_kg: self.mass_kg,
+            k11_n_m: k11,
+            k12_n_m: k12,
+            k22_n_m: k22,
+            contact_stiffness_n_m: self.contact_stiffness_n_m,
+            preload_n: self.preload_n,
+            damping_x_ns_m: self.damping_x_ns_m,
+            damping_y_ns_m: self.damping_y_ns_m,
+            friction: run.friction,
+            speed: run.speed,
+            wheel: run.wheel,
+            contact: run.contact,
+            initial,
+        }
+    }
+
     /// K(μ) of the linearised system [N/m]: [[k11, k12 − μ k_c], [k21, k22 + k_c]].
     pub fn stiffness_matrix(&self, mu: f64) -> [[f64; 2]; 2] {
         self.linear().stiffness(mu)
@@ -701,214 +749,18 @@ impl ModeCouplingInput {
     }
 }
 
-/// Friction coefficient while sliding, as a function of v_rel.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "kebab-case", tag = "law")]
-pub enum SlidingFriction {
-    /// Constant μ [-].
-    Constant {
-        /// μ [-], in [0, 2].
-        mu: f64,
-    },
-    /// μ(v) = μ_k + (μ_s − μ_k) e^{−v/v_s}: falls from μ_s at rest to μ_k.
-    Exponential {
-        /// μ_s at v_rel = 0 [-], in [0, 2].
-        mu_static: f64,
-        /// μ_k as v_rel → ∞ [-], in [0, 2].
-        mu_kinetic: f64,
-        /// Decay speed v_s [m/s], in (0, ∞).
-        decay_speed_m_s: f64,
-    },
-}
-
-impl SlidingFriction {
-    /// μ at sliding speed `v_rel_m_s` [m/s].
-    #[inline]
-    pub fn mu(&self, v_rel_m_s: f64) -> f64 {
-        match *self {
-            SlidingFriction::Constant { mu } => mu,
-            SlidingFriction::Exponential {
-                mu_static,
-                mu_kinetic,
-                decay_speed_m_s,
-            } => mu_kinetic + (mu_static - mu_kinetic) * (-v_rel_m_s / decay_speed_m_s).exp(),
-        }
-    }
-
-    /// dμ/dv_rel [s/m] at `v_rel_m_s` [m/s].
-    pub fn dmu_dv_s_m(&self, v_rel_m_s: f64) -> f64 {
-        match *self {
-            SlidingFriction::Constant { .. } => 0.0,
-            SlidingFriction::Exponential {
-                mu_static,
-                mu_kinetic,
-                decay_speed_m_s,
-            } => -(mu_static - mu_kinetic) / decay_speed_m_s * (-v_rel_m_s / decay_speed_m_s).exp(),
-        }
-    }
-
-    fn validate(&self) -> Result<(), ModeCouplingError> {
-        let mu = |field, label, v: f64| {
-            if (0.0..=2.0).contains(&v) {
-                Ok(())
-            } else {
-                Err(out_of_range(field, label, "-", v, "[0, 2]"))
-            }
-        };
-        match *self {
-            SlidingFriction::Constant { mu: m } => mu("mu", "friction coefficient μ", m),
-            SlidingFriction::Exponential {
-                mu_static,
-                mu_kinetic,
-                decay_speed_m_s,
-            } => {
-                mu("mu_static", "static friction coefficient μ_s", mu_static)?;
-                mu("mu_kinetic", "kinetic friction coefficient μ_k", mu_kinetic)?;
-                if decay_speed_m_s > 0.0 && decay_speed_m_s.is_finite() {
-                    Ok(())
-                } else {
-                    Err(out_of_range(
-                        "decay_speed_m_s",
-                        "decay speed v_s",
-                        "m/s",
-                        decay_speed_m_s,
-                        "(0, ∞)",
-                    ))
-                }
-            }
-        }
-    }
-}
-
-/// The nonlinear sliding model as an ODE, state (x [m], y [m], ẋ [m/s], ẏ [m/s]) from
-/// the unloaded spring position (module doc). Valid while v_rel > 0; [`run_sliding`]
-/// stops where v_rel reaches 0.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SlidingModel {
-    /// m [kg].
-    pub mass_kg: f64,
-    /// k11 [N/m].
-    pub k11_n_m: f64,
-    /// k12 = k21 [N/m].
-    pub k12_n_m: f64,
-    /// k22 [N/m].
-    pub k22_n_m: f64,
-    /// k_c [N/m].
-    pub contact_stiffness_n_m: f64,
-    /// N0 [N].
-    pub preload_n: f64,
-    /// c_x [N·s/m].
-    pub damping_x_ns_m: f64,
-    /// c_y [N·s/m].
-    pub damping_y_ns_m: f64,
-    /// Tread speed v_wheel [m/s] (constant).
-    pub wheel_speed_m_s: f64,
-    /// μ(v_rel).
-    pub friction: SlidingFriction,
-}
-
-impl SlidingModel {
-    /// The model of `input` sliding at `wheel_speed_m_s` [m/s] under `friction`.
-    pub fn new(input: &ModeCouplingInput, friction: SlidingFriction, wheel_speed_m_s: f64) -> Self {
-        let (k11, k12, k22) = input.spring_stiffness_n_m();
-        SlidingModel {
-            mass_kg: input.mass_kg,
-            k11_n_m: k11,
-            k12_n_m: k12,
-            k22_n_m: k22,
-            contact_stiffness_n_m: input.contact_stiffness_n_m,
-            preload_n: input.preload_n,
-            damping_x_ns_m: input.damping_x_ns_m,
-            damping_y_ns_m: input.damping_y_ns_m,
-            wheel_speed_m_s,
-            friction,
-        }
-    }
-
-    /// N = max(0, N0 + k_c y) [N] at normal displacement `y_m` [m].
-    #[inline]
-    pub fn normal_force_n(&self, y_m: f64) -> f64 {
-        (self.preload_n + self.contact_stiffness_n_m * y_m).max(0.0)
-    }
-
-    /// Friction force μ(v_rel) N [N] on the block (along +x) at `y_m` [m] and block
-    /// velocity `xdot_m_s` [m/s].
-    #[inline]
-    pub fn friction_force_n(&self, y_m: f64, xdot_m_s: f64) -> f64 {
-        self.friction.mu(self.wheel_speed_m_s - xdot_m_s) * self.normal_force_n(y_m)
-    }
-
-    /// Steady-sliding equilibrium (x [m], y [m]) and its normal force [N]: K(μ) q =
-    /// (μ N0, 0) with μ at v_rel = v_wheel. Error where det K(μ) ≤ 0 (no steady
-    /// sliding; the equilibrium's N = N0 det K(0)/det K(μ) would be negative).
-    pub fn equilibrium(&self) -> Result<([f64; 2], f64), ModeCouplingError> {
-        let mu = self.friction.mu(self.wheel_speed_m_s);
-        let kc = self.contact_stiffness_n_m;
-        let k21 = self.k12_n_m;
-        let det = self.k11_n_m * (self.k22_n_m + kc) - k21 * (self.k12_n_m - mu * kc);
-        if !(det > 0.0) {
-            let mu_div = (k21 < 0.0).then(|| {
-                (self.k11_n_m * (self.k22_n_m + kc) - self.k12_n_m * self.k12_n_m) / (kc * -k21)
-            });
-            return Err(ModeCouplingError::NoSteadySliding {
-                mu,
-                det_n2_m2: det,
-                mu_divergence: mu_div,
-            });
-        }
-        let f = mu * self.preload_n;
-        let x = f * (self.k22_n_m + kc) / det;
-        let y = -k21 * f / det;
-        Ok(([x, y], self.normal_force_n(y)))
-    }
-
-    /// The linearisation about steady sliding: μ at v_wheel, and −N_eq dμ/dv_rel folded
-    /// into c_x (a falling μ(v) is negative damping).
-    fn linear(&self, normal_force_n: f64) -> (Linear, f64) {
-        let mu = self.friction.mu(self.wheel_speed_m_s);
-        let slope = self.friction.dmu_dv_s_m(self.wheel_speed_m_s);
-        (
-            Linear {
-                m: self.mass_kg,
-                k11: self.k11_n_m,
-                k12: self.k12_n_m,
-                k22: self.k22_n_m,
-                kc: self.contact_stiffness_n_m,
-                cx: self.damping_x_ns_m + slope * normal_force_n,
-                cy: self.damping_y_ns_m,
-            },
-            mu,
-        )
-    }
-}
-
-impl OdeSystem for SlidingModel {
-    fn dim(&self) -> usize {
-        4
-    }
-
-    #[inline]
-    fn rhs(&self, _t: f64, s: &[f64], dsdt: &mut [f64]) {
-        let (x, y, xd, yd) = (s[0], s[1], s[2], s[3]);
-        let n = self.normal_force_n(y);
-        let f = self.friction.mu(self.wheel_speed_m_s - xd) * n;
-        let inv_m = 1.0 / self.mass_kg;
-        dsdt[0] = xd;
-        dsdt[1] = yd;
-        dsdt[2] = (f - self.damping_x_ns_m * xd - self.k11_n_m * x - self.k12_n_m * y) * inv_m;
-        dsdt[3] =
-            (self.preload_n - n - self.damping_y_ns_m * yd - self.k12_n_m * x - self.k22_n_m * y)
-                * inv_m;
-    }
-}
-
-/// Settings of a time run of the sliding model.
+/// Settings of a time run of the nonlinear model on the model driver
+/// ([`crate::models::CoupledBlock`]: slip, stick and loss of contact).
 #[derive(Clone, Debug, PartialEq)]
-pub struct SlidingRun {
-    /// μ(v_rel).
-    pub friction: SlidingFriction,
-    /// Tread speed v_wheel [m/s], in (0, ∞).
-    pub wheel_speed_m_s: f64,
+pub struct CouplingRun {
+    /// μ(v).
+    pub friction: FrictionCurve,
+    /// The speed μ is evaluated at (the tread's, or the relative speed).
+    pub speed: FrictionSpeed,
+    /// The tread's motion.
+    pub wheel: WheelMotion,
+    /// Stick and slip, or the run ends at the first v_rel = 0.
+    pub contact: Contact,
     /// Length of the run [s], in (0, ∞).
     pub duration_s: f64,
     /// Output sample rate [Hz], at least [`MIN_SAMPLES_PER_PERIOD`] per period of the
@@ -921,12 +773,18 @@ pub struct SlidingRun {
     pub ode: Options,
 }
 
-impl SlidingRun {
-    /// A 1 s run at 20 kHz from a 1 µm disturbance, tight tolerances.
-    pub fn new(friction: SlidingFriction, wheel_speed_m_s: f64) -> Self {
-        SlidingRun {
+impl CouplingRun {
+    /// A 1 s run at 20 kHz from a 1 µm disturbance on a tread at constant
+    /// `wheel_speed_m_s` [m/s], μ at the relative speed, stick with μ_s = μ(0), tight
+    /// tolerances.
+    pub fn new(friction: FrictionCurve, wheel_speed_m_s: f64) -> Self {
+        CouplingRun {
             friction,
-            wheel_speed_m_s,
+            speed: FrictionSpeed::Relative,
+            wheel: WheelMotion::Constant {
+                v_m_s: wheel_speed_m_s,
+            },
+            contact: Contact::StickSlip { static_ratio: 1.0 },
             duration_s: 1.0,
             sample_rate_hz: 20_000.0,
             disturbance_m: 1e-6,
@@ -940,32 +798,23 @@ impl SlidingRun {
     }
 }
 
-/// A time run of the sliding model, uniformly sampled at t_k = k / f_s.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct SlidingResponse {
-    /// t [s].
-    pub t_s: Vec<f64>,
-    /// Tangential displacement x [m] from the unloaded springs.
-    pub x_m: Vec<f64>,
-    /// Normal displacement y [m] from the unloaded springs.
-    pub y_m: Vec<f64>,
-    /// ẋ [m/s].
-    pub xdot_m_s: Vec<f64>,
-    /// ẏ [m/s].
-    pub ydot_m_s: Vec<f64>,
-    /// Normal force N [N].
-    pub normal_force_n: Vec<f64>,
-    /// Friction force μ N [N].
-    pub friction_force_n: Vec<f64>,
-    /// Steady-sliding x [m].
+/// A time run of the nonlinear model, uniformly sampled at t_k = k / f_s.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CouplingResponse {
+    /// The run: columns `t_s`, `x_m`, `y_m`, `xdot_m_s`, `ydot_m_s`, `v_wheel_m_s`,
+    /// `v_rel_m_s`, `normal_force_n`, `mu`, `friction_n`, `phase` (0 slip, 1 stick,
+    /// 2 separated); phases and events.
+    pub run: Run,
+    /// Steady-sliding x at t = 0 [m].
     pub equilibrium_x_m: f64,
-    /// Steady-sliding y [m].
+    /// Steady-sliding y at t = 0 [m].
     pub equilibrium_y_m: f64,
-    /// Steady-sliding N [N].
+    /// Steady-sliding N at t = 0 [N].
     pub equilibrium_normal_force_n: f64,
-    /// μ at v_rel = v_wheel [-].
+    /// μ of steady sliding at t = 0 [-].
     pub mu_steady: f64,
-    /// Re λ of the least stable mode of the linearisation [1/s] (the disturbed mode).
+    /// Re λ of the least stable mode of the linearisation at t = 0 [1/s] (the
+    /// disturbed mode).
     pub predicted_growth_rate_1_s: f64,
     /// |Im λ|/2π of that mode [Hz].
     pub predicted_frequency_hz: f64,
@@ -976,40 +825,23 @@ pub struct SlidingResponse {
     pub fit_peaks: usize,
     /// Time of the last peak used by the fit [s].
     pub fit_end_s: Option<f64>,
-    /// First sample time with N = 0 (the block left the tread) [s].
+    /// When the block first left the tread [s].
     pub contact_lost_s: Option<f64>,
-    /// Time v_rel reached 0, where the run stopped (stick is not modelled here) [s].
-    pub stick_time_s: Option<f64>,
-    /// End of the record [s].
-    pub end_time_s: f64,
-    /// Solver work.
-    pub stats: Stats,
+    /// When it first stuck [s] (with `Contact::StopAtStick`, where the run ended).
+    pub first_stick_s: Option<f64>,
+    /// Stick intervals.
+    pub stick_count: usize,
+    /// Share of the record spent in stick [-].
+    pub stick_fraction: f64,
+    /// Share of the record spent out of contact [-].
+    pub separated_fraction: f64,
 }
 
-/// First t in (t0, t1] where g falls from > 0 to ≤ 0, by bisection after 4 probes.
-fn first_root(g: impl Fn(f64) -> f64, t0: f64, t1: f64) -> Option<f64> {
-    const PROBES: usize = 4;
-    let mut a = t0;
-    for p in 1..=PROBES {
-        let b = t0 + (t1 - t0) * p as f64 / PROBES as f64;
-        if g(b) <= 0.0 {
-            let (mut lo, mut hi) = (a, b);
-            for _ in 0..200 {
-                let mid = 0.5 * (lo + hi);
-                if mid <= lo || mid >= hi {
-                    break;
-                }
-                if g(mid) > 0.0 {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            return Some(hi);
-        }
-        a = b;
+impl CouplingResponse {
+    /// Column `name` of the run (empty if there is none).
+    pub fn col(&self, name: &str) -> &[f64] {
+        self.run.series.col(name)
     }
-    None
 }
 
 /// Least-squares growth rate from the peaks of |s| (module doc): (σ [1/s], peaks used,
@@ -1049,14 +881,28 @@ fn fit_growth(t: &[f64], s: &[f64], limit: f64) -> (Option<f64>, usize, Option<f
     (Some(sxy / sxx), pts.len(), pts.last().map(|p| p.0))
 }
 
-/// Runs the nonlinear sliding model from steady sliding disturbed along its least
-/// stable mode (module doc), sampled uniformly; stops early where v_rel reaches 0.
-pub fn run_sliding(
+/// The speed over which μ(v) bends near `v_m_s` [m/s]: |μ'| / |μ''| (for the
+/// exponential fall μ_k + (μ_s − μ_k) e^{−v/v_s} it is v_s), μ'' by a central
+/// difference of the closed-form μ'; infinite for a straight law.
+fn bend_speed_m_s(curve: &FrictionCurve, v_m_s: f64) -> f64 {
+    let h = 1e-4 * v_m_s.abs().max(1e-3);
+    let d2 = (curve.dmu_dv(v_m_s + h) - curve.dmu_dv((v_m_s - h).max(0.0)))
+        / (v_m_s + h - (v_m_s - h).max(0.0));
+    let d1 = curve.dmu_dv(v_m_s).abs();
+    if d2 == 0.0 || !d2.is_finite() {
+        f64::INFINITY
+    } else {
+        d1 / d2.abs()
+    }
+}
+
+/// Runs the nonlinear model (module doc; slip, stick and contact loss on the model
+/// driver) from steady sliding at t = 0 disturbed along its least stable mode.
+pub fn run_response(
     input: &ModeCouplingInput,
-    run: &SlidingRun,
-) -> Result<SlidingResponse, ModeCouplingError> {
+    run: &CouplingRun,
+) -> Result<CouplingResponse, ModeCouplingError> {
     input.validate()?;
-    run.friction.validate()?;
     let positive = |field, label, unit, v: f64| {
         if v > 0.0 && v.is_finite() {
             Ok(())
@@ -1064,12 +910,6 @@ pub fn run_sliding(
             Err(out_of_range(field, label, unit, v, "(0, ∞)"))
         }
     };
-    positive(
-        "wheel_speed_m_s",
-        "tread speed v_wheel",
-        "m/s",
-        run.wheel_speed_m_s,
-    )?;
     positive("duration_s", "run length", "s", run.duration_s)?;
     positive(
         "disturbance_m",
@@ -1077,10 +917,25 @@ pub fn run_sliding(
         "m",
         run.disturbance_m,
     )?;
-
-    let model = SlidingModel::new(input, run.friction, run.wheel_speed_m_s);
-    let ([x_eq, y_eq], n_eq) = model.equilibrium()?;
-    let (lin, mu0) = model.linear(n_eq);
+    let v_w = run.wheel.speed_m_s(0.0);
+    positive("wheel_speed_m_s", "tread speed v_w at t = 0", "m/s", v_w)?;
+    let (mu0, slope) = (run.friction.mu(v_w), run.friction.dmu_dv(v_w));
+    if !(0.0..=2.0).contains(&mu0) {
+        return Err(out_of_range(
+            "mu",
+            "friction coefficient μ at v_w",
+            "-",
+            mu0,
+            "[0, 2]",
+        ));
+    }
+    let ([x_eq, y_eq], n_eq) = input.equilibrium(mu0)?;
+    // Linearisation about steady sliding: μ at v_w; for μ at v_rel, −N_eq dμ/dv_rel
+    // folds into c_x (a falling μ(v) is negative damping).
+    let mut lin = input.linear();
+    if run.speed == FrictionSpeed::Relative {
+        lin.cx += slope * n_eq;
+    }
     let f_max_hz = lin
         .eigenvalues(mu0)
         .iter()
@@ -1101,79 +956,46 @@ pub fn run_sliding(
 
     let (lambda, phi) = lin.leading_mode(mu0);
     let eps = run.disturbance_m;
-    let y0 = [
-        x_eq + eps * phi[0].re,
-        y_eq + eps * phi[1].re,
-        eps * (lambda * phi[0]).re,
-        eps * (lambda * phi[1]).re,
-    ];
-
-    let n_total = (run.duration_s * run.sample_rate_hz + 1e-9)
-        .floor()
-        .max(1.0) as usize;
-    let sample_t = |k: usize| k as f64 / run.sample_rate_hz;
-    let mut state: [Vec<f64>; 5] = std::array::from_fn(|_| Vec::with_capacity(n_total));
-    let mut next = 0usize;
-    let mut stick: Option<f64> = None;
-    let v_w = run.wheel_speed_m_s;
-    let outcome = ode::integrate(
-        &model,
-        0.0,
-        &y0,
-        run.duration_s,
-        &run.ode,
-        |step: &DenseStep<'_>| {
-            let v_rel = |t: f64| v_w - step.component(2, t);
-            let (a, b) = (v_rel(step.t0), v_rel(step.t1()));
-            let root = if a.min(b) > step.chord_deviation_bound(2) {
-                None
-            } else {
-                first_root(v_rel, step.t0, step.t1())
-            };
-            let end = match root {
-                Some(ts) => {
-                    stick = Some(ts);
-                    ts
-                }
-                None => step.t1(),
-            };
-            while next < n_total && sample_t(next) <= end {
-                let t = sample_t(next);
-                state[0].push(t);
-                for (i, col) in state[1..].iter_mut().enumerate() {
-                    col.push(step.component(i, t));
-                }
-                next += 1;
-            }
-            if stick.is_some() {
-                Control::Stop
-            } else {
-                Control::Continue
-            }
+    let model = input.block(
+        run,
+        [
+            x_eq + eps * phi[0].re,
+            y_eq + eps * phi[1].re,
+            eps * (lambda * phi[0]).re,
+            eps * (lambda * phi[1]).re,
+        ],
+    );
+    let out = models::simulate(&model, run.duration_s, run.sample_rate_hz, &run.ode).map_err(
+        |e| match e {
+            ModelError::Ode(o) => ModeCouplingError::Ode(o),
+            other => ModeCouplingError::Model(other),
         },
     )?;
-    // The end of the last step may sit a rounding error below the last sample.
-    while stick.is_none() && next < n_total && sample_t(next) < run.duration_s {
-        state[0].push(sample_t(next));
-        for (i, col) in state[1..].iter_mut().enumerate() {
-            col.push(outcome.y[i]);
-        }
-        next += 1;
-    }
-    let [t_s, x_m, y_m, xdot_m_s, ydot_m_s] = state;
-    let normal_force_n: Vec<f64> = y_m.iter().map(|&y| model.normal_force_n(y)).collect();
-    let friction_force_n: Vec<f64> = y_m
-        .iter()
-        .zip(&xdot_m_s)
-        .map(|(&y, &xd)| model.friction_force_n(y, xd))
-        .collect();
-    let contact_lost_s = normal_force_n
-        .iter()
-        .position(|&n| n <= 0.0)
-        .map(|k| t_s[k]);
+
+    let share = |kind: Phase| {
+        out.phases
+            .iter()
+            .filter(|p| p.kind == kind)
+            .map(|p| p.duration_s())
+            .fold(0.0, |a, d| a + d)
+            / run.duration_s
+    };
+    let first = |kind: Phase| {
+        out.phases
+            .iter()
+            .find(|p| p.kind == kind)
+            .map(|p| p.start_s)
+    };
+    let stick_count = out.phases.iter().filter(|p| p.kind == Phase::Stick).count();
+    let first_stick_s = first(Phase::Stick).or_else(|| {
+        out.events
+            .iter()
+            .find(|e| e.name == "v_rel_zero")
+            .map(|e| e.t_s)
+    });
 
     // Amplitude (in the mode's larger coordinate) at which the model stops being
-    // linear: N = 0, v_rel = 0, or ẋ of the order of μ(v)'s decay speed.
+    // linear: N = 0, v_rel = 0, or ẋ of the order of the speed over which μ(v) bends.
     let mut a_lin = f64::INFINITY;
     if phi[1].norm() > 0.0 {
         a_lin = a_lin.min(n_eq / (lin.kc * phi[1].norm()));
@@ -1181,22 +1003,22 @@ pub fn run_sliding(
     let xdot_per_amp = (lambda * phi[0]).norm();
     if xdot_per_amp > 0.0 {
         a_lin = a_lin.min(v_w / xdot_per_amp);
-        if let SlidingFriction::Exponential {
-            decay_speed_m_s, ..
-        } = run.friction
-        {
-            a_lin = a_lin.min(decay_speed_m_s / xdot_per_amp);
+        let curvature = bend_speed_m_s(&run.friction, v_w);
+        if run.speed == FrictionSpeed::Relative && curvature.is_finite() {
+            a_lin = a_lin.min(curvature / xdot_per_amp);
         }
     }
+    let series = &out.series;
     let (signal, eq) = if phi[0].norm() >= phi[1].norm() {
-        (&x_m, x_eq)
+        (series.col("x_m"), x_eq)
     } else {
-        (&y_m, y_eq)
+        (series.col("y_m"), y_eq)
     };
     let dev: Vec<f64> = signal.iter().map(|v| v - eq).collect();
-    let (measured, fit_peaks, fit_end_s) = fit_growth(&t_s, &dev, SMALL_AMPLITUDE_FRACTION * a_lin);
+    let (measured, fit_peaks, fit_end_s) =
+        fit_growth(series.col("t_s"), &dev, SMALL_AMPLITUDE_FRACTION * a_lin);
 
-    Ok(SlidingResponse {
+    Ok(CouplingResponse {
         equilibrium_x_m: x_eq,
         equilibrium_y_m: y_eq,
         equilibrium_normal_force_n: n_eq,
@@ -1206,17 +1028,12 @@ pub fn run_sliding(
         measured_growth_rate_1_s: measured,
         fit_peaks,
         fit_end_s,
-        contact_lost_s,
-        stick_time_s: stick,
-        end_time_s: stick.unwrap_or(run.duration_s),
-        stats: outcome.stats,
-        t_s,
-        x_m,
-        y_m,
-        xdot_m_s,
-        ydot_m_s,
-        normal_force_n,
-        friction_force_n,
+        contact_lost_s: first(Phase::Separated),
+        first_stick_s,
+        stick_count,
+        stick_fraction: share(Phase::Stick),
+        separated_fraction: share(Phase::Separated),
+        run: out,
     })
 }
 
@@ -1298,11 +1115,13 @@ mod tests {
 
     #[test]
     fn equilibrium_is_a_rest_point_of_the_nonlinear_model() {
+        use crate::models::Model;
         let p = ModeCouplingInput::preset();
-        let m = SlidingModel::new(&p, SlidingFriction::Constant { mu: 0.3 }, 5.0);
-        let ([x, y], n) = m.equilibrium().unwrap();
+        let ([x, y], n) = p.equilibrium(0.3).unwrap();
+        let run = CouplingRun::new(FrictionCurve::Constant { mu: 0.3 }, 5.0);
+        let m = p.block(&run, [x, y, 0.0, 0.0]);
         let mut d = [0.0; 4];
-        m.rhs(0.0, &[x, y, 0.0, 0.0], &mut d);
+        m.rhs(Phase::Slip { direction: 1 }, 0.0, &[x, y, 0.0, 0.0], &mut d);
         assert!(d.iter().all(|v| v.abs() < 1e-9), "{d:?}");
         let det0 = p.stiffness_determinant_n2_m2(0.0);
         let det = p.stiffness_determinant_n2_m2(0.3);
@@ -1328,18 +1147,18 @@ mod tests {
     #[test]
     fn run_rejects_bad_settings() {
         let p = ModeCouplingInput::preset();
-        let mut r = SlidingRun::new(SlidingFriction::Constant { mu: 0.3 }, 5.0);
+        let mut r = CouplingRun::new(FrictionCurve::Constant { mu: 0.3 }, 5.0);
         r.sample_rate_hz = 100.0;
         assert!(matches!(
-            run_sliding(&p, &r),
+            run_response(&p, &r),
             Err(ModeCouplingError::OutOfRange {
                 field: "sample_rate_hz",
                 ..
             })
         ));
-        let r = SlidingRun::new(SlidingFriction::Constant { mu: 2.5 }, 5.0);
+        let r = CouplingRun::new(FrictionCurve::Constant { mu: 2.5 }, 5.0);
         assert!(matches!(
-            run_sliding(&p, &r),
+            run_response(&p, &r),
             Err(ModeCouplingError::OutOfRange { field: "mu", .. })
         ));
     }

@@ -380,6 +380,9 @@ pub fn notes(r: &Results) -> Vec<Note> {
         });
     }
     notes.push(resonance_note(r));
+    if let Some(mc) = &r.mode_coupling {
+        notes.push(mode_coupling_note(mc));
+    }
     notes
 }
 
@@ -464,5 +467,73 @@ fn resonance_note(r: &Results) -> Note {
         id: "resonance",
         title: "Resonance: two readings",
         text,
+    }
+}
+
+/// What the mode-coupling model says at the scenario's μ, and what its run did.
+fn mode_coupling_note(mc: &crate::results::ModeCouplingReport) -> Note {
+    let onset = match (mc.mu_critical, mc.mu_critical_undamped) {
+        (Some(d), Some(u)) => format!(
+            "Sliding turns unstable at μ_crit = {d:.4} with this damping; without damping the two frequencies would merge at μ* = {u:.4}{}.",
+            if mc.damping_destabilises {
+                " — the damping lowers the onset: unequal damping in x and y destabilises (Hoffmann & Gaul's paradox)"
+            } else {
+                ""
+            }
+        ),
+        (Some(d), None) => format!(
+            "Sliding turns unstable at μ_crit = {d:.4}; the undamped frequencies never merge (k₂₁ ≤ 0), so this is static divergence or damping-driven, not flutter."
+        ),
+        (None, Some(u)) => format!(
+            "Without damping the frequencies merge at μ* = {u:.4}; with this damping sliding stays stable over the whole μ slider."
+        ),
+        (None, None) => "For no μ on the slider does sliding turn unstable: with this geometry (k₂₁ ≤ 0 or symmetric springs) the friction cannot couple the modes into flutter.".to_owned(),
+    };
+    let state = if mc.max_growth_rate_1_s > 0.0 {
+        format!(
+            "At μ = {:.4} one mode grows at max Re λ = {:.2} 1/s",
+            mc.mu, mc.max_growth_rate_1_s
+        )
+    } else {
+        format!(
+            "At μ = {:.4} every mode decays (max Re λ = {:.2} 1/s)",
+            mc.mu, mc.max_growth_rate_1_s
+        )
+    };
+    let measured = match mc.measured_growth_rate_1_s {
+        Some(g) => format!("; the nonlinear run, started from a 1 µm disturbance, measures {g:.2} 1/s while the vibration is small"),
+        None => String::new(),
+    };
+    let run = match &mc.response_error {
+        Some(e) => format!(" The time run did not go: {e}."),
+        None => {
+            let mut parts = Vec::new();
+            if let Some(t) = mc.contact_lost_s {
+                parts.push(format!(
+                    "the block first leaves the tread at {t:.4} s ({:.1} % of the run in flight)",
+                    100.0 * mc.separated_fraction.unwrap_or(0.0)
+                ));
+            }
+            if let (Some(t), Some(n)) = (mc.first_stick_s, mc.stick_count) {
+                parts.push(format!(
+                    "it first sticks at {t:.4} s ({n} stick interval(s), {:.1} % of the run)",
+                    100.0 * mc.stick_fraction.unwrap_or(0.0)
+                ));
+            }
+            if parts.is_empty() {
+                " In the run the block stays in sliding contact: the linear picture holds."
+                    .to_owned()
+            } else {
+                format!(
+                    " Growth cannot go on for ever: {}. That is the limit cycle the linear analysis cannot show.",
+                    parts.join("; ")
+                )
+            }
+        }
+    };
+    Note {
+        id: "mode-coupling",
+        title: "Mode coupling: friction couples the normal and tangential modes",
+        text: format!("{onset} {state}{measured}.{run}"),
     }
 }

@@ -1360,10 +1360,11 @@ pub fn coupling_response<DB: DrawingBackend>(
             st,
         );
     };
-    let t1 = resp.t_s.last().copied().unwrap_or(1.0).max(1e-9);
+    let t_s = resp.col("t_s");
+    let t1 = t_s.last().copied().unwrap_or(1.0).max(1e-9);
     let cols = columns(root);
     let um = |v: &[f64]| v.iter().map(|x| x * 1e6).collect::<Vec<f64>>();
-    let (x, y) = (um(&resp.x_m), um(&resp.y_m));
+    let (x, y) = (um(resp.col("x_m")), um(resp.col("y_m")));
     let halves = root.split_evenly((2, 1));
     let (lo, hi) = range(x.iter().chain(&y).copied());
     let mut chart = ChartBuilder::on(&halves[0])
@@ -1377,7 +1378,7 @@ pub fn coupling_response<DB: DrawingBackend>(
     for (v, c) in [(&x, BLUE), (&y, ORANGE)] {
         chart
             .draw_series(LineSeries::new(
-                decimate(&resp.t_s, v, 0.0, t1, cols),
+                decimate(t_s, v, 0.0, t1, cols),
                 st.line(c, 1.0),
             ))
             .map_err(err)?;
@@ -1389,7 +1390,7 @@ pub fn coupling_response<DB: DrawingBackend>(
         Corner::UpperLeft,
         st,
     )?;
-    let (nlo, nhi) = range(resp.normal_force_n.iter().copied());
+    let (nlo, nhi) = range(resp.col("normal_force_n").iter().copied());
     let mut chart = ChartBuilder::on(&halves[1])
         .margin(st.px(8.0))
         .caption("Normal force N = max(0, N₀ + k_c y)", st.font(12.0))
@@ -1400,7 +1401,7 @@ pub fn coupling_response<DB: DrawingBackend>(
     axes(&mut chart, "t [s]", "N [N]", st)?;
     chart
         .draw_series(LineSeries::new(
-            decimate(&resp.t_s, &resp.normal_force_n, 0.0, t1, cols),
+            decimate(t_s, resp.col("normal_force_n"), 0.0, t1, cols),
             st.line(GREEN, 1.0),
         ))
         .map_err(err)?;

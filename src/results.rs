@@ -185,13 +185,21 @@ pub struct ModeCouplingReport {
     pub measured_growth_rate_1_s: Option<f64>,
     /// When the block first left the tread in the run [s].
     pub contact_lost_s: Option<f64>,
+    /// When it first stuck [s].
+    pub first_stick_s: Option<f64>,
+    /// Stick intervals in the run (`None` without a run).
+    pub stick_count: Option<usize>,
+    /// Share of the run in stick [-].
+    pub stick_fraction: Option<f64>,
+    /// Share of the run out of contact [-].
+    pub separated_fraction: Option<f64>,
     /// Why the time response is missing, if it is.
     pub response_error: Option<String>,
     /// The eigenvalues over μ on the friction slider's range.
     pub locus: Vec<crate::mode_coupling::LocusPoint>,
     /// The nonlinear run from a small disturbance (not in the JSON report).
     #[serde(skip)]
-    pub response: Option<crate::mode_coupling::SlidingResponse>,
+    pub response: Option<crate::mode_coupling::CouplingResponse>,
 }
 
 /// One printed number against the computed one.

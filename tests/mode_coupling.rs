@@ -7,10 +7,11 @@
 //! and stiffnesses, not only the preset.
 #![allow(clippy::needless_range_loop, clippy::unwrap_used)] // index loops read like the maths; test code
 
+use brakevib::friction::FrictionCurve;
 use brakevib::mode_coupling::{
-    run_sliding, Eigen, ModeCouplingError, ModeCouplingInput, SlidingFriction, SlidingModel,
-    SlidingRun,
+    run_response, CouplingResponse, CouplingRun, Eigen, ModeCouplingError, ModeCouplingInput,
 };
+use brakevib::models::{Contact, Model, Phase};
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -450,9 +451,8 @@ fn negative_coupling_diverges_statically_instead_of_fluttering() {
     assert!((scan - mu_div).abs() < 2e-8, "{scan} vs {mu_div}");
     assert!(!d.damping_paradox(3.0 * mu_div).damping_destabilises);
     // No steady sliding beyond it.
-    let m = SlidingModel::new(&p, SlidingFriction::Constant { mu: 1.01 * mu_div }, 5.0);
     assert!(matches!(
-        m.equilibrium(),
+        p.equilibrium(1.01 * mu_div),
         Err(ModeCouplingError::NoSteadySliding { .. })
     ));
 }
@@ -511,20 +511,20 @@ fn stiffness_matrix_is_the_linearisation() {
         }
         // The Jacobian of the nonlinear right-hand side at the equilibrium is the
         // linear state matrix (central differences).
-        let m = SlidingModel::new(&p, SlidingFriction::Constant { mu }, 5.0);
-        let Ok(([x, y], _)) = m.equilibrium() else {
+        let Ok(([x, y], _)) = p.equilibrium(mu) else {
             continue;
         };
-        use brakevib::ode::OdeSystem;
         let s0 = [x, y, 0.0, 0.0];
+        let m = p.block(&CouplingRun::new(FrictionCurve::Constant { mu }, 5.0), s0);
+        let slip = Phase::Slip { direction: 1 };
         for j in 0..4 {
             let h = if j < 2 { 1e-9 } else { 1e-6 };
             let (mut a, mut b) = (s0, s0);
             a[j] += h;
             b[j] -= h;
             let (mut fa, mut fb) = ([0.0; 4], [0.0; 4]);
-            m.rhs(0.0, &a, &mut fa);
-            m.rhs(0.0, &b, &mut fb);
+            m.rhs(slip, 0.0, &a, &mut fa);
+            m.rhs(slip, 0.0, &b, &mut fb);
             let col: Vec<f64> = (0..4).map(|i| (fa[i] - fb[i]) / (2.0 * h)).collect();
             let want_col = match j {
                 0 | 1 => [0.0, 0.0, -k[0][j] / p.mass_kg, -k[1][j] / p.mass_kg],
@@ -664,15 +664,11 @@ fn unequal_damping_lowers_the_onset_and_proportional_damping_does_not() {
 
 // ------------------------------------------------------------- time runs
 
-fn run_at(
-    p: &ModeCouplingInput,
-    mu: f64,
-    duration_s: f64,
-) -> brakevib::mode_coupling::SlidingResponse {
-    let mut run = SlidingRun::new(SlidingFriction::Constant { mu }, 10.0);
+fn run_at(p: &ModeCouplingInput, mu: f64, duration_s: f64) -> CouplingResponse {
+    let mut run = CouplingRun::new(FrictionCurve::Constant { mu }, 10.0);
     run.duration_s = duration_s;
     run.disturbance_m = 1e-7;
-    run_sliding(p, &run).unwrap()
+    run_response(p, &run).unwrap()
 }
 
 #[cfg_attr(not(target_arch = "wasm32"), test)]
@@ -698,7 +694,8 @@ fn growth_of_the_time_run_just_above_onset_is_max_re_lambda() {
         );
         assert!(e < 0.02, "{p:?}: {g} vs {sigma}");
         assert_eq!(r.predicted_growth_rate_1_s, sigma);
-        assert!(r.stick_time_s.is_none() && r.contact_lost_s.is_none());
+        assert!(r.first_stick_s.is_none() && r.contact_lost_s.is_none());
+        assert_eq!(r.run.phases.len(), 1);
         // Just below onset the run decays at the rate of the least stable mode.
         let mu = mu_c * 0.99;
         let sigma = p.max_growth_rate_1_s(mu);
@@ -716,21 +713,23 @@ fn growth_of_the_time_run_just_above_onset_is_max_re_lambda() {
 fn time_run_records_forces_and_stops_where_v_rel_reaches_zero() {
     let p = input(1.3, 9e5, 2e5, 30.0, 155.0, 8e5, 5.0, 15.0);
     let mu = 1.5 * p.mu_critical(2.0).unwrap();
-    let mut run = SlidingRun::new(SlidingFriction::Constant { mu }, 0.05);
+    let mut run = CouplingRun::new(FrictionCurve::Constant { mu }, 0.05);
     run.duration_s = 2.0;
-    let r = run_sliding(&p, &run).unwrap();
+    run.contact = Contact::StopAtStick;
+    let r = run_response(&p, &run).unwrap();
     let ts = r
-        .stick_time_s
+        .first_stick_s
         .expect("a slow tread sticks as the flutter grows");
-    assert!(ts < 2.0 && r.end_time_s == ts);
-    let last = r.t_s.len() - 1;
-    assert!(r.t_s[last] <= ts);
-    assert!(r.xdot_m_s.iter().all(|&v| v < run.wheel_speed_m_s));
+    assert!(ts < 2.0 && r.run.end_time_s == ts && r.run.stopped);
+    let t = r.col("t_s");
+    assert!(t[t.len() - 1] <= ts);
+    assert!(r.col("xdot_m_s").iter().all(|&v| v < 0.05));
     // Forces as defined: N = max(0, N0 + k_c y), F = μ N.
-    for k in 0..r.t_s.len() {
-        let n = (p.preload_n + p.contact_stiffness_n_m * r.y_m[k]).max(0.0);
-        assert!((r.normal_force_n[k] - n).abs() <= 1e-9 * p.preload_n);
-        assert!((r.friction_force_n[k] - mu * n).abs() <= 1e-9 * p.preload_n);
+    let (y, n, f) = (r.col("y_m"), r.col("normal_force_n"), r.col("friction_n"));
+    for k in 0..t.len() {
+        let want = (p.preload_n + p.contact_stiffness_n_m * y[k]).max(0.0);
+        assert!((n[k] - want).abs() <= 1e-9 * p.preload_n);
+        assert!((f[k] - mu * want).abs() <= 1e-9 * p.preload_n);
     }
     // The equilibrium's normal force N0 det K(0)/det K(μ).
     let n_eq = p.preload_n * p.stiffness_determinant_n2_m2(0.0) / p.stiffness_determinant_n2_m2(mu);
@@ -745,10 +744,13 @@ fn a_falling_friction_law_acts_as_negative_tangential_damping_in_the_run() {
     let mut p = input(1.0, 1e6, 0.5e6, 30.0, 150.0, 1e6, 150.0, 5.0);
     p.preload_n = 1000.0;
     let (mu_s, mu_k, v_s, v_w) = (0.45, 0.2, 1.0, 1.5);
-    let law = SlidingFriction::Exponential {
+    // Stribeck's curve with δ = 1 and no viscous term is the exponential fall.
+    let law = FrictionCurve::Stribeck {
+        mu_coulomb: mu_k,
         mu_static: mu_s,
-        mu_kinetic: mu_k,
-        decay_speed_m_s: v_s,
+        stribeck_speed_m_s: v_s,
+        exponent: 1.0,
+        viscous_s_m: 0.0,
     };
     let mu = mu_k + (mu_s - mu_k) * (-v_w / v_s).exp();
     let slope = -(mu_s - mu_k) / v_s * (-v_w / v_s).exp();
@@ -760,9 +762,9 @@ fn a_falling_friction_law_acts_as_negative_tangential_damping_in_the_run() {
     eff.damping_x_ns_m += n_eq * slope;
     assert!(eff.damping_x_ns_m > 0.0 && eff.damping_x_ns_m < p.damping_x_ns_m - 10.0);
     let sigma = eff.max_growth_rate_1_s(mu);
-    let mut run = SlidingRun::new(law, v_w);
+    let mut run = CouplingRun::new(law, v_w);
     run.duration_s = (4.0 / sigma.abs()).min(10.0);
-    let r = run_sliding(&p, &run).unwrap();
+    let r = run_response(&p, &run).unwrap();
     assert!((r.mu_steady - mu).abs() < 1e-15);
     assert!((r.equilibrium_normal_force_n - n_eq).abs() < 1e-9 * n_eq);
     assert!((r.predicted_growth_rate_1_s - sigma).abs() < 1e-9 * sigma.abs());
@@ -770,9 +772,154 @@ fn a_falling_friction_law_acts_as_negative_tangential_damping_in_the_run() {
     eprintln!("falling μ(v): predicted {sigma:.5} 1/s, fitted {g:.5} 1/s");
     assert!((g - sigma).abs() < 0.02 * sigma.abs(), "{g} vs {sigma}");
     // Friction force column uses μ(v_rel).
-    for k in (0..r.t_s.len()).step_by(97) {
-        let v = v_w - r.xdot_m_s[k];
-        let f = (mu_k + (mu_s - mu_k) * (-v / v_s).exp()) * r.normal_force_n[k];
-        assert!((r.friction_force_n[k] - f).abs() <= 1e-12 * p.preload_n);
+    let (xd, n, fr) = (
+        r.col("xdot_m_s"),
+        r.col("normal_force_n"),
+        r.col("friction_n"),
+    );
+    for k in (0..xd.len()).step_by(97) {
+        let v = v_w - xd[k];
+        let f = (mu_k + (mu_s - mu_k) * (-v / v_s).exp()) * n[k];
+        assert!((fr[k] - f).abs() <= 1e-12 * p.preload_n);
+    }
+}
+
+// ------------------------------------------------------------- stick and contact loss
+
+/// Decoupled springs (k1 = k2, α2 = 180° − α1, so k12 = 0) with the block at y = 0:
+/// the normal motion stays at rest, N = N0, and the tangential motion is the classic
+/// mass on a belt (Popp & Stelter 1990) with k = k11 — whose limit cycle is known in
+/// closed form: stick 2Δ/v_b, slip (π + 2 atan(v_b/(ωΔ)))/ω, Δ = (μ_S − μ_K)N/k.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn decoupled_block_on_a_belt_has_the_closed_form_stick_slip_cycle() {
+    for (alpha, mu_k, ratio, v_b, n0) in [
+        (30.0, 0.3, 1.5, 0.1, 1000.0),
+        (55.0, 0.2, 1.25, 0.05, 3000.0),
+    ] {
+        let mut p = input(1.2, 5e5, 5e5, alpha, 180.0 - alpha, 1e6, 0.0, 10.0);
+        p.preload_n = n0;
+        let (k11, k12, _) = springs(&p);
+        assert!(k12.abs() < 1e-6 * k11);
+        let mut run = CouplingRun::new(FrictionCurve::Constant { mu: mu_k }, v_b);
+        run.contact = Contact::StickSlip {
+            static_ratio: ratio,
+        };
+        run.ode.rtol = 1e-11;
+        run.ode.atol = 1e-16;
+        let model = p.block(&run, [0.0; 4]);
+        let out = brakevib::models::simulate(&model, 0.2, 20_000.0, &run.ode).unwrap();
+        // The normal motion never starts.
+        assert!(out.series.col("y_m").iter().all(|&y| y == 0.0));
+        let w = (k11 / p.mass_kg).sqrt();
+        let delta = (ratio - 1.0) * mu_k * n0 / k11;
+        let stick = 2.0 * delta / v_b;
+        let slip = (std::f64::consts::PI + 2.0 * (v_b / (w * delta)).atan()) / w;
+        let sticks: Vec<_> = out
+            .phases
+            .iter()
+            .filter(|q| q.kind == Phase::Stick && q.end_s < 0.2)
+            .collect();
+        assert!(sticks.len() >= 4, "{:?}", out.phases);
+        // From the end of the first stick on, the motion is the limit cycle.
+        for pair in sticks.windows(2) {
+            let (a, b) = (pair[0], pair[1]);
+            let slip_got = b.start_s - a.end_s;
+            assert!(
+                (slip_got - slip).abs() < 1e-6 * slip,
+                "slip {slip_got} vs {slip}"
+            );
+            let period = b.end_s - a.end_s;
+            assert!(
+                (period - slip - stick).abs() < 1e-6 * (slip + stick),
+                "period {period} vs {}",
+                slip + stick
+            );
+        }
+        for q in &sticks[1..] {
+            assert!(
+                (q.duration_s() - stick).abs() < 1e-6 * stick,
+                "stick {} vs {stick}",
+                q.duration_s()
+            );
+        }
+        // Peak displacement μ_K N/k + √(Δ² + (v_b/ω)²), to the sampling's resolution
+        // (a sampled maximum is low by at most A (ω/f_s)²/8).
+        let amp = (delta * delta + (v_b / w).powi(2)).sqrt();
+        let peak = mu_k * n0 / k11 + amp;
+        let t = out.series.col("t_s");
+        let x = out.series.col("x_m");
+        let got = t
+            .iter()
+            .zip(x)
+            .filter(|(&t, _)| t > sticks[0].end_s)
+            .map(|(_, &x)| x)
+            .fold(f64::MIN, f64::max);
+        let res = amp * (w / 20_000.0).powi(2) / 8.0;
+        assert!(
+            got <= peak + 1e-9 * peak && got >= peak - res - 1e-9 * peak,
+            "{got} vs {peak}"
+        );
+        // During stick the block moves with the belt and the contact carries R ≤ μ_S N.
+        let (ph, xd, f) = (
+            out.series.col("phase"),
+            out.series.col("xdot_m_s"),
+            out.series.col("friction_n"),
+        );
+        for k in 0..t.len() {
+            if ph[k] == 1.0 {
+                assert_eq!(xd[k], v_b);
+                assert!(f[k].abs() <= ratio * mu_k * n0 * (1.0 + 1e-9));
+                assert!((f[k] - k11 * x[k]).abs() <= 1e-9 * n0);
+            }
+        }
+    }
+}
+
+/// Flutter on a fast tread grows until the block leaves it: the run goes on through
+/// flights (no normal force, no friction) and landings.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn flutter_grows_into_loss_of_contact_and_the_run_carries_on() {
+    let p = ModeCouplingInput::preset();
+    let mu = 0.5;
+    assert!(p.max_growth_rate_1_s(mu) > 50.0);
+    let mut run = CouplingRun::new(FrictionCurve::Constant { mu }, 30.0);
+    run.duration_s = 0.5;
+    let r = run_response(&p, &run).unwrap();
+    let lost = r.contact_lost_s.expect("the block leaves the tread");
+    assert!(lost > 0.0 && lost < 0.5);
+    assert!(r.separated_fraction > 0.0 && r.separated_fraction < 1.0);
+    assert_eq!(r.run.end_time_s, 0.5);
+    let names: Vec<&str> = r.run.events.iter().map(|e| e.name).collect();
+    assert_eq!(names[0], "contact_lost");
+    for w in names.windows(2) {
+        if w[0] == "contact_lost" {
+            assert_eq!(w[1], "contact_regained", "{names:?}");
+        }
+    }
+    let (y, ph, n, f) = (
+        r.col("y_m"),
+        r.col("phase"),
+        r.col("normal_force_n"),
+        r.col("friction_n"),
+    );
+    let scale = p.preload_n;
+    for k in 0..y.len() {
+        let gap = p.preload_n + p.contact_stiffness_n_m * y[k];
+        if ph[k] == 2.0 {
+            assert!(
+                gap <= 1e-6 * scale && n[k] == 0.0 && f[k] == 0.0,
+                "{k}: {gap}"
+            );
+        } else {
+            assert!(gap >= -1e-6 * scale, "{k}: {gap}");
+            assert!((f[k] - mu * n[k]).abs() <= 1e-9 * scale);
+        }
+    }
+    // Every landing is consistent: the gap closes from below.
+    for e in r.run.events.iter().filter(|e| e.name == "contact_regained") {
+        assert!(e.g.abs() <= 1e-6 * scale, "{e:?}");
+        assert_eq!(e.from, Phase::Separated);
     }
 }

@@ -89,6 +89,11 @@ const NULLABLE: &[&str] = &[
     "/mode_coupling/mu_critical",
     "/mode_coupling/measured_growth_rate_1_s",
     "/mode_coupling/contact_lost_s",
+    "/mode_coupling/first_stick_s",
+    // Null where the time run failed (its error is in response_error).
+    "/mode_coupling/stick_count",
+    "/mode_coupling/stick_fraction",
+    "/mode_coupling/separated_fraction",
     "/mode_coupling/response_error",
     "/convergence/*/f2_hz",
     "/scenario/deceleration_m_s2",

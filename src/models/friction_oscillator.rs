@@ -47,7 +47,7 @@ pub use crate::friction::FrictionCurve;
 use crate::friction::FrictionSpeed;
 
 /// The friction curve's parameters in range, as a model error naming the field.
-fn validate_curve(curve: &FrictionCurve) -> Result<(), ModelError> {
+pub(super) fn validate_curve(curve: &FrictionCurve) -> Result<(), ModelError> {
     match curve.out_of_range(0.0) {
         Some((field, value, range)) => Err(ModelError::OutOfRange {
             field,
@@ -171,18 +171,6 @@ impl FrictionOscillator {
     }
 }
 
-fn check(field: &'static str, value: f64, ok: bool, range: &'static str) -> Result<(), ModelError> {
-    if ok && value.is_finite() {
-        Ok(())
-    } else {
-        Err(ModelError::OutOfRange {
-            field,
-            value,
-            range,
-        })
-    }
-}
-
 impl Model for FrictionOscillator {
     fn dim(&self) -> usize {
         if self.track_energy {
@@ -193,46 +181,30 @@ impl Model for FrictionOscillator {
     }
 
     fn validate(&self) -> Result<(), ModelError> {
-        check("mass_kg", self.mass_kg, self.mass_kg > 0.0, "> 0 kg")?;
-        check(
+        ModelError::require("mass_kg", self.mass_kg, self.mass_kg > 0.0, "> 0 kg")?;
+        ModelError::require(
             "damping_ns_m",
             self.damping_ns_m,
             self.damping_ns_m >= 0.0,
             "≥ 0 N·s/m",
         )?;
-        check(
+        ModelError::require(
             "stiffness_n_m",
             self.stiffness_n_m,
             self.stiffness_n_m >= 0.0,
             "≥ 0 N/m",
         )?;
-        check(
+        ModelError::require(
             "normal_force_n",
             self.normal_force_n,
             self.normal_force_n >= 0.0,
             "≥ 0 N",
         )?;
-        check("y0_m", self.y0_m, true, "finite (m)")?;
-        check("ydot0_m_s", self.ydot0_m_s, true, "finite (m/s)")?;
-        match self.wheel {
-            WheelMotion::Braking {
-                v0_m_s,
-                deceleration_m_s2,
-            } => {
-                check("wheel.v0_m_s", v0_m_s, v0_m_s >= 0.0, "≥ 0 m/s")?;
-                check(
-                    "wheel.deceleration_m_s2",
-                    deceleration_m_s2,
-                    deceleration_m_s2 >= 0.0,
-                    "≥ 0 m/s²",
-                )?;
-            }
-            WheelMotion::Constant { v_m_s } => {
-                check("wheel.v_m_s", v_m_s, v_m_s >= 0.0, "≥ 0 m/s")?;
-            }
-        }
+        ModelError::require("y0_m", self.y0_m, true, "finite (m)")?;
+        ModelError::require("ydot0_m_s", self.ydot0_m_s, true, "finite (m/s)")?;
+        self.wheel.validate()?;
         if let Contact::StickSlip { static_ratio } = self.contact {
-            check(
+            ModelError::require(
                 "contact.static_ratio",
                 static_ratio,
                 static_ratio >= 1.0,
@@ -293,7 +265,8 @@ impl Model for FrictionOscillator {
                     dydt[3] = self.damping_ns_m * y[STATE_V] * y[STATE_V];
                 }
             }
-            Phase::Stick => {
+            // The block is always pressed on: it never separates.
+            Phase::Stick | Phase::Separated => {
                 let vw = self.wheel.speed_m_s(t);
                 dydt[STATE_Y] = vw;
                 dydt[STATE_V] = 0.0;
@@ -326,7 +299,7 @@ impl Model for FrictionOscillator {
                     });
                 }
             }
-            Phase::Stick => {
+            Phase::Stick | Phase::Separated => {
                 let k = self.stiffness_n_m;
                 ev.push(Event {
                     name: "stick_limit_positive",
@@ -352,10 +325,10 @@ impl Model for FrictionOscillator {
         match (phase, index) {
             (Phase::Slip { .. }, 0) => self.wheel.speed_m_s(t) - y[STATE_V],
             (Phase::Slip { .. }, _) => y[STATE_V],
-            (Phase::Stick, 0) => {
+            (Phase::Stick | Phase::Separated, 0) => {
                 self.static_mu() * self.normal_force_n - self.reaction_n(t, y[STATE_Y])
             }
-            (Phase::Stick, _) => {
+            (Phase::Stick | Phase::Separated, _) => {
                 self.static_mu() * self.normal_force_n + self.reaction_n(t, y[STATE_Y])
             }
         }
@@ -369,7 +342,7 @@ impl Model for FrictionOscillator {
                 Action::Switch(self.phase_at_zero_v_rel(t, y[STATE_Y]))
             }
             (Phase::Slip { .. }, _, _) => Action::Record,
-            (Phase::Stick, i, _) => {
+            (Phase::Stick | Phase::Separated, i, _) => {
                 y[STATE_V] = self.wheel.speed_m_s(t);
                 Action::Switch(Phase::Slip {
                     direction: if i == 0 { 1 } else { -1 },
@@ -417,7 +390,7 @@ impl Model for FrictionOscillator {
                 out[4] = mu;
                 out[5] = mu * self.normal_force_n * if direction < 0 { -1.0 } else { 1.0 };
             }
-            Phase::Stick => {
+            Phase::Stick | Phase::Separated => {
                 let r = self.reaction_n(t, y[STATE_Y]);
                 out[1] = vw;
                 out[3] = 0.0;

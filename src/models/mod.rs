@@ -28,6 +28,7 @@
 //!    vibrations induced by alternate friction models", Nonlinear Dynamics 16 (1998)
 //!    41–54 (the switch model, §3).
 
+pub mod coupled_block;
 pub mod driver;
 pub mod friction_oscillator;
 
@@ -69,6 +70,7 @@ pub enum WheelMode {
 }
 
 crate::choice_enum!(WheelMode, [Braking => "braking": "braking wheel", Constant => "constant": "constant speed (belt)"]);
+pub use coupled_block::CoupledBlock;
 pub use friction_oscillator::{Contact, FrictionCurve, FrictionOscillator, WheelMotion};
 
 /// The discrete state of a contact.
@@ -82,23 +84,27 @@ pub enum Phase {
     },
     /// Sticking: the body moves with the surface.
     Stick,
+    /// Out of contact: no normal force, no friction.
+    Separated,
 }
 
 impl Phase {
-    /// Value of the `phase` column [-]: 0 slip, 1 stick.
+    /// Value of the `phase` column [-]: 0 slip, 1 stick, 2 separated.
     pub fn code(self) -> f64 {
         match self {
             Phase::Slip { .. } => 0.0,
             Phase::Stick => 1.0,
+            Phase::Separated => 2.0,
         }
     }
 
-    /// The sign of a slip direction as a float (+1.0 or −1.0); 0.0 for stick.
+    /// The sign of a slip direction as a float (+1.0 or −1.0); 0.0 for stick or
+    /// separation.
     pub fn sign(self) -> f64 {
         match self {
             Phase::Slip { direction } if direction < 0 => -1.0,
             Phase::Slip { .. } => 1.0,
-            Phase::Stick => 0.0,
+            Phase::Stick | Phase::Separated => 0.0,
         }
     }
 }
