@@ -444,14 +444,17 @@ fn mode_coupling_report(
     let paradox = input.damping_paradox(span.hi);
     let response = crate::mode_coupling::run_response(&input, &run);
     let ok = response.as_ref().ok();
+    // With μ at v_rel the law's slope is part of the linearisation.
+    let steady = input.steady_sliding(&run).ok();
     crate::results::ModeCouplingReport {
         mu,
         stiffness_matrix_n_m: input.stiffness_matrix(mu),
         mu_critical_undamped: input.mu_critical_undamped(),
         mu_critical: input.mu_critical(span.hi),
         damping_destabilises: paradox.damping_destabilises,
-        eigenvalues: input.eigenvalues(mu),
-        max_growth_rate_1_s: input.max_growth_rate_1_s(mu),
+        eigenvalues: steady.map_or_else(|| input.eigenvalues(mu), |st| st.eigenvalues()),
+        max_growth_rate_1_s: steady
+            .map_or_else(|| input.max_growth_rate_1_s(mu), |st| st.growth_rate_1_s()),
         measured_growth_rate_1_s: ok.and_then(|r| r.measured_growth_rate_1_s),
         contact_lost_s: ok.and_then(|r| r.contact_lost_s),
         first_stick_s: ok.and_then(|r| r.first_stick_s),

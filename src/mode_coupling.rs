@@ -581,6 +581,34 @@ impl ModeCouplingInput {
         Ok(([x, y], (self.preload_n + kc * y).max(0.0)))
     }
 
+    /// Steady sliding at the start of `run` and its linearisation: μ at v_w(0); for μ
+    /// at v_rel, −N_eq dμ/dv_rel folds into c_x (a falling μ(v) is negative damping).
+    pub fn steady_sliding(&self, run: &CouplingRun) -> Result<SteadySliding, ModeCouplingError> {
+        self.validate()?;
+        let v_w = run.wheel.speed_m_s(0.0);
+        let (mu, slope) = (run.friction.mu(v_w), run.friction.dmu_dv(v_w));
+        if !(0.0..=2.0).contains(&mu) {
+            return Err(out_of_range(
+                "mu",
+                "friction coefficient μ at v_w",
+                "-",
+                mu,
+                "[0, 2]",
+            ));
+        }
+        let (equilibrium_m, normal_force_n) = self.equilibrium(mu)?;
+        let mut lin = self.linear();
+        if run.speed == FrictionSpeed::Relative {
+            lin.cx += slope * normal_force_n;
+        }
+        Ok(SteadySliding {
+            mu,
+            equilibrium_m,
+            normal_force_n,
+            lin,
+        })
+    }
+
     /// The nonlinear model of this geometry with the friction, wheel and contact of
     /// `run`, starting from q(0) = `initial` (x [m], y [m], ẋ [m/s], ẏ [m/s]).
     pub fn block(&self, run: &CouplingRun, initial: [f64; 4]) -> CoupledBlock {
@@ -881,6 +909,31 @@ fn fit_growth(t: &[f64], s: &[f64], limit: f64) -> (Option<f64>, usize, Option<f
     (Some(sxy / sxx), pts.len(), pts.last().map(|p| p.0))
 }
 
+/// Steady sliding at t = 0 of a run and its linearisation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SteadySliding {
+    /// μ at v_w(0) [-].
+    pub mu: f64,
+    /// (x, y) of the equilibrium [m].
+    pub equilibrium_m: [f64; 2],
+    /// Its normal force [N].
+    pub normal_force_n: f64,
+    lin: Linear,
+}
+
+impl SteadySliding {
+    /// The four eigenvalues of the linearisation (with the law's slope folded into c_x
+    /// for μ at the relative speed).
+    pub fn eigenvalues(&self) -> [Eigen; 4] {
+        self.lin.eigenvalues(self.mu)
+    }
+
+    /// max Re λ of the linearisation [1/s].
+    pub fn growth_rate_1_s(&self) -> f64 {
+        self.lin.growth_rate(self.mu)
+    }
+}
+
 /// The speed over which μ(v) bends near `v_m_s` [m/s]: |μ'| / |μ''| (for the
 /// exponential fall μ_k + (μ_s − μ_k) e^{−v/v_s} it is v_s), μ'' by a central
 /// difference of the closed-form μ'; infinite for a straight law.
@@ -919,23 +972,12 @@ pub fn run_response(
     )?;
     let v_w = run.wheel.speed_m_s(0.0);
     positive("wheel_speed_m_s", "tread speed v_w at t = 0", "m/s", v_w)?;
-    let (mu0, slope) = (run.friction.mu(v_w), run.friction.dmu_dv(v_w));
-    if !(0.0..=2.0).contains(&mu0) {
-        return Err(out_of_range(
-            "mu",
-            "friction coefficient μ at v_w",
-            "-",
-            mu0,
-            "[0, 2]",
-        ));
-    }
-    let ([x_eq, y_eq], n_eq) = input.equilibrium(mu0)?;
-    // Linearisation about steady sliding: μ at v_w; for μ at v_rel, −N_eq dμ/dv_rel
-    // folds into c_x (a falling μ(v) is negative damping).
-    let mut lin = input.linear();
-    if run.speed == FrictionSpeed::Relative {
-        lin.cx += slope * n_eq;
-    }
+    let SteadySliding {
+        mu: mu0,
+        equilibrium_m: [x_eq, y_eq],
+        normal_force_n: n_eq,
+        lin,
+    } = input.steady_sliding(run)?;
     let f_max_hz = lin
         .eigenvalues(mu0)
         .iter()

@@ -2,7 +2,8 @@
 //! preset it started from, the view, and why a link's parameters were not used. Pure,
 //! so that the native tests and the fuzzer drive the same code the page runs at load.
 
-use crate::scenario::{query, Group, Scenario, PRESETS, PRESET_PARAM};
+use crate::scenario::{query, Choice, Group, Scenario, PRESETS, PRESET_PARAM};
+use crate::study::{Axis, Metric};
 
 /// A view of the page: a set of control groups and plots.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -84,7 +85,12 @@ impl View {
                 "spectrum",
             ],
             View::Compensator => &["resonance", "convergence", "spectrum"],
-            View::ModeCoupling => &["root-locus", "coupling-modes", "coupling-response"],
+            View::ModeCoupling => &[
+                "root-locus",
+                "coupling-modes",
+                "coupling-response",
+                "stability-map",
+            ],
         }
     }
 
@@ -105,8 +111,54 @@ pub struct PageState {
     pub view: View,
     /// Logarithmic amplitude axis in the spectrum (`log_amplitude=1`).
     pub log_amplitude: bool,
+    /// The stability map's axes and metric (`map_x=`, `map_y=`, `map_metric=`).
+    pub map: MapChoice,
     /// Why (part of) the link's parameters were not used, if they were not.
     pub notice: Option<String>,
+}
+
+/// The stability map's axes and reading as the page keeps them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MapChoice {
+    /// Key across; `None`: the model's default.
+    pub x: Option<&'static str>,
+    /// Key up; `None`: the model's default.
+    pub y: Option<&'static str>,
+    /// What the cells show (growth: instant; amplitude, stick: full runs in the
+    /// background).
+    pub metric: Metric,
+}
+
+impl Default for MapChoice {
+    fn default() -> Self {
+        MapChoice {
+            x: None,
+            y: None,
+            metric: Metric::Growth,
+        }
+    }
+}
+
+impl MapChoice {
+    /// The keys on the axes for scenario `s` (the model's defaults where unset).
+    pub fn keys(&self, s: &Scenario) -> [&'static str; 2] {
+        let [dx, dy] = crate::study::axis_keys(s);
+        [self.x.unwrap_or(dx), self.y.unwrap_or(dy)]
+    }
+
+    /// The axes, `n` cells each, over the keys' slider spans.
+    pub fn axes(&self, s: &Scenario, n: usize) -> Result<(Axis, Axis), String> {
+        let [x, y] = self.keys(s);
+        Ok((
+            crate::study::axis_named(x, n)?,
+            crate::study::axis_named(y, n)?,
+        ))
+    }
+}
+
+/// A numeric key's static name, or why `name` cannot be a map axis.
+fn map_key(name: &str) -> Result<&'static str, String> {
+    crate::study::axis_named(name, 2).map(|a| a.key.key)
 }
 
 impl PageState {
@@ -120,6 +172,7 @@ impl PageState {
             preset: PRESETS[0].name,
             view: View::Paper,
             log_amplitude: false,
+            map: MapChoice::default(),
             notice: None,
         };
         let (pairs, page) = match query::split(query) {
@@ -155,6 +208,23 @@ impl PageState {
             }
         }
         state.log_amplitude = page.get("log_amplitude").is_some_and(|v| v == "1");
+        for (param, slot) in [("map_x", &mut state.map.x), ("map_y", &mut state.map.y)] {
+            if let Some(v) = page.get(param) {
+                match map_key(v) {
+                    Ok(k) => *slot = Some(k),
+                    Err(e) => notices.push(format!("The link's {param} was not used: {e}.")),
+                }
+            }
+        }
+        if let Some(v) = page.get("map_metric") {
+            match Metric::from_name(v) {
+                Some(m) => state.map.metric = m,
+                None => notices.push(format!(
+                    "The link's map_metric `{v}` is not one of {}.",
+                    Metric::NAMES.join(", ")
+                )),
+            }
+        }
         if !notices.is_empty() {
             state.notice = Some(notices.join(" "));
         }
@@ -169,6 +239,15 @@ impl PageState {
         }
         if self.log_amplitude {
             out += "&log_amplitude=1";
+        }
+        if let Some(x) = self.map.x {
+            out += &format!("&map_x={x}");
+        }
+        if let Some(y) = self.map.y {
+            out += &format!("&map_y={y}");
+        }
+        if self.map.metric != Metric::Growth {
+            out += &format!("&map_metric={}", self.map.metric.name());
         }
         out
     }
@@ -201,6 +280,31 @@ mod tests {
         let q = PageState::from_query("view=nope&elements=12");
         assert_eq!((q.view, q.scenario.elements), (View::Paper, 12));
         assert!(q.notice.unwrap().contains("nope"));
+        // The map's axes and metric travel as page parameters.
+        let m = PageState::from_query("map_x=stiffness_n_m&map_metric=stick&map_y=block_mass_kg");
+        assert_eq!(
+            m.map,
+            MapChoice {
+                x: Some("stiffness_n_m"),
+                y: Some("block_mass_kg"),
+                metric: Metric::Stick
+            }
+        );
+        assert!(m.notice.is_none());
+        assert_eq!(
+            m.page_query(),
+            "&map_x=stiffness_n_m&map_y=block_mass_kg&map_metric=stick"
+        );
+        let bad = PageState::from_query("map_x=material&map_metric=loud");
+        let n = bad.notice.unwrap();
+        assert!(n.contains("choice") && n.contains("loud"), "{n}");
+        assert_eq!(bad.map, MapChoice::default());
+        // Defaults follow the model.
+        let mc = Scenario::mode_coupling();
+        assert_eq!(
+            MapChoice::default().keys(&mc),
+            ["mu_constant", "mc_damping_y_ns_m"]
+        );
         // A typo of a scenario key is still an error.
         assert!(PageState::from_query("elemnts=12").notice.is_some());
         for v in View::ALL {

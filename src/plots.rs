@@ -1065,132 +1065,285 @@ pub fn phase_portrait<DB: DrawingBackend>(
     root.present().map_err(err)
 }
 
-/// (10) The stability map: the frozen-speed growth rate over damping ratio × normal
-/// force (their slider spans), the boundary σ = 0 (c = N|dμ/dv|) and the scenario.
-pub fn stability_map<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    r: &Results,
-    st: &Style,
-) -> Result<(), PlotError> {
-    root.fill(&WHITE).map_err(err)?;
-    const N: usize = 24;
-    let Some((x, y)) = crate::study::default_axes(N) else {
-        return note(root, "No map axes.", st);
+/// Where a map's cells lie on the backend, so that a click can be turned back into the
+/// two keys' values ([`MapFrame::value_at`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MapFrame {
+    /// Plotting area in backend pixels: x from `px.0` to `px.1`, y from `py.0` (top) to
+    /// `py.1` (bottom).
+    pub px: (i32, i32),
+    /// See `px`.
+    pub py: (i32, i32),
+    /// Axis-space range across (the value, or its natural log on a log axis).
+    pub u: (f64, f64),
+    /// Axis-space range up.
+    pub w: (f64, f64),
+    /// Whether each axis is logarithmic.
+    pub log: (bool, bool),
+}
+
+impl MapFrame {
+    /// The (x, y) values under backend pixel (`x_px`, `y_px`), or `None` outside the
+    /// plotting area.
+    pub fn value_at(&self, x_px: f64, y_px: f64) -> Option<(f64, f64)> {
+        let fx = (x_px - f64::from(self.px.0)) / f64::from(self.px.1 - self.px.0).max(1.0);
+        let fy = (f64::from(self.py.1) - y_px) / f64::from(self.py.1 - self.py.0).max(1.0);
+        if !((0.0..=1.0).contains(&fx) && (0.0..=1.0).contains(&fy)) {
+            return None;
+        }
+        let back = |f: f64, (a, b): (f64, f64), log: bool| {
+            let u = a + f * (b - a);
+            if log {
+                u.exp()
+            } else {
+                u
+            }
+        };
+        Some((back(fx, self.u, self.log.0), back(fy, self.w, self.log.1)))
+    }
+}
+
+/// Axis-space coordinate of a key value (natural log on a log-scaled key).
+fn axis_space(axis: &crate::study::Axis) -> (bool, Vec<f64>) {
+    let log = axis.key.slider.scale == crate::scenario::Scale::Log
+        && axis.values.iter().all(|v| *v > 0.0);
+    let u = axis
+        .values
+        .iter()
+        .map(|&v| if log { v.ln() } else { v })
+        .collect();
+    (log, u)
+}
+
+/// Cell edges in axis space: midpoints between values, half a step beyond the ends.
+fn cell_edges(u: &[f64]) -> Vec<f64> {
+    let n = u.len();
+    if n == 0 {
+        return Vec::new();
+    }
+    if n == 1 {
+        let h = (u[0].abs() * 0.05).max(1e-9);
+        return vec![u[0] - h, u[0] + h];
+    }
+    let mut e = Vec::with_capacity(n + 1);
+    e.push(u[0] - 0.5 * (u[1] - u[0]));
+    for k in 0..n - 1 {
+        e.push(0.5 * (u[k] + u[k + 1]));
+    }
+    e.push(u[n - 1] + 0.5 * (u[n - 1] - u[n - 2]));
+    e
+}
+
+fn axis_title(axis: &crate::study::Axis, log: bool) -> String {
+    let unit = if axis.key.unit.is_empty() {
+        "-"
+    } else {
+        axis.key.unit
     };
-    let pts = crate::study::growth_map(&r.scenario, &x, &y, 24);
-    let (x0, x1) = (x.values[0], x.values[N - 1]);
-    let (y0, y1) = (y.values[0], y.values[N - 1]);
-    let (dx, dy) = ((x1 - x0) / (N - 1) as f64, (y1 - y0) / (N - 1) as f64);
-    let smax = pts
+    format!(
+        "{} [{unit}]{}",
+        axis.key.label,
+        if log { ", log scale" } else { "" }
+    )
+}
+
+/// The stability map of `view` (any two keys, any metric): cells coloured by the metric
+/// (growth: red unstable, blue stable, the boundary σ = 0 drawn; amplitude and stick
+/// fraction: from white to purple), cells not computed yet in grey, the scenario at
+/// `here` marked. Returns where the cells lie, for clicks.
+pub fn stability_map_view<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    view: &crate::study::MapView,
+    here: Option<(f64, f64)>,
+    caption: &str,
+    st: &Style,
+) -> Result<MapFrame, PlotError> {
+    use crate::study::Metric;
+    root.fill(&WHITE).map_err(err)?;
+    let (nx, ny) = (view.x.values.len(), view.y.values.len());
+    let (logx, u) = axis_space(&view.x);
+    let (logy, w) = axis_space(&view.y);
+    let (eu, ew) = (cell_edges(&u), cell_edges(&w));
+    let (Some(&u0), Some(&u1), Some(&w0), Some(&w1)) =
+        (eu.first(), eu.last(), ew.first(), ew.last())
+    else {
+        return Err(PlotError(
+            "a map needs at least one value on each axis".into(),
+        ));
+    };
+    let (ulo, uhi) = (u0.min(u1), u0.max(u1));
+    let (wlo, whi) = (w0.min(w1), w0.max(w1));
+    let fmt_axis = |log: bool| {
+        move |v: &f64| {
+            let x = if log { v.exp() } else { *v };
+            crate::scenario::fmt_num(format!("{x:.3e}").parse().unwrap_or(x))
+        }
+    };
+    let (fx, fy) = (fmt_axis(logx), fmt_axis(logy));
+    let mut chart = ChartBuilder::on(root)
+        .margin(st.px(8.0))
+        .caption(caption, st.font(13.0))
+        .x_label_area_size(st.px(34.0))
+        .y_label_area_size(st.px(56.0))
+        .build_cartesian_2d(ulo..uhi, wlo..whi)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc(axis_title(&view.x, logx))
+        .y_desc(axis_title(&view.y, logy))
+        .x_label_formatter(&fx)
+        .y_label_formatter(&fy)
+        .label_style(st.font(11.0))
+        .axis_desc_style(st.font(12.0))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(err)?;
+    let vmax = view
+        .points
         .iter()
         .filter_map(|p| p.value)
         .map(f64::abs)
-        .fold(1e-12, f64::max);
-    let mut chart = ChartBuilder::on(root)
-        .margin(st.px(8.0))
-        .caption(
-            format!(
-                "Stability map: largest σ over the stop, μ at the {}",
-                r.scenario.friction_speed.label()
-            ),
-            st.font(13.0),
-        )
-        .x_label_area_size(st.px(34.0))
-        .y_label_area_size(st.px(52.0))
-        .build_cartesian_2d(
-            (x0 - dx / 2.0)..(x1 + dx / 2.0),
-            (y0 - dy / 2.0)..(y1 + dy / 2.0),
-        )
-        .map_err(err)?;
-    axes(
-        &mut chart,
-        &format!(
-            "{} [{}]",
-            x.key.label,
-            if x.key.unit.is_empty() {
-                "-"
-            } else {
-                x.key.unit
+        .fold(1e-300, f64::max);
+    const PURPLE: RGBColor = RGBColor(0x6a, 0x3d, 0x9a);
+    let colour = |v: Option<f64>| -> RGBAColor {
+        match (view.metric, v) {
+            (_, None) => GREY.mix(0.25),
+            (Metric::Growth, Some(v)) if v > 0.0 => {
+                RED.mix(0.15 + 0.85 * (v / vmax).sqrt().min(1.0))
             }
-        ),
-        &format!(
-            "{} [{}]",
-            y.key.label,
-            if y.key.unit.is_empty() {
-                "-"
-            } else {
-                y.key.unit
-            }
-        ),
-        st,
-    )?;
-    chart
-        .draw_series(pts.iter().map(|p| {
-            let c = match p.value {
-                None => GREY.mix(0.3),
-                Some(v) if v > 0.0 => RED.mix(0.15 + 0.85 * (v / smax).sqrt().min(1.0)),
-                Some(v) => BLUE.mix(0.15 + 0.85 * (-v / smax).sqrt().min(1.0)),
-            };
-            Rectangle::new(
-                [
-                    (p.x - dx / 2.0, p.y - dy / 2.0),
-                    (p.x + dx / 2.0, p.y + dy / 2.0),
-                ],
+            (Metric::Growth, Some(v)) => BLUE.mix(0.15 + 0.85 * (-v / vmax).sqrt().min(1.0)),
+            (_, Some(v)) => PURPLE.mix(0.05 + 0.95 * (v.abs() / vmax).sqrt().min(1.0)),
+        }
+    };
+    let mut cells = Vec::with_capacity(nx * ny);
+    for iy in 0..ny {
+        for ix in 0..nx {
+            let v = view.at(ix, iy).and_then(|p| p.value);
+            let pending = view.at(ix, iy).is_none();
+            let c = if pending { GREY.mix(0.08) } else { colour(v) };
+            cells.push(Rectangle::new(
+                [(eu[ix], ew[iy]), (eu[ix + 1], ew[iy + 1])],
                 c.filled(),
-            )
-        }))
-        .map_err(err)?;
-    // The boundary σ = 0 between neighbouring cells of opposite sign.
-    let at = |i: usize, j: usize| pts.get(j * N + i).and_then(|p| p.value);
-    let mut edges = Vec::new();
-    for j in 0..N {
-        for i in 0..N {
-            let (xv, yv) = (x.values[i], y.values[j]);
-            if let (Some(a), Some(b)) = (at(i, j), if i + 1 < N { at(i + 1, j) } else { None }) {
-                if (a > 0.0) != (b > 0.0) {
-                    edges.push(vec![
-                        (xv + dx / 2.0, yv - dy / 2.0),
-                        (xv + dx / 2.0, yv + dy / 2.0),
-                    ]);
+            ));
+        }
+    }
+    chart.draw_series(cells).map_err(err)?;
+    if view.metric == Metric::Growth {
+        // The boundary σ = 0 between neighbouring cells of opposite sign.
+        let val = |ix: usize, iy: usize| view.at(ix, iy).and_then(|p| p.value);
+        let mut edges = Vec::new();
+        for iy in 0..ny {
+            for ix in 0..nx {
+                let Some(a) = val(ix, iy) else { continue };
+                if let Some(b) = val(ix + 1, iy) {
+                    if (a > 0.0) != (b > 0.0) {
+                        edges.push(vec![(eu[ix + 1], ew[iy]), (eu[ix + 1], ew[iy + 1])]);
+                    }
                 }
-            }
-            if let (Some(a), Some(b)) = (at(i, j), if j + 1 < N { at(i, j + 1) } else { None }) {
-                if (a > 0.0) != (b > 0.0) {
-                    edges.push(vec![
-                        (xv - dx / 2.0, yv + dy / 2.0),
-                        (xv + dx / 2.0, yv + dy / 2.0),
-                    ]);
+                if let Some(b) = (iy + 1 < ny).then(|| val(ix, iy + 1)).flatten() {
+                    if (a > 0.0) != (b > 0.0) {
+                        edges.push(vec![(eu[ix], ew[iy + 1]), (eu[ix + 1], ew[iy + 1])]);
+                    }
                 }
             }
         }
+        chart
+            .draw_series(
+                edges
+                    .into_iter()
+                    .map(|e| PathElement::new(e, st.line(INK, 2.0))),
+            )
+            .map_err(err)?;
     }
-    chart
-        .draw_series(
-            edges
-                .into_iter()
-                .map(|e| PathElement::new(e, st.line(INK, 2.0))),
-        )
-        .map_err(err)?;
     // The scenario, where it lies on the map (a point far outside would overflow the
     // backend's pixel coordinates).
-    let here = (r.scenario.damping_ratio(), r.response.normal_force_kn);
-    let inside = (x0 - dx..=x1 + dx).contains(&here.0) && (y0 - dy..=y1 + dy).contains(&here.1);
+    let mark = here.and_then(|(x, y)| {
+        let to = |v: f64, log: bool| {
+            if log {
+                (v > 0.0).then(|| v.ln())
+            } else {
+                Some(v)
+            }
+        };
+        let (a, b) = (to(x, logx)?, to(y, logy)?);
+        ((ulo..=uhi).contains(&a) && (wlo..=whi).contains(&b)).then_some((a, b))
+    });
     chart
-        .draw_series(inside.then(|| Circle::new(here, st.px(5.0), INK.filled())))
+        .draw_series(mark.map(|p| Circle::new(p, st.px(5.0), INK.filled())))
         .map_err(err)?;
-    legend(
-        root,
-        chart.plotting_area().get_pixel_range(),
-        &[
+    let (rx, ry) = chart.plotting_area().get_pixel_range();
+    let max_label = format!(
+        "largest |{}| = {}",
+        view.metric.column(),
+        crate::scenario::fmt_num(format!("{vmax:.3e}").parse().unwrap_or(vmax))
+    );
+    let entries: Vec<(&str, RGBColor)> = match view.metric {
+        Metric::Growth => vec![
             ("σ > 0: unstable", RED),
             ("σ < 0: stable", BLUE),
             ("σ = 0", INK),
             ("this scenario", INK),
         ],
+        _ => vec![(max_label.as_str(), PURPLE), ("this scenario", INK)],
+    };
+    legend(
+        root,
+        (rx.clone(), ry.clone()),
+        &entries,
         Corner::UpperRight,
         st,
     )?;
-    root.present().map_err(err)
+    root.present().map_err(err)?;
+    Ok(MapFrame {
+        px: (rx.start, rx.end),
+        py: (ry.start, ry.end),
+        u: (ulo, uhi),
+        w: (wlo, whi),
+        log: (logx, logy),
+    })
+}
+
+/// (10) The stability map of the scenario's model over its default axes (their slider
+/// spans): the instant growth reading, as the page first shows it, at
+/// [`STATIC_MAP_CELLS`] cells a side (the page's own map has [`MAP_CELLS`]).
+pub fn stability_map<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<(), PlotError> {
+    let Some((x, y)) = crate::study::default_axes(&r.scenario, STATIC_MAP_CELLS) else {
+        return note(root, "No map axes.", st);
+    };
+    let view = crate::study::MapView::quick_growth(&r.scenario, x, y);
+    let here = crate::study::position(&r.scenario, Some(r), &view.x, &view.y);
+    stability_map_view(
+        root,
+        &view,
+        here,
+        &map_caption(&r.scenario, view.metric),
+        st,
+    )
+    .map(|_| ())
+}
+
+/// Cells along each axis of the page's map.
+pub const MAP_CELLS: usize = 32;
+
+/// Cells along each axis of the map drawn from a [`Results`] alone (SVG, tests).
+pub const STATIC_MAP_CELLS: usize = 16;
+
+/// The caption of a map of `metric` for scenario `s`.
+pub fn map_caption(s: &crate::Scenario, metric: crate::study::Metric) -> String {
+    use crate::study::Metric;
+    let model = match s.model {
+        crate::models::ModelKind::Block => format!("μ at the {}", s.friction_speed.label()),
+        crate::models::ModelKind::ModeCoupling => "mode-coupling block".to_owned(),
+    };
+    match metric {
+        Metric::Growth => format!("Stability map: largest growth rate σ [1/s], {model}"),
+        Metric::Amplitude => format!("Vibration amplitude [m/s] of full runs, {model}"),
+        Metric::Stick => format!("Share of the record in stick, {model}"),
+    }
 }
 
 /// (11) Root locus of the mode-coupling model: Re λ against Im λ as μ sweeps the

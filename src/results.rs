@@ -252,3 +252,29 @@ impl std::ops::Deref for Results {
         &self.computed
     }
 }
+
+/// The number key `spec` shows for scenario `s`: its own value, or the value derived
+/// from other stages (`auto`, or the damping given the other way) where results are at
+/// hand; `None` for a choice.
+pub fn shown_value(
+    spec: &crate::scenario::KeySpec,
+    s: &crate::scenario::Scenario,
+    r: Option<&Results>,
+) -> Option<f64> {
+    use crate::scenario::{Derived, Value};
+    match (spec.get)(s) {
+        Value::Real(x) => Some(x),
+        Value::Count(n) => Some(f64::from(n)),
+        Value::Choice(_) => None,
+        Value::Auto | Value::Absent => match spec.derived? {
+            Derived::DampingRatio => Some(s.damping_ratio()),
+            Derived::DampingCoefficient => Some(s.damping_ns_m()),
+            Derived::Deceleration => r.map(|r| r.response.deceleration_m_s2),
+            Derived::Duration => r.map(|r| r.response.duration_s),
+            Derived::NormalForce => r.map(|r| r.response.normal_force_kn),
+            Derived::SpectrogramWindow => {
+                r.and_then(|r| r.spectrogram.as_ref()).map(|g| g.window_s)
+            }
+        },
+    }
+}

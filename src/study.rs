@@ -4,9 +4,14 @@
 //! `brakevib map`).
 //!
 //! ```text
+//! the paper's block (model = block):
 //! growth_1_s     = max over the stop of σ(v) = max Re λ of m λ² + (c + N μ'(v)) λ + k = 0
 //! amplitude_m_s  = max_t |ẏ(t) − ẏ_qs(t)|   of the full run (ẏ_qs: the quasi-static creep)
 //! stick_fraction = (time in stick) / (record length)
+//! the mode-coupling block (model = mode-coupling):
+//! growth_1_s     = max Re λ of the 4×4 linearisation about steady sliding at t = 0
+//! amplitude_m_s  = max_t |ẋ(t)|   of its nonlinear run (ẋ = 0 in steady sliding)
+//! stick_fraction = (time in stick) / (run length)
 //! ```
 
 use serde::Serialize;
@@ -91,9 +96,28 @@ impl Axis {
     }
 }
 
-/// The metric at scenario `s`.
+/// The metric at scenario `s` (module doc), for the scenario's model.
 pub fn metric(s: &Scenario, m: Metric) -> Result<f64, Error> {
     let st = setup(s)?;
+    if s.model == models::ModelKind::ModeCoupling {
+        let input = inputs::mode_coupling(s);
+        let run = inputs::coupling_run(s, st.model.wheel, st.duration_s);
+        let study = |e: crate::mode_coupling::ModeCouplingError| Error::Study(e.to_string());
+        return match m {
+            Metric::Growth => input
+                .steady_sliding(&run)
+                .map(|st| st.growth_rate_1_s())
+                .map_err(study),
+            Metric::Amplitude | Metric::Stick => {
+                let r = crate::mode_coupling::run_response(&input, &run).map_err(study)?;
+                Ok(if m == Metric::Stick {
+                    r.stick_fraction
+                } else {
+                    r.col("xdot_m_s").iter().fold(0.0, |a, v| a.max(v.abs()))
+                })
+            }
+        };
+    }
     match m {
         Metric::Growth => {
             let input = inputs::stability(s, &st.model, st.duration_s);
@@ -114,7 +138,7 @@ pub fn metric(s: &Scenario, m: Metric) -> Result<f64, Error> {
                     .iter()
                     .filter(|p| p.kind == models::Phase::Stick)
                     .map(|p| p.duration_s())
-                    .sum();
+                    .fold(0.0, |a, d| a + d);
                 return Ok(stick / run.end_time_s.max(1e-300));
             }
             let t = run.series.col("t_s");
@@ -125,6 +149,22 @@ pub fn metric(s: &Scenario, m: Metric) -> Result<f64, Error> {
                 .fold(0.0, f64::max))
         }
     }
+}
+
+/// The page's cheap reading of the growth rate: for the block, σ_max over `speeds`
+/// frozen speeds from standstill to v₀ (no ODE, no e-fold integral); for the
+/// mode-coupling block, max Re λ as [`metric`] gives it.
+pub fn quick_growth(s: &Scenario, speeds: usize) -> Result<f64, Error> {
+    if s.model == models::ModelKind::ModeCoupling {
+        return metric(s, Metric::Growth);
+    }
+    let st = setup(s)?;
+    let input = inputs::stability(s, &st.model, st.duration_s);
+    let v0 = input.wheel_speed_m_s(0.0);
+    Ok(map::linspace(0.0, v0, speeds.max(2))
+        .into_iter()
+        .map(|v| input.growth_rate_at_speed_1_s(v))
+        .fold(f64::NEG_INFINITY, f64::max))
 }
 
 /// One point of a map.
@@ -158,6 +198,52 @@ pub fn point_scenario(
     Ok(s)
 }
 
+/// Frozen speeds of the page's growth reading ([`quick_growth`]).
+pub const QUICK_SPEEDS: usize = 24;
+
+/// What a map cell computes: the full metric, or the page's quick growth reading.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reading {
+    /// [`metric`] of the full stage (the CLI's map, the page's background map).
+    Full(Metric),
+    /// [`quick_growth`] (the page's instant map).
+    QuickGrowth,
+}
+
+impl Reading {
+    /// The metric the reading shows.
+    pub fn metric(self) -> Metric {
+        match self {
+            Reading::Full(m) => m,
+            Reading::QuickGrowth => Metric::Growth,
+        }
+    }
+}
+
+/// Cell (ix, iy) of the map of `reading` over axes `x`, `y` around `base`.
+pub fn map_point(
+    base: &Scenario,
+    x: &Axis,
+    y: &Axis,
+    ix: usize,
+    iy: usize,
+    reading: Reading,
+) -> MapPoint {
+    let (xv, yv) = (x.values[ix], y.values[iy]);
+    let value = point_scenario(base, x, xv, y, yv)
+        .and_then(|s| match reading {
+            Reading::Full(m) => metric(&s, m),
+            Reading::QuickGrowth => quick_growth(&s, QUICK_SPEEDS),
+        })
+        .ok()
+        .filter(|v| v.is_finite());
+    MapPoint {
+        x: xv,
+        y: yv,
+        value,
+    }
+}
+
 /// The whole map, row by row (y outer), in parallel natively; `progress(done, total)`.
 pub fn run_map(
     base: &Scenario,
@@ -169,48 +255,97 @@ pub fn run_map(
     map::grid(
         x.values.len(),
         y.values.len(),
-        |i, j| {
-            let (xv, yv) = (x.values[i], y.values[j]);
-            let value = point_scenario(base, x, xv, y, yv)
-                .and_then(|s| metric(&s, m))
-                .ok()
-                .filter(|v| v.is_finite());
-            MapPoint {
-                x: xv,
-                y: yv,
-                value,
-            }
-        },
+        |i, j| map_point(base, x, y, i, j, Reading::Full(m)),
         progress,
     )
 }
 
-/// The frozen-speed growth map over two keys for the page's plot: σ_max of each grid
-/// point over `speeds` speeds from standstill to v₀ (cheap: no ODE, no integral),
-/// `None` where a point does not set up.
-pub fn growth_map(base: &Scenario, x: &Axis, y: &Axis, speeds: usize) -> Vec<MapPoint> {
-    let mut out = Vec::with_capacity(x.values.len() * y.values.len());
-    for &yv in &y.values {
-        for &xv in &x.values {
-            let value = point_scenario(base, x, xv, y, yv)
-                .and_then(|s| {
-                    let st = setup(&s)?;
-                    let input = inputs::stability(&s, &st.model, st.duration_s);
-                    let v0 = input.wheel_speed_m_s(0.0);
-                    Ok(map::linspace(0.0, v0, speeds.max(2))
-                        .into_iter()
-                        .map(|v| input.growth_rate_at_speed_1_s(v))
-                        .fold(f64::NEG_INFINITY, f64::max))
-                })
-                .ok();
-            out.push(MapPoint {
-                x: xv,
-                y: yv,
-                value,
-            });
+/// A map as the page draws it: its axes, the metric, and the cells computed so far
+/// (row-major, y outer; fewer than nx·ny while a background job runs).
+#[derive(Clone, Debug)]
+pub struct MapView {
+    /// Across.
+    pub x: Axis,
+    /// Up.
+    pub y: Axis,
+    /// What the cells show.
+    pub metric: Metric,
+    /// The cells so far.
+    pub points: Vec<MapPoint>,
+}
+
+impl MapView {
+    /// The instant growth map over `x` × `y` around `base` (all cells).
+    pub fn quick_growth(base: &Scenario, x: Axis, y: Axis) -> Self {
+        let points = map::grid(
+            x.values.len(),
+            y.values.len(),
+            |i, j| map_point(base, &x, &y, i, j, Reading::QuickGrowth),
+            |_, _| {},
+        );
+        MapView {
+            x,
+            y,
+            metric: Metric::Growth,
+            points,
         }
     }
-    out
+
+    /// The cell at (ix, iy), if computed.
+    pub fn at(&self, ix: usize, iy: usize) -> Option<&MapPoint> {
+        if ix < self.x.values.len() {
+            self.points.get(iy * self.x.values.len() + ix)
+        } else {
+            None
+        }
+    }
+
+    /// Whether every cell is computed.
+    pub fn is_complete(&self) -> bool {
+        self.points.len() == self.x.values.len() * self.y.values.len()
+    }
+}
+
+/// The two keys of the default map of `s`'s model.
+pub fn axis_keys(s: &Scenario) -> [&'static str; 2] {
+    match s.model {
+        models::ModelKind::ModeCoupling => crate::scenario::keys::MODE_COUPLING_MAP_AXES,
+        models::ModelKind::Block => crate::scenario::keys::MAP_AXES,
+    }
+}
+
+/// A map axis for key `name` over its slider span, `n` points; an error naming the
+/// key if it is unknown or not numeric.
+pub fn axis_named(name: &str, n: usize) -> Result<Axis, String> {
+    let key = KeySpec::find(name).map_err(|e| e.to_string())?;
+    if matches!(key.kind, Kind::Choice(_)) {
+        return Err(format!(
+            "{} is a choice, not a number: a map axis needs a numeric key",
+            key.key
+        ));
+    }
+    Ok(slider_axis(key, n))
+}
+
+/// The keys a map axis can take: every numeric key.
+pub fn numeric_keys() -> impl Iterator<Item = &'static KeySpec> {
+    crate::scenario::KEYS
+        .iter()
+        .filter(|k| !matches!(k.kind, Kind::Choice(_)))
+}
+
+/// Where scenario `s` lies on axes `x`, `y` (the two keys' values, derived ones from
+/// `r` where the key is `auto`).
+pub fn position(
+    s: &Scenario,
+    r: Option<&crate::Results>,
+    x: &Axis,
+    y: &Axis,
+) -> Option<(f64, f64)> {
+    Some((
+        crate::results::shown_value(x.key, s, r)?,
+        crate::results::shown_value(y.key, s, r)?,
+    ))
 }
 
 /// An axis over a key's slider span (its practical range), `n` points on its scale.
@@ -226,11 +361,10 @@ pub fn slider_axis(key: &'static KeySpec, n: usize) -> Axis {
     Axis { key, values }
 }
 
-/// The default axes of the stability map: damping ratio across, normal force up.
-pub fn default_axes(n: usize) -> Option<(Axis, Axis)> {
-    let x = KeySpec::find(crate::scenario::keys::MAP_AXES[0]).ok()?;
-    let y = KeySpec::find(crate::scenario::keys::MAP_AXES[1]).ok()?;
-    Some((slider_axis(x, n), slider_axis(y, n)))
+/// The default axes of `s`'s model's stability map, `n` points each.
+pub fn default_axes(s: &Scenario, n: usize) -> Option<(Axis, Axis)> {
+    let [a, b] = axis_keys(s);
+    Some((axis_named(a, n).ok()?, axis_named(b, n).ok()?))
 }
 
 #[cfg(test)]

@@ -67,3 +67,83 @@ fn standstill_boundary_is_c_equals_n_times_the_slope() {
     while !job.step(13) {}
     assert_eq!(job.into_results(), map);
 }
+
+/// The page's map of the mode-coupling model over (μ, c_y): each row's boundary is the
+/// damped onset μ_crit(c_y) of the eigenvalue analysis, found independently of the map.
+#[test]
+fn mode_coupling_map_boundary_is_mu_critical_of_each_row() {
+    use brakevib::study::{axis_named, MapView};
+    use brakevib::Scenario;
+    let base = Scenario::mode_coupling();
+    let x = axis_named("mu_constant", 41).unwrap();
+    let y = axis_named("mc_damping_y_ns_m", 7).unwrap();
+    let view = MapView::quick_growth(&base, x.clone(), y.clone());
+    assert!(view.is_complete());
+    let mut crossings = 0;
+    for (iy, &cy) in y.values.iter().enumerate() {
+        let mut s = base.clone();
+        s.set("mc_damping_y_ns_m", &cy.to_string()).unwrap();
+        let p = brakevib::inputs::mode_coupling(&s);
+        let mu_c = p.mu_critical(x.values[x.values.len() - 1]);
+        for (ix, &mu) in x.values.iter().enumerate() {
+            let v = view.at(ix, iy).and_then(|q| q.value).unwrap();
+            match mu_c {
+                Some(c) if (mu - c).abs() > 1e-6 => {
+                    assert_eq!(v > 0.0, mu > c, "c_y {cy}, μ {mu}: σ {v}, μ_crit {c}");
+                    crossings += usize::from(mu > c && ix > 0 && x.values[ix - 1] < c);
+                }
+                None => assert!(v <= 0.0),
+                _ => {}
+            }
+        }
+    }
+    assert!(crossings >= 3, "the boundary crosses the map");
+}
+
+/// A click on the drawn map gives back the values of the cell under it.
+#[test]
+fn a_click_on_the_map_reads_back_the_cell_values() {
+    use brakevib::plots::{stability_map_view, Style};
+    use brakevib::study::{axis_named, MapView};
+    use plotters::prelude::*;
+    let base = brakevib::Scenario::paper_cast_iron();
+    // damping_ratio is on a linear slider, stiffness on a log one: both scales.
+    for (kx, ky) in [
+        ("damping_ratio", "normal_force_kn"),
+        ("stiffness_n_m", "block_mass_kg"),
+    ] {
+        let view = MapView::quick_growth(
+            &base,
+            axis_named(kx, 9).unwrap(),
+            axis_named(ky, 7).unwrap(),
+        );
+        let mut svg = String::new();
+        let frame = {
+            let root = SVGBackend::with_string(&mut svg, (640, 480)).into_drawing_area();
+            stability_map_view(&root, &view, None, "map", &Style::default()).unwrap()
+        };
+        let (x0, x1) = frame.px;
+        let (y0, y1) = frame.py;
+        assert!(x1 - x0 > 300 && y1 - y0 > 200, "{frame:?}");
+        for (ix, iy) in [(0, 0), (4, 3), (8, 6), (2, 5)] {
+            let (nx, ny) = (9.0, 7.0);
+            // Cell centres are at equal steps in axis space.
+            let px = f64::from(x0) + (ix as f64 + 0.5) / nx * f64::from(x1 - x0);
+            let py = f64::from(y1) - (iy as f64 + 0.5) / ny * f64::from(y1 - y0);
+            let (vx, vy) = frame.value_at(px, py).unwrap();
+            let (wx, wy) = (view.x.values[ix], view.y.values[iy]);
+            assert!(
+                (vx - wx).abs() < 1e-9 * wx.abs().max(1e-12),
+                "{kx}: {vx} vs {wx}"
+            );
+            assert!(
+                (vy - wy).abs() < 1e-9 * wy.abs().max(1e-12),
+                "{ky}: {vy} vs {wy}"
+            );
+        }
+        assert_eq!(
+            frame.value_at(f64::from(x0) - 5.0, f64::from(y0) + 5.0),
+            None
+        );
+    }
+}

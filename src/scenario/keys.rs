@@ -55,8 +55,13 @@ pub fn friction_coefficient_slider() -> Slider {
         .map_or(lin(0.0, 1.0), |k| k.slider)
 }
 
-/// The default axes of the stability map (x, y).
+/// The default axes of the stability map of the paper's block (x, y).
 pub const MAP_AXES: [&str; 2] = ["damping_ratio", "normal_force_kn"];
+
+/// The default axes of the mode-coupling model's stability map (x, y): the friction
+/// coefficient against the normal damping, whose unequal share with c_x moves the onset
+/// (the damping paradox).
+pub const MODE_COUPLING_MAP_AXES: [&str; 2] = ["mu_constant", "mc_damping_y_ns_m"];
 
 /// The two keys that give the block's damping (one or the other, not both).
 pub(super) const DAMPING_KEYS: [&str; 2] = ["damping_ratio", "damping_ns_m"];

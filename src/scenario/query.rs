@@ -7,7 +7,14 @@ use crate::error::ScenarioError;
 /// Parameters of the page that are not scenario keys (`view=`, `tour=`, plot options).
 /// A link may carry them beside the scenario; the scenario parser leaves them alone,
 /// and the page reads them.
-pub const PAGE_PARAMS: &[&str] = &["view", "tour", "log_amplitude"];
+pub const PAGE_PARAMS: &[&str] = &[
+    "view",
+    "tour",
+    "log_amplitude",
+    "map_x",
+    "map_y",
+    "map_metric",
+];
 
 /// The page parameters of a query, as text, in the order given.
 #[derive(Clone, Debug, Default, PartialEq)]

@@ -8,6 +8,7 @@ use leptos::prelude::*;
 use wasm_bindgen::JsValue;
 
 use super::controls::ParamGroup;
+use super::map::MapPanel;
 use super::plots::Plot;
 use super::tables::Tables;
 use super::{download_text, now_ms, Ctx, Out};
@@ -41,12 +42,14 @@ fn initial_state() -> PageState {
     PageState::from_query(&search)
 }
 
-fn set_url(s: &Scenario, view: View, log_amplitude: bool) {
+fn set_url(ctx: &Ctx) {
+    let s = ctx.scenario.get_untracked();
     let page = PageState {
         scenario: s.clone(),
         preset: PRESETS[0].name,
-        view,
-        log_amplitude,
+        view: ctx.view.get_untracked(),
+        log_amplitude: ctx.log_amplitude.get_untracked(),
+        map: ctx.map.get_untracked(),
         notice: None,
     };
     if let Some(w) = web_sys::window() {
@@ -69,6 +72,7 @@ pub fn App() -> impl IntoView {
         field_errors: RwSignal::new(BTreeMap::new()),
         view: RwSignal::new(initial.view),
         log_amplitude: RwSignal::new(initial.log_amplitude),
+        map: RwSignal::new(initial.map),
     };
     let run_error = RwSignal::new(None::<String>);
     let notice = RwSignal::new(url_error);
@@ -80,6 +84,11 @@ pub fn App() -> impl IntoView {
     // Page time per estimated native millisecond, learnt from the runs so far.
     let speed = Rc::new(std::cell::Cell::new(INITIAL_SPEED));
     provide_context(ctx);
+    // The map's axes and metric are part of the link.
+    Effect::new(move |_| {
+        ctx.map.track();
+        set_url(&ctx);
+    });
 
     Effect::new(move |_| {
         let s = ctx.scenario.get();
@@ -118,11 +127,7 @@ pub fn App() -> impl IntoView {
                     ms,
                 }));
                 run_error.set(None);
-                set_url(
-                    &s,
-                    ctx.view.get_untracked(),
-                    ctx.log_amplitude.get_untracked(),
-                );
+                set_url(&ctx);
             }
             Err(e) => run_error.set(Some(format!(
                 "Not computed: {e}. The plots show the last good result."
@@ -192,7 +197,7 @@ pub fn App() -> impl IntoView {
                     aria-pressed=move || (ctx.view.get() == v).to_string()
                     on:click=move |_| {
                         ctx.view.set(v);
-                        set_url(&ctx.scenario.get_untracked(), v, ctx.log_amplitude.get_untracked());
+                        set_url(&ctx);
                     }>{v.title()}</button>
             }).collect_view()}
         </nav>
@@ -203,7 +208,11 @@ pub fn App() -> impl IntoView {
             <section class="results">
                 <Readouts/>
                 <div class="plots">
-                    {move || ctx.view.get().plots().iter().filter_map(|id| PLOTS.iter().find(|(p, _)| p == id)).map(|&(id, title)| view! { <Plot id=id title=title/> }).collect_view()}
+                    {move || ctx.view.get().plots().iter().filter_map(|id| PLOTS.iter().find(|(p, _)| p == id)).map(|&(id, title)| if id == "stability-map" {
+                        view! { <MapPanel/> }.into_any()
+                    } else {
+                        view! { <Plot id=id title=title/> }.into_any()
+                    }).collect_view()}
                 </div>
                 <Notes/>
                 <Tables/>

@@ -4,27 +4,8 @@
 use leptos::prelude::*;
 
 use super::Ctx;
-use crate::scenario::{Derived, Group, KeySpec, Kind, Scenario, Value, KEYS, SLIDER_STEPS};
-use crate::Results;
-
-/// The number a key shows: its own value, or the value derived from other stages.
-fn shown_value(spec: &KeySpec, s: &Scenario, r: Option<&Results>) -> Option<f64> {
-    match (spec.get)(s) {
-        Value::Real(x) => Some(x),
-        Value::Count(n) => Some(f64::from(n)),
-        Value::Choice(_) => None,
-        Value::Auto | Value::Absent => match spec.derived? {
-            Derived::DampingRatio => Some(s.damping_ratio()),
-            Derived::DampingCoefficient => Some(s.damping_ns_m()),
-            Derived::Deceleration => r.map(|r| r.response.deceleration_m_s2),
-            Derived::Duration => r.map(|r| r.response.duration_s),
-            Derived::NormalForce => r.map(|r| r.response.normal_force_kn),
-            Derived::SpectrogramWindow => {
-                r.and_then(|r| r.spectrogram.as_ref()).map(|g| g.window_s)
-            }
-        },
-    }
-}
+use crate::results::shown_value;
+use crate::scenario::{Group, KeySpec, Kind, Scenario, Value, KEYS, SLIDER_STEPS};
 
 /// Six significant digits: derived values (c from ζ, say) stay readable.
 fn fmt_shown(x: f64) -> String {

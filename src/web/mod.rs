@@ -7,12 +7,14 @@
 //! * [`app`] — the page, its views, the run loop (with the cost gate) and the URL;
 //! * [`controls`] — one slider and text field per key, from the key table;
 //! * [`plots`] — the plot figures on canvases;
+//! * [`map`] — the stability map: axes, metric, background cells, click to set;
 //! * [`tables`] — the reproduction and resonance tables;
 //! * [`canvas`] — plotters' canvas backend with text measured by the canvas.
 
 mod app;
 mod canvas;
 mod controls;
+mod map;
 mod plots;
 mod tables;
 
@@ -22,7 +24,7 @@ use std::rc::Rc;
 use leptos::prelude::*;
 use wasm_bindgen::{JsCast, JsValue};
 
-use crate::page::View;
+use crate::page::{MapChoice, View};
 use crate::scenario::Scenario;
 use crate::Results;
 
@@ -67,6 +69,7 @@ pub(crate) struct Ctx {
     field_errors: RwSignal<BTreeMap<&'static str, String>>,
     view: RwSignal<View>,
     log_amplitude: RwSignal<bool>,
+    map: RwSignal<MapChoice>,
 }
 
 pub(crate) fn download_url(name: &str, url: &str) {

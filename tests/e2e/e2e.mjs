@@ -134,10 +134,42 @@ try {
   check('the view is in the URL', page3.url().includes('view=friction'), page3.url());
   await mkdir(outDir, { recursive: true });
   await page3.screenshot({ path: join(outDir, 'friction-view.png'), fullPage: true });
+  // The stability map: the instant growth reading has every cell; a full-run reading
+  // fills in the background with a progress bar while the page stays live; a click
+  // sets the two keys.
+  const cells = async (p) => Number(await p.getByTestId('canvas-stability-map').getAttribute('data-cells'));
+  check('the instant map has all 32 × 32 cells', (await cells(page3)) === 1024, String(await cells(page3)));
+  await page3.getByTestId('map-x').selectOption('stiffness_n_m');
+  await page3.getByTestId('map-y').selectOption('mu_static_ratio');
+  await page3.waitForFunction(() => location.search.includes('map_x=stiffness_n_m') && location.search.includes('map_y=mu_static_ratio'), null, { timeout: 5000 }).catch(() => {});
+  check('the map axes are in the URL', page3.url().includes('map_x=stiffness_n_m') && page3.url().includes('map_y=mu_static_ratio'), page3.url());
+  const tMap = Date.now();
+  await page3.getByTestId('map-metric').selectOption('stick');
+  await page3.getByTestId('map-progress').waitFor({ state: 'visible', timeout: 5000 }).catch(() => {});
+  const midway = await cells(page3);
+  // The page answers while the map runs: a view switch and back is served at once.
+  const tTab = Date.now();
+  await page3.getByTestId('view-paper').click();
+  await page3.getByTestId('view-friction').click();
+  const tabMs = Date.now() - tTab;
+  await page3.waitForFunction(() => Number(document.querySelector('[data-testid=canvas-stability-map]')?.dataset.cells ?? 0) >= 1024, null, { timeout: 60000 }).catch(() => {});
+  const mapMs = Date.now() - tMap;
+  check('the full-run map fills in the background', midway < 1024 && (await cells(page3)) === 1024, `midway ${midway}, end ${await cells(page3)}`);
+  console.log(`note: 32 × 32 stick-fraction map of full runs in ${mapMs} ms (includes a view switch of ${tabMs} ms); see scripts/bench.sh for the benchmark`);
+  const mapBox = await page3.getByTestId('canvas-stability-map').boundingBox();
+  const kBefore = new URL(page3.url()).searchParams.get('stiffness_n_m');
+  await page3.getByTestId('canvas-stability-map').click({ position: { x: mapBox.width * 0.3, y: mapBox.height * 0.5 } });
+  await page3.waitForFunction((k) => new URL(location.href).searchParams.get('stiffness_n_m') !== k, kBefore, { timeout: 10000 }).catch(() => {});
+  const q = new URL(page3.url()).searchParams;
+  check('a click on the map sets both keys', q.get('stiffness_n_m') !== kBefore && q.get('mu_static_ratio') !== '1', `${kBefore} → ${q.get('stiffness_n_m')}, ratio ${q.get('mu_static_ratio')}`);
+  await page3.screenshot({ path: join(outDir, 'friction-map.png'), fullPage: true });
+
   await page3.goto(`${origin}${base}index.html?preset=mode-coupling&view=mode-coupling`, { waitUntil: 'load' });
-  for (const id of ['root-locus', 'coupling-modes', 'coupling-response']) {
+  for (const id of ['root-locus', 'coupling-modes', 'coupling-response', 'stability-map']) {
     check(`the mode-coupling view draws ${id}`, await drawn(page3, id));
   }
+  check('the mode-coupling map defaults to μ × c_y', (await page3.getByTestId('map-x').inputValue()) === 'mu_constant' && (await page3.getByTestId('map-y').inputValue()) === 'mc_damping_y_ns_m');
+  await page3.screenshot({ path: join(outDir, 'mode-coupling-view.png'), fullPage: true });
 
   await mkdir(outDir, { recursive: true });
   await page.screenshot({ path: join(outDir, 'page.png'), fullPage: true });

@@ -1,0 +1,261 @@
+//! The stability map: two selectable keys on the axes, a metric, the cells computed a
+//! time slice at a time so that the page stays responsive (with a progress bar), and a
+//! click that sets the two keys.
+//!
+//! The cells come from [`crate::study::map_point`] through [`crate::map::GridJob`]; the
+//! picture from [`crate::plots::stability_map_view`], which also says where the cells
+//! lie so that a click can be read back ([`crate::plots::MapFrame::value_at`]).
+
+use std::cell::{Cell, RefCell};
+use std::rc::Rc;
+use std::time::Duration;
+
+use leptos::prelude::*;
+use plotters::prelude::IntoDrawingArea;
+
+use super::canvas::Canvas;
+use super::{now_ms, Ctx};
+use crate::map::GridJob;
+use crate::page::MapChoice;
+use crate::plots::{self, MapFrame, Style, MAP_CELLS};
+use crate::scenario::Choice;
+use crate::study::{self, MapPoint, MapView, Metric, Reading};
+
+/// Longest slice of map work between two chances for the page to respond [ms].
+const SLICE_MS: f64 = 12.0;
+
+type CellFn = Box<dyn FnMut(usize, usize) -> MapPoint>;
+
+struct Job {
+    generation: u64,
+    grid: GridJob<MapPoint, CellFn>,
+    x: study::Axis,
+    y: study::Axis,
+    metric: Metric,
+}
+
+/// Runs cells of `job` for one slice, publishes what is done, and schedules the next
+/// slice unless the grid is complete or a newer job has replaced this one.
+fn pump(
+    job: Rc<RefCell<Option<Job>>>,
+    current: Rc<Cell<u64>>,
+    out: RwSignal<Option<Rc<MapView>>, LocalStorage>,
+    progress: RwSignal<(usize, usize)>,
+) {
+    let t0 = now_ms();
+    let done = {
+        let mut slot = job.borrow_mut();
+        let Some(j) = slot.as_mut() else { return };
+        if j.generation != current.get() {
+            return;
+        }
+        while !j.grid.is_done() && now_ms() - t0 < SLICE_MS {
+            j.grid.step(1);
+        }
+        progress.set((j.grid.done(), j.grid.total()));
+        out.set(Some(Rc::new(MapView {
+            x: j.x.clone(),
+            y: j.y.clone(),
+            metric: j.metric,
+            points: j.grid.results().to_vec(),
+        })));
+        j.grid.is_done()
+    };
+    if !done {
+        set_timeout(
+            move || pump(job, current, out, progress),
+            Duration::from_millis(0),
+        );
+    }
+}
+
+#[component]
+pub(super) fn MapPanel() -> impl IntoView {
+    let ctx = expect_context::<Ctx>();
+    let canvas = NodeRef::<leptos::html::Canvas>::new();
+    let view = RwSignal::new_local(None::<Rc<MapView>>);
+    let progress = RwSignal::new((0usize, 0usize));
+    let map_error = RwSignal::new(None::<String>);
+    let frame = StoredValue::new(None::<MapFrame>);
+    let draws = RwSignal::new(0u32);
+    let size_tick = RwSignal::new(0u32);
+    let job: Rc<RefCell<Option<Job>>> = Rc::new(RefCell::new(None));
+    let current = Rc::new(Cell::new(0u64));
+
+    // A new job whenever the scenario, the axes or the metric change.
+    {
+        let (job, current) = (job.clone(), current.clone());
+        Effect::new(move |_| {
+            let s = ctx.scenario.get();
+            let choice = ctx.map.get();
+            let (x, y) = match choice.axes(&s, MAP_CELLS) {
+                Ok(a) => a,
+                Err(e) => {
+                    map_error.set(Some(e));
+                    return;
+                }
+            };
+            map_error.set(None);
+            let reading = match choice.metric {
+                Metric::Growth => Reading::QuickGrowth,
+                m => Reading::Full(m),
+            };
+            let generation = current.get() + 1;
+            current.set(generation);
+            let (cx, cy) = (x.clone(), y.clone());
+            let cell: CellFn = Box::new(move |i, j| study::map_point(&s, &cx, &cy, i, j, reading));
+            let grid = GridJob::new(x.values.len(), y.values.len(), cell);
+            *job.borrow_mut() = Some(Job {
+                generation,
+                grid,
+                x,
+                y,
+                metric: choice.metric,
+            });
+            pump(job.clone(), current.clone(), view, progress);
+        });
+    }
+
+    // Redraw when the container changes size.
+    Effect::new(move |_| {
+        let Some(el) = canvas.get() else { return };
+        let cb = wasm_bindgen::closure::Closure::<dyn FnMut(js_sys::Array)>::new(
+            move |_entries: js_sys::Array| {
+                size_tick.update(|t| *t = t.wrapping_add(1));
+            },
+        );
+        if let Ok(obs) =
+            web_sys::ResizeObserver::new(wasm_bindgen::JsCast::unchecked_ref(cb.as_ref()))
+        {
+            obs.observe(&el);
+        }
+        cb.forget();
+    });
+
+    Effect::new(move |_| {
+        size_tick.track();
+        let Some(v) = view.get() else { return };
+        let Some(c) = canvas.get() else { return };
+        let s = ctx.scenario.get_untracked();
+        let here = ctx.out.with_untracked(|o| {
+            study::position(&s, o.as_ref().map(|o| o.results.as_ref()), &v.x, &v.y)
+        });
+        let dpr = web_sys::window()
+            .map_or(1.0, |w| w.device_pixel_ratio())
+            .max(1.0);
+        let (w, h) = (
+            c.client_width().max(300) as f64,
+            c.client_height().max(200) as f64,
+        );
+        c.set_width((w * dpr) as u32);
+        c.set_height((h * dpr) as u32);
+        let Some(backend) = Canvas::new(c) else {
+            return;
+        };
+        let root = backend.into_drawing_area();
+        let style = Style {
+            scale: dpr,
+            log_amplitude: false,
+        };
+        match plots::stability_map_view(&root, &v, here, &plots::map_caption(&s, v.metric), &style)
+        {
+            Ok(f) => {
+                frame.set_value(Some(f));
+                map_error.set(None);
+            }
+            Err(e) => map_error.set(Some(e.to_string())),
+        }
+        draws.update(|d| *d += 1);
+    });
+
+    let on_click = move |ev: leptos::ev::MouseEvent| {
+        let (Some(f), Some(v)) = (frame.get_value(), view.get_untracked()) else {
+            return;
+        };
+        let dpr = web_sys::window()
+            .map_or(1.0, |w| w.device_pixel_ratio())
+            .max(1.0);
+        let (px, py) = (
+            f64::from(ev.offset_x()) * dpr,
+            f64::from(ev.offset_y()) * dpr,
+        );
+        let Some((vx, vy)) = f.value_at(px, py) else {
+            return;
+        };
+        // Four significant digits: a click is not more precise than that.
+        let round = |v: f64| format!("{v:.3e}").parse().unwrap_or(v);
+        let base = ctx.scenario.get_untracked();
+        match study::point_scenario(&base, &v.x, round(vx), &v.y, round(vy)) {
+            Ok(s) => ctx.scenario.set(s),
+            Err(e) => map_error.set(Some(format!("Not set: {e}"))),
+        }
+    };
+
+    let set_axis = move |which: usize, key: String| {
+        ctx.map.update(|m| {
+            let k = study::numeric_keys().find(|k| k.key == key).map(|k| k.key);
+            if which == 0 {
+                m.x = k;
+            } else {
+                m.y = k;
+            }
+        });
+    };
+    let axis_select = move |which: usize| {
+        let selected = move || ctx.map.get().keys(&ctx.scenario.get())[which];
+        view! {
+            <select data-testid=if which == 0 { "map-x" } else { "map-y" }
+                aria-label=if which == 0 { "Key across" } else { "Key up" }
+                on:change=move |ev| set_axis(which, event_target_value(&ev))
+                prop:value=selected>
+                {study::numeric_keys().map(|k| view! {
+                    <option value=k.key selected=move || selected() == k.key>{format!("{} ({})", k.label, k.key)}</option>
+                }).collect_view()}
+            </select>
+        }
+    };
+    let running = move || {
+        let (d, t) = progress.get();
+        t > 0 && d < t
+    };
+
+    view! {
+        <figure class="plot map" data-testid="plot-stability-map">
+            <figcaption>
+                <span>"Stability map"</span>
+                <button class="png" data-testid="map-reset"
+                    on:click=move |_| ctx.map.set(MapChoice { metric: ctx.map.get_untracked().metric, ..MapChoice::default() })>"Default axes"</button>
+            </figcaption>
+            <div class="map-controls">
+                <label>"across "{axis_select(0)}</label>
+                <label>"up "{axis_select(1)}</label>
+                <label>"reading "
+                    <select data-testid="map-metric" prop:value=move || ctx.map.get().metric.name()
+                        on:change=move |ev| {
+                            let v = event_target_value(&ev);
+                            if let Some(m) = Metric::from_name(&v) {
+                                ctx.map.update(|c| c.metric = m);
+                            }
+                        }>
+                        {Metric::ALL.iter().map(|m| view! {
+                            <option value=m.name() selected=move || ctx.map.get().metric == *m>{match m {
+                                Metric::Growth => "growth rate σ (instant, linear)",
+                                Metric::Amplitude => "vibration amplitude (full runs)",
+                                Metric::Stick => "share in stick (full runs)",
+                            }}</option>
+                        }).collect_view()}
+                    </select>
+                </label>
+            </div>
+            <div class="map-progress" class:hidden=move || !running()>
+                <progress data-testid="map-progress" max=move || progress.get().1.to_string() value=move || progress.get().0.to_string()></progress>
+                <span>{move || { let (d, t) = progress.get(); format!("{d} of {t} runs") }}</span>
+            </div>
+            <canvas node_ref=canvas data-testid="canvas-stability-map" data-draws=move || draws.get().to_string()
+                data-cells=move || progress.get().0.to_string()
+                role="img" aria-label="Stability map; click to set the two keys" on:click=on_click></canvas>
+            <p class="hint">"Click the map to set the two keys to the point under the pointer."</p>
+            <div class="field-error">{move || map_error.get().unwrap_or_default()}</div>
+        </figure>
+    }
+}
