@@ -40,3 +40,23 @@ for name, a, b in rows:
 print(f"release wasm: {raw/1024:.0f} KiB raw, {gz/1024:.0f} KiB gzipped")
 print("(Chromium's performance.now() is coarsened to 0.1 ms; medians over many runs)")
 PY
+# The speed suite of stick–slip, the stability map, the spectrogram and mode coupling.
+native_suite=$(target/release/brakevib suite --repeat 50)
+wasm_suite=$(BENCH_SUITE=1 node scripts/wasm_bench.mjs dist "" 50)
+python3 - "$native_suite" "$wasm_suite" <<'PY'
+import json, sys
+n, w = json.loads(sys.argv[1]), json.loads(sys.argv[2])
+if "error" in w:
+    sys.exit("wasm suite failed: " + w["error"])
+print(f"\n{'suite case':<18}{'native [ms]':>12}{'Chromium [ms]':>15}{'target':>10}  detail (native | Chromium)")
+for a, b in zip(n["cases"], w["cases"]):
+    tgt = a["target"]
+    if a["name"] == "event-overhead":
+        d = lambda c: f"overhead {dict(c['detail'])['overhead']*100:+.0f} %"
+        print(f"{a['name']:<18}{a['time']['median_ms']:>12.2f}{b['time']['median_ms']:>15.2f}{'≤ +20 %':>10}  {d(a)} | {d(b)}")
+        continue
+    tw = b["target"]
+    t = f"{tgt:g}" if tgt == tw else f"{tgt:g}/{tw:g}"
+    det = lambda c: ", ".join(f"{k} {v:g}" for k, v in c["detail"])
+    print(f"{a['name']:<18}{a['time']['median_ms']:>12.2f}{b['time']['median_ms']:>15.2f}{t:>10}  {det(a)} | {det(b)}")
+PY

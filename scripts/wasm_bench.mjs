@@ -1,5 +1,6 @@
 // Times the chain inside the trunk-built page in headless Chromium, through the
-// exported `bench_chain` (performance.now; median of many runs). Prints its JSON.
+// exported `bench_chain` (performance.now; median of many runs), or with BENCH_SUITE=1
+// the speed suite `bench_suite` (src/bench.rs). Prints its JSON.
 //   node scripts/wasm_bench.mjs DIST QUERY REPEAT
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
@@ -28,7 +29,10 @@ try {
   const page = await browser.newPage();
   await page.goto(`http://127.0.0.1:${server.address().port}/`, { waitUntil: 'load' });
   await page.waitForFunction(() => window.wasmBindings && window.wasmBindings.bench_chain, null, { timeout: 20000 });
-  const out = await page.evaluate(([q, n]) => window.wasmBindings.bench_chain(q, n), [query, Number(repeat)]);
+  const suite = process.env.BENCH_SUITE === '1';
+  const out = suite
+    ? await page.evaluate((n) => window.wasmBindings.bench_suite(n), Number(repeat))
+    : await page.evaluate(([q, n]) => window.wasmBindings.bench_chain(q, n), [query, Number(repeat)]);
   console.log(out);
 } finally {
   await browser.close();

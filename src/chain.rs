@@ -587,7 +587,8 @@ pub struct Timing {
 }
 
 impl Timing {
-    fn of(mut v: Vec<f64>) -> Self {
+    /// Median and minimum of `v` [ms].
+    pub(crate) fn of(mut v: Vec<f64>) -> Self {
         v.sort_by(f64::total_cmp);
         Timing {
             median_ms: v.get(v.len() / 2).copied().unwrap_or(0.0),

@@ -12,6 +12,7 @@ const USAGE: &str = "usage:
   brakevib bench [--preset NAME] [--set KEY=VALUE]... [--repeat N]
   brakevib map --x KEY=LO:HI:N --y KEY=LO:HI:N [--metric growth|amplitude|stick]
                [--preset NAME] [--set KEY=VALUE]... [--csv | --json]
+  brakevib suite [--repeat N]    (the speed targets of stick–slip, map, spectrogram, mode coupling)
   brakevib presets        # names and one-line descriptions
   brakevib keys           # every scenario key: unit, range, default";
 
@@ -111,6 +112,7 @@ fn dispatch(args: &[String]) -> Result<(), String> {
         }
         "bench" => bench(parse_common(rest, true)?),
         "map" => map(rest),
+        "suite" => suite(rest),
         "presets" => {
             let mut out = String::new();
             for p in PRESETS {
@@ -229,6 +231,24 @@ fn bench(c: Common) -> Result<(), String> {
     let origin = Instant::now();
     let now = move || origin.elapsed().as_secs_f64() * 1e3;
     let report = brakevib::chain::bench(&c.scenario, c.repeat, &now).map_err(|e| e.to_string())?;
+    write_out(&(serde_json::to_string_pretty(&report).map_err(|e| e.to_string())? + "\n"))
+}
+
+/// `brakevib suite [--repeat N]`: the speed targets of the friction-vibration work
+/// (`brakevib::bench`), as JSON.
+fn suite(args: &[String]) -> Result<(), String> {
+    let repeat = match args {
+        [] => 50,
+        [flag, n] if flag == "--repeat" => n
+            .parse::<usize>()
+            .ok()
+            .filter(|n| (1..=100_000).contains(n))
+            .ok_or_else(|| format!("--repeat = `{n}`: a whole number in 1..=100000"))?,
+        _ => return Err(format!("suite takes only --repeat N\n{USAGE}")),
+    };
+    let origin = Instant::now();
+    let now = move || origin.elapsed().as_secs_f64() * 1e3;
+    let report = brakevib::bench::suite(repeat, &now).map_err(|e| e.to_string())?;
     write_out(&(serde_json::to_string_pretty(&report).map_err(|e| e.to_string())? + "\n"))
 }
 

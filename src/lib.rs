@@ -27,6 +27,7 @@
 //! The physics modules have no web dependency; the browser app lives in `web`
 //! (wasm32 only) and the CLI in `src/cli.rs`.
 
+pub mod bench;
 pub mod block;
 pub mod brake;
 pub mod chain;

@@ -544,3 +544,13 @@ fn mode_coupling_reports_the_closed_form_critical_mu_and_the_measured_growth() {
     // The block model has no mode-coupling section.
     assert!(run_json(&[])["mode_coupling"].is_null());
 }
+
+#[test]
+fn suite_refuses_what_it_does_not_take() {
+    let (code, _, err) = brakevib(&["suite", "--repeat", "0"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--repeat"), "{err}");
+    let (code, _, err) = brakevib(&["suite", "--preset", "paper-cast-iron"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("only --repeat"), "{err}");
+}

@@ -49,6 +49,16 @@ pub fn bench_chain(query: &str, repeat: u32) -> String {
     }
 }
 
+/// Runs the speed suite in the page (`window.wasmBindings.bench_suite(repeat)`, used by
+/// scripts/bench.sh): the JSON of `brakevib suite`, or `{"error": …}`.
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn bench_suite(repeat: u32) -> String {
+    match crate::bench::suite(repeat as usize, &now_ms) {
+        Ok(r) => serde_json::to_string(&r).unwrap_or_default(),
+        Err(e) => serde_json::json!({ "error": e.to_string() }).to_string(),
+    }
+}
+
 pub(crate) fn now_ms() -> f64 {
     web_sys::window()
         .and_then(|w| w.performance())
