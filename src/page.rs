@@ -67,6 +67,7 @@ impl View {
     pub fn plots(self) -> &'static [&'static str] {
         match self {
             View::Paper => &[
+                "schematic",
                 "velocity",
                 "friction",
                 "spectrum",
@@ -75,6 +76,7 @@ impl View {
                 "convergence",
             ],
             View::Friction => &[
+                "schematic",
                 "friction-law",
                 "velocity",
                 "friction",
@@ -86,6 +88,7 @@ impl View {
             ],
             View::Compensator => &["resonance", "convergence", "spectrum"],
             View::ModeCoupling => &[
+                "coupling-schematic",
                 "root-locus",
                 "coupling-modes",
                 "coupling-response",

@@ -32,6 +32,8 @@ pub struct Style {
     pub scale: f64,
     /// Logarithmic amplitude axis in the spectrum.
     pub log_amplitude: bool,
+    /// The animation's time [s]: a cursor on the time plots, the schematic's instant.
+    pub cursor_s: Option<f64>,
 }
 
 impl Default for Style {
@@ -39,6 +41,7 @@ impl Default for Style {
         Style {
             scale: 1.0,
             log_amplitude: true,
+            cursor_s: None,
         }
     }
 }
@@ -241,7 +244,9 @@ fn shade_sticks<DB: DrawingBackend, Y: Ranged<ValueType = f64>>(
     Ok(())
 }
 
-/// (1) Wheel speed, block velocity and relative velocity against time.
+/// (1) Wheel speed and relative velocity against time (top), and the block's velocity
+/// on its own scale (bottom): its vibration is three orders of magnitude below the
+/// wheel's speed and would be a flat line on the same axis.
 pub fn velocities<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
@@ -250,58 +255,64 @@ pub fn velocities<DB: DrawingBackend>(
     root.fill(&WHITE).map_err(err)?;
     let s = &r.series;
     let t1 = s.col("t_s").last().copied().unwrap_or(1.0).max(1e-9);
-    let (lo, hi) = range(
-        s.col("v_wheel_m_s")
-            .iter()
-            .chain(s.col("ydot_m_s"))
-            .chain(s.col("v_rel_m_s"))
-            .copied(),
-    );
-    let mut chart = ChartBuilder::on(root)
-        .margin(st.px(8.0))
-        .caption("Velocities", st.font(14.0))
-        .x_label_area_size(st.px(34.0))
-        .y_label_area_size(st.px(48.0))
-        .build_cartesian_2d(0.0..t1, lo..hi)
-        .map_err(err)?;
-    axes(&mut chart, "t [s]", "v [m/s]", st)?;
-    shade_sticks(&mut chart, r, lo, hi)?;
     let cols = columns(root);
-    for (ys, c) in [
-        (s.col("v_wheel_m_s"), GREY),
-        (s.col("v_rel_m_s"), ORANGE),
-        (s.col("ydot_m_s"), BLUE),
-    ] {
-        chart
-            .draw_series(LineSeries::new(
-                decimate(s.col("t_s"), ys, 0.0, t1, cols),
-                st.line(c, 1.2),
-            ))
+    let halves = root.split_evenly((2, 1));
+    let stick_mark = r.response.stick_time_s;
+    for (half, top) in halves.iter().zip([true, false]) {
+        let series: Vec<(&[f64], RGBColor, &str)> = if top {
+            vec![
+                (s.col("v_wheel_m_s"), GREY, "wheel v₁"),
+                (s.col("v_rel_m_s"), ORANGE, "relative v_rel"),
+            ]
+        } else {
+            vec![(s.col("ydot_m_s"), BLUE, "block ẏ (own scale)")]
+        };
+        let (lo, hi) = range(series.iter().flat_map(|(v, _, _)| v.iter().copied()));
+        let mut chart = ChartBuilder::on(half)
+            .margin(st.px(6.0))
+            .caption(
+                if top {
+                    "Wheel and relative velocity"
+                } else {
+                    "Block velocity ẏ"
+                },
+                st.font(12.0),
+            )
+            .x_label_area_size(st.px(30.0))
+            .y_label_area_size(st.px(56.0))
+            .build_cartesian_2d(0.0..t1, lo..hi)
             .map_err(err)?;
+        axes(&mut chart, "t [s]", "v [m/s]", st)?;
+        shade_sticks(&mut chart, r, lo, hi)?;
+        draw_cursor(&mut chart, st, lo, hi)?;
+        for (ys, c, _) in &series {
+            chart
+                .draw_series(LineSeries::new(
+                    decimate(s.col("t_s"), ys, 0.0, t1, cols),
+                    st.line(*c, 1.2),
+                ))
+                .map_err(err)?;
+        }
+        if let Some(ts) = stick_mark {
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    vec![(ts, lo), (ts, hi)],
+                    st.line(RED, 1.5),
+                )))
+                .map_err(err)?;
+        }
+        let mut entries: Vec<(&str, RGBColor)> = series.iter().map(|(_, c, l)| (*l, *c)).collect();
+        if top && stick_mark.is_some() {
+            entries.push(("first v_rel = 0; stick shaded", RED));
+        }
+        legend(
+            root,
+            chart.plotting_area().get_pixel_range(),
+            &entries,
+            Corner::UpperRight,
+            st,
+        )?;
     }
-    if let Some(ts) = r.response.stick_time_s {
-        chart
-            .draw_series(std::iter::once(PathElement::new(
-                vec![(ts, lo), (ts, hi)],
-                st.line(RED, 1.5),
-            )))
-            .map_err(err)?;
-    }
-    let mut entries = vec![
-        ("wheel v₁", GREY),
-        ("relative v_rel", ORANGE),
-        ("block ẏ", BLUE),
-    ];
-    if r.response.stick_time_s.is_some() {
-        entries.push(("first v_rel = 0; stick shaded", RED));
-    }
-    legend(
-        root,
-        chart.plotting_area().get_pixel_range(),
-        &entries,
-        Corner::UpperRight,
-        st,
-    )?;
     root.present().map_err(err)
 }
 
@@ -328,6 +339,7 @@ pub fn friction<DB: DrawingBackend>(
     axes(&mut chart, "t [s]", "F_u [N]", st)?;
     secondary_axis(&mut chart, "μ [-]", st)?;
     shade_sticks(&mut chart, r, flo, fhi)?;
+    draw_cursor(&mut chart, st, flo, fhi)?;
     let cols = columns(root);
     chart
         .draw_series(LineSeries::new(
@@ -845,6 +857,7 @@ pub fn stability<DB: DrawingBackend>(
         .build_cartesian_2d(0.0..t1, lo..hi)
         .map_err(err)?;
     axes(&mut chart, "t [s]", "σ [1/s]", st)?;
+    draw_cursor(&mut chart, st, lo, hi)?;
     chart
         .draw_series(
             stab.unstable_intervals
@@ -1002,6 +1015,14 @@ pub fn spectrogram<DB: DrawingBackend>(
         Corner::UpperRight,
         st,
     )?;
+    if let Some(t) = st.cursor_s.filter(|t| (t0..=t1).contains(t)) {
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                vec![(t, 0.0), (t, f_top)],
+                st.line(WHITE, 1.5),
+            )))
+            .map_err(err)?;
+    }
     root.present().map_err(err)
 }
 
@@ -1528,6 +1549,7 @@ pub fn coupling_response<DB: DrawingBackend>(
         .build_cartesian_2d(0.0..t1, lo..hi)
         .map_err(err)?;
     axes(&mut chart, "t [s]", "x, y [µm]", st)?;
+    draw_cursor(&mut chart, st, lo, hi)?;
     for (v, c) in [(&x, BLUE), (&y, ORANGE)] {
         chart
             .draw_series(LineSeries::new(
@@ -1552,6 +1574,7 @@ pub fn coupling_response<DB: DrawingBackend>(
         .build_cartesian_2d(0.0..t1, nlo..nhi)
         .map_err(err)?;
     axes(&mut chart, "t [s]", "N [N]", st)?;
+    draw_cursor(&mut chart, st, nlo, nhi)?;
     chart
         .draw_series(LineSeries::new(
             decimate(t_s, resp.col("normal_force_n"), 0.0, t1, cols),
@@ -1561,11 +1584,485 @@ pub fn coupling_response<DB: DrawingBackend>(
     root.present().map_err(err)
 }
 
+/// Length of the paper's block that the schematic's block stands for [m] (a tread
+/// brake block is about 320 mm long): the scale against which displacements are
+/// exaggerated.
+pub const SCHEMATIC_BLOCK_LENGTH_M: f64 = 0.32;
+
+/// Side of the mode-coupling block that the schematic's block stands for [m].
+pub const SCHEMATIC_COUPLING_BLOCK_M: f64 = 0.05;
+
+/// The sample of a uniform record at time `t_s` [s] (nearest, clamped).
+fn sample_at(t: &[f64], t_s: f64) -> Option<usize> {
+    let n = t.len();
+    if n == 0 {
+        return None;
+    }
+    let dt = if n > 1 { t[1] - t[0] } else { 1.0 };
+    let k = ((t_s - t[0]) / dt).round();
+    Some(if k.is_finite() {
+        (k.max(0.0) as usize).min(n - 1)
+    } else {
+        0
+    })
+}
+
+/// The colour of a phase code (0 slip, 1 stick, 2 separated).
+fn phase_colour(code: f64) -> (RGBColor, &'static str) {
+    if code == 1.0 {
+        (RED, "stick")
+    } else if code == 2.0 {
+        (GREY, "contact lost")
+    } else {
+        (BLUE, "slip")
+    }
+}
+
+/// A zigzag spring from `a` to `b` (pixels) with `turns` zigzags of half-width `w`.
+fn zigzag(a: (i32, i32), b: (i32, i32), turns: usize, w: f64) -> Vec<(i32, i32)> {
+    let (dx, dy) = (f64::from(b.0 - a.0), f64::from(b.1 - a.1));
+    let len = dx.hypot(dy).max(1.0);
+    let (ux, uy) = (dx / len, dy / len);
+    let (nx, ny) = (-uy, ux);
+    let mut pts = vec![a];
+    let lead = 0.15;
+    let at = |f: f64, off: f64| {
+        (
+            (f64::from(a.0) + dx * f + nx * off).round() as i32,
+            (f64::from(a.1) + dy * f + ny * off).round() as i32,
+        )
+    };
+    pts.push(at(lead, 0.0));
+    let k = 2 * turns;
+    for i in 0..k {
+        let f = lead + (1.0 - 2.0 * lead) * (i as f64 + 0.5) / k as f64;
+        pts.push(at(f, if i % 2 == 0 { w } else { -w }));
+    }
+    pts.push(at(1.0 - lead, 0.0));
+    pts.push(b);
+    pts
+}
+
+/// An arrow from `a` to `b` (pixels).
+fn arrow<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    a: (i32, i32),
+    b: (i32, i32),
+    style: ShapeStyle,
+    head: f64,
+) -> Result<(), PlotError> {
+    root.draw(&PathElement::new(vec![a, b], style))
+        .map_err(err)?;
+    let (dx, dy) = (f64::from(b.0 - a.0), f64::from(b.1 - a.1));
+    let len = dx.hypot(dy);
+    if len < 1.0 {
+        return Ok(());
+    }
+    let (ux, uy) = (dx / len, dy / len);
+    let wing = |s: f64| {
+        (
+            (f64::from(b.0) - head * (ux * 0.9 - s * uy * 0.5)).round() as i32,
+            (f64::from(b.1) - head * (uy * 0.9 + s * ux * 0.5)).round() as i32,
+        )
+    };
+    root.draw(&Polygon::new(
+        vec![b, wing(1.0), wing(-1.0)],
+        style.color.filled(),
+    ))
+    .map_err(err)
+}
+
+/// The tread as a moving band at height `y_px`: ticks `spacing` px apart shifted by
+/// the distance the tread has travelled.
+fn tread<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    y_px: i32,
+    shift_px: f64,
+    st: &Style,
+) -> Result<(), PlotError> {
+    let (w, _) = root.dim_in_pixel();
+    let w = w as i32;
+    root.draw(&Rectangle::new(
+        [(0, y_px), (w, y_px + st.px(14.0) as i32)],
+        GREY.mix(0.25).filled(),
+    ))
+    .map_err(err)?;
+    let spacing = f64::from(st.px(28.0));
+    let off = shift_px.rem_euclid(spacing);
+    let mut x = off - spacing;
+    while x < f64::from(w) {
+        let xi = x.round() as i32;
+        root.draw(&PathElement::new(
+            vec![
+                (xi, y_px),
+                (xi - st.px(6.0) as i32, y_px + st.px(14.0) as i32),
+            ],
+            st.line(GREY, 1.5),
+        ))
+        .map_err(err)?;
+        x += spacing;
+    }
+    Ok(())
+}
+
+fn text_at<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    s: String,
+    at: (i32, i32),
+    size: f64,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.draw(&Text::new(s, at, st.font(size))).map_err(err)
+}
+
+/// Distance the tread has travelled by `t_s` [m] under `wheel`.
+fn tread_travel_m(wheel: &crate::block::WheelMotion, t_s: f64) -> f64 {
+    match *wheel {
+        crate::block::WheelMotion::Constant { v_m_s } => v_m_s * t_s,
+        crate::block::WheelMotion::Braking {
+            v0_m_s,
+            deceleration_m_s2,
+        } => {
+            let stop = if deceleration_m_s2 > 0.0 {
+                v0_m_s / deceleration_m_s2
+            } else {
+                f64::INFINITY
+            };
+            let t = t_s.min(stop);
+            v0_m_s * t - 0.5 * deceleration_m_s2 * t * t
+        }
+    }
+}
+
+/// (14) The brake at time `st.cursor_s` (0 if none): the tread moving under the block,
+/// the block on its spring and damper displaced by y (exaggerated, factor stated), the
+/// friction force as an arrow scaled to its largest value, the block coloured by phase.
+pub fn schematic<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let s = &r.series;
+    let (t, y, f, ph) = (
+        s.col("t_s"),
+        s.col("y_m"),
+        s.col("friction_n"),
+        s.col("phase"),
+    );
+    let t_s = st.cursor_s.unwrap_or(0.0);
+    let Some(k) = sample_at(t, t_s) else {
+        return note(root, "No record to animate.", st);
+    };
+    let (w, h) = root.dim_in_pixel();
+    let (w, h) = (f64::from(w), f64::from(h));
+    // Displacement about the record's mean, scaled so that the largest swing is 12 % of
+    // the width; the block's drawn length stands for SCHEMATIC_BLOCK_LENGTH_M.
+    let mean = y.iter().sum::<f64>() / y.len().max(1) as f64;
+    let swing = y.iter().map(|v| (v - mean).abs()).fold(0.0, f64::max);
+    let block_px = 0.2 * w;
+    let scale_px_per_m = block_px / SCHEMATIC_BLOCK_LENGTH_M;
+    let k_px_per_m = if swing > 0.0 {
+        0.12 * w / swing
+    } else {
+        scale_px_per_m
+    };
+    let exaggeration = k_px_per_m / scale_px_per_m;
+    let tread_y = (0.72 * h) as i32;
+    let travel = tread_travel_m(&inputs_wheel(r), t[k]);
+    // The tread is drawn at the drawing's own scale, slowed to the exaggeration's.
+    tread(root, tread_y, travel * scale_px_per_m, st)?;
+    let wall_x = (0.06 * w) as i32;
+    root.draw(&Rectangle::new(
+        [
+            (wall_x - st.px(8.0) as i32, (0.28 * h) as i32),
+            (wall_x, tread_y - st.px(4.0) as i32),
+        ],
+        INK.mix(0.6).filled(),
+    ))
+    .map_err(err)?;
+    let bx = 0.5 * w - 0.5 * block_px + (y[k] - mean) * k_px_per_m;
+    let (bx0, bx1) = (bx.round() as i32, (bx + block_px).round() as i32);
+    let (by0, by1) = ((0.42 * h) as i32, tread_y - 1);
+    let (colour, phase_name) = phase_colour(ph.get(k).copied().unwrap_or(0.0));
+    root.draw(&Rectangle::new(
+        [(bx0, by0), (bx1, by1)],
+        colour.mix(0.75).filled(),
+    ))
+    .map_err(err)?;
+    root.draw(&Rectangle::new([(bx0, by0), (bx1, by1)], st.line(INK, 1.0)))
+        .map_err(err)?;
+    let ys = by0 + (by1 - by0) / 3;
+    let yd = by0 + 2 * (by1 - by0) / 3;
+    root.draw(&PathElement::new(
+        zigzag((wall_x, ys), (bx0, ys), 6, f64::from(st.px(7.0))),
+        st.line(INK, 1.5),
+    ))
+    .map_err(err)?;
+    // Damper: a rod into a cup.
+    let mid = (wall_x + bx0) / 2;
+    let cup = st.px(9.0) as i32;
+    root.draw(&PathElement::new(
+        vec![(wall_x, yd), (mid - cup, yd)],
+        st.line(INK, 1.5),
+    ))
+    .map_err(err)?;
+    root.draw(&PathElement::new(
+        vec![
+            (mid + cup, yd - cup),
+            (mid - cup, yd - cup),
+            (mid - cup, yd + cup),
+            (mid + cup, yd + cup),
+        ],
+        st.line(INK, 1.5),
+    ))
+    .map_err(err)?;
+    root.draw(&PathElement::new(
+        vec![(mid, yd - cup + 3), (mid, yd + cup - 3)],
+        st.line(INK, 2.0),
+    ))
+    .map_err(err)?;
+    root.draw(&PathElement::new(
+        vec![(mid, yd), (bx0, yd)],
+        st.line(INK, 1.5),
+    ))
+    .map_err(err)?;
+    let fmax = f.iter().map(|v| v.abs()).fold(1e-300, f64::max);
+    let fx = f.get(k).copied().unwrap_or(0.0);
+    let len = 0.18 * w * fx / fmax;
+    let cx = (bx0 + bx1) / 2;
+    let ay = tread_y - st.px(8.0) as i32;
+    arrow(
+        root,
+        (cx, ay),
+        (cx + len.round() as i32, ay),
+        st.line(ORANGE, 3.0),
+        f64::from(st.px(9.0)),
+    )?;
+    let vw = s.col("v_wheel_m_s").get(k).copied().unwrap_or(0.0);
+    let line_h = st.px(16.0) as i32;
+    let x0 = st.px(8.0) as i32;
+    text_at(
+        root,
+        format!("t = {:.4} s   phase: {phase_name}", t[k]),
+        (x0, st.px(6.0) as i32),
+        13.0,
+        st,
+    )?;
+    text_at(
+        root,
+        format!("tread v_w = {vw:.3} m/s →   friction F = {fx:.0} N (arrow: F / {fmax:.0} N)"),
+        (x0, st.px(6.0) as i32 + line_h),
+        11.0,
+        st,
+    )?;
+    text_at(
+        root,
+        format!(
+            "block displacement y − ȳ = {:.3} mm, drawn ×{} (the block stands for {:.0} mm)",
+            (y[k] - mean) * 1e3,
+            crate::scenario::fmt_num(
+                format!("{exaggeration:.2e}")
+                    .parse()
+                    .unwrap_or(exaggeration)
+            ),
+            SCHEMATIC_BLOCK_LENGTH_M * 1e3
+        ),
+        (x0, st.px(6.0) as i32 + 2 * line_h),
+        11.0,
+        st,
+    )?;
+    root.present().map_err(err)
+}
+
+/// The wheel motion of the run in `r` (braking from the record's first wheel speed at
+/// the chain's deceleration, or constant).
+fn inputs_wheel(r: &Results) -> crate::block::WheelMotion {
+    let v0 = r.series.col("v_wheel_m_s").first().copied().unwrap_or(0.0);
+    match r.scenario.wheel_motion {
+        crate::models::WheelMode::Constant => crate::block::WheelMotion::Constant { v_m_s: v0 },
+        crate::models::WheelMode::Braking => crate::block::WheelMotion::Braking {
+            v0_m_s: v0,
+            deceleration_m_s2: r.response.deceleration_m_s2,
+        },
+    }
+}
+
+/// (15) The mode-coupling block at time `st.cursor_s`: its two springs at their angles
+/// and the contact spring, displaced by (x, y) of the nonlinear run (exaggerated, factor
+/// stated), the normal and friction forces as arrows, the block coloured by phase.
+pub fn coupling_schematic<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let Some(resp) = r.mode_coupling.as_ref().and_then(|m| m.response.as_ref()) else {
+        return note(root, "Set model = mode-coupling to see its block move.", st);
+    };
+    let (t, x, y) = (resp.col("t_s"), resp.col("x_m"), resp.col("y_m"));
+    let (n, f, ph) = (
+        resp.col("normal_force_n"),
+        resp.col("friction_n"),
+        resp.col("phase"),
+    );
+    let Some(k) = sample_at(t, st.cursor_s.unwrap_or(0.0)) else {
+        return note(root, "No record to animate.", st);
+    };
+    let (w, h) = root.dim_in_pixel();
+    let (w, h) = (f64::from(w), f64::from(h));
+    let (xe, ye) = (resp.equilibrium_x_m, resp.equilibrium_y_m);
+    let swing = x
+        .iter()
+        .zip(y)
+        .map(|(a, b)| (a - xe).abs().max((b - ye).abs()))
+        .fold(0.0, f64::max);
+    let block_px = 0.16 * h.min(w);
+    let scale = block_px / SCHEMATIC_COUPLING_BLOCK_M;
+    let kpx = if swing > 0.0 {
+        0.12 * h.min(w) / swing
+    } else {
+        scale
+    };
+    let exaggeration = kpx / scale;
+    let tread_y = (0.8 * h) as i32;
+    let travel = tread_travel_m(&inputs_wheel(r), t[k]);
+    tread(root, tread_y, travel * scale, st)?;
+    // y points towards the tread (down in the picture).
+    let (cx, cy) = (0.5 * w + (x[k] - xe) * kpx, 0.55 * h + (y[k] - ye) * kpx);
+    let half = block_px / 2.0;
+    let p = |a: f64, b: f64| (a.round() as i32, b.round() as i32);
+    let p_in = r
+        .mode_coupling
+        .as_ref()
+        .map(|_| (r.scenario.mc_alpha1_deg, r.scenario.mc_alpha2_deg));
+    let (a1, a2) = p_in.unwrap_or((30.0, 150.0));
+    let reach = 0.32 * h;
+    for (alpha, label) in [(a1, "k₁"), (a2, "k₂")] {
+        let (s, c) = alpha.to_radians().sin_cos();
+        // The spring runs from the block against its direction (cos α, sin α).
+        let anchor = (0.5 * w - reach * c, 0.55 * h - reach * s);
+        root.draw(&PathElement::new(
+            zigzag(p(anchor.0, anchor.1), p(cx, cy), 5, f64::from(st.px(6.0))),
+            st.line(INK, 1.5),
+        ))
+        .map_err(err)?;
+        root.draw(&Circle::new(
+            p(anchor.0, anchor.1),
+            st.px(4.0),
+            INK.filled(),
+        ))
+        .map_err(err)?;
+        text_at(
+            root,
+            label.to_owned(),
+            p(anchor.0 + 6.0, anchor.1 - 4.0),
+            12.0,
+            st,
+        )?;
+    }
+    let (colour, phase_name) = phase_colour(ph.get(k).copied().unwrap_or(0.0));
+    root.draw(&Rectangle::new(
+        [p(cx - half, cy - half), p(cx + half, cy + half)],
+        colour.mix(0.75).filled(),
+    ))
+    .map_err(err)?;
+    // The contact spring to the tread (drawn while in contact).
+    let bottom = (cy + half).round() as i32;
+    if ph.get(k).copied().unwrap_or(0.0) != 2.0 && bottom < tread_y {
+        root.draw(&PathElement::new(
+            zigzag(
+                (cx.round() as i32, bottom),
+                (cx.round() as i32, tread_y),
+                3,
+                f64::from(st.px(5.0)),
+            ),
+            st.line(GREEN, 1.5),
+        ))
+        .map_err(err)?;
+    }
+    let nmax = n.iter().copied().fold(1e-300, f64::max);
+    let fmax = f.iter().map(|v| v.abs()).fold(1e-300, f64::max);
+    let arrow_len = 0.2 * h.min(w);
+    let nk = n.get(k).copied().unwrap_or(0.0);
+    let fk = f.get(k).copied().unwrap_or(0.0);
+    // Contact forces on the block: N pushes it away from the tread (up), F along x.
+    arrow(
+        root,
+        p(cx - half * 0.5, cy + half),
+        p(cx - half * 0.5, cy + half - arrow_len * nk / nmax),
+        st.line(GREEN, 3.0),
+        f64::from(st.px(8.0)),
+    )?;
+    arrow(
+        root,
+        p(cx, cy + half - 4.0),
+        p(cx + arrow_len * fk / fmax, cy + half - 4.0),
+        st.line(ORANGE, 3.0),
+        f64::from(st.px(8.0)),
+    )?;
+    let x0 = st.px(8.0) as i32;
+    let line_h = st.px(16.0) as i32;
+    text_at(
+        root,
+        format!("t = {:.4} s   phase: {phase_name}", t[k]),
+        (x0, st.px(6.0) as i32),
+        13.0,
+        st,
+    )?;
+    text_at(
+        root,
+        format!("N = {nk:.0} N (green), F = {fk:.0} N (orange)"),
+        (x0, st.px(6.0) as i32 + line_h),
+        11.0,
+        st,
+    )?;
+    text_at(
+        root,
+        format!(
+            "x − x_eq = {:.2} µm, y − y_eq = {:.2} µm, drawn ×{} (the block stands for {:.0} mm)",
+            (x[k] - xe) * 1e6,
+            (y[k] - ye) * 1e6,
+            crate::scenario::fmt_num(
+                format!("{exaggeration:.2e}")
+                    .parse()
+                    .unwrap_or(exaggeration)
+            ),
+            SCHEMATIC_COUPLING_BLOCK_M * 1e3
+        ),
+        (x0, st.px(6.0) as i32 + 2 * line_h),
+        11.0,
+        st,
+    )?;
+    root.present().map_err(err)
+}
+
+/// A vertical line at the animation's time on a time plot.
+fn draw_cursor<DB: DrawingBackend, Y: Ranged<ValueType = f64>>(
+    chart: &mut ChartContext<'_, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, Y>>,
+    st: &Style,
+    lo: f64,
+    hi: f64,
+) -> Result<(), PlotError> {
+    if let Some(t) = st.cursor_s {
+        let range = chart.x_range();
+        if range.contains(&t) {
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    vec![(t, lo), (t, hi)],
+                    st.line(INK, 1.0),
+                )))
+                .map_err(err)?;
+        }
+    }
+    Ok(())
+}
+
 /// Every plot, by id, in page order.
 pub type PlotFn<DB> = fn(&DrawingArea<DB, Shift>, &Results, &Style) -> Result<(), PlotError>;
 
 /// Ids and titles of the plots, in page order.
-pub const PLOTS: [(&str, &str); 13] = [
+pub const PLOTS: [(&str, &str); 15] = [
     ("velocity", "Velocities"),
     ("friction", "Friction"),
     ("spectrum", "Spectrum"),
@@ -1579,6 +2076,8 @@ pub const PLOTS: [(&str, &str); 13] = [
     ("root-locus", "Root locus"),
     ("coupling-modes", "Mode-coupling frequencies and damping"),
     ("coupling-response", "Mode-coupling time response"),
+    ("schematic", "The brake, moving"),
+    ("coupling-schematic", "The mode-coupling block, moving"),
 ];
 
 /// The drawing function of plot `id`.
@@ -1597,6 +2096,8 @@ pub fn by_id<DB: DrawingBackend>(id: &str) -> Option<PlotFn<DB>> {
         "root-locus" => root_locus::<DB>,
         "coupling-modes" => coupling_modes::<DB>,
         "coupling-response" => coupling_response::<DB>,
+        "schematic" => schematic::<DB>,
+        "coupling-schematic" => coupling_schematic::<DB>,
         _ => return None,
     })
 }
@@ -1693,7 +2194,49 @@ mod tests {
         assert!(svg_of("coupling-modes", &mc).matches("<circle").count() > 300);
         // The spectrogram is an image of cells; the map one cell per grid point.
         assert!(svg_of("spectrogram", &r).matches("<rect").count() > 1000);
-        assert!(svg_of("stability-map", &r).matches("<rect").count() >= 24 * 24);
+        assert!(
+            svg_of("stability-map", &r).matches("<rect").count()
+                >= STATIC_MAP_CELLS * STATIC_MAP_CELLS
+        );
+        // The schematics show the instant, the phase and the exaggeration they use.
+        let at = Style {
+            cursor_s: Some(0.05),
+            ..Style::default()
+        };
+        let draw = |id: &str, res: &Results, st: &Style| {
+            let mut svg = String::new();
+            {
+                let root = SVGBackend::with_string(&mut svg, (640, 360)).into_drawing_area();
+                by_id::<SVGBackend>(id).unwrap()(&root, res, st).unwrap();
+            }
+            svg
+        };
+        let svg = draw("schematic", &r, &at);
+        assert!(
+            svg.contains("t = 0.0500 s") && svg.contains("phase: slip"),
+            "schematic"
+        );
+        assert!(svg.contains("drawn ×") && svg.contains("320 mm"));
+        let moved = draw(
+            "schematic",
+            &r,
+            &Style {
+                cursor_s: Some(0.06),
+                ..at
+            },
+        );
+        assert_ne!(svg, moved, "the block moves with the solution");
+        let svg = draw("coupling-schematic", &mc, &at);
+        assert!(svg.contains("k₁") && svg.contains("k₂") && svg.contains("N = "));
+        // The time plots draw the cursor: one more line than without it.
+        let lines = |svg: &str| svg.matches("<polyline").count();
+        for id in ["friction", "stability"] {
+            assert_eq!(
+                lines(&draw(id, &r, &at)),
+                lines(&draw(id, &r, &Style::default())) + 1,
+                "{id}"
+            );
+        }
         // The resonance plot marks each excitation with a circle.
         let svg = svg_of("resonance", &r);
         assert!(svg.matches("<circle").count() >= r.excitations.len());

@@ -7,6 +7,7 @@ use std::rc::Rc;
 use leptos::prelude::*;
 use wasm_bindgen::JsValue;
 
+use super::animation::Animation;
 use super::controls::ParamGroup;
 use super::map::MapPanel;
 use super::plots::Plot;
@@ -73,6 +74,8 @@ pub fn App() -> impl IntoView {
         view: RwSignal::new(initial.view),
         log_amplitude: RwSignal::new(initial.log_amplitude),
         map: RwSignal::new(initial.map),
+        cursor: RwSignal::new(None),
+        present: RwSignal::new(false),
     };
     let run_error = RwSignal::new(None::<String>);
     let notice = RwSignal::new(url_error);
@@ -83,6 +86,7 @@ pub fn App() -> impl IntoView {
     let approved_seen = Rc::new(std::cell::Cell::new(0u64));
     // Page time per estimated native millisecond, learnt from the runs so far.
     let speed = Rc::new(std::cell::Cell::new(INITIAL_SPEED));
+    let runs = Rc::new(std::cell::Cell::new(0u32));
     provide_context(ctx);
     // The map's axes and metric are part of the link.
     Effect::new(move |_| {
@@ -115,7 +119,11 @@ pub fn App() -> impl IntoView {
         let t0 = now_ms();
         let res = engine.borrow_mut().run(&s);
         let ms = now_ms() - t0;
-        if est.native_ms > 1.0 {
+        let first = runs.get() == 0;
+        runs.set(runs.get() + 1);
+        // The first run also compiles the module's hot code and grows its memory: it
+        // says little about the next ones and is left out of the calibration.
+        if est.native_ms > 1.0 && !first {
             // A running mean of the ratio, kept within sane bounds.
             let ratio = (ms / est.native_ms).clamp(0.3, 30.0);
             speed.set(0.7 * speed.get() + 0.3 * ratio);
@@ -175,6 +183,15 @@ pub fn App() -> impl IntoView {
                 <select id="preset" data-testid="preset" on:change=on_preset prop:value=move || ctx.preset.get()>
                     {PRESETS.iter().map(|p| view! { <option value=p.name title=p.description>{p.name}</option> }).collect_view()}
                 </select>
+                <button data-testid="present" aria-pressed=move || ctx.present.get().to_string()
+                    on:click=move |_| {
+                        let on = !ctx.present.get_untracked();
+                        ctx.present.set(on);
+                        if let Some(b) = web_sys::window().and_then(|w| w.document()).and_then(|d| d.body()) {
+                            let _ = b.class_list().toggle_with_force("present", on);
+                        }
+                    }>{move || if ctx.present.get() { "Normal size" } else { "Presentation mode" }}</button>
+                <button data-testid="print" on:click=move |_| { if let Some(w) = web_sys::window() { let _ = w.print(); } }>"Print report"</button>
                 <button data-testid="copy-link" on:click=copy_link>{move || if copied.get() { "Link copied" } else { "Copy link" }}</button>
                 <button data-testid="download-series" on:click=download_series>"Time series CSV"</button>
                 <button data-testid="download-spectrum" on:click=download_spectrum>"Spectrum CSV"</button>
@@ -210,6 +227,8 @@ pub fn App() -> impl IntoView {
                 <div class="plots">
                     {move || ctx.view.get().plots().iter().filter_map(|id| PLOTS.iter().find(|(p, _)| p == id)).map(|&(id, title)| if id == "stability-map" {
                         view! { <MapPanel/> }.into_any()
+                    } else if id == "schematic" || id == "coupling-schematic" {
+                        view! { <Animation id=id title=title/> }.into_any()
                     } else {
                         view! { <Plot id=id title=title/> }.into_any()
                     }).collect_view()}

@@ -154,8 +154,9 @@ pub(super) fn MapPanel() -> impl IntoView {
         };
         let root = backend.into_drawing_area();
         let style = Style {
-            scale: dpr,
+            scale: super::plot_scale(ctx.present.get()),
             log_amplitude: false,
+            cursor_s: None,
         };
         match plots::stability_map_view(&root, &v, here, &plots::map_caption(&s, v.metric), &style)
         {

@@ -7,10 +7,12 @@
 //! * [`app`] — the page, its views, the run loop (with the cost gate) and the URL;
 //! * [`controls`] — one slider and text field per key, from the key table;
 //! * [`plots`] — the plot figures on canvases;
+//! * [`animation`] — the moving schematic, its scrubber and the time plots' cursor;
 //! * [`map`] — the stability map: axes, metric, background cells, click to set;
 //! * [`tables`] — the reproduction and resonance tables;
 //! * [`canvas`] — plotters' canvas backend with text measured by the canvas.
 
+mod animation;
 mod app;
 mod canvas;
 mod controls;
@@ -80,6 +82,23 @@ pub(crate) struct Ctx {
     view: RwSignal<View>,
     log_amplitude: RwSignal<bool>,
     map: RwSignal<MapChoice>,
+    /// The animation's time [s]: the cursor on every time plot (None: no cursor).
+    cursor: RwSignal<Option<f64>>,
+    /// Presentation mode: larger type, thicker lines (for a projector).
+    present: RwSignal<bool>,
+}
+
+/// Scale of a plot's fonts and strokes: the device-pixel ratio, ×1.5 in presentation
+/// mode.
+pub(crate) fn plot_scale(present: bool) -> f64 {
+    let dpr = web_sys::window()
+        .map_or(1.0, |w| w.device_pixel_ratio())
+        .max(1.0);
+    if present {
+        1.5 * dpr
+    } else {
+        dpr
+    }
 }
 
 pub(crate) fn download_url(name: &str, url: &str) {

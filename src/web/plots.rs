@@ -35,6 +35,7 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
     Effect::new(move |_| {
         size_tick.track();
         let log_amplitude = log.get();
+        let cursor_s = ctx.cursor.get();
         let Some(out) = ctx.out.get() else { return };
         let Some(el) = canvas.get() else { return };
         let c: web_sys::HtmlCanvasElement = el;
@@ -52,8 +53,9 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
         };
         let root = backend.into_drawing_area();
         let style = Style {
-            scale: dpr,
+            scale: super::plot_scale(ctx.present.get()),
             log_amplitude,
+            cursor_s,
         };
         let res = plots::by_id::<Canvas>(id).map_or(Ok(()), |f| f(&root, &out.results, &style));
         plot_error.set(res.err().map(|e| e.to_string()));

@@ -134,6 +134,19 @@ try {
   check('the view is in the URL', page3.url().includes('view=friction'), page3.url());
   await mkdir(outDir, { recursive: true });
   await page3.screenshot({ path: join(outDir, 'friction-view.png'), fullPage: true });
+  // The moving picture: playing changes the frames and moves the scrubber; the time
+  // plots follow with a cursor.
+  const drawsOf = async (p, id) => Number(await p.getByTestId(`canvas-${id}`).getAttribute('data-draws'));
+  check('the friction view draws the moving schematic', await drawn(page3, 'schematic'));
+  const [d0, v0, f0] = [await drawsOf(page3, 'schematic'), await page3.getByTestId('scrub-schematic').inputValue(), await drawsOf(page3, 'friction')];
+  await page3.getByTestId('slow-schematic').selectOption({ label: '×1/10' });
+  await page3.getByTestId('play-schematic').click();
+  await page3.waitForTimeout(1200);
+  await page3.getByTestId('play-schematic').click();
+  const [d1, v1, f1] = [await drawsOf(page3, 'schematic'), await page3.getByTestId('scrub-schematic').inputValue(), await drawsOf(page3, 'friction')];
+  check('playing draws new frames and moves the scrubber', d1 > d0 + 5 && Number(v1) > Number(v0), `draws ${d0}→${d1}, t ${v0}→${v1}`);
+  check('the time plots redraw with the cursor', f1 > f0, `friction draws ${f0}→${f1}`);
+
   // The stability map: the instant growth reading has every cell; a full-run reading
   // fills in the background with a progress bar while the page stays live; a click
   // sets the two keys.
@@ -165,11 +178,48 @@ try {
   await page3.screenshot({ path: join(outDir, 'friction-map.png'), fullPage: true });
 
   await page3.goto(`${origin}${base}index.html?preset=mode-coupling&view=mode-coupling`, { waitUntil: 'load' });
-  for (const id of ['root-locus', 'coupling-modes', 'coupling-response', 'stability-map']) {
+  for (const id of ['coupling-schematic', 'root-locus', 'coupling-modes', 'coupling-response', 'stability-map']) {
     check(`the mode-coupling view draws ${id}`, await drawn(page3, id));
   }
   check('the mode-coupling map defaults to μ × c_y', (await page3.getByTestId('map-x').inputValue()) === 'mu_constant' && (await page3.getByTestId('map-y').inputValue()) === 'mc_damping_y_ns_m');
   await page3.screenshot({ path: join(outDir, 'mode-coupling-view.png'), fullPage: true });
+
+  // A phone and a tablet: no horizontal scrolling, plots drawn, a slider still works;
+  // presentation mode enlarges the type.
+  for (const [name, vp] of [['phone', { width: 390, height: 844 }], ['tablet', { width: 768, height: 1024 }]]) {
+    const p = await browser.newPage({ viewport: vp, deviceScaleFactor: 2, isMobile: name === 'phone', hasTouch: name === 'phone' });
+    p.on('pageerror', (e) => problems.push(`pageerror (${name}): ${e.message}`));
+    await p.goto(`${origin}${base}index.html?view=friction`, { waitUntil: 'load' });
+    await p.getByTestId('readout-natural-hz').filter({ hasText: 'Hz' }).waitFor({ timeout: 20000 });
+    for (const id of ['schematic', 'velocity', 'friction-law']) {
+      check(`${name}: ${id} drawn`, await drawn(p, id));
+    }
+    // Nothing wider than the screen: neither the page nor any element of it (a hidden
+    // overflow would pass the first test and still cut controls off).
+    const [sw, iw, wide] = await p.evaluate(() => [document.documentElement.scrollWidth, window.innerWidth,
+      [...document.querySelectorAll('body *')].filter((e) => {
+        const r = e.getBoundingClientRect();
+        if (!(r.width > 0 && r.right > window.innerWidth + 1)) return false;
+        // Inside its own scrolling box (a wide table) it is reachable, not cut off.
+        for (let a = e.parentElement; a; a = a.parentElement) {
+          if (getComputedStyle(a).overflowX === 'auto' && a.getBoundingClientRect().right <= window.innerWidth + 1) return false;
+        }
+        return true;
+      })
+        .slice(0, 3).map((e) => `${e.tagName.toLowerCase()}.${e.className}`)]);
+    check(`${name}: no horizontal scrolling`, sw <= iw && wide.length === 0, `scrollWidth ${sw} vs ${iw}; too wide: ${wide.join(', ')}`);
+    const fBefore = await p.getByTestId('readout-natural-hz').textContent();
+    await p.getByTestId('slider-stiffness_n_m').focus();
+    for (let i = 0; i < 5; i++) await p.keyboard.press('ArrowRight');
+    await p.waitForFunction((f) => document.querySelector('[data-testid=readout-natural-hz]')?.textContent !== f, fBefore, { timeout: 10000 }).catch(() => {});
+    check(`${name}: a slider moves the readout`, (await p.getByTestId('readout-natural-hz').textContent()) !== fBefore);
+    const fs0 = await p.evaluate(() => parseFloat(getComputedStyle(document.body).fontSize));
+    await p.getByTestId('present').click();
+    const fs1 = await p.evaluate(() => parseFloat(getComputedStyle(document.body).fontSize));
+    check(`${name}: presentation mode enlarges the type`, fs1 > fs0, `${fs0} → ${fs1}`);
+    await p.screenshot({ path: join(outDir, `${name}.png`), fullPage: false });
+    await p.close();
+  }
 
   await mkdir(outDir, { recursive: true });
   await page.screenshot({ path: join(outDir, 'page.png'), fullPage: true });
