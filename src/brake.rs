@@ -53,6 +53,11 @@ pub struct BrakeForces {
     pub block_force_theoretical_kn: f64,
     /// Actual force per block F_b,actual [kN].
     pub block_force_actual_kn: f64,
+    /// Force in the rod line of one lever, F_P · MA/n_L · η_c · η_r [kN]: the rod that
+    /// carries the blocks of one lever, in which the slack adjuster's compensator sits
+    /// (twice the actual block force with Table 2's rigging). Tension in a pull rod,
+    /// compression in a push rod: a hint for `compensator_axial_force_kn`, not its value.
+    pub rod_line_force_kn: f64,
 }
 
 /// Computes Eqs. (1)–(7) with exact π and `axles` in Eq. (5).
@@ -81,16 +86,16 @@ fn forces(s: &BrakeInput, pi: f64, ma: f64, axle_factor: f64) -> BrakeForces {
     let axle_force_kn = piston_force_kn * ma;
     let vehicle_force_kn = axle_force_kn * axle_factor;
     let block_force_theoretical_kn = vehicle_force_kn / f64::from(s.blocks);
+    let efficiency = s.cylinder_efficiency * s.rigging_efficiency;
     BrakeForces {
+        rod_line_force_kn: piston_force_kn * ma / f64::from(s.levers_per_axle) * efficiency,
         piston_area_mm2,
         piston_force_kn,
         mechanical_advantage: ma,
         axle_force_kn,
         vehicle_force_kn,
         block_force_theoretical_kn,
-        block_force_actual_kn: block_force_theoretical_kn
-            * s.cylinder_efficiency
-            * s.rigging_efficiency,
+        block_force_actual_kn: block_force_theoretical_kn * efficiency,
     }
 }
 
@@ -111,6 +116,8 @@ mod tests {
         assert!((b.axle_force_kn - 51.66).abs() / 51.66 < 0.002);
         assert!((b.block_force_theoretical_kn - 12.92).abs() / 12.92 < 0.002);
         assert!((b.block_force_actual_kn - 10.46).abs() / 10.46 < 0.002);
+        // One lever's rod carries two blocks' force: 4 blocks per axle, 2 levers.
+        assert!((b.rod_line_force_kn - 2.0 * b.block_force_actual_kn).abs() < 1e-12);
     }
 
     #[test]

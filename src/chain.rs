@@ -7,12 +7,12 @@ use crate::brake::{self, BrakeForces};
 use crate::error::{Error, ScenarioError};
 use crate::friction::FrictionSummary;
 use crate::inputs;
-use crate::modal::{self, ConvergencePoint, ModalInput, Mode};
+use crate::modal::{self, Analysis, ModalInput, ModeKind, Mount};
 use crate::models::{self, Phase, Run};
 use crate::ode::{self, Options};
 use crate::paper;
 use crate::resonance::{self, Excitation, Force, Source, MAX_HARMONIC, MIN_RELATIVE_AMPLITUDE};
-use crate::results::{Computed, Response, Results};
+use crate::results::{BlockOneDof, CompensatorReport, Computed, Response, Results};
 use crate::results::{PhaseSpan, SpectrogramSummary};
 use crate::scenario::{Scenario, MAX_SAMPLES};
 use crate::spectrogram::{SpectrogramInput, Stft};
@@ -42,7 +42,7 @@ pub struct Engine {
     analyser: Analyser,
     stft: Stft,
     /// The last modal results, keyed by the input that made them.
-    modal: Option<(ModalInput, Vec<Mode>, Vec<ConvergencePoint>)>,
+    modal: Option<(ModalInput, Analysis)>,
 }
 
 /// The stages before the ODE: forces, stopping, friction and the block model.
@@ -58,6 +58,9 @@ pub struct Setup {
     pub friction: FrictionSummary,
     /// Eq. (8) in SI units.
     pub model: BlockModel,
+    /// The block on its own spring (the scenario's m and k) and, with `mount = rod-tip`,
+    /// the coupled mode's m and k that the model uses instead.
+    pub spring_mount: BlockOneDof,
     /// Simulated time [s].
     pub duration_s: f64,
     /// Normal force [kN].
@@ -101,7 +104,30 @@ pub fn setup(s: &Scenario) -> Result<Setup, Error> {
         }
     }
     let friction = FrictionSummary::of_curve(&curve, normal_force_kn, s.initial_speed_kmh);
-    let model = inputs::block(s, normal_force_kn, decel);
+    let spring_mount = BlockOneDof::of(s.block_mass_kg, s.stiffness_n_m);
+    let mount = match s.mount {
+        Mount::Spring => spring_mount,
+        Mount::RodTip => {
+            let key = inputs::modal(s);
+            match modal::coupled_mode(&key)? {
+                Some(c) => BlockOneDof::of(c.modal_mass_kg, c.modal_stiffness_n_m),
+                None => {
+                    return Err(crate::error::ModalError::Buckled {
+                        axial_force_kn: s.compensator_axial_force_kn,
+                        buckling_load_kn: modal::buckling_load_n(&key)? / 1000.0,
+                    }
+                    .into())
+                }
+            }
+        }
+    };
+    let model = inputs::block(
+        s,
+        normal_force_kn,
+        decel,
+        mount.mass_kg,
+        mount.stiffness_n_m,
+    );
     let options = inputs::solver(s);
     Ok(Setup {
         brake,
@@ -109,6 +135,7 @@ pub fn setup(s: &Scenario) -> Result<Setup, Error> {
         stopping,
         friction,
         model,
+        spring_mount,
         duration_s,
         normal_force_kn,
         options,
@@ -188,10 +215,7 @@ impl Engine {
         };
         let ode_steps = ode_steps + coupling_steps;
         let modal_input = inputs::modal(s);
-        let modal_cached = self
-            .modal
-            .as_ref()
-            .is_some_and(|(k, _, _)| *k == modal_input);
+        let modal_cached = self.modal.as_ref().is_some_and(|(k, _)| *k == modal_input);
         let modal_ms = if modal_cached {
             0.0
         } else {
@@ -227,6 +251,7 @@ impl Engine {
             stopping,
             friction,
             model,
+            spring_mount,
             duration_s: duration,
             normal_force_kn: normal_kn,
             options: opts,
@@ -246,25 +271,42 @@ impl Engine {
         let t3 = now();
 
         let key = inputs::modal(s);
-        let (modes, convergence) = match &self.modal {
-            Some((k, m, c)) if *k == key => (m.clone(), c.clone()),
+        let analysis = match &self.modal {
+            Some((k, a)) if *k == key => a.clone(),
             _ => {
-                let m = modal::modes(&key)?;
-                let c = modal::convergence(&key);
-                self.modal = Some((key, m.clone(), c.clone()));
-                (m, c)
+                let a = modal::analyse(&key)?;
+                self.modal = Some((key, a.clone()));
+                a
             }
         };
+        let Analysis {
+            modes,
+            convergence,
+            compensator,
+        } = analysis;
         let t4 = now();
 
         let response = response(&model, &motion, &spectrum, s, duration, normal_kn);
         let excitations = excitations(&response, &spectrum);
+        // With the block at the rod's tip, the first bending mode is the block's own
+        // vibration (its model is that mode): it is not checked against itself.
+        let checked: Vec<modal::Mode> = modes
+            .iter()
+            .filter(|m| !(s.mount == Mount::RodTip && m.kind == ModeKind::Bending && m.order == 1))
+            .cloned()
+            .collect();
         let resonance = resonance::table(
             &excitations,
-            &modes,
+            &checked,
             s.compensator_damping_ratio,
             s.resonance_margin_percent,
         );
+        let compensator = CompensatorReport {
+            block_model: BlockOneDof::of(model.mass_kg, model.stiffness_n_m),
+            spring_mount,
+            rod_line_force_kn: brake.rod_line_force_kn,
+            analysis: compensator,
+        };
         let phases: Vec<PhaseSpan> = motion
             .phases
             .iter()
@@ -309,6 +351,7 @@ impl Engine {
             spectrum,
             modes,
             convergence,
+            compensator,
             excitations,
             resonance,
             phases,

@@ -34,6 +34,24 @@ pub enum ScenarioError {
         /// Allowed range with unit.
         range: String,
     },
+    /// A text key's value does not parse.
+    #[error("{key} = `{value}` is not valid: {label}: {reason}")]
+    InvalidText {
+        /// The key.
+        key: &'static str,
+        /// Its label.
+        label: &'static str,
+        /// The text given.
+        value: String,
+        /// Why, naming the part, its unit and range.
+        reason: String,
+    },
+    /// `mount = rod-tip` puts the block at a free end the supports do not have.
+    #[error("mount = rod-tip puts the block at the compensator's free end, but boundary = {boundary} has none: set boundary = clamped-free or mount = spring")]
+    MountNeedsFreeEnd {
+        /// The supports.
+        boundary: &'static str,
+    },
     /// The value is outside the key's range.
     #[error("{key} = {value} is out of range: {label} must be in {range}")]
     OutOfRange {
@@ -159,6 +177,14 @@ pub enum ModalError {
     NotPositiveDefinite {
         /// Which matrix.
         matrix: &'static str,
+    },
+    /// The block sits on a rod that buckles under its load.
+    #[error("the compensator buckles: compensator_axial_force_kn = {axial_force_kn} kN is at or beyond its buckling load of {buckling_load_kn:.4} kN, so with mount = rod-tip the block has no stiffness (no real frequency): lower compensator_axial_force_kn [kN] or set mount = spring")]
+    Buckled {
+        /// The axial force [kN].
+        axial_force_kn: f64,
+        /// The buckling load [kN].
+        buckling_load_kn: f64,
     },
     /// Subspace iteration did not converge.
     #[error("subspace iteration did not converge in {iterations} iterations")]

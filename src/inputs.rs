@@ -86,12 +86,17 @@ pub fn modal(s: &Scenario) -> ModalInput {
     ModalInput {
         compensator_diameter_mm: s.compensator_diameter_mm,
         compensator_length_mm: s.compensator_length_mm,
+        segments: s.compensator_segments.clone(),
         youngs_modulus_gpa: s.youngs_modulus_gpa,
         density_kg_m3: s.density_kg_m3,
         poisson_ratio: s.poisson_ratio,
         boundary: s.boundary,
         beam_theory: s.beam_theory,
         elements: s.elements,
+        mount: s.mount,
+        block_mass_kg: s.block_mass_kg,
+        axial_force_kn: s.compensator_axial_force_kn,
+        yield_strength_mpa: s.yield_strength_mpa,
     }
 }
 
@@ -106,12 +111,23 @@ pub fn solver(s: &Scenario) -> Options {
 }
 
 /// Eq. (8) in SI units, with the normal force N [kN] and deceleration a [m/s²] that
-/// the earlier stages settled on.
-pub fn block(s: &Scenario, normal_force_kn: f64, deceleration_m_s2: f64) -> BlockModel {
+/// the earlier stages settled on, and the block's mass m [kg] and stiffness k [N/m]
+/// of its mount: the scenario's on its own spring, the coupled mode's at the rod's tip.
+/// A damping ratio ζ gives c = 2ζ√(k m) with these m and k.
+pub fn block(
+    s: &Scenario,
+    normal_force_kn: f64,
+    deceleration_m_s2: f64,
+    mass_kg: f64,
+    stiffness_n_m: f64,
+) -> BlockModel {
     BlockModel {
-        mass_kg: s.block_mass_kg,
-        damping_ns_m: s.damping_ns_m(),
-        stiffness_n_m: s.stiffness_n_m,
+        mass_kg,
+        damping_ns_m: match s.damping {
+            crate::scenario::Damping::Ratio(z) => 2.0 * z * (stiffness_n_m * mass_kg).sqrt(),
+            crate::scenario::Damping::Coefficient(c) => c,
+        },
+        stiffness_n_m,
         normal_force_n: normal_force_kn * 1000.0,
         law: friction_curve(s, normal_force_kn),
         wheel: match s.wheel_motion {

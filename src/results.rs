@@ -7,7 +7,7 @@ use serde::Serialize;
 use crate::block::RingDown;
 use crate::brake::BrakeForces;
 use crate::friction::FrictionSummary;
-use crate::modal::{ConvergencePoint, Mode};
+use crate::modal::{Compensator, ConvergencePoint, Mode};
 use crate::models::Series;
 use crate::resonance::{Excitation, Row};
 use crate::scenario::Scenario;
@@ -112,10 +112,13 @@ pub struct Computed {
     pub response: Response,
     /// Both spectrum readings of the selected signal.
     pub spectrum: Reading,
-    /// Compensator modes, ascending.
+    /// Compensator modes under its axial load, ascending (no bending modes when it
+    /// buckles).
     pub modes: Vec<Mode>,
     /// Mesh convergence of the first two bending modes.
     pub convergence: Vec<ConvergencePoint>,
+    /// The compensator as a part: mount, load, buckling, stress, profile, variants.
+    pub compensator: CompensatorReport,
     /// Frequencies checked against the modes.
     pub excitations: Vec<Excitation>,
     /// Every excitation against every mode.
@@ -136,6 +139,45 @@ pub struct Computed {
     /// The uniform time series (not in the JSON report).
     #[serde(skip)]
     pub series: Series,
+}
+
+/// A block as a 1-DOF oscillator: mass, stiffness and √(k/m)/2π.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct BlockOneDof {
+    /// Mass m [kg].
+    pub mass_kg: f64,
+    /// Stiffness k [N/m].
+    pub stiffness_n_m: f64,
+    /// Undamped natural frequency √(k/m)/2π [Hz].
+    pub natural_frequency_hz: f64,
+}
+
+impl BlockOneDof {
+    /// The oscillator of mass `mass_kg` [kg] on stiffness `stiffness_n_m` [N/m].
+    pub fn of(mass_kg: f64, stiffness_n_m: f64) -> Self {
+        BlockOneDof {
+            mass_kg,
+            stiffness_n_m,
+            natural_frequency_hz: (stiffness_n_m / mass_kg).sqrt() / std::f64::consts::TAU,
+        }
+    }
+}
+
+/// The JSON's `compensator`: the modal stage's report with the block's two mounts and
+/// the rigging's force beside it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CompensatorReport {
+    /// Buckling, stress, loaded and unloaded frequencies, coupled mode, variants.
+    #[serde(flatten)]
+    pub analysis: Compensator,
+    /// The block on its own spring: the scenario's m and k (the paper's Table 5).
+    pub spring_mount: BlockOneDof,
+    /// What the block model (Eq. 8) uses: `spring_mount`, or with `mount = rod-tip` the
+    /// coupled mode's modal mass and stiffness.
+    pub block_model: BlockOneDof,
+    /// Force in the rod line of one lever that the brake chain implies [kN], a hint for
+    /// `compensator_axial_force_kn` (see [`crate::brake::BrakeForces::rod_line_force_kn`]).
+    pub rod_line_force_kn: f64,
 }
 
 /// A maximal interval of one contact phase.

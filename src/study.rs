@@ -59,9 +59,9 @@ impl Axis {
             .split_once('=')
             .ok_or_else(|| format!("`{text}` is not of the form KEY=LO:HI:N"))?;
         let key = KeySpec::find(k.trim()).map_err(|e| e.to_string())?;
-        if matches!(key.kind, Kind::Choice(_)) {
+        if matches!(key.kind, Kind::Choice(_) | Kind::Text { .. }) {
             return Err(format!(
-                "{} is a choice, not a number: a map axis needs a numeric key",
+                "{} is not a number: a map axis needs a numeric key",
                 key.key
             ));
         }

@@ -53,6 +53,16 @@ fn value_for(spec: &'static KeySpec, pick: u8, u: f64) -> String {
             _ => ((f64::from(min) + u * f64::from(max - min)).round() as u32).to_string(),
         },
         Kind::Choice(names) => names[pick as usize % names.len()].to_owned(),
+        // Text keys (the compensator's profile): empty, stepped, threaded, extremes.
+        Kind::Text { .. } => [
+            "",
+            "30x120,24x170t3",
+            "40x50,20x200,40x50",
+            "1x1",
+            "200x3000",
+            "24x290t3",
+        ][pick as usize % 6]
+            .to_owned(),
     }
 }
 
@@ -91,6 +101,12 @@ const NULLABLE: &[&str] = &[
     "/mode_coupling/contact_lost_s",
     "/mode_coupling/response_error",
     "/convergence/*/f2_hz",
+    "/compensator/euler_buckling_load_kn",
+    "/compensator/buckling_safety_factor",
+    "/compensator/coupled_mode",
+    "/compensator/variants/*/f1_hz",
+    "/compensator/variants/*/f2_hz",
+    "/scenario/compensator_segments/*/thread_pitch_mm",
     "/scenario/deceleration_m_s2",
     "/scenario/duration_s",
     "/scenario/normal_force_kn",

@@ -50,6 +50,13 @@ impl Band {
         let k = self.idx(i, j);
         self.data[k] += v;
     }
+    /// self += a · other (same order and band).
+    pub fn add_scaled(&mut self, other: &Band, a: f64) {
+        debug_assert!(self.n == other.n && self.b == other.b);
+        for (x, y) in self.data.iter_mut().zip(&other.data) {
+            *x += a * y;
+        }
+    }
     /// Dense copy.
     pub fn to_dense(&self) -> DMatrix<f64> {
         DMatrix::from_fn(self.n, self.n, |i, j| self.get(i, j))
@@ -183,10 +190,45 @@ pub fn lowest_modes(k: &Band, m: &Band, count: usize) -> Result<Eigen, ModalErro
         e.vectors = e.vectors.columns(0, count).into_owned();
         return Ok(e);
     }
-    subspace_iteration(k, m, count, q)
+    subspace_iteration(k, m, count, q, Reduced::Lowest)
 }
 
-fn subspace_iteration(k: &Band, m: &Band, p: usize, q: usize) -> Result<Eigen, ModalError> {
+/// The `count` lowest positive buckling loads P of K φ = P K_G φ [units of K / K_G],
+/// ascending, for K positive definite and K_G (per unit load) positive semi-definite.
+///
+/// Solved as the largest μ = 1/P of K_G φ = μ K φ, which needs only K factorised:
+/// densely for small systems, else by subspace iteration X̄ = K⁻¹ K_G X with the
+/// reduced problem −(X̄ᵀK_G X̄) z = ν (X̄ᵀK X̄) z (ν = −μ ascending). A mode with μ ≤ 0
+/// (no buckling in it) is +∞.
+pub fn buckling_loads(k: &Band, kg: &Band, count: usize) -> Result<Vec<f64>, ModalError> {
+    let n = k.order();
+    let count = count.min(n);
+    let q = (2 * count).max(count + 8).min(n);
+    let to_p = |nu: f64| if nu < 0.0 { -1.0 / nu } else { f64::INFINITY };
+    let e = if n <= DENSE_MAX_DOF || q == n {
+        generalized_eigen(&(-kg.to_dense()), &k.to_dense())?
+    } else {
+        subspace_iteration(k, kg, count, q, Reduced::Inverse)?
+    };
+    Ok(e.values.iter().take(count).map(|&nu| to_p(nu)).collect())
+}
+
+/// Which end of the spectrum subspace iteration converges to.
+#[derive(Clone, Copy, PartialEq)]
+enum Reduced {
+    /// Lowest λ of K φ = λ M φ (the reduced problem in the same form).
+    Lowest,
+    /// Largest μ of M φ = μ K φ, returned as ν = −μ ascending.
+    Inverse,
+}
+
+fn subspace_iteration(
+    k: &Band,
+    m: &Band,
+    p: usize,
+    q: usize,
+    mode: Reduced,
+) -> Result<Eigen, ModalError> {
     const MAX_ITER: usize = 200;
     const TOL: f64 = 1e-12;
     const RES_TOL: f64 = 1e-10;
@@ -231,7 +273,10 @@ fn subspace_iteration(k: &Band, m: &Band, p: usize, q: usize) -> Result<Eigen, M
         let mr = x.transpose() * &mx;
         let kr = (&kr + kr.transpose()) * 0.5;
         let mr = (&mr + mr.transpose()) * 0.5;
-        let small = generalized_eigen(&kr, &mr)?;
+        let small = match mode {
+            Reduced::Lowest => generalized_eigen(&kr, &mr)?,
+            Reduced::Inverse => generalized_eigen(&(-mr), &kr)?,
+        };
         x = &x * &small.vectors;
         let values_done = iter > 0
             && (0..p).all(|i| (small.values[i] - old[i]).abs() <= TOL * small.values[i].abs());
@@ -239,7 +284,15 @@ fn subspace_iteration(k: &Band, m: &Band, p: usize, q: usize) -> Result<Eigen, M
         // Eigenvalues converge twice as fast as vectors: also wait for small residuals
         // ‖K x − λ M x‖ / ‖K x‖, or until round-off stops them falling (stagnation).
         if values_done {
-            let res = max_residual(k, m, &x, &small.values[..p]);
+            let lambdas: Vec<f64> = small.values[..p]
+                .iter()
+                .map(|&v| match mode {
+                    Reduced::Lowest => v,
+                    // K x = λ M x with λ = 1/μ = −1/ν.
+                    Reduced::Inverse => -1.0 / v.min(-f64::MIN_POSITIVE),
+                })
+                .collect();
+            let res = max_residual(k, m, &x, &lambdas);
             if res <= RES_TOL || res > 0.5 * last_res || iter + 1 == MAX_ITER {
                 return Ok(Eigen {
                     values: small.values[..p].to_vec(),

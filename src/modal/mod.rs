@@ -31,13 +31,23 @@
 //!    in the tests).
 
 mod beam;
+mod compensator;
 mod eigen;
 pub mod profile;
 
 use serde::Serialize;
 
-pub use beam::{bar_modes, bar_system, bending_element, bending_modes, bending_system, System};
-pub use eigen::{generalized_eigen, lowest_modes, Band, BandCholesky, Eigen, DENSE_MAX_DOF};
+pub use beam::{
+    bar_modes, bar_system, bending_element, bending_element_matrices, bending_modes,
+    bending_system, line_bar_system, line_bending_system, Line, System,
+};
+pub use compensator::{
+    analyse, buckling_load_n, coupled_mode, euler_buckling_load_n, loaded_bending, Analysis,
+    Compensator, CoupledMode, LoadState, Variant, NEAR_BUCKLING_SAFETY, VARIANT_ELEMENTS,
+};
+pub use eigen::{
+    buckling_loads, generalized_eigen, lowest_modes, Band, BandCholesky, Eigen, DENSE_MAX_DOF,
+};
 pub use profile::{Segment, Segments};
 
 use crate::error::ModalError;
@@ -70,15 +80,32 @@ pub enum BeamTheory {
 
 crate::choice_enum!(BeamTheory, [Timoshenko => "timoshenko": "Timoshenko", EulerBernoulli => "euler-bernoulli": "Euler–Bernoulli"]);
 
-/// Input of the modal stage: the compensator rod and its mesh (built by
-/// [`crate::inputs::modal`]). The chain keeps the last modes keyed by this value, so a
-/// change of any field recomputes them.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Where the brake block sits (the `mount` key).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Mount {
+    /// On its own spring of stiffness `stiffness_n_m`, apart from the rod (the paper's
+    /// Eq. 8 with Table 5's k).
+    Spring,
+    /// At the compensator's free end, as a translational tip mass (no rotary inertia):
+    /// the block's 1-DOF model takes the modal mass and stiffness of the coupled first
+    /// bending mode. Needs a free end (`boundary = clamped-free`).
+    RodTip,
+}
+
+crate::choice_enum!(Mount, [Spring => "spring": "on its own spring (the paper's)", RodTip => "rod-tip": "at the compensator's free end"]);
+
+/// Input of the modal stage: the compensator rod, its mesh, the block it may carry and
+/// the load it carries (built by [`crate::inputs::modal`]). The chain keeps the last
+/// modes keyed by this value, so a change of any field recomputes them.
+#[derive(Clone, Debug, PartialEq)]
 pub struct ModalInput {
-    /// Rod diameter d [mm].
+    /// Rod diameter d [mm] (the plain rod, when `segments` is empty).
     pub compensator_diameter_mm: f64,
-    /// Rod length L [mm].
+    /// Rod length L [mm] (the plain rod, when `segments` is empty).
     pub compensator_length_mm: f64,
+    /// Stepped or threaded profile from the fixed end; empty = the plain rod.
+    pub segments: Segments,
     /// Young's modulus E [GPa].
     pub youngs_modulus_gpa: f64,
     /// Density ρ [kg/m³].
@@ -89,8 +116,44 @@ pub struct ModalInput {
     pub boundary: Boundary,
     /// Beam theory of the bending elements.
     pub beam_theory: BeamTheory,
-    /// Elements along the rod [-].
+    /// Elements along the rod [-] (at least one per segment).
     pub elements: u32,
+    /// Where the block sits.
+    pub mount: Mount,
+    /// The block's mass [kg] (the tip mass with `mount = rod-tip`).
+    pub block_mass_kg: f64,
+    /// Axial force in the rod [kN], compression positive.
+    pub axial_force_kn: f64,
+    /// Yield strength of the rod's material [MPa].
+    pub yield_strength_mpa: f64,
+}
+
+impl ModalInput {
+    /// The segments modelled: the profile, or the plain rod.
+    pub fn profile(&self) -> Vec<Segment> {
+        self.segments
+            .or_plain(self.compensator_diameter_mm, self.compensator_length_mm)
+    }
+
+    /// The rod as the elements see it, with the block at its tip or without.
+    pub fn line(&self, with_block: bool) -> Line {
+        self.line_of(self.profile(), with_block)
+    }
+
+    fn line_of(&self, segments: Vec<Segment>, with_block: bool) -> Line {
+        Line {
+            youngs_pa: self.youngs_modulus_gpa * 1e9,
+            density_kg_m3: self.density_kg_m3,
+            poisson: self.poisson_ratio,
+            segments,
+            tip_mass_kg: if with_block { self.block_mass_kg } else { 0.0 },
+        }
+    }
+
+    /// Axial force P [N], compression positive.
+    pub fn axial_force_n(&self) -> f64 {
+        self.axial_force_kn * 1000.0
+    }
 }
 
 /// A solid round rod.
@@ -179,44 +242,16 @@ pub struct Mode {
     pub shape: Vec<f64>,
 }
 
-/// Bending, axial and torsion modes of the scenario's rod, merged in ascending order.
+/// Bending (under the axial load), axial and torsion modes of the scenario's rod,
+/// merged in ascending order (see [`analyse`]).
 pub fn modes(s: &ModalInput) -> Result<Vec<Mode>, ModalError> {
-    let rod = Rod::from_input(s);
-    let mut all = Vec::new();
-    let mut push = |kind, list: Vec<(f64, Vec<f64>)>| {
-        for (o, (f, shape)) in list.into_iter().enumerate() {
-            all.push(Mode {
-                index: 0,
-                frequency_hz: f,
-                kind,
-                order: o + 1,
-                shape,
-            });
-        }
-    };
-    push(
-        ModeKind::Bending,
-        bending_modes(&rod, s.boundary, s.beam_theory, s.elements, 4)?,
-    );
-    push(
-        ModeKind::Axial,
-        bar_modes(&rod, s.boundary, false, s.elements, 2)?,
-    );
-    push(
-        ModeKind::Torsion,
-        bar_modes(&rod, s.boundary, true, s.elements, 2)?,
-    );
-    all.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
-    for (i, m) in all.iter_mut().enumerate() {
-        m.index = i + 1;
-    }
-    Ok(all)
+    analyse(s).map(|a| a.modes)
 }
 
 /// One point of the mesh-convergence series (the paper's Fig. 17).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct ConvergencePoint {
-    /// Elements.
+    /// Elements (the mesh's, at least one per segment).
     pub elements: u32,
     /// First bending frequency [Hz].
     pub f1_hz: f64,
@@ -227,20 +262,30 @@ pub struct ConvergencePoint {
 /// Element counts of the convergence series.
 pub const CONVERGENCE_ELEMENTS: [u32; 7] = [1, 2, 4, 8, 16, 32, 64];
 
-/// First two bending frequencies against the element count.
+/// First two bending frequencies of the scenario's model (profile, tip mass, axial
+/// load) against the element count; meshes on which the rod buckles are left out.
 pub fn convergence(s: &ModalInput) -> Vec<ConvergencePoint> {
-    let rod = Rod::from_input(s);
-    CONVERGENCE_ELEMENTS
-        .iter()
-        .filter_map(|&ne| {
-            let m = bending_modes(&rod, s.boundary, s.beam_theory, ne, 2).ok()?;
-            Some(ConvergencePoint {
-                elements: ne,
-                f1_hz: m.first()?.0,
+    let line = s.line(s.mount == Mount::RodTip);
+    let mut out: Vec<ConvergencePoint> = Vec::new();
+    for &ne in &CONVERGENCE_ELEMENTS {
+        let actual = line.mesh(ne).len() as u32;
+        if out.last().is_some_and(|p| p.elements >= actual) {
+            continue;
+        }
+        let Ok(Some(m)) =
+            loaded_bending(&line, s.boundary, s.beam_theory, ne, s.axial_force_n(), 2)
+        else {
+            continue;
+        };
+        if let Some(f1) = m.first() {
+            out.push(ConvergencePoint {
+                elements: actual,
+                f1_hz: f1.0,
                 f2_hz: m.get(1).map(|x| x.0),
-            })
-        })
-        .collect()
+            });
+        }
+    }
+    out
 }
 
 #[cfg(test)]

@@ -6,14 +6,14 @@ use serde::Serialize;
 use std::fmt;
 
 use super::{
-    BeamTheory, Boundary, ContactMode, Damping, FrictionSpeed, Material, ModelKind, Scenario,
-    SpectrumSignal, StoppingBasis, WheelMode,
+    BeamTheory, Boundary, ContactMode, Damping, FrictionSpeed, Material, ModelKind, Mount,
+    Scenario, Segments, SpectrumSignal, StoppingBasis, WheelMode,
 };
 pub use crate::choice::Choice;
 use crate::error::ScenarioError;
 
 /// A key's value in typed form.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Value {
     /// A real number.
     Real(f64),
@@ -21,6 +21,8 @@ pub enum Value {
     Count(u32),
     /// One of the key's choices.
     Choice(&'static str),
+    /// Free text in the key's syntax (checked by its [`Kind::Text`] parser).
+    Text(String),
     /// `auto`: derived from other stages.
     Auto,
     /// Not given this way (the other damping key is in use).
@@ -43,6 +45,12 @@ pub enum Kind {
     Count { min: u32, max: u32 },
     /// One of the names.
     Choice(&'static [&'static str]),
+    /// Text in a syntax of its own: `check` returns the canonical text or why it is
+    /// refused; `syntax` describes the form (for the range column and messages).
+    Text {
+        check: fn(&str) -> Result<String, String>,
+        syntax: &'static str,
+    },
 }
 
 /// The query parameter that names a preset (`preset=paper-composite`).
@@ -76,6 +84,13 @@ pub enum Derived {
     NormalForce,
     /// The spectrogram's window (10 periods of f_n).
     SpectrogramWindow,
+}
+
+/// A value from the results shown beside a key as a hint (not its value).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Hint {
+    /// The force in the rod line that the brake chain implies.
+    RodLineForce,
 }
 
 /// What to change when the ODE solver fails, naming the keys.
@@ -233,6 +248,8 @@ pub struct KeySpec {
     pub note: &'static str,
     /// What the key shows when it is `auto` or absent.
     pub derived: Option<Derived>,
+    /// A value from the results shown beside the key.
+    pub hint: Option<Hint>,
     /// Reads the value.
     pub get: fn(&Scenario) -> Value,
     /// Writes an already checked value.
@@ -282,6 +299,7 @@ impl KeySpec {
             ),
             Kind::Count { min, max } => format!("{min}..={max}{unit} (whole number)"),
             Kind::Choice(names) => names.join("|"),
+            Kind::Text { syntax, .. } => syntax.to_owned(),
         }
     }
 
@@ -319,13 +337,21 @@ impl KeySpec {
             Kind::Choice(names) => {
                 Value::Choice(names.iter().copied().find(|n| *n == text).ok_or_else(bad)?)
             }
+            Kind::Text { check, .. } => {
+                Value::Text(check(text).map_err(|reason| ScenarioError::InvalidText {
+                    key: self.key,
+                    label: self.label,
+                    value: text.to_owned(),
+                    reason,
+                })?)
+            }
         };
-        self.check(v)?;
+        self.check(&v)?;
         Ok(v)
     }
 
     /// Checks a typed value against the range.
-    pub fn check(&self, v: Value) -> Result<(), ScenarioError> {
+    pub fn check(&self, v: &Value) -> Result<(), ScenarioError> {
         match (self.kind, v) {
             (_, Value::Absent) => Ok(()),
             (Kind::Real { auto: true, .. }, Value::Auto) => Ok(()),
@@ -337,7 +363,7 @@ impl KeySpec {
                     open_max,
                     ..
                 },
-                Value::Real(x),
+                &Value::Real(x),
             ) => {
                 let lo = if open_min { x > min } else { x >= min };
                 let hi = if open_max { x < max } else { x <= max };
@@ -347,14 +373,24 @@ impl KeySpec {
                     Err(self.range_error(fmt_num(x)))
                 }
             }
-            (Kind::Count { min, max }, Value::Count(n)) => {
+            (Kind::Count { min, max }, &Value::Count(n)) => {
                 if (min..=max).contains(&n) {
                     Ok(())
                 } else {
                     Err(self.range_error(n.to_string()))
                 }
             }
-            (Kind::Choice(names), Value::Choice(c)) if names.contains(&c) => Ok(()),
+            (Kind::Choice(names), Value::Choice(c)) if names.contains(c) => Ok(()),
+            (Kind::Text { check, .. }, Value::Text(t)) => {
+                check(t)
+                    .map(|_| ())
+                    .map_err(|reason| ScenarioError::InvalidText {
+                        key: self.key,
+                        label: self.label,
+                        value: t.clone(),
+                        reason,
+                    })
+            }
             (_, other) => Err(self.range_error(format!("{other:?}"))),
         }
     }
@@ -374,6 +410,7 @@ impl KeySpec {
             Value::Real(x) => fmt_num(x),
             Value::Count(n) => n.to_string(),
             Value::Choice(c) => c.to_owned(),
+            Value::Text(t) => t,
             Value::Auto | Value::Absent => "auto".to_owned(),
         }
     }
@@ -446,34 +483,41 @@ const fn log(lo: f64, hi: f64) -> Slider {
         scale: Scale::Log,
     }
 }
-/// Choices have no slider.
+/// Choices and texts have no slider.
 const NO_SLIDER: Slider = lin(0.0, 1.0);
+
+/// The `compensator_segments` syntax: the canonical text of a valid profile.
+fn segments_check(text: &str) -> Result<String, String> {
+    text.parse::<Segments>()
+        .map(|s| s.to_string())
+        .map_err(|e| e.to_string())
+}
 
 macro_rules! key {
     (real $key:literal, $g:ident, $label:literal, $unit:literal, $kind:expr, $sl:expr, $note:literal, $($f:tt)+) => {
         KeySpec {
-            key: $key, group: Group::$g, label: $label, unit: $unit, kind: $kind, slider: $sl, note: $note, derived: None,
+            key: $key, group: Group::$g, label: $label, unit: $unit, kind: $kind, slider: $sl, note: $note, derived: None, hint: None,
             get: |s| Value::Real(s.$($f)+),
             set: |s, v| if let Value::Real(x) = v { s.$($f)+ = x },
         }
     };
     (opt $key:literal, $g:ident, $label:literal, $unit:literal, $kind:expr, $sl:expr, $note:literal, $f:ident, $d:ident) => {
         KeySpec {
-            key: $key, group: Group::$g, label: $label, unit: $unit, kind: $kind, slider: $sl, note: $note, derived: Some(Derived::$d),
+            key: $key, group: Group::$g, label: $label, unit: $unit, kind: $kind, slider: $sl, note: $note, derived: Some(Derived::$d), hint: None,
             get: |s| s.$f.map_or(Value::Auto, Value::Real),
             set: |s, v| s.$f = if let Value::Real(x) = v { Some(x) } else { None },
         }
     };
     (count $key:literal, $g:ident, $label:literal, $kind:expr, $sl:expr, $note:literal, $f:ident) => {
         KeySpec {
-            key: $key, group: Group::$g, label: $label, unit: "", kind: $kind, slider: $sl, note: $note, derived: None,
+            key: $key, group: Group::$g, label: $label, unit: "", kind: $kind, slider: $sl, note: $note, derived: None, hint: None,
             get: |s| Value::Count(s.$f),
             set: |s, v| if let Value::Count(n) = v { s.$f = n },
         }
     };
     (choice $key:literal, $g:ident, $label:literal, $t:ty, $note:literal, $f:ident) => {
         KeySpec {
-            key: $key, group: Group::$g, label: $label, unit: "", kind: Kind::Choice(<$t>::NAMES), slider: NO_SLIDER, note: $note, derived: None,
+            key: $key, group: Group::$g, label: $label, unit: "", kind: Kind::Choice(<$t>::NAMES), slider: NO_SLIDER, note: $note, derived: None, hint: None,
             get: |s| Value::Choice(s.$f.name()),
             set: |s, v| if let Value::Choice(c) = v { if let Some(x) = <$t>::from_name(c) { s.$f = x } },
         }
@@ -508,6 +552,7 @@ pub static KEYS: &[KeySpec] = &[
         kind: real(0.0, 10.0, false, false),
         slider: lin(0.0, 0.5),
         derived: Some(Derived::DampingRatio),
+        hint: None,
         note: "not in the paper: 0.02 assumed; give this or damping_ns_m, not both",
         get: |s| match s.damping {
             Damping::Ratio(z) => Value::Real(z),
@@ -527,6 +572,7 @@ pub static KEYS: &[KeySpec] = &[
         kind: real(0.0, 1e8, false, false),
         slider: lin(0.0, 2000.0),
         derived: Some(Derived::DampingCoefficient),
+        hint: None,
         note: "not in the paper; give this or damping_ratio, not both",
         get: |s| match s.damping {
             Damping::Coefficient(c) => Value::Real(c),
@@ -567,6 +613,47 @@ pub static KEYS: &[KeySpec] = &[
     key!(real "youngs_modulus_gpa", Compensator, "Young's modulus E", "GPa", real(1.0, 1000.0, false, false), lin(50.0, 400.0), "Table 6: 200 GPa", youngs_modulus_gpa),
     key!(real "density_kg_m3", Compensator, "Density ρ", "kg/m³", real(100.0, 30000.0, false, false), lin(1000.0, 20000.0), "Table 6: 7850 kg/m³", density_kg_m3),
     key!(real "poisson_ratio", Compensator, "Poisson's ratio ν", "", real(0.0, 0.499, false, false), lin(0.0, 0.49), "Table 6: 0.29", poisson_ratio),
+    KeySpec {
+        key: "compensator_segments",
+        group: Group::Compensator,
+        label: "Profile (segments)",
+        unit: "mm",
+        kind: Kind::Text {
+            check: segments_check,
+            syntax: "DxL or DxLtP [mm] from the fixed end, comma-separated (e.g. 30x120,24x170t3), or empty",
+        },
+        slider: NO_SLIDER,
+        derived: None,
+        hint: None,
+        note: "empty = the plain rod of compensator_diameter_mm × compensator_length_mm; tP = threaded with pitch P: stiffness from the root diameter, mass from the mean",
+        get: |s| Value::Text(s.compensator_segments.to_string()),
+        set: |s, v| {
+            if let Value::Text(t) = v {
+                if let Ok(x) = t.parse() {
+                    s.compensator_segments = x
+                }
+            }
+        },
+    },
+    key!(choice "mount", Compensator, "Block mount", Mount, "spring = the paper's (the block on its own k); rod-tip = the block's mass at the compensator's free end (needs boundary = clamped-free)", mount),
+    KeySpec {
+        key: "compensator_axial_force_kn",
+        group: Group::Compensator,
+        label: "Axial force P",
+        unit: "kN",
+        kind: real(-10000.0, 10000.0, false, false),
+        slider: lin(-100.0, 300.0),
+        derived: None,
+        hint: Some(Hint::RodLineForce),
+        note: "compression positive, tension negative; beyond the buckling load it is accepted and reported as buckled (no real bending frequency)",
+        get: |s| Value::Real(s.compensator_axial_force_kn),
+        set: |s, v| {
+            if let Value::Real(x) = v {
+                s.compensator_axial_force_kn = x
+            }
+        },
+    },
+    key!(real "yield_strength_mpa", Compensator, "Yield strength σ_y", "MPa", real(0.0, 5000.0, true, false), lin(200.0, 1500.0), "Table 6: AISI 1045, 589 MPa", yield_strength_mpa),
     key!(choice "boundary", Compensator, "Supports", Boundary, "the paper: one end fixed (clamped-free)", boundary),
     key!(choice "beam_theory", Compensator, "Beam theory", BeamTheory, "timoshenko: shear (Cowper κ) and rotary inertia", beam_theory),
     key!(count "elements", Compensator, "Elements", Kind::Count { min: 1, max: 5000 }, log(1.0, 400.0), "beam elements along the rod", elements),

@@ -21,13 +21,13 @@ use serde::Serialize;
 use crate::error::ScenarioError;
 
 pub use crate::friction::{FrictionSpeed, Material, CAST_IRON_K, COMPOSITE_K};
-pub use crate::modal::{BeamTheory, Boundary};
+pub use crate::modal::{BeamTheory, Boundary, Mount, Segments};
 pub use crate::models::{ContactMode, ModelKind, WheelMode};
 pub use crate::resonance::COMPENSATOR_DAMPING_RATIO;
 pub use crate::spectrum::{SpectrumSignal, MAX_SAMPLES};
 pub use crate::stopping::{StoppingBasis, G_M_S2};
 pub use keys::{
-    fmt_num, Choice, Derived, Group, KeySpec, Kind, Scale, Slider, Value, KEYS, PRESET_PARAM,
+    fmt_num, Choice, Derived, Group, Hint, KeySpec, Kind, Scale, Slider, Value, KEYS, PRESET_PARAM,
     SLIDER_STEPS,
 };
 pub use query::{PageParams, PAGE_PARAMS};
@@ -128,6 +128,15 @@ pub struct Scenario {
     pub compensator_diameter_mm: f64,
     /// Compensator rod length [mm], 10 ≤ L ≤ 10000.
     pub compensator_length_mm: f64,
+    /// Stepped or threaded profile from the fixed end (diameters and lengths in mm, at
+    /// most 16 segments); empty = the plain rod of the two keys above.
+    pub compensator_segments: Segments,
+    /// Where the block sits: on its own spring (the paper's) or at the rod's free end.
+    pub mount: Mount,
+    /// Axial force in the compensator [kN], compression positive, −10⁴ ≤ P ≤ 10⁴.
+    pub compensator_axial_force_kn: f64,
+    /// Yield strength of the rod [MPa], 0 < σ_y ≤ 5000 (AISI 1045: 589).
+    pub yield_strength_mpa: f64,
     /// Young's modulus of the rod E [GPa], 1 ≤ E ≤ 1000.
     pub youngs_modulus_gpa: f64,
     /// Density of the rod ρ [kg/m³], 100 ≤ ρ ≤ 30000.
@@ -213,6 +222,10 @@ impl Scenario {
             spectrogram_overlap: 0.75,
             compensator_diameter_mm: 30.0,
             compensator_length_mm: 290.0,
+            compensator_segments: Segments::default(),
+            mount: Mount::Spring,
+            compensator_axial_force_kn: 0.0,
+            yield_strength_mpa: 589.0,
             youngs_modulus_gpa: 200.0,
             density_kg_m3: 7850.0,
             poisson_ratio: 0.29,
@@ -365,7 +378,12 @@ impl Scenario {
     /// Checks every key's range and the constraints between keys.
     pub fn validate(&self) -> Result<(), ScenarioError> {
         for spec in KEYS {
-            spec.check((spec.get)(self))?;
+            spec.check(&(spec.get)(self))?;
+        }
+        if self.mount == Mount::RodTip && self.boundary != Boundary::ClampedFree {
+            return Err(ScenarioError::MountNeedsFreeEnd {
+                boundary: self.boundary.name(),
+            });
         }
         if let Some(t) = self.duration_s {
             let n = t * self.sample_rate_hz;

@@ -4,7 +4,7 @@
 use leptos::prelude::*;
 
 use super::Ctx;
-use crate::scenario::{Derived, Group, KeySpec, Kind, Scenario, Value, KEYS, SLIDER_STEPS};
+use crate::scenario::{Derived, Group, Hint, KeySpec, Kind, Scenario, Value, KEYS, SLIDER_STEPS};
 use crate::Results;
 
 /// The number a key shows: its own value, or the value derived from other stages.
@@ -12,7 +12,7 @@ fn shown_value(spec: &KeySpec, s: &Scenario, r: Option<&Results>) -> Option<f64>
     match (spec.get)(s) {
         Value::Real(x) => Some(x),
         Value::Count(n) => Some(f64::from(n)),
-        Value::Choice(_) => None,
+        Value::Choice(_) | Value::Text(_) => None,
         Value::Auto | Value::Absent => match spec.derived? {
             Derived::DampingRatio => Some(s.damping_ratio()),
             Derived::DampingCoefficient => Some(s.damping_ns_m()),
@@ -23,6 +23,17 @@ fn shown_value(spec: &KeySpec, s: &Scenario, r: Option<&Results>) -> Option<f64>
                 r.and_then(|r| r.spectrogram.as_ref()).map(|g| g.window_s)
             }
         },
+    }
+}
+
+/// The hint shown beside a key, from the results (no physics: a field, formatted).
+fn hint_text(spec: &KeySpec, r: Option<&Results>) -> Option<String> {
+    match (spec.hint?, r) {
+        (Hint::RodLineForce, Some(r)) => Some(format!(
+            "the brake chain's rod line of one lever carries {:.2} kN (tension in a pull rod: −; compression in a push rod: +)",
+            r.compensator.rod_line_force_kn
+        )),
+        (_, None) => None,
     }
 }
 
@@ -86,6 +97,14 @@ fn Control(spec: &'static KeySpec) -> impl IntoView {
             </select>
         }
         .into_any(),
+        Kind::Text { .. } => view! {
+            <input type="text" id=id.clone() class="text" title=range_title.clone()
+                data-testid=format!("input-{}", spec.key)
+                placeholder="e.g. 30x120,24x170t3"
+                prop:value=move || spec.get_text(&ctx.scenario.get())
+                on:change=move |ev| apply(ctx, spec, &event_target_value(&ev))/>
+        }
+        .into_any(),
         _ => {
             let slider = spec.slider;
             let count = matches!(spec.kind, Kind::Count { .. });
@@ -132,6 +151,12 @@ fn Control(spec: &'static KeySpec) -> impl IntoView {
                 {input}
                 <button class="reset" title="Reset to the preset's value" aria-label=format!("Reset {}", spec.label) on:click=reset>"↺"</button>
             </div>
+            {spec.hint.map(|_| view! {
+                <div class="hint" data-testid=format!("hint-{}", spec.key)>{move || {
+                    let r = ctx.out.with(|o| o.as_ref().map(|o| o.results.clone()));
+                    hint_text(spec, r.as_deref()).unwrap_or_default()
+                }}</div>
+            })}
             <div class="field-error" data-testid=format!("error-{}", spec.key) role="alert">{move || error().unwrap_or_default()}</div>
         </div>
     }
