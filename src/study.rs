@@ -59,9 +59,14 @@ impl Axis {
             .split_once('=')
             .ok_or_else(|| format!("`{text}` is not of the form KEY=LO:HI:N"))?;
         let key = KeySpec::find(k.trim()).map_err(|e| e.to_string())?;
-        if matches!(key.kind, Kind::Choice(_) | Kind::Text { .. }) {
+        let what = match key.kind {
+            Kind::Choice(_) => Some("a choice"),
+            Kind::Text { .. } => Some("a text"),
+            _ => None,
+        };
+        if let Some(what) = what {
             return Err(format!(
-                "{} is not a number: a map axis needs a numeric key",
+                "{} is {what}, not a number: a map axis needs a numeric key",
                 key.key
             ));
         }
@@ -245,6 +250,9 @@ mod tests {
         assert!(Axis::parse("material=0:1:2")
             .unwrap_err()
             .contains("choice"));
+        assert!(Axis::parse("compensator_segments=0:1:2")
+            .unwrap_err()
+            .contains("a text"));
         assert!(Axis::parse("damping_ratio=0:0.1").is_err());
         assert!(Axis::parse("stifness_n_m=1:2:3")
             .unwrap_err()

@@ -264,12 +264,40 @@ fn subspace_iteration(
             xs.copy_from_slice(&y.as_slice()[col]);
             kf.solve(xs);
         }
-        // Rayleigh–Ritz: K_r = X̄ᵀ K X̄ = X̄ᵀ Y,  M_r = X̄ᵀ M X̄.
-        let kr = x.transpose() * &y;
+        // Rayleigh–Ritz: K_r = X̄ᵀ K X̄ = X̄ᵀ Y,  M_r = X̄ᵀ M X̄. The columns are first
+        // made orthonormal (modified Gram–Schmidt, twice) in the reduced problem's
+        // positive definite matrix — M for the lowest modes, K for buckling: K⁻¹ M
+        // pulls every column towards the lowest mode, and with a wide spread of λ (a
+        // heavy tip mass on a light rod) the columns would otherwise be too nearly
+        // parallel for M_r's Cholesky factor. X̄ → X̄ R⁻¹ keeps the subspace; Y and M X̄
+        // follow (K X̄ = Y).
         for j in 0..q {
             let col = j * n..(j + 1) * n;
             m.mul(&x.as_slice()[col.clone()], &mut mx.as_mut_slice()[col]);
         }
+        for j in 0..q {
+            for _pass in 0..2 {
+                for i in 0..j {
+                    let r = col_dot(&x, if mode == Reduced::Lowest { &mx } else { &y }, i, j, n);
+                    for buf in [&mut x, &mut y, &mut mx] {
+                        let s = buf.as_mut_slice();
+                        let (lo, hi) = s.split_at_mut(j * n);
+                        let ci = &lo[i * n..(i + 1) * n];
+                        hi[..n].iter_mut().zip(ci).for_each(|(v, u)| *v -= r * u);
+                    }
+                }
+            }
+            let norm2 = col_dot(&x, if mode == Reduced::Lowest { &mx } else { &y }, j, j, n);
+            if norm2 > 0.0 && norm2.is_finite() {
+                let sc = 1.0 / norm2.sqrt();
+                for buf in [&mut x, &mut y, &mut mx] {
+                    buf.as_mut_slice()[j * n..(j + 1) * n]
+                        .iter_mut()
+                        .for_each(|v| *v *= sc);
+                }
+            }
+        }
+        let kr = x.transpose() * &y;
         let mr = x.transpose() * &mx;
         let kr = (&kr + kr.transpose()) * 0.5;
         let mr = (&mr + mr.transpose()) * 0.5;
@@ -305,6 +333,15 @@ fn subspace_iteration(
     Err(ModalError::NotConverged {
         iterations: MAX_ITER,
     })
+}
+
+/// Column i of `a` dotted with column j of `b` (both n rows).
+fn col_dot(a: &DMatrix<f64>, b: &DMatrix<f64>, i: usize, j: usize, n: usize) -> f64 {
+    a.as_slice()[i * n..(i + 1) * n]
+        .iter()
+        .zip(&b.as_slice()[j * n..(j + 1) * n])
+        .map(|(u, v)| u * v)
+        .sum()
 }
 
 fn max_residual(k: &Band, m: &Band, x: &DMatrix<f64>, values: &[f64]) -> f64 {
