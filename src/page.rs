@@ -11,7 +11,8 @@ pub enum View {
     Paper,
     /// Friction and the block's response: the μ–v law, the friction force, the motion.
     Friction,
-    /// The compensator: its modes, their convergence and the resonance verdict.
+    /// The compensator: its mount, load, buckling, profile, modes, their convergence
+    /// and the resonance verdict.
     Compensator,
     /// Mode coupling: the 2-DOF model's root locus, modes against μ and time response.
     ModeCoupling,
@@ -57,7 +58,13 @@ impl View {
                 Group::Solver,
                 Group::Spectrum,
             ],
-            View::Compensator => &[Group::Compensator, Group::Resonance, Group::Spectrum],
+            // The block's mass is the tip mass with mount = rod-tip.
+            View::Compensator => &[
+                Group::Compensator,
+                Group::Block,
+                Group::Resonance,
+                Group::Spectrum,
+            ],
             View::ModeCoupling => &[Group::ModeCoupling, Group::Friction, Group::Braking],
         }
     }

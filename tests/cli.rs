@@ -279,9 +279,85 @@ fn presets_and_keys_list_what_run_accepts() {
         "beam_theory",
         "elements",
         "spectrum_signal",
+        "mount",
+        "compensator_axial_force_kn",
+        "compensator_segments",
+        "yield_strength_mpa",
     ] {
         assert!(out.lines().any(|l| l.starts_with(k)), "keys lacks {k}");
     }
+}
+
+#[test]
+fn the_compensator_report_gives_the_block_on_the_rod_its_load_and_its_buckling() {
+    let v = run_json(&[
+        "--set",
+        "mount=rod-tip",
+        "--set",
+        "compensator_diameter_mm=27.89",
+        "--set",
+        "compensator_length_mm=300",
+        "--set",
+        "compensator_axial_force_kn=20",
+    ]);
+    let f = |p: &str| {
+        v.pointer(p)
+            .and_then(|x| x.as_f64())
+            .unwrap_or_else(|| panic!("missing {p}"))
+    };
+    // Euler for 27.89 × 300 mm clamped–free: π²EI/(4L²) = 162.9 kN; Timoshenko a
+    // little lower.
+    let p_cr = f("/compensator/buckling_load_kn");
+    assert!((160.0..162.9).contains(&p_cr), "{p_cr}");
+    assert!((f("/compensator/buckling_safety_factor") - p_cr / 20.0).abs() < 1e-9);
+    let sigma = 20e3 / (std::f64::consts::PI * 0.02789f64.powi(2) / 4.0) / 1e6;
+    assert!((f("/compensator/axial_stress_mpa") - sigma).abs() < 1e-9);
+    assert_eq!(v["compensator"]["load_state"], "compression");
+    assert_eq!(v["compensator"]["mount"], "rod-tip");
+    // The block model is the coupled mode, below the unloaded 100.1 Hz under compression.
+    let fc = f("/compensator/coupled_mode/frequency_hz");
+    // f² ≈ f₀² (1 − P/P_cr): about 93.8 Hz.
+    let estimate = 100.1 * (1.0 - 20.0 / p_cr).sqrt();
+    assert!((fc / estimate - 1.0).abs() < 0.01, "{fc} vs {estimate}");
+    assert!((f("/response/natural_frequency_hz") - fc).abs() < 1e-9);
+    assert!(
+        (f("/compensator/block_model/mass_kg") - f("/compensator/coupled_mode/modal_mass_kg"))
+            .abs()
+            < 1e-12
+    );
+    assert!((f("/compensator/spring_mount/natural_frequency_hz") - 112.67).abs() < 0.01);
+    // The rigging's rod line as the hint: two actual block forces.
+    assert!(
+        (f("/compensator/rod_line_force_kn") - 2.0 * f("/brake/block_force_actual_kn")).abs()
+            < 1e-9
+    );
+    let loaded = f("/compensator/loaded_bending_hz/0");
+    assert!(loaded < f("/compensator/unloaded_bending_hz/0"));
+    // The note on the paper's modes names the closest rod.
+    let note = v["notes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|n| n["id"] == "paper-modes")
+        .unwrap()["text"]
+        .as_str()
+        .unwrap()
+        .to_owned();
+    assert!(
+        note.contains("Closest") && note.contains("27.89x300"),
+        "{note}"
+    );
+    // A stepped, threaded profile on the command line.
+    let v = run_json(&["--set", "compensator_segments=30x120,24x170t3"]);
+    assert_eq!(v["compensator"]["profile"], "30x120,24x170t3");
+    assert_eq!(v["compensator"]["length_mm"], 290.0);
+    // A wrong profile names the key, the segment and the range.
+    let (code, _, err) = brakevib(&["run", "--set", "compensator_segments=30x120,24x0.1"]);
+    assert_ne!(code, 0);
+    assert!(
+        err.contains("compensator_segments") && err.contains("segment 2") && err.contains("mm"),
+        "{err}"
+    );
 }
 
 #[test]
