@@ -217,6 +217,12 @@ fn shear_parameter(stiff: &Rod, theory: BeamTheory, le: f64) -> f64 {
     }
 }
 
+/// A 4 × 4 element matrix (DOFs w1 θ1 w2 θ2).
+pub type Element4 = [[f64; 4]; 4];
+
+/// A mode: frequency [Hz] and its nodal shape (largest magnitude +1).
+pub type ModeShape = (f64, Vec<f64>);
+
 /// Element matrices of a two-node bending element of length `le` [m] (DOFs w1 θ1 w2 θ2).
 pub fn bending_element(rod: &Rod, theory: BeamTheory, le: f64) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
     let (k, m, _) = bending_element_matrices(rod, rod, theory, le);
@@ -231,7 +237,7 @@ pub fn bending_element_matrices(
     mass: &Rod,
     theory: BeamTheory,
     le: f64,
-) -> ([[f64; 4]; 4], [[f64; 4]; 4], [[f64; 4]; 4]) {
+) -> (Element4, Element4, Element4) {
     let (e, i) = (stiff.youngs_pa, stiff.second_moment_m4());
     let (rho, a_m, i_m) = (mass.density_kg_m3, mass.area_m2(), mass.second_moment_m4());
     let phi = shear_parameter(stiff, theory, le);

@@ -18,7 +18,7 @@
 
 use serde::Serialize;
 
-use super::beam::{line_bar_system, line_bending_system, solve, Line};
+use super::beam::{line_bar_system, line_bending_system, solve, Line, ModeShape};
 use super::eigen::{buckling_loads, lowest_modes};
 use super::profile::{Segment, Segments};
 use super::{BeamTheory, Boundary, ModalInput, Mode, ModeKind, Mount};
@@ -27,9 +27,11 @@ use crate::error::ModalError;
 /// A compressive load with a buckling safety factor below this is a warning [-].
 pub const NEAR_BUCKLING_SAFETY: f64 = 2.0;
 
-/// Elements of each comparison variant ([`Variant`]): 24 Timoshenko elements give the
-/// first two bending frequencies of the paper's rod to better than 10⁻⁴ [-].
-pub const VARIANT_ELEMENTS: u32 = 24;
+/// Elements of each comparison variant ([`Variant`]) [-]: 16 Timoshenko elements give
+/// the first two bending frequencies of the paper's rods, plain or stepped, free or with
+/// the block, within 2·10⁻⁴ of a 400-element mesh (0.02 %, well below the percent
+/// differences the variants are compared by), at a third of the cost of 24.
+pub const VARIANT_ELEMENTS: u32 = 16;
 
 /// Bending modes computed for the report [-].
 const BENDING_COUNT: usize = 4;
@@ -146,7 +148,7 @@ pub fn loaded_bending(
     elements: u32,
     p_n: f64,
     count: usize,
-) -> Result<Option<Vec<(f64, Vec<f64>)>>, ModalError> {
+) -> Result<Option<Vec<ModeShape>>, ModalError> {
     let mut sys = line_bending_system(line, boundary, theory, elements);
     if p_n != 0.0 {
         let kg = sys.kg.clone();

@@ -264,46 +264,33 @@ fn subspace_iteration(
             xs.copy_from_slice(&y.as_slice()[col]);
             kf.solve(xs);
         }
-        // Rayleigh–Ritz: K_r = X̄ᵀ K X̄ = X̄ᵀ Y,  M_r = X̄ᵀ M X̄. The columns are first
-        // made orthonormal (modified Gram–Schmidt, twice) in the reduced problem's
-        // positive definite matrix — M for the lowest modes, K for buckling: K⁻¹ M
-        // pulls every column towards the lowest mode, and with a wide spread of λ (a
-        // heavy tip mass on a light rod) the columns would otherwise be too nearly
-        // parallel for M_r's Cholesky factor. X̄ → X̄ R⁻¹ keeps the subspace; Y and M X̄
-        // follow (K X̄ = Y).
+        // Rayleigh–Ritz: K_r = X̄ᵀ K X̄ = X̄ᵀ Y,  M_r = X̄ᵀ M X̄. K⁻¹ M pulls every
+        // column towards the lowest mode and shrinks column j by about 1/λ_j: with a
+        // wide spread of λ (a heavy tip mass on a light rod) the reduced matrix that
+        // must be factorised (M_r for the lowest modes, K_r for buckling) can lose its
+        // Cholesky factor. So the columns are scaled to unit norm in it (O(q n)), and on
+        // the first iteration — where the random start collapses — or if the factor
+        // fails, made orthonormal in it by modified Gram–Schmidt, twice (O(q² n)).
+        // X̄ → X̄ R⁻¹ keeps the subspace; Y and M X̄ follow (K X̄ = Y).
         for j in 0..q {
             let col = j * n..(j + 1) * n;
             m.mul(&x.as_slice()[col.clone()], &mut mx.as_mut_slice()[col]);
         }
-        for j in 0..q {
-            for _pass in 0..2 {
-                for i in 0..j {
-                    let r = col_dot(&x, if mode == Reduced::Lowest { &mx } else { &y }, i, j, n);
-                    for buf in [&mut x, &mut y, &mut mx] {
-                        let s = buf.as_mut_slice();
-                        let (lo, hi) = s.split_at_mut(j * n);
-                        let ci = &lo[i * n..(i + 1) * n];
-                        hi[..n].iter_mut().zip(ci).for_each(|(v, u)| *v -= r * u);
-                    }
-                }
+        let mut full = iter == 0;
+        let small = loop {
+            condition(&mut x, &mut y, &mut mx, mode, n, full);
+            let kr = x.transpose() * &y;
+            let mr = x.transpose() * &mx;
+            let kr = (&kr + kr.transpose()) * 0.5;
+            let mr = (&mr + mr.transpose()) * 0.5;
+            let reduced = match mode {
+                Reduced::Lowest => generalized_eigen(&kr, &mr),
+                Reduced::Inverse => generalized_eigen(&(-mr), &kr),
+            };
+            match reduced {
+                Err(ModalError::NotPositiveDefinite { .. }) if !full => full = true,
+                other => break other?,
             }
-            let norm2 = col_dot(&x, if mode == Reduced::Lowest { &mx } else { &y }, j, j, n);
-            if norm2 > 0.0 && norm2.is_finite() {
-                let sc = 1.0 / norm2.sqrt();
-                for buf in [&mut x, &mut y, &mut mx] {
-                    buf.as_mut_slice()[j * n..(j + 1) * n]
-                        .iter_mut()
-                        .for_each(|v| *v *= sc);
-                }
-            }
-        }
-        let kr = x.transpose() * &y;
-        let mr = x.transpose() * &mx;
-        let kr = (&kr + kr.transpose()) * 0.5;
-        let mr = (&mr + mr.transpose()) * 0.5;
-        let small = match mode {
-            Reduced::Lowest => generalized_eigen(&kr, &mr)?,
-            Reduced::Inverse => generalized_eigen(&(-mr), &kr)?,
         };
         x = &x * &small.vectors;
         let values_done = iter > 0
@@ -333,6 +320,47 @@ fn subspace_iteration(
     Err(ModalError::NotConverged {
         iterations: MAX_ITER,
     })
+}
+
+/// Scales the columns of X̄ to unit norm in the reduced problem's positive definite
+/// matrix (M: `mx` = M X̄ for the lowest modes; K: `y` = K X̄ for buckling), after making
+/// them orthonormal in it (modified Gram–Schmidt, two passes) when `full`.
+fn condition(
+    x: &mut DMatrix<f64>,
+    y: &mut DMatrix<f64>,
+    mx: &mut DMatrix<f64>,
+    mode: Reduced,
+    n: usize,
+    full: bool,
+) {
+    let q = x.ncols();
+    let weighted = |y: &DMatrix<f64>, mx: &DMatrix<f64>, x: &DMatrix<f64>, i: usize, j: usize| {
+        col_dot(x, if mode == Reduced::Lowest { mx } else { y }, i, j, n)
+    };
+    for j in 0..q {
+        if full {
+            for _pass in 0..2 {
+                for i in 0..j {
+                    let r = weighted(y, mx, x, i, j);
+                    for buf in [&mut *x, &mut *y, &mut *mx] {
+                        let s = buf.as_mut_slice();
+                        let (lo, hi) = s.split_at_mut(j * n);
+                        let ci = &lo[i * n..(i + 1) * n];
+                        hi[..n].iter_mut().zip(ci).for_each(|(v, u)| *v -= r * u);
+                    }
+                }
+            }
+        }
+        let norm2 = weighted(y, mx, x, j, j);
+        if norm2 > 0.0 && norm2.is_finite() {
+            let sc = 1.0 / norm2.sqrt();
+            for buf in [&mut *x, &mut *y, &mut *mx] {
+                buf.as_mut_slice()[j * n..(j + 1) * n]
+                    .iter_mut()
+                    .for_each(|v| *v *= sc);
+            }
+        }
+    }
 }
 
 /// Column i of `a` dotted with column j of `b` (both n rows).

@@ -39,7 +39,7 @@ use serde::Serialize;
 
 pub use beam::{
     bar_modes, bar_system, bending_element, bending_element_matrices, bending_modes,
-    bending_system, line_bar_system, line_bending_system, Line, System,
+    bending_system, line_bar_system, line_bending_system, Element4, Line, ModeShape, System,
 };
 pub use compensator::{
     analyse, buckling_load_n, coupled_mode, euler_buckling_load_n, loaded_bending, Analysis,
