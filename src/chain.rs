@@ -165,10 +165,13 @@ pub const COST_MS_PER_STEP: f64 = 1.4e-4;
 pub const COST_MS_PER_SAMPLE: f64 = 1.6e-4;
 /// … the stability stage along the stop and the notes, per run [ms] …
 pub const COST_MS_FIXED: f64 = 3.0;
-/// … the modal stage's fixed part (8 modes, the convergence series) [ms] …
-pub const COST_MS_MODAL: f64 = 0.7;
-/// … and its part per beam element [ms].
-pub const COST_MS_PER_ELEMENT: f64 = 0.0135;
+/// … the modal stage's fixed part (8 modes, the convergence series, the buckling load,
+/// the coupled block mode and the comparison variants; 2.4 ms min at 40 elements on a
+/// loaded machine) [ms] …
+pub const COST_MS_MODAL: f64 = 1.5;
+/// … and its part per beam element (three banded eigenproblems of 2 DOF per node:
+/// modes, buckling, coupled mode; 199 ms min at 5000 elements) [ms].
+pub const COST_MS_PER_ELEMENT: f64 = 0.04;
 /// Steps per period of the block's vibration that DOPRI5 takes at rtol = 10⁻⁶ (3412
 /// accepted + 344 rejected over 319 periods for the paper preset: 11.8) [-].
 pub const STEPS_PER_PERIOD: f64 = 11.8;
@@ -188,7 +191,7 @@ impl Engine {
     ///
     /// ```text
     /// steps = min(max_steps, max(T·f_n·11.8·(10⁻⁶/rtol)^(1/5),  T·|λ|max / r_stab))
-    /// ms    = 1.4e-4·steps + 1.6e-4·samples + 3 + [0.7 + 0.0135·elements unless cached]
+    /// ms    = 1.4e-4·steps + 1.6e-4·samples + 3 + [1.5 + 0.04·elements unless cached]
     /// ```
     /// with T the simulated time up to the wheel's stop, the first term the accuracy-bound
     /// step count (5th order: h ∝ rtol^(1/5)) and the second the stability-bound one
