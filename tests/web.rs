@@ -235,3 +235,33 @@ async fn a_run_above_the_frame_budget_waits_for_a_click_with_its_estimate() {
     assert!(page.by("confirm-run").class_list().contains("hidden"));
     assert_ne!(page.text("readout-natural-hz"), natural);
 }
+
+#[wasm_bindgen_test]
+async fn the_compensator_view_takes_a_profile_and_a_mount_and_warns_near_buckling() {
+    let page = mount_page("view=compensator&mount=rod-tip").await;
+    // The block at the rod's tip: the block model is the coupled mode (30 × 290 mm).
+    assert_eq!(page.text("readout-natural-hz"), "120.32 Hz");
+    assert!(page.text("mount-table").contains("120.32"));
+    let hint = page.text("hint-compensator_axial_force_kn");
+    assert!(hint.contains("20.95 kN"), "{hint}");
+    // A stepped, threaded profile from the text field, into the tables and the URL.
+    page.input("input-compensator_segments", "30x120, 24x170t3", "change");
+    settle().await;
+    assert!(page.text("load-table").contains("30x120,24x170t3"));
+    assert!(
+        search().contains("compensator_segments=30x120%2C24x170t3"),
+        "{}",
+        search()
+    );
+    // A wrong one is refused at the field, naming the segment.
+    page.input("input-compensator_segments", "30x120,24", "change");
+    settle().await;
+    let msg = page.text("error-compensator_segments");
+    assert!(msg.contains("segment 2"), "{msg}");
+    // Near the buckling load (232 kN for the plain rod): a warning note.
+    page.input("input-compensator_segments", "", "change");
+    page.input("input-compensator_axial_force_kn", "200", "change");
+    settle().await;
+    assert!(page.text("note-buckling-warning").contains("232"));
+    assert!(page.text("variants-table").contains("27.89x300"));
+}

@@ -263,7 +263,7 @@ mod tests {
         assert!(e.to_string().contains("segment 1: length = 0.5 mm"), "{e}");
         let e = "10x50t5".parse::<Segments>().unwrap_err();
         assert!(e.to_string().contains("thread pitch"), "{e}");
-        let many = vec!["10x10"; MAX_SEGMENTS + 1].join(",");
+        let many = ["10x10"; MAX_SEGMENTS + 1].join(",");
         assert_eq!(
             many.parse::<Segments>().unwrap_err(),
             ProfileError::TooMany {
