@@ -262,8 +262,15 @@ proptest! {
     /// The URL query is a faithful image of the scenario.
     #[test]
     fn query_round_trips(s in scenario_strategy()) {
-        let back = Scenario::from_query(&s.to_query()).map_err(|e| TestCaseError::fail(e.to_string()))?;
-        prop_assert_eq!(back, s);
+        match s.validate() {
+            Ok(()) => {
+                let back = Scenario::from_query(&s.to_query()).map_err(|e| TestCaseError::fail(e.to_string()))?;
+                prop_assert_eq!(back, s);
+            }
+            // A combination of valid keys that does not go together (the block at the
+            // tip of a rod without a free end): the link is refused with the same message.
+            Err(e) => prop_assert_eq!(Scenario::from_query(&s.to_query()).unwrap_err(), e),
+        }
     }
 
     /// Arbitrary text never panics the parser, and an accepted value reads back as given.
