@@ -136,7 +136,10 @@ fn dispatch(args: &[String]) -> Result<(), String> {
                     k.key,
                     unit,
                     range,
-                    k.get_text(&d),
+                    match k.get_text(&d) {
+                        t if t.is_empty() => "(empty)".to_owned(),
+                        t => t,
+                    },
                     k.label,
                     k.note
                 );

@@ -21,6 +21,19 @@
 //! supported end (clamped or pinned) holds u and ψ. Each bending frequency of a round
 //! rod is a pair (two planes).
 //!
+//! The rod is a [`Line`] of segments ([`profile`]; a node at every step, stiffness from
+//! the root and mass from the mean diameter of a thread) with an optional translational
+//! tip mass (the block with [`Mount::RodTip`]); the bending elements carry the
+//! consistent geometric stiffness K_G of [`beam`] for the axial load:
+//!
+//! ```text
+//! (K − P K_G) φ = ω² M φ      (frequencies under compression P > 0 or tension P < 0)
+//! K φ = P_cr K_G φ            (buckling loads of the current supports)
+//! ```
+//! [`analyse`] runs the whole stage: modes under the load, buckling, stress, the block's
+//! coupled mode and the comparison with the paper ([`Compensator`]). The model is a
+//! beam; the report names it (`model: "beam"`) so that a solid model can stand beside it.
+//!
 //! References:
 //! 1. Z. Friedman, J. B. Kosmatka, "An improved two-node Timoshenko beam finite
 //!    element", Computers & Structures 47 (1993) 473–481.
@@ -29,6 +42,8 @@
 //! 3. S. M. Han, H. Benaroya, T. Wei, "Dynamics of transversely vibrating beams using
 //!    four engineering theories", J. Sound Vib. 225 (1999) 935–988 (closed forms used
 //!    in the tests).
+//! 4. J. S. Przemieniecki, *Theory of Matrix Structural Analysis*, McGraw-Hill 1968,
+//!    ch. 15 (geometric stiffness with shear deformation).
 
 mod beam;
 mod compensator;
@@ -237,7 +252,8 @@ pub struct Mode {
     pub kind: ModeKind,
     /// Order within its kind (1 = first bending, …).
     pub order: usize,
-    /// Nodal shape (w, u or ψ at x_i = i L/n), largest magnitude +1.
+    /// Nodal shape (w, u or ψ at the mesh's nodes from x = 0; equally spaced within each
+    /// segment), largest magnitude +1.
     #[serde(skip)]
     pub shape: Vec<f64>,
 }

@@ -620,12 +620,12 @@ pub static KEYS: &[KeySpec] = &[
         unit: "mm",
         kind: Kind::Text {
             check: segments_check,
-            syntax: "DxL or DxLtP [mm] from the fixed end, comma-separated (e.g. 30x120,24x170t3), or empty",
+            syntax: "DxL[tP],… (e.g. 30x120,24x170t3) or empty",
         },
         slider: NO_SLIDER,
         derived: None,
         hint: None,
-        note: "empty = the plain rod of compensator_diameter_mm × compensator_length_mm; tP = threaded with pitch P: stiffness from the root diameter, mass from the mean",
+        note: "segments from the fixed end, diameter x length [mm], tP = threaded with pitch P [mm] (stiffness from the root diameter, mass from the mean); empty = the plain rod of compensator_diameter_mm × compensator_length_mm",
         get: |s| Value::Text(s.compensator_segments.to_string()),
         set: |s, v| {
             if let Value::Text(t) = v {
