@@ -60,10 +60,18 @@ use crate::models::FrictionCurve;
 
 /// Samples of σ along the stop.
 pub const SIGMA_POINTS: usize = 400;
-/// Absolute tolerance of each piece of the e-fold integral [-].
+/// Absolute tolerance of each piece of the e-fold integral [-] (raised to
+/// [`E_FOLDS_RELATIVE`] of the piece where that is larger: an absolute 10⁻¹¹ on a
+/// thousand e-folds would ask for more digits than a double has).
 pub const E_FOLDS_TOLERANCE: f64 = 1e-11;
+/// Relative tolerance of each piece of the e-fold integral [-].
+pub const E_FOLDS_RELATIVE: f64 = 1e-12;
 /// Deepest halving of the adaptive Simpson quadrature.
 const SIMPSON_MAX_DEPTH: u32 = 40;
+/// Most evaluations of σ one piece of the integral may spend; past it the remaining
+/// sub-intervals take their Richardson-corrected Simpson value (a guard against
+/// recursion that round-off keeps from converging).
+const SIMPSON_MAX_EVALUATIONS: usize = 20_000;
 
 /// The stability input is out of range.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -425,6 +433,7 @@ fn bisect(f: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
 fn adaptive_simpson(f: &impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
     let (fa, fm, fb) = (f(a), f(0.5 * (a + b)), f(b));
     let whole = (b - a) / 6.0 * (fa + 4.0 * fm + fb);
+    let mut budget = SIMPSON_MAX_EVALUATIONS;
     simpson_step(
         f,
         a,
@@ -433,8 +442,9 @@ fn adaptive_simpson(f: &impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
         fm,
         fb,
         whole,
-        E_FOLDS_TOLERANCE,
+        E_FOLDS_TOLERANCE.max(E_FOLDS_RELATIVE * whole.abs()),
         SIMPSON_MAX_DEPTH,
+        &mut budget,
     )
 }
 
@@ -449,18 +459,20 @@ fn simpson_step(
     whole: f64,
     tol: f64,
     depth: u32,
+    budget: &mut usize,
 ) -> f64 {
     let m = 0.5 * (a + b);
     let (lm, rm) = (0.5 * (a + m), 0.5 * (m + b));
     let (flm, frm) = (f(lm), f(rm));
+    *budget = budget.saturating_sub(2);
     let left = (m - a) / 6.0 * (fa + 4.0 * flm + fm);
     let right = (b - m) / 6.0 * (fm + 4.0 * frm + fb);
     let delta = left + right - whole;
-    if depth == 0 || delta.abs() <= 15.0 * tol {
+    if depth == 0 || *budget == 0 || delta.abs() <= 15.0 * tol {
         left + right + delta / 15.0
     } else {
-        simpson_step(f, a, m, fa, flm, fm, left, 0.5 * tol, depth - 1)
-            + simpson_step(f, m, b, fm, frm, fb, right, 0.5 * tol, depth - 1)
+        simpson_step(f, a, m, fa, flm, fm, left, 0.5 * tol, depth - 1, budget)
+            + simpson_step(f, m, b, fm, frm, fb, right, 0.5 * tol, depth - 1, budget)
     }
 }
 
@@ -491,6 +503,25 @@ fn golden_max(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_e_fold_quadrature_is_bounded_and_relative_on_large_integrands() {
+        // A large integrand with a square-root kink: an absolute 1e-11 is unreachable in
+        // double precision, so the tolerance is relative and the work bounded.
+        let calls = std::cell::Cell::new(0usize);
+        let f = |t: f64| {
+            calls.set(calls.get() + 1);
+            1e6 * (t - 0.3).abs().sqrt()
+        };
+        let got = adaptive_simpson(&f, 0.0, 1.0);
+        let want = 1e6 * (2.0 / 3.0) * (0.3f64.powf(1.5) + 0.7f64.powf(1.5));
+        assert!((got - want).abs() < 1e-9 * want, "{got} vs {want}");
+        assert!(
+            calls.get() <= SIMPSON_MAX_EVALUATIONS + 3,
+            "{}",
+            calls.get()
+        );
+    }
     use crate::friction::FrictionLaw;
     use crate::scenario::CAST_IRON_K;
 

@@ -64,9 +64,14 @@ impl Axis {
             .split_once('=')
             .ok_or_else(|| format!("`{text}` is not of the form KEY=LO:HI:N"))?;
         let key = KeySpec::find(k.trim()).map_err(|e| e.to_string())?;
-        if matches!(key.kind, Kind::Choice(_)) {
+        let what = match key.kind {
+            Kind::Choice(_) => Some("a choice"),
+            Kind::Text { .. } => Some("a text"),
+            _ => None,
+        };
+        if let Some(what) = what {
             return Err(format!(
-                "{} is a choice, not a number: a map axis needs a numeric key",
+                "{} is {what}, not a number: a map axis needs a numeric key",
                 key.key
             ));
         }
@@ -318,20 +323,28 @@ pub fn axis_keys(s: &Scenario) -> [&'static str; 2] {
 /// key if it is unknown or not numeric.
 pub fn axis_named(name: &str, n: usize) -> Result<Axis, String> {
     let key = KeySpec::find(name).map_err(|e| e.to_string())?;
-    if matches!(key.kind, Kind::Choice(_)) {
+    if !is_numeric(key) {
         return Err(format!(
-            "{} is a choice, not a number: a map axis needs a numeric key",
-            key.key
+            "{} is a {}, not a number: a map axis needs a numeric key",
+            key.key,
+            if matches!(key.kind, Kind::Choice(_)) {
+                "choice"
+            } else {
+                "text"
+            }
         ));
     }
     Ok(slider_axis(key, n))
 }
 
+/// Whether `key` takes a number (a real or a count).
+pub fn is_numeric(key: &KeySpec) -> bool {
+    matches!(key.kind, Kind::Real { .. } | Kind::Count { .. })
+}
+
 /// The keys a map axis can take: every numeric key.
 pub fn numeric_keys() -> impl Iterator<Item = &'static KeySpec> {
-    crate::scenario::KEYS
-        .iter()
-        .filter(|k| !matches!(k.kind, Kind::Choice(_)))
+    crate::scenario::KEYS.iter().filter(|k| is_numeric(k))
 }
 
 /// Where scenario `s` lies on axes `x`, `y` (the two keys' values, derived ones from
@@ -379,6 +392,9 @@ mod tests {
         assert!(Axis::parse("material=0:1:2")
             .unwrap_err()
             .contains("choice"));
+        assert!(Axis::parse("compensator_segments=0:1:2")
+            .unwrap_err()
+            .contains("a text"));
         assert!(Axis::parse("damping_ratio=0:0.1").is_err());
         assert!(Axis::parse("stifness_n_m=1:2:3")
             .unwrap_err()

@@ -5,7 +5,19 @@ use leptos::prelude::*;
 
 use super::Ctx;
 use crate::results::shown_value;
-use crate::scenario::{Group, KeySpec, Kind, Scenario, Value, KEYS, SLIDER_STEPS};
+use crate::scenario::{Group, Hint, KeySpec, Kind, Scenario, Value, KEYS, SLIDER_STEPS};
+use crate::Results;
+
+/// The hint shown beside a key, from the results (no physics: a field, formatted).
+fn hint_text(spec: &KeySpec, r: Option<&Results>) -> Option<String> {
+    match (spec.hint?, r) {
+        (Hint::RodLineForce, Some(r)) => Some(format!(
+            "the brake chain's rod line of one lever carries {:.2} kN (tension in a pull rod: −; compression in a push rod: +)",
+            r.compensator.rod_line_force_kn
+        )),
+        (_, None) => None,
+    }
+}
 
 /// Six significant digits: derived values (c from ζ, say) stay readable.
 fn fmt_shown(x: f64) -> String {
@@ -67,6 +79,14 @@ fn Control(spec: &'static KeySpec) -> impl IntoView {
             </select>
         }
         .into_any(),
+        Kind::Text { .. } => view! {
+            <input type="text" id=id.clone() class="text" title=range_title.clone()
+                data-testid=format!("input-{}", spec.key)
+                placeholder="e.g. 30x120,24x170t3"
+                prop:value=move || spec.get_text(&ctx.scenario.get())
+                on:change=move |ev| apply(ctx, spec, &event_target_value(&ev))/>
+        }
+        .into_any(),
         _ => {
             let slider = spec.slider;
             let count = matches!(spec.kind, Kind::Count { .. });
@@ -113,6 +133,12 @@ fn Control(spec: &'static KeySpec) -> impl IntoView {
                 {input}
                 <button class="reset" title="Reset to the preset's value" aria-label=format!("Reset {}", spec.label) on:click=reset>"↺"</button>
             </div>
+            {spec.hint.map(|_| view! {
+                <div class="hint" data-testid=format!("hint-{}", spec.key)>{move || {
+                    let r = ctx.out.with(|o| o.as_ref().map(|o| o.results.clone()));
+                    hint_text(spec, r.as_deref()).unwrap_or_default()
+                }}</div>
+            })}
             <div class="field-error" data-testid=format!("error-{}", spec.key) role="alert">{move || error().unwrap_or_default()}</div>
         </div>
     }
