@@ -166,6 +166,46 @@ pub enum ModalError {
         /// Iterations done.
         iterations: usize,
     },
+    /// A field of the solid model's input is out of range.
+    #[error("{field} = {value} is out of range: it must be {range}")]
+    SolidOutOfRange {
+        /// Field name with unit suffix (e.g. `mesh_mm`, `segments[1].diameter_mm`).
+        field: String,
+        /// The value given.
+        value: f64,
+        /// Allowed range with unit.
+        range: String,
+    },
+    /// The solid mesh would need too much memory.
+    #[error("a {mesh_mm} mm mesh needs about {entries} stored entries per matrix, more than the {limit} allowed: raise mesh_mm [mm]")]
+    SolidTooLarge {
+        /// Estimated profile entries of one matrix.
+        entries: usize,
+        /// The limit.
+        limit: usize,
+        /// Element size asked for [mm].
+        mesh_mm: f64,
+    },
+    /// More modes lie below the frequency limit than a problem may return.
+    #[error("harmonic {harmonic} has {count} modes below max_frequency_hz, more than the {limit} allowed: lower max_frequency_hz [Hz]")]
+    TooManyModes {
+        /// Harmonic n.
+        harmonic: u32,
+        /// Modes below the limit (Sturm count).
+        count: usize,
+        /// The limit.
+        limit: usize,
+    },
+    /// The eigensolver's modes below the limit disagree with the Sturm count.
+    #[error("harmonic {harmonic}: the Lanczos solver found {found} modes below max_frequency_hz but the Sturm count says {sturm_count}: change mesh_mm [mm] or max_frequency_hz [Hz] slightly")]
+    SturmMismatch {
+        /// Harmonic n.
+        harmonic: u32,
+        /// Converged modes below the limit.
+        found: usize,
+        /// Eigenvalues below the limit by the Sturm count.
+        sturm_count: usize,
+    },
 }
 
 /// A model's parameters or a run's request are out of range, or the solve failed.

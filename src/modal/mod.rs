@@ -33,12 +33,17 @@
 mod beam;
 mod eigen;
 pub mod profile;
+pub mod solid;
 
 use serde::Serialize;
 
 pub use beam::{bar_modes, bar_system, bending_element, bending_modes, bending_system, System};
 pub use eigen::{generalized_eigen, lowest_modes, Band, BandCholesky, Eigen, DENSE_MAX_DOF};
 pub use profile::{Segment, Segments};
+pub use solid::{
+    solid_convergence, solid_modes, SolidConvergencePoint, SolidInput, SolidMode, SolidModeKind,
+    SolidModes, SOLID_CONVERGENCE_MESH_MM,
+};
 
 use crate::error::ModalError;
 
