@@ -306,6 +306,9 @@ fn higher_harmonics_are_labelled_and_shapes_give_pictures() {
     assert!(tip > 0.5e-3 && tip <= 1.0e-3 + 1e-12, "{tip}");
     // At θ = 90° a bending mode's section moves sideways (u_θ), not radially.
     let node = r.mesh.outline[r.mesh.outline.len() / 2];
-    let p = b.deformed_point(&r.mesh, node, std::f64::consts::FRAC_PI_2, 0.001);
+    let p = b
+        .deformed_point(&r.mesh, node, std::f64::consts::FRAC_PI_2, 0.001)
+        .unwrap();
     assert!(p[0].abs() > 0.0);
+    assert!(b.deformed_point(&r.mesh, usize::MAX, 0.0, 0.001).is_none());
 }

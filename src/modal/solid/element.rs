@@ -136,9 +136,9 @@ pub fn matrices(cell: &Cell, mat: &Elastic, n: u32) -> (Box<[[f64; 24]; 24]>, [[
                 }
             }
             let wm = w * cell.density_kg_m3;
-            for a in 0..8 {
-                for c in 0..=a {
-                    m[a][c] += wm * sn[a] * sn[c];
+            for (row, na) in m.iter_mut().zip(&sn) {
+                for (v, nc) in row.iter_mut().zip(&sn) {
+                    *v += wm * na * nc;
                 }
             }
         }
@@ -146,11 +146,6 @@ pub fn matrices(cell: &Cell, mat: &Elastic, n: u32) -> (Box<[[f64; 24]; 24]>, [[
     for i in 0..24 {
         for j in 0..i {
             k[j][i] = k[i][j];
-        }
-    }
-    for a in 0..8 {
-        for c in 0..a {
-            m[c][a] = m[a][c];
         }
     }
     (k, m)

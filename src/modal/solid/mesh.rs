@@ -39,6 +39,7 @@ fn divisions(length: f64, h: f64) -> usize {
 
 impl SolidMesh {
     /// Meshes the segments with elements of size at most `h_m` [m].
+    #[allow(clippy::needless_range_loop)] // c is a layer index into rows and the bases
     pub(crate) fn new(segments: &[MeshSegment], h_m: f64) -> SolidMesh {
         // Radial grid: every segment radius is a grid line, uniform divisions between.
         let mut radii: Vec<f64> = segments.iter().map(|s| s.radius_m).collect();

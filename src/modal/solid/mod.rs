@@ -566,14 +566,15 @@ pub struct SolidMode {
 
 impl SolidMode {
     /// Displacement (u_r, u_z, u_θ) of `node` at angle θ [rad]: the harmonic expansion
-    /// (cos nθ, cos nθ, sin nθ), or (0, 0, U_θ) for torsion.
-    pub fn displacement(&self, node: usize, theta_rad: f64) -> [f64; 3] {
-        let [ur, uz, ut] = self.shape[node];
+    /// (cos nθ, cos nθ, sin nθ), or (0, 0, U_θ) for torsion; `None` for a node the mesh
+    /// does not have.
+    pub fn displacement(&self, node: usize, theta_rad: f64) -> Option<[f64; 3]> {
+        let [ur, uz, ut] = *self.shape.get(node)?;
         if self.problem == Problem::Torsion {
-            return [0.0, 0.0, ut];
+            return Some([0.0, 0.0, ut]);
         }
         let nt = self.harmonic as f64 * theta_rad;
-        [ur * nt.cos(), uz * nt.cos(), ut * nt.sin()]
+        Some([ur * nt.cos(), uz * nt.cos(), ut * nt.sin()])
     }
     /// Largest nodal amplitude (for scaling a picture).
     pub fn max_amplitude(&self) -> f64 {
@@ -584,30 +585,28 @@ impl SolidMode {
     }
     /// Deformed position (x, y, z) [m] of `node` at angle θ, the shape scaled so that
     /// its largest amplitude is `scale_m` [m] (the 3-D outline: take the outline nodes
-    /// at a few θ).
+    /// at a few θ); `None` for a node the mesh does not have.
     pub fn deformed_point(
         &self,
         mesh: &SolidMesh,
         node: usize,
         theta_rad: f64,
         scale_m: f64,
-    ) -> [f64; 3] {
+    ) -> Option<[f64; 3]> {
         let s = scale_m / self.max_amplitude().max(f64::MIN_POSITIVE);
-        let [r, z] = mesh.nodes[node];
-        let [ur, uz, ut] = self.displacement(node, theta_rad);
+        let [r, z] = *mesh.nodes.get(node)?;
+        let [ur, uz, ut] = self.displacement(node, theta_rad)?;
         let (c, sn) = (theta_rad.cos(), theta_rad.sin());
         let rr = r + s * ur;
-        [rr * c - s * ut * sn, rr * sn + s * ut * c, z + s * uz]
+        Some([rr * c - s * ut * sn, rr * sn + s * ut * c, z + s * uz])
     }
     /// The deformed half-section at θ = 0 (r + U_r, z + U_z) [m] along the mesh outline,
     /// scaled as [`SolidMode::deformed_point`] (torsion moves out of this plane).
     pub fn deformed_outline(&self, mesh: &SolidMesh, scale_m: f64) -> Vec<[f64; 2]> {
         mesh.outline
             .iter()
-            .map(|&i| {
-                let p = self.deformed_point(mesh, i, 0.0, scale_m);
-                [p[0], p[2]]
-            })
+            .filter_map(|&i| self.deformed_point(mesh, i, 0.0, scale_m))
+            .map(|p| [p[0], p[2]])
             .collect()
     }
 }

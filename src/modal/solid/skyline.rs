@@ -235,9 +235,12 @@ pub fn eigen_below(
     harmonic: u32,
 ) -> Result<LimitedEigen, ModalError> {
     let n = k.order();
-    let sturm = k
-        .ldlt_shifted(m, limit, "shifted stiffness K − σM")?
-        .negative_pivots();
+    // A shift exactly on an eigenvalue gives a zero pivot: move it by a hair.
+    let sturm = match k.ldlt_shifted(m, limit, "shifted stiffness K − σM") {
+        Ok(f) => f,
+        Err(_) => k.ldlt_shifted(m, limit * (1.0 - 1e-9), "shifted stiffness K − σM")?,
+    }
+    .negative_pivots();
     if sturm > max_modes {
         return Err(ModalError::TooManyModes {
             harmonic,
@@ -305,7 +308,7 @@ pub fn eigen_below(
         let dim = q.len();
         let scale = alpha.first().map_or(0.0, |a| a.abs());
         let invariant = dim > 0 && !(norm > 1e-12 * scale);
-        if dim >= 4 && (dim % 3 == 0 || invariant || dim + 1 >= max_steps) {
+        if dim >= 4 && (dim.is_multiple_of(3) || invariant || dim + 1 >= max_steps) {
             let ritz = ritz(&alpha, &beta, if invariant { 0.0 } else { norm });
             let below = ritz.iter().filter(|r| r.0 > theta_limit).count();
             let all_below = ritz.iter().filter(|r| r.0 > theta_limit).all(converged);
