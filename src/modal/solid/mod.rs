@@ -67,11 +67,13 @@
 //! s = #{dᵢ < 0 in K − σM = L D Lᵀ},  σ = (2π f_max)²     (Sturm count [3])
 //! shift-invert Lanczos on K⁻¹M, M-inner product, full reorthogonalisation [4]
 //! ```
-//! The Lanczos run stops on its own test (all Ritz values below σ converged and one
-//! converged above it), and its count is checked against s: fewer continue the run, a
-//! mismatch that remains is [`ModalError::SturmMismatch`]. The count is returned with
-//! each problem ([`ProblemReport::sturm_count`]) as the proof that no mode below
-//! `max_frequency_hz` is missing.
+//! s = 0 needs no eigensolve. Otherwise the Lanczos run goes on until its Ritz values
+//! below σ are converged and there are s of them. A converged Ritz value lies within
+//! its bound of an eigenvalue, so s distinct converged values below σ are all the
+//! eigenvalues there: that is the proof that no mode below `max_frequency_hz` is
+//! missing. The count is returned with each problem ([`ProblemReport::sturm_count`]);
+//! more converged values than s, or too few within the step budget, is
+//! [`ModalError::SturmMismatch`].
 //!
 //! # Labels
 //! n = 0 (U_r, U_z): axial if the kinetic energy of U_z exceeds that of U_r, else

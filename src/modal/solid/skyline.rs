@@ -12,6 +12,28 @@ use nalgebra::DMatrix;
 
 use crate::error::ModalError;
 
+/// Σ aᵢ bᵢ over the shorter slice, in four interleaved partial sums: independent
+/// chains the compiler can keep in SIMD lanes (one running sum cannot be reordered).
+#[inline]
+pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0f64; 4];
+    let (ac, bc) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = ac
+        .remainder()
+        .iter()
+        .zip(bc.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    for (x, y) in ac.zip(bc) {
+        for l in 0..4 {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    (acc[0] + acc[2]) + (acc[1] + acc[3]) + tail
+}
+
 /// Symmetric matrix in profile (skyline) storage: row i holds columns `first[i]..=i`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Skyline {
@@ -85,10 +107,9 @@ impl Skyline {
             let f = self.first[i];
             let row = self.row(i);
             let (off, diag) = row.split_at(row.len() - 1);
-            let mut acc = diag[0] * x[i];
             let xi = x[i];
-            for ((a, xj), yj) in off.iter().zip(&x[f..i]).zip(&mut y[f..i]) {
-                acc += a * xj;
+            let acc = diag[0] * xi + dot(off, &x[f..i]);
+            for (a, yj) in off.iter().zip(&mut y[f..i]) {
                 *yj += a * xi;
             }
             y[i] += acc;
@@ -98,7 +119,7 @@ impl Skyline {
     pub fn quadratic(&self, x: &[f64]) -> f64 {
         let mut y = vec![0.0; self.order()];
         self.mul(x, &mut y);
-        x.iter().zip(&y).map(|(a, b)| a * b).sum()
+        dot(x, &y)
     }
     /// LDLᵀ factorisation of `self − sigma · m` (`m` with the same profile).
     ///
@@ -132,11 +153,7 @@ impl Skyline {
                 let fj = self.first[j];
                 let lo = fi.max(fj);
                 let row_j = &before[self.start[j]..self.start[j + 1]];
-                let s: f64 = row_i[lo - fi..j - fi]
-                    .iter()
-                    .zip(&row_j[lo - fj..j - fj])
-                    .map(|(a, b)| a * b)
-                    .sum();
+                let s = dot(&row_i[lo - fi..j - fi], &row_j[lo - fj..j - fj]);
                 row_i[j - fi] -= s;
             }
             let mut di = row_i[i - fi];
@@ -185,7 +202,7 @@ impl Ldlt {
         for i in 0..n {
             let f = self.l.first[i];
             let row = self.l.row(i);
-            let s: f64 = row[..i - f].iter().zip(&x[f..i]).map(|(a, b)| a * b).sum();
+            let s = dot(&row[..i - f], &x[f..i]);
             x[i] -= s;
         }
         for (xi, di) in x.iter_mut().zip(&self.d) {
@@ -221,12 +238,14 @@ const RITZ_TOL: f64 = 1e-10;
 
 /// All eigenpairs of K φ = λ M φ with λ < `limit`, K positive definite.
 ///
-/// Shift-invert Lanczos (Ericsson & Ruhe) on K⁻¹M in the M-inner product, with full
-/// reorthogonalisation (classical Gram–Schmidt applied twice). It stops on its own
-/// criterion — every Ritz value below `limit` converged and one converged above it (or
-/// the Krylov space exhausted) — and is then checked against the Sturm count of
-/// K − limit·M; a shortfall continues the iteration, and a count that cannot be met
-/// within `max_modes` or the step budget is an error.
+/// First the Sturm count s of K − limit·M (one LDLᵀ): s = 0 ends it. Then
+/// shift-invert Lanczos (Ericsson & Ruhe) on K⁻¹M in the M-inner product, with full
+/// reorthogonalisation (classical Gram–Schmidt applied twice), until the Ritz values
+/// below `limit` are converged (Ritz bound β|sⱼ| ≤ 1e-10 θ) and as many as s. Each
+/// converged Ritz value lies within its bound of an eigenvalue, and they are distinct,
+/// so s of them are all there are: none is missing. More converged values than s
+/// (a ghost) or fewer within the step budget are [`ModalError::SturmMismatch`]; more
+/// than `max_modes` is [`ModalError::TooManyModes`].
 pub fn eigen_below(
     k: &Skyline,
     m: &Skyline,
@@ -293,29 +312,20 @@ pub fn eigen_below(
         // the β that couples it to the last Lanczos vector.
         for _ in 0..2 {
             for (qi, pi) in q.iter().zip(&p) {
-                let c: f64 = pi.iter().zip(&w).map(|(a, b)| a * b).sum();
+                let c = dot(pi, &w);
                 w.iter_mut().zip(qi).for_each(|(wv, qv)| *wv -= c * qv);
             }
         }
         m.mul(&w, &mut mw);
-        let norm = w
-            .iter()
-            .zip(&mw)
-            .map(|(a, b)| a * b)
-            .sum::<f64>()
-            .max(0.0)
-            .sqrt();
+        let norm = dot(&w, &mw).max(0.0).sqrt();
         let dim = q.len();
         let scale = alpha.first().map_or(0.0, |a| a.abs());
         let invariant = dim > 0 && !(norm > 1e-12 * scale);
-        if dim >= 4 && (dim.is_multiple_of(3) || invariant || dim + 1 >= max_steps) {
+        if dim >= sturm {
             let ritz = ritz(&alpha, &beta, if invariant { 0.0 } else { norm });
             let below = ritz.iter().filter(|r| r.0 > theta_limit).count();
             let all_below = ritz.iter().filter(|r| r.0 > theta_limit).all(converged);
-            let beyond = ritz
-                .iter()
-                .any(|r| r.0 <= theta_limit && r.0 > 0.0 && converged(r));
-            if all_below && (beyond || dim == n) && below >= sturm {
+            if all_below && below >= sturm {
                 if below > sturm {
                     return Err(ModalError::SturmMismatch {
                         harmonic,
@@ -345,7 +355,7 @@ pub fn eigen_below(
         // Next direction: K⁻¹ M q_j − α_j q_j − β_{j−1} q_{j−1}, α_j = (M q_j)ᵀ K⁻¹ M q_j.
         let mut next = mw.clone();
         kf.solve(&mut next);
-        let a: f64 = mw.iter().zip(&next).map(|(x, y)| x * y).sum();
+        let a = dot(&mw, &next);
         next.iter_mut().zip(&w).for_each(|(v, qv)| *v -= a * qv);
         if let (Some(b), Some(qp)) = (beta.last(), q.last()) {
             next.iter_mut().zip(qp).for_each(|(v, qv)| *v -= b * qv);
@@ -444,6 +454,16 @@ mod tests {
             }
         }
         (k, m)
+    }
+
+    #[test]
+    fn four_lane_dot_product_is_the_dot_product() {
+        for n in 0..11 {
+            let a: Vec<f64> = (0..n).map(|i| 1.0 + i as f64).collect();
+            let b: Vec<f64> = (0..n + 2).map(|i| 0.5 - i as f64).collect();
+            let want: f64 = (0..n).map(|i| a[i] * b[i]).sum();
+            assert_eq!(dot(&a, &b), want, "{n}");
+        }
     }
 
     #[test]
