@@ -1,6 +1,17 @@
 //! Solid model of the compensator rod: axisymmetric ring elements with Fourier
 //! harmonics in θ (issue #11, part 4). Pure computation, no web dependency.
 //!
+//! ```
+//! use brakevib::modal::{solid_modes, SolidInput, SolidModeKind};
+//! // 30 × 290 mm AISI 1045, 3 mm mesh, harmonics 0–2, modes below 5 kHz:
+//! let r = solid_modes(&SolidInput::plain_rod(30.0, 290.0))?;
+//! let f1 = r.first(SolidModeKind::Bending).map_or(0.0, |m| m.frequency_hz);
+//! assert!((f1 - 251.4).abs() < 0.3); // the 3-D solid's 251.4 Hz
+//! // The Sturm count proves that no mode below 5 kHz is missing:
+//! assert!(r.problems.iter().all(|p| p.sturm_count == p.found));
+//! # Ok::<(), brakevib::error::ModalError>(())
+//! ```
+//!
 //! # Model
 //! The half-section (r, z), r from the axis to the segment radius and z from the fixed
 //! end, is meshed with 8-node serendipity rectangles. Serendipity rather than 9-node
