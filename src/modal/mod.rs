@@ -49,6 +49,7 @@ mod beam;
 mod compensator;
 mod eigen;
 pub mod profile;
+pub mod solid;
 
 use serde::Serialize;
 
@@ -64,6 +65,10 @@ pub use eigen::{
     buckling_loads, generalized_eigen, lowest_modes, Band, BandCholesky, Eigen, DENSE_MAX_DOF,
 };
 pub use profile::{Segment, Segments};
+pub use solid::{
+    solid_convergence, solid_modes, SolidConvergencePoint, SolidInput, SolidMode, SolidModeKind,
+    SolidModes, SOLID_CONVERGENCE_MESH_MM,
+};
 
 use crate::error::ModalError;
 
