@@ -32,6 +32,7 @@ pub mod block;
 pub mod brake;
 pub mod chain;
 pub mod choice;
+pub mod describe;
 pub mod error;
 pub mod friction;
 pub mod inputs;

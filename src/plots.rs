@@ -60,16 +60,18 @@ impl Style {
 
 /// Ink of axes and text.
 pub const INK: RGBColor = RGBColor(0x22, 0x2a, 0x35);
+// The colours are Okabe & Ito's palette ("Color Universal Design", 2008), which
+// readers with any common colour-vision deficiency tell apart.
 /// Wheel speed, raw spectrum.
 pub const GREY: RGBColor = RGBColor(0x8a, 0x94, 0xa3);
-/// Block velocity, analysed spectrum, first mode series.
-pub const BLUE: RGBColor = RGBColor(0x1f, 0x6f, 0xd1);
-/// Relative velocity, μ.
-pub const ORANGE: RGBColor = RGBColor(0xe0, 0x7b, 0x16);
-/// Modes and resonance.
-pub const RED: RGBColor = RGBColor(0xc8, 0x2d, 0x3c);
-/// Composite, second series.
-pub const GREEN: RGBColor = RGBColor(0x2a, 0x9d, 0x5c);
+/// Block velocity, analysed spectrum, first mode series (Okabe–Ito blue).
+pub const BLUE: RGBColor = RGBColor(0x00, 0x72, 0xb2);
+/// Relative velocity, μ (Okabe–Ito orange).
+pub const ORANGE: RGBColor = RGBColor(0xe6, 0x9f, 0x00);
+/// Modes, resonance, stick (Okabe–Ito vermillion).
+pub const RED: RGBColor = RGBColor(0xd5, 0x5e, 0x00);
+/// Composite, second series, normal force (Okabe–Ito bluish green).
+pub const GREEN: RGBColor = RGBColor(0x00, 0x9e, 0x73);
 
 /// Min/max decimation of (x, y) into `columns` buckets over [x0, x1].
 pub fn decimate(x: &[f64], y: &[f64], x0: f64, x1: f64, columns: usize) -> Vec<(f64, f64)> {

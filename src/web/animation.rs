@@ -187,6 +187,7 @@ pub(super) fn Animation(id: &'static str, title: &'static str) -> impl IntoView 
                 <button data-testid=format!("cursor-off-{id}") on:click=move |_| { a.playing.set(false); ctx.cursor.set(None); }>"Hide cursor"</button>
             </div>
             <div class="field-error">{move || plot_error.get().unwrap_or_default()}</div>
+            <super::plots::PlotText id=id/>
         </figure>
     }
 }

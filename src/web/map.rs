@@ -257,6 +257,7 @@ pub(super) fn MapPanel() -> impl IntoView {
                 role="img" aria-label="Stability map; click to set the two keys" on:click=on_click></canvas>
             <p class="hint">"Click the map to set the two keys to the point under the pointer."</p>
             <div class="field-error">{move || map_error.get().unwrap_or_default()}</div>
+            <super::plots::PlotText id="stability-map"/>
         </figure>
     }
 }

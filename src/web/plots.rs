@@ -80,8 +80,39 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
                 <button class="png" data-testid=format!("png-{id}") on:click=png>"PNG"</button>
             </figcaption>
             <canvas node_ref=canvas data-testid=format!("canvas-{id}") data-draws=move || draws.get().to_string()
-                role="img" aria-label=title></canvas>
+                role="img" aria-label=title aria-describedby=format!("alt-{id}")></canvas>
             <div class="field-error">{move || plot_error.get().unwrap_or_default()}</div>
+            <PlotText id=id/>
         </figure>
+    }
+}
+
+/// The plot's text alternative: a one-line summary (also the canvas's description) and
+/// its data as a table on request ([`crate::describe`]).
+#[component]
+pub(super) fn PlotText(id: &'static str) -> impl IntoView {
+    let ctx = expect_context::<Ctx>();
+    let line = move || {
+        ctx.out
+            .with(|o| o.as_ref().map(|o| crate::describe::summary(id, &o.results)))
+            .unwrap_or_default()
+    };
+    let open = RwSignal::new(false);
+    view! {
+        <p class="alt" id=format!("alt-{id}") data-testid=format!("alt-{id}")>{line}</p>
+        <details class="data" on:toggle=move |ev| open.set(event_target::<web_sys::HtmlDetailsElement>(&ev).open())>
+            <summary data-testid=format!("data-{id}")>"Data as a table"</summary>
+            {move || open.get().then(|| ctx.out.with(|o| o.as_ref().map(|o| {
+                let t = crate::describe::table(id, &o.results);
+                view! {
+                    <table data-testid=format!("table-{id}")>
+                        <thead><tr>{t.headers.iter().map(|h| view! { <th scope="col">{h.clone()}</th> }).collect_view()}</tr></thead>
+                        <tbody>{t.rows.iter().map(|row| view! {
+                            <tr>{row.iter().map(|c| view! { <td>{c.clone()}</td> }).collect_view()}</tr>
+                        }).collect_view()}</tbody>
+                    </table>
+                }
+            })))}
+        </details>
     }
 }

@@ -134,6 +134,12 @@ try {
   check('the view is in the URL', page3.url().includes('view=friction'), page3.url());
   await mkdir(outDir, { recursive: true });
   await page3.screenshot({ path: join(outDir, 'friction-view.png'), fullPage: true });
+  // Every plot has a text alternative, and its data as a table on request.
+  check('a plot has a one-line text alternative', /m\/s/.test(await page3.getByTestId('alt-velocity').textContent()));
+  await page3.getByTestId('data-velocity').click();
+  const tableRows = await page3.getByTestId('table-velocity').locator('tbody tr').count().catch(() => 0);
+  check('its data opens as a table', tableRows >= 10, `${tableRows} rows`);
+
   // The moving picture: playing changes the frames and moves the scrubber; the time
   // plots follow with a cursor.
   const drawsOf = async (p, id) => Number(await p.getByTestId(`canvas-${id}`).getAttribute('data-draws'));
