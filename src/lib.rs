@@ -52,6 +52,7 @@ pub mod spectrum;
 pub mod stability;
 pub mod stopping;
 pub mod study;
+pub mod tour;
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;

@@ -123,6 +123,8 @@ pub struct PageState {
     pub log_amplitude: bool,
     /// The stability map's axes and metric (`map_x=`, `map_y=`, `map_metric=`).
     pub map: MapChoice,
+    /// The open step of the guided tour (`tour=N`, 1-based), if any.
+    pub tour: Option<usize>,
     /// Why (part of) the link's parameters were not used, if they were not.
     pub notice: Option<String>,
 }
@@ -183,6 +185,7 @@ impl PageState {
             view: View::Paper,
             log_amplitude: false,
             map: MapChoice::default(),
+            tour: None,
             notice: None,
         };
         let (pairs, page) = match query::split(query) {
@@ -226,6 +229,27 @@ impl PageState {
                 }
             }
         }
+        if let Some(v) = page.get("tour") {
+            match v.parse::<usize>().ok().and_then(crate::tour::step) {
+                // The step sets the scenario and the view.
+                Some(step) => match step.scenario() {
+                    Ok(sc) => {
+                        state.tour = v.parse().ok();
+                        state.scenario = sc;
+                        state.view = step.view;
+                        state.preset = PRESETS
+                            .iter()
+                            .find(|p| p.name == step.preset)
+                            .map_or(state.preset, |p| p.name);
+                    }
+                    Err(e) => notices.push(format!("Tour step {v} could not be set: {e}.")),
+                },
+                None => notices.push(format!(
+                    "The link's tour step `{v}` is not one of 1–{}.",
+                    crate::tour::TOUR.len()
+                )),
+            }
+        }
         if let Some(v) = page.get("map_metric") {
             match Metric::from_name(v) {
                 Some(m) => state.map.metric = m,
@@ -249,6 +273,9 @@ impl PageState {
         }
         if self.log_amplitude {
             out += "&log_amplitude=1";
+        }
+        if let Some(n) = self.tour {
+            out += &format!("&tour={n}");
         }
         if let Some(x) = self.map.x {
             out += &format!("&map_x={x}");
@@ -309,6 +336,13 @@ mod tests {
         let n = bad.notice.unwrap();
         assert!(n.contains("choice") && n.contains("loud"), "{n}");
         assert_eq!(bad.map, MapChoice::default());
+        // A tour step sets its scenario and view; a bad step is a notice.
+        let t = PageState::from_query("tour=11");
+        assert_eq!((t.tour, t.view), (Some(11), View::ModeCoupling));
+        assert_eq!(t.scenario, crate::tour::TOUR[10].scenario().unwrap());
+        assert!(t.page_query().contains("&tour=11") && t.notice.is_none());
+        let bad = PageState::from_query("tour=99");
+        assert!(bad.tour.is_none() && bad.notice.unwrap().contains("99"));
         // Defaults follow the model.
         let mc = Scenario::mode_coupling();
         assert_eq!(

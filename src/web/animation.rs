@@ -151,7 +151,7 @@ pub(super) fn Animation(id: &'static str, title: &'static str) -> impl IntoView 
         }
     };
     view! {
-        <figure class="plot animation" data-testid=format!("plot-{id}")>
+        <figure class="plot animation" data-testid=format!("plot-{id}") class:dim=move || super::tour::dimmed(ctx, id) class:lit=move || ctx.tour.get().and_then(crate::tour::step).is_some_and(|s| !s.plots.is_empty() && s.plots.contains(&id))>
             <figcaption>
                 <span>{title}</span>
                 <button data-testid=format!("play-{id}") aria-pressed=move || a.playing.get().to_string() on:click=play>

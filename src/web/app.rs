@@ -12,6 +12,7 @@ use super::controls::ParamGroup;
 use super::map::MapPanel;
 use super::plots::Plot;
 use super::tables::Tables;
+use super::tour::TourPanel;
 use super::{download_text, now_ms, Ctx, Out};
 use crate::page::{PageState, View};
 use crate::plots::PLOTS;
@@ -51,6 +52,7 @@ fn set_url(ctx: &Ctx) {
         view: ctx.view.get_untracked(),
         log_amplitude: ctx.log_amplitude.get_untracked(),
         map: ctx.map.get_untracked(),
+        tour: ctx.tour.get_untracked(),
         notice: None,
     };
     if let Some(w) = web_sys::window() {
@@ -76,6 +78,7 @@ pub fn App() -> impl IntoView {
         map: RwSignal::new(initial.map),
         cursor: RwSignal::new(None),
         present: RwSignal::new(false),
+        tour: RwSignal::new(initial.tour),
     };
     let run_error = RwSignal::new(None::<String>);
     let notice = RwSignal::new(url_error);
@@ -91,6 +94,7 @@ pub fn App() -> impl IntoView {
     // The map's axes and metric are part of the link.
     Effect::new(move |_| {
         ctx.map.track();
+        ctx.tour.track();
         set_url(&ctx);
     });
 
@@ -183,6 +187,7 @@ pub fn App() -> impl IntoView {
                 <select id="preset" data-testid="preset" on:change=on_preset prop:value=move || ctx.preset.get()>
                     {PRESETS.iter().map(|p| view! { <option value=p.name title=p.description>{p.name}</option> }).collect_view()}
                 </select>
+                <button data-testid="tour-start" on:click=move |_| super::tour::go(ctx, ctx.tour.get_untracked().unwrap_or(1))>"Guided tour"</button>
                 <button data-testid="present" aria-pressed=move || ctx.present.get().to_string()
                     on:click=move |_| {
                         let on = !ctx.present.get_untracked();
@@ -207,6 +212,7 @@ pub fn App() -> impl IntoView {
             )).unwrap_or_default()}
             <button data-testid="run-now" on:click=move |_| approvals.update(|n| *n += 1)>"Run it"</button>
         </div>
+        <TourPanel/>
         <nav class="views" aria-label="Views" data-testid="views">
             {View::ALL.iter().map(|&v| view! {
                 <button class="view-tab" data-testid=format!("view-{}", v.name())

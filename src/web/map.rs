@@ -221,7 +221,7 @@ pub(super) fn MapPanel() -> impl IntoView {
     };
 
     view! {
-        <figure class="plot map" data-testid="plot-stability-map">
+        <figure class="plot map" data-testid="plot-stability-map" class:dim=move || super::tour::dimmed(ctx, "stability-map") class:lit=move || ctx.tour.get().and_then(crate::tour::step).is_some_and(|s| !s.plots.is_empty() && s.plots.contains(&"stability-map"))>
             <figcaption>
                 <span>"Stability map"</span>
                 <button class="png" data-testid="map-reset"

@@ -9,6 +9,7 @@
 //! * [`plots`] — the plot figures on canvases;
 //! * [`animation`] — the moving schematic, its scrubber and the time plots' cursor;
 //! * [`map`] — the stability map: axes, metric, background cells, click to set;
+//! * [`tour`] — the guided tour's panel, its keys and the dimming of other plots;
 //! * [`tables`] — the reproduction and resonance tables;
 //! * [`canvas`] — plotters' canvas backend with text measured by the canvas.
 
@@ -19,6 +20,7 @@ mod controls;
 mod map;
 mod plots;
 mod tables;
+mod tour;
 
 use std::collections::BTreeMap;
 use std::rc::Rc;
@@ -86,6 +88,8 @@ pub(crate) struct Ctx {
     cursor: RwSignal<Option<f64>>,
     /// Presentation mode: larger type, thicker lines (for a projector).
     present: RwSignal<bool>,
+    /// The open step of the guided tour (1-based).
+    tour: RwSignal<Option<usize>>,
 }
 
 /// Scale of a plot's fonts and strokes: the device-pixel ratio, ×1.5 in presentation

@@ -70,7 +70,7 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
         }
     };
     view! {
-        <figure class="plot" data-testid=format!("plot-{id}")>
+        <figure class="plot" data-testid=format!("plot-{id}") class:dim=move || super::tour::dimmed(ctx, id) class:lit=move || ctx.tour.get().and_then(crate::tour::step).is_some_and(|s| !s.plots.is_empty() && s.plots.contains(&id))>
             <figcaption>
                 <span>{title}</span>
                 {(id == "spectrum").then(|| view! {

@@ -190,6 +190,41 @@ try {
   check('the mode-coupling map defaults to μ × c_y', (await page3.getByTestId('map-x').inputValue()) === 'mu_constant' && (await page3.getByTestId('map-y').inputValue()) === 'mc_damping_y_ns_m');
   await page3.screenshot({ path: join(outDir, 'mode-coupling-view.png'), fullPage: true });
 
+  // The guided tour: every step loads from its link or from Next (the arrow key for
+  // some), sets its view, draws the plots it highlights and dims the others; leaving it
+  // keeps the state.
+  {
+    const steps = 12;
+    const t = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+    t.on('pageerror', (e) => problems.push(`pageerror (tour): ${e.message}`));
+    await t.goto(`${origin}${base}index.html?tour=1`, { waitUntil: 'load' });
+    await t.getByTestId('readout-natural-hz').filter({ hasText: 'Hz' }).waitFor({ timeout: 20000 });
+    let walked = 0;
+    for (let n = 1; n <= steps; n++) {
+      await t.getByTestId('tour-step').filter({ hasText: `Step ${n} of ${steps}` }).waitFor({ timeout: 10000 }).catch(() => {});
+      const ok = (await t.getByTestId('tour-step').textContent()) === `Step ${n} of ${steps}` && t.url().includes(`tour=${n}`);
+      const lit = await t.locator('figure.plot.lit').evaluateAll((fs) => fs.map((f) => f.dataset.testid.replace('plot-', '')));
+      let drawnAll = true;
+      for (const id of lit) drawnAll = drawnAll && await drawn(t, id);
+      const dimmed = await t.locator('figure.plot.dim').count();
+      if (ok && drawnAll && (lit.length === 0 || dimmed > 0)) walked++;
+      else console.log(`note: tour step ${n}: ok=${ok} lit=${lit.join(',')} drawn=${drawnAll} dimmed=${dimmed}`);
+      if (n < steps) {
+        if (n % 2 === 0) { await t.locator('body').click({ position: { x: 5, y: 5 } }); await t.keyboard.press('ArrowRight'); }
+        else await t.getByTestId('tour-next').click();
+      }
+    }
+    check('the tour walks all 12 steps, each drawing its highlighted plots', walked === steps, `${walked} of ${steps}`);
+    await t.getByTestId('tour-question').click();
+    check('a step reveals its answer', (await t.getByTestId('tour-answer').isVisible()));
+    const viewBefore = t.url().includes('view=compensator');
+    await t.getByTestId('tour-close').click();
+    await t.waitForFunction(() => !location.search.includes('tour='), null, { timeout: 5000 }).catch(() => {});
+    check('leaving the tour keeps the state', viewBefore && t.url().includes('view=compensator') && !t.url().includes('tour=')
+      && (await t.getByTestId('tour').getAttribute('class')).includes('hidden'), t.url());
+    await t.close();
+  }
+
   // A phone and a tablet: no horizontal scrolling, plots drawn, a slider still works;
   // presentation mode enlarges the type.
   for (const [name, vp] of [['phone', { width: 390, height: 844 }], ['tablet', { width: 768, height: 1024 }]]) {

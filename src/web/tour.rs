@@ -1,0 +1,86 @@
+//! The guided tour's panel: the step's title, text and question (from
+//! [`crate::tour`]), Back / Next (also the arrow keys), a link to the step, and a way
+//! out that keeps the current state.
+
+use leptos::prelude::*;
+use wasm_bindgen::JsCast;
+
+use super::Ctx;
+use crate::scenario::PRESETS;
+use crate::tour::{self, TOUR};
+
+/// Opens step `n` (1-based): its scenario, preset and view.
+pub(super) fn go(ctx: Ctx, n: usize) {
+    let Some(step) = tour::step(n) else { return };
+    let Ok(s) = step.scenario() else { return };
+    if let Some(p) = PRESETS.iter().find(|p| p.name == step.preset) {
+        ctx.preset.set(p.name);
+    }
+    ctx.view.set(step.view);
+    ctx.tour.set(Some(n));
+    ctx.scenario.set(s);
+}
+
+/// Whether plot `id` is dimmed by the open tour step (not one of its plots).
+pub(super) fn dimmed(ctx: Ctx, id: &str) -> bool {
+    ctx.tour
+        .get()
+        .and_then(tour::step)
+        .is_some_and(|s| !s.highlights(id))
+}
+
+#[component]
+pub(super) fn TourPanel() -> impl IntoView {
+    let ctx = expect_context::<Ctx>();
+    // Arrow keys page through the tour, unless a control has the focus.
+    let handler = wasm_bindgen::closure::Closure::<dyn FnMut(web_sys::KeyboardEvent)>::new(
+        move |ev: web_sys::KeyboardEvent| {
+            let Some(n) = ctx.tour.get_untracked() else {
+                return;
+            };
+            let in_control = ev
+                .target()
+                .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
+                .is_some_and(|e| matches!(e.tag_name().as_str(), "INPUT" | "SELECT" | "TEXTAREA"));
+            if in_control {
+                return;
+            }
+            match ev.key().as_str() {
+                "ArrowRight" if n < TOUR.len() => go(ctx, n + 1),
+                "ArrowLeft" if n > 1 => go(ctx, n - 1),
+                _ => {}
+            }
+        },
+    );
+    if let Some(w) = web_sys::window() {
+        let _ = w.add_event_listener_with_callback("keydown", handler.as_ref().unchecked_ref());
+    }
+    handler.forget();
+
+    let step = move || ctx.tour.get().and_then(tour::step);
+    let n = move || ctx.tour.get().unwrap_or(1);
+    let at_start = move || n() <= 1;
+    let at_end = move || n() >= TOUR.len();
+    view! {
+        <section class="tour" data-testid="tour" aria-label="Guided tour" aria-live="polite"
+            class:hidden=move || step().is_none()>
+            {move || step().map(|st| view! {
+                <div class="tour-head">
+                    <span class="tour-count" data-testid="tour-step">{format!("Step {} of {}", n(), TOUR.len())}</span>
+                    <h2 data-testid="tour-title">{st.title}</h2>
+                </div>
+                <p>{st.text}</p>
+                <details class="tour-question">
+                    <summary data-testid="tour-question">{st.question}</summary>
+                    <p data-testid="tour-answer">{st.answer}</p>
+                </details>
+            })}
+            <div class="tour-nav">
+                <button data-testid="tour-back" disabled=at_start on:click=move |_| go(ctx, n() - 1)>"← Back"</button>
+                <button data-testid="tour-next" disabled=at_end on:click=move |_| go(ctx, n() + 1)>"Next →"</button>
+                <a data-testid="tour-link" href=move || format!("?tour={}", n())>"Link to this step"</a>
+                <button data-testid="tour-close" on:click=move |_| ctx.tour.set(None)>"Leave the tour (keep this state)"</button>
+            </div>
+        </section>
+    }
+}
