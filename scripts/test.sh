@@ -13,7 +13,7 @@ step "format";                       cargo fmt --check
 step "clippy (native)";              cargo clippy --all-targets --quiet -- -D warnings
 step "clippy (wasm32)";              cargo clippy --target wasm32-unknown-unknown --lib --bins --tests --quiet -- -D warnings
 step "native tests";                 cargo test
-step "numeric tests in wasm32 (Node)"; cargo test --target wasm32-unknown-unknown --test numerics --test compensator
+step "numeric tests in wasm32 (Node)"; cargo test --target wasm32-unknown-unknown --test numerics --test compensator --test mode_coupling
 step "browser tests (headless Chromium)"; cargo test --target wasm32-unknown-unknown --test web
 step "trunk build";                  trunk build --release
 step "end-to-end (dist/ in Chromium)"; node tests/e2e/e2e.mjs dist
