@@ -510,27 +510,8 @@ pub fn simulate_state(
                 Control::Continue
             }
         });
-        let outcome = outcome.map_err(|e| match e {
-            // The budget is for the whole run, not per segment.
-            OdeError::StepBudget { t_s, .. } => OdeError::StepBudget {
-                max_steps: opts.max_steps,
-                t_s,
-                t_end_s: duration_s,
-            },
-            OdeError::Stiff {
-                since_s,
-                h_lambda,
-                t_s,
-                ..
-            } => OdeError::Stiff {
-                since_s: stats.stiff_since_s.unwrap_or(since_s),
-                h_lambda,
-                max_steps: opts.max_steps,
-                t_s,
-                t_end_s: duration_s,
-            },
-            other => other,
-        })?;
+        let outcome = outcome
+            .map_err(|e| e.for_whole_run(opts.max_steps, duration_s, stats.stiff_since_s))?;
         stats.add(outcome.stats);
         budget.max_steps = opts
             .max_steps

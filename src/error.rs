@@ -307,6 +307,34 @@ pub enum Error {
     Model(ModelError),
 }
 
+impl OdeError {
+    /// The error of one segment of a run that restarts (at events or kinks) restated
+    /// for the whole run: the step budget and the end time are the run's, and the
+    /// stiffness dates from when the run first detected it (`stiff_since_s`).
+    pub fn for_whole_run(self, max_steps: u32, t_end_s: f64, stiff_since_s: Option<f64>) -> Self {
+        match self {
+            OdeError::StepBudget { t_s, .. } => OdeError::StepBudget {
+                max_steps,
+                t_s,
+                t_end_s,
+            },
+            OdeError::Stiff {
+                since_s,
+                h_lambda,
+                t_s,
+                ..
+            } => OdeError::Stiff {
+                since_s: stiff_since_s.unwrap_or(since_s),
+                h_lambda,
+                max_steps,
+                t_s,
+                t_end_s,
+            },
+            other => other,
+        }
+    }
+}
+
 impl ModelError {
     /// `Ok` if `value` is finite and `ok`, else the out-of-range error naming `field`
     /// and its allowed `range` (with unit).
