@@ -41,8 +41,16 @@ pub struct StageTimes {
 pub struct Engine {
     analyser: Analyser,
     stft: Stft,
-    /// The last modal results, keyed by the input that made them.
-    modal: Option<(ModalInput, Analysis)>,
+    /// The last modal results, keyed by the inputs that made them (the beam's and, with
+    /// `compensator_model = solid`, the solid's).
+    modal: Option<(ModalKey, Analysis)>,
+}
+
+/// What the modal stage's results depend on.
+type ModalKey = (ModalInput, Option<modal::SolidInput>);
+
+fn modal_key(s: &Scenario) -> ModalKey {
+    (inputs::modal(s), inputs::solid_if_selected(s))
 }
 
 /// The stages before the ODE: forces, stopping, friction and the block model.
@@ -170,8 +178,13 @@ pub const COST_MS_FIXED: f64 = 3.0;
 /// loaded machine) [ms] …
 pub const COST_MS_MODAL: f64 = 1.5;
 /// … and its part per beam element (three banded eigenproblems of 2 DOF per node:
-/// modes, buckling, coupled mode; 199 ms min at 5000 elements) [ms].
+/// modes, buckling, coupled mode; 199 ms min at 5000 elements) [ms] …
 pub const COST_MS_PER_ELEMENT: f64 = 0.04;
+/// … and with `compensator_model = solid` the solid's per stored matrix entry, summed
+/// over the run's mesh and the coarser meshes of its convergence series
+/// ([`modal::estimated_entries`]; `cargo bench --bench solid`: 30 × 290 mm, harmonics
+/// 0–2 to 5 kHz, about 30 ms at 3 mm (3.4·10⁵ entries) and 8 ms at 5 mm) [ms].
+pub const COST_MS_PER_SOLID_ENTRY: f64 = 9.0e-5;
 /// Steps per period of the block's vibration that DOPRI5 takes at rtol = 10⁻⁶ (3412
 /// accepted + 344 rejected over 319 periods for the paper preset: 11.8) [-].
 pub const STEPS_PER_PERIOD: f64 = 11.8;
@@ -191,7 +204,8 @@ impl Engine {
     ///
     /// ```text
     /// steps = min(max_steps, max(T·f_n·11.8·(10⁻⁶/rtol)^(1/5),  T·|λ|max / r_stab))
-    /// ms    = 1.4e-4·steps + 1.6e-4·samples + 3 + [1.5 + 0.04·elements unless cached]
+    /// ms    = 1.4e-4·steps + 1.6e-4·samples + 3
+    ///         + [1.5 + 0.04·elements + 9e-5·solid entries unless cached]
     /// ```
     /// with T the simulated time up to the wheel's stop, the first term the accuracy-bound
     /// step count (5th order: h ∝ rtol^(1/5)) and the second the stability-bound one
@@ -217,12 +231,15 @@ impl Engine {
             0.0
         };
         let ode_steps = ode_steps + coupling_steps;
-        let modal_input = inputs::modal(s);
-        let modal_cached = self.modal.as_ref().is_some_and(|(k, _)| *k == modal_input);
+        let key = modal_key(s);
+        let modal_cached = self.modal.as_ref().is_some_and(|(k, _)| *k == key);
+        let solid_ms = key.1.as_ref().map_or(0.0, |i| {
+            COST_MS_PER_SOLID_ENTRY * modal::estimated_entries(i)
+        });
         let modal_ms = if modal_cached {
             0.0
         } else {
-            COST_MS_MODAL + COST_MS_PER_ELEMENT * f64::from(s.elements)
+            COST_MS_MODAL + COST_MS_PER_ELEMENT * f64::from(s.elements) + solid_ms
         };
         Ok(CostEstimate {
             ode_steps,
@@ -273,11 +290,11 @@ impl Engine {
             .analyse(signal_of(&motion, s), s.sample_rate_hz)?;
         let t3 = now();
 
-        let key = inputs::modal(s);
+        let key = modal_key(s);
         let analysis = match &self.modal {
             Some((k, a)) if *k == key => a.clone(),
             _ => {
-                let a = modal::analyse(&key)?;
+                let a = modal::analyse_model(&key.0, key.1.as_ref())?;
                 self.modal = Some((key, a.clone()));
                 a
             }

@@ -52,6 +52,16 @@ pub enum ScenarioError {
         /// The supports.
         boundary: &'static str,
     },
+    /// The solid model has a fixed end face, no tip mass and no axial load.
+    #[error("compensator_model = solid has a fixed end face, no tip mass and no axial load, so it does not apply to {key} = {value}: set {key} = {needs} or compensator_model = beam")]
+    SolidNotApplicable {
+        /// The key that rules the solid out.
+        key: &'static str,
+        /// Its value (with unit).
+        value: String,
+        /// The value the solid needs.
+        needs: &'static str,
+    },
     /// The value is outside the key's range.
     #[error("{key} = {value} is out of range: {label} must be in {range}")]
     OutOfRange {
@@ -191,6 +201,22 @@ pub enum ModalError {
     NotConverged {
         /// Iterations done.
         iterations: usize,
+    },
+    /// The solid model (`compensator_model = solid`) could not be solved.
+    #[error("compensator_model = solid: {reason} (solid_mesh_mm [mm] sets the mesh; compensator_model = beam avoids the solid)")]
+    SolidFailed {
+        /// What the solid model reported.
+        reason: String,
+    },
+    /// The solid mesh is larger than the chain allows for one run.
+    #[error("compensator_model = solid with solid_mesh_mm = {mesh_mm} mm needs about {entries} stored entries per matrix, more than the {limit} a run may take: raise solid_mesh_mm [mm] or shorten the rod")]
+    SolidTooCostly {
+        /// Estimated profile entries of one matrix.
+        entries: usize,
+        /// The chain's limit.
+        limit: usize,
+        /// Element size asked for [mm].
+        mesh_mm: f64,
     },
     /// A field of the solid model's input is out of range.
     #[error("{field} = {value} is out of range: it must be {range}")]

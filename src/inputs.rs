@@ -201,3 +201,29 @@ pub fn coupling_run(
     run.ode.max_steps = s.max_steps;
     run
 }
+
+/// The solid model's input (`compensator_model = solid`): the same profile as the beam
+/// (`compensator_segments`, or the plain rod), E, ρ, ν, the element size
+/// `solid_mesh_mm`, harmonics 0–2 and modes below the fixed
+/// [`crate::modal::SOLID_MAX_FREQUENCY_HZ`] = 6 kHz (above the 30 × 290 mm rod's third
+/// bending, 4057 Hz, and first axial, 4362 Hz, modes). A fixed limit keeps the modal
+/// stage independent of the spectrum, so that it stays cached while the block's keys
+/// move.
+pub fn solid(s: &Scenario) -> crate::modal::SolidInput {
+    crate::modal::SolidInput {
+        segments: s
+            .compensator_segments
+            .or_plain(s.compensator_diameter_mm, s.compensator_length_mm),
+        youngs_modulus_gpa: s.youngs_modulus_gpa,
+        density_kg_m3: s.density_kg_m3,
+        poisson_ratio: s.poisson_ratio,
+        mesh_mm: s.solid_mesh_mm,
+        max_frequency_hz: crate::modal::SOLID_MAX_FREQUENCY_HZ,
+        max_harmonic: crate::modal::SOLID_MAX_HARMONIC,
+    }
+}
+
+/// The solid model's input when `compensator_model = solid`, else `None`.
+pub fn solid_if_selected(s: &Scenario) -> Option<crate::modal::SolidInput> {
+    (s.compensator_model == crate::modal::CompensatorModel::Solid).then(|| solid(s))
+}

@@ -596,6 +596,7 @@ pub fn resonance<DB: DrawingBackend>(
             ModeKind::Bending => "B",
             ModeKind::Axial => "A",
             ModeKind::Torsion => "T",
+            ModeKind::Ovalling => "O",
         };
         chart
             .draw_series(std::iter::once(Text::new(

@@ -113,6 +113,9 @@ impl Force {
                 "the normal force acts along the rod's axis, not across it"
             }
             (_, ModeKind::Torsion) => "no force of the model has a moment about the rod's axis",
+            (_, ModeKind::Ovalling) => {
+                "no force of the model deforms the rod's cross-section (ovalling)"
+            }
         }
     }
 }

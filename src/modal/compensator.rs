@@ -85,7 +85,7 @@ pub struct Variant {
 /// The compensator's report (the JSON's `compensator`).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Compensator {
-    /// The model ("beam").
+    /// The model whose modes the chain uses ("beam" or "solid").
     pub model: &'static str,
     /// Where the block sits.
     pub mount: Mount,
@@ -125,6 +125,9 @@ pub struct Compensator {
     pub coupled_mode: Option<CoupledMode>,
     /// Geometries and models against the paper's 216.5 / 1298.3 Hz.
     pub variants: Vec<Variant>,
+    /// The solid model's report (`compensator_model = solid`), else absent.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub solid: Option<super::SolidReport>,
 }
 
 /// The modal stage's output.
@@ -346,6 +349,7 @@ pub fn analyse(s: &ModalInput) -> Result<Analysis, ModalError> {
             .unwrap_or_default(),
         coupled_mode: coupled_mode(s)?,
         variants: variants(s)?,
+        solid: None,
     };
     Ok(Analysis {
         modes,

@@ -50,6 +50,7 @@ mod compensator;
 mod eigen;
 pub mod profile;
 pub mod solid;
+mod solid_report;
 
 use serde::Serialize;
 
@@ -68,6 +69,11 @@ pub use profile::{Segment, Segments};
 pub use solid::{
     solid_convergence, solid_modes, SolidConvergencePoint, SolidInput, SolidMode, SolidModeKind,
     SolidModes, SOLID_CONVERGENCE_MESH_MM,
+};
+pub use solid_report::{
+    analyse_model, chain_kind, chain_modes, convergence_meshes_mm, estimated_entries, solid_report,
+    SolidComparison, SolidReport, SOLID_MAX_FREQUENCY_HZ, SOLID_MAX_HARMONIC,
+    SOLID_MAX_PROFILE_ENTRIES,
 };
 
 use crate::error::ModalError;
@@ -112,6 +118,20 @@ pub enum Mount {
     /// bending mode. Needs a free end (`boundary = clamped-free`).
     RodTip,
 }
+
+/// Which model gives the compensator's modes (the `compensator_model` key).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CompensatorModel {
+    /// Timoshenko or Euler–Bernoulli beam elements ([`analyse`]).
+    Beam,
+    /// Axisymmetric solid with Fourier harmonics 0–2 ([`solid`]): fixed end face, no
+    /// tip mass, no axial load (so it needs `mount = spring`, `boundary = clamped-free`
+    /// and `compensator_axial_force_kn = 0`).
+    Solid,
+}
+
+crate::choice_enum!(CompensatorModel, [Beam => "beam": "beam elements", Solid => "solid": "axisymmetric solid (harmonics 0–2)"]);
 
 crate::choice_enum!(Mount, [Spring => "spring": "on its own spring (the paper's)", RodTip => "rod-tip": "at the compensator's free end"]);
 
@@ -234,6 +254,9 @@ pub enum ModeKind {
     Axial,
     /// Torsion about the axis.
     Torsion,
+    /// Ovalling of the cross-section (harmonic n ≥ 2; solid model only): listed, not
+    /// driven by any force of the model.
+    Ovalling,
 }
 
 impl std::fmt::Display for ModeKind {
@@ -242,6 +265,7 @@ impl std::fmt::Display for ModeKind {
             ModeKind::Bending => "bending",
             ModeKind::Axial => "axial",
             ModeKind::Torsion => "torsion",
+            ModeKind::Ovalling => "ovalling",
         })
     }
 }
@@ -258,7 +282,8 @@ pub struct Mode {
     /// Order within its kind (1 = first bending, …).
     pub order: usize,
     /// Nodal shape (w, u or ψ at the mesh's nodes from x = 0; equally spaced within each
-    /// segment), largest magnitude +1.
+    /// segment), largest magnitude +1; empty for a mode of the solid model (its shapes
+    /// are in [`SolidReport::solution`]).
     #[serde(skip)]
     pub shape: Vec<f64>,
 }

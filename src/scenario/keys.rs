@@ -6,8 +6,8 @@ use serde::Serialize;
 use std::fmt;
 
 use super::{
-    BeamTheory, Boundary, ContactMode, Damping, FrictionSpeed, Material, ModelKind, Mount,
-    Scenario, Segments, SpectrumSignal, StoppingBasis, WheelMode,
+    BeamTheory, Boundary, CompensatorModel, ContactMode, Damping, FrictionSpeed, Material,
+    ModelKind, Mount, Scenario, Segments, SpectrumSignal, StoppingBasis, WheelMode,
 };
 pub use crate::choice::Choice;
 use crate::error::ScenarioError;
@@ -662,6 +662,8 @@ pub static KEYS: &[KeySpec] = &[
     key!(choice "boundary", Compensator, "Supports", Boundary, "the paper: one end fixed (clamped-free)", boundary),
     key!(choice "beam_theory", Compensator, "Beam theory", BeamTheory, "timoshenko: shear (Cowper κ) and rotary inertia", beam_theory),
     key!(count "elements", Compensator, "Elements", Kind::Count { min: 1, max: 5000 }, log(1.0, 400.0), "beam elements along the rod", elements),
+    key!(choice "compensator_model", Compensator, "Compensator model", CompensatorModel, "beam = Timoshenko/Euler–Bernoulli elements; solid = axisymmetric solid with Fourier harmonics 0–2 (fixed end face: needs mount = spring, boundary = clamped-free, no axial force); its modes then feed the resonance table", compensator_model),
+    key!(real "solid_mesh_mm", Compensator, "Solid mesh size h", "mm", real(0.5, 50.0, false, false), lin(2.0, 15.0), "element size of the solid model (compensator_model = solid); the paper's Fig. 17 goes down to 3 mm; finer is slower (about 30 ms at 3 mm, 8 ms at 5 mm for 30 × 290 mm)", solid_mesh_mm),
     key!(real "resonance_margin_percent", Resonance, "Resonance margin", "%", real(0.0, 100.0, true, false), lin(1.0, 50.0), "|f_exc − f_mode| / f_mode within this is resonant", resonance_margin_percent),
     key!(choice "model", ModeCoupling, "Model", ModelKind, "block = the paper's; mode-coupling adds Hoffmann et al.'s 2-DOF analysis and its time response", model),
     key!(real "mc_mass_kg", ModeCoupling, "Block mass m", "kg", real(0.0, 1000.0, true, false), log(0.1, 10.0), "mode coupling (preset: 1 kg)", mc_mass_kg),

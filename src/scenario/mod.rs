@@ -21,7 +21,7 @@ use serde::Serialize;
 use crate::error::ScenarioError;
 
 pub use crate::friction::{FrictionSpeed, Material, CAST_IRON_K, COMPOSITE_K};
-pub use crate::modal::{BeamTheory, Boundary, Mount, Segments};
+pub use crate::modal::{BeamTheory, Boundary, CompensatorModel, Mount, Segments};
 pub use crate::models::{ContactMode, ModelKind, WheelMode};
 pub use crate::resonance::COMPENSATOR_DAMPING_RATIO;
 pub use crate::spectrum::{SpectrumSignal, MAX_SAMPLES};
@@ -149,6 +149,10 @@ pub struct Scenario {
     pub beam_theory: BeamTheory,
     /// Finite elements along the rod [-], 1 ≤ n ≤ 5000.
     pub elements: u32,
+    /// Which model gives the compensator's modes: beam (default) or axisymmetric solid.
+    pub compensator_model: CompensatorModel,
+    /// Element size of the solid model h [mm], 0.5 ≤ h ≤ 50 (the solid's own limits).
+    pub solid_mesh_mm: f64,
     /// Margin within which an excitation counts as resonant [%], 0 < margin ≤ 100.
     pub resonance_margin_percent: f64,
     /// Which model: the paper's block, or the mode-coupling model beside it.
@@ -232,6 +236,8 @@ impl Scenario {
             boundary: Boundary::ClampedFree,
             beam_theory: BeamTheory::Timoshenko,
             elements: 40,
+            compensator_model: CompensatorModel::Beam,
+            solid_mesh_mm: 5.0,
             resonance_margin_percent: 10.0,
             compensator_damping_ratio: COMPENSATOR_DAMPING_RATIO,
             model: ModelKind::Block,
@@ -384,6 +390,24 @@ impl Scenario {
             return Err(ScenarioError::MountNeedsFreeEnd {
                 boundary: self.boundary.name(),
             });
+        }
+        if self.compensator_model == CompensatorModel::Solid {
+            let refuse = |key: &'static str, value: String, needs: &'static str| {
+                Err(ScenarioError::SolidNotApplicable { key, value, needs })
+            };
+            if self.mount != Mount::Spring {
+                return refuse("mount", self.mount.name().to_owned(), "spring");
+            }
+            if self.boundary != Boundary::ClampedFree {
+                return refuse("boundary", self.boundary.name().to_owned(), "clamped-free");
+            }
+            if self.compensator_axial_force_kn != 0.0 {
+                return refuse(
+                    "compensator_axial_force_kn",
+                    format!("{} kN", self.compensator_axial_force_kn),
+                    "0",
+                );
+            }
         }
         if let Some(t) = self.duration_s {
             let n = t * self.sample_rate_hz;
