@@ -93,7 +93,13 @@ impl View {
                 "spectrogram",
                 "spectrum",
             ],
-            View::Compensator => &["resonance", "convergence", "spectrum"],
+            View::Compensator => &[
+                "resonance",
+                "convergence",
+                "solid-convergence",
+                "solid-mode",
+                "spectrum",
+            ],
             View::ModeCoupling => &[
                 "coupling-schematic",
                 "root-locus",

@@ -2059,11 +2059,280 @@ fn draw_cursor<DB: DrawingBackend, Y: Ranged<ValueType = f64>>(
     Ok(())
 }
 
+/// The solid's report, or the note that says why there is none.
+fn solid_or_note<'a, DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &'a Results,
+    st: &Style,
+) -> Result<Option<&'a crate::modal::SolidReport>, PlotError> {
+    match &r.compensator.analysis.solid {
+        Some(sr) => Ok(Some(sr)),
+        None => {
+            note(
+                root,
+                "The compensator model is the beam: set compensator_model = solid to see the solid model.",
+                st,
+            )?;
+            Ok(None)
+        }
+    }
+}
+
+/// (16) The solid's first bending, torsion and axial frequencies against element size
+/// (as the paper's Fig. 17), one panel each, with the beam's value as a line.
+pub fn solid_convergence<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let Some(sr) = solid_or_note(root, r, st)? else {
+        return Ok(());
+    };
+    let (title, body) = root.split_vertically(st.px(22.0));
+    title
+        .draw(&Text::new(
+            format!(
+                "Solid model: mesh convergence down to h = {} mm ({} DOF)",
+                fmt_mm(sr.mesh_mm),
+                sr.dof
+            ),
+            (st.px(8.0) as i32, st.px(4.0) as i32),
+            st.font(13.0),
+        ))
+        .map_err(err)?;
+    let panels = body.split_evenly((1, 3));
+    let h_max = sr
+        .convergence
+        .iter()
+        .map(|p| p.mesh_mm)
+        .fold(sr.mesh_mm, f64::max);
+    let h_lo = sr.mesh_mm * 0.8;
+    let h_hi = h_max * 1.25;
+    type Pick = fn(&crate::modal::SolidConvergencePoint) -> Option<f64>;
+    let rows: [(ModeKind, &str, Pick, RGBColor); 3] = [
+        (ModeKind::Bending, "f bending [Hz]", |p| p.bending_hz, BLUE),
+        (ModeKind::Torsion, "f torsion [Hz]", |p| p.torsion_hz, GREEN),
+        (ModeKind::Axial, "f axial [Hz]", |p| p.axial_hz, MAGENTA),
+    ];
+    for (panel, (kind, y_desc, pick, colour)) in panels.iter().zip(rows) {
+        let pts: Vec<(f64, f64)> = sr
+            .convergence
+            .iter()
+            .filter_map(|p| Some((p.mesh_mm, pick(p)?)))
+            .collect();
+        let beam = sr.compare(kind).and_then(|c| c.beam_hz);
+        if pts.is_empty() {
+            note(
+                panel,
+                &format!("No {kind} mode below {:.0} Hz.", sr.max_frequency_hz),
+                st,
+            )?;
+            continue;
+        }
+        let (mut lo, mut hi) = range(pts.iter().map(|p| p.1).chain(beam));
+        let min_span = 2e-3 * hi.abs().max(1.0);
+        if hi - lo < min_span {
+            let mid = 0.5 * (hi + lo);
+            (lo, hi) = (mid - 0.5 * min_span, mid + 0.5 * min_span);
+        }
+        let mut chart = ChartBuilder::on(panel)
+            .margin(st.px(6.0))
+            .x_label_area_size(st.px(34.0))
+            .y_label_area_size(st.px(56.0))
+            .build_cartesian_2d((h_lo..h_hi).log_scale(), lo..hi)
+            .map_err(err)?;
+        chart
+            .configure_mesh()
+            .x_desc("h [mm] (log)")
+            .y_desc(y_desc)
+            .x_labels(4)
+            .y_labels(4)
+            .label_style(st.font(10.0))
+            .axis_desc_style(st.font(11.0))
+            .light_line_style(WHITE.mix(0.0))
+            .draw()
+            .map_err(err)?;
+        if let Some(b) = beam {
+            chart
+                .draw_series(std::iter::once(PathElement::new(
+                    vec![(h_lo, b), (h_hi, b)],
+                    st.line(RED, 1.0),
+                )))
+                .map_err(err)?;
+        }
+        chart
+            .draw_series(LineSeries::new(pts.clone(), st.line(colour, 1.5)))
+            .map_err(err)?;
+        chart
+            .draw_series(
+                pts.iter()
+                    .map(|&p| Circle::new(p, st.px(3.0), colour.filled())),
+            )
+            .map_err(err)?;
+        let mut entries = vec![("solid", colour)];
+        if beam.is_some() {
+            entries.push(("beam", RED));
+        }
+        legend(
+            panel,
+            chart.plotting_area().get_pixel_range(),
+            &entries,
+            Corner::UpperRight,
+            st,
+        )?;
+    }
+    root.present().map_err(err)
+}
+
+fn fmt_mm(v: f64) -> String {
+    let t = format!("{v:.2}");
+    t.trim_end_matches('0').trim_end_matches('.').to_owned()
+}
+
+/// (17) The solid's first bending mode: the deformed half-section (r, z) over the
+/// undeformed one, and a 3-D outline (oblique view of the deformed surface).
+pub fn solid_mode<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<(), PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let Some(sr) = solid_or_note(root, r, st)? else {
+        return Ok(());
+    };
+    let sol = &sr.solution;
+    let Some(mode) = sol
+        .first(crate::modal::SolidModeKind::Bending)
+        .or(sol.modes.first())
+    else {
+        return note(
+            root,
+            &format!(
+                "The solid model has no mode below {:.0} Hz.",
+                sr.max_frequency_hz
+            ),
+            st,
+        );
+    };
+    let mesh = &sol.mesh;
+    let mm = |v: f64| v * 1000.0;
+    let length_m = mesh.nodes.iter().map(|n| n[1]).fold(0.0, f64::max);
+    let radius_m = mesh.nodes.iter().map(|n| n[0]).fold(0.0, f64::max);
+    let scale_m = 0.08 * length_m.max(radius_m);
+    let caption = format!(
+        "Solid mode {}: n = {}, {} {}, {:.1} Hz (largest displacement drawn as {:.1} mm)",
+        mode.index,
+        mode.harmonic,
+        mode.kind,
+        mode.order,
+        mode.frequency_hz,
+        mm(scale_m)
+    );
+    let (title, body) = root.split_vertically(st.px(22.0));
+    title
+        .draw(&Text::new(
+            caption,
+            (st.px(8.0) as i32, st.px(4.0) as i32),
+            st.font(13.0),
+        ))
+        .map_err(err)?;
+    let (left, right) = body.split_horizontally(body.dim_in_pixel().0 / 2);
+    // Half-section: z along x, r up.
+    let undeformed: Vec<(f64, f64)> = mesh
+        .outline
+        .iter()
+        .filter_map(|&i| mesh.nodes.get(i).map(|n| (mm(n[1]), mm(n[0]))))
+        .collect();
+    let deformed: Vec<(f64, f64)> = mode
+        .deformed_outline(mesh, scale_m)
+        .iter()
+        .map(|p| (mm(p[1]), mm(p[0])))
+        .collect();
+    let (x_lo, x_hi) = range(undeformed.iter().chain(&deformed).map(|p| p.0));
+    let (y_lo, y_hi) = range(undeformed.iter().chain(&deformed).map(|p| p.1).chain([0.0]));
+    let mut chart = ChartBuilder::on(&left)
+        .margin(st.px(6.0))
+        .x_label_area_size(st.px(34.0))
+        .y_label_area_size(st.px(48.0))
+        .build_cartesian_2d(x_lo..x_hi, y_lo..y_hi)
+        .map_err(err)?;
+    axes(&mut chart, "z [mm]", "r [mm]", st)?;
+    let closed = |mut v: Vec<(f64, f64)>| {
+        if let Some(&p) = v.first() {
+            v.push(p);
+        }
+        v
+    };
+    chart
+        .draw_series(std::iter::once(PathElement::new(
+            closed(undeformed),
+            st.line(GREY, 1.0),
+        )))
+        .map_err(err)?;
+    chart
+        .draw_series(LineSeries::new(closed(deformed), st.line(BLUE, 1.6)))
+        .map_err(err)?;
+    legend(
+        &left,
+        chart.plotting_area().get_pixel_range(),
+        &[("undeformed", GREY), ("half-section at θ = 0", BLUE)],
+        Corner::UpperRight,
+        st,
+    )?;
+    // 3-D outline: the half-section at four angles and rings round the surface, in an
+    // oblique view (screen x = z + 0.5 y, screen y = x + 0.35 y).
+    let project = |p: [f64; 3]| (mm(p[2] + 0.5 * p[1]), mm(p[0] + 0.35 * p[1]));
+    let mut lines: Vec<Vec<(f64, f64)>> = Vec::new();
+    for q in 0..4 {
+        let theta = f64::from(q) * std::f64::consts::FRAC_PI_2;
+        lines.push(
+            mesh.outline
+                .iter()
+                .filter_map(|&i| mode.deformed_point(mesh, i, theta, scale_m))
+                .map(project)
+                .collect(),
+        );
+    }
+    let surface: Vec<usize> = mesh
+        .outline
+        .iter()
+        .copied()
+        .filter(|&i| mesh.nodes.get(i).is_some_and(|n| n[0] > 0.999 * radius_m))
+        .collect();
+    let step = (surface.len() / 10).max(1);
+    for &i in surface.iter().step_by(step).chain(surface.last()) {
+        let ring: Vec<(f64, f64)> = (0..=36)
+            .filter_map(|k| {
+                let theta = f64::from(k) * std::f64::consts::TAU / 36.0;
+                mode.deformed_point(mesh, i, theta, scale_m)
+            })
+            .map(project)
+            .collect();
+        lines.push(ring);
+    }
+    let (x_lo, x_hi) = range(lines.iter().flatten().map(|p| p.0));
+    let (y_lo, y_hi) = range(lines.iter().flatten().map(|p| p.1));
+    let mut chart = ChartBuilder::on(&right)
+        .margin(st.px(6.0))
+        .x_label_area_size(st.px(34.0))
+        .y_label_area_size(st.px(48.0))
+        .build_cartesian_2d(x_lo..x_hi, y_lo..y_hi)
+        .map_err(err)?;
+    axes(&mut chart, "z + y/2 [mm] (oblique)", "x + 0.35 y [mm]", st)?;
+    for l in lines {
+        chart
+            .draw_series(LineSeries::new(l, st.line(BLUE, 1.0)))
+            .map_err(err)?;
+    }
+    root.present().map_err(err)
+}
+
 /// Every plot, by id, in page order.
 pub type PlotFn<DB> = fn(&DrawingArea<DB, Shift>, &Results, &Style) -> Result<(), PlotError>;
 
 /// Ids and titles of the plots, in page order.
-pub const PLOTS: [(&str, &str); 15] = [
+pub const PLOTS: [(&str, &str); 17] = [
     ("velocity", "Velocities"),
     ("friction", "Friction"),
     ("spectrum", "Spectrum"),
@@ -2079,6 +2348,8 @@ pub const PLOTS: [(&str, &str); 15] = [
     ("coupling-response", "Mode-coupling time response"),
     ("schematic", "The brake, moving"),
     ("coupling-schematic", "The mode-coupling block, moving"),
+    ("solid-convergence", "Solid model: mesh convergence"),
+    ("solid-mode", "Solid model: first bending mode"),
 ];
 
 /// The drawing function of plot `id`.
@@ -2099,6 +2370,8 @@ pub fn by_id<DB: DrawingBackend>(id: &str) -> Option<PlotFn<DB>> {
         "coupling-response" => coupling_response::<DB>,
         "schematic" => schematic::<DB>,
         "coupling-schematic" => coupling_schematic::<DB>,
+        "solid-convergence" => solid_convergence::<DB>,
+        "solid-mode" => solid_mode::<DB>,
         _ => return None,
     })
 }
@@ -2249,6 +2522,42 @@ mod tests {
                     "spectrum labels"
                 );
             }
+        }
+    }
+
+    #[test]
+    fn the_solid_plots_draw_the_solid_or_say_why_not() {
+        let mut s = crate::Scenario::paper_cast_iron();
+        s.apply_pairs([("compensator_model", "solid"), ("solid_mesh_mm", "5")])
+            .unwrap();
+        let r = crate::run(&s).unwrap();
+        let svg = svg_of("solid-convergence", &r);
+        for l in [
+            "h [mm] (log)",
+            "f bending [Hz]",
+            "f torsion [Hz]",
+            "f axial [Hz]",
+            "beam",
+        ] {
+            assert!(svg.contains(l), "solid-convergence: no {l}");
+        }
+        // 15, 10, 7.5 and 5 mm: four points per kind (lines and circles).
+        assert!(polylines(&svg).into_iter().max().unwrap_or(0) >= 4);
+        assert!(svg.matches("<circle").count() >= 12);
+        let svg = svg_of("solid-mode", &r);
+        for l in ["z [mm]", "r [mm]", "n = 1, bending 1", "251.4 Hz"] {
+            assert!(svg.contains(l), "solid-mode: no {l}");
+        }
+        // The deformed outline goes round the half-section; the 3-D view has rings.
+        assert!(polylines(&svg).into_iter().max().unwrap_or(0) >= 30);
+        assert!(polylines(&svg).len() >= 10);
+        // With the beam both say how to get the solid.
+        let beam = crate::run(&crate::Scenario::paper_cast_iron()).unwrap();
+        for id in ["solid-convergence", "solid-mode"] {
+            assert!(
+                svg_of(id, &beam).contains("compensator_model = solid"),
+                "{id}"
+            );
         }
     }
 }
