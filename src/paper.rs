@@ -344,6 +344,93 @@ fn compensator_notes(r: &Results, notes: &mut Vec<Note>) {
         _ => {}
     }
     notes.push(paper_modes_note(r));
+    notes.push(solid_vs_beam_note(r));
+}
+
+/// How far the solid departs from the beam for the scenario's rod, and how close each
+/// model comes to the paper's 216.5 / 1298.3 Hz.
+fn solid_vs_beam_note(r: &Results) -> Note {
+    let c = &r.compensator.analysis;
+    let title = "The solid model against the beam";
+    let Some(sr) = &c.solid else {
+        return Note {
+            id: "solid-vs-beam",
+            title,
+            text: "The modes come from the beam (compensator_model = beam). The axisymmetric solid (compensator_model = solid, harmonics 0–2) tells how far a short, thick or stepped rod departs from beam theory: \
+                   for §7's 30 × 290 mm rod it gives 251.4, 1522.0 and 4056.8 Hz in bending, 2709.0 Hz in torsion and 4362 Hz axially (the 3-D solid's figures), \
+                   a beam's first bending mode about 0.4 % lower. Neither is the paper's 216.5 / 1298.3 Hz: that rod is not the one §7 states."
+                .to_owned(),
+        };
+    };
+    let theory = r.scenario.beam_theory.label();
+    let words: Vec<String> = sr
+        .comparison
+        .iter()
+        .map(|k| match (k.solid_hz, k.beam_hz, k.difference_percent) {
+            (Some(f), Some(b), Some(d)) => {
+                format!("{}: solid {f:.1} Hz, beam {b:.1} Hz ({d:+.2} %)", k.kind)
+            }
+            (None, _, _) => format!(
+                "{}: none below {:.0} Hz in the solid",
+                k.kind, sr.max_frequency_hz
+            ),
+            _ => format!("{}: not in the beam", k.kind),
+        })
+        .collect();
+    let mut text = format!(
+        "The modes come from the axisymmetric solid ({} mm mesh, {} DOF over {} problems; the Sturm counts {} prove no mode below {:.0} Hz is missing). Against the {theory} beam: {}. ",
+        sr.mesh_mm,
+        sr.dof,
+        sr.problems.len(),
+        sr.problems
+            .iter()
+            .map(|p| p.sturm_count.to_string())
+            .collect::<Vec<_>>()
+            .join("/"),
+        sr.max_frequency_hz,
+        words.join("; ")
+    );
+    let bending: Vec<f64> = sr
+        .modes
+        .iter()
+        .filter(|m| m.kind == crate::modal::SolidModeKind::Bending)
+        .map(|m| m.frequency_hz)
+        .collect();
+    let dev = |f: Option<&f64>, p: f64| f.map(|f| (f / p - 1.0) * 100.0);
+    let solid_devs = (
+        dev(bending.first(), PAPER_MODES_HZ[0]),
+        dev(bending.get(1), PAPER_MODES_HZ[1]),
+    );
+    text += &format!(
+        "The solid's first two bending modes against the paper's 216.5 / 1298.3 Hz: {} / {}. ",
+        hz_dev(bending.first().copied(), PAPER_MODES_HZ[0]),
+        hz_dev(bending.get(1).copied(), PAPER_MODES_HZ[1])
+    );
+    let solid_score = match solid_devs {
+        (Some(a), Some(b)) => Some(a.abs() + b.abs()),
+        (Some(a), None) => Some(a.abs()),
+        _ => None,
+    };
+    match (closest_variant(c), solid_score) {
+        (Some((v, d1, d2)), Some(sc)) if d1.abs() + d2.abs() < sc => {
+            text += &format!(
+                "Closer still is a beam: {} ({d1:+.2} % / {d2:+.2} %); the solid of the scenario's rod is {} from the paper by the sum of both deviations, so the paper's figures belong to a rod of other geometry, not to a better model.",
+                variant_words(v),
+                format_args!("{sc:.1} %")
+            );
+        }
+        (_, Some(sc)) => {
+            text += &format!(
+                "Of the models and geometries compared, the solid of the scenario's rod comes closest ({sc:.1} % summed over both)."
+            );
+        }
+        _ => {}
+    }
+    Note {
+        id: "solid-vs-beam",
+        title,
+        text,
+    }
 }
 
 fn signal_name(s: SpectrumSignal) -> &'static str {
