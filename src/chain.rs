@@ -771,4 +771,35 @@ mod tests {
         bad.block_mass_kg = -1.0;
         assert!(Engine::default().estimate(&bad).is_err());
     }
+
+    #[test]
+    fn the_estimate_counts_the_solid_and_its_mesh() {
+        let paper = Scenario::paper_cast_iron();
+        let with = |h: &str| {
+            let mut s = paper.clone();
+            s.apply_pairs([("compensator_model", "solid"), ("solid_mesh_mm", h)])
+                .unwrap();
+            s
+        };
+        let e = Engine::default();
+        let beam = e.estimate(&paper).unwrap().native_ms;
+        let (coarse, fine) = (
+            e.estimate(&with("5")).unwrap().native_ms,
+            e.estimate(&with("3")).unwrap().native_ms,
+        );
+        // About 8 ms at 5 mm and 30 ms at 3 mm natively, plus the convergence series.
+        assert!(
+            coarse - beam > 8.0 && coarse - beam < 30.0,
+            "{beam} {coarse}"
+        );
+        assert!(fine - beam > 30.0 && fine - beam < 100.0, "{beam} {fine}");
+        // The solid's modes are cached like the beam's, keyed by both inputs.
+        let mut e = Engine::default();
+        let s = with("5");
+        let r = e.run(&s).unwrap();
+        assert_eq!(r.compensator.analysis.model, "solid");
+        assert!(e.estimate(&s).unwrap().modal_cached);
+        assert!(!e.estimate(&with("4")).unwrap().modal_cached);
+        assert!(!e.estimate(&paper).unwrap().modal_cached);
+    }
 }

@@ -630,3 +630,94 @@ fn suite_refuses_what_it_does_not_take() {
     assert_eq!(code, 2);
     assert!(err.contains("only --repeat"), "{err}");
 }
+
+#[test]
+fn compensator_model_solid_gives_the_solids_modes_and_report() {
+    let (code, out, err) = brakevib(&[
+        "run",
+        "--preset",
+        "paper-cast-iron",
+        "--set",
+        "compensator_model=solid",
+        "--set",
+        "solid_mesh_mm=3",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let c = &v["compensator"];
+    assert_eq!(c["model"], "solid");
+    let solid = &c["solid"];
+    assert!(solid["dof"].as_u64().unwrap() > 10_000, "{solid}");
+    // One Sturm count per problem (n = 0 axial-radial, torsion, n = 1, n = 2), each
+    // equal to the modes found: none below 6 kHz is missing.
+    let problems = solid["problems"].as_array().unwrap();
+    assert_eq!(problems.len(), 4);
+    assert!(problems.iter().all(|p| p["sturm_count"] == p["found"]));
+    // The 30 × 290 mm rod's first bending mode: the 3-D solid's 251.4 Hz within 0.5 %.
+    let f1 = v["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["kind"] == "bending")
+        .unwrap()["frequency_hz"]
+        .as_f64()
+        .unwrap();
+    assert!((f1 / 251.4 - 1.0).abs() < 0.005, "{f1}");
+    // Beam vs solid for bending, torsion and axial; the solid's bending is stiffer
+    // than nothing and within 1 % of Timoshenko for this slender rod.
+    let cmp = solid["comparison"].as_array().unwrap();
+    assert_eq!(cmp.len(), 3);
+    let bend = cmp.iter().find(|k| k["kind"] == "bending").unwrap();
+    assert!(bend["difference_percent"].as_f64().unwrap().abs() < 1.0);
+    assert!(v["notes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|n| n["id"] == "solid-vs-beam" && n["text"].as_str().unwrap().contains("Sturm")));
+    // The beam (default) says model: "beam" and has no solid report.
+    let (code, out, _) = brakevib(&["run", "--preset", "paper-cast-iron", "--json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["compensator"]["model"], "beam");
+    assert!(v["compensator"].get("solid").is_none());
+}
+
+#[test]
+fn the_solid_refuses_what_it_cannot_model_naming_the_key() {
+    for (set, key) in [
+        ("mount=rod-tip", "mount"),
+        ("boundary=pinned-pinned", "boundary"),
+        (
+            "compensator_axial_force_kn=10",
+            "compensator_axial_force_kn",
+        ),
+    ] {
+        let (code, _, err) = brakevib(&[
+            "run",
+            "--set",
+            "compensator_model=solid",
+            "--set",
+            set,
+            "--json",
+        ]);
+        assert_ne!(code, 0, "{set}");
+        assert!(
+            err.contains(key) && err.contains("compensator_model = beam"),
+            "{set}: {err}"
+        );
+    }
+    // Out of the key's range, and a mesh too fine for one run.
+    let (code, _, err) = brakevib(&["run", "--set", "solid_mesh_mm=0.1"]);
+    assert_ne!(code, 0);
+    assert!(err.contains("solid_mesh_mm") && err.contains("mm"), "{err}");
+    let (code, _, err) = brakevib(&[
+        "run",
+        "--set",
+        "compensator_model=solid",
+        "--set",
+        "solid_mesh_mm=0.5",
+    ]);
+    assert_ne!(code, 0);
+    assert!(err.contains("solid_mesh_mm"), "{err}");
+}

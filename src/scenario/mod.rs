@@ -530,4 +530,38 @@ mod tests {
         assert_eq!(s.material, Material::Composite);
         assert_eq!(s.elements, 12);
     }
+
+    #[test]
+    fn the_solid_keys_parse_check_their_range_and_refuse_what_the_solid_cannot_model() {
+        let mut s = Scenario::default();
+        assert_eq!(s.compensator_model, CompensatorModel::Beam);
+        assert_eq!(s.solid_mesh_mm, 5.0);
+        s.set("compensator_model", "solid").unwrap();
+        s.set("solid_mesh_mm", "3").unwrap();
+        assert_eq!(s.compensator_model, CompensatorModel::Solid);
+        assert_eq!(s.solid_mesh_mm, 3.0);
+        assert!(s.validate().is_ok());
+        let e = s.clone().set("compensator_model", "shell").unwrap_err();
+        assert!(e.to_string().contains("compensator_model"), "{e}");
+        for bad in ["0.4", "51", "-1", "nan"] {
+            let e = s.clone().set("solid_mesh_mm", bad).unwrap_err();
+            assert!(e.to_string().contains("solid_mesh_mm"), "{bad}: {e}");
+        }
+        for (k, v) in [
+            ("mount", "rod-tip"),
+            ("boundary", "clamped-clamped"),
+            ("compensator_axial_force_kn", "-5"),
+        ] {
+            let mut t = s.clone();
+            t.set(k, v).unwrap();
+            let e = t.validate().unwrap_err();
+            assert!(
+                matches!(e, ScenarioError::SolidNotApplicable { key, .. } if key == k),
+                "{k}: {e}"
+            );
+        }
+        // The URL keeps both keys.
+        let back = Scenario::from_query(&s.to_query()).unwrap();
+        assert_eq!(back, s);
+    }
 }
