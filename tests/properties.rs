@@ -71,6 +71,9 @@ fn value_for(spec: &'static KeySpec, pick: u8, u: f64) -> String {
 fn affordable(s: &mut Scenario) {
     s.max_steps = s.max_steps.min(30_000);
     s.elements = s.elements.min(120);
+    // The solid's cost grows as h⁻³; its fine meshes are refused above a cap anyway
+    // (a typed error), and the 2 mm end of the slider is tested in tests/cli.rs.
+    s.solid_mesh_mm = s.solid_mesh_mm.max(5.0);
     if let Some(t) = s.duration_s {
         s.sample_rate_hz = s.sample_rate_hz.min(60_000.0 / t.max(1e-3));
     } else {
@@ -111,6 +114,12 @@ const NULLABLE: &[&str] = &[
     "/compensator/coupled_mode",
     "/compensator/variants/*/f1_hz",
     "/compensator/variants/*/f2_hz",
+    "/compensator/solid/comparison/*/beam_hz",
+    "/compensator/solid/comparison/*/solid_hz",
+    "/compensator/solid/comparison/*/difference_percent",
+    "/compensator/solid/convergence/*/bending_hz",
+    "/compensator/solid/convergence/*/torsion_hz",
+    "/compensator/solid/convergence/*/axial_hz",
     "/scenario/compensator_segments/*/thread_pitch_mm",
     "/scenario/deceleration_m_s2",
     "/scenario/duration_s",
@@ -369,6 +378,30 @@ fn extremes_that_the_random_cases_keep_small_still_end_cleanly() {
     .unwrap();
     let e = brakevib::run(&c).unwrap_err().to_string();
     assert!(e.contains("mu_k5") && e.contains("(0, 2]"), "{e}");
+    // The solid at the far ends of its keys: a fine mesh on the largest rod is refused
+    // before it is built, a long thin rod has more modes below 6 kHz than a problem may
+    // return; both name the keys to change.
+    for pairs in [
+        [
+            ("compensator_diameter_mm", "500"),
+            ("compensator_length_mm", "10000"),
+            ("solid_mesh_mm", "0.5"),
+        ],
+        [
+            ("compensator_diameter_mm", "1"),
+            ("compensator_length_mm", "10000"),
+            ("solid_mesh_mm", "5"),
+        ],
+    ] {
+        let mut t = Scenario::default();
+        t.apply_pairs(pairs).unwrap();
+        t.set("compensator_model", "solid").unwrap();
+        let e = brakevib::run(&t).unwrap_err().to_string();
+        assert!(
+            e.contains("solid_mesh_mm") && e.contains("compensator_model"),
+            "{e}"
+        );
+    }
     // Too many samples.
     s.set("sample_rate_hz", "1e6").unwrap();
     assert!(s
