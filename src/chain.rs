@@ -182,8 +182,10 @@ pub const COST_MS_MODAL: f64 = 1.5;
 pub const COST_MS_PER_ELEMENT: f64 = 0.04;
 /// … and with `compensator_model = solid` the solid's per stored matrix entry, summed
 /// over the run's mesh and the coarser meshes of its convergence series
-/// ([`modal::estimated_entries`]; `cargo bench --bench solid`: 30 × 290 mm, harmonics
-/// 0–2 to 5 kHz, about 30 ms at 3 mm (3.4·10⁵ entries) and 8 ms at 5 mm) [ms].
+/// ([`modal::estimated_entries`]). Measured with `brakevib bench` (opt-level 2, 2 shared
+/// cores), 30 × 290 mm to 6 kHz, modal stage less the beam's 4.6 ms: 8.4 ms min / 12 ms
+/// median at 5 mm (1.4·10⁵ entries with the series: 12.6 ms estimated), 30 ms min /
+/// 46 ms median at 3 mm (4.8·10⁵: 43 ms estimated); it errs towards asking [ms].
 pub const COST_MS_PER_SOLID_ENTRY: f64 = 9.0e-5;
 /// Steps per period of the block's vibration that DOPRI5 takes at rtol = 10⁻⁶ (3412
 /// accepted + 344 rejected over 319 periods for the paper preset: 11.8) [-].
