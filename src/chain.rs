@@ -184,9 +184,9 @@ pub const COST_MS_PER_ELEMENT: f64 = 0.04;
 /// over the run's mesh and the coarser meshes of its convergence series
 /// ([`modal::estimated_entries`]). Measured with `brakevib bench` (opt-level 2, 2 shared
 /// cores), 30 × 290 mm to 6 kHz, modal stage less the beam's 4.6 ms: 8.4 ms min / 12 ms
-/// median at 5 mm (1.4·10⁵ entries with the series: 12.6 ms estimated), 30 ms min /
-/// 46 ms median at 3 mm (4.8·10⁵: 43 ms estimated); it errs towards asking [ms].
-pub const COST_MS_PER_SOLID_ENTRY: f64 = 9.0e-5;
+/// median at 5 mm (2.1·10⁵ entries with the series: 14.6 ms estimated), 30 ms min /
+/// 46 ms median at 3 mm (5.8·10⁵: 40.5 ms estimated) [ms].
+pub const COST_MS_PER_SOLID_ENTRY: f64 = 7.0e-5;
 /// Steps per period of the block's vibration that DOPRI5 takes at rtol = 10⁻⁶ (3412
 /// accepted + 344 rejected over 319 periods for the paper preset: 11.8) [-].
 pub const STEPS_PER_PERIOD: f64 = 11.8;
@@ -207,7 +207,7 @@ impl Engine {
     /// ```text
     /// steps = min(max_steps, max(T·f_n·11.8·(10⁻⁶/rtol)^(1/5),  T·|λ|max / r_stab))
     /// ms    = 1.4e-4·steps + 1.6e-4·samples + 3
-    ///         + [1.5 + 0.04·elements + 9e-5·solid entries unless cached]
+    ///         + [1.5 + 0.04·elements + 7e-5·solid entries unless cached]
     /// ```
     /// with T the simulated time up to the wheel's stop, the first term the accuracy-bound
     /// step count (5th order: h ∝ rtol^(1/5)) and the second the stability-bound one
