@@ -29,7 +29,7 @@ use crate::error::ModalError;
 pub const SOLID_MAX_FREQUENCY_HZ: f64 = 6000.0;
 /// Harmonics 0 … this are solved [-] (axial and torsion, bending, ovalling).
 pub const SOLID_MAX_HARMONIC: u32 = 2;
-/// Most stored entries per matrix a run may take [-]: about 1.5 × 10⁶, some 4.5 times
+/// Most stored entries per matrix a run may take [-]: 1.5 × 10⁶, about 4 times
 /// the 30 × 290 mm rod at 3 mm (≈ 0.15 s natively with its convergence series).
 pub const SOLID_MAX_PROFILE_ENTRIES: f64 = 1.5e6;
 
