@@ -41,8 +41,16 @@ pub struct StageTimes {
 pub struct Engine {
     analyser: Analyser,
     stft: Stft,
-    /// The last modal results, keyed by the input that made them.
-    modal: Option<(ModalInput, Analysis)>,
+    /// The last modal results, keyed by the inputs that made them (the beam's and, with
+    /// `compensator_model = solid`, the solid's).
+    modal: Option<(ModalKey, Analysis)>,
+}
+
+/// What the modal stage's results depend on.
+type ModalKey = (ModalInput, Option<modal::SolidInput>);
+
+fn modal_key(s: &Scenario) -> ModalKey {
+    (inputs::modal(s), inputs::solid_if_selected(s))
 }
 
 /// The stages before the ODE: forces, stopping, friction and the block model.
@@ -170,8 +178,15 @@ pub const COST_MS_FIXED: f64 = 3.0;
 /// loaded machine) [ms] …
 pub const COST_MS_MODAL: f64 = 1.5;
 /// … and its part per beam element (three banded eigenproblems of 2 DOF per node:
-/// modes, buckling, coupled mode; 199 ms min at 5000 elements) [ms].
+/// modes, buckling, coupled mode; 199 ms min at 5000 elements) [ms] …
 pub const COST_MS_PER_ELEMENT: f64 = 0.04;
+/// … and with `compensator_model = solid` the solid's per stored matrix entry, summed
+/// over the run's mesh and the coarser meshes of its convergence series
+/// ([`modal::estimated_entries`]). Measured with `brakevib bench` (opt-level 2, 2 shared
+/// cores), 30 × 290 mm to 6 kHz, modal stage less the beam's 4.6 ms: 8.4 ms min / 12 ms
+/// median at 5 mm (2.1·10⁵ entries with the series: 14.6 ms estimated), 30 ms min /
+/// 46 ms median at 3 mm (5.8·10⁵: 40.5 ms estimated) [ms].
+pub const COST_MS_PER_SOLID_ENTRY: f64 = 7.0e-5;
 /// Steps per period of the block's vibration that DOPRI5 takes at rtol = 10⁻⁶ (3412
 /// accepted + 344 rejected over 319 periods for the paper preset: 11.8) [-].
 pub const STEPS_PER_PERIOD: f64 = 11.8;
@@ -191,7 +206,8 @@ impl Engine {
     ///
     /// ```text
     /// steps = min(max_steps, max(T·f_n·11.8·(10⁻⁶/rtol)^(1/5),  T·|λ|max / r_stab))
-    /// ms    = 1.4e-4·steps + 1.6e-4·samples + 3 + [1.5 + 0.04·elements unless cached]
+    /// ms    = 1.4e-4·steps + 1.6e-4·samples + 3
+    ///         + [1.5 + 0.04·elements + 7e-5·solid entries unless cached]
     /// ```
     /// with T the simulated time up to the wheel's stop, the first term the accuracy-bound
     /// step count (5th order: h ∝ rtol^(1/5)) and the second the stability-bound one
@@ -217,12 +233,15 @@ impl Engine {
             0.0
         };
         let ode_steps = ode_steps + coupling_steps;
-        let modal_input = inputs::modal(s);
-        let modal_cached = self.modal.as_ref().is_some_and(|(k, _)| *k == modal_input);
+        let key = modal_key(s);
+        let modal_cached = self.modal.as_ref().is_some_and(|(k, _)| *k == key);
+        let solid_ms = key.1.as_ref().map_or(0.0, |i| {
+            COST_MS_PER_SOLID_ENTRY * modal::estimated_entries(i)
+        });
         let modal_ms = if modal_cached {
             0.0
         } else {
-            COST_MS_MODAL + COST_MS_PER_ELEMENT * f64::from(s.elements)
+            COST_MS_MODAL + COST_MS_PER_ELEMENT * f64::from(s.elements) + solid_ms
         };
         Ok(CostEstimate {
             ode_steps,
@@ -273,11 +292,11 @@ impl Engine {
             .analyse(signal_of(&motion, s), s.sample_rate_hz)?;
         let t3 = now();
 
-        let key = inputs::modal(s);
+        let key = modal_key(s);
         let analysis = match &self.modal {
             Some((k, a)) if *k == key => a.clone(),
             _ => {
-                let a = modal::analyse(&key)?;
+                let a = modal::analyse_model(&key.0, key.1.as_ref())?;
                 self.modal = Some((key, a.clone()));
                 a
             }
@@ -753,5 +772,36 @@ mod tests {
         let mut bad = paper;
         bad.block_mass_kg = -1.0;
         assert!(Engine::default().estimate(&bad).is_err());
+    }
+
+    #[test]
+    fn the_estimate_counts_the_solid_and_its_mesh() {
+        let paper = Scenario::paper_cast_iron();
+        let with = |h: &str| {
+            let mut s = paper.clone();
+            s.apply_pairs([("compensator_model", "solid"), ("solid_mesh_mm", h)])
+                .unwrap();
+            s
+        };
+        let e = Engine::default();
+        let beam = e.estimate(&paper).unwrap().native_ms;
+        let (coarse, fine) = (
+            e.estimate(&with("5")).unwrap().native_ms,
+            e.estimate(&with("3")).unwrap().native_ms,
+        );
+        // About 8 ms at 5 mm and 30 ms at 3 mm natively, plus the convergence series.
+        assert!(
+            coarse - beam > 8.0 && coarse - beam < 30.0,
+            "{beam} {coarse}"
+        );
+        assert!(fine - beam > 30.0 && fine - beam < 100.0, "{beam} {fine}");
+        // The solid's modes are cached like the beam's, keyed by both inputs.
+        let mut e = Engine::default();
+        let s = with("5");
+        let r = e.run(&s).unwrap();
+        assert_eq!(r.compensator.analysis.model, "solid");
+        assert!(e.estimate(&s).unwrap().modal_cached);
+        assert!(!e.estimate(&with("4")).unwrap().modal_cached);
+        assert!(!e.estimate(&paper).unwrap().modal_cached);
     }
 }
