@@ -14,6 +14,8 @@
 //! spectrogram      the paper record's STFT (default window)            target ≤ 2 ms
 //! mc-eigen-locus   mode-coupling eigenvalues and a 200-point locus     target ≤ 1 ms
 //! mc-run-1s        mode-coupling nonlinear run of 1 s                  target ≤ 10 ms
+//! solid-3mm        axisymmetric solid FE of the 30 × 290 mm rod at a 3 mm mesh,
+//!                  harmonics 0–2, modes to 5 kHz                       target ≤ 100 ms
 //! ```
 
 use serde::Serialize;
@@ -172,6 +174,20 @@ pub fn suite(repeat: usize, now: &dyn Fn() -> f64) -> Result<Suite, Error> {
         detail: vec![
             ("steps", resp.run.stats.accepted as f64),
             ("samples", resp.run.series.len() as f64),
+        ],
+    });
+
+    let solid = crate::modal::SolidInput::plain_rod(30.0, 290.0);
+    let (t, modes) = timed(repeat.min(10), now, || {
+        crate::modal::solid_modes(&solid).map_err(Error::from)
+    })?;
+    cases.push(Case {
+        name: "solid-3mm",
+        time: t,
+        target: 100.0,
+        detail: vec![
+            ("dof", modes.dof() as f64),
+            ("modes", modes.modes.len() as f64),
         ],
     });
 

@@ -139,6 +139,23 @@ pub fn summary(id: &str, r: &Results) -> String {
             "The block on its spring and damper above the moving tread; {}.",
             stick_words(r)
         ),
+        "solid-convergence" | "solid-mode" => match r.compensator.analysis.solid.as_ref() {
+            Some(sol) => {
+                let first = sol.comparison.first();
+                format!(
+                    "Solid model at a {:.1} mm mesh ({} degrees of freedom): first {} mode {} Hz against the beam's {} Hz ({}).",
+                    sol.mesh_mm,
+                    sol.dof,
+                    first.map_or("–".into(), |c| c.kind.to_string()),
+                    first.and_then(|c| c.solid_hz).map_or("–".into(), num),
+                    first.and_then(|c| c.beam_hz).map_or("–".into(), num),
+                    first
+                        .and_then(|c| c.difference_percent)
+                        .map_or("–".into(), |d| format!("{d:+.2} %"))
+                )
+            }
+            None => "Set compensator_model = solid to see the axisymmetric solid model.".into(),
+        },
         _ => format!("Plot {id}."),
     }
 }
@@ -304,6 +321,29 @@ pub fn table(id: &str, r: &Results) -> DataTable {
                 },
             }
         }
+        "solid-convergence" | "solid-mode" => DataTable {
+            headers: vec![
+                "mode".into(),
+                "beam [Hz]".into(),
+                "solid [Hz]".into(),
+                "solid − beam [%]".into(),
+            ],
+            rows: r
+                .compensator
+                .analysis
+                .solid
+                .iter()
+                .flat_map(|sol| sol.comparison.iter())
+                .map(|c| {
+                    vec![
+                        c.kind.to_string(),
+                        c.beam_hz.map_or("–".into(), num),
+                        c.solid_hz.map_or("–".into(), num),
+                        c.difference_percent.map_or("–".into(), num),
+                    ]
+                })
+                .collect(),
+        },
         _ => DataTable {
             headers: vec!["reading".into(), "value".into()],
             rows: vec![vec![
@@ -322,9 +362,14 @@ mod tests {
     fn every_plot_has_a_summary_with_numbers_and_a_table() {
         let paper = crate::run(&crate::Scenario::paper_cast_iron()).unwrap();
         let mc = crate::run(&crate::Scenario::mode_coupling()).unwrap();
+        let mut solid_scenario = crate::Scenario::paper_cast_iron();
+        solid_scenario.set("compensator_model", "solid").unwrap();
+        let solid = crate::run(&solid_scenario).unwrap();
         for (id, _) in crate::plots::PLOTS {
             let r = if id.starts_with("coupling") || id == "root-locus" {
                 &mc
+            } else if id.starts_with("solid") {
+                &solid
             } else {
                 &paper
             };

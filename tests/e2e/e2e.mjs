@@ -187,6 +187,14 @@ try {
   for (const id of ['coupling-schematic', 'root-locus', 'coupling-modes', 'coupling-response', 'stability-map']) {
     check(`the mode-coupling view draws ${id}`, await drawn(page3, id));
   }
+  // The compensator's solid model: its convergence and mode-shape plots draw.
+  await page3.goto(`${origin}${base}index.html?view=compensator&compensator_model=solid`, { waitUntil: 'load' });
+  await page3.getByTestId('readout-natural-hz').filter({ hasText: 'Hz' }).waitFor({ timeout: 20000 });
+  for (const id of ['solid-convergence', 'solid-mode']) {
+    check(`the compensator view draws ${id} with the solid model`, await drawn(page3, id));
+  }
+  check('the solid model is named in its plot text', /degrees of freedom/.test(await page3.getByTestId('alt-solid-mode').textContent()));
+  await page3.goto(`${origin}${base}index.html?preset=mode-coupling&view=mode-coupling`, { waitUntil: 'load' });
   check('the mode-coupling map defaults to μ × c_y', (await page3.getByTestId('map-x').inputValue()) === 'mu_constant' && (await page3.getByTestId('map-y').inputValue()) === 'mc_damping_y_ns_m');
   await page3.screenshot({ path: join(outDir, 'mode-coupling-view.png'), fullPage: true });
 
