@@ -1429,17 +1429,30 @@ pub fn root_locus<DB: DrawingBackend>(
                 .map_err(err)?;
         }
     }
+    // The scenario's eigenvalues, where they lie on the chart: with μ at v_rel the law's
+    // slope adds to c_x, which the constant-μ locus does not have, and a point far
+    // outside would overflow the backend's pixel coordinates.
+    let (wx, wy) = (xhi - xlo, yhi - ylo);
+    let inside = |e: &&crate::mode_coupling::Eigen| {
+        (xlo - wx..=xhi + wx).contains(&e.re_1_s) && (ylo - wy..=yhi + wy).contains(&e.im_rad_s)
+    };
+    let shown: Vec<_> = mc.eigenvalues.iter().filter(inside).collect();
     chart
         .draw_series(
-            mc.eigenvalues
+            shown
                 .iter()
                 .map(|e| Circle::new((e.re_1_s, e.im_rad_s), st.px(5.0), RED.filled())),
         )
         .map_err(err)?;
+    let mark = if shown.len() == mc.eigenvalues.len() {
+        "λ at this μ"
+    } else {
+        "λ at this μ (some off the chart: the law's slope damps or drives x)"
+    };
     legend(
         root,
         chart.plotting_area().get_pixel_range(),
-        &[("λ(μ), ▲ towards rising μ", BLUE), ("λ at this μ", RED)],
+        &[("λ(μ), ▲ towards rising μ", BLUE), (mark, RED)],
         Corner::UpperLeft,
         st,
     )?;
@@ -2468,6 +2481,19 @@ mod tests {
             assert!(longest >= points, "{id}: longest line {longest} < {points}");
         }
         assert!(svg_of("coupling-modes", &mc).matches("<circle").count() > 300);
+        // A falling law at v_rel on a near-zero contact stiffness puts the scenario's
+        // eigenvalues far off the constant-μ locus: drawn without overflow, said so.
+        let mut far = crate::Scenario::mode_coupling();
+        far.apply_pairs([
+            ("material", "cast-iron"),
+            ("friction_speed", "relative"),
+            ("mc_contact_stiffness_n_m", "0.01"),
+            ("mc_damping_x_ns_m", "0"),
+            ("mc_damping_y_ns_m", "0"),
+        ])
+        .unwrap();
+        let far = crate::run(&far).unwrap();
+        assert!(svg_of("root-locus", &far).contains("off the chart"));
         // The spectrogram is an image of cells; the map one cell per grid point.
         assert!(svg_of("spectrogram", &r).matches("<rect").count() > 1000);
         assert!(
