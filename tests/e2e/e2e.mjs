@@ -137,6 +137,7 @@ try {
   // Every plot has a text alternative, and its data as a table on request.
   check('a plot has a one-line text alternative', /m\/s/.test(await page3.getByTestId('alt-velocity').textContent()));
   await page3.getByTestId('data-velocity').click();
+  await page3.getByTestId('table-velocity').locator('tbody tr').first().waitFor({ timeout: 10000 }).catch(() => {});
   const tableRows = await page3.getByTestId('table-velocity').locator('tbody tr').count().catch(() => 0);
   check('its data opens as a table', tableRows >= 10, `${tableRows} rows`);
 
