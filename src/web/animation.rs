@@ -120,16 +120,7 @@ pub(super) fn Animation(id: &'static str, title: &'static str) -> impl IntoView 
         let t = a.t.get();
         let Some(out) = ctx.out.get() else { return };
         let Some(c) = canvas.get() else { return };
-        let dpr = web_sys::window()
-            .map_or(1.0, |w| w.device_pixel_ratio())
-            .max(1.0);
-        let (w, h) = (
-            c.client_width().max(300) as f64,
-            c.client_height().max(160) as f64,
-        );
-        c.set_width((w * dpr) as u32);
-        c.set_height((h * dpr) as u32);
-        let Some(backend) = Canvas::new(c) else {
+        let Some(backend) = super::sized_backend(&c, 160) else {
             return;
         };
         let root = backend.into_drawing_area();
@@ -151,7 +142,7 @@ pub(super) fn Animation(id: &'static str, title: &'static str) -> impl IntoView 
         }
     };
     view! {
-        <figure class="plot animation" data-testid=format!("plot-{id}") class:dim=move || super::tour::dimmed(ctx, id) class:lit=move || ctx.tour.get().and_then(crate::tour::step).is_some_and(|s| !s.plots.is_empty() && s.plots.contains(&id))>
+        <figure class="plot animation" data-testid=format!("plot-{id}") class:dim=move || super::tour::dimmed(ctx, id) class:lit=move || super::tour::lit(ctx, id)>
             <figcaption>
                 <span>{title}</span>
                 <button data-testid=format!("play-{id}") aria-pressed=move || a.playing.get().to_string() on:click=play>

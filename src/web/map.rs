@@ -13,7 +13,6 @@ use std::time::Duration;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea;
 
-use super::canvas::Canvas;
 use super::{now_ms, Ctx};
 use crate::map::GridJob;
 use crate::page::MapChoice;
@@ -140,16 +139,7 @@ pub(super) fn MapPanel() -> impl IntoView {
         let here = ctx.out.with_untracked(|o| {
             study::position(&s, o.as_ref().map(|o| o.results.as_ref()), &v.x, &v.y)
         });
-        let dpr = web_sys::window()
-            .map_or(1.0, |w| w.device_pixel_ratio())
-            .max(1.0);
-        let (w, h) = (
-            c.client_width().max(300) as f64,
-            c.client_height().max(200) as f64,
-        );
-        c.set_width((w * dpr) as u32);
-        c.set_height((h * dpr) as u32);
-        let Some(backend) = Canvas::new(c) else {
+        let Some(backend) = super::sized_backend(&c, 200) else {
             return;
         };
         let root = backend.into_drawing_area();
@@ -221,7 +211,7 @@ pub(super) fn MapPanel() -> impl IntoView {
     };
 
     view! {
-        <figure class="plot map" data-testid="plot-stability-map" class:dim=move || super::tour::dimmed(ctx, "stability-map") class:lit=move || ctx.tour.get().and_then(crate::tour::step).is_some_and(|s| !s.plots.is_empty() && s.plots.contains(&"stability-map"))>
+        <figure class="plot map" data-testid="plot-stability-map" class:dim=move || super::tour::dimmed(ctx, "stability-map") class:lit=move || super::tour::lit(ctx, "stability-map")>
             <figcaption>
                 <span>"Stability map"</span>
                 <button class="png" data-testid="map-reset"

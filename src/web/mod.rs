@@ -92,6 +92,21 @@ pub(crate) struct Ctx {
     tour: RwSignal<Option<usize>>,
 }
 
+/// A plotters backend on canvas `c`, its pixel buffer sized to its CSS box (at least
+/// 300 × `min_height` CSS px) times the device-pixel ratio.
+fn sized_backend(c: &web_sys::HtmlCanvasElement, min_height: i32) -> Option<canvas::Canvas> {
+    let dpr = web_sys::window()
+        .map_or(1.0, |w| w.device_pixel_ratio())
+        .max(1.0);
+    let (w, h) = (
+        f64::from(c.client_width().max(300)),
+        f64::from(c.client_height().max(min_height)),
+    );
+    c.set_width((w * dpr) as u32);
+    c.set_height((h * dpr) as u32);
+    canvas::Canvas::new(c.clone())
+}
+
 /// Scale of a plot's fonts and strokes: the device-pixel ratio, ×1.5 in presentation
 /// mode.
 pub(crate) fn plot_scale(present: bool) -> f64 {

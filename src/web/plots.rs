@@ -39,16 +39,7 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
         let Some(out) = ctx.out.get() else { return };
         let Some(el) = canvas.get() else { return };
         let c: web_sys::HtmlCanvasElement = el;
-        let dpr = web_sys::window()
-            .map_or(1.0, |w| w.device_pixel_ratio())
-            .max(1.0);
-        let (w, h) = (
-            c.client_width().max(300) as f64,
-            c.client_height().max(200) as f64,
-        );
-        c.set_width((w * dpr) as u32);
-        c.set_height((h * dpr) as u32);
-        let Some(backend) = Canvas::new(c.clone()) else {
+        let Some(backend) = super::sized_backend(&c, 200) else {
             return;
         };
         let root = backend.into_drawing_area();
@@ -70,7 +61,7 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
         }
     };
     view! {
-        <figure class="plot" data-testid=format!("plot-{id}") class:dim=move || super::tour::dimmed(ctx, id) class:lit=move || ctx.tour.get().and_then(crate::tour::step).is_some_and(|s| !s.plots.is_empty() && s.plots.contains(&id))>
+        <figure class="plot" data-testid=format!("plot-{id}") class:dim=move || super::tour::dimmed(ctx, id) class:lit=move || super::tour::lit(ctx, id)>
             <figcaption>
                 <span>{title}</span>
                 {(id == "spectrum").then(|| view! {

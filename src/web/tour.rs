@@ -29,6 +29,14 @@ pub(super) fn dimmed(ctx: Ctx, id: &str) -> bool {
         .is_some_and(|s| !s.highlights(id))
 }
 
+/// Whether plot `id` is one the open tour step names (and so is outlined).
+pub(super) fn lit(ctx: Ctx, id: &str) -> bool {
+    ctx.tour
+        .get()
+        .and_then(tour::step)
+        .is_some_and(|s| !s.plots.is_empty() && s.plots.contains(&id))
+}
+
 #[component]
 pub(super) fn TourPanel() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
