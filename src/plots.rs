@@ -1786,7 +1786,7 @@ pub fn schematic<DB: DrawingBackend>(
     let exaggeration = k_px_per_m / scale_px_per_m;
     let tread_y = (0.72 * h) as i32;
     let travel = tread_travel_m(&inputs_wheel(r), t[k]);
-    // The tread is drawn at the drawing's own scale, slowed to the exaggeration's.
+    // The tread moves at the drawing's own scale (not exaggerated like the block).
     tread(root, tread_y, travel * scale_px_per_m, st)?;
     let wall_x = (0.06 * w) as i32;
     root.draw(&Rectangle::new(

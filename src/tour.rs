@@ -73,7 +73,7 @@ pub const TOUR: [Step; 12] = [
         plots: &["friction-law", "friction"],
         text: "Karwatzki's law gives μ as a function of speed and shoe force: it rises as the train slows. The dot on the curve is the operating point moving along it during the stop.",
         question: "Switch material to composite. What happens to μ over the stop?",
-        answer: "The composite law is nearly flat: μ barely changes with speed, so the friction force is almost constant — and a flat μ–v curve cannot act as negative damping.",
+        answer: "It rises much less: from about 0.32 at 40 km/h to 0.39 at standstill, against 0.18 to 0.39 for cast iron, so its slope — the negative damping N|dμ/dv| — is about a sixth (88 against 538 N·s/m at standstill).",
     },
     Step {
         title: "The block's ring-down",
@@ -199,6 +199,16 @@ mod tests {
 
     #[test]
     fn the_answers_state_what_the_chain_computes() {
+        // Step 3: composite against cast iron.
+        let mut s = step(3).unwrap().scenario().unwrap();
+        let iron = crate::run(&s).unwrap().friction;
+        s.set("material", "composite").unwrap();
+        let comp = crate::run(&s).unwrap().friction;
+        assert!((comp.mu_start - 0.32).abs() < 0.01 && (comp.mu_standstill - 0.39).abs() < 0.01);
+        assert!((iron.mu_start - 0.18).abs() < 0.01);
+        let ratio = iron.negative_damping_standstill_ns_m / comp.negative_damping_standstill_ns_m;
+        assert!((ratio - 6.0).abs() < 0.5, "{ratio}");
+        assert!((comp.negative_damping_standstill_ns_m - 88.0).abs() < 2.0);
         // Step 5: the raw peak follows the record length.
         let mut s = step(5).unwrap().scenario().unwrap();
         s.set("duration_s", "2").unwrap();
