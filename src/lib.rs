@@ -53,6 +53,7 @@ pub mod stability;
 pub mod stopping;
 pub mod study;
 pub mod tour;
+pub mod zoom;
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;

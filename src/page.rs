@@ -4,6 +4,7 @@
 
 use crate::scenario::{query, Choice, Group, Scenario, PRESETS, PRESET_PARAM};
 use crate::study::{Axis, Metric};
+use crate::zoom::TimeWindow;
 
 /// A view of the page: a set of control groups and plots.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -131,6 +132,8 @@ pub struct PageState {
     pub map: MapChoice,
     /// The open step of the guided tour (`tour=N`, 1-based), if any.
     pub tour: Option<usize>,
+    /// The time window of the time plots (`zoom_s=START,END`; `None`: the whole record).
+    pub zoom: Option<TimeWindow>,
     /// Why (part of) the link's parameters were not used, if they were not.
     pub notice: Option<String>,
 }
@@ -192,6 +195,7 @@ impl PageState {
             log_amplitude: false,
             map: MapChoice::default(),
             tour: None,
+            zoom: None,
             notice: None,
         };
         let (pairs, page) = match query::split(query) {
@@ -243,6 +247,7 @@ impl PageState {
                         state.tour = v.parse().ok();
                         state.scenario = sc;
                         state.view = step.view;
+                        state.zoom = step.zoom();
                         state.preset = PRESETS
                             .iter()
                             .find(|p| p.name == step.preset)
@@ -254,6 +259,13 @@ impl PageState {
                     "The link's tour step `{v}` is not one of 1–{}.",
                     crate::tour::TOUR.len()
                 )),
+            }
+        }
+        // After the tour step: a link's own window wins over the step's.
+        if let Some(v) = page.get("zoom_s") {
+            match TimeWindow::parse(v) {
+                Ok(w) => state.zoom = Some(w),
+                Err(e) => notices.push(format!("The link's {e}.")),
             }
         }
         if let Some(v) = page.get("map_metric") {
@@ -291,6 +303,9 @@ impl PageState {
         }
         if self.map.metric != Metric::Growth {
             out += &format!("&map_metric={}", self.map.metric.name());
+        }
+        if let Some(w) = self.zoom {
+            out += &format!("&zoom_s={}", w.to_param());
         }
         out
     }
@@ -347,6 +362,23 @@ mod tests {
         assert_eq!((t.tour, t.view), (Some(11), View::ModeCoupling));
         assert_eq!(t.scenario, crate::tour::TOUR[10].scenario().unwrap());
         assert!(t.page_query().contains("&tour=11") && t.notice.is_none());
+        // The time plots' window travels too; a tour step may set one, and a link's
+        // own window wins over the step's.
+        let z = PageState::from_query("zoom_s=0.02,0.15&elements=12");
+        assert_eq!(z.zoom, Some(TimeWindow::new(0.02, 0.15).unwrap()));
+        assert_eq!(z.page_query(), "&zoom_s=0.02,0.15");
+        assert!(z.notice.is_none() && z.scenario.elements == 12);
+        let bad = PageState::from_query("zoom_s=0.3,0.1");
+        assert!(bad.zoom.is_none() && bad.notice.unwrap().contains("zoom_s"));
+        assert_eq!(
+            PageState::from_query("tour=4").zoom,
+            crate::tour::TOUR[3].zoom()
+        );
+        assert!(PageState::from_query("tour=4").zoom.is_some());
+        assert_eq!(
+            PageState::from_query("zoom_s=1,2&tour=4").zoom,
+            TimeWindow::new(1.0, 2.0).ok()
+        );
         let bad = PageState::from_query("tour=99");
         assert!(bad.tour.is_none() && bad.notice.unwrap().contains("99"));
         // Defaults follow the model.

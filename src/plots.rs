@@ -15,6 +15,7 @@ use crate::modal::ModeKind;
 use crate::resonance::{Source, Verdict};
 use crate::results::Results;
 use crate::scenario::{Choice, CAST_IRON_K, COMPOSITE_K};
+pub use crate::zoom::{TimeFrame, TimeWindow};
 
 /// Drawing failed (the backend's message).
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -34,6 +35,16 @@ pub struct Style {
     pub log_amplitude: bool,
     /// The animation's time [s]: a cursor on the time plots, the schematic's instant.
     pub cursor_s: Option<f64>,
+    /// The time window every time plot shows (`None`: the whole record).
+    pub time_window: Option<TimeWindow>,
+}
+
+/// What a drawn plot tells its caller: where its time axis lies, for a plot that has
+/// one (so that a drag on it can be read back as a time window).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Drawn {
+    /// The time axis of a time plot.
+    pub time: Option<TimeFrame>,
 }
 
 impl Default for Style {
@@ -42,6 +53,7 @@ impl Default for Style {
             scale: 1.0,
             log_amplitude: true,
             cursor_s: None,
+            time_window: None,
         }
     }
 }
@@ -56,6 +68,39 @@ impl Style {
     fn line(&self, c: RGBColor, w: f64) -> ShapeStyle {
         c.stroke_width(self.px(w))
     }
+    /// The span [s] a time plot of a record over [`t0`, `t1`] shows: the window clipped
+    /// to the record, or the whole record.
+    fn span(&self, t0: f64, t1: f64) -> (f64, f64) {
+        self.time_window
+            .and_then(|w| w.clip(t0, t1))
+            .unwrap_or((t0, t1))
+    }
+}
+
+/// The samples of an ascending time column `t` that lie in [`a`, `b`].
+fn in_span(t: &[f64], (a, b): (f64, f64)) -> std::ops::Range<usize> {
+    t.partition_point(|&x| x < a)..t.partition_point(|&x| x <= b)
+}
+
+/// Presents a time plot and says where its time axis lies.
+fn done_time<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    px: std::ops::Range<i32>,
+    (a, b): (f64, f64),
+) -> Result<Drawn, PlotError> {
+    root.present().map_err(err)?;
+    Ok(Drawn {
+        time: Some(TimeFrame {
+            px: (px.start, px.end),
+            t_s: (a, b),
+        }),
+    })
+}
+
+/// Presents a plot without a time axis.
+fn done<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>) -> Result<Drawn, PlotError> {
+    root.present().map_err(err)?;
+    Ok(Drawn::default())
 }
 
 /// Ink of axes and text.
@@ -235,12 +280,16 @@ fn shade_sticks<DB: DrawingBackend, Y: Ranged<ValueType = f64>>(
     lo: f64,
     hi: f64,
 ) -> Result<(), PlotError> {
+    let x = chart.x_range();
     chart
         .draw_series(
             r.phases
                 .iter()
                 .filter(|p| p.kind == "stick")
-                .map(|p| Rectangle::new([(p.start_s, lo), (p.end_s, hi)], RED.mix(0.12).filled())),
+                .filter_map(|p| {
+                    let (a, b) = (p.start_s.max(x.start), p.end_s.min(x.end));
+                    (a < b).then(|| Rectangle::new([(a, lo), (b, hi)], RED.mix(0.12).filled()))
+                }),
         )
         .map_err(err)?;
     Ok(())
@@ -253,13 +302,19 @@ pub fn velocities<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let s = &r.series;
-    let t1 = s.col("t_s").last().copied().unwrap_or(1.0).max(1e-9);
+    let t = s.col("t_s");
+    let span = st.span(0.0, t.last().copied().unwrap_or(1.0).max(1e-9));
+    let k = in_span(t, span);
     let cols = columns(root);
     let halves = root.split_evenly((2, 1));
-    let stick_mark = r.response.stick_time_s;
+    let stick_mark = r
+        .response
+        .stick_time_s
+        .filter(|t| (span.0..=span.1).contains(t));
+    let mut px = 0..0;
     for (half, top) in halves.iter().zip([true, false]) {
         let series: Vec<(&[f64], RGBColor, &str)> = if top {
             vec![
@@ -269,7 +324,11 @@ pub fn velocities<DB: DrawingBackend>(
         } else {
             vec![(s.col("ydot_m_s"), BLUE, "block ẏ (own scale)")]
         };
-        let (lo, hi) = range(series.iter().flat_map(|(v, _, _)| v.iter().copied()));
+        let (lo, hi) = range(
+            series
+                .iter()
+                .flat_map(|(v, _, _)| v.get(k.clone()).unwrap_or(&[]).iter().copied()),
+        );
         let mut chart = ChartBuilder::on(half)
             .margin(st.px(6.0))
             .caption(
@@ -282,7 +341,7 @@ pub fn velocities<DB: DrawingBackend>(
             )
             .x_label_area_size(st.px(30.0))
             .y_label_area_size(st.px(56.0))
-            .build_cartesian_2d(0.0..t1, lo..hi)
+            .build_cartesian_2d(span.0..span.1, lo..hi)
             .map_err(err)?;
         axes(&mut chart, "t [s]", "v [m/s]", st)?;
         shade_sticks(&mut chart, r, lo, hi)?;
@@ -290,7 +349,13 @@ pub fn velocities<DB: DrawingBackend>(
         for (ys, c, _) in &series {
             chart
                 .draw_series(LineSeries::new(
-                    decimate(s.col("t_s"), ys, 0.0, t1, cols),
+                    decimate(
+                        t.get(k.clone()).unwrap_or(&[]),
+                        ys.get(k.clone()).unwrap_or(&[]),
+                        span.0,
+                        span.1,
+                        cols,
+                    ),
                     st.line(*c, 1.2),
                 ))
                 .map_err(err)?;
@@ -307,15 +372,11 @@ pub fn velocities<DB: DrawingBackend>(
         if top && stick_mark.is_some() {
             entries.push(("first v_rel = 0; stick shaded", RED));
         }
-        legend(
-            root,
-            chart.plotting_area().get_pixel_range(),
-            &entries,
-            Corner::UpperRight,
-            st,
-        )?;
+        let area = chart.plotting_area().get_pixel_range();
+        px = area.0.clone();
+        legend(root, area, &entries, Corner::UpperRight, st)?;
     }
-    root.present().map_err(err)
+    done_time(root, px, span)
 }
 
 /// (2) Friction force and μ against time (μ on the right axis).
@@ -323,21 +384,24 @@ pub fn friction<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let s = &r.series;
-    let t1 = s.col("t_s").last().copied().unwrap_or(1.0).max(1e-9);
-    let (flo, fhi) = range(s.col("friction_n").iter().copied());
-    let (mlo, mhi) = range(s.col("mu").iter().copied());
+    let t = s.col("t_s");
+    let span = st.span(0.0, t.last().copied().unwrap_or(1.0).max(1e-9));
+    let k = in_span(t, span);
+    let col = |name: &str| s.col(name).get(k.clone()).unwrap_or(&[]);
+    let (flo, fhi) = range(col("friction_n").iter().copied());
+    let (mlo, mhi) = range(col("mu").iter().copied());
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
         .caption("Friction force F_u and coefficient μ", st.font(14.0))
         .x_label_area_size(st.px(34.0))
         .y_label_area_size(st.px(52.0))
         .right_y_label_area_size(st.px(48.0))
-        .build_cartesian_2d(0.0..t1, flo..fhi)
+        .build_cartesian_2d(span.0..span.1, flo..fhi)
         .map_err(err)?
-        .set_secondary_coord(0.0..t1, mlo..mhi);
+        .set_secondary_coord(span.0..span.1, mlo..mhi);
     axes(&mut chart, "t [s]", "F_u [N]", st)?;
     secondary_axis(&mut chart, "μ [-]", st)?;
     shade_sticks(&mut chart, r, flo, fhi)?;
@@ -345,24 +409,25 @@ pub fn friction<DB: DrawingBackend>(
     let cols = columns(root);
     chart
         .draw_series(LineSeries::new(
-            decimate(s.col("t_s"), s.col("friction_n"), 0.0, t1, cols),
+            decimate(col("t_s"), col("friction_n"), span.0, span.1, cols),
             st.line(BLUE, 1.2),
         ))
         .map_err(err)?;
     chart
         .draw_secondary_series(LineSeries::new(
-            decimate(s.col("t_s"), s.col("mu"), 0.0, t1, cols),
+            decimate(col("t_s"), col("mu"), span.0, span.1, cols),
             st.line(ORANGE, 1.2),
         ))
         .map_err(err)?;
+    let area = chart.plotting_area().get_pixel_range();
     legend(
         root,
-        chart.plotting_area().get_pixel_range(),
+        area.clone(),
         &[("F_u (left axis)", BLUE), ("μ (right axis)", ORANGE)],
         Corner::UpperLeft,
         st,
     )?;
-    root.present().map_err(err)
+    done_time(root, area.0, span)
 }
 
 /// Upper frequency of the spectrum plot [Hz]: the interesting band, below Nyquist.
@@ -386,7 +451,7 @@ pub fn spectrum<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let sp = &r.spectrum;
     let fmax = spectrum_fmax(r);
@@ -529,7 +594,7 @@ pub fn spectrum<DB: DrawingBackend>(
             .map_err(err)?;
         draw_body!(chart, 0.0, top * 1.08);
     }
-    root.present().map_err(err)
+    done(root)
 }
 
 /// (4) Compensator modes against the excitations and their harmonics, with the margin band.
@@ -537,7 +602,7 @@ pub fn resonance<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let fs: Vec<f64> = r
         .excitations
@@ -653,7 +718,7 @@ pub fn resonance<DB: DrawingBackend>(
         Corner::UpperLeft,
         st,
     )?;
-    root.present().map_err(err)
+    done(root)
 }
 
 /// (5) The friction law μ(v) at the block's normal force (the paper's Fig. 8).
@@ -661,7 +726,7 @@ pub fn friction_law<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let t = r.friction.normal_force_kn;
     // The operating point over the run: μ against the speed it is evaluated at.
@@ -739,14 +804,14 @@ pub fn friction_law<DB: DrawingBackend>(
         Corner::UpperRight,
         st,
     )?;
-    root.present().map_err(err)
+    done(root)
 }
 /// (6) Mesh convergence of the first two bending modes (the paper's Fig. 17).
 pub fn convergence<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let c = &r.convergence;
     let n_max = c.last().map_or(128.0, |p| f64::from(p.elements)).max(2.0);
@@ -826,7 +891,7 @@ pub fn convergence<DB: DrawingBackend>(
         Corner::UpperRight,
         st,
     )?;
-    root.present().map_err(err)
+    done(root)
 }
 
 /// (7) The frozen-speed growth rate σ(t) along the stop, unstable stretches shaded.
@@ -834,7 +899,7 @@ pub fn stability<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let Some(stab) = &r.stability else {
         return note(
@@ -843,8 +908,14 @@ pub fn stability<DB: DrawingBackend>(
             st,
         );
     };
-    let pts: Vec<(f64, f64)> = stab.sigma.iter().map(|p| (p.t_s, p.sigma_1_s)).collect();
-    let t1 = pts.last().map_or(1.0, |p| p.0).max(1e-9);
+    let t1 = stab.sigma.last().map_or(1.0, |p| p.t_s).max(1e-9);
+    let span = st.span(0.0, t1);
+    let pts: Vec<(f64, f64)> = stab
+        .sigma
+        .iter()
+        .filter(|p| (span.0..=span.1).contains(&p.t_s))
+        .map(|p| (p.t_s, p.sigma_1_s))
+        .collect();
     let (lo, hi) = range(pts.iter().map(|p| p.1).chain([0.0]));
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
@@ -857,29 +928,29 @@ pub fn stability<DB: DrawingBackend>(
         )
         .x_label_area_size(st.px(34.0))
         .y_label_area_size(st.px(52.0))
-        .build_cartesian_2d(0.0..t1, lo..hi)
+        .build_cartesian_2d(span.0..span.1, lo..hi)
         .map_err(err)?;
     axes(&mut chart, "t [s]", "σ [1/s]", st)?;
     draw_cursor(&mut chart, st, lo, hi)?;
     chart
-        .draw_series(
-            stab.unstable_intervals
-                .iter()
-                .map(|i| Rectangle::new([(i.start_s, lo), (i.end_s, hi)], RED.mix(0.12).filled())),
-        )
+        .draw_series(stab.unstable_intervals.iter().filter_map(|i| {
+            let (a, b) = (i.start_s.max(span.0), i.end_s.min(span.1));
+            (a < b).then(|| Rectangle::new([(a, lo), (b, hi)], RED.mix(0.12).filled()))
+        }))
         .map_err(err)?;
     chart
         .draw_series(std::iter::once(PathElement::new(
-            vec![(0.0, 0.0), (t1, 0.0)],
+            vec![(span.0, 0.0), (span.1, 0.0)],
             st.line(GREY, 1.0),
         )))
         .map_err(err)?;
     chart
         .draw_series(LineSeries::new(pts, st.line(BLUE, 1.6)))
         .map_err(err)?;
+    let area = chart.plotting_area().get_pixel_range();
     legend(
         root,
-        chart.plotting_area().get_pixel_range(),
+        area.clone(),
         &[
             ("σ = max Re λ at the speed of t", BLUE),
             ("σ > 0: sliding unstable", RED),
@@ -887,7 +958,7 @@ pub fn stability<DB: DrawingBackend>(
         Corner::UpperRight,
         st,
     )?;
-    root.present().map_err(err)
+    done_time(root, area.0, span)
 }
 
 /// A plot that has nothing to show says why.
@@ -895,14 +966,14 @@ fn note<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     text: &str,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     root.draw(&Text::new(
         text.to_owned(),
         (st.px(12.0) as i32, st.px(20.0) as i32),
         st.font(12.0),
     ))
     .map_err(err)?;
-    root.present().map_err(err)
+    done(root)
 }
 
 /// A dark-to-bright colour scale for amplitudes in dB (colour-blind safe: it varies
@@ -935,7 +1006,7 @@ pub fn spectrogram<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let Some(g) = &r.spectrogram_grid else {
         return note(
@@ -961,8 +1032,10 @@ pub fn spectrogram<DB: DrawingBackend>(
             .filter(|v| v.is_finite())
             .fold(f64::NEG_INFINITY, f64::max);
     let db_floor = db_top - 80.0;
-    let t0 = g.times_s[0] - 0.5 * g.hop_s;
-    let t1 = g.times_s[frames - 1] + 0.5 * g.hop_s;
+    // The record's own time axis (as on the other time plots, so that they share a
+    // window); the frames cover it less half a window at each end.
+    let record_s = r.series.col("t_s").last().copied().unwrap_or(0.0);
+    let (t0, t1) = st.span(0.0, record_s.max(g.times_s[frames - 1] + 0.5 * g.hop_s));
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
         .caption(
@@ -980,6 +1053,10 @@ pub fn spectrogram<DB: DrawingBackend>(
     axes(&mut chart, "t [s]", "f [Hz]", st)?;
     let mut cells = Vec::with_capacity(frames * rows);
     for (j, &t) in g.times_s.iter().enumerate() {
+        let (a, b) = ((t - 0.5 * g.hop_s).max(t0), (t + 0.5 * g.hop_s).min(t1));
+        if a >= b {
+            continue;
+        }
         for row in 0..rows {
             let (k0, k1) = (row * per_row, ((row + 1) * per_row).min(k_top));
             let db = (k0..k1)
@@ -987,10 +1064,7 @@ pub fn spectrogram<DB: DrawingBackend>(
                 .fold(f64::NEG_INFINITY, f64::max);
             let u = (db - db_floor) / 80.0;
             cells.push(Rectangle::new(
-                [
-                    (t - 0.5 * g.hop_s, k0 as f64 * g.bin_hz),
-                    (t + 0.5 * g.hop_s, k1 as f64 * g.bin_hz),
-                ],
+                [(a, k0 as f64 * g.bin_hz), (b, k1 as f64 * g.bin_hz)],
                 heat(u).filled(),
             ));
         }
@@ -1011,9 +1085,10 @@ pub fn spectrogram<DB: DrawingBackend>(
             )))
             .map_err(err)?;
     }
+    let area = chart.plotting_area().get_pixel_range();
     legend(
         root,
-        chart.plotting_area().get_pixel_range(),
+        area.clone(),
         &[("block f_n", WHITE), ("compensator modes", RED)],
         Corner::UpperRight,
         st,
@@ -1026,7 +1101,7 @@ pub fn spectrogram<DB: DrawingBackend>(
             )))
             .map_err(err)?;
     }
-    root.present().map_err(err)
+    done_time(root, area.0, (t0, t1))
 }
 
 /// (9) Phase portraits: the friction force against v_rel (the characteristic the motion
@@ -1035,7 +1110,7 @@ pub fn phase_portrait<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let s = &r.series;
     let step = (s.len() / 4000).max(1);
@@ -1086,7 +1161,7 @@ pub fn phase_portrait<DB: DrawingBackend>(
             .draw_series(LineSeries::new(pts, st.line(BLUE, 1.0)))
             .map_err(err)?;
     }
-    root.present().map_err(err)
+    done(root)
 }
 
 /// Where a map's cells lie on the backend, so that a click can be turned back into the
@@ -1334,7 +1409,7 @@ pub fn stability_map<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     let Some((x, y)) = crate::study::default_axes(&r.scenario, STATIC_MAP_CELLS) else {
         return note(root, "No map axes.", st);
     };
@@ -1347,7 +1422,7 @@ pub fn stability_map<DB: DrawingBackend>(
         &map_caption(&r.scenario, view.metric),
         st,
     )
-    .map(|_| ())
+    .map(|_| Drawn::default())
 }
 
 /// Cells along each axis of the page's map.
@@ -1376,7 +1451,7 @@ pub fn root_locus<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let Some(mc) = &r.mode_coupling else {
         return note(root, "Set model = mode-coupling to see the root locus.", st);
@@ -1456,7 +1531,7 @@ pub fn root_locus<DB: DrawingBackend>(
         Corner::UpperLeft,
         st,
     )?;
-    root.present().map_err(err)
+    done(root)
 }
 
 /// (12) The two modes' frequencies and damping ratios against μ: the frequencies merge
@@ -1465,7 +1540,7 @@ pub fn coupling_modes<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let Some(mc) = &r.mode_coupling else {
         return note(
@@ -1529,7 +1604,7 @@ pub fn coupling_modes<DB: DrawingBackend>(
             }
         }
     }
-    root.present().map_err(err)
+    done(root)
 }
 
 /// (13) The mode-coupling model's time response: x, y and the normal force N.
@@ -1537,7 +1612,7 @@ pub fn coupling_response<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let Some(resp) = r.mode_coupling.as_ref().and_then(|m| m.response.as_ref()) else {
         let why = r
@@ -1550,11 +1625,15 @@ pub fn coupling_response<DB: DrawingBackend>(
             st,
         );
     };
-    let t_s = resp.col("t_s");
-    let t1 = t_s.last().copied().unwrap_or(1.0).max(1e-9);
+    let t_all = resp.col("t_s");
+    let span = st.span(0.0, t_all.last().copied().unwrap_or(1.0).max(1e-9));
+    let k = in_span(t_all, span);
+    let col = |name: &str| resp.col(name).get(k.clone()).unwrap_or(&[]);
+    let t_s = col("t_s");
+    let (t0, t1) = span;
     let cols = columns(root);
     let um = |v: &[f64]| v.iter().map(|x| x * 1e6).collect::<Vec<f64>>();
-    let (x, y) = (um(resp.col("x_m")), um(resp.col("y_m")));
+    let (x, y) = (um(col("x_m")), um(col("y_m")));
     let halves = root.split_evenly((2, 1));
     let (lo, hi) = range(x.iter().chain(&y).copied());
     let mut chart = ChartBuilder::on(&halves[0])
@@ -1562,42 +1641,43 @@ pub fn coupling_response<DB: DrawingBackend>(
         .caption("Displacements from the disturbance", st.font(12.0))
         .x_label_area_size(st.px(30.0))
         .y_label_area_size(st.px(56.0))
-        .build_cartesian_2d(0.0..t1, lo..hi)
+        .build_cartesian_2d(t0..t1, lo..hi)
         .map_err(err)?;
     axes(&mut chart, "t [s]", "x, y [µm]", st)?;
     draw_cursor(&mut chart, st, lo, hi)?;
     for (v, c) in [(&x, BLUE), (&y, ORANGE)] {
         chart
             .draw_series(LineSeries::new(
-                decimate(t_s, v, 0.0, t1, cols),
+                decimate(t_s, v, t0, t1, cols),
                 st.line(c, 1.0),
             ))
             .map_err(err)?;
     }
+    let area = chart.plotting_area().get_pixel_range();
     legend(
         root,
-        chart.plotting_area().get_pixel_range(),
+        area.clone(),
         &[("x tangential", BLUE), ("y normal", ORANGE)],
         Corner::UpperLeft,
         st,
     )?;
-    let (nlo, nhi) = range(resp.col("normal_force_n").iter().copied());
+    let (nlo, nhi) = range(col("normal_force_n").iter().copied());
     let mut chart = ChartBuilder::on(&halves[1])
         .margin(st.px(8.0))
         .caption("Normal force N = max(0, N₀ + k_c y)", st.font(12.0))
         .x_label_area_size(st.px(30.0))
         .y_label_area_size(st.px(56.0))
-        .build_cartesian_2d(0.0..t1, nlo..nhi)
+        .build_cartesian_2d(t0..t1, nlo..nhi)
         .map_err(err)?;
     axes(&mut chart, "t [s]", "N [N]", st)?;
     draw_cursor(&mut chart, st, nlo, nhi)?;
     chart
         .draw_series(LineSeries::new(
-            decimate(t_s, resp.col("normal_force_n"), 0.0, t1, cols),
+            decimate(t_s, col("normal_force_n"), t0, t1, cols),
             st.line(GREEN, 1.0),
         ))
         .map_err(err)?;
-    root.present().map_err(err)
+    done_time(root, area.0, span)
 }
 
 /// Length of the paper's block that the schematic's block stands for [m] (a tread
@@ -1757,7 +1837,7 @@ pub fn schematic<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let s = &r.series;
     let (t, y, f, ph) = (
@@ -1888,7 +1968,7 @@ pub fn schematic<DB: DrawingBackend>(
         11.0,
         st,
     )?;
-    root.present().map_err(err)
+    done(root)
 }
 
 /// The wheel motion of the run in `r` (braking from the record's first wheel speed at
@@ -1911,7 +1991,7 @@ pub fn coupling_schematic<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let Some(resp) = r.mode_coupling.as_ref().and_then(|m| m.response.as_ref()) else {
         return note(root, "Set model = mode-coupling to see its block move.", st);
@@ -2050,7 +2130,7 @@ pub fn coupling_schematic<DB: DrawingBackend>(
         11.0,
         st,
     )?;
-    root.present().map_err(err)
+    done(root)
 }
 
 /// A vertical line at the animation's time on a time plot.
@@ -2099,10 +2179,10 @@ pub fn solid_convergence<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let Some(sr) = solid_or_note(root, r, st)? else {
-        return Ok(());
+        return Ok(Drawn::default());
     };
     let (title, body) = root.split_vertically(st.px(22.0));
     title
@@ -2197,7 +2277,7 @@ pub fn solid_convergence<DB: DrawingBackend>(
             st,
         )?;
     }
-    root.present().map_err(err)
+    done(root)
 }
 
 fn fmt_mm(v: f64) -> String {
@@ -2211,10 +2291,10 @@ pub fn solid_mode<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let Some(sr) = solid_or_note(root, r, st)? else {
-        return Ok(());
+        return Ok(Drawn::default());
     };
     let sol = &sr.solution;
     let Some(mode) = sol
@@ -2340,11 +2420,11 @@ pub fn solid_mode<DB: DrawingBackend>(
             .draw_series(LineSeries::new(l, st.line(BLUE, 1.0)))
             .map_err(err)?;
     }
-    root.present().map_err(err)
+    done(root)
 }
 
 /// Every plot, by id, in page order.
-pub type PlotFn<DB> = fn(&DrawingArea<DB, Shift>, &Results, &Style) -> Result<(), PlotError>;
+pub type PlotFn<DB> = fn(&DrawingArea<DB, Shift>, &Results, &Style) -> Result<Drawn, PlotError>;
 
 /// Ids and titles of the plots, in page order.
 pub const PLOTS: [(&str, &str); 17] = [
@@ -2366,6 +2446,28 @@ pub const PLOTS: [(&str, &str); 17] = [
     ("solid-convergence", "Solid model: mesh convergence"),
     ("solid-mode", "Solid model: first bending mode"),
 ];
+
+/// The plots with a time axis: they show [`Style::time_window`] and return a
+/// [`TimeFrame`].
+pub const TIME_PLOTS: [&str; 5] = [
+    "velocity",
+    "friction",
+    "stability",
+    "spectrogram",
+    "coupling-response",
+];
+
+/// The longest record a time plot of `r` shows [s]: the window's bound for pan and
+/// zoom.
+pub fn time_extent_s(r: &Results) -> f64 {
+    let last = |t: &[f64]| t.last().copied().unwrap_or(0.0);
+    let mc = r
+        .mode_coupling
+        .as_ref()
+        .and_then(|m| m.response.as_ref())
+        .map_or(0.0, |resp| last(resp.col("t_s")));
+    last(r.series.col("t_s")).max(mc)
+}
 
 /// The drawing function of plot `id`.
 pub fn by_id<DB: DrawingBackend>(id: &str) -> Option<PlotFn<DB>> {
@@ -2429,6 +2531,99 @@ mod tests {
             by_id(id).unwrap()(&root, r, &Style::default()).unwrap();
         }
         svg
+    }
+
+    /// Draws plot `id` of `r` at 800 × 400 with `st`: the SVG and what the plot said.
+    fn drawn_of(id: &str, r: &Results, st: &Style) -> (String, Drawn) {
+        let mut svg = String::new();
+        let drawn = {
+            let root = SVGBackend::with_string(&mut svg, (800, 400)).into_drawing_area();
+            by_id(id).unwrap()(&root, r, st).unwrap()
+        };
+        (svg, drawn)
+    }
+
+    /// The x pixel coordinates of the points of every polyline of more than two points
+    /// (the data; axes and ticks are two-point lines) in an SVG.
+    fn polyline_xs(svg: &str) -> Vec<f64> {
+        svg.split("<polyline")
+            .skip(1)
+            .filter_map(|p| p.split("points=\"").nth(1)?.split('"').next())
+            .filter(|pts| pts.split_whitespace().count() > 2)
+            .flat_map(|pts| pts.split_whitespace())
+            .filter_map(|xy| xy.split(',').next()?.parse().ok())
+            .collect()
+    }
+
+    #[test]
+    fn a_time_window_zooms_every_time_plot_and_its_frame_reads_it_back() {
+        let r = crate::run(&crate::Scenario::paper_cast_iron()).unwrap();
+        let mc = crate::run(&crate::Scenario::mode_coupling()).unwrap();
+        let window = TimeWindow::new(0.02, 0.12).unwrap();
+        let zoom = Style {
+            time_window: Some(window),
+            ..Style::default()
+        };
+        for id in TIME_PLOTS {
+            let res = if id == "coupling-response" { &mc } else { &r };
+            let (whole_svg, whole) = drawn_of(id, res, &Style::default());
+            let (svg, drawn) = drawn_of(id, res, &zoom);
+            let f = drawn.time.unwrap_or_else(|| panic!("{id}: no time frame"));
+            assert!(
+                0 <= f.px.0 && f.px.0 < f.px.1 && f.px.1 <= 800,
+                "{id}: {f:?}"
+            );
+            assert!(
+                (f.t_s.0 - 0.02).abs() < 1e-12 && (f.t_s.1 - 0.12).abs() < 1e-12,
+                "{id}: {f:?}"
+            );
+            assert_ne!(svg, whole_svg, "{id}: the window changes the picture");
+            let w = whole.time.unwrap();
+            assert_eq!(w.t_s.0, 0.0, "{id}");
+            // Every data line stays on the time axis's columns: nothing is drawn into
+            // the margins.
+            let (lo, hi) = (f64::from(f.px.0) - 1.5, f64::from(f.px.1) + 1.5);
+            let xs = polyline_xs(&svg);
+            assert!(!xs.is_empty() || id == "spectrogram", "{id}");
+            assert!(
+                xs.iter().all(|x| (lo..=hi).contains(x)),
+                "{id}: a line leaves the axis {lo} {hi} {:?}",
+                xs.iter()
+                    .filter(|x| !(lo..=hi).contains(*x))
+                    .take(5)
+                    .collect::<Vec<_>>()
+            );
+            // A drag across the frame's middle half reads back the middle of the window.
+            let mid = f.drag(
+                f64::from(f.px.0) + 0.25 * f64::from(f.px.1 - f.px.0),
+                f64::from(f.px.0) + 0.75 * f64::from(f.px.1 - f.px.0),
+                5.0,
+            );
+            let mid = mid.unwrap();
+            assert!((mid.start_s - 0.045).abs() < 1e-9 && (mid.end_s - 0.095).abs() < 1e-9);
+        }
+        // The block's velocity is scaled to the window: the ring-down's 1.8 m/s fills
+        // the lower panel at the start, the last second's few mm/s at the end.
+        let t = r.series.col("t_s");
+        let ydot = r.series.col("ydot_m_s");
+        let peak = |a: f64, b: f64| {
+            let k = in_span(t, (a, b));
+            ydot[k].iter().fold(0.0f64, |m, v| m.max(v.abs()))
+        };
+        assert!(peak(0.0, 0.1) > 1.0 && peak(2.0, 2.8) < 0.01 * peak(0.0, 0.1));
+        // A window that misses a record leaves the whole record shown.
+        let past = Style {
+            time_window: Some(TimeWindow::new(5.0, 6.0).unwrap()),
+            ..Style::default()
+        };
+        let (_, d) = drawn_of("velocity", &r, &past);
+        assert_eq!(d.time.unwrap().t_s, (0.0, *t.last().unwrap()));
+        // The other plots have no time axis.
+        for (id, _) in PLOTS {
+            if !TIME_PLOTS.contains(&id) {
+                assert_eq!(drawn_of(id, &r, &zoom).1.time, None, "{id}");
+            }
+        }
     }
 
     #[test]

@@ -20,6 +20,8 @@ pub struct Step {
     pub view: View,
     /// The plots that matter (ids of [`crate::plots::PLOTS`]); empty: none dimmed.
     pub plots: &'static [&'static str],
+    /// The time window of the time plots [s] (start, end); `None`: the whole record.
+    pub zoom_s: Option<(f64, f64)>,
     /// What to look at and why.
     pub text: &'static str,
     /// A question for the reader.
@@ -37,6 +39,12 @@ impl Step {
         Ok(s)
     }
 
+    /// The step's time window, if it sets one.
+    pub fn zoom(&self) -> Option<crate::zoom::TimeWindow> {
+        self.zoom_s
+            .and_then(|(a, b)| crate::zoom::TimeWindow::new(a, b).ok())
+    }
+
     /// Whether plot `id` is one of the step's (always, when the step names none).
     pub fn highlights(&self, id: &str) -> bool {
         self.plots.is_empty() || self.plots.contains(&id)
@@ -51,6 +59,7 @@ pub const TOUR: [Step; 12] = [
         set: &[],
         view: View::Paper,
         plots: &[],
+        zoom_s: None,
         text: "The chain starts at the brake cylinder: piston force, lever ratio, rigging losses, shared over the blocks. The reproduction table below the plots sets the paper's printed numbers beside brakevib's and says where each difference comes from.",
         question: "Eq. (5) as printed multiplies by 12; Table 3 gives 12.92 kN per block. Which is it?",
         answer: "Table 3's 12.92 kN is 51.66 kN shared over four blocks of an axle — the ×6 (six axles) reading. Eq. (5) as printed (×12) would give about 25.8 kN; the reproduction table shows both.",
@@ -61,6 +70,7 @@ pub const TOUR: [Step; 12] = [
         set: &[],
         view: View::Paper,
         plots: &["velocity"],
+        zoom_s: None,
         text: "The paper stops the train at 0.4 g (braking efficiency × g) in 2.832 s. Wheel–rail adhesion allows much less, and the brake force of Table 3 gives less still: the reproduction table shows the deceleration both ways.",
         question: "Set stopping_basis = brake-force and deceleration_m_s2 = auto. How long does the stop take now?",
         answer: "About 12.7 s at 0.87 m/s², four and a half times the paper's record — and the record length matters for everything the spectrum says.",
@@ -71,6 +81,7 @@ pub const TOUR: [Step; 12] = [
         set: &[],
         view: View::Friction,
         plots: &["friction-law", "friction"],
+        zoom_s: None,
         text: "Karwatzki's law gives μ as a function of speed and shoe force: it rises as the train slows. The dot on the curve is the operating point moving along it during the stop.",
         question: "Switch material to composite. What happens to μ over the stop?",
         answer: "It rises much less: from about 0.32 at 40 km/h to 0.39 at standstill, against 0.18 to 0.39 for cast iron, so its slope — the negative damping N|dμ/dv| — is about a sixth (88 against 538 N·s/m at standstill).",
@@ -81,7 +92,8 @@ pub const TOUR: [Step; 12] = [
         set: &[],
         view: View::Paper,
         plots: &["schematic", "velocity"],
-        text: "The brake force is applied as a step, so the block on its spring rings at its own frequency, about 112.7 Hz, and the ring dies away in a few tenths of a second (decay time 1/(ζω) ≈ 0.07 s). Play the picture slowly and watch the block's velocity panel.",
+        zoom_s: Some((0.0, 0.3)),
+        text: "The brake force is applied as a step, so the block on its spring rings at its own frequency, about 112.7 Hz, and the ring dies away in a few tenths of a second (decay time 1/(ζω) ≈ 0.07 s). The time plots open on the first 0.3 s, where the ring is: drag across any time plot to zoom further, double-click for the whole record. Play the picture slowly and watch the block's velocity panel.",
         question: "Raise damping_ratio from 0.02 to 0.1. What happens to the ring?",
         answer: "It dies five times faster: the decay time 1/(ζω) falls from about 0.07 s to 0.014 s. The frequency hardly moves (ω_d = ω√(1 − ζ²)).",
     },
@@ -91,6 +103,7 @@ pub const TOUR: [Step; 12] = [
         set: &[],
         view: View::Paper,
         plots: &["spectrum"],
+        zoom_s: None,
         text: "The paper's \"dominant frequency\" of 0.3531 Hz is bin 1 of a raw FFT over T = 2.832 s: 1/T, the record length. Detrended and windowed, the same record peaks at the block's own 112.6 Hz.",
         question: "Move the record length: set duration_s = 2. Where does the paper's peak go?",
         answer: "To 0.5 Hz — exactly 1/T. A peak that follows the record length is not a vibration of the block.",
@@ -101,6 +114,7 @@ pub const TOUR: [Step; 12] = [
         set: &[],
         view: View::Compensator,
         plots: &["convergence", "resonance"],
+        zoom_s: None,
         text: "The compensator is a rod fixed at one end: its first bending modes follow from the finite elements, converging as the mesh refines. The paper's 216.5 and 1298.3 Hz fit a 27.89 × 300 mm rod better than the stated 30 × 290 mm.",
         question: "Set compensator_diameter_mm = 27.89 and compensator_length_mm = 300. How close is the first mode to 216.5 Hz?",
         answer: "Within about 0.6 % (Timoshenko beam): the paper's figures are those of that geometry.",
@@ -111,6 +125,7 @@ pub const TOUR: [Step; 12] = [
         set: &[],
         view: View::Compensator,
         plots: &["resonance"],
+        zoom_s: None,
         text: "The paper compares 0.353 Hz with 216.5 Hz and finds them far apart. The frequency to compare is the block's 112.6 Hz; its second harmonic would sit 4 % from the first mode — but the paper's model is linear and makes no harmonics, so nothing excites it there.",
         question: "Which lines does the resonance table list as excitations, and why not 2 f_n?",
         answer: "Only lines measured in the analysed spectrum 20 dB above its leakage floor. With μ at the wheel speed the model is linear: there is no line at 2 f_n to list.",
@@ -121,6 +136,7 @@ pub const TOUR: [Step; 12] = [
         set: &[],
         view: View::Friction,
         plots: &["stability", "velocity"],
+        zoom_s: None,
         text: "Take μ at the relative speed v_rel instead of the wheel's: a μ that falls with speed then adds −N|dμ/dv| to the damping. Where that beats the damper, sliding is unstable and the vibration grows — shaded in the growth-rate plot.",
         question: "How many times e can the vibration grow during this stop?",
         answer: "The e-fold count in the stability plot and the notes (about 170 here): far more than enough — the growth is stopped only by the block sticking.",
@@ -131,6 +147,7 @@ pub const TOUR: [Step; 12] = [
         set: &[],
         view: View::Friction,
         plots: &["phase-portrait", "schematic"],
+        zoom_s: None,
         text: "A block on a belt at constant speed with μ_s > μ_k: it sticks and rides with the belt until the spring pulls harder than static friction can hold, slips, and sticks again — the classic limit cycle. Stick is the vertical line of the phase portrait at v_rel = 0.",
         question: "Raise mu_static_ratio. What happens to the stick time?",
         answer: "It grows in proportion to μ_s − μ_k: the closed form is 2Δ/v_b with Δ = (μ_s − μ_k)N/k, which brakevib reproduces to 10⁻⁶.",
@@ -141,6 +158,7 @@ pub const TOUR: [Step; 12] = [
         set: &[],
         view: View::Friction,
         plots: &["stability-map"],
+        zoom_s: None,
         text: "Any two keys on the axes, each cell coloured by the growth rate: the boundary σ = 0 is where the damper just beats the falling μ–v curve, c = N|dμ/dv|. Click the map to set the two keys; the amplitude and stick readings run full simulations in the background.",
         question: "Where does this scenario (ζ = 0.01, μ at v_rel) lie on the map, and what would make it stable?",
         answer: "In the red: at standstill N|dμ/dv| beats c by about 520 N·s/m. Only a damping coefficient above N|dμ/dv| at every speed of the stop — about thirty times the damper's 19 N·s/m — crosses the boundary.",
@@ -151,6 +169,7 @@ pub const TOUR: [Step; 12] = [
         set: &[],
         view: View::ModeCoupling,
         plots: &["root-locus", "coupling-modes"],
+        zoom_s: None,
         text: "Friction couples the block's tangential and normal modes: as μ rises, their frequencies approach and merge, and one mode's damping turns negative — flutter, with constant μ. The root locus shows the pair leaving the stable half-plane.",
         question: "Set mc_damping_y_ns_m = 20 (equal to c_x). Does the onset move up or down?",
         answer: "Up, towards the undamped merging point: with unequal damping the onset is lower than without damping at all — Hoffmann & Gaul's damping paradox.",
@@ -161,6 +180,7 @@ pub const TOUR: [Step; 12] = [
         set: &[("compensator_axial_force_kn", "150")],
         view: View::Compensator,
         plots: &["resonance"],
+        zoom_s: None,
         text: "The compensator sits in the rigging's force line and carries an axial force while braking. Compression lowers every bending frequency towards zero at the buckling load; the compensator tables give the safety factor and the loaded frequencies.",
         question: "At 150 kN compression, how far does the first bending frequency fall, and how safe is the rod against buckling?",
         answer: "From about 250 Hz to about 153 Hz, with a buckling safety factor near 1.5 — a warning the notes repeat.",
@@ -191,6 +211,18 @@ mod tests {
                 );
             }
             assert!(st.text.len() > 80 && st.question.ends_with('?') && st.answer.len() > 40);
+            // A step's time window is a window, inside its record, on one of its plots.
+            if st.zoom_s.is_some() {
+                let w = st
+                    .zoom()
+                    .unwrap_or_else(|| panic!("step {}: bad window", i + 1));
+                let r = crate::run(&s).unwrap();
+                assert!(w.end_s <= crate::plots::time_extent_s(&r), "step {}", i + 1);
+                assert!(st
+                    .plots
+                    .iter()
+                    .any(|p| crate::plots::TIME_PLOTS.contains(p)));
+            }
         }
         assert_eq!(step(0), None);
         assert_eq!(step(1).map(|s| s.title), Some(TOUR[0].title));
@@ -199,6 +231,14 @@ mod tests {
 
     #[test]
     fn the_answers_state_what_the_chain_computes() {
+        // Step 4 opens on the ring: its window holds four decay times 1/(ζω).
+        let st = step(4).unwrap();
+        let r = crate::run(&st.scenario().unwrap()).unwrap();
+        let s = &r.scenario;
+        let omega = (s.stiffness_n_m / s.block_mass_kg).sqrt();
+        let decay_s = 1.0 / (s.damping_ratio() * omega);
+        let w = st.zoom().unwrap();
+        assert!(w.start_s == 0.0 && w.end_s > 4.0 * decay_s && w.end_s < 8.0 * decay_s);
         // Step 3: composite against cast iron.
         let mut s = step(3).unwrap().scenario().unwrap();
         let iron = crate::run(&s).unwrap().friction;

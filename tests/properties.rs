@@ -204,15 +204,38 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
                 .windows(2)
                 .all(|w| w[0].frequency_hz <= w[1].frequency_hz));
             prop_assert!(r.modes.iter().all(|m| m.frequency_hz > 0.0));
-            // The page's plot code on the same results (SVG backend): every plot draws.
-            for (id, _) in brakevib::plots::PLOTS {
+            // The page's plot code on the same results (SVG backend): every plot draws,
+            // and every time plot also on a narrow window (a few samples wide).
+            let t_end = brakevib::plots::time_extent_s(&r);
+            let a = 0.37 * t_end;
+            let narrow = brakevib::zoom::TimeWindow::new(
+                a,
+                a + (0.002 * t_end).max(brakevib::zoom::MIN_WIDTH_S),
+            )
+            .ok();
+            let styles = [
+                brakevib::plots::Style::default(),
+                brakevib::plots::Style {
+                    time_window: narrow,
+                    ..Default::default()
+                },
+            ];
+            for ((id, _), st) in brakevib::plots::PLOTS.iter().flat_map(|p| {
+                let n = if brakevib::plots::TIME_PLOTS.contains(&p.0) {
+                    2
+                } else {
+                    1
+                };
+                styles.iter().take(n).map(move |st| (p, st))
+            }) {
                 let mut svg = String::new();
                 {
                     use plotters::prelude::IntoDrawingArea;
                     let root = plotters::prelude::SVGBackend::with_string(&mut svg, (480, 240))
                         .into_drawing_area();
-                    let draw = brakevib::plots::by_id(id).ok_or_else(|| TestCaseError::fail(id))?;
-                    let drawn = draw(&root, &r, &brakevib::plots::Style::default());
+                    let draw =
+                        brakevib::plots::by_id(id).ok_or_else(|| TestCaseError::fail(*id))?;
+                    let drawn = draw(&root, &r, st);
                     prop_assert!(drawn.is_ok(), "plot {id}: {drawn:?} for {}", s.to_query());
                 }
                 prop_assert!(

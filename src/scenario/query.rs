@@ -14,6 +14,7 @@ pub const PAGE_PARAMS: &[&str] = &[
     "map_x",
     "map_y",
     "map_metric",
+    "zoom_s",
 ];
 
 /// The page parameters of a query, as text, in the order given.

@@ -128,8 +128,10 @@ pub(super) fn Animation(id: &'static str, title: &'static str) -> impl IntoView 
             scale: super::plot_scale(ctx.present.get()),
             log_amplitude: false,
             cursor_s: Some(t),
+            time_window: None,
         };
-        let res = plots::by_id::<Canvas>(id).map_or(Ok(()), |f| f(&root, &out.results, &style));
+        let res = plots::by_id::<Canvas>(id)
+            .map_or(Ok(()), |f| f(&root, &out.results, &style).map(|_| ()));
         plot_error.set(res.err().map(|e| e.to_string()));
         draws.update(|d| *d += 1);
     });

@@ -53,6 +53,7 @@ fn set_url(ctx: &Ctx) {
         log_amplitude: ctx.log_amplitude.get_untracked(),
         map: ctx.map.get_untracked(),
         tour: ctx.tour.get_untracked(),
+        zoom: ctx.zoom.get_untracked(),
         notice: None,
     };
     if let Some(w) = web_sys::window() {
@@ -79,6 +80,7 @@ pub fn App() -> impl IntoView {
         cursor: RwSignal::new(None),
         present: RwSignal::new(false),
         tour: RwSignal::new(initial.tour),
+        zoom: RwSignal::new(initial.zoom),
     };
     let run_error = RwSignal::new(None::<String>);
     let notice = RwSignal::new(url_error);
@@ -95,6 +97,7 @@ pub fn App() -> impl IntoView {
     Effect::new(move |_| {
         ctx.map.track();
         ctx.tour.track();
+        ctx.zoom.track();
         set_url(&ctx);
     });
 

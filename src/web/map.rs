@@ -147,6 +147,7 @@ pub(super) fn MapPanel() -> impl IntoView {
             scale: super::plot_scale(ctx.present.get()),
             log_amplitude: false,
             cursor_s: None,
+            time_window: None,
         };
         match plots::stability_map_view(&root, &v, here, &plots::map_caption(&s, v.metric), &style)
         {

@@ -90,6 +90,8 @@ pub(crate) struct Ctx {
     present: RwSignal<bool>,
     /// The open step of the guided tour (1-based).
     tour: RwSignal<Option<usize>>,
+    /// The time window of every time plot (None: the whole record).
+    zoom: RwSignal<Option<crate::zoom::TimeWindow>>,
 }
 
 /// A plotters backend on canvas `c`, its pixel buffer sized to its CSS box (at least

@@ -1,5 +1,9 @@
 //! A plot figure: a canvas drawn by [`crate::plots`] through [`super::canvas::Canvas`],
 //! redrawn on new results and on resize, with a PNG download.
+//!
+//! The time plots ([`plots::TIME_PLOTS`]) share one time window ([`crate::zoom`]): drag
+//! across one to zoom all of them, Shift+drag to pan, double-click (or "Whole record")
+//! to reset; with the plot focused, + − ← → and 0 do the same from the keyboard.
 
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea;
@@ -7,7 +11,26 @@ use wasm_bindgen::JsCast;
 
 use super::canvas::Canvas;
 use super::{download_url, Ctx};
-use crate::plots::{self, Style};
+use crate::plots::{self, Style, TimeFrame};
+use crate::zoom::TimeWindow;
+
+/// A drag on a time plot: where it started and where the pointer is [CSS px from the
+/// canvas's left edge], and whether it pans (Shift) or zooms.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Drag {
+    x0: f64,
+    x1: f64,
+    pan: bool,
+}
+
+/// Narrowest drag that zooms [CSS px]; anything less is a click.
+const MIN_DRAG_PX: f64 = 5.0;
+
+/// Backend pixels per CSS pixel of canvas `c` (its buffer is its box × the device-pixel
+/// ratio).
+fn px_per_css(c: &web_sys::HtmlCanvasElement) -> f64 {
+    f64::from(c.width()) / f64::from(c.client_width().max(1))
+}
 
 #[component]
 pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
@@ -17,6 +40,12 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
     let size_tick = RwSignal::new(0u32);
     let draws = RwSignal::new(0u32);
     let plot_error = RwSignal::new(None::<String>);
+    let timed = plots::TIME_PLOTS.contains(&id);
+    // Where the last drawing put its time axis, and the longest record it shows [s].
+    let frame = StoredValue::new(None::<TimeFrame>);
+    let record_s = StoredValue::new(0.0f64);
+    let shown = RwSignal::new(None::<(f64, f64)>);
+    let drag = RwSignal::new(None::<Drag>);
 
     // Redraw when the container changes size.
     Effect::new(move |_| {
@@ -47,11 +76,93 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
             scale: super::plot_scale(ctx.present.get()),
             log_amplitude,
             cursor_s,
+            // Only the time plots follow the window (the others need not redraw).
+            time_window: if timed { ctx.zoom.get() } else { None },
         };
-        let res = plots::by_id::<Canvas>(id).map_or(Ok(()), |f| f(&root, &out.results, &style));
-        plot_error.set(res.err().map(|e| e.to_string()));
+        let res = plots::by_id::<Canvas>(id)
+            .map_or(Ok(Default::default()), |f| f(&root, &out.results, &style));
+        match res {
+            Ok(d) => {
+                frame.set_value(d.time);
+                shown.set(d.time.map(|f| f.t_s));
+                plot_error.set(None);
+            }
+            Err(e) => plot_error.set(Some(e.to_string())),
+        }
+        record_s.set_value(plots::time_extent_s(&out.results));
         draws.update(|d| *d += 1);
     });
+
+    let on_down = move |ev: leptos::ev::PointerEvent| {
+        let (Some(c), Some(f)) = (canvas.get_untracked(), frame.get_value()) else {
+            return;
+        };
+        let x = f64::from(ev.offset_x());
+        if ev.button() != 0 || !f.contains(x * px_per_css(&c)) {
+            return;
+        }
+        let _ = c.set_pointer_capture(ev.pointer_id());
+        ev.prevent_default();
+        drag.set(Some(Drag {
+            x0: x,
+            x1: x,
+            pan: ev.shift_key(),
+        }));
+    };
+    let on_move = move |ev: leptos::ev::PointerEvent| {
+        if drag.with_untracked(Option::is_some) {
+            let x = f64::from(ev.offset_x());
+            drag.update(|d| {
+                if let Some(d) = d {
+                    d.x1 = x;
+                }
+            });
+        }
+    };
+    let on_up = move |_ev: leptos::ev::PointerEvent| {
+        let Some(d) = drag.get_untracked() else {
+            return;
+        };
+        drag.set(None);
+        let (Some(c), Some(f)) = (canvas.get_untracked(), frame.get_value()) else {
+            return;
+        };
+        let k = px_per_css(&c);
+        let (a, b) = (d.x0 * k, d.x1 * k);
+        if d.pan {
+            if let Some(w) = ctx.zoom.get_untracked() {
+                ctx.zoom
+                    .set(Some(f.pan_drag(w, a, b, record_s.get_value())));
+            }
+        } else if let Some(w) = f.drag(a, b, MIN_DRAG_PX * k) {
+            ctx.zoom.set(Some(w));
+        }
+    };
+    let on_key = move |ev: leptos::ev::KeyboardEvent| {
+        let Some(f) = frame.get_value() else { return };
+        if let Some(w) = crate::zoom::after_key(
+            &ev.key(),
+            ctx.zoom.get_untracked(),
+            f.t_s,
+            record_s.get_value(),
+        ) {
+            ev.prevent_default();
+            ctx.zoom.set(w);
+        }
+    };
+    // The band a zoom drag selects [CSS px].
+    let band = move || {
+        drag.get()
+            .filter(|d| !d.pan)
+            .map(|d| (d.x0.min(d.x1), (d.x1 - d.x0).abs()))
+    };
+    let window_text = move || {
+        shown
+            .get()
+            .and_then(|(a, b)| TimeWindow::new(a, b).ok())
+            .map(|w| w.to_param())
+            .unwrap_or_default()
+    };
 
     let png = move |_| {
         if let Some(c) = canvas.get_untracked() {
@@ -68,10 +179,32 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
                     <label class="toggle"><input type="checkbox" data-testid="log-amplitude" prop:checked=move || log.get()
                         on:change=move |ev| log.set(event_target::<web_sys::HtmlInputElement>(&ev).checked())/>"log amplitude"</label>
                 })}
+                {timed.then(|| view! {
+                    <span class="zoom-state" class:hidden=move || ctx.zoom.get().is_none()
+                        data-testid=format!("zoom-state-{id}")>
+                        {move || ctx.zoom.get().map(|w| format!("t {:.4}–{:.4} s", w.start_s, w.end_s)).unwrap_or_default()}
+                    </span>
+                    <button class="png" data-testid=format!("zoom-reset-{id}") class:hidden=move || ctx.zoom.get().is_none()
+                        on:click=move |_| ctx.zoom.set(None)>"Whole record"</button>
+                })}
                 <button class="png" data-testid=format!("png-{id}") on:click=png>"PNG"</button>
             </figcaption>
-            <canvas node_ref=canvas data-testid=format!("canvas-{id}") data-draws=move || draws.get().to_string()
-                role="img" aria-label=title aria-describedby=format!("alt-{id}")></canvas>
+            <div class="plot-canvas">
+                <canvas node_ref=canvas data-testid=format!("canvas-{id}") data-draws=move || draws.get().to_string()
+                    data-time-s=window_text class:zoomable=timed tabindex=timed.then_some("0")
+                    aria-keyshortcuts=timed.then_some("+ - ArrowLeft ArrowRight 0")
+                    on:pointerdown=on_down on:pointermove=on_move on:pointerup=on_up
+                    on:pointercancel=move |_| drag.set(None)
+                    on:dblclick=move |_| if timed { ctx.zoom.set(None) }
+                    on:keydown=on_key
+                    role="img" aria-label=title aria-describedby=format!("alt-{id}")></canvas>
+                <div class="zoom-band" class:hidden=move || band().is_none()
+                    style:left=move || band().map(|b| format!("{}px", b.0)).unwrap_or_default()
+                    style:width=move || band().map(|b| format!("{}px", b.1)).unwrap_or_default()></div>
+            </div>
+            {timed.then(|| view! {
+                <p class="hint">"Drag across to zoom every time plot; Shift+drag pans, double-click shows the whole record. Focused: + − ← → 0."</p>
+            })}
             <div class="field-error">{move || plot_error.get().unwrap_or_default()}</div>
             <PlotText id=id/>
         </figure>

@@ -17,6 +17,7 @@ pub(super) fn go(ctx: Ctx, n: usize) {
         ctx.preset.set(p.name);
     }
     ctx.view.set(step.view);
+    ctx.zoom.set(step.zoom());
     ctx.tour.set(Some(n));
     ctx.scenario.set(s);
 }
@@ -40,7 +41,8 @@ pub(super) fn lit(ctx: Ctx, id: &str) -> bool {
 #[component]
 pub(super) fn TourPanel() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
-    // Arrow keys page through the tour, unless a control has the focus.
+    // Arrow keys page through the tour, unless a control has the focus (a focused time
+    // plot pans with them, the map moves its cell).
     let handler = wasm_bindgen::closure::Closure::<dyn FnMut(web_sys::KeyboardEvent)>::new(
         move |ev: web_sys::KeyboardEvent| {
             let Some(n) = ctx.tour.get_untracked() else {
@@ -49,7 +51,12 @@ pub(super) fn TourPanel() -> impl IntoView {
             let in_control = ev
                 .target()
                 .and_then(|t| t.dyn_into::<web_sys::Element>().ok())
-                .is_some_and(|e| matches!(e.tag_name().as_str(), "INPUT" | "SELECT" | "TEXTAREA"));
+                .is_some_and(|e| {
+                    matches!(
+                        e.tag_name().as_str(),
+                        "INPUT" | "SELECT" | "TEXTAREA" | "CANVAS"
+                    )
+                });
             if in_control {
                 return;
             }

@@ -141,6 +141,45 @@ try {
   const tableRows = await page3.getByTestId('table-velocity').locator('tbody tr').count().catch(() => 0);
   check('its data opens as a table', tableRows >= 10, `${tableRows} rows`);
 
+  // Zoom: a drag across one time plot sets the window of all of them (and the link);
+  // the keys zoom and pan a focused plot; a double-click shows the whole record.
+  const timeIds = [];
+  for (const id of ['velocity', 'friction', 'stability', 'spectrogram']) {
+    if (await page3.getByTestId(`canvas-${id}`).count()) timeIds.push(id);
+  }
+  const windows = async () => Promise.all(timeIds.map((id) => page3.getByTestId(`canvas-${id}`).getAttribute('data-time-s')));
+  const zoomOf = () => new URL(page3.url()).searchParams.get('zoom_s');
+  const whole = await windows();
+  const vBox = await page3.getByTestId('canvas-velocity').boundingBox();
+  await page3.mouse.move(vBox.x + vBox.width * 0.25, vBox.y + vBox.height * 0.4);
+  await page3.mouse.down();
+  await page3.mouse.move(vBox.x + vBox.width * 0.35, vBox.y + vBox.height * 0.4, { steps: 5 });
+  await page3.mouse.move(vBox.x + vBox.width * 0.45, vBox.y + vBox.height * 0.4, { steps: 5 });
+  await page3.mouse.up();
+  await page3.waitForFunction(() => location.search.includes('zoom_s='), null, { timeout: 5000 }).catch(() => {});
+  await page3.waitForFunction((ids) => new Set(ids.map((id) => document.querySelector(`[data-testid=canvas-${id}]`).dataset.timeS)).size === 1, timeIds, { timeout: 5000 }).catch(() => {});
+  const zoomed = await windows();
+  const [za, zb] = (zoomOf() ?? '').split(',').map(Number);
+  check('a drag on one time plot zooms every time plot to the same window',
+    timeIds.length >= 3 && zb > za && za > 0 && new Set(zoomed).size === 1 && zoomed[0] === zoomOf(),
+    `${timeIds.join(',')}: ${zoomed.join(' | ')} (was ${whole.join(' | ')}), link ${zoomOf()}`);
+  await page3.getByTestId('canvas-friction').focus();
+  await page3.keyboard.press('+');
+  await page3.waitForFunction((z) => new URL(location.href).searchParams.get('zoom_s') !== z, zoomOf(), { timeout: 5000 }).catch(() => {});
+  const [ka, kb] = (zoomOf() ?? '').split(',').map(Number);
+  await page3.keyboard.press('ArrowRight');
+  await page3.waitForFunction((z) => new URL(location.href).searchParams.get('zoom_s') !== z, zoomOf(), { timeout: 5000 }).catch(() => {});
+  const [pa, pb] = (zoomOf() ?? '').split(',').map(Number);
+  check('+ halves the window and → pans it on a focused time plot',
+    Math.abs((kb - ka) - (zb - za) / 2) < 1e-5 && pa > ka && Math.abs((pb - pa) - (kb - ka)) < 1e-5,
+    `${za},${zb} → ${ka},${kb} → ${pa},${pb}`);
+  await page3.screenshot({ path: join(outDir, 'friction-zoomed.png'), fullPage: true });
+  await page3.getByTestId('canvas-stability').dblclick({ position: { x: 200, y: 100 } });
+  await page3.waitForFunction(() => !location.search.includes('zoom_s='), null, { timeout: 5000 }).catch(() => {});
+  await page3.waitForTimeout(300);
+  check('a double-click shows the whole record again', zoomOf() === null && (await windows()).join() === whole.join(),
+    `${zoomOf()}; ${(await windows()).join(' | ')}`);
+
   // The moving picture: playing changes the frames and moves the scrubber; the time
   // plots follow with a cursor.
   const drawsOf = async (p, id) => Number(await p.getByTestId(`canvas-${id}`).getAttribute('data-draws'));
