@@ -1249,11 +1249,13 @@ fn axis_title(axis: &crate::study::Axis, log: bool) -> String {
 /// The stability map of `view` (any two keys, any metric): cells coloured by the metric
 /// (growth: red unstable, blue stable, the boundary σ = 0 drawn; amplitude and stick
 /// fraction: from white to purple), cells not computed yet in grey, the scenario at
-/// `here` marked. Returns where the cells lie, for clicks.
+/// `here` marked, and the keyboard's cell `focus` (ix, iy) outlined. Returns where the
+/// cells lie, for clicks.
 pub fn stability_map_view<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     view: &crate::study::MapView,
     here: Option<(f64, f64)>,
+    focus: Option<(usize, usize)>,
     caption: &str,
     st: &Style,
 ) -> Result<MapFrame, PlotError> {
@@ -1370,6 +1372,17 @@ pub fn stability_map_view<DB: DrawingBackend>(
     chart
         .draw_series(mark.map(|p| Circle::new(p, st.px(5.0), INK.filled())))
         .map_err(err)?;
+    // The keyboard's cell: a dark outline on a white one, visible on any colour.
+    if let Some((ix, iy)) = focus.filter(|&(ix, iy)| ix < nx && iy < ny) {
+        for (c, w) in [(WHITE, 4.0), (INK, 2.0)] {
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(eu[ix], ew[iy]), (eu[ix + 1], ew[iy + 1])],
+                    st.line(c, w),
+                )))
+                .map_err(err)?;
+        }
+    }
     let (rx, ry) = chart.plotting_area().get_pixel_range();
     let max_label = format!(
         "largest |{}| = {}",
@@ -1419,6 +1432,7 @@ pub fn stability_map<DB: DrawingBackend>(
         root,
         &view,
         here,
+        None,
         &map_caption(&r.scenario, view.metric),
         st,
     )

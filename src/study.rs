@@ -309,6 +309,95 @@ impl MapView {
     pub fn is_complete(&self) -> bool {
         self.points.len() == self.x.values.len() * self.y.values.len()
     }
+
+    /// The cell whose values lie nearest to (`x`, `y`) — on a log axis, nearest in
+    /// log — or the middle cell when there is no point.
+    pub fn nearest_cell(&self, here: Option<(f64, f64)>) -> (usize, usize) {
+        let nearest = |axis: &Axis, v: Option<f64>| {
+            let n = axis.values.len();
+            let log = axis.key.slider.scale == crate::scenario::Scale::Log
+                && axis.values.iter().all(|a| *a > 0.0);
+            let to = |a: f64| {
+                if log {
+                    a.max(f64::MIN_POSITIVE).ln()
+                } else {
+                    a
+                }
+            };
+            v.filter(|v| v.is_finite())
+                .and_then(|v| {
+                    (0..n).min_by(|&i, &j| {
+                        let (di, dj) = (
+                            (to(axis.values[i]) - to(v)).abs(),
+                            (to(axis.values[j]) - to(v)).abs(),
+                        );
+                        di.total_cmp(&dj)
+                    })
+                })
+                .unwrap_or(n / 2)
+        };
+        (
+            nearest(&self.x, here.map(|h| h.0)),
+            nearest(&self.y, here.map(|h| h.1)),
+        )
+    }
+
+    /// Cell `cell` moved by key `key` (arrow keys one cell, with `fast` eight; Home
+    /// and End to the ends of the row; up is towards larger y), or `None` for a key
+    /// that does not move it.
+    pub fn move_cell(&self, cell: (usize, usize), key: &str, fast: bool) -> Option<(usize, usize)> {
+        let (nx, ny) = (self.x.values.len(), self.y.values.len());
+        if nx == 0 || ny == 0 {
+            return None;
+        }
+        let step = if fast { 8 } else { 1 };
+        let (ix, iy) = (cell.0.min(nx - 1), cell.1.min(ny - 1));
+        Some(match key {
+            "ArrowLeft" => (ix.saturating_sub(step), iy),
+            "ArrowRight" => ((ix + step).min(nx - 1), iy),
+            "ArrowDown" => (ix, iy.saturating_sub(step)),
+            "ArrowUp" => (ix, (iy + step).min(ny - 1)),
+            "Home" => (0, iy),
+            "End" => (nx - 1, iy),
+            _ => return None,
+        })
+    }
+
+    /// What cell `cell` holds, in words: both keys with their units and the reading
+    /// (or that it is not computed yet, or does not run).
+    pub fn cell_text(&self, cell: (usize, usize)) -> String {
+        let value = |axis: &Axis, i: usize| {
+            let v = axis.values.get(i).copied().unwrap_or(f64::NAN);
+            let v = crate::scenario::fmt_num(format!("{v:.4e}").parse().unwrap_or(v));
+            let unit = if axis.key.unit.is_empty() {
+                String::new()
+            } else {
+                format!(" {}", axis.key.unit)
+            };
+            format!("{} = {v}{unit}", axis.key.label)
+        };
+        let reading = match self.at(cell.0, cell.1) {
+            None => "not computed yet".to_owned(),
+            Some(MapPoint { value: None, .. }) => "does not run".to_owned(),
+            Some(MapPoint { value: Some(v), .. }) => {
+                let v3 = format!("{v:.3e}").parse().unwrap_or(*v);
+                match self.metric {
+                    Metric::Growth => format!(
+                        "σ = {} 1/s, {}",
+                        crate::scenario::fmt_num(v3),
+                        if *v > 0.0 { "unstable" } else { "stable" }
+                    ),
+                    Metric::Amplitude => format!("amplitude {} m/s", crate::scenario::fmt_num(v3)),
+                    Metric::Stick => format!("{:.1} % of the record in stick", v * 100.0),
+                }
+            }
+        };
+        format!(
+            "{}, {}: {reading}",
+            value(&self.x, cell.0),
+            value(&self.y, cell.1)
+        )
+    }
 }
 
 /// The two keys of the default map of `s`'s model.
@@ -383,6 +472,48 @@ pub fn default_axes(s: &Scenario, n: usize) -> Option<(Axis, Axis)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_keyboard_cell_starts_at_the_scenario_moves_within_the_map_and_sets_both_keys() {
+        let s = Scenario::paper_cast_iron();
+        let (x, y) = default_axes(&s, 16).unwrap();
+        let view = MapView::quick_growth(&s, x, y);
+        let here = position(&s, None, &view.x, &view.y);
+        let (ix, iy) = view.nearest_cell(here);
+        // Nearest on the axis's own scale: no other value is closer to the scenario's.
+        let (hx, hy) = here.unwrap();
+        let gap = |a: &Axis, i: usize, v: f64| {
+            let log = a.key.slider.scale == crate::scenario::Scale::Log;
+            let f = |t: f64| if log { t.ln() } else { t };
+            (f(a.values[i]) - f(v)).abs()
+        };
+        assert!((0..16).all(|i| gap(&view.x, ix, hx) <= gap(&view.x, i, hx)));
+        assert!((0..16).all(|j| gap(&view.y, iy, hy) <= gap(&view.y, j, hy)));
+        assert_eq!(view.nearest_cell(None), (8, 8));
+        // Arrows move and stop at the edges; Shift moves eight; other keys do not move.
+        assert_eq!(view.move_cell((0, 0), "ArrowLeft", false), Some((0, 0)));
+        assert_eq!(view.move_cell((0, 0), "ArrowUp", false), Some((0, 1)));
+        assert_eq!(view.move_cell((3, 15), "ArrowUp", true), Some((3, 15)));
+        assert_eq!(view.move_cell((3, 2), "ArrowRight", true), Some((11, 2)));
+        assert_eq!(view.move_cell((3, 2), "End", false), Some((15, 2)));
+        assert_eq!(view.move_cell((3, 2), "Enter", false), None);
+        // The cell in words: both keys with their units and the reading.
+        let text = view.cell_text((ix, iy));
+        assert!(
+            text.contains(view.x.key.label) && text.contains(view.y.key.label),
+            "{text}"
+        );
+        let sigma = view.at(ix, iy).unwrap().value.unwrap();
+        assert!(
+            text.contains(if sigma > 0.0 { "unstable" } else { "stable" }),
+            "{text}"
+        );
+        // Setting the cell gives the scenario whose growth the cell shows.
+        let set =
+            point_scenario(&s, &view.x, view.x.values[3], &view.y, view.y.values[12]).unwrap();
+        let again = map_point(&set, &view.x, &view.y, 3, 12, Reading::QuickGrowth);
+        assert_eq!(again.value, view.at(3, 12).unwrap().value);
+    }
 
     #[test]
     fn axes_parse_and_refuse_what_is_not_a_numeric_range() {

@@ -120,7 +120,7 @@ fn a_click_on_the_map_reads_back_the_cell_values() {
         let mut svg = String::new();
         let frame = {
             let root = SVGBackend::with_string(&mut svg, (640, 480)).into_drawing_area();
-            stability_map_view(&root, &view, None, "map", &Style::default()).unwrap()
+            stability_map_view(&root, &view, None, None, "map", &Style::default()).unwrap()
         };
         let (x0, x1) = frame.px;
         let (y0, y1) = frame.py;
@@ -145,5 +145,16 @@ fn a_click_on_the_map_reads_back_the_cell_values() {
             frame.value_at(f64::from(x0) - 5.0, f64::from(y0) + 5.0),
             None
         );
+        // The keyboard's cell is outlined (two rectangles), and only on the map.
+        let rects = |focus| {
+            let mut svg = String::new();
+            {
+                let root = SVGBackend::with_string(&mut svg, (640, 480)).into_drawing_area();
+                stability_map_view(&root, &view, None, focus, "map", &Style::default()).unwrap();
+            }
+            svg.matches("<rect").count()
+        };
+        assert_eq!(rects(Some((4, 3))), rects(None) + 2);
+        assert_eq!(rects(Some((40, 3))), rects(None));
     }
 }

@@ -1,6 +1,8 @@
 //! The stability map: two selectable keys on the axes, a metric, the cells computed a
 //! time slice at a time so that the page stays responsive (with a progress bar), and a
-//! click that sets the two keys.
+//! click that sets the two keys. From the keyboard: focus the map, move a cell with the
+//! arrow keys (Shift: eight cells; Home, End), hear or read what it holds, and set it
+//! with Enter or Space ([`MapView::move_cell`], [`MapView::cell_text`]).
 //!
 //! The cells come from [`crate::study::map_point`] through [`crate::map::GridJob`]; the
 //! picture from [`crate::plots::stability_map_view`], which also says where the cells
@@ -76,6 +78,8 @@ pub(super) fn MapPanel() -> impl IntoView {
     let progress = RwSignal::new((0usize, 0usize));
     let map_error = RwSignal::new(None::<String>);
     let frame = StoredValue::new(None::<MapFrame>);
+    // The keyboard's cell (ix, iy), while the map has the focus.
+    let focus = RwSignal::new(None::<(usize, usize)>);
     let draws = RwSignal::new(0u32);
     let size_tick = RwSignal::new(0u32);
     let job: Rc<RefCell<Option<Job>>> = Rc::new(RefCell::new(None));
@@ -149,8 +153,15 @@ pub(super) fn MapPanel() -> impl IntoView {
             cursor_s: None,
             time_window: None,
         };
-        match plots::stability_map_view(&root, &v, here, &plots::map_caption(&s, v.metric), &style)
-        {
+        let cell = focus.get();
+        match plots::stability_map_view(
+            &root,
+            &v,
+            here,
+            cell,
+            &plots::map_caption(&s, v.metric),
+            &style,
+        ) {
             Ok(f) => {
                 frame.set_value(Some(f));
                 map_error.set(None);
@@ -178,9 +189,50 @@ pub(super) fn MapPanel() -> impl IntoView {
         let round = |v: f64| format!("{v:.3e}").parse().unwrap_or(v);
         let base = ctx.scenario.get_untracked();
         match study::point_scenario(&base, &v.x, round(vx), &v.y, round(vy)) {
-            Ok(s) => ctx.scenario.set(s),
+            Ok(s) => {
+                if focus.get_untracked().is_some() {
+                    focus.set(Some(v.nearest_cell(Some((vx, vy)))));
+                }
+                ctx.scenario.set(s);
+            }
             Err(e) => map_error.set(Some(format!("Not set: {e}"))),
         }
+    };
+    let on_focus = move |_| {
+        if focus.get_untracked().is_some() {
+            return;
+        }
+        let Some(v) = view.get_untracked() else {
+            return;
+        };
+        let s = ctx.scenario.get_untracked();
+        let here = ctx.out.with_untracked(|o| {
+            study::position(&s, o.as_ref().map(|o| o.results.as_ref()), &v.x, &v.y)
+        });
+        focus.set(Some(v.nearest_cell(here)));
+    };
+    let on_key = move |ev: leptos::ev::KeyboardEvent| {
+        let (Some(v), Some(cell)) = (view.get_untracked(), focus.get_untracked()) else {
+            return;
+        };
+        let key = ev.key();
+        if key == "Enter" || key == " " {
+            ev.prevent_default();
+            let (Some(&xv), Some(&yv)) = (v.x.values.get(cell.0), v.y.values.get(cell.1)) else {
+                return;
+            };
+            match study::point_scenario(&ctx.scenario.get_untracked(), &v.x, xv, &v.y, yv) {
+                Ok(s) => ctx.scenario.set(s),
+                Err(e) => map_error.set(Some(format!("Not set: {e}"))),
+            }
+        } else if let Some(next) = v.move_cell(cell, &key, ev.shift_key()) {
+            ev.prevent_default();
+            focus.set(Some(next));
+        }
+    };
+    let cell_text = move || {
+        let cell = focus.get()?;
+        view.with(|v| v.as_ref().map(|v| v.cell_text(cell)))
     };
 
     let set_axis = move |which: usize, key: String| {
@@ -245,8 +297,15 @@ pub(super) fn MapPanel() -> impl IntoView {
             </div>
             <canvas node_ref=canvas data-testid="canvas-stability-map" data-draws=move || draws.get().to_string()
                 data-cells=move || progress.get().0.to_string()
-                role="img" aria-label="Stability map; click to set the two keys" on:click=on_click></canvas>
-            <p class="hint">"Click the map to set the two keys to the point under the pointer."</p>
+                data-focus=move || focus.get().map(|(i, j)| format!("{i},{j}")).unwrap_or_default()
+                tabindex="0" aria-keyshortcuts="ArrowLeft ArrowRight ArrowUp ArrowDown Enter"
+                on:focus=on_focus on:blur=move |_| focus.set(None) on:keydown=on_key
+                role="img" aria-label="Stability map; click, or focus it and use the arrow keys and Enter, to set the two keys"
+                aria-describedby="map-cell" on:click=on_click></canvas>
+            <p class="map-cell" id="map-cell" data-testid="map-cell" aria-live="polite" class:hidden=move || focus.get().is_none()>
+                {move || cell_text().unwrap_or_default()}
+            </p>
+            <p class="hint">"Click the map to set the two keys to the point under the pointer; or focus it (Tab), move a cell with the arrow keys (Shift: eight) and set it with Enter."</p>
             <div class="field-error">{move || map_error.get().unwrap_or_default()}</div>
             <super::plots::PlotText id="stability-map"/>
         </figure>

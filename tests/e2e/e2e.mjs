@@ -221,6 +221,24 @@ try {
   await page3.waitForFunction((k) => new URL(location.href).searchParams.get('stiffness_n_m') !== k, kBefore, { timeout: 10000 }).catch(() => {});
   const q = new URL(page3.url()).searchParams;
   check('a click on the map sets both keys', q.get('stiffness_n_m') !== kBefore && q.get('mu_static_ratio') !== '1', `${kBefore} → ${q.get('stiffness_n_m')}, ratio ${q.get('mu_static_ratio')}`);
+  // From the keyboard: focus the map, move its cell, read it, set it with Enter.
+  const mapCanvas = page3.getByTestId('canvas-stability-map');
+  await mapCanvas.focus();
+  const focus0 = await mapCanvas.getAttribute('data-focus');
+  const [fx0, fy0] = focus0.split(',').map(Number);
+  const dx = fx0 >= 2 ? -2 : 2;
+  for (let i = 0; i < 2; i++) await page3.keyboard.press(dx < 0 ? 'ArrowLeft' : 'ArrowRight');
+  await page3.keyboard.press(fy0 >= 1 ? 'ArrowDown' : 'ArrowUp');
+  const focus1 = await mapCanvas.getAttribute('data-focus');
+  const cellText = await page3.getByTestId('map-cell').textContent();
+  const before = new URL(page3.url()).searchParams.get('stiffness_n_m');
+  await page3.keyboard.press('Enter');
+  await page3.waitForFunction((k) => new URL(location.href).searchParams.get('stiffness_n_m') !== k, before, { timeout: 10000 }).catch(() => {});
+  const after = new URL(page3.url()).searchParams;
+  check('the map is reachable by keyboard: arrows move a cell, its text says what it holds, Enter sets it',
+    focus1 === `${fx0 + dx},${fy0 >= 1 ? fy0 - 1 : fy0 + 1}` && /Stiffness|stiffness/.test(cellText) && /N\/m/.test(cellText)
+      && after.get('stiffness_n_m') !== before,
+    `${focus0} → ${focus1}; "${cellText}"; k ${before} → ${after.get('stiffness_n_m')}`);
   await page3.screenshot({ path: join(outDir, 'friction-map.png'), fullPage: true });
 
   await page3.goto(`${origin}${base}index.html?preset=mode-coupling&view=mode-coupling`, { waitUntil: 'load' });
