@@ -82,15 +82,16 @@ pub fn stability_polynomial() -> [f64; 8] {
     out
 }
 
-/// |R(z)| of the 5th-order solution at z = r·e^{iθ}.
-fn stability_modulus(p: &[f64; 8], r: f64, theta: f64) -> f64 {
+/// |R(z)|² of the 5th-order solution at z = r·e^{iθ}, with `dir` = (cos θ, sin θ).
+/// Squared, so that the scan below needs no square root per point.
+fn stability_modulus_sq(p: &[f64; 8], r: f64, dir: (f64, f64)) -> f64 {
     // Horner in complex arithmetic: acc ← acc·z + c, z = r e^{iθ}.
-    let (zr, zi) = (r * theta.cos(), r * theta.sin());
+    let (zr, zi) = (r * dir.0, r * dir.1);
     let (mut re, mut im) = (0.0, 0.0);
     for c in p.iter().rev() {
         (re, im) = (re * zr - im * zi + c, re * zi + im * zr);
     }
-    re.hypot(im)
+    re * re + im * im
 }
 
 /// Largest r such that the method is stable, |R(s·e^{iθ})| ≤ 1, for every 0 < s ≤ r:
@@ -99,7 +100,10 @@ fn stability_modulus(p: &[f64; 8], r: f64, theta: f64) -> f64 {
 /// Found by scanning s in steps of 10⁻³ and bisecting the first crossing to 10⁻¹².
 pub fn stability_radius(theta: f64) -> f64 {
     let p = stability_polynomial();
-    let unstable = |s: f64| stability_modulus(&p, s, theta) > 1.0 + 1e-14;
+    let dir = (theta.cos(), theta.sin());
+    // |R| > 1 + 10⁻¹⁴, squared.
+    const BOUND_SQ: f64 = (1.0 + 1e-14) * (1.0 + 1e-14);
+    let unstable = |s: f64| stability_modulus_sq(&p, s, dir) > BOUND_SQ;
     const STEP: f64 = 1e-3;
     let mut s = STEP;
     while s < 10.0 {
@@ -731,8 +735,9 @@ mod tests {
         let theta = std::f64::consts::PI - 0.02f64.acos();
         let r = stability_radius(theta);
         assert!((r - 2.08).abs() < 0.01, "{r}");
-        assert!((stability_modulus(&p, r, theta) - 1.0).abs() < 1e-9);
-        assert!(stability_modulus(&p, 0.5 * r, theta) < 1.0);
+        let dir = (theta.cos(), theta.sin());
+        assert!((stability_modulus_sq(&p, r, dir) - 1.0).abs() < 2e-9);
+        assert!(stability_modulus_sq(&p, 0.5 * r, dir) < 1.0);
         // Overdamped pair: the larger |λ| sets the step.
         let h = stable_step(&[(-10.0, 0.0), (-1000.0, 0.0)]).unwrap();
         assert!((h - stability_radius(std::f64::consts::PI) / 1000.0).abs() < 1e-15);

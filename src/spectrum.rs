@@ -333,7 +333,9 @@ fn single_sided(spec: &[Complex<f64>], nfft: usize, gain: f64) -> Vec<f64> {
     let half = nfft / 2;
     (0..=half)
         .map(|k| {
-            let a = spec[k].norm() / gain;
+            // √(re² + im²): `norm` is `hypot`, several times slower, and a spectrum of
+            // finite samples cannot overflow here.
+            let a = (spec[k].re * spec[k].re + spec[k].im * spec[k].im).sqrt() / gain;
             if k == 0 || (nfft.is_multiple_of(2) && k == half) {
                 a
             } else {
