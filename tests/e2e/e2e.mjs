@@ -141,6 +141,31 @@ try {
   const tableRows = await page3.getByTestId('table-velocity').locator('tbody tr').count().catch(() => 0);
   check('its data opens as a table', tableRows >= 10, `${tableRows} rows`);
 
+  // Every control is reachable with Tab and shows where the focus is.
+  const kbd = await page3.evaluate(() => {
+    const sel = 'button, select, input, summary, a[href], canvas[tabindex], [tabindex="0"]';
+    const all = [...document.querySelectorAll(sel)].filter((e) => e.offsetParent !== null && !e.disabled && e.tabIndex >= 0);
+    all.forEach((e, i) => { e.dataset.kbd = String(i); });
+    document.activeElement?.blur();
+    return all.length;
+  });
+  const reached = new Set(); const unmarked = [];
+  for (let i = 0; i < kbd + 10; i++) {
+    await page3.keyboard.press('Tab');
+    const f = await page3.evaluate(() => {
+      const e = document.activeElement; if (!e || e === document.body) return null;
+      const cs = getComputedStyle(e);
+      return { id: e.dataset.kbd ?? null, what: e.dataset.testid ?? e.tagName, ring: cs.outlineStyle !== 'none' && parseFloat(cs.outlineWidth) > 0 };
+    });
+    if (!f) continue;
+    if (f.id !== null) reached.add(f.id);
+    if (!f.ring) unmarked.push(f.what);
+  }
+  check('every control is reachable with Tab and shows a focus ring', kbd > 20 && reached.size === kbd && unmarked.length === 0,
+    `${reached.size} of ${kbd} reached; no ring on ${[...new Set(unmarked)].slice(0, 8).join(', ')}`);
+  console.log(`note: Tab reached ${reached.size} of ${kbd} controls`);
+  await page3.evaluate(() => document.activeElement?.blur());
+
   // Zoom: a drag across one time plot sets the window of all of them (and the link);
   // the keys zoom and pan a focused plot; a double-click shows the whole record.
   const timeIds = [];
@@ -150,6 +175,7 @@ try {
   const windows = async () => Promise.all(timeIds.map((id) => page3.getByTestId(`canvas-${id}`).getAttribute('data-time-s')));
   const zoomOf = () => new URL(page3.url()).searchParams.get('zoom_s');
   const whole = await windows();
+  await page3.getByTestId('canvas-velocity').scrollIntoViewIfNeeded();
   const vBox = await page3.getByTestId('canvas-velocity').boundingBox();
   await page3.mouse.move(vBox.x + vBox.width * 0.25, vBox.y + vBox.height * 0.4);
   await page3.mouse.down();
