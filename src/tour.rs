@@ -254,6 +254,21 @@ mod tests {
         s.set("duration_s", "2").unwrap();
         let r = crate::run(&s).unwrap();
         assert!((r.response.raw_peak_hz - 0.5).abs() < 1e-9);
+        // Step 6: the paper's geometry guess puts the first mode within about 0.6 % of
+        // its 216.5 Hz (Timoshenko, the default theory: +0.58 %), the second +2.2 %.
+        let mut s = step(6).unwrap().scenario().unwrap();
+        s.set("compensator_diameter_mm", "27.89").unwrap();
+        s.set("compensator_length_mm", "300").unwrap();
+        let r = crate::run(&s).unwrap();
+        let bending: Vec<f64> = r
+            .modes
+            .iter()
+            .filter(|m| m.kind == crate::modal::ModeKind::Bending)
+            .map(|m| m.frequency_hz)
+            .collect();
+        let off = (bending[0] / 216.5 - 1.0) * 100.0;
+        assert!(off.abs() < 0.8 && off.abs() > 0.3, "{off} %");
+        assert!((bending[1] / 1298.3 - 1.0).abs() < 0.03, "{}", bending[1]);
         // Step 12: 150 kN of compression, safety factor about 1.5, f₁ about 153 Hz.
         let r = crate::run(&step(12).unwrap().scenario().unwrap()).unwrap();
         let sf = r.compensator.analysis.buckling_safety_factor.unwrap();
