@@ -131,10 +131,18 @@ pub fn metric(s: &Scenario, m: Metric) -> Result<f64, Error> {
                 .map_err(|e| Error::Study(e.to_string()))
         }
         Metric::Amplitude | Metric::Stick => {
+            // The share in stick comes from the phases alone: one sample for the whole
+            // record then (the steps and the events do not depend on the sampling, which
+            // reads the dense output), instead of ten thousand a second.
+            let rate_hz = if m == Metric::Stick {
+                1.0 / st.duration_s
+            } else {
+                s.sample_rate_hz
+            };
             let run = models::simulate(
                 &inputs::oscillator(s, &st.model),
                 st.duration_s,
-                s.sample_rate_hz,
+                rate_hz,
                 &st.options,
             )?;
             if m == Metric::Stick {
@@ -513,6 +521,16 @@ mod tests {
             point_scenario(&s, &view.x, view.x.values[3], &view.y, view.y.values[12]).unwrap();
         let again = map_point(&set, &view.x, &view.y, 3, 12, Reading::QuickGrowth);
         assert_eq!(again.value, view.at(3, 12).unwrap().value);
+    }
+
+    #[test]
+    fn the_stick_reading_without_samples_is_the_chains_share_in_stick() {
+        let s = Scenario::preset("negative-damping").unwrap();
+        let r = crate::run(&s).unwrap();
+        let share = r.response.stick_total_s / r.response.end_time_s;
+        assert!(share > 0.01, "the preset sticks: {share}");
+        let m = metric(&s, Metric::Stick).unwrap();
+        assert!((m - share).abs() < 1e-12, "{m} vs {share}");
     }
 
     #[test]
