@@ -322,7 +322,8 @@ try {
   for (const [name, vp] of [['phone', { width: 390, height: 844 }], ['tablet', { width: 768, height: 1024 }]]) {
     const p = await browser.newPage({ viewport: vp, deviceScaleFactor: 2, isMobile: name === 'phone', hasTouch: name === 'phone' });
     p.on('pageerror', (e) => problems.push(`pageerror (${name}): ${e.message}`));
-    await p.goto(`${origin}${base}index.html?view=friction`, { waitUntil: 'load' });
+    // Zoomed, so that the time plots' captions carry their window and reset button.
+    await p.goto(`${origin}${base}index.html?view=friction&zoom_s=0.0123,0.2987`, { waitUntil: 'load' });
     await p.getByTestId('readout-natural-hz').filter({ hasText: 'Hz' }).waitFor({ timeout: 20000 });
     for (const id of ['schematic', 'velocity', 'friction-law']) {
       check(`${name}: ${id} drawn`, await drawn(p, id));
