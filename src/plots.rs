@@ -1026,11 +1026,15 @@ pub fn spectrogram<DB: DrawingBackend>(
     let k_top = ((f_top / g.bin_hz).ceil() as usize).min(bins - 1).max(2);
     let per_row = k_top.div_ceil(160).max(1);
     let rows = k_top.div_ceil(per_row);
-    let db_top =
-        g.db.iter()
+    // dB is monotonic in the amplitude: the largest level is that of the largest
+    // amplitude, and a cell's level that of its largest bin (one logarithm per cell).
+    let db_top = crate::spectrogram::db(
+        g.amplitude
+            .iter()
             .copied()
             .filter(|v| v.is_finite())
-            .fold(f64::NEG_INFINITY, f64::max);
+            .fold(0.0, f64::max),
+    );
     let db_floor = db_top - 80.0;
     // The record's own time axis (as on the other time plots, so that they share a
     // window); the frames cover it less half a window at each end.
@@ -1059,9 +1063,14 @@ pub fn spectrogram<DB: DrawingBackend>(
         }
         for row in 0..rows {
             let (k0, k1) = (row * per_row, ((row + 1) * per_row).min(k_top));
-            let db = (k0..k1)
-                .map(|k| g.db[j * bins + k])
-                .fold(f64::NEG_INFINITY, f64::max);
+            let db = crate::spectrogram::db(
+                g.amplitude
+                    .get(j * bins + k0..j * bins + k1)
+                    .unwrap_or(&[])
+                    .iter()
+                    .copied()
+                    .fold(0.0, f64::max),
+            );
             let u = (db - db_floor) / 80.0;
             cells.push(Rectangle::new(
                 [(a, k0 as f64 * g.bin_hz), (b, k1 as f64 * g.bin_hz)],

@@ -230,8 +230,6 @@ pub struct Spectrogram {
     pub freqs_hz: Vec<f64>,
     /// Single-sided amplitude A_jk [signal units], frames × bins, row-major.
     pub amplitude: Vec<f64>,
-    /// 20 log₁₀ A_jk [dB re 1 signal unit], floored at [`DB_FLOOR`], same layout.
-    pub db: Vec<f64>,
     /// Frame length actually used, n / f_s [s].
     pub window_s: f64,
     /// Hop between frames, H / f_s [s].
@@ -265,6 +263,23 @@ impl Spectrogram {
         let b = self.bins();
         self.amplitude.get(j * b..(j + 1) * b).unwrap_or(&[])
     }
+
+    /// 20 log₁₀ A_jk [dB re 1 signal unit], floored at [`DB_FLOOR`] ([`db`] of the
+    /// amplitude; [`DB_FLOOR`] outside the grid). Computed on request, not stored: a
+    /// plot needs it for the few hundred cells it draws, not for every bin.
+    pub fn db_at(&self, j: usize, k: usize) -> f64 {
+        let b = self.bins();
+        if k >= b {
+            return DB_FLOOR;
+        }
+        db(self.amplitude.get(j * b + k).copied().unwrap_or(0.0))
+    }
+}
+
+/// 20 log₁₀ max(`a`, 10⁻¹⁰) [dB re 1 signal unit], floored at [`DB_FLOOR`]: the level
+/// of an amplitude `a` [signal units] (within 10⁻¹² dB of `f64::log10`).
+pub fn db(a: f64) -> f64 {
+    db_re_1(a)
 }
 
 /// Number of frames of n samples at hop H in L samples: ⌊(L − n)/H⌋ + 1 (0 if L < n).
@@ -398,17 +413,12 @@ impl Stft {
         out.freqs_hz.clear();
         out.freqs_hz.extend((0..bins).map(|k| k as f64 * bin_hz));
         out.amplitude.resize(frames * bins, 0.0);
-        out.db.resize(frames * bins, 0.0);
         out.ridge.clear();
         // Centred index u_i = i − (n−1)/2 and Σu² = n(n² − 1)/12 for the frame's line.
         let centre = (n as f64 - 1.0) / 2.0;
         let suu = n as f64 * (n as f64 * n as f64 - 1.0) / 12.0;
         let inner = 2.0 / gain;
-        let rows = out
-            .amplitude
-            .chunks_exact_mut(bins)
-            .zip(out.db.chunks_exact_mut(bins));
-        for (j, (row, row_db)) in rows.enumerate() {
+        for (j, row) in out.amplitude.chunks_exact_mut(bins).enumerate() {
             let s = &x[j * hop..j * hop + n];
             let (sum, sum_i) = moments(s);
             let mean = sum / n as f64;
@@ -441,9 +451,6 @@ impl Stft {
             }
             row[0] *= 0.5;
             row[half] *= 0.5;
-            for (d, &a) in row_db.iter_mut().zip(row.iter()) {
-                *d = db_re_1(a);
-            }
             if let Some((k, amplitude)) = ridge_peak(row, first_ridge_bin, pad) {
                 out.ridge.push(RidgePoint {
                     t_s: out.times_s[j],
@@ -697,7 +704,6 @@ mod tests {
             let count = (len - n) / hop + 1;
             assert_eq!(s.frames(), count, "{len} {n} {hop}");
             assert_eq!(s.amplitude.len(), count * s.bins());
-            assert_eq!(s.db.len(), count * s.bins());
             // The last frame ends inside the record; one more would not.
             assert!((count - 1) * hop + n <= len && count * hop + n > len);
             assert_eq!(s.times_s[0], n as f64 / 2.0 / FS);
@@ -706,7 +712,9 @@ mod tests {
             assert_eq!(s.bins(), s.nfft / 2 + 1);
             // A constant detrends to zero: amplitude 0, −200 dB, no ridge.
             assert!(s.amplitude.iter().all(|&a| a < 1e-12));
-            assert!(s.db.iter().all(|&d| d.is_finite() && d >= DB_FLOOR));
+            let floor = |d: f64| (d - DB_FLOOR).abs() < 1e-12;
+            assert!((0..s.frames()).all(|j| (0..s.bins()).all(|k| floor(s.db_at(j, k)))));
+            assert!(floor(s.db_at(0, s.bins())));
             assert!(s.ridge.is_empty());
         }
         assert_eq!(paper_input_spectrogram_frames(), 124);
@@ -764,8 +772,7 @@ mod tests {
         for j in 0..s.frames() {
             let row = s.frame(j);
             assert!((row[40] / 2.0 - 1.0).abs() < 1e-5, "{}", row[40]);
-            let d = &s.db[j * s.bins()..(j + 1) * s.bins()];
-            assert!((d[40] - 20.0 * row[40].log10()).abs() < 1e-12);
+            assert!((s.db_at(j, 40) - 20.0 * row[40].log10()).abs() < 1e-12);
         }
     }
 
