@@ -506,7 +506,13 @@ fn mode_coupling_report(
     let run = inputs::coupling_run(s, wheel, duration_s);
     let mu = run.friction.mu(run.wheel.speed_m_s(0.0));
     let span = crate::scenario::keys::friction_coefficient_slider();
-    let paradox = input.damping_paradox(span.hi);
+    // The onset is searched over the slider's span first (its finer grid), then over
+    // every μ a scenario accepts: an onset above the slider is still an onset.
+    let mu_max = crate::scenario::keys::friction_coefficient_max().max(span.hi);
+    let mut paradox = input.damping_paradox(span.hi);
+    if paradox.mu_critical_damped.is_none() {
+        paradox = input.damping_paradox(mu_max);
+    }
     let response = crate::mode_coupling::run_response(&input, &run);
     let ok = response.as_ref().ok();
     // With μ at v_rel the law's slope is part of the linearisation.
@@ -515,7 +521,7 @@ fn mode_coupling_report(
         mu,
         stiffness_matrix_n_m: input.stiffness_matrix(mu),
         mu_critical_undamped: input.mu_critical_undamped(),
-        mu_critical: input.mu_critical(span.hi),
+        mu_critical: paradox.mu_critical_damped,
         damping_destabilises: paradox.damping_destabilises,
         eigenvalues: steady.map_or_else(|| input.eigenvalues(mu), |st| st.eigenvalues()),
         max_growth_rate_1_s: steady

@@ -259,9 +259,11 @@ pub struct FrictionSummary {
     pub mu_start: f64,
     /// μ at standstill [-].
     pub mu_standstill: f64,
-    /// N |dμ/dv| at the initial speed [N·s/m].
+    /// The negative damping −N dμ/dv at the initial speed [N·s/m]: positive where μ
+    /// falls with speed (with μ at v_rel it takes that much damping away), negative
+    /// where it rises (it adds damping). Effective damping: c − this.
     pub negative_damping_start_ns_m: f64,
-    /// N |dμ/dv| at standstill [N·s/m].
+    /// The negative damping −N dμ/dv at standstill [N·s/m] (signed as above).
     pub negative_damping_standstill_ns_m: f64,
 }
 
@@ -280,8 +282,8 @@ impl FrictionSummary {
             normal_force_kn: t_kn,
             mu_start: c.mu(v0),
             mu_standstill: c.mu(0.0),
-            negative_damping_start_ns_m: (n * c.dmu_dv(v0)).abs(),
-            negative_damping_standstill_ns_m: (n * c.dmu_dv(0.0)).abs(),
+            negative_damping_start_ns_m: -n * c.dmu_dv(v0),
+            negative_damping_standstill_ns_m: -n * c.dmu_dv(0.0),
         }
     }
 }
@@ -315,6 +317,39 @@ mod tests {
     }
 
     #[test]
+    fn negative_damping_is_signed_a_rising_mu_adds_damping() {
+        // μ = μ_C + (μ_S − μ_C) e^{−(v/v_S)^δ} + μ_v v: at 2 m/s the exponential is gone
+        // (e^{−(2/0.25)^1.5} ≈ 10⁻¹⁰, 10⁻⁶ N·s/m here) and dμ/dv = μ_v; at standstill with
+        // δ = 1 it is μ_v − (μ_S − μ_C)/v_S.
+        let c = FrictionCurve::Stribeck {
+            mu_coulomb: 0.3,
+            mu_static: 0.45,
+            stribeck_speed_m_s: 0.25,
+            exponent: 1.5,
+            viscous_s_m: 0.04,
+        };
+        let s = FrictionSummary::of_curve(&c, 3.0, 2.0 * 3.6);
+        assert!(
+            (s.negative_damping_start_ns_m + 3000.0 * 0.04).abs() < 1e-5,
+            "{s:?}"
+        );
+        let c1 = FrictionCurve::Stribeck {
+            mu_coulomb: 0.3,
+            mu_static: 0.45,
+            stribeck_speed_m_s: 0.25,
+            exponent: 1.0,
+            viscous_s_m: 0.04,
+        };
+        let s1 = FrictionSummary::of_curve(&c1, 3.0, 7.2);
+        let still = -3000.0 * (0.04 - 0.15 / 0.25);
+        assert!(
+            (s1.negative_damping_standstill_ns_m - still).abs() < 1e-9,
+            "{s1:?}"
+        );
+        assert!(s1.negative_damping_standstill_ns_m > 0.0 && s.negative_damping_start_ns_m < 0.0);
+    }
+
+    #[test]
     fn slope_matches_a_finite_difference_and_the_negative_damping_figures() {
         let l = FrictionLaw::Karwatzki { k: CAST_IRON_K }.at_force(T);
         let h = 1e-5;
@@ -322,8 +357,9 @@ mod tests {
             let fd = (l.mu(v + h) - l.mu(v - h)) / (2.0 * h);
             assert!((fd - l.dmu_dv_kmh(v)).abs() < 1e-9);
         }
-        // N|dμ/dv| [N·s/m] against finite differences of the printed Eqs. (16), (17) in
-        // m/s: central at 40 km/h, one-sided 2nd order at standstill (μ uses |v|).
+        // −N dμ/dv [N·s/m] against finite differences of the printed Eqs. (16), (17) in
+        // m/s: central at 40 km/h, one-sided 2nd order at standstill (μ uses |v|). Both
+        // laws fall with speed: positive.
         let n = T * 1000.0;
         let h = 1e-4;
         for (law, eq) in [
@@ -333,8 +369,9 @@ mod tests {
             let mu = |v_m_s: f64| eq(T, 3.6 * v_m_s);
             let s = FrictionSummary::new(&FrictionLaw::Karwatzki { k: law }, T, 40.0);
             let v0 = 40.0 / 3.6;
-            let start = n * ((mu(v0 + h) - mu(v0 - h)) / (2.0 * h)).abs();
-            let still = n * ((-3.0 * mu(0.0) + 4.0 * mu(h) - mu(2.0 * h)) / (2.0 * h)).abs();
+            let start = -n * (mu(v0 + h) - mu(v0 - h)) / (2.0 * h);
+            let still = -n * (-3.0 * mu(0.0) + 4.0 * mu(h) - mu(2.0 * h)) / (2.0 * h);
+            assert!(start > 0.0 && still > 0.0);
             assert!(
                 (s.negative_damping_start_ns_m / start - 1.0).abs() < 1e-6,
                 "{} vs {start}",

@@ -170,6 +170,11 @@ fn variant_words(v: &Variant) -> String {
     )
 }
 
+/// A speed [km/h] as a note prints it: to 0.1 km/h, without a trailing ".0".
+fn kmh(v_kmh: f64) -> String {
+    crate::scenario::fmt_num((v_kmh * 10.0).round() / 10.0)
+}
+
 fn hz_dev(f: Option<f64>, paper: f64) -> String {
     f.map_or("not real (buckled)".to_owned(), |f| {
         format!("{f:.1} Hz ({:+.1} %)", (f / paper - 1.0) * 100.0)
@@ -574,13 +579,15 @@ pub fn notes(r: &Results) -> Vec<Note> {
             FrictionSpeed::Wheel => format!(
                 "μ is evaluated at the wheel speed (the paper's §5.1): the block's motion does not change μ, so the equation is a linear \
                  oscillator under a slowly rising force and nothing feeds the vibration. With μ at the relative speed, the slope would add \
-                 −N dμ/dv to the damping: N|dμ/dv| = {:.0} N·s/m at {:.0} km/h and {:.0} N·s/m at standstill, against c = {c:.1} N·s/m.",
-                fr.negative_damping_start_ns_m, s.initial_speed_kmh, fr.negative_damping_standstill_ns_m
+                 N dμ/dv to the damping, that is, take away −N dμ/dv = {:.0} N·s/m at {} km/h and {:.0} N·s/m at standstill (positive where μ \
+                 falls with speed), against c = {c:.1} N·s/m.",
+                fr.negative_damping_start_ns_m, kmh(s.initial_speed_kmh), fr.negative_damping_standstill_ns_m
             ),
             FrictionSpeed::Relative => format!(
-                "μ is evaluated at v_rel: linearised, the friction adds −N dμ/dv to the damping. Effective damping c − N|dμ/dv| = {:.1} N·s/m at {:.0} km/h \
-                 and {:.1} N·s/m at standstill (c = {c:.1} N·s/m). Where it is negative, steady sliding is unstable and the vibration grows.",
-                c - fr.negative_damping_start_ns_m, s.initial_speed_kmh, c - fr.negative_damping_standstill_ns_m
+                "μ is evaluated at v_rel: linearised, the friction adds N dμ/dv to the damping (a falling μ takes damping away). Effective damping \
+                 c + N dμ/dv = {:.1} N·s/m at {} km/h and {:.1} N·s/m at standstill (c = {c:.1} N·s/m). Where it is negative, steady sliding is \
+                 unstable and the vibration grows.",
+                c - fr.negative_damping_start_ns_m, kmh(s.initial_speed_kmh), c - fr.negative_damping_standstill_ns_m
             ),
         },
     });
@@ -602,7 +609,7 @@ pub fn notes(r: &Results) -> Vec<Note> {
                 ),
                 FrictionSpeed::Relative => format!(
                     "Frozen at each speed of the stop, the block is m ÿ + (c + N dμ/dv) ẏ + k y = 0: σ = {:.2} 1/s at the start, {:.2} 1/s at \
-                     standstill (c − N|dμ/dv| = {:.1} and {:.1} N·s/m). Sliding is unstable for {:.3} s of the record; there the vibration can \
+                     standstill (c + N dμ/dv = {:.1} and {:.1} N·s/m). Sliding is unstable for {:.3} s of the record; there the vibration can \
                      grow by e^{:.1}. {}",
                     stab.growth_rate_start_1_s, stab.growth_rate_standstill_1_s,
                     stab.effective_damping_start_ns_m, stab.effective_damping_standstill_ns_m,

@@ -53,9 +53,12 @@ pub struct Response {
     pub max_block_velocity_m_s: f64,
     /// When v_rel is least [s].
     pub min_relative_velocity_time_s: f64,
-    /// v_rel reached zero (the run ends there: the block model has no stick phase).
+    /// v_rel reached zero at least once: with `contact = stick-slip` the block then
+    /// sticks and the run carries on (see `stick_count`); with `stop-at-stick` (the
+    /// paper's model, which has no stick phase) the run ends there.
     pub sticks: bool,
-    /// When [s].
+    /// The instant of the first stick [s] (a time, not a duration: the total time in
+    /// stick is `stick_total_s`; the same as `first_stick_s`).
     pub stick_time_s: Option<f64>,
     /// When the wheel stops, v₀/a [s] (may lie beyond the record; `None` for a wheel at
     /// constant speed).
@@ -215,7 +218,9 @@ pub struct ModeCouplingReport {
     pub stiffness_matrix_n_m: [[f64; 2]; 2],
     /// Where the two undamped frequencies merge (closed form) [-].
     pub mu_critical_undamped: Option<f64>,
-    /// Where max Re λ crosses 0 with the damping (bisection to 10⁻⁸) [-].
+    /// Where max Re λ first crosses 0 with the damping (bisection to 10⁻⁸) [-],
+    /// searched over every μ a scenario accepts (0 to `mu_constant`'s maximum, 2);
+    /// `None`: stable throughout.
     pub mu_critical: Option<f64>,
     /// The damping lowers μ_crit below the undamped value (Hoffmann & Gaul 2003).
     pub damping_destabilises: bool,

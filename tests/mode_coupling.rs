@@ -620,6 +620,50 @@ fn damped_onset_is_the_routh_hurwitz_boundary() {
     eprintln!("worst |μ_scan − μ_Hurwitz|: {worst:.1e}");
 }
 
+/// The chain's report searches the onset over every μ a scenario accepts, not only the
+/// slider's span (0.05–0.6): an onset above the slider is reported, and is Hurwitz's.
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn the_reported_onset_above_the_slider_is_the_routh_hurwitz_boundary() {
+    let mut r = Lcg(0x5eed_00a1);
+    let mut n = 0;
+    while n < 6 {
+        let p = random_input(&mut r, true);
+        let Some(h) = hurwitz_mu(&p).filter(|h| (0.7..1.9).contains(h)) else {
+            continue;
+        };
+        let mut s = brakevib::Scenario::mode_coupling();
+        let text = |v: f64| format!("{v}");
+        s.apply_pairs([
+            ("mc_mass_kg", text(p.mass_kg).as_str()),
+            ("mc_k1_n_m", &text(p.k1_n_m)),
+            ("mc_k2_n_m", &text(p.k2_n_m)),
+            ("mc_alpha1_deg", &text(p.alpha1_deg)),
+            ("mc_alpha2_deg", &text(p.alpha2_deg)),
+            ("mc_contact_stiffness_n_m", &text(p.contact_stiffness_n_m)),
+            ("mc_damping_x_ns_m", &text(p.damping_x_ns_m)),
+            ("mc_damping_y_ns_m", &text(p.damping_y_ns_m)),
+            ("material", "constant"),
+            ("mu_constant", "0.3"),
+            ("duration_s", "0.05"),
+        ])
+        .unwrap();
+        let Ok(res) = brakevib::run(&s) else {
+            continue;
+        };
+        n += 1;
+        let mc = res.mode_coupling.as_ref().unwrap();
+        let found = mc
+            .mu_critical
+            .unwrap_or_else(|| panic!("{p:?}: no onset, Hurwitz {h}"));
+        assert!((found - h).abs() < 1e-7, "{p:?}: {found} vs Hurwitz {h}");
+        // Damping destabilises exactly when the damped onset lies below the undamped.
+        if let Some(u) = mc.mu_critical_undamped {
+            assert_eq!(mc.damping_destabilises, h < u - 1e-6, "{h} vs {u}");
+        }
+    }
+}
+
 #[cfg_attr(not(target_arch = "wasm32"), test)]
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
 fn unequal_damping_lowers_the_onset_and_proportional_damping_does_not() {

@@ -63,6 +63,18 @@ pub fn friction_coefficient_slider() -> Slider {
         .map_or(lin(0.0, 1.0), |k| k.slider)
 }
 
+/// The largest constant μ a scenario accepts [-] (`mu_constant`'s range): the mode-
+/// coupling onset is searched up to here, beyond the slider's span.
+pub fn friction_coefficient_max() -> f64 {
+    KEYS.iter()
+        .find(|k| k.key == "mu_constant")
+        .and_then(|k| match k.kind {
+            Kind::Real { max, .. } => Some(max),
+            _ => None,
+        })
+        .unwrap_or(2.0)
+}
+
 /// The default axes of the stability map of the paper's block (x, y).
 pub const MAP_AXES: [&str; 2] = ["damping_ratio", "normal_force_kn"];
 
