@@ -9,6 +9,10 @@ use plotters::chart::DualCoordChartContext;
 use plotters::coord::ranged1d::ValueFormatter;
 use plotters::coord::{CoordTranslate, Shift};
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+mod labels;
+use labels::{place_labels, LabelBox, Rect, Search};
 
 use crate::friction::{FrictionCurve, FrictionLaw, FrictionSpeed};
 use crate::modal::ModeKind;
@@ -158,15 +162,17 @@ enum Corner {
     UpperRight,
 }
 
-/// A legend drawn in pixel space, sized with the backend's own text measurement (so a
-/// canvas backend never falls back to plotters' DOM-based font layout).
-fn legend<DB: DrawingBackend>(
+/// The box [px, in `root`'s coordinates] that [`legend_noted`] draws for `entries` (and
+/// a `note` under them) in `corner` of `plot`: measured with the backend's own text
+/// measurement, so that a plot can keep its labels out of the legend before drawing it.
+fn legend_rect<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
-    plot: (std::ops::Range<i32>, std::ops::Range<i32>),
+    plot: &(std::ops::Range<i32>, std::ops::Range<i32>),
     entries: &[(&str, RGBColor)],
+    note: Option<&str>,
     corner: Corner,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Rect, PlotError> {
     let font = st.font(11.0);
     let pad = st.px(6.0) as i32;
     let swatch = st.px(16.0) as i32;
@@ -175,41 +181,80 @@ fn legend<DB: DrawingBackend>(
     for (name, _) in entries {
         w = w.max(root.estimate_text_size(name, &font).map_err(err)?.0 as i32);
     }
-    let bw = w + swatch + 3 * pad;
-    let bh = line_h * entries.len() as i32 + pad;
+    let mut bw = w + swatch + 3 * pad;
+    if let Some(note) = note {
+        bw = bw.max(root.estimate_text_size(note, &font).map_err(err)?.0 as i32 + 2 * pad);
+    }
+    let lines = entries.len() + usize::from(note.is_some());
+    let bh = line_h * lines as i32 + pad;
     let (x0, y0) = match corner {
         Corner::UpperLeft => (plot.0.start + pad, plot.1.start + pad),
         Corner::UpperRight => (plot.0.end - pad - bw, plot.1.start + pad),
     };
+    Ok(Rect::at(x0, y0, bw, bh))
+}
+
+/// A legend drawn in pixel space, sized with the backend's own text measurement (so a
+/// canvas backend never falls back to plotters' DOM-based font layout); returns its
+/// box [px].
+fn legend<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    plot: (std::ops::Range<i32>, std::ops::Range<i32>),
+    entries: &[(&str, RGBColor)],
+    corner: Corner,
+    st: &Style,
+) -> Result<Rect, PlotError> {
+    legend_noted(root, plot, entries, None, corner, st)
+}
+
+/// A [`legend`] with a `note` on a line of its own under the entries, in the box
+/// [`legend_rect`] gives; returns that box [px].
+fn legend_noted<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    plot: (std::ops::Range<i32>, std::ops::Range<i32>),
+    entries: &[(&str, RGBColor)],
+    note: Option<&str>,
+    corner: Corner,
+    st: &Style,
+) -> Result<Rect, PlotError> {
+    let rect = legend_rect(root, &plot, entries, note, corner, st)?;
+    let font = st.font(11.0);
+    let pad = st.px(6.0) as i32;
+    let swatch = st.px(16.0) as i32;
+    let line_h = st.px(15.0) as i32;
+    let (x0, y0, x1, y1) = (rect.x0, rect.y0, rect.x1, rect.y1);
     root.draw(&Rectangle::new(
-        [(x0, y0), (x0 + bw, y0 + bh)],
+        [(x0, y0), (x1, y1)],
         WHITE.mix(0.85).filled(),
     ))
     .map_err(err)?;
-    root.draw(&Rectangle::new(
-        [(x0, y0), (x0 + bw, y0 + bh)],
-        GREY.stroke_width(1),
-    ))
-    .map_err(err)?;
+    root.draw(&Rectangle::new([(x0, y0), (x1, y1)], GREY.stroke_width(1)))
+        .map_err(err)?;
+    let middle = |i: usize| y0 + pad / 2 + line_h * i as i32 + line_h / 2;
+    let left_centre = font.clone().pos(Pos::new(HPos::Left, VPos::Center));
     for (i, (name, c)) in entries.iter().enumerate() {
-        let y = y0 + pad / 2 + line_h * i as i32 + line_h / 2;
+        let y = middle(i);
         root.draw(&PathElement::new(
             vec![(x0 + pad, y), (x0 + pad + swatch, y)],
             c.stroke_width(st.px(2.0)),
         ))
         .map_err(err)?;
-        let style = font.clone().pos(plotters::style::text_anchor::Pos::new(
-            plotters::style::text_anchor::HPos::Left,
-            plotters::style::text_anchor::VPos::Center,
-        ));
         root.draw(&Text::new(
             name.to_string(),
             (x0 + 2 * pad + swatch, y),
-            style,
+            left_centre.clone(),
         ))
         .map_err(err)?;
     }
-    Ok(())
+    if let Some(note) = note {
+        root.draw(&Text::new(
+            note.to_owned(),
+            (x0 + pad, middle(entries.len())),
+            left_centre,
+        ))
+        .map_err(err)?;
+    }
+    Ok(rect)
 }
 
 /// Axes, labels and tick styles shared by every plot (no minor grid).
@@ -597,6 +642,32 @@ pub fn spectrum<DB: DrawingBackend>(
     done(root)
 }
 
+/// An excitation's marker on the mode plot.
+struct Marker {
+    /// Index in [`Results::excitations`].
+    excitation: usize,
+    /// Where it is drawn: (f [Hz], harmonic [-]).
+    at: (f64, f64),
+    /// Its centre [px, in the root area].
+    px: (i32, i32),
+    /// The box it covers [px].
+    rect: Rect,
+    /// Its fill.
+    style: ShapeStyle,
+}
+
+/// A label of the mode plot before it is placed.
+struct PlotLabel {
+    /// Its text.
+    text: String,
+    /// Its font and colour.
+    font: TextStyle<'static>,
+    /// The point it belongs to [px, in the root area].
+    anchor: (i32, i32),
+    /// How it looks for room.
+    search: Search,
+}
+
 /// (4) Compensator modes against the excitations and their harmonics, with the margin band.
 pub fn resonance<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -643,6 +714,126 @@ pub fn resonance<DB: DrawingBackend>(
         .draw()
         .map_err(err)?;
     let band = r.scenario.resonance_margin_percent / 100.0;
+    let resonant = |i: usize| {
+        r.resonance
+            .iter()
+            .any(|row| row.excitation_index == i && row.verdict == Verdict::Resonant)
+    };
+    // Everything is placed in `root`'s pixels: the plotting area, the legend, the
+    // markers and the labels, so that no label covers another, the legend or a marker,
+    // or leaves the plotting area.
+    let base = root.get_base_pixel();
+    let to_root = |(x, y): (i32, i32)| (x.saturating_sub(base.0), y.saturating_sub(base.1));
+    let (px, py) = chart.plotting_area().get_pixel_range();
+    let area = Rect::from_ranges(px, py).shift(-base.0, -base.1);
+    let area_px = (area.x0..area.x1, area.y0..area.y1);
+    let entries = [
+        ("mode (B bending, A axial, T torsion)", RED),
+        ("block natural frequency", GREEN),
+        ("analysed peak, harmonic (measured lines only)", BLUE),
+        ("raw peak (paper)", INK),
+    ];
+    let legend_box = legend_rect(root, &area_px, &entries, None, Corner::UpperLeft, st)?;
+    let on_axis = |f: f64| f > 0.0 && f.is_finite();
+    let radius = st.px(4.5);
+    let r_px = radius as i32;
+    let markers: Vec<Marker> = r
+        .excitations
+        .iter()
+        .enumerate()
+        .filter(|(_, e)| on_axis(e.frequency_hz))
+        .map(|(i, e)| {
+            let (y, c) = match e.source {
+                Source::RawPeak => (0.5, INK),
+                Source::BlockNatural => (1.0, GREEN),
+                Source::AnalysedPeak { .. } => (f64::from(e.harmonic), BLUE),
+            };
+            let style = if resonant(i) {
+                RED.filled()
+            } else {
+                c.filled()
+            };
+            let at = (e.frequency_hz, y);
+            let px = to_root(chart.backend_coord(&at));
+            Marker {
+                excitation: i,
+                at,
+                px,
+                rect: Rect::around(px, r_px),
+                style,
+            }
+        })
+        .collect();
+    // The labels, in order of priority: the modes, the resonant excitations, the rest.
+    let mode_font = st.font(10.0).color(&RED);
+    let value_font = st.font(10.0);
+    let mut labels: Vec<PlotLabel> = Vec::new();
+    for m in r.modes.iter().filter(|m| on_axis(m.frequency_hz)) {
+        let kind = match m.kind {
+            ModeKind::Bending => "B",
+            ModeKind::Axial => "A",
+            ModeKind::Torsion => "T",
+            ModeKind::Ovalling => "O",
+        };
+        let x = to_root(chart.backend_coord(&(m.frequency_hz, 5.0))).0;
+        labels.push(PlotLabel {
+            text: format!("{kind}{}", m.order),
+            font: mode_font.clone(),
+            anchor: (x, area.y0),
+            search: Search::Below,
+        });
+    }
+    let mut valued: Vec<&Marker> = markers
+        .iter()
+        .filter(|m| r.excitations[m.excitation].harmonic == 1 || resonant(m.excitation))
+        .collect();
+    valued.sort_by_key(|m| !resonant(m.excitation));
+    for m in valued {
+        let e = &r.excitations[m.excitation];
+        labels.push(PlotLabel {
+            text: format!("{} {:.3} Hz", e.label, e.frequency_hz),
+            font: value_font.clone(),
+            anchor: m.px,
+            search: Search::Beside,
+        });
+    }
+    let mut items = Vec::with_capacity(labels.len());
+    for l in &labels {
+        let (offset, max_rows) = match l.search {
+            Search::Below => (st.px(3.0) as i32, u32::MAX),
+            Search::Beside => (r_px + st.px(3.0) as i32, 3),
+        };
+        items.push(LabelBox {
+            anchor: l.anchor,
+            size: root.estimate_text_size(&l.text, &l.font).map_err(err)?,
+            offset,
+            spacing: st.px(2.0) as i32,
+            search: l.search,
+            max_rows,
+        });
+    }
+    let mut avoid: Vec<Rect> = markers.iter().map(|m| m.rect).collect();
+    avoid.push(legend_box);
+    let mut layout = place_labels(&items, area, &avoid);
+    // Labels left out are counted in a note on the legend's last line: the labels are
+    // placed again around the legend with that line (sized for the longest count).
+    let mut note = None;
+    if layout.dropped() > 0 {
+        let widest = left_out_note(items.len().max(2));
+        let noted = legend_rect(
+            root,
+            &area_px,
+            &entries,
+            Some(&widest),
+            Corner::UpperLeft,
+            st,
+        )?;
+        if let Some(last) = avoid.last_mut() {
+            *last = noted;
+        }
+        layout = place_labels(&items, area, &avoid);
+        note = (layout.dropped() > 0).then(|| left_out_note(layout.dropped()));
+    }
     for m in &r.modes {
         chart
             .draw_series(std::iter::once(Rectangle::new(
@@ -659,66 +850,54 @@ pub fn resonance<DB: DrawingBackend>(
                 st.line(RED, 1.0),
             )))
             .map_err(err)?;
-        let kind = match m.kind {
-            ModeKind::Bending => "B",
-            ModeKind::Axial => "A",
-            ModeKind::Torsion => "T",
-            ModeKind::Ovalling => "O",
-        };
-        chart
-            .draw_series(std::iter::once(Text::new(
-                format!("{kind}{}", m.order),
-                (m.frequency_hz, 4.85),
-                st.font(10.0).color(&RED),
-            )))
-            .map_err(err)?;
     }
-    let resonant = |i: usize| {
-        r.resonance
-            .iter()
-            .any(|row| row.excitation_index == i && row.verdict == Verdict::Resonant)
-    };
-    for (i, e) in r.excitations.iter().enumerate() {
-        let (y, c) = match e.source {
-            Source::RawPeak => (0.5, INK),
-            Source::BlockNatural => (1.0, GREEN),
-            Source::AnalysedPeak { .. } => (f64::from(e.harmonic), BLUE),
-        };
-        let style = if resonant(i) {
-            RED.filled()
-        } else {
-            c.filled()
-        };
-        chart
-            .draw_series(std::iter::once(Circle::new(
-                (e.frequency_hz, y),
-                st.px(4.5),
-                style,
-            )))
-            .map_err(err)?;
-        if e.harmonic == 1 || resonant(i) {
-            chart
-                .draw_series(std::iter::once(Text::new(
-                    format!(" {} {:.3} Hz", e.label, e.frequency_hz),
-                    (e.frequency_hz, y + 0.12),
-                    st.font(10.0),
-                )))
+    // A label moved off its marker's row gets a leader, drawn under the markers.
+    for (l, placed) in labels.iter().zip(&layout.boxes) {
+        if let (Search::Beside, Some(p)) = (l.search, placed) {
+            if p.displaced {
+                root.draw(&PathElement::new(
+                    vec![l.anchor, p.rect.nearest(l.anchor)],
+                    GREY.stroke_width(1),
+                ))
                 .map_err(err)?;
+            }
         }
     }
-    legend(
+    for m in &markers {
+        chart
+            .draw_series(std::iter::once(Circle::new(m.at, radius, m.style)))
+            .map_err(err)?;
+    }
+    // Without a note the legend is no larger than the box the labels kept clear of.
+    legend_noted(
         root,
-        chart.plotting_area().get_pixel_range(),
-        &[
-            ("mode (B bending, A axial, T torsion)", RED),
-            ("block natural frequency", GREEN),
-            ("analysed peak, harmonic (measured lines only)", BLUE),
-            ("raw peak (paper)", INK),
-        ],
+        area_px,
+        &entries,
+        note.as_deref(),
         Corner::UpperLeft,
         st,
     )?;
+    let top_left = Pos::new(HPos::Left, VPos::Top);
+    for (l, placed) in labels.iter().zip(&layout.boxes) {
+        if let Some(p) = placed {
+            root.draw(&Text::new(
+                l.text.clone(),
+                (p.rect.x0, p.rect.y0),
+                l.font.clone().pos(top_left),
+            ))
+            .map_err(err)?;
+        }
+    }
     done(root)
+}
+
+/// The note a plot draws when `n` labels found no room.
+fn left_out_note(n: usize) -> String {
+    if n == 1 {
+        "1 label left out: see the table".to_owned()
+    } else {
+        format!("{n} labels left out: see the table")
+    }
 }
 
 /// (5) The friction law μ(v) at the block's normal force (the paper's Fig. 8).
