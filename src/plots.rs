@@ -2962,4 +2962,298 @@ mod tests {
             );
         }
     }
+
+    /// What a [`Recorder`] saw, in the order drawn [px].
+    #[derive(Default)]
+    struct Record {
+        /// Each text and the box it covers (from the recorder's own estimate and the
+        /// text's anchor).
+        texts: Vec<(String, Rect)>,
+        /// Each rectangle, and whether it was filled white at 85 % (the legend's box).
+        rects: Vec<(Rect, bool)>,
+        /// The bounding box of each circle.
+        circles: Vec<Rect>,
+    }
+
+    /// A `DrawingBackend` that draws nothing and records texts, rectangles and circles,
+    /// measuring text deterministically: 0.6 × the font size per character, one font
+    /// size high.
+    struct Recorder {
+        size: (u32, u32),
+        log: std::rc::Rc<std::cell::RefCell<Record>>,
+    }
+
+    type Fault = plotters_backend::DrawingErrorKind<std::io::Error>;
+
+    impl plotters_backend::DrawingBackend for Recorder {
+        type ErrorType = std::io::Error;
+        fn get_size(&self) -> (u32, u32) {
+            self.size
+        }
+        fn ensure_prepared(&mut self) -> Result<(), Fault> {
+            Ok(())
+        }
+        fn present(&mut self) -> Result<(), Fault> {
+            Ok(())
+        }
+        fn draw_pixel(
+            &mut self,
+            _: plotters_backend::BackendCoord,
+            _: plotters_backend::BackendColor,
+        ) -> Result<(), Fault> {
+            Ok(())
+        }
+        fn draw_line<S: plotters_backend::BackendStyle>(
+            &mut self,
+            _: plotters_backend::BackendCoord,
+            _: plotters_backend::BackendCoord,
+            _: &S,
+        ) -> Result<(), Fault> {
+            Ok(())
+        }
+        fn draw_rect<S: plotters_backend::BackendStyle>(
+            &mut self,
+            ul: plotters_backend::BackendCoord,
+            br: plotters_backend::BackendCoord,
+            style: &S,
+            fill: bool,
+        ) -> Result<(), Fault> {
+            let c = style.color();
+            let legend = fill && c.rgb == (255, 255, 255) && (c.alpha - 0.85).abs() < 1e-9;
+            self.log
+                .borrow_mut()
+                .rects
+                .push((Rect::new(ul.0, ul.1, br.0, br.1), legend));
+            Ok(())
+        }
+        fn draw_path<S: plotters_backend::BackendStyle, I: IntoIterator<Item = (i32, i32)>>(
+            &mut self,
+            _: I,
+            _: &S,
+        ) -> Result<(), Fault> {
+            Ok(())
+        }
+        fn draw_circle<S: plotters_backend::BackendStyle>(
+            &mut self,
+            c: plotters_backend::BackendCoord,
+            radius: u32,
+            _: &S,
+            _: bool,
+        ) -> Result<(), Fault> {
+            let r = radius as i32;
+            self.log
+                .borrow_mut()
+                .circles
+                .push(Rect::new(c.0 - r, c.1 - r, c.0 + r, c.1 + r));
+            Ok(())
+        }
+        fn fill_polygon<S: plotters_backend::BackendStyle, I: IntoIterator<Item = (i32, i32)>>(
+            &mut self,
+            _: I,
+            _: &S,
+        ) -> Result<(), Fault> {
+            Ok(())
+        }
+        fn draw_text<T: plotters_backend::BackendTextStyle>(
+            &mut self,
+            text: &str,
+            style: &T,
+            pos: plotters_backend::BackendCoord,
+        ) -> Result<(), Fault> {
+            use plotters_backend::text_anchor::{HPos, VPos};
+            let (w, h) = self.estimate_text_size(text, style)?;
+            let (w, h) = (w as i32, h as i32);
+            let a = style.anchor();
+            let x = match a.h_pos {
+                HPos::Left => pos.0,
+                HPos::Center => pos.0 - w / 2,
+                HPos::Right => pos.0 - w,
+            };
+            let y = match a.v_pos {
+                VPos::Top => pos.1,
+                VPos::Center => pos.1 - h / 2,
+                VPos::Bottom => pos.1 - h,
+            };
+            self.log
+                .borrow_mut()
+                .texts
+                .push((text.to_owned(), Rect::at(x, y, w, h)));
+            Ok(())
+        }
+        fn estimate_text_size<T: plotters_backend::BackendTextStyle>(
+            &self,
+            text: &str,
+            style: &T,
+        ) -> Result<(u32, u32), Fault> {
+            let size = style.size();
+            Ok((
+                (0.6 * size * text.chars().count() as f64).ceil() as u32,
+                size.ceil() as u32,
+            ))
+        }
+    }
+
+    /// Draws the mode plot of `r` on a recorder of `size` [px] with `st`.
+    fn record_resonance(r: &Results, size: (u32, u32), st: &Style) -> Record {
+        let log = std::rc::Rc::new(std::cell::RefCell::new(Record::default()));
+        {
+            let root = Recorder {
+                size,
+                log: log.clone(),
+            }
+            .into_drawing_area();
+            resonance(&root, r, st).unwrap();
+        }
+        std::rc::Rc::try_unwrap(log).ok().unwrap().into_inner()
+    }
+
+    /// A scenario of the label tests: its name, its preset and the keys set on it.
+    type LabelCase = (
+        &'static str,
+        &'static str,
+        &'static [(&'static str, &'static str)],
+    );
+
+    /// The mode plot's scenarios for the label tests.
+    /// The paper's presets and ones that crowd modes and excitations together or push
+    /// them to the ends of the axis.
+    #[rustfmt::skip]
+    const LABEL_CASES: [LabelCase; 12] = [
+        // B3, A1 (4039, 4352 Hz) and B4, T2 (7431, 8132 Hz): 5 px apart at 800 px.
+        ("paper-cast-iron", "paper-cast-iron", &[]),
+        ("paper-composite", "paper-composite", &[]),
+        // A 2 m × 10 mm rod: bending modes 1.8–61 Hz, B1 under the legend.
+        ("long-thin", "paper-cast-iron", &[("compensator_length_mm", "2000"), ("compensator_diameter_mm", "10")]),
+        // Two analysed peaks at 759 and 765 Hz on one row.
+        ("stiff-block", "paper-cast-iron", &[("stiffness_n_m", "3e7")]),
+        // Harmonics ×2–×4; the raw peak 0.2 Hz from the analysed one.
+        ("negative-damping", "negative-damping", &[]),
+        ("belt", "belt-stick-slip", &[]),
+        // f_n on B1: a resonant excitation.
+        ("fn-on-b1", "paper-cast-iron", &[("stiffness_n_m", "3.25e6")]),
+        // f_n and a peak at 3105 and 3123 Hz above every mode: the right end of the axis.
+        ("fn-at-top", "paper-cast-iron", &[("compensator_length_mm", "2000"), ("compensator_diameter_mm", "10"), ("stiffness_n_m", "5e8")]),
+        ("solid", "paper-cast-iron", &[("compensator_model", "solid"), ("solid_mesh_mm", "10")]),
+        // A1 and T1 at 2558 and 2709 Hz.
+        ("rod-tip", "paper-cast-iron", &[("mount", "rod-tip")]),
+        // The second harmonic resonant with B1: a label on row 2.
+        ("neg-2fn-on-b1", "negative-damping", &[("stiffness_n_m", "8.1e5")]),
+        // The analysed and the raw peak both resonant with B1, 0.2 Hz apart.
+        ("neg-fn-on-b1", "negative-damping", &[("stiffness_n_m", "3.25e6")]),
+    ];
+
+    /// The results of every [`LABEL_CASES`] scenario, by name.
+    fn label_scenarios() -> Vec<(&'static str, Results)> {
+        LABEL_CASES
+            .iter()
+            .map(|&(name, preset, pairs)| {
+                let mut s = crate::Scenario::preset(preset).unwrap();
+                s.apply_pairs(pairs.iter().copied()).unwrap();
+                (name, crate::run(&s).unwrap())
+            })
+            .collect()
+    }
+
+    /// Whether a text the mode plot drew is one of its placed labels: a mode's ("B1")
+    /// or an excitation's ("… 112.649 Hz").
+    fn is_placed_label(t: &str) -> bool {
+        let mode = t.len() >= 2
+            && t.starts_with(['B', 'A', 'T', 'O'])
+            && t[1..].chars().all(|c| c.is_ascii_digit());
+        mode || t.ends_with(" Hz")
+    }
+
+    /// Sizes [px] and scales the label test draws the mode plot at: the page's usual
+    /// canvases, its smallest (300 × 200 CSS px), presentation mode (×1.5) and
+    /// crowded ones that leave labels out.
+    const LABEL_CANVASES: [((u32, u32), f64); 9] = [
+        ((800, 400), 1.0),
+        ((1600, 800), 2.0),
+        ((360, 220), 1.0),
+        ((800, 400), 2.0),
+        ((1200, 300), 1.0),
+        ((500, 600), 1.0),
+        ((300, 200), 1.0),
+        ((480, 300), 1.5),
+        ((300, 180), 1.0),
+    ];
+
+    #[test]
+    fn the_mode_plots_labels_never_overlap_leave_the_canvas_or_hide_under_the_legend() {
+        let mut faults = Vec::new();
+        let mut dropped_somewhere = false;
+        for (name, r) in label_scenarios() {
+            let resonant = |i: usize| {
+                r.resonance
+                    .iter()
+                    .any(|x| x.excitation_index == i && x.verdict == Verdict::Resonant)
+            };
+            let wanted = r.modes.iter().filter(|m| m.frequency_hz > 0.0).count()
+                + (0..r.excitations.len())
+                    .filter(|&i| r.excitations[i].harmonic == 1 || resonant(i))
+                    .count();
+            for (size, scale) in LABEL_CANVASES {
+                let at = format!("{name} at {}×{} ×{scale}", size.0, size.1);
+                let st = Style {
+                    scale,
+                    ..Style::default()
+                };
+                let rec = record_resonance(&r, size, &st);
+                let canvas = Rect::new(0, 0, size.0 as i32, size.1 as i32);
+                let legend: Vec<Rect> = rec.rects.iter().filter(|x| x.1).map(|x| x.0).collect();
+                if legend.len() != 1 {
+                    faults.push(format!("{at}: {} legend boxes", legend.len()));
+                    continue;
+                }
+                let labels: Vec<&(String, Rect)> = rec
+                    .texts
+                    .iter()
+                    .filter(|(t, _)| is_placed_label(t))
+                    .collect();
+                for (i, (t, b)) in labels.iter().enumerate() {
+                    if !canvas.contains(b) {
+                        faults.push(format!("{at}: {t:?} {b:?} leaves the canvas"));
+                    }
+                    if b.overlaps(&legend[0]) {
+                        faults.push(format!("{at}: {t:?} {b:?} is under the legend"));
+                    }
+                    if rec.circles.iter().any(|c| c.overlaps(b)) {
+                        faults.push(format!("{at}: {t:?} {b:?} covers a marker"));
+                    }
+                    for (u, c) in &labels[i + 1..] {
+                        if b.overlaps(c) {
+                            faults.push(format!("{at}: {t:?} {b:?} overlaps {u:?} {c:?}"));
+                        }
+                    }
+                }
+                // Every mode and labelled excitation is either labelled or counted, in a
+                // note on the legend.
+                let note = rec.texts.iter().find(|(t, _)| t.contains("left out"));
+                let left_out: usize = note
+                    .and_then(|(t, _)| t.split(' ').next()?.parse().ok())
+                    .unwrap_or(0);
+                if let Some((t, b)) = note {
+                    if !legend[0].contains(b) || !canvas.contains(b) {
+                        faults.push(format!("{at}: {t:?} {b:?} not on the legend {legend:?}"));
+                    }
+                }
+                if labels.len() + left_out != wanted {
+                    faults.push(format!(
+                        "{at}: {} labels and {left_out} left out, of {wanted}",
+                        labels.len()
+                    ));
+                }
+                // On the page's usual canvases every label finds room.
+                if matches!((size, scale), ((800, 400), 1.0) | ((1600, 800), 2.0)) && left_out > 0 {
+                    faults.push(format!("{at}: {left_out} labels left out"));
+                }
+                dropped_somewhere |= left_out > 0;
+            }
+        }
+        assert!(faults.is_empty(), "{}", faults.join("\n"));
+        assert!(
+            dropped_somewhere,
+            "some canvas is crowded enough to leave labels out"
+        );
+    }
 }
