@@ -3256,4 +3256,24 @@ mod tests {
             "some canvas is crowded enough to leave labels out"
         );
     }
+
+    #[test]
+    fn the_mode_plot_draws_its_labels_on_svg_and_says_what_it_leaves_out() {
+        let r = crate::run(&crate::Scenario::paper_cast_iron()).unwrap();
+        let svg_at = |size: (u32, u32)| {
+            let mut svg = String::new();
+            {
+                let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+                resonance(&root, &r, &Style::default()).unwrap();
+            }
+            svg
+        };
+        let svg = svg_at((800, 400));
+        for l in ["B1", "T1", "B3", "A1", "A2", "analysed peak 1 112.649 Hz"] {
+            assert!(svg.contains(&format!(">\n{l}\n</text>")), "no label {l}");
+        }
+        assert!(!svg.contains("left out"));
+        let svg = svg_at((300, 180));
+        assert!(svg.contains("labels left out: see the table"));
+    }
 }
