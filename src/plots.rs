@@ -9,6 +9,10 @@ use plotters::chart::DualCoordChartContext;
 use plotters::coord::ranged1d::ValueFormatter;
 use plotters::coord::{CoordTranslate, Shift};
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+mod labels;
+use labels::{place_labels, LabelBox, Rect, Search};
 
 use crate::friction::{FrictionCurve, FrictionLaw, FrictionSpeed};
 use crate::modal::ModeKind;
@@ -158,15 +162,17 @@ enum Corner {
     UpperRight,
 }
 
-/// A legend drawn in pixel space, sized with the backend's own text measurement (so a
-/// canvas backend never falls back to plotters' DOM-based font layout).
-fn legend<DB: DrawingBackend>(
+/// The box [px, in `root`'s coordinates] that [`legend_noted`] draws for `entries` (and
+/// a `note` under them) in `corner` of `plot`: measured with the backend's own text
+/// measurement, so that a plot can keep its labels out of the legend before drawing it.
+fn legend_rect<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
-    plot: (std::ops::Range<i32>, std::ops::Range<i32>),
+    plot: &(std::ops::Range<i32>, std::ops::Range<i32>),
     entries: &[(&str, RGBColor)],
+    note: Option<&str>,
     corner: Corner,
     st: &Style,
-) -> Result<(), PlotError> {
+) -> Result<Rect, PlotError> {
     let font = st.font(11.0);
     let pad = st.px(6.0) as i32;
     let swatch = st.px(16.0) as i32;
@@ -175,41 +181,80 @@ fn legend<DB: DrawingBackend>(
     for (name, _) in entries {
         w = w.max(root.estimate_text_size(name, &font).map_err(err)?.0 as i32);
     }
-    let bw = w + swatch + 3 * pad;
-    let bh = line_h * entries.len() as i32 + pad;
+    let mut bw = w + swatch + 3 * pad;
+    if let Some(note) = note {
+        bw = bw.max(root.estimate_text_size(note, &font).map_err(err)?.0 as i32 + 2 * pad);
+    }
+    let lines = entries.len() + usize::from(note.is_some());
+    let bh = line_h * lines as i32 + pad;
     let (x0, y0) = match corner {
         Corner::UpperLeft => (plot.0.start + pad, plot.1.start + pad),
         Corner::UpperRight => (plot.0.end - pad - bw, plot.1.start + pad),
     };
+    Ok(Rect::at(x0, y0, bw, bh))
+}
+
+/// A legend drawn in pixel space, sized with the backend's own text measurement (so a
+/// canvas backend never falls back to plotters' DOM-based font layout); returns its
+/// box [px].
+fn legend<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    plot: (std::ops::Range<i32>, std::ops::Range<i32>),
+    entries: &[(&str, RGBColor)],
+    corner: Corner,
+    st: &Style,
+) -> Result<Rect, PlotError> {
+    legend_noted(root, plot, entries, None, corner, st)
+}
+
+/// A [`legend`] with a `note` on a line of its own under the entries, in the box
+/// [`legend_rect`] gives; returns that box [px].
+fn legend_noted<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    plot: (std::ops::Range<i32>, std::ops::Range<i32>),
+    entries: &[(&str, RGBColor)],
+    note: Option<&str>,
+    corner: Corner,
+    st: &Style,
+) -> Result<Rect, PlotError> {
+    let rect = legend_rect(root, &plot, entries, note, corner, st)?;
+    let font = st.font(11.0);
+    let pad = st.px(6.0) as i32;
+    let swatch = st.px(16.0) as i32;
+    let line_h = st.px(15.0) as i32;
+    let (x0, y0, x1, y1) = (rect.x0, rect.y0, rect.x1, rect.y1);
     root.draw(&Rectangle::new(
-        [(x0, y0), (x0 + bw, y0 + bh)],
+        [(x0, y0), (x1, y1)],
         WHITE.mix(0.85).filled(),
     ))
     .map_err(err)?;
-    root.draw(&Rectangle::new(
-        [(x0, y0), (x0 + bw, y0 + bh)],
-        GREY.stroke_width(1),
-    ))
-    .map_err(err)?;
+    root.draw(&Rectangle::new([(x0, y0), (x1, y1)], GREY.stroke_width(1)))
+        .map_err(err)?;
+    let middle = |i: usize| y0 + pad / 2 + line_h * i as i32 + line_h / 2;
+    let left_centre = font.clone().pos(Pos::new(HPos::Left, VPos::Center));
     for (i, (name, c)) in entries.iter().enumerate() {
-        let y = y0 + pad / 2 + line_h * i as i32 + line_h / 2;
+        let y = middle(i);
         root.draw(&PathElement::new(
             vec![(x0 + pad, y), (x0 + pad + swatch, y)],
             c.stroke_width(st.px(2.0)),
         ))
         .map_err(err)?;
-        let style = font.clone().pos(plotters::style::text_anchor::Pos::new(
-            plotters::style::text_anchor::HPos::Left,
-            plotters::style::text_anchor::VPos::Center,
-        ));
         root.draw(&Text::new(
             name.to_string(),
             (x0 + 2 * pad + swatch, y),
-            style,
+            left_centre.clone(),
         ))
         .map_err(err)?;
     }
-    Ok(())
+    if let Some(note) = note {
+        root.draw(&Text::new(
+            note.to_owned(),
+            (x0 + pad, middle(entries.len())),
+            left_centre,
+        ))
+        .map_err(err)?;
+    }
+    Ok(rect)
 }
 
 /// Axes, labels and tick styles shared by every plot (no minor grid).
@@ -597,6 +642,32 @@ pub fn spectrum<DB: DrawingBackend>(
     done(root)
 }
 
+/// An excitation's marker on the mode plot.
+struct Marker {
+    /// Index in [`Results::excitations`].
+    excitation: usize,
+    /// Where it is drawn: (f [Hz], harmonic [-]).
+    at: (f64, f64),
+    /// Its centre [px, in the root area].
+    px: (i32, i32),
+    /// The box it covers [px].
+    rect: Rect,
+    /// Its fill.
+    style: ShapeStyle,
+}
+
+/// A label of the mode plot before it is placed.
+struct PlotLabel {
+    /// Its text.
+    text: String,
+    /// Its font and colour.
+    font: TextStyle<'static>,
+    /// The point it belongs to [px, in the root area].
+    anchor: (i32, i32),
+    /// How it looks for room.
+    search: Search,
+}
+
 /// (4) Compensator modes against the excitations and their harmonics, with the margin band.
 pub fn resonance<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
@@ -643,6 +714,126 @@ pub fn resonance<DB: DrawingBackend>(
         .draw()
         .map_err(err)?;
     let band = r.scenario.resonance_margin_percent / 100.0;
+    let resonant = |i: usize| {
+        r.resonance
+            .iter()
+            .any(|row| row.excitation_index == i && row.verdict == Verdict::Resonant)
+    };
+    // Everything is placed in `root`'s pixels: the plotting area, the legend, the
+    // markers and the labels, so that no label covers another, the legend or a marker,
+    // or leaves the plotting area.
+    let base = root.get_base_pixel();
+    let to_root = |(x, y): (i32, i32)| (x.saturating_sub(base.0), y.saturating_sub(base.1));
+    let (px, py) = chart.plotting_area().get_pixel_range();
+    let area = Rect::from_ranges(px, py).shift(-base.0, -base.1);
+    let area_px = (area.x0..area.x1, area.y0..area.y1);
+    let entries = [
+        ("mode (B bending, A axial, T torsion)", RED),
+        ("block natural frequency", GREEN),
+        ("analysed peak, harmonic (measured lines only)", BLUE),
+        ("raw peak (paper)", INK),
+    ];
+    let legend_box = legend_rect(root, &area_px, &entries, None, Corner::UpperLeft, st)?;
+    let on_axis = |f: f64| f > 0.0 && f.is_finite();
+    let radius = st.px(4.5);
+    let r_px = radius as i32;
+    let markers: Vec<Marker> = r
+        .excitations
+        .iter()
+        .enumerate()
+        .filter(|(_, e)| on_axis(e.frequency_hz))
+        .map(|(i, e)| {
+            let (y, c) = match e.source {
+                Source::RawPeak => (0.5, INK),
+                Source::BlockNatural => (1.0, GREEN),
+                Source::AnalysedPeak { .. } => (f64::from(e.harmonic), BLUE),
+            };
+            let style = if resonant(i) {
+                RED.filled()
+            } else {
+                c.filled()
+            };
+            let at = (e.frequency_hz, y);
+            let px = to_root(chart.backend_coord(&at));
+            Marker {
+                excitation: i,
+                at,
+                px,
+                rect: Rect::around(px, r_px),
+                style,
+            }
+        })
+        .collect();
+    // The labels, in order of priority: the modes, the resonant excitations, the rest.
+    let mode_font = st.font(10.0).color(&RED);
+    let value_font = st.font(10.0);
+    let mut labels: Vec<PlotLabel> = Vec::new();
+    for m in r.modes.iter().filter(|m| on_axis(m.frequency_hz)) {
+        let kind = match m.kind {
+            ModeKind::Bending => "B",
+            ModeKind::Axial => "A",
+            ModeKind::Torsion => "T",
+            ModeKind::Ovalling => "O",
+        };
+        let x = to_root(chart.backend_coord(&(m.frequency_hz, 5.0))).0;
+        labels.push(PlotLabel {
+            text: format!("{kind}{}", m.order),
+            font: mode_font.clone(),
+            anchor: (x, area.y0),
+            search: Search::Below,
+        });
+    }
+    let mut valued: Vec<&Marker> = markers
+        .iter()
+        .filter(|m| r.excitations[m.excitation].harmonic == 1 || resonant(m.excitation))
+        .collect();
+    valued.sort_by_key(|m| !resonant(m.excitation));
+    for m in valued {
+        let e = &r.excitations[m.excitation];
+        labels.push(PlotLabel {
+            text: format!("{} {:.3} Hz", e.label, e.frequency_hz),
+            font: value_font.clone(),
+            anchor: m.px,
+            search: Search::Beside,
+        });
+    }
+    let mut items = Vec::with_capacity(labels.len());
+    for l in &labels {
+        let (offset, max_rows) = match l.search {
+            Search::Below => (st.px(3.0) as i32, u32::MAX),
+            Search::Beside => (r_px + st.px(3.0) as i32, 3),
+        };
+        items.push(LabelBox {
+            anchor: l.anchor,
+            size: root.estimate_text_size(&l.text, &l.font).map_err(err)?,
+            offset,
+            spacing: st.px(2.0) as i32,
+            search: l.search,
+            max_rows,
+        });
+    }
+    let mut avoid: Vec<Rect> = markers.iter().map(|m| m.rect).collect();
+    avoid.push(legend_box);
+    let mut layout = place_labels(&items, area, &avoid);
+    // Labels left out are counted in a note on the legend's last line: the labels are
+    // placed again around the legend with that line (sized for the longest count).
+    let mut note = None;
+    if layout.dropped() > 0 {
+        let widest = left_out_note(items.len().max(2));
+        let noted = legend_rect(
+            root,
+            &area_px,
+            &entries,
+            Some(&widest),
+            Corner::UpperLeft,
+            st,
+        )?;
+        if let Some(last) = avoid.last_mut() {
+            *last = noted;
+        }
+        layout = place_labels(&items, area, &avoid);
+        note = (layout.dropped() > 0).then(|| left_out_note(layout.dropped()));
+    }
     for m in &r.modes {
         chart
             .draw_series(std::iter::once(Rectangle::new(
@@ -659,66 +850,54 @@ pub fn resonance<DB: DrawingBackend>(
                 st.line(RED, 1.0),
             )))
             .map_err(err)?;
-        let kind = match m.kind {
-            ModeKind::Bending => "B",
-            ModeKind::Axial => "A",
-            ModeKind::Torsion => "T",
-            ModeKind::Ovalling => "O",
-        };
-        chart
-            .draw_series(std::iter::once(Text::new(
-                format!("{kind}{}", m.order),
-                (m.frequency_hz, 4.85),
-                st.font(10.0).color(&RED),
-            )))
-            .map_err(err)?;
     }
-    let resonant = |i: usize| {
-        r.resonance
-            .iter()
-            .any(|row| row.excitation_index == i && row.verdict == Verdict::Resonant)
-    };
-    for (i, e) in r.excitations.iter().enumerate() {
-        let (y, c) = match e.source {
-            Source::RawPeak => (0.5, INK),
-            Source::BlockNatural => (1.0, GREEN),
-            Source::AnalysedPeak { .. } => (f64::from(e.harmonic), BLUE),
-        };
-        let style = if resonant(i) {
-            RED.filled()
-        } else {
-            c.filled()
-        };
-        chart
-            .draw_series(std::iter::once(Circle::new(
-                (e.frequency_hz, y),
-                st.px(4.5),
-                style,
-            )))
-            .map_err(err)?;
-        if e.harmonic == 1 || resonant(i) {
-            chart
-                .draw_series(std::iter::once(Text::new(
-                    format!(" {} {:.3} Hz", e.label, e.frequency_hz),
-                    (e.frequency_hz, y + 0.12),
-                    st.font(10.0),
-                )))
+    // A label moved off its marker's row gets a leader, drawn under the markers.
+    for (l, placed) in labels.iter().zip(&layout.boxes) {
+        if let (Search::Beside, Some(p)) = (l.search, placed) {
+            if p.displaced {
+                root.draw(&PathElement::new(
+                    vec![l.anchor, p.rect.nearest(l.anchor)],
+                    GREY.stroke_width(1),
+                ))
                 .map_err(err)?;
+            }
         }
     }
-    legend(
+    for m in &markers {
+        chart
+            .draw_series(std::iter::once(Circle::new(m.at, radius, m.style)))
+            .map_err(err)?;
+    }
+    // Without a note the legend is no larger than the box the labels kept clear of.
+    legend_noted(
         root,
-        chart.plotting_area().get_pixel_range(),
-        &[
-            ("mode (B bending, A axial, T torsion)", RED),
-            ("block natural frequency", GREEN),
-            ("analysed peak, harmonic (measured lines only)", BLUE),
-            ("raw peak (paper)", INK),
-        ],
+        area_px,
+        &entries,
+        note.as_deref(),
         Corner::UpperLeft,
         st,
     )?;
+    let top_left = Pos::new(HPos::Left, VPos::Top);
+    for (l, placed) in labels.iter().zip(&layout.boxes) {
+        if let Some(p) = placed {
+            root.draw(&Text::new(
+                l.text.clone(),
+                (p.rect.x0, p.rect.y0),
+                l.font.clone().pos(top_left),
+            ))
+            .map_err(err)?;
+        }
+    }
     done(root)
+}
+
+/// The note a plot draws when `n` labels found no room.
+fn left_out_note(n: usize) -> String {
+    if n == 1 {
+        "1 label left out: see the table".to_owned()
+    } else {
+        format!("{n} labels left out: see the table")
+    }
 }
 
 /// (5) The friction law μ(v) at the block's normal force (the paper's Fig. 8).
@@ -2805,5 +2984,319 @@ mod tests {
                 "{id}"
             );
         }
+    }
+
+    /// What a [`Recorder`] saw, in the order drawn [px].
+    #[derive(Default)]
+    struct Record {
+        /// Each text and the box it covers (from the recorder's own estimate and the
+        /// text's anchor).
+        texts: Vec<(String, Rect)>,
+        /// Each rectangle, and whether it was filled white at 85 % (the legend's box).
+        rects: Vec<(Rect, bool)>,
+        /// The bounding box of each circle.
+        circles: Vec<Rect>,
+    }
+
+    /// A `DrawingBackend` that draws nothing and records texts, rectangles and circles,
+    /// measuring text deterministically: 0.6 × the font size per character, one font
+    /// size high.
+    struct Recorder {
+        size: (u32, u32),
+        log: std::rc::Rc<std::cell::RefCell<Record>>,
+    }
+
+    type Fault = plotters_backend::DrawingErrorKind<std::io::Error>;
+
+    impl plotters_backend::DrawingBackend for Recorder {
+        type ErrorType = std::io::Error;
+        fn get_size(&self) -> (u32, u32) {
+            self.size
+        }
+        fn ensure_prepared(&mut self) -> Result<(), Fault> {
+            Ok(())
+        }
+        fn present(&mut self) -> Result<(), Fault> {
+            Ok(())
+        }
+        fn draw_pixel(
+            &mut self,
+            _: plotters_backend::BackendCoord,
+            _: plotters_backend::BackendColor,
+        ) -> Result<(), Fault> {
+            Ok(())
+        }
+        fn draw_line<S: plotters_backend::BackendStyle>(
+            &mut self,
+            _: plotters_backend::BackendCoord,
+            _: plotters_backend::BackendCoord,
+            _: &S,
+        ) -> Result<(), Fault> {
+            Ok(())
+        }
+        fn draw_rect<S: plotters_backend::BackendStyle>(
+            &mut self,
+            ul: plotters_backend::BackendCoord,
+            br: plotters_backend::BackendCoord,
+            style: &S,
+            fill: bool,
+        ) -> Result<(), Fault> {
+            let c = style.color();
+            let legend = fill && c.rgb == (255, 255, 255) && (c.alpha - 0.85).abs() < 1e-9;
+            self.log
+                .borrow_mut()
+                .rects
+                .push((Rect::new(ul.0, ul.1, br.0, br.1), legend));
+            Ok(())
+        }
+        fn draw_path<S: plotters_backend::BackendStyle, I: IntoIterator<Item = (i32, i32)>>(
+            &mut self,
+            _: I,
+            _: &S,
+        ) -> Result<(), Fault> {
+            Ok(())
+        }
+        fn draw_circle<S: plotters_backend::BackendStyle>(
+            &mut self,
+            c: plotters_backend::BackendCoord,
+            radius: u32,
+            _: &S,
+            _: bool,
+        ) -> Result<(), Fault> {
+            let r = radius as i32;
+            self.log
+                .borrow_mut()
+                .circles
+                .push(Rect::new(c.0 - r, c.1 - r, c.0 + r, c.1 + r));
+            Ok(())
+        }
+        fn fill_polygon<S: plotters_backend::BackendStyle, I: IntoIterator<Item = (i32, i32)>>(
+            &mut self,
+            _: I,
+            _: &S,
+        ) -> Result<(), Fault> {
+            Ok(())
+        }
+        fn draw_text<T: plotters_backend::BackendTextStyle>(
+            &mut self,
+            text: &str,
+            style: &T,
+            pos: plotters_backend::BackendCoord,
+        ) -> Result<(), Fault> {
+            use plotters_backend::text_anchor::{HPos, VPos};
+            let (w, h) = self.estimate_text_size(text, style)?;
+            let (w, h) = (w as i32, h as i32);
+            let a = style.anchor();
+            let x = match a.h_pos {
+                HPos::Left => pos.0,
+                HPos::Center => pos.0 - w / 2,
+                HPos::Right => pos.0 - w,
+            };
+            let y = match a.v_pos {
+                VPos::Top => pos.1,
+                VPos::Center => pos.1 - h / 2,
+                VPos::Bottom => pos.1 - h,
+            };
+            self.log
+                .borrow_mut()
+                .texts
+                .push((text.to_owned(), Rect::at(x, y, w, h)));
+            Ok(())
+        }
+        fn estimate_text_size<T: plotters_backend::BackendTextStyle>(
+            &self,
+            text: &str,
+            style: &T,
+        ) -> Result<(u32, u32), Fault> {
+            let size = style.size();
+            Ok((
+                (0.6 * size * text.chars().count() as f64).ceil() as u32,
+                size.ceil() as u32,
+            ))
+        }
+    }
+
+    /// Draws the mode plot of `r` on a recorder of `size` [px] with `st`.
+    fn record_resonance(r: &Results, size: (u32, u32), st: &Style) -> Record {
+        let log = std::rc::Rc::new(std::cell::RefCell::new(Record::default()));
+        {
+            let root = Recorder {
+                size,
+                log: log.clone(),
+            }
+            .into_drawing_area();
+            resonance(&root, r, st).unwrap();
+        }
+        std::rc::Rc::try_unwrap(log).ok().unwrap().into_inner()
+    }
+
+    /// A scenario of the label tests: its name, its preset and the keys set on it.
+    type LabelCase = (
+        &'static str,
+        &'static str,
+        &'static [(&'static str, &'static str)],
+    );
+
+    /// The mode plot's scenarios for the label tests.
+    /// The paper's presets and ones that crowd modes and excitations together or push
+    /// them to the ends of the axis.
+    #[rustfmt::skip]
+    const LABEL_CASES: [LabelCase; 12] = [
+        // B3, A1 (4039, 4352 Hz) and B4, T2 (7431, 8132 Hz): 5 px apart at 800 px.
+        ("paper-cast-iron", "paper-cast-iron", &[]),
+        ("paper-composite", "paper-composite", &[]),
+        // A 2 m × 10 mm rod: bending modes 1.8–61 Hz, B1 under the legend.
+        ("long-thin", "paper-cast-iron", &[("compensator_length_mm", "2000"), ("compensator_diameter_mm", "10")]),
+        // Two analysed peaks at 759 and 765 Hz on one row.
+        ("stiff-block", "paper-cast-iron", &[("stiffness_n_m", "3e7")]),
+        // Harmonics ×2–×4; the raw peak 0.2 Hz from the analysed one.
+        ("negative-damping", "negative-damping", &[]),
+        ("belt", "belt-stick-slip", &[]),
+        // f_n on B1: a resonant excitation.
+        ("fn-on-b1", "paper-cast-iron", &[("stiffness_n_m", "3.25e6")]),
+        // f_n and a peak at 3105 and 3123 Hz above every mode: the right end of the axis.
+        ("fn-at-top", "paper-cast-iron", &[("compensator_length_mm", "2000"), ("compensator_diameter_mm", "10"), ("stiffness_n_m", "5e8")]),
+        ("solid", "paper-cast-iron", &[("compensator_model", "solid"), ("solid_mesh_mm", "10")]),
+        // A1 and T1 at 2558 and 2709 Hz.
+        ("rod-tip", "paper-cast-iron", &[("mount", "rod-tip")]),
+        // The second harmonic resonant with B1: a label on row 2.
+        ("neg-2fn-on-b1", "negative-damping", &[("stiffness_n_m", "8.1e5")]),
+        // The analysed and the raw peak both resonant with B1, 0.2 Hz apart.
+        ("neg-fn-on-b1", "negative-damping", &[("stiffness_n_m", "3.25e6")]),
+    ];
+
+    /// The results of every [`LABEL_CASES`] scenario, by name.
+    fn label_scenarios() -> Vec<(&'static str, Results)> {
+        LABEL_CASES
+            .iter()
+            .map(|&(name, preset, pairs)| {
+                let mut s = crate::Scenario::preset(preset).unwrap();
+                s.apply_pairs(pairs.iter().copied()).unwrap();
+                (name, crate::run(&s).unwrap())
+            })
+            .collect()
+    }
+
+    /// Whether a text the mode plot drew is one of its placed labels: a mode's ("B1")
+    /// or an excitation's ("… 112.649 Hz").
+    fn is_placed_label(t: &str) -> bool {
+        let mode = t.len() >= 2
+            && t.starts_with(['B', 'A', 'T', 'O'])
+            && t[1..].chars().all(|c| c.is_ascii_digit());
+        mode || t.ends_with(" Hz")
+    }
+
+    /// Sizes [px] and scales the label test draws the mode plot at: the page's usual
+    /// canvases, its smallest (300 × 200 CSS px), presentation mode (×1.5) and
+    /// crowded ones that leave labels out.
+    const LABEL_CANVASES: [((u32, u32), f64); 9] = [
+        ((800, 400), 1.0),
+        ((1600, 800), 2.0),
+        ((360, 220), 1.0),
+        ((800, 400), 2.0),
+        ((1200, 300), 1.0),
+        ((500, 600), 1.0),
+        ((300, 200), 1.0),
+        ((480, 300), 1.5),
+        ((300, 180), 1.0),
+    ];
+
+    #[test]
+    fn the_mode_plots_labels_never_overlap_leave_the_canvas_or_hide_under_the_legend() {
+        let mut faults = Vec::new();
+        let mut dropped_somewhere = false;
+        for (name, r) in label_scenarios() {
+            let resonant = |i: usize| {
+                r.resonance
+                    .iter()
+                    .any(|x| x.excitation_index == i && x.verdict == Verdict::Resonant)
+            };
+            let wanted = r.modes.iter().filter(|m| m.frequency_hz > 0.0).count()
+                + (0..r.excitations.len())
+                    .filter(|&i| r.excitations[i].harmonic == 1 || resonant(i))
+                    .count();
+            for (size, scale) in LABEL_CANVASES {
+                let at = format!("{name} at {}×{} ×{scale}", size.0, size.1);
+                let st = Style {
+                    scale,
+                    ..Style::default()
+                };
+                let rec = record_resonance(&r, size, &st);
+                let canvas = Rect::new(0, 0, size.0 as i32, size.1 as i32);
+                let legend: Vec<Rect> = rec.rects.iter().filter(|x| x.1).map(|x| x.0).collect();
+                if legend.len() != 1 {
+                    faults.push(format!("{at}: {} legend boxes", legend.len()));
+                    continue;
+                }
+                let labels: Vec<&(String, Rect)> = rec
+                    .texts
+                    .iter()
+                    .filter(|(t, _)| is_placed_label(t))
+                    .collect();
+                for (i, (t, b)) in labels.iter().enumerate() {
+                    if !canvas.contains(b) {
+                        faults.push(format!("{at}: {t:?} {b:?} leaves the canvas"));
+                    }
+                    if b.overlaps(&legend[0]) {
+                        faults.push(format!("{at}: {t:?} {b:?} is under the legend"));
+                    }
+                    if rec.circles.iter().any(|c| c.overlaps(b)) {
+                        faults.push(format!("{at}: {t:?} {b:?} covers a marker"));
+                    }
+                    for (u, c) in &labels[i + 1..] {
+                        if b.overlaps(c) {
+                            faults.push(format!("{at}: {t:?} {b:?} overlaps {u:?} {c:?}"));
+                        }
+                    }
+                }
+                // Every mode and labelled excitation is either labelled or counted, in a
+                // note on the legend.
+                let note = rec.texts.iter().find(|(t, _)| t.contains("left out"));
+                let left_out: usize = note
+                    .and_then(|(t, _)| t.split(' ').next()?.parse().ok())
+                    .unwrap_or(0);
+                if let Some((t, b)) = note {
+                    if !legend[0].contains(b) || !canvas.contains(b) {
+                        faults.push(format!("{at}: {t:?} {b:?} not on the legend {legend:?}"));
+                    }
+                }
+                if labels.len() + left_out != wanted {
+                    faults.push(format!(
+                        "{at}: {} labels and {left_out} left out, of {wanted}",
+                        labels.len()
+                    ));
+                }
+                // On the page's usual canvases every label finds room.
+                if matches!((size, scale), ((800, 400), 1.0) | ((1600, 800), 2.0)) && left_out > 0 {
+                    faults.push(format!("{at}: {left_out} labels left out"));
+                }
+                dropped_somewhere |= left_out > 0;
+            }
+        }
+        assert!(faults.is_empty(), "{}", faults.join("\n"));
+        assert!(
+            dropped_somewhere,
+            "some canvas is crowded enough to leave labels out"
+        );
+    }
+
+    #[test]
+    fn the_mode_plot_draws_its_labels_on_svg_and_says_what_it_leaves_out() {
+        let r = crate::run(&crate::Scenario::paper_cast_iron()).unwrap();
+        let svg_at = |size: (u32, u32)| {
+            let mut svg = String::new();
+            {
+                let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+                resonance(&root, &r, &Style::default()).unwrap();
+            }
+            svg
+        };
+        let svg = svg_at((800, 400));
+        for l in ["B1", "T1", "B3", "A1", "A2", "analysed peak 1 112.649 Hz"] {
+            assert!(svg.contains(&format!(">\n{l}\n</text>")), "no label {l}");
+        }
+        assert!(!svg.contains("left out"));
+        let svg = svg_at((300, 180));
+        assert!(svg.contains("labels left out: see the table"));
     }
 }
