@@ -173,6 +173,45 @@ fn legend_rect<DB: DrawingBackend>(
     corner: Corner,
     st: &Style,
 ) -> Result<Rect, PlotError> {
+    let fit = legend_fit(root, plot, entries, note, st)?;
+    legend_box(root, plot, entries, note, corner, &fit)
+}
+
+/// Smallest share of its type a legend is shrunk to so that it fits its plot.
+const LEGEND_MIN_SHRINK: f64 = 0.6;
+
+/// The style a legend is drawn in: `st`, its type and spacing made smaller (to
+/// [`LEGEND_MIN_SHRINK`] at most) where the legend would be wider than the plot — on a
+/// phone, or in presentation mode.
+fn legend_fit<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    plot: &(std::ops::Range<i32>, std::ops::Range<i32>),
+    entries: &[(&str, RGBColor)],
+    note: Option<&str>,
+    st: &Style,
+) -> Result<Style, PlotError> {
+    let natural = legend_box(root, plot, entries, note, Corner::UpperLeft, st)?;
+    let width = natural.x1 - natural.x0;
+    let room = plot.0.end - plot.0.start - 2 * st.px(6.0) as i32;
+    if width <= room || width <= 0 || room <= 0 {
+        return Ok(*st);
+    }
+    let shrink = (f64::from(room) / f64::from(width)).max(LEGEND_MIN_SHRINK);
+    Ok(Style {
+        scale: st.scale * shrink,
+        ..*st
+    })
+}
+
+/// [`legend_rect`] in style `st` as given (no fitting).
+fn legend_box<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    plot: &(std::ops::Range<i32>, std::ops::Range<i32>),
+    entries: &[(&str, RGBColor)],
+    note: Option<&str>,
+    corner: Corner,
+    st: &Style,
+) -> Result<Rect, PlotError> {
     let font = st.font(11.0);
     let pad = st.px(6.0) as i32;
     let swatch = st.px(16.0) as i32;
@@ -217,7 +256,8 @@ fn legend_noted<DB: DrawingBackend>(
     corner: Corner,
     st: &Style,
 ) -> Result<Rect, PlotError> {
-    let rect = legend_rect(root, &plot, entries, note, corner, st)?;
+    let st = &legend_fit(root, &plot, entries, note, st)?;
+    let rect = legend_box(root, &plot, entries, note, corner, st)?;
     let font = st.font(11.0);
     let pad = st.px(6.0) as i32;
     let swatch = st.px(16.0) as i32;
@@ -3189,7 +3229,9 @@ mod tests {
     /// Sizes [px] and scales the label test draws the mode plot at: the page's usual
     /// canvases, its smallest (300 × 200 CSS px), presentation mode (×1.5) and
     /// crowded ones that leave labels out.
-    const LABEL_CANVASES: [((u32, u32), f64); 9] = [
+    /// The last two are a phone in presentation mode (×1.5 of a 360 CSS px canvas, and
+    /// the same at two device pixels per CSS pixel), where the legend is shrunk to fit.
+    const LABEL_CANVASES: [((u32, u32), f64); 11] = [
         ((800, 400), 1.0),
         ((1600, 800), 2.0),
         ((360, 220), 1.0),
@@ -3199,6 +3241,8 @@ mod tests {
         ((300, 200), 1.0),
         ((480, 300), 1.5),
         ((300, 180), 1.0),
+        ((360, 220), 1.5),
+        ((720, 440), 3.0),
     ];
 
     #[test]
@@ -3227,6 +3271,12 @@ mod tests {
                 if legend.len() != 1 {
                     faults.push(format!("{at}: {} legend boxes", legend.len()));
                     continue;
+                }
+                if !canvas.contains(&legend[0]) {
+                    faults.push(format!(
+                        "{at}: the legend {:?} leaves the canvas",
+                        legend[0]
+                    ));
                 }
                 let labels: Vec<&(String, Rect)> = rec
                     .texts
