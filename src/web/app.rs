@@ -93,6 +93,18 @@ pub fn App() -> impl IntoView {
     let speed = Rc::new(std::cell::Cell::new(INITIAL_SPEED));
     let runs = Rc::new(std::cell::Cell::new(0u32));
     provide_context(ctx);
+    // A time window that misses every record of the new results (the record got
+    // shorter) is dropped, so that the captions never name a window no plot shows.
+    Effect::new(move |_| {
+        let extent = ctx
+            .out
+            .with(|o| o.as_ref().map(|o| crate::plots::time_extent_s(&o.results)));
+        if let (Some(t), Some(w)) = (extent, ctx.zoom.get_untracked()) {
+            if w.clip(0.0, t).is_none() {
+                ctx.zoom.set(None);
+            }
+        }
+    });
     // The map's axes and metric are part of the link.
     Effect::new(move |_| {
         ctx.map.track();
