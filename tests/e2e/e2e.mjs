@@ -203,6 +203,14 @@ try {
   await page3.getByTestId('canvas-stability').dblclick({ position: { x: 200, y: 100 } });
   await page3.waitForFunction(() => !location.search.includes('zoom_s='), null, { timeout: 5000 }).catch(() => {});
   await page3.waitForTimeout(300);
+  // A window past the end of the record is dropped once the results are in.
+  const pz = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+  pz.on('pageerror', (e) => problems.push(`pageerror (zoom): ${e.message}`));
+  await pz.goto(`${origin}${base}index.html?zoom_s=5,6`, { waitUntil: 'load' });
+  await pz.getByTestId('readout-natural-hz').filter({ hasText: 'Hz' }).waitFor({ timeout: 15000 });
+  await pz.waitForFunction(() => !location.search.includes('zoom_s='), null, { timeout: 5000 }).catch(() => {});
+  check('a window past the record is dropped', !pz.url().includes('zoom_s='), pz.url());
+  await pz.close();
   check('a double-click shows the whole record again', zoomOf() === null && (await windows()).join() === whole.join(),
     `${zoomOf()}; ${(await windows()).join(' | ')}`);
 
