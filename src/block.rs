@@ -159,7 +159,9 @@ impl BlockModel {
         if vw <= 0.0 {
             return 0.0;
         }
+        // + 0: a flat law gives +0, not the −0 of a deceleration times a zero slope.
         self.normal_force_n * self.wheel.accel_m_s2(t_s) * self.law.dmu_dv(vw) / self.stiffness_n_m
+            + 0.0
     }
 
     /// The eigenvalues (re, im) [1/s] of the free block, m λ² + c λ + k = 0.

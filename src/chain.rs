@@ -427,7 +427,12 @@ fn response(
         .iter()
         .filter(|p| p.kind == Phase::Stick)
         .collect();
-    let stick_total_s = sticks.iter().map(|p| p.duration_s()).sum::<f64>().max(0.0);
+    // From +0: an empty f64 `sum()` is −0 (and `max(0.0)` may keep it).
+    let stick_total_s = sticks
+        .iter()
+        .map(|p| p.duration_s())
+        .fold(0.0, |a, d| a + d)
+        .max(0.0);
     // The first time v_rel reached zero and the block held: the first stick phase, or
     // (stop-at-stick) where the run stopped.
     let stick_time_s = sticks
@@ -460,7 +465,8 @@ fn response(
         damping_ns_m: m.damping_ns_m,
         critical_damping_ns_m: 2.0 * (m.stiffness_n_m * m.mass_kg).sqrt(),
         normal_force_kn: normal_kn,
-        deceleration_m_s2: -m.wheel.accel_m_s2(0.0),
+        // + 0: a wheel at constant speed decelerates at +0, not −0.
+        deceleration_m_s2: -m.wheel.accel_m_s2(0.0) + 0.0,
         duration_s: duration,
         spectrum_signal: s.spectrum_signal,
         resolution_hz: sp.resolution_hz,

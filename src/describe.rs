@@ -99,7 +99,8 @@ pub fn summary(id: &str, r: &Results) -> String {
             Some(st) => format!(
                 "The growth rate σ along the stop peaks at {:.2} 1/s; sliding is unstable for {:.3} s in all, {:.2} e-folds of growth.",
                 st.max_growth_rate_1_s,
-                st.unstable_intervals.iter().map(|i| i.end_s - i.start_s).sum::<f64>(),
+                // From +0: an empty f64 `sum()` is −0, which prints as "-0.000".
+                st.unstable_intervals.iter().map(|i| i.end_s - i.start_s).fold(0.0, |a, d| a + d),
                 st.e_folds
             ),
             None => "No stability reading for this scenario.".into(),
@@ -376,6 +377,11 @@ mod tests {
             let line = summary(id, r);
             assert!(!line.starts_with("Plot "), "{id} has no summary of its own");
             assert!(line.len() > 40 && !line.contains("NaN"), "{id}: {line}");
+            // No negative zeros ("-0.000 s" of an empty sum).
+            assert!(
+                !line.contains("-0.0") && !line.contains("-0 "),
+                "{id}: {line}"
+            );
             let t = table(id, r);
             assert!(!t.rows.is_empty(), "{id}: empty table");
             assert!(

@@ -282,8 +282,9 @@ impl FrictionSummary {
             normal_force_kn: t_kn,
             mu_start: c.mu(v0),
             mu_standstill: c.mu(0.0),
-            negative_damping_start_ns_m: -n * c.dmu_dv(v0),
-            negative_damping_standstill_ns_m: -n * c.dmu_dv(0.0),
+            // + 0: a flat law gives +0, not −0.
+            negative_damping_start_ns_m: -n * c.dmu_dv(v0) + 0.0,
+            negative_damping_standstill_ns_m: -n * c.dmu_dv(0.0) + 0.0,
         }
     }
 }

@@ -596,7 +596,8 @@ pub fn notes(r: &Results) -> Vec<Note> {
             .unstable_intervals
             .iter()
             .map(|i| i.end_s - i.start_s)
-            .sum();
+            // From +0: an empty f64 `sum()` is −0, which prints as "-0.000".
+            .fold(0.0, |a, d| a + d);
         notes.push(Note {
             id: "stability",
             title: "Stability of sliding along the stop",

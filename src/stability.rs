@@ -273,7 +273,8 @@ impl StabilityInput {
 pub fn growth_rate_1_s(mass_kg: f64, c_ns_m: f64, stiffness_n_m: f64) -> f64 {
     let disc = c_ns_m * c_ns_m - 4.0 * mass_kg * stiffness_n_m;
     if disc < 0.0 {
-        -c_ns_m / (2.0 * mass_kg)
+        // + 0: an undamped block's σ is +0, not −0 (which the notes would print "-0.00").
+        -c_ns_m / (2.0 * mass_kg) + 0.0
     } else if c_ns_m > 0.0 {
         // Larger root −2k/(c + √disc): the product of the roots is k/m.
         -2.0 * stiffness_n_m / (c_ns_m + disc.sqrt())

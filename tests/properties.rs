@@ -149,6 +149,40 @@ fn all_finite(v: &serde_json::Value, path: &str, bad: &mut Vec<String>) {
     }
 }
 
+/// Scalar readings (outside arrays) that are −0: serde writes them as `-0.0`, the
+/// notes as "-0.00".
+fn negative_zeros(v: &serde_json::Value, path: &str, out: &mut Vec<String>) {
+    match v {
+        serde_json::Value::Number(n)
+            if n.as_f64().is_some_and(|x| x == 0.0 && x.is_sign_negative()) =>
+        {
+            out.push(path.to_owned());
+        }
+        serde_json::Value::Object(o) => o
+            .iter()
+            .for_each(|(k, x)| negative_zeros(x, &format!("{path}/{k}"), out)),
+        _ => {}
+    }
+}
+
+#[test]
+fn no_preset_reports_a_negative_zero() {
+    for p in brakevib::scenario::PRESETS {
+        let s = Scenario::preset(p.name).unwrap();
+        let r = brakevib::run(&s).unwrap();
+        let v = serde_json::to_value(&r).unwrap();
+        let mut bad = Vec::new();
+        negative_zeros(&v, "", &mut bad);
+        assert!(bad.is_empty(), "{}: {bad:?}", p.name);
+        let notes = serde_json::to_string(&v["notes"]).unwrap();
+        assert!(
+            !notes.contains("-0.00 ") && !notes.contains("-0.000 "),
+            "{}",
+            p.name
+        );
+    }
+}
+
 #[test]
 fn the_null_whitelist_matches_whole_paths_only() {
     let v = serde_json::json!({

@@ -184,6 +184,13 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
                         data-testid=format!("zoom-state-{id}")>
                         {move || ctx.zoom.get().map(|w| format!("t {:.4}–{:.4} s", w.start_s, w.end_s)).unwrap_or_default()}
                     </span>
+                    // Pan by half a window: what Shift+drag does, for touch screens.
+                    <button class="png" data-testid=format!("zoom-earlier-{id}") class:hidden=move || ctx.zoom.get().is_none()
+                        aria-label="Earlier: pan the time window back by half its width"
+                        on:click=move |_| ctx.zoom.update(|z| *z = z.map(|w| w.pan(-0.5, record_s.get_value())))>"◀"</button>
+                    <button class="png" data-testid=format!("zoom-later-{id}") class:hidden=move || ctx.zoom.get().is_none()
+                        aria-label="Later: pan the time window on by half its width"
+                        on:click=move |_| ctx.zoom.update(|z| *z = z.map(|w| w.pan(0.5, record_s.get_value())))>"▶"</button>
                     <button class="png" data-testid=format!("zoom-reset-{id}") class:hidden=move || ctx.zoom.get().is_none()
                         on:click=move |_| ctx.zoom.set(None)>"Whole record"</button>
                 })}
@@ -203,7 +210,7 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
                     style:width=move || band().map(|b| format!("{}px", b.1)).unwrap_or_default()></div>
             </div>
             {timed.then(|| view! {
-                <p class="hint">"Drag across to zoom every time plot; Shift+drag pans, double-click shows the whole record. Focused: + − ← → 0."</p>
+                <p class="hint">"Drag across to zoom every time plot; Shift+drag or ◀ ▶ pans, double-click shows the whole record. Focused: + − ← → 0."</p>
             })}
             <div class="field-error">{move || plot_error.get().unwrap_or_default()}</div>
             <PlotText id=id/>

@@ -199,6 +199,11 @@ try {
   check('+ halves the window and → pans it on a focused time plot',
     Math.abs((kb - ka) - (zb - za) / 2) < 1e-5 && pa > ka && Math.abs((pb - pa) - (kb - ka)) < 1e-5,
     `${za},${zb} → ${ka},${kb} → ${pa},${pb}`);
+  await page3.getByTestId('zoom-later-friction').click();
+  await page3.waitForFunction((z) => new URL(location.href).searchParams.get('zoom_s') !== z, zoomOf(), { timeout: 5000 }).catch(() => {});
+  const [la, lb] = (zoomOf() ?? '').split(',').map(Number);
+  check('▶ in the caption pans the window on by half its width',
+    Math.abs((la - pa) - (pb - pa) / 2) < 1e-5 && Math.abs((lb - la) - (pb - pa)) < 1e-5, `${pa},${pb} → ${la},${lb}`);
   await page3.screenshot({ path: join(outDir, 'friction-zoomed.png'), fullPage: true });
   await page3.getByTestId('canvas-stability').dblclick({ position: { x: 200, y: 100 } });
   await page3.waitForFunction(() => !location.search.includes('zoom_s='), null, { timeout: 5000 }).catch(() => {});
