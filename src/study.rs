@@ -392,8 +392,14 @@ impl MapView {
                 match self.metric {
                     Metric::Growth => format!(
                         "σ = {} 1/s, {}",
-                        crate::scenario::fmt_num(v3),
-                        if *v > 0.0 { "unstable" } else { "stable" }
+                        crate::scenario::fmt_num(v3).replace('-', "−"),
+                        if *v > 0.0 {
+                            "unstable"
+                        } else if *v < 0.0 {
+                            "stable"
+                        } else {
+                            "neutral (the boundary)"
+                        }
                     ),
                     Metric::Amplitude => format!("amplitude {} m/s", crate::scenario::fmt_num(v3)),
                     Metric::Stick => format!("{:.1} % of the record in stick", v * 100.0),

@@ -160,6 +160,19 @@ impl TimeFrame {
     }
 }
 
+/// `window` trimmed to records up to `record_s` [s]: itself if it lies inside, its part
+/// inside otherwise, `None` if it misses them (or would cover all of them).
+pub fn trimmed(window: TimeWindow, record_s: f64) -> Option<TimeWindow> {
+    let (a, b) = window.clip(0.0, record_s)?;
+    if a <= 0.0 && b >= record_s * (1.0 - 1e-9) {
+        return None;
+    }
+    if (a, b) == (window.start_s, window.end_s) {
+        return Some(window);
+    }
+    TimeWindow::new(a, b).ok()
+}
+
 /// The window after key `key` on a focused time plot that shows `shown_s` [s] (the
 /// current window `zoom`, records up to `record_s`): `+` zooms in twice, `−` out twice,
 /// ← and → pan by a quarter, `0`, Home and Escape show the whole record. `None` for a
@@ -243,6 +256,19 @@ mod tests {
         // Clipping to a plot's record.
         assert_eq!(w.clip(0.0, 1.0), Some((0.0, 0.15)));
         assert_eq!(TimeWindow::new(2.0, 2.5).unwrap().clip(0.0, 1.0), None);
+    }
+
+    #[test]
+    fn a_window_is_trimmed_to_a_shorter_record() {
+        let w = TimeWindow::new(0.5, 1.5).unwrap();
+        assert_eq!(trimmed(w, 2.832), Some(w));
+        assert_eq!(trimmed(w, 1.0), TimeWindow::new(0.5, 1.0).ok());
+        assert_eq!(trimmed(w, 0.4), None, "misses the record");
+        assert_eq!(
+            trimmed(TimeWindow::new(0.0, 1.5).unwrap(), 1.2),
+            None,
+            "covers it all"
+        );
     }
 
     #[test]

@@ -93,15 +93,16 @@ pub fn App() -> impl IntoView {
     let speed = Rc::new(std::cell::Cell::new(INITIAL_SPEED));
     let runs = Rc::new(std::cell::Cell::new(0u32));
     provide_context(ctx);
-    // A time window that misses every record of the new results (the record got
-    // shorter) is dropped, so that the captions never name a window no plot shows.
+    // A time window is trimmed to the records of new results (the record got shorter),
+    // or dropped if it misses them, so that the link never names a window no plot shows.
     Effect::new(move |_| {
         let extent = ctx
             .out
             .with(|o| o.as_ref().map(|o| crate::plots::time_extent_s(&o.results)));
         if let (Some(t), Some(w)) = (extent, ctx.zoom.get_untracked()) {
-            if w.clip(0.0, t).is_none() {
-                ctx.zoom.set(None);
+            let trimmed = crate::zoom::trimmed(w, t);
+            if trimmed != Some(w) {
+                ctx.zoom.set(trimmed);
             }
         }
     });

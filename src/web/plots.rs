@@ -94,11 +94,13 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
     });
 
     let on_down = move |ev: leptos::ev::PointerEvent| {
-        let (Some(c), Some(f)) = (canvas.get_untracked(), frame.get_value()) else {
+        // A plot with a time axis, anywhere on its canvas: a drag from the tick labels
+        // clamps to the axis's start.
+        let (Some(c), Some(_)) = (canvas.get_untracked(), frame.get_value()) else {
             return;
         };
         let x = f64::from(ev.offset_x());
-        if ev.button() != 0 || !f.contains(x * px_per_css(&c)) {
+        if ev.button() != 0 {
             return;
         }
         let _ = c.set_pointer_capture(ev.pointer_id());
@@ -150,6 +152,8 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
             ctx.zoom.set(w);
         }
     };
+    // The zoom controls show while zoomed, on a plot that drew a time axis.
+    let zoom_hidden = move || ctx.zoom.get().is_none() || shown.get().is_none();
     // The band a zoom drag selects [CSS px].
     let band = move || {
         drag.get()
@@ -180,18 +184,19 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
                         on:change=move |ev| log.set(event_target::<web_sys::HtmlInputElement>(&ev).checked())/>"log amplitude"</label>
                 })}
                 {timed.then(|| view! {
-                    <span class="zoom-state" class:hidden=move || ctx.zoom.get().is_none()
+                    // This plot's own span (the window clipped to its record).
+                    <span class="zoom-state" class:hidden=move || zoom_hidden()
                         data-testid=format!("zoom-state-{id}")>
-                        {move || ctx.zoom.get().map(|w| format!("t {:.4}–{:.4} s", w.start_s, w.end_s)).unwrap_or_default()}
+                        {move || shown.get().map(|(a, b)| format!("t {a:.4}–{b:.4} s")).unwrap_or_default()}
                     </span>
                     // Pan by half a window: what Shift+drag does, for touch screens.
-                    <button class="png" data-testid=format!("zoom-earlier-{id}") class:hidden=move || ctx.zoom.get().is_none()
+                    <button class="png" data-testid=format!("zoom-earlier-{id}") class:hidden=move || zoom_hidden()
                         aria-label="Earlier: pan the time window back by half its width"
                         on:click=move |_| ctx.zoom.update(|z| *z = z.map(|w| w.pan(-0.5, record_s.get_value())))>"◀"</button>
-                    <button class="png" data-testid=format!("zoom-later-{id}") class:hidden=move || ctx.zoom.get().is_none()
+                    <button class="png" data-testid=format!("zoom-later-{id}") class:hidden=move || zoom_hidden()
                         aria-label="Later: pan the time window on by half its width"
                         on:click=move |_| ctx.zoom.update(|z| *z = z.map(|w| w.pan(0.5, record_s.get_value())))>"▶"</button>
-                    <button class="png" data-testid=format!("zoom-reset-{id}") class:hidden=move || ctx.zoom.get().is_none()
+                    <button class="png" data-testid=format!("zoom-reset-{id}") class:hidden=move || zoom_hidden()
                         on:click=move |_| ctx.zoom.set(None)>"Whole record"</button>
                 })}
                 <button class="png" data-testid=format!("png-{id}") on:click=png>"PNG"</button>
@@ -210,7 +215,7 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
                     style:width=move || band().map(|b| format!("{}px", b.1)).unwrap_or_default()></div>
             </div>
             {timed.then(|| view! {
-                <p class="hint">"Drag across to zoom every time plot; Shift+drag or ◀ ▶ pans, double-click shows the whole record. Focused: + − ← → 0."</p>
+                <p class="hint" class:hidden=move || shown.get().is_none()>"Drag across to zoom every time plot; Shift+drag or ◀ ▶ pans, double-click shows the whole record. Focused: + − ← → 0."</p>
             })}
             <div class="field-error">{move || plot_error.get().unwrap_or_default()}</div>
             <PlotText id=id/>

@@ -215,6 +215,14 @@ try {
   await pz.getByTestId('readout-natural-hz').filter({ hasText: 'Hz' }).waitFor({ timeout: 15000 });
   await pz.waitForFunction(() => !location.search.includes('zoom_s='), null, { timeout: 5000 }).catch(() => {});
   check('a window past the record is dropped', !pz.url().includes('zoom_s='), pz.url());
+  // One that runs past a shorter record is trimmed to it, and the caption says so.
+  await pz.goto(`${origin}${base}index.html?zoom_s=1,2&duration_s=1.5`, { waitUntil: 'load' });
+  await pz.getByTestId('readout-natural-hz').filter({ hasText: 'Hz' }).waitFor({ timeout: 15000 });
+  await pz.waitForFunction(() => !location.search.includes('zoom_s=1,2'), null, { timeout: 5000 }).catch(() => {});
+  const cap = await pz.getByTestId('zoom-state-velocity').textContent();
+  // The record's last sample is at 1.5 s − 1/f_s.
+  const [ta, tb] = (new URL(pz.url()).searchParams.get('zoom_s') ?? '').split(',').map(Number);
+  check('a window past a shorter record is trimmed to it', ta === 1 && Math.abs(tb - 1.5) < 2e-4 && /t 1\.0000–1\.49\d\d s/.test(cap), `zoom_s=${ta},${tb} "${cap}"`);
   await pz.close();
   check('a double-click shows the whole record again', zoomOf() === null && (await windows()).join() === whole.join(),
     `${zoomOf()}; ${(await windows()).join(' | ')}`);
