@@ -30,12 +30,36 @@ async fn settle() {
     }
 }
 
+/// Waits (up to 3 s) until `done` holds, approving a run the cost gate holds back: on a
+/// loaded machine the page's learnt speed can put a heavy compensator run above its live
+/// budget, where a user would click "Run it". Whether `done` held.
+async fn until(page: &Page, done: impl Fn() -> bool) -> bool {
+    for _ in 0..50 {
+        if done() {
+            return true;
+        }
+        if page.has("confirm-run") && !page.by("confirm-run").class_list().contains("hidden") {
+            let button: web_sys::HtmlElement = page.by("run-now").unchecked_into();
+            button.click();
+        }
+        settle().await;
+    }
+    done()
+}
+
 struct Page {
     root: web_sys::Element,
     _handle: leptos::mount::UnmountHandle<leptos::tachys::view::any_view::AnyViewState>,
 }
 
 impl Page {
+    fn has(&self, id: &str) -> bool {
+        self.root
+            .query_selector(&format!("[data-testid='{id}']"))
+            .ok()
+            .flatten()
+            .is_some()
+    }
     fn by(&self, id: &str) -> web_sys::Element {
         self.root
             .query_selector(&format!("[data-testid='{id}']"))
@@ -262,6 +286,10 @@ async fn the_compensator_view_takes_a_profile_and_a_mount_and_warns_near_bucklin
     page.input("input-compensator_segments", "", "change");
     page.input("input-compensator_axial_force_kn", "200", "change");
     settle().await;
+    assert!(
+        until(&page, || page.has("note-buckling-warning")).await,
+        "no buckling warning"
+    );
     assert!(page.text("note-buckling-warning").contains("232"));
     assert!(page.text("variants-table").contains("27.89x300"));
 }

@@ -192,9 +192,14 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
                     // Pan by half a window: what Shift+drag does, for touch screens.
                     <button class="png" data-testid=format!("zoom-earlier-{id}") class:hidden=move || zoom_hidden()
                         aria-label="Earlier: pan the time window back by half its width"
+                        prop:disabled=move || ctx.zoom.get().is_some_and(|w| w.start_s <= 0.0)
                         on:click=move |_| ctx.zoom.update(|z| *z = z.map(|w| w.pan(-0.5, record_s.get_value())))>"◀"</button>
                     <button class="png" data-testid=format!("zoom-later-{id}") class:hidden=move || zoom_hidden()
                         aria-label="Later: pan the time window on by half its width"
+                        prop:disabled=move || {
+                            shown.track();
+                            ctx.zoom.get().is_some_and(|w| w.end_s >= record_s.get_value() * (1.0 - 1e-9))
+                        }
                         on:click=move |_| ctx.zoom.update(|z| *z = z.map(|w| w.pan(0.5, record_s.get_value())))>"▶"</button>
                     <button class="png" data-testid=format!("zoom-reset-{id}") class:hidden=move || zoom_hidden()
                         on:click=move |_| ctx.zoom.set(None)>"Whole record"</button>
