@@ -490,6 +490,7 @@ fn response(
         steps_accepted: motion.stats.accepted,
         steps_rejected: motion.stats.rejected,
         rhs_evaluations: motion.stats.rhs_evaluations,
+        events_recovered: motion.events_recovered,
         samples: motion.series.len(),
         stiff_since_s: motion.stats.stiff_since_s,
         stick_count: sticks.len(),

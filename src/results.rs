@@ -86,6 +86,9 @@ pub struct Response {
     pub steps_rejected: u32,
     /// RHS evaluations.
     pub rhs_evaluations: u32,
+    /// Phase changes the event search missed and the driver's invariant net caught
+    /// (located on the dense output and fired late) [-]; 0 on a sound run.
+    pub events_recovered: u32,
     /// Uniform samples.
     pub samples: usize,
     /// From when the step size was held by stability (stiff), if it was [s].

@@ -7,6 +7,9 @@
 use brakevib::scenario::{KeySpec, Kind, Scale, Scenario, KEYS};
 use proptest::prelude::*;
 
+mod common;
+use common::invariants;
+
 /// A value for `spec`: either bound, the default, or anywhere in between (log-uniform
 /// where the key table's slider is logarithmic), as text the CLI and URL parser accept.
 fn value_for(spec: &'static KeySpec, pick: u8, u: f64) -> String {
@@ -233,6 +236,45 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
                 rs.steps_accepted + rs.steps_rejected <= s.max_steps,
                 "budget exceeded"
             );
+            // The contact's invariants in every sample: friction opposes the slide, a
+            // stick carries at most μ_s N, no friction out of contact.
+            let block = invariants::Contact {
+                mu_static: s.mu_static_ratio * r.friction.mu_standstill,
+                normal_force_n: rs.normal_force_kn * 1000.0,
+                stiffness_n_m: r.compensator.block_model.stiffness_n_m,
+                rtol: s.rtol,
+                atol: s.atol,
+                velocity: "ydot_m_s",
+                displacement: "y_m",
+            };
+            let sound = invariants::check(series, &block);
+            prop_assert!(
+                sound.is_ok(),
+                "block: {} for {}",
+                sound.unwrap_err(),
+                s.to_query()
+            );
+            if let Some(resp) = r.mode_coupling.as_ref().and_then(|m| m.response.as_ref()) {
+                // The coupled run takes μ at the preload and its own tolerances (the
+                // slack only needs to be no tighter than the run's).
+                let coupled = invariants::Contact {
+                    mu_static: s.mu_static_ratio
+                        * brakevib::inputs::friction_curve(s, s.mc_preload_kn).mu(0.0),
+                    rtol: s.rtol.max(1e-8),
+                    atol: s.atol.max(1e-13),
+                    stiffness_n_m: s.mc_k1_n_m + s.mc_k2_n_m + s.mc_contact_stiffness_n_m,
+                    velocity: "xdot_m_s",
+                    displacement: "x_m",
+                    ..block
+                };
+                let sound = invariants::check(&resp.run.series, &coupled);
+                prop_assert!(
+                    sound.is_ok(),
+                    "mode coupling: {} for {}",
+                    sound.unwrap_err(),
+                    s.to_query()
+                );
+            }
             prop_assert!(r
                 .modes
                 .windows(2)

@@ -135,6 +135,7 @@ impl CoupledBlock {
         Event {
             name,
             direction,
+            boundary: true,
             shape: EventShape::Affine {
                 weights: vec![(Y, kc)],
             },
@@ -252,6 +253,7 @@ impl Model for CoupledBlock {
             Phase::Slip { direction } => vec![
                 Event {
                     name: "v_rel_zero",
+                    boundary: true,
                     direction: if direction > 0 {
                         Direction::Falling
                     } else {
@@ -269,6 +271,7 @@ impl Model for CoupledBlock {
                     Event {
                         name: "stick_limit_positive",
                         direction: Direction::Falling,
+                        boundary: true,
                         shape: EventShape::Affine {
                             weights: vec![(X, -k11), (Y, ms * kc - k12)],
                         },
@@ -276,6 +279,7 @@ impl Model for CoupledBlock {
                     Event {
                         name: "stick_limit_negative",
                         direction: Direction::Falling,
+                        boundary: true,
                         shape: EventShape::Affine {
                             weights: vec![(X, k11), (Y, ms * kc + k12)],
                         },

@@ -4,26 +4,29 @@
 //! segments  [0, κ₁], [κ₁, κ₂], …, [κ_m, T)      κ = the model's kinks in (0, T)
 //! in each, DOPRI5 [1] on y' = f_p(t, y); after every accepted step [t₀, t₀+h]:
 //!   for each event i of phase p, h_i(t) = s_i · g_i(t, y_dense(t)):
-//!     1. a step is free of zeros if min(h(t₀), h(t₀+h)) > B         (affine g)
-//!        B = Σ |w_j| · chord_deviation_bound(j)                      (ode.rs)
-//!     2. else probe the quarters; a quarter [a, b] with no sign change is
-//!        split while min(h(a), h(b)) ≤ 2 B L²    (|d²h/dθ²| ≤ 16 B, L = (b−a)/h)
-//!     3. bisect the first bracket h(lo) > 0 ≥ h(hi) to one ulp            [2]
+//!     armed:    prove the step free of zeros, or probe, guard and bisect   (locate.rs)
+//!     disarmed: scan 64 probes; arm where h > ν, or fire where h < −ν first
 //!   the earliest zero fires: Switch(q) → restart at t_e in phase q with a fresh
 //!   initial step, Stop → end the run, Record → note it and go on
+//!   none: the net — every boundary event must have h ≥ −ν at the step's end (and,
+//!   for a general g, at every sample in it); a failure is located, fired and counted
+//!   in `Run::events_recovered`
 //! samples t_k = k / f_s, k = 0 … ⌊T f_s⌋ − 1, taken on the dense output of the
 //! phase that holds at t_k (a sample at an event time belongs to the old phase)
 //! ```
 //! Chatter: an event is *armed* only once s·g exceeds the noise level
-//! Σ |w_j| (atol + rtol |y_j|) of its g; after a switch every event of the new phase
-//! starts disarmed, so one that is at zero at the restart time cannot fire there. The
-//! model's `on_event` returns a phase consistent at the event (Leine's transition
-//! conditions [3]). The step budget `Options::max_steps` is global over all restarts.
+//! ν = Σ |w_j| (atol + rtol |y_j|) of its g; after a switch every event of the new
+//! phase starts disarmed, so one that is at zero at the restart time cannot fire
+//! there. A disarmed event is scanned at 64 points of its step: a state that visits
+//! the phase's side and leaves it between two quarter probes (a reverse slip shorter
+//! than a quarter of the first step) fires as it should. The model's `on_event`
+//! returns a phase consistent at the event (Leine's transition conditions [3]). The
+//! step budget `Options::max_steps` is global over all restarts.
 //!
 //! With a model whose events never fire before a stop, the driver takes exactly the
 //! steps of `block::simulate` and samples the same values (the friction oscillator's
 //! `Contact::StopAtStick` relies on it): the zero-free test, the quarter probes and
-//! the bisection are those of `block.rs`, the guard of step 2 only adds probes.
+//! the bisection are those of `block.rs`, the guard only adds probes.
 //!
 //! References:
 //! 1. E. Hairer, S. P. Nørsett, G. Wanner, *Solving Ordinary Differential Equations I*,
@@ -34,7 +37,8 @@
 //! 3. R. I. Leine, D. H. van Campen, A. de Kraker, L. van den Steen, Nonlinear
 //!    Dynamics 16 (1998) 41–54 (switch model).
 
-use super::{Action, Direction, EventShape, Model, ModelError, Phase, Series};
+use super::locate::{self, Arming, Zero};
+use super::{Action, Direction, Event, EventShape, Model, ModelError, Phase, Series};
 use crate::error::OdeError;
 use crate::models::Column;
 use crate::ode::{self, Control, DenseStep, OdeSystem, Options, Stats};
@@ -91,6 +95,11 @@ pub struct Run {
     pub end_time_s: f64,
     /// A stop event (or the start) ended the run.
     pub stopped: bool,
+    /// Events the search missed and the phase-invariant net caught: a boundary event
+    /// whose g was found on the fired side at a step's end (or, for a general g, at a
+    /// sample), then located on the dense output and fired. Zero on every model of
+    /// this crate; anything else is a bug in a model's event shape.
+    pub events_recovered: u32,
 }
 
 struct PhaseSystem<'a, M: ?Sized> {
@@ -108,135 +117,178 @@ impl<M: Model + ?Sized> OdeSystem for PhaseSystem<'_, M> {
     }
 }
 
-/// Probes of a step (as `block.rs`).
-const QUARTERS: usize = 4;
-/// Probes of a step for an event of [`EventShape::General`].
-const GENERAL_PROBES: usize = 16;
-/// Evaluations of g the double-root guard may spend per event and step.
-const GUARD_BUDGET: usize = 256;
-
-/// One event's zero in a step: (time, bracket width).
-type Zero = (f64, f64);
-
-/// Bisection of h on [lo, hi] with h(lo) > 0 ≥ h(hi), to one ulp (`block.rs`).
-fn bisect(h: &mut dyn FnMut(f64) -> f64, mut lo: f64, mut hi: f64) -> Zero {
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if mid <= lo || mid >= hi {
-            break;
-        }
-        if h(mid) > 0.0 {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    (hi, hi - lo)
-}
-
-/// Splits [a, b] (h(a), h(b) > 0) while its chord bound 2 B L² does not clear it;
-/// returns the first bracket found.
-#[allow(clippy::too_many_arguments)]
-fn guard(
-    h: &mut dyn FnMut(f64) -> f64,
-    a: f64,
-    b: f64,
-    ha: f64,
-    hb: f64,
-    step_h: f64,
-    bound: f64,
-    budget: &mut usize,
-) -> Option<(f64, f64)> {
-    let l = (b - a) / step_h;
-    if ha.min(hb) > 2.0 * bound * l * l || *budget == 0 {
-        return None;
-    }
-    let mid = 0.5 * (a + b);
-    if mid <= a || mid >= b {
-        return None;
-    }
-    *budget -= 1;
-    let hm = h(mid);
-    if hm <= 0.0 {
-        return Some((a, mid));
-    }
-    guard(h, a, mid, ha, hm, step_h, bound, budget)
-        .or_else(|| guard(h, mid, b, hm, hb, step_h, bound, budget))
-}
-
-/// First zero of h (h > 0 → ≤ 0) on [a0, t1] within `step`; `bound` = the chord
-/// bound B of g (None for a general g).
-fn locate(
-    h: &mut dyn FnMut(f64) -> f64,
-    step: &DenseStep<'_>,
-    a0: f64,
-    bound: Option<f64>,
-) -> Option<Zero> {
-    let t1 = step.t1();
-    let h0 = h(a0);
-    if h0 <= 0.0 {
-        return Some((a0, 0.0));
-    }
-    let probes = match bound {
-        Some(b) => {
-            if a0 == step.t0 && h0.min(h(t1)) > b {
-                return None;
-            }
-            QUARTERS
-        }
-        None => GENERAL_PROBES,
-    };
-    let mut budget = GUARD_BUDGET;
-    let (mut a, mut ha) = (a0, h0);
-    for p in 1..=probes {
-        let b = a0 + (t1 - a0) * p as f64 / probes as f64;
-        let hb = h(b);
-        if hb <= 0.0 {
-            return Some(bisect(h, a, b));
-        }
-        if let Some(bd) = bound {
-            if let Some((lo, hi)) = guard(h, a, b, ha, hb, step.h, bd, &mut budget) {
-                return Some(bisect(h, lo, hi));
-            }
-        }
-        a = b;
-        ha = hb;
-    }
-    None
-}
-
 /// Arming state of one event: `Some(s)` once s·g has exceeded the noise level.
 type Arm = Option<f64>;
 
-fn sign_for(direction: Direction, g: f64, thr: f64) -> Option<f64> {
-    match direction {
-        Direction::Falling if g > thr => Some(1.0),
-        Direction::Rising if -g > thr => Some(-1.0),
-        Direction::Either if g.abs() > thr => Some(g.signum()),
-        _ => None,
+/// One accepted step of one phase, as the event search sees it.
+struct StepContext<'a, 's, M: ?Sized> {
+    model: &'a M,
+    phase: Phase,
+    events: &'a [Event],
+    step: &'a DenseStep<'s>,
+    opts: &'a Options,
+}
+
+impl<M: Model + ?Sized> StepContext<'_, '_, M> {
+    /// g and its noise level ν of event `i` at `t`.
+    fn g_and_noise(&self, i: usize, t: f64, buf: &mut [f64]) -> (f64, f64) {
+        self.step.eval(t, buf);
+        let g = self.model.event_value(self.phase, i, t, buf);
+        (g, locate::noise(&self.events[i].shape, buf, self.opts))
+    }
+
+    /// Whether event `i` firing at `z` changes the phase: only a boundary can, and
+    /// only if the model, asked at the crossing, does not restart in the same phase.
+    fn changes_phase(&self, i: usize, z: Zero, buf: &mut [f64]) -> bool {
+        if !self.events[i].boundary {
+            return false;
+        }
+        self.step.eval(z.0, buf);
+        let mut y = buf.to_vec();
+        !matches!(
+            self.model.on_event(self.phase, i, z.0, &mut y),
+            Action::Switch(q) if q == self.phase
+        )
+    }
+
+    /// s·g of event `i` at `t`.
+    fn h(&self, i: usize, s: f64, t: f64, buf: &mut [f64]) -> f64 {
+        self.step.eval(t, buf);
+        s * self.model.event_value(self.phase, i, t, buf)
+    }
+
+    /// The earliest zero on [t_from, t₁] over the phase's events (arming those that
+    /// are not yet armed).
+    fn earliest_zero(
+        &self,
+        arms: &mut [Arm],
+        t_from: f64,
+        buf: &mut [f64],
+    ) -> Option<(usize, Zero)> {
+        let t1 = self.step.t1();
+        let mut best: Option<(usize, Zero)> = None;
+        let mut keep = |i: usize, z: Zero| {
+            if best.is_none_or(|(_, b)| z.0 < b.0) {
+                best = Some((i, z));
+            }
+        };
+        for (i, ev) in self.events.iter().enumerate() {
+            let (s, a0) = match arms[i] {
+                Some(s) => (s, t_from),
+                None => {
+                    let scratch = std::cell::RefCell::new(buf.to_vec());
+                    let mut g = |t: f64| self.g_and_noise(i, t, &mut scratch.borrow_mut());
+                    let mut fires = |z: Zero| self.changes_phase(i, z, &mut scratch.borrow_mut());
+                    match locate::scan_disarmed(&mut g, ev.direction, t_from, t1, &mut fires) {
+                        Arming::Armed { sign, at_s } => {
+                            arms[i] = Some(sign);
+                            (sign, at_s)
+                        }
+                        Arming::Fired(z) => {
+                            keep(i, z);
+                            continue;
+                        }
+                        Arming::Quiet => continue,
+                    }
+                }
+            };
+            let bound = locate::chord_bound(&ev.shape, self.step);
+            // Fast path of the zero-free test (most steps end here).
+            if let (Some(b), true) = (bound, a0 == self.step.t0) {
+                let h0 = self.h(i, s, a0, buf);
+                let h1 = self.h(i, s, t1, buf);
+                if h0 > 0.0 && h0.min(h1) > b {
+                    continue;
+                }
+            }
+            let mut hfn = |tt: f64| self.h(i, s, tt, buf);
+            if let Some(z) = locate::locate(&mut hfn, self.step, a0, bound) {
+                keep(i, z);
+            }
+        }
+        best
+    }
+
+    /// The net: the first boundary event found on its fired side (h < −ν) at the
+    /// step's end or, for a general g, at a sample in (t_from, t₁], located on
+    /// [t_from, t_fail] by the disarmed scan.
+    fn missed_boundary(
+        &self,
+        arms: &[Arm],
+        t_from: f64,
+        buf: &mut [f64],
+        sample_rate_hz: f64,
+    ) -> Option<(usize, Zero)> {
+        let t1 = self.step.t1();
+        let mut best: Option<(usize, Zero)> = None;
+        for (i, ev) in self.events.iter().enumerate() {
+            let Some(s) = arms[i].or_else(|| locate::phase_sign(ev.direction)) else {
+                continue;
+            };
+            if !ev.boundary {
+                continue;
+            }
+            let fails = |t: f64, buf: &mut [f64]| {
+                let (g, nu) = self.g_and_noise(i, t, buf);
+                s * g < -nu
+            };
+            let mut t_fail = None;
+            if matches!(ev.shape, EventShape::General) {
+                let mut k = (t_from * sample_rate_hz).floor() + 1.0;
+                while k / sample_rate_hz <= t1 {
+                    if fails(k / sample_rate_hz, buf) {
+                        t_fail = Some(k / sample_rate_hz);
+                        break;
+                    }
+                    k += 1.0;
+                }
+            }
+            if t_fail.is_none() && fails(t1, buf) {
+                t_fail = Some(t1);
+            }
+            let Some(tf) = t_fail else { continue };
+            // Where it fired on [t_from, tf]: as if disarmed there, with h(t_from)
+            // on the phase's side or within the band.
+            let scratch = std::cell::RefCell::new(buf.to_vec());
+            let mut g = |t: f64| self.g_and_noise(i, t, &mut scratch.borrow_mut());
+            let mut fires = |z: Zero| self.changes_phase(i, z, &mut scratch.borrow_mut());
+            let direction = if s > 0.0 {
+                Direction::Falling
+            } else {
+                Direction::Rising
+            };
+            let z = match locate::scan_disarmed(&mut g, direction, t_from, tf, &mut fires) {
+                Arming::Fired(z) => z,
+                Arming::Armed { at_s, .. } => {
+                    let mut hfn = |tt: f64| self.h(i, s, tt, buf);
+                    first_sign_change(&mut hfn, at_s, tf)
+                }
+                Arming::Quiet => continue,
+            };
+            if !self.changes_phase(i, z, buf) {
+                continue;
+            }
+            if best.is_none_or(|(_, b)| z.0 < b.0) {
+                best = Some((i, z));
+            }
+        }
+        best
     }
 }
 
-fn noise(shape: &EventShape, y: &[f64], opts: &Options) -> f64 {
-    match shape {
-        EventShape::Affine { weights } => weights
-            .iter()
-            .map(|&(j, w)| w.abs() * (opts.atol + opts.rtol * y.get(j).map_or(0.0, |v| v.abs())))
-            .sum(),
-        EventShape::General => 0.0,
+/// The first zero of h on [a, b] with h(a) > 0 ≥ h(b), by probing at 64 points
+/// and bisecting the first bracket.
+fn first_sign_change(h: &mut dyn FnMut(f64) -> f64, a: f64, b: f64) -> Zero {
+    const PROBES: usize = 64;
+    let mut lo = a;
+    for p in 1..=PROBES {
+        let tp = a + (b - a) * p as f64 / PROBES as f64;
+        if h(tp) <= 0.0 {
+            return locate::bisect(h, lo, tp);
+        }
+        lo = tp;
     }
-}
-
-fn chord_bound(shape: &EventShape, step: &DenseStep<'_>) -> Option<f64> {
-    match shape {
-        EventShape::Affine { weights } => Some(
-            weights
-                .iter()
-                .map(|&(j, w)| w.abs() * step.chord_deviation_bound(j))
-                .sum(),
-        ),
-        EventShape::General => None,
-    }
+    (b, 0.0)
 }
 
 /// What the observer found in a step.
@@ -311,6 +363,7 @@ pub fn simulate<M: Model + ?Sized>(
             stats,
             end_time_s: 0.0,
             stopped: true,
+            events_recovered: 0,
         });
     }
 
@@ -332,6 +385,7 @@ pub fn simulate<M: Model + ?Sized>(
     let mut t = 0.0;
     let mut seg = 0usize;
     let mut stopped_at: Option<f64> = None;
+    let mut recovered = 0u32;
 
     while seg + 1 < bounds.len() {
         let t1 = bounds[seg + 1];
@@ -358,56 +412,22 @@ pub fn simulate<M: Model + ?Sized>(
         let outcome = ode::integrate(&sys, t, &y, t1, &budget, |step: &DenseStep<'_>| {
             let mut t_from = step.t0;
             let end = loop {
-                // The earliest zero over the events of this phase.
-                let mut best: Option<(usize, Zero)> = None;
-                for (i, ev) in events.iter().enumerate() {
-                    let (s, a0) = match arms[i] {
-                        Some(s) => (s, t_from),
-                        None => {
-                            // Arm at the first probe where g has left zero.
-                            let mut armed = None;
-                            for p in 0..=QUARTERS {
-                                let tp = t_from + (step.t1() - t_from) * p as f64 / QUARTERS as f64;
-                                step.eval(tp, &mut buf);
-                                let gp = model.event_value(phase, i, tp, &buf);
-                                let thr = noise(&ev.shape, &buf, opts);
-                                if let Some(s) = sign_for(ev.direction, gp, thr) {
-                                    armed = Some((s, tp));
-                                    break;
-                                }
-                            }
-                            match armed {
-                                Some((s, tp)) => {
-                                    arms[i] = Some(s);
-                                    (s, tp)
-                                }
-                                None => continue,
-                            }
-                        }
-                    };
-                    let bound = chord_bound(&ev.shape, step);
-                    // Fast path of the zero-free test (most steps end here).
-                    if let (Some(b), true) = (bound, a0 == step.t0) {
-                        step.eval(a0, &mut buf);
-                        let h0 = s * model.event_value(phase, i, a0, &buf);
-                        let t1 = step.t1();
-                        step.eval(t1, &mut buf);
-                        let h1 = s * model.event_value(phase, i, t1, &buf);
-                        if h0 > 0.0 && h0.min(h1) > b {
-                            continue;
-                        }
+                let ctx = StepContext {
+                    model,
+                    phase,
+                    events: &events,
+                    step,
+                    opts,
+                };
+                // The earliest zero over the events of this phase; else the net.
+                let zero = ctx.earliest_zero(&mut arms, t_from, &mut buf).or_else(|| {
+                    let missed = ctx.missed_boundary(&arms, t_from, &mut buf, sample_rate_hz);
+                    if missed.is_some() {
+                        recovered += 1;
                     }
-                    let mut hfn = |tt: f64| {
-                        step.eval(tt, &mut buf);
-                        s * model.event_value(phase, i, tt, &buf)
-                    };
-                    if let Some(z) = locate(&mut hfn, step, a0, bound) {
-                        if best.is_none_or(|(_, b)| z.0 < b.0) {
-                            best = Some((i, z));
-                        }
-                    }
-                }
-                let Some((i, (te, bracket))) = best else {
+                    missed
+                });
+                let Some((i, (te, bracket))) = zero else {
                     break step.t1();
                 };
                 step.eval(te, &mut buf);
@@ -508,5 +528,6 @@ pub fn simulate<M: Model + ?Sized>(
         stats,
         end_time_s,
         stopped: stopped_at.is_some(),
+        events_recovered: recovered,
     })
 }

@@ -285,6 +285,7 @@ impl Model for FrictionOscillator {
                 ev.push(Event {
                     name: "v_rel_zero",
                     direction: Self::slip_direction(direction),
+                    boundary: true,
                     shape: EventShape::Affine {
                         weights: vec![(STATE_V, -1.0)],
                     },
@@ -293,6 +294,7 @@ impl Model for FrictionOscillator {
                     ev.push(Event {
                         name: "y_max",
                         direction: Direction::Falling,
+                        boundary: false,
                         shape: EventShape::Affine {
                             weights: vec![(STATE_V, 1.0)],
                         },
@@ -304,6 +306,7 @@ impl Model for FrictionOscillator {
                 ev.push(Event {
                     name: "stick_limit_positive",
                     direction: Direction::Falling,
+                    boundary: true,
                     shape: EventShape::Affine {
                         weights: vec![(STATE_Y, -k)],
                     },
@@ -311,6 +314,7 @@ impl Model for FrictionOscillator {
                 ev.push(Event {
                     name: "stick_limit_negative",
                     direction: Direction::Falling,
+                    boundary: true,
                     shape: EventShape::Affine {
                         weights: vec![(STATE_Y, k)],
                     },

@@ -31,6 +31,7 @@
 pub mod coupled_block;
 pub mod driver;
 pub mod friction_oscillator;
+mod locate;
 
 pub use driver::{simulate, EventRecord, PhaseInterval, Run};
 
@@ -143,6 +144,10 @@ pub struct Event {
     pub name: &'static str,
     /// Which crossings fire.
     pub direction: Direction,
+    /// The event bounds its phase: the phase holds only where s·g ≥ 0 (s from the
+    /// direction), so the driver's net checks that side on every step. False for a
+    /// marker that only records (a turning point).
+    pub boundary: bool,
     /// Structure of g used to bound it between probes.
     pub shape: EventShape,
 }

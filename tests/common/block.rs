@@ -1,0 +1,185 @@
+//! The braking block's parameters and friction laws, read from a scenario's keys and
+//! written out from the key table's formulas — no brakevib model code — and a fixed
+//! sample of random braking stick–slip scenarios.
+
+use brakevib::scenario::{Damping, FrictionSpeed, Material, Scenario, CAST_IRON_K, COMPOSITE_K};
+
+/// μ(v) of the scenario, written out from the key table's formulas.
+#[derive(Clone, Copy, Debug)]
+pub enum Law {
+    /// μ = k1 (T + k2)/(T + k3) · (v + k4)/(v + k5), T [kN], v [km/h].
+    Karwatzki {
+        k: [f64; 5],
+        t_kn: f64,
+    },
+    Constant(f64),
+    /// μ_C + (μ_S − μ_C) exp(−(|v|/v_S)^δ) + μ_v |v|, v [m/s].
+    Stribeck {
+        mu_c: f64,
+        mu_s: f64,
+        v_s: f64,
+        delta: f64,
+        mu_v: f64,
+    },
+}
+
+impl Law {
+    pub fn mu(&self, v_m_s: f64) -> f64 {
+        let v = v_m_s.abs();
+        match *self {
+            Law::Karwatzki { k, t_kn } => {
+                let v_kmh = 3.6 * v;
+                k[0] * (t_kn + k[1]) / (t_kn + k[2]) * (v_kmh + k[3]) / (v_kmh + k[4])
+            }
+            Law::Constant(mu) => mu,
+            Law::Stribeck {
+                mu_c,
+                mu_s,
+                v_s,
+                delta,
+                mu_v,
+            } => mu_c + (mu_s - mu_c) * (-(v / v_s).powf(delta)).exp() + mu_v * v,
+        }
+    }
+}
+
+/// The block on a braking wheel, from the scenario's keys.
+#[derive(Clone, Copy, Debug)]
+pub struct Block {
+    pub m: f64,
+    pub c: f64,
+    pub k: f64,
+    pub n: f64,
+    pub v0: f64,
+    pub a: f64,
+    pub law: Law,
+    pub relative: bool,
+    pub mu_static: f64,
+}
+
+impl Block {
+    pub fn of(s: &Scenario) -> Self {
+        let m = s.block_mass_kg;
+        let k = s.stiffness_n_m;
+        let c = match s.damping {
+            Damping::Ratio(z) => 2.0 * z * (k * m).sqrt(),
+            Damping::Coefficient(c) => c,
+        };
+        let t_kn = s.normal_force_kn.unwrap();
+        let law = match s.material {
+            Material::CastIron => Law::Karwatzki {
+                k: CAST_IRON_K,
+                t_kn,
+            },
+            Material::Composite => Law::Karwatzki {
+                k: COMPOSITE_K,
+                t_kn,
+            },
+            Material::Custom => Law::Karwatzki {
+                k: s.mu_coefficients,
+                t_kn,
+            },
+            Material::Constant => Law::Constant(s.mu_constant),
+            Material::Stribeck => Law::Stribeck {
+                mu_c: s.stribeck_mu_coulomb,
+                mu_s: s.stribeck_mu_static,
+                v_s: s.stribeck_speed_m_s,
+                delta: s.stribeck_exponent,
+                mu_v: s.stribeck_viscous_s_m,
+            },
+        };
+        Block {
+            m,
+            c,
+            k,
+            n: t_kn * 1000.0,
+            v0: s.initial_speed_kmh / 3.6,
+            a: s.deceleration_m_s2.unwrap(),
+            law,
+            relative: s.friction_speed == FrictionSpeed::Relative,
+            mu_static: s.mu_static_ratio * law.mu(0.0),
+        }
+    }
+
+    pub fn t_stop(&self) -> f64 {
+        self.v0 / self.a
+    }
+
+    pub fn v_w(&self, t: f64) -> f64 {
+        (self.v0 - self.a * t).max(0.0)
+    }
+
+    /// dv_w/dt, taken on the right of the stop.
+    pub fn a_w(&self, t: f64) -> f64 {
+        if t < self.t_stop() {
+            -self.a
+        } else {
+            0.0
+        }
+    }
+
+    pub fn reaction(&self, t: f64, y: f64) -> f64 {
+        self.m * self.a_w(t) + self.c * self.v_w(t) + self.k * y
+    }
+
+    /// The speed μ is taken at [m/s], at wheel speed `v_w` and block velocity `ydot`.
+    pub fn friction_speed(&self, v_w: f64, ydot: f64) -> f64 {
+        if self.relative {
+            v_w - ydot
+        } else {
+            v_w
+        }
+    }
+}
+
+/// A small deterministic generator (xorshift64*), so the sample is fixed.
+pub struct Rng(pub u64);
+
+impl Rng {
+    pub fn next(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+    }
+    pub fn between(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next()
+    }
+}
+
+/// Random braking scenarios with μ at the relative speed, in realistic ranges (masses,
+/// stiffnesses, damping, normal forces, speeds and decelerations of tread brakes; every
+/// law), most of which stick and slip; `case` picks the law.
+pub fn random_braking(rng: &mut Rng, case: usize) -> Scenario {
+    let mut s = Scenario::negative_damping();
+    s.block_mass_kg = rng.between(0.5, 5.0);
+    s.stiffness_n_m = 10f64.powf(rng.between(5.3, 6.3));
+    s.damping = Damping::Ratio(rng.between(0.002, 0.02));
+    s.normal_force_kn = Some(rng.between(4.0, 14.0));
+    s.initial_speed_kmh = rng.between(15.0, 60.0);
+    s.deceleration_m_s2 = Some(rng.between(1.0, 5.0));
+    s.mu_static_ratio = if rng.next() < 0.5 {
+        1.0
+    } else {
+        rng.between(1.0, 1.4)
+    };
+    s.material = match case % 4 {
+        0 => Material::CastIron,
+        1 => Material::Composite,
+        2 => Material::Stribeck,
+        _ => Material::Custom,
+    };
+    s.stribeck_mu_coulomb = rng.between(0.2, 0.3);
+    s.stribeck_mu_static = rng.between(0.35, 0.45);
+    s.stribeck_speed_m_s = rng.between(0.5, 5.0);
+    s.mu_coefficients = [
+        rng.between(0.02, 0.03),
+        CAST_IRON_K[1],
+        CAST_IRON_K[2],
+        rng.between(50.0, 150.0),
+        rng.between(10.0, 30.0),
+    ];
+    let stop = s.initial_speed_kmh / 3.6 / s.deceleration_m_s2.unwrap();
+    s.duration_s = Some((stop + 0.2).min(1.5));
+    s
+}

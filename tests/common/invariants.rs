@@ -1,0 +1,79 @@
+//! The contact's invariants, checked on every sample of a record by code that shares
+//! nothing with the models: it reads only the output columns.
+//!
+//! ```text
+//! slip      (phase 0): F · v_rel ≥ 0 wherever |v_rel| > tol_v   friction opposes the slide
+//! stick     (phase 1): v_rel = 0 and |F| ≤ μ_s N + tol_F         the contact carries F
+//! separated (phase 2): F = 0 (and N = 0)                          no contact, no friction
+//! tol_v = 4 (atol + rtol |ẏ|)        the event's noise level, with room
+//! tol_F = 4 k (atol + rtol |y|) + 10⁻⁹ μ_s N
+//! ```
+
+use brakevib::models::Series;
+
+/// What a record must satisfy, and the solver tolerances that set the slack.
+pub struct Contact {
+    /// Static limit μ_s [-] (μ_s N is the largest force a stick carries).
+    pub mu_static: f64,
+    /// Normal force N [N] when the record has no `normal_force_n` column.
+    pub normal_force_n: f64,
+    /// Stiffness seen by the stick limit [N/m] (its noise is k times that of y).
+    pub stiffness_n_m: f64,
+    /// Solver rtol [-].
+    pub rtol: f64,
+    /// Solver atol [m, m/s].
+    pub atol: f64,
+    /// Name of the velocity column whose noise sets tol_v (`ydot_m_s` or `xdot_m_s`).
+    pub velocity: &'static str,
+    /// Name of the displacement column whose noise sets tol_F (`y_m` or `x_m`).
+    pub displacement: &'static str,
+}
+
+fn col<'a>(s: &'a Series, name: &str) -> Result<&'a [f64], String> {
+    s.get(name).ok_or_else(|| format!("no column {name}"))
+}
+
+/// Every violated sample as a line of text (empty when the record is sound).
+pub fn violations(s: &Series, c: &Contact) -> Result<Vec<String>, String> {
+    let t = col(s, "t_s")?;
+    let v_rel = col(s, "v_rel_m_s")?;
+    let f = col(s, "friction_n")?;
+    let phase = col(s, "phase")?;
+    let v = col(s, c.velocity)?;
+    let y = col(s, c.displacement)?;
+    let normal = s.get("normal_force_n");
+    let mut out = Vec::new();
+    for k in 0..s.len() {
+        let n = normal.map_or(c.normal_force_n, |col| col[k]);
+        let tol_v = 4.0 * (c.atol + c.rtol * v[k].abs());
+        let limit = c.mu_static * n;
+        let tol_f = 4.0 * c.stiffness_n_m * (c.atol + c.rtol * y[k].abs()) + 1e-9 * limit;
+        let bad = match phase[k] {
+            p if p == 0.0 => v_rel[k].abs() > tol_v && f[k] * v_rel[k] < 0.0,
+            p if p == 1.0 => v_rel[k] != 0.0 || f[k].abs() > limit + tol_f,
+            p if p == 2.0 => f[k] != 0.0 || normal.is_some_and(|col| col[k] != 0.0),
+            _ => true,
+        };
+        if bad {
+            out.push(format!(
+                "t = {} s, phase {}: v_rel = {:e} m/s, F = {:e} N, μ_s N = {:e} N",
+                t[k], phase[k], v_rel[k], f[k], limit
+            ));
+        }
+    }
+    Ok(out)
+}
+
+/// The violations of a record as a test failure message (first five and the count).
+pub fn check(s: &Series, c: &Contact) -> Result<(), String> {
+    let bad = violations(s, c)?;
+    if bad.is_empty() {
+        return Ok(());
+    }
+    Err(format!(
+        "{} of {} samples break the contact's invariants, first: {}",
+        bad.len(),
+        s.len(),
+        bad.iter().take(5).cloned().collect::<Vec<_>>().join("; ")
+    ))
+}

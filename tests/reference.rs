@@ -1,0 +1,291 @@
+//! The braking block with stick and slip against an independent reference solution.
+//!
+//! The reference shares no code with brakevib's models or solver: it reads the
+//! scenario's keys and integrates Eq. (8) with stick and slip by the simplest method
+//! that is surely right — classical RK4 with a fixed step of 1 µs (about 9 000 steps
+//! per period of the block's 112 Hz), every phase change located by bisecting the
+//! step length to 10⁻¹⁴ s, the wheel's stop a step boundary.
+//!
+//! ```text
+//! slip d:  m ÿ = d μ(v_s) N − c ẏ − k y,   v_s = v_rel or v_w,  holds while d·v_rel > 0
+//! stick:   ẏ = v_w,  R = m dv_w/dt + c v_w + k y,             holds while |R| ≤ μ_s N
+//! v_rel = 0 in slip:  stick if |R| ≤ μ_s N, else slip in direction sgn R
+//! R = ±μ_s N in stick: slip in direction ±1
+//! ```
+//! Checked on the negative-damping preset (the tour's step), the variants of it that
+//! a missed event once corrupted, and random braking stick–slip scenarios: the stick
+//! count, the time stuck and the first stick.
+#![cfg(not(target_arch = "wasm32"))]
+#![allow(clippy::unwrap_used)] // test code
+
+use brakevib::scenario::Scenario;
+
+mod common;
+
+use common::block::{random_braking, Block, Rng};
+
+/// The reference integrator's step [s].
+const H: f64 = 1e-6;
+
+/// RK4 and the phase conditions of the block.
+trait Reference {
+    fn rhs(&self, p: i8, t: f64, x: [f64; 2]) -> [f64; 2];
+    fn rk4(&self, p: i8, t: f64, x: [f64; 2], h: f64) -> [f64; 2];
+    fn margin(&self, p: i8, t: f64, x: [f64; 2]) -> f64;
+    fn at_zero(&self, t: f64, y: f64) -> i8;
+}
+
+impl Reference for Block {
+    /// (y', ẏ') in phase `p` (0 stick, ±1 slip) at t.
+    fn rhs(&self, p: i8, t: f64, x: [f64; 2]) -> [f64; 2] {
+        let vw = self.v_w(t);
+        if p == 0 {
+            return [vw, 0.0];
+        }
+        let vs = if self.relative { vw - x[1] } else { vw };
+        let f = f64::from(p) * self.law.mu(vs) * self.n;
+        [x[1], (f - self.c * x[1] - self.k * x[0]) / self.m]
+    }
+
+    fn rk4(&self, p: i8, t: f64, x: [f64; 2], h: f64) -> [f64; 2] {
+        let add = |x: [f64; 2], d: [f64; 2], s: f64| [x[0] + s * d[0], x[1] + s * d[1]];
+        let k1 = self.rhs(p, t, x);
+        let k2 = self.rhs(p, t + 0.5 * h, add(x, k1, 0.5 * h));
+        let k3 = self.rhs(p, t + 0.5 * h, add(x, k2, 0.5 * h));
+        let k4 = self.rhs(p, t + h, add(x, k3, h));
+        let mut out = [0.0; 2];
+        for i in 0..2 {
+            out[i] = x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        }
+        if p == 0 {
+            out[1] = self.v_w(t + h);
+        }
+        out
+    }
+
+    /// The smallest margin of phase `p`'s conditions at (t, x): > 0 while it holds.
+    fn margin(&self, p: i8, t: f64, x: [f64; 2]) -> f64 {
+        if p == 0 {
+            let r = self.reaction(t, x[0]);
+            (self.mu_static * self.n - r).min(self.mu_static * self.n + r)
+        } else {
+            f64::from(p) * (self.v_w(t) - x[1])
+        }
+    }
+
+    /// The phase that holds at v_rel = 0 (the reference's transition rule).
+    fn at_zero(&self, t: f64, y: f64) -> i8 {
+        let r = self.reaction(t, y);
+        if r.abs() <= self.mu_static * self.n {
+            0
+        } else if r > 0.0 {
+            1
+        } else {
+            -1
+        }
+    }
+}
+
+/// What the reference found: the stick intervals.
+#[derive(Debug)]
+struct Sticks {
+    count: usize,
+    total_s: f64,
+    first_s: Option<f64>,
+}
+
+fn reference(b: &Block, duration_s: f64) -> Sticks {
+    let mut t = 0.0;
+    let mut x = [0.0, 0.0];
+    let mut p: i8 = if b.v0 > 0.0 { 1 } else { b.at_zero(0.0, 0.0) };
+    let mut sticks = Sticks {
+        count: usize::from(p == 0),
+        total_s: 0.0,
+        first_s: (p == 0).then_some(0.0),
+    };
+    let mut stick_start = 0.0;
+    // Right after a phase change the margin starts at zero.
+    let mut fresh = true;
+    let mut at_once = 0;
+    while t < duration_s {
+        let mut t_next = (t + H).min(duration_s);
+        if t < b.t_stop() && t_next > b.t_stop() {
+            t_next = b.t_stop();
+        }
+        let dt = t_next - t;
+        let x_next = b.rk4(p, t, x, dt);
+        if b.margin(p, t_next, x_next) > 0.0 {
+            t = t_next;
+            x = x_next;
+            fresh = false;
+            continue;
+        }
+        // The phase ends in this step: from a point where it holds, bisect.
+        let mut lo = 0.0;
+        if fresh {
+            // Find a sub-step where the margin is positive (the excursion after the
+            // change); if there is none, the change happens at once.
+            lo = (1..100)
+                .map(|j| dt * f64::from(j) / 100.0)
+                .find(|&tau| b.margin(p, t + tau, b.rk4(p, t, x, tau)) > 0.0)
+                .unwrap_or(0.0);
+        }
+        let mut hi = dt;
+        while hi - lo > 1e-14 {
+            let mid = 0.5 * (lo + hi);
+            if b.margin(p, t + mid, b.rk4(p, t, x, mid)) > 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let te = t + hi;
+        at_once = if lo == 0.0 { at_once + 1 } else { 0 };
+        assert!(at_once < 1000, "the reference chatters at t = {te} s");
+        let mut xe = b.rk4(p, t, x, hi);
+        let q = if p == 0 {
+            let r = b.reaction(te, xe[0]);
+            if r > 0.0 {
+                1
+            } else {
+                -1
+            }
+        } else {
+            xe[1] = b.v_w(te);
+            b.at_zero(te, xe[0])
+        };
+        if p == 0 && q != 0 {
+            sticks.total_s += te - stick_start;
+        }
+        if p != 0 && q == 0 {
+            sticks.count += 1;
+            sticks.first_s.get_or_insert(te);
+            stick_start = te;
+        }
+        if q != 0 {
+            xe[1] = b.v_w(te);
+        }
+        t = te;
+        x = xe;
+        p = q;
+        fresh = true;
+    }
+    if p == 0 {
+        sticks.total_s += duration_s - stick_start;
+    }
+    sticks
+}
+
+/// The chain's stick figures for `s`.
+fn chain(s: &Scenario) -> Sticks {
+    let r = brakevib::run(s).unwrap();
+    assert_eq!(
+        r.response.events_recovered, 0,
+        "the net had to catch an event"
+    );
+    Sticks {
+        count: r.response.stick_count,
+        total_s: r.response.stick_total_s,
+        first_s: r.response.first_stick_s,
+    }
+}
+
+/// How closely the chain must follow the reference.
+#[derive(Clone, Copy)]
+struct Within {
+    /// Sticks more or fewer.
+    count: usize,
+    /// Time stuck, relative to the reference's or to `floor_s`, whichever is longer.
+    total: f64,
+    /// See `total` [s].
+    floor_s: f64,
+    /// First stick [s].
+    first_s: f64,
+}
+
+/// At the scenario's rtol 10⁻⁶ (measured: time stuck within 5·10⁻⁴ relative or
+/// 6 µs, first stick within 7 µs where it comes after 1.4 s of growth from the
+/// start-up's ring, which amplifies the solver's error; 10⁻⁷ s on the preset).
+const AT_SCENARIO_RTOL: Within = Within {
+    count: 0,
+    total: 1e-3,
+    floor_s: 0.02,
+    first_s: 2e-5,
+};
+/// At rtol 10⁻¹⁰ (measured: 2·10⁻⁸ and 2·10⁻¹¹ s: the reference's own error).
+const AT_TIGHT_RTOL: Within = Within {
+    count: 0,
+    total: 1e-6,
+    floor_s: 1e-3,
+    first_s: 1e-8,
+};
+
+/// The chain, at the scenario's tolerance and at rtol 10⁻¹⁰, against the reference.
+fn agree(s: &Scenario) {
+    let b = Block::of(s);
+    let reference = reference(&b, s.duration_s.unwrap());
+    let tight = Scenario {
+        rtol: 1e-10,
+        atol: 1e-13,
+        max_steps: 5_000_000,
+        ..s.clone()
+    };
+    for (what, got, within) in [
+        ("scenario's rtol", chain(s), AT_SCENARIO_RTOL),
+        ("rtol 1e-10", chain(&tight), AT_TIGHT_RTOL),
+    ] {
+        eprintln!("{what}: {got:?}, reference {reference:?}");
+        let query = s.to_query();
+        assert!(
+            got.count.abs_diff(reference.count) <= within.count,
+            "{what}: {} sticks, the reference {} ({query})",
+            got.count,
+            reference.count,
+        );
+        let scale = reference.total_s.max(within.floor_s);
+        assert!(
+            (got.total_s - reference.total_s).abs() <= within.total * scale,
+            "{what}: stuck {} s, the reference {} s ({query})",
+            got.total_s,
+            reference.total_s,
+        );
+        match (got.first_s, reference.first_s) {
+            (Some(a), Some(b)) => assert!(
+                (a - b).abs() <= within.first_s,
+                "{what}: first stick {a} s, the reference {b} s ({query})"
+            ),
+            (None, None) => {}
+            (a, b) => panic!("{what}: first stick {a:?}, the reference {b:?} ({query})"),
+        }
+    }
+}
+
+#[test]
+fn negative_damping_preset_against_the_reference() {
+    agree(&Scenario::negative_damping());
+}
+
+#[test]
+fn variants_of_the_negative_damping_preset_against_the_reference() {
+    let base = Scenario::negative_damping();
+    for set in [
+        vec![("damping_ratio", "0.005")],
+        vec![("normal_force_kn", "6")],
+        vec![("mu_static_ratio", "1.2"), ("damping_ratio", "0.015")],
+        vec![("material", "composite")],
+    ] {
+        let mut s = base.clone();
+        for (k, v) in set {
+            s.set(k, v).unwrap();
+        }
+        agree(&s);
+    }
+}
+
+#[test]
+fn random_braking_stick_slip_scenarios_against_the_reference() {
+    let mut rng = Rng(0x5eed_b7a4_e001);
+    for case in 0..10 {
+        agree(&random_braking(&mut rng, case));
+    }
+}
