@@ -200,7 +200,11 @@ pub struct RingDown {
     pub envelope_rate_1_s: f64,
     /// Measured decay time τ = −1/σ [s]; `None` if the envelope does not decay.
     pub decay_time_s: Option<f64>,
-    /// The model's τ = 1/(ζω) [s]; `None` without damping.
+    /// The model's rate σ₀ [1/s]: max Re λ of steady sliding at the start, the friction
+    /// slope included (−(c + N dμ/dv)/(2m) when underdamped; −ζω with μ at the wheel
+    /// speed).
+    pub model_rate_1_s: f64,
+    /// The model's decay time −1/σ₀ [s]; `None` where σ₀ ≥ 0 (sliding does not decay).
     pub decay_time_model_s: Option<f64>,
     /// Frequency of the swings [Hz].
     pub frequency_hz: f64,
@@ -211,9 +215,10 @@ pub struct RingDown {
 /// Fewest half swings [`ring_down`] fits.
 pub const RING_DOWN_MIN_SWINGS: usize = 4;
 
-/// Measures the oscillation envelope of `ydot_m_s` sampled at `t_s` (see [`RingDown`]);
-/// `None` if it has fewer than [`RING_DOWN_MIN_SWINGS`] clear swings.
-pub fn ring_down(m: &BlockModel, t_s: &[f64], ydot_m_s: &[f64]) -> Option<RingDown> {
+/// Measures the oscillation envelope of `ydot_m_s` sampled at `t_s` (see [`RingDown`]),
+/// beside the model's rate `model_rate_1_s` [1/s]; `None` if it has fewer than
+/// [`RING_DOWN_MIN_SWINGS`] clear swings.
+pub fn ring_down(t_s: &[f64], ydot_m_s: &[f64], model_rate_1_s: f64) -> Option<RingDown> {
     let v = ydot_m_s;
     let n = v.len().min(t_s.len());
     if n < 3 {
@@ -264,14 +269,13 @@ pub fn ring_down(m: &BlockModel, t_s: &[f64], ydot_m_s: &[f64]) -> Option<RingDo
     let sigma = sxy / sxx;
     let ln_a0 = my - sigma * mt;
     let span = fit[fit.len() - 1].0 - fit[0].0;
-    let z = m.damping_ratio();
-    let w = (m.stiffness_n_m / m.mass_kg).sqrt();
     Some(RingDown {
         initial_amplitude_m_s: ln_a0.exp(),
         largest_swing_m_s: largest,
         envelope_rate_1_s: sigma,
         decay_time_s: (sigma < 0.0).then(|| -1.0 / sigma),
-        decay_time_model_s: (z > 0.0).then(|| 1.0 / (z * w)),
+        model_rate_1_s,
+        decay_time_model_s: (model_rate_1_s < 0.0).then(|| -1.0 / model_rate_1_s),
         frequency_hz: (fit.len() - 1) as f64 / (2.0 * span),
         swings: fit.len(),
     })
@@ -635,9 +639,9 @@ mod tests {
             },
         )
         .unwrap();
-        let rd = ring_down(&m, &motion.series.t_s, &motion.series.ydot_m_s).unwrap();
         let w = (k / m.mass_kg).sqrt();
         let z = m.damping_ratio();
+        let rd = ring_down(&motion.series.t_s, &motion.series.ydot_m_s, -z * w).unwrap();
         let a0 = 300.0 / k * w / (1.0 - z * z).sqrt();
         let tau = 1.0 / (z * w);
         assert!(
@@ -658,7 +662,7 @@ mod tests {
         // No damping: no decay time.
         let m0 = constant_force_model(0.0);
         let motion = simulate(&m0, 0.2, 10_000.0, &Options::default()).unwrap();
-        let rd = ring_down(&m0, &motion.series.t_s, &motion.series.ydot_m_s).unwrap();
+        let rd = ring_down(&motion.series.t_s, &motion.series.ydot_m_s, 0.0).unwrap();
         assert!(rd.envelope_rate_1_s.abs() < 0.5, "{rd:?}");
         assert!(rd.decay_time_model_s.is_none());
     }

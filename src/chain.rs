@@ -308,7 +308,10 @@ impl Engine {
         } = analysis;
         let t4 = now();
 
-        let response = response(&model, &motion, &spectrum, s, duration, normal_kn);
+        // σ of steady sliding at the start (the friction slope included), the model's
+        // rate for the start-up vibration's envelope.
+        let sigma0 = inputs::stability(s, &model, duration).growth_rate_at_time_1_s(0.0);
+        let response = response(&model, &motion, &spectrum, s, duration, normal_kn, sigma0);
         let excitations = excitations(&response, &spectrum);
         // With the block at the rod's tip, the first bending mode is the block's own
         // vibration (its model is that mode): it is not checked against itself.
@@ -413,6 +416,7 @@ fn response(
     s: &Scenario,
     duration: f64,
     normal_kn: f64,
+    sigma0_1_s: f64,
 ) -> Response {
     let z = m.damping_ratio();
     let fold = |v: &[f64], f: fn(f64, f64) -> f64, init: f64| v.iter().copied().fold(init, f);
@@ -483,7 +487,12 @@ fn response(
         wheel_speed_at_first_stick_m_s: stick_time_s.map(|t| m.wheel_speed(t)),
         sticks_while_turning,
         quasi_static_velocity_m_s: qs,
-        ring_down: block::ring_down(m, t_s, ydot),
+        // The start-up vibration while the block slides: a stick ends what the
+        // envelope of free sliding can say.
+        ring_down: {
+            let n = stick_time_s.map_or(t_s.len(), |t| t_s.partition_point(|&x| x < t));
+            block::ring_down(&t_s[..n], &ydot[..n.min(ydot.len())], sigma0_1_s)
+        },
         stability_h_lambda,
         stable_step_s: ode::stable_step(&eig),
         end_time_s: motion.end_time_s,
@@ -491,6 +500,7 @@ fn response(
         steps_rejected: motion.stats.rejected,
         rhs_evaluations: motion.stats.rhs_evaluations,
         events_recovered: motion.events_recovered,
+        invariant_violations: inputs::oscillator(s, m).violations(series, s.rtol, s.atol),
         samples: motion.series.len(),
         stiff_since_s: motion.stats.stiff_since_s,
         stick_count: sticks.len(),

@@ -6,6 +6,7 @@
 //! amplification = 1 / √((1 − r²)² + (2 ζ_c r)²)      (ζ_c = compensator_damping_ratio)
 //! verdict = not driven   if the excitation's force cannot drive the mode's kind
 //!         = resonant     if |margin| ≤ resonance_margin_percent
+//!         = near the margin  if |margin| ≤ 2 × resonance_margin_percent
 //!         = clear        otherwise
 //! ```
 //! **Excitations are measured, not assumed.** Each one carries its amplitude in the
@@ -197,7 +198,10 @@ impl fmt::Display for Excitation {
 pub enum Verdict {
     /// Within the margin of a mode the excitation can drive.
     Resonant,
-    /// Outside the margin.
+    /// Outside the margin but within twice it: not resonant by the rule, yet close
+    /// enough that the amplification, not the word, should decide.
+    NearMargin,
+    /// Beyond twice the margin.
     Clear,
     /// The excitation's force cannot drive this kind of mode.
     NotDriven,
@@ -207,6 +211,7 @@ impl fmt::Display for Verdict {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(match self {
             Verdict::Resonant => "resonant",
+            Verdict::NearMargin => "near the margin",
             Verdict::Clear => "clear",
             Verdict::NotDriven => "not driven",
         })
@@ -236,7 +241,8 @@ pub struct Row {
     pub margin_percent: f64,
     /// SDOF dynamic amplification with the compensator's damping ratio [-].
     pub amplification: f64,
-    /// Resonant, clear, or not driven.
+    /// Resonant (|margin| ≤ the margin), near the margin (≤ twice it), clear, or not
+    /// driven.
     pub verdict: Verdict,
     /// Why the excitation's force can or cannot drive this mode.
     pub drive: &'static str,
@@ -269,6 +275,8 @@ pub fn table(
                 Verdict::NotDriven
             } else if margin.abs() <= margin_percent {
                 Verdict::Resonant
+            } else if margin.abs() <= 2.0 * margin_percent {
+                Verdict::NearMargin
             } else {
                 Verdict::Clear
             };
@@ -363,5 +371,19 @@ mod tests {
         );
         assert_eq!(far[0].verdict, Verdict::Clear);
         assert_eq!(far[0].excitation, "raw peak (the paper's reading)");
+    }
+
+    #[test]
+    fn within_twice_the_margin_is_near_it_not_clear() {
+        let modes = [mode(1, 100.0, ModeKind::Bending)];
+        let verdict = |f: f64| {
+            let e = Excitation::new(Source::BlockNatural, 1, f, 1.0, 1.0, Force::Tangential);
+            table(&[e], &modes, 0.005, 10.0)[0].verdict
+        };
+        assert_eq!(verdict(109.9), Verdict::Resonant);
+        assert_eq!(verdict(88.3), Verdict::NearMargin); // −11.7 %
+        assert_eq!(verdict(120.0), Verdict::NearMargin);
+        assert_eq!(verdict(120.1), Verdict::Clear);
+        assert_eq!(verdict(79.0), Verdict::Clear);
     }
 }

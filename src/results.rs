@@ -89,6 +89,9 @@ pub struct Response {
     /// Phase changes the event search missed and the driver's invariant net caught
     /// (located on the dense output and fired late) [-]; 0 on a sound run.
     pub events_recovered: u32,
+    /// Samples that break the contact's invariants (friction along the slide, a stick
+    /// beyond μ_s N) [-]; 0 on a sound run, and no verdict rests on a record with any.
+    pub invariant_violations: usize,
     /// Uniform samples.
     pub samples: usize,
     /// From when the step size was held by stability (stiff), if it was [s].

@@ -247,13 +247,9 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
                 velocity: "ydot_m_s",
                 displacement: "y_m",
             };
-            let sound = invariants::check(series, &block);
-            prop_assert!(
-                sound.is_ok(),
-                "block: {} for {}",
-                sound.unwrap_err(),
-                s.to_query()
-            );
+            if let Err(e) = invariants::check(series, &block) {
+                prop_assert!(false, "block: {} for {}", e, s.to_query());
+            }
             if let Some(resp) = r.mode_coupling.as_ref().and_then(|m| m.response.as_ref()) {
                 // The coupled run takes μ at the preload and its own tolerances (the
                 // slack only needs to be no tighter than the run's).
@@ -267,13 +263,9 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
                     displacement: "x_m",
                     ..block
                 };
-                let sound = invariants::check(&resp.run.series, &coupled);
-                prop_assert!(
-                    sound.is_ok(),
-                    "mode coupling: {} for {}",
-                    sound.unwrap_err(),
-                    s.to_query()
-                );
+                if let Err(e) = invariants::check(&resp.run.series, &coupled) {
+                    prop_assert!(false, "mode coupling: {} for {}", e, s.to_query());
+                }
             }
             prop_assert!(r
                 .modes

@@ -162,6 +162,30 @@ impl FrictionOscillator {
         }
     }
 
+    /// Samples of this model's record `series` that break the contact's invariants —
+    /// slip with F·v_rel < 0 where |v_rel| > 10 (atol + rtol |ẏ|), stick with
+    /// |F| > μ_s N beyond 10 k (atol + rtol |y|) — for a verdict that must not rest on
+    /// an unsound record. Ten times the event noise, as the dense output is only as
+    /// accurate as the tolerances: a loose atol moves v_rel a few noise levels past zero
+    /// after a restart at a tangency, a missed phase change by orders of magnitude.
+    pub fn violations(&self, series: &super::Series, rtol: f64, atol: f64) -> usize {
+        let cols = ["ydot_m_s", "y_m", "v_rel_m_s", "friction_n", "phase"].map(|c| series.get(c));
+        let [Some(v), Some(y), Some(v_rel), Some(f), Some(phase)] = cols else {
+            return 0;
+        };
+        let limit = self.static_mu() * self.normal_force_n;
+        (0..series.len())
+            .filter(|&k| {
+                if phase[k] == Phase::Stick.code() {
+                    let tol = 10.0 * self.stiffness_n_m * (atol + rtol * y[k].abs()) + 1e-9 * limit;
+                    f[k].abs() > limit + tol
+                } else {
+                    v_rel[k].abs() > 10.0 * (atol + rtol * v[k].abs()) && f[k] * v_rel[k] < 0.0
+                }
+            })
+            .count()
+    }
+
     fn slip_direction(d: i8) -> Direction {
         if d > 0 {
             Direction::Falling

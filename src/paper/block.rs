@@ -2,11 +2,10 @@
 //! vibration, negative damping and stability, stick and slip, the stopping, and what
 //! is assumed.
 
-use super::compensator::compensator_notes;
-use super::verdict::{mode_coupling_note, resonance_note};
+use super::run::{nonlinear_because, surface};
 use super::{kmh, Results};
 use crate::results::Note;
-use crate::scenario::{Choice, Damping, FrictionSpeed, SpectrumSignal};
+use crate::scenario::{Choice, Damping, FrictionSpeed, SpectrumSignal, WheelMode};
 
 pub(super) fn signal_name(s: SpectrumSignal) -> &'static str {
     s.label()
@@ -53,8 +52,94 @@ pub(super) fn peak_is_ring_down(r: &Results) -> bool {
     }
 }
 
-/// Explanations with the current numbers.
-pub fn notes(r: &Results) -> Vec<Note> {
+/// Stability of steady sliding, frozen at each speed of the run, and what the run did.
+fn stability_note(r: &Results, stab: &crate::stability::Stability) -> Note {
+    let s = &r.scenario;
+    let rs = &r.response;
+    let belt = s.wheel_motion == WheelMode::Constant;
+    let unstable: f64 = stab
+        .unstable_intervals
+        .iter()
+        .map(|i| i.end_s - i.start_s)
+        // From +0: an empty f64 `sum()` is −0, which prints as "-0.000".
+        .fold(0.0, |a, d| a + d);
+    let moving = |t: f64| rs.wheel_stop_s.is_none_or(|stop| t < stop);
+    let sticks: Vec<f64> = r
+        .phases
+        .iter()
+        .filter(|p| p.kind == "stick" && moving(p.start_s))
+        .map(|p| p.start_s)
+        .collect();
+    let (title, text) = match s.friction_speed {
+        FrictionSpeed::Wheel => (
+            if belt { "Stability of steady sliding on the belt" } else { "Stability of sliding along the stop" },
+            format!(
+                "With μ at the wheel speed the block's motion does not change μ, so the friction adds no damping: the growth rate is \
+                 σ = −c/(2m) = {:.2} 1/s {}, and sliding is {} whatever the slope of μ(v). Set friction_speed = relative to let the slope act.",
+                stab.max_growth_rate_1_s,
+                if belt { "at the belt speed" } else { "all along the stop" },
+                if stab.max_growth_rate_1_s < 0.0 { "stable" } else { "neutral (no damping)" }
+            ),
+        ),
+        FrictionSpeed::Relative => {
+            let linear = if belt {
+                format!(
+                    "At the belt speed {:.3} m/s the block is m ÿ + (c + N dμ/dv) ẏ + k y = 0 about steady sliding: c + N dμ/dv = {:.1} N·s/m, \
+                     σ = {:.3} 1/s, so steady sliding is {}.",
+                    s.initial_speed_kmh / 3.6,
+                    stab.effective_damping_start_ns_m,
+                    stab.growth_rate_start_1_s,
+                    if stab.growth_rate_start_1_s > 0.0 { "unstable" } else { "stable" }
+                )
+            } else {
+                format!(
+                    "Frozen at each speed of the stop, the block is m ÿ + (c + N dμ/dv) ẏ + k y = 0: σ = {:.2} 1/s at the start, {:.2} 1/s at \
+                     standstill (c + N dμ/dv = {:.1} and {:.1} N·s/m).{}",
+                    stab.growth_rate_start_1_s,
+                    stab.growth_rate_standstill_1_s,
+                    stab.effective_damping_start_ns_m,
+                    stab.effective_damping_standstill_ns_m,
+                    if unstable > 0.0 {
+                        format!(
+                            " Sliding is unstable for {unstable:.3} s of the record, where a small vibration grows by e^{:.1} by the \
+                             frozen-coefficient count — a linear figure that holds while the vibration is small and says nothing once the motion \
+                             saturates in stick or reversal.",
+                            stab.e_folds
+                        )
+                    } else {
+                        " Sliding is stable all along the stop.".to_owned()
+                    }
+                )
+            };
+            let outcome = match (sticks.first(), stab.max_growth_rate_1_s > 0.0) {
+                (Some(&t), false) => format!(
+                    " Yet the block sticks {} times, first at t = {t:.4} s: steady sliding is stable all along, so no small vibration grew — the \
+                     start-up's finite disturbance reached a coexisting stick–slip cycle that the linearisation cannot see. That verdict depends on \
+                     the start: a gentler one may slide on.",
+                    sticks.len()
+                ),
+                (Some(&t), true) => format!(
+                    " In the run the vibration grew until the block first stuck at t = {t:.4} s; from there stick–slip bounds it ({} stick phases).",
+                    sticks.len()
+                ),
+                (None, true) => " In the run it did not grow to a stick.".to_owned(),
+                (None, false) => String::new(),
+            };
+            (
+                if belt { "Stability of steady sliding on the belt" } else { "Stability of sliding along the stop" },
+                linear + &outcome,
+            )
+        }
+    };
+    Note {
+        id: "stability",
+        title,
+        text,
+    }
+}
+
+/// The block's notes with the current numbers, in the order of the chain.
+pub(super) fn notes(r: &Results) -> Vec<Note> {
     let s = &r.scenario;
     let rs = &r.response;
     let sp = &r.spectrum;
@@ -101,44 +186,89 @@ pub fn notes(r: &Results) -> Vec<Note> {
             )
         },
     });
+    let belt = s.wheel_motion == WheelMode::Constant;
+    let step = if belt {
+        "the step of friction force when the block, at rest, meets the moving belt"
+    } else {
+        "the step of friction force at the start of braking"
+    };
     notes.push(Note {
         id: "block-frequency",
         title: "The block's own frequency",
         text: format!(
             "√(k/m)/2π = √({:.4e} N/m / {:.4} kg)/2π = {:.2} Hz (damped: {:.2} Hz). {}",
             s.stiffness_n_m, s.block_mass_kg, rs.natural_frequency_hz, rs.damped_frequency_hz,
-            match s.friction_speed {
-                FrictionSpeed::Wheel => "With μ at the wheel speed Eq. (8) is linear: the block vibrates at this frequency alone, excited by the step of \
-                    friction force at the start of braking, and makes no harmonics — a linear oscillator responds only at its own frequency and at the \
-                    frequencies of its force, here a slow ramp. Twice or three times f_n is not an excitation of this model.",
-                FrictionSpeed::Relative => "With μ at the relative speed Eq. (8) is nonlinear: harmonics of the vibration are possible, and the resonance \
-                    table lists those that stand clearly above the spectrum's leakage floor.",
+            match nonlinear_because(r) {
+                None => format!(
+                    "With μ at the wheel speed and one slip direction throughout, Eq. (8) is linear: the block vibrates at this frequency alone, \
+                     excited by {step}, and makes no harmonics — a linear oscillator responds only at its own frequency and at the frequencies \
+                     of its force{}. Twice or three times f_n is not an excitation of this run.",
+                    if belt { ", here constant" } else { ", here a slow ramp" }
+                ),
+                Some(why) => format!(
+                    "This run is nonlinear — {why}: harmonics of the vibration are possible, and the resonance table lists those that stand \
+                     clearly above the spectrum's leakage floor."
+                ),
             }
         ),
     });
     if let Some(rd) = rs.ring_down {
-        let tau = |t: Option<f64>| {
-            t.map_or("none (it does not decay)".to_owned(), |t| {
-                format!("{t:.4} s")
-            })
-        };
         let amp = sp.peaks.first().map(|p| with_unit(p.amplitude, unit));
+        let start = if belt {
+            "The block starts at rest on the moving belt, so friction acts on it as a step at t = 0"
+        } else {
+            "The brake force is applied as a step at t = 0"
+        };
+        let window = rs.first_stick_s.map_or(String::new(), |t| {
+            format!(", fitted before the first stick at t = {t:.4} s")
+        });
+        let slope = match s.friction_speed {
+            FrictionSpeed::Relative => {
+                "−(c + N dμ/dv)/(2m) at the start, the friction slope included"
+            }
+            FrictionSpeed::Wheel => "−ζω: with μ at the wheel speed the friction adds no damping",
+        };
+        let model = format!("the model's σ₀ = {:.3} 1/s ({slope})", rd.model_rate_1_s);
+        let measured = format!(
+            "Measured from the block-velocity record{window}: amplitude {:.3} m/s at t = 0 from the fitted envelope (largest swing {:.3} m/s), \
+             envelope rate {:.3} 1/s over {} half swings",
+            rd.initial_amplitude_m_s, rd.largest_swing_m_s, rd.envelope_rate_1_s, rd.swings
+        );
+        let (title, text) = match (rd.decay_time_s, rd.decay_time_model_s) {
+            (Some(tau), model_tau) => (
+                "The start-up ring-down",
+                format!(
+                    "{start}, so the block starts ringing at {:.2} Hz, and the ring dies away. {measured}: decay time τ = −1/σ = {tau:.4} s, \
+                     against {model}{}. {}",
+                    rd.frequency_hz,
+                    model_tau.map_or(" — it says sliding does not decay there, so the decay is the nonlinearity's".to_owned(), |t| format!(", τ₀ = {t:.4} s")),
+                    match (ring, amp) {
+                        (true, Some(a)) => format!(
+                            "The analysed spectrum's peak at {:.2} Hz is this ring-down. Its Hann window is nearly zero over the first τ, so the peak's \
+                             tone-corrected amplitude ({a}) says where the block rings, not how strongly: the real swing is {:.3} m/s.",
+                            rs.peak_hz.unwrap_or(0.0), rd.largest_swing_m_s
+                        ),
+                        _ => "The analysed spectrum's largest peak is not this ring-down.".to_owned(),
+                    }
+                ),
+            ),
+            (None, _) => (
+                "The start-up vibration grows",
+                format!(
+                    "{start}, so the block starts vibrating at {:.2} Hz — and the vibration grows: it is no ring-down. {measured}, against {model}. {}",
+                    rd.frequency_hz,
+                    if rd.model_rate_1_s > 0.0 {
+                        "Steady sliding is unstable: the falling μ–v curve takes more damping away than c gives, and feeds the vibration."
+                    } else {
+                        "The model says steady sliding is stable at the start: the growth comes from where σ(t) turns positive later in the run, or from the nonlinearity."
+                    }
+                ),
+            ),
+        };
         notes.push(Note {
             id: "ring-down",
-            title: "The start-up ring-down",
-            text: format!(
-                "The brake force is applied as a step at t = 0, so the block starts ringing at {:.2} Hz. Measured from the block-velocity record: \
-                 amplitude {:.3} m/s at t = 0 (largest swing {:.3} m/s), envelope rate {:.2} 1/s, decay time τ = {} (the model's 1/(ζω): {}), over {} half swings. {}",
-                rd.frequency_hz, rd.initial_amplitude_m_s, rd.largest_swing_m_s, rd.envelope_rate_1_s, tau(rd.decay_time_s), tau(rd.decay_time_model_s), rd.swings,
-                match (ring, amp) {
-                    (true, Some(a)) => format!(
-                        "The analysed spectrum's peak at {:.2} Hz is this ring-down. Its Hann window is nearly zero over the first τ, so the peak's \
-                         tone-corrected amplitude ({a}) says where the block rings, not how strongly: the real swing is {:.3} m/s.",
-                        rs.peak_hz.unwrap_or(0.0), rd.largest_swing_m_s
-                    ),
-                    _ => "The analysed spectrum's largest peak is not this ring-down.".to_owned(),
-                }
-            ),
+            title,
+            text,
         });
     }
     let c = rs.damping_ns_m;
@@ -162,61 +292,29 @@ pub fn notes(r: &Results) -> Vec<Note> {
         },
     });
     if let Some(stab) = &r.stability {
-        let unstable: f64 = stab
-            .unstable_intervals
-            .iter()
-            .map(|i| i.end_s - i.start_s)
-            // From +0: an empty f64 `sum()` is −0, which prints as "-0.000".
-            .fold(0.0, |a, d| a + d);
-        notes.push(Note {
-            id: "stability",
-            title: "Stability of sliding along the stop",
-            text: match s.friction_speed {
-                FrictionSpeed::Wheel => format!(
-                    "With μ at the wheel speed the block's motion does not change μ, so the friction adds no damping: the frozen-speed growth rate \
-                     is σ = −c/(2m) = {:.2} 1/s all along the stop, and sliding is stable whatever the slope of μ(v). Set friction_speed = relative \
-                     to let the slope act.",
-                    stab.max_growth_rate_1_s
-                ),
-                FrictionSpeed::Relative => format!(
-                    "Frozen at each speed of the stop, the block is m ÿ + (c + N dμ/dv) ẏ + k y = 0: σ = {:.2} 1/s at the start, {:.2} 1/s at \
-                     standstill (c + N dμ/dv = {:.1} and {:.1} N·s/m). Sliding is unstable for {:.3} s of the record; there the vibration can \
-                     grow by e^{:.1}. {}",
-                    stab.growth_rate_start_1_s, stab.growth_rate_standstill_1_s,
-                    stab.effective_damping_start_ns_m, stab.effective_damping_standstill_ns_m,
-                    unstable, stab.e_folds,
-                    if rs.stick_count > 0 {
-                        format!("In the run it grew until the block stuck: {} stick phases.", rs.stick_count)
-                    } else if stab.e_folds > 0.0 {
-                        "In the run it did not grow to a stick.".to_owned()
-                    } else {
-                        "Sliding is stable throughout.".to_owned()
-                    }
-                ),
-            },
-        });
+        notes.push(stability_note(r, stab));
     }
     let ms = |dt: f64| format!("{:.2} ms", dt * 1e3);
     let qs = format!("{:.2} mm/s", rs.quasi_static_velocity_m_s * 1e3);
     let stop_words = |t: f64| match rs.wheel_stop_s {
         Some(stop) => format!("{} before the wheel stops (t = {stop:.5} s)", ms(stop - t)),
-        None => "the wheel turning at constant speed".to_owned(),
+        None => "the belt moving at constant speed".to_owned(),
     };
     let stick_slip = s.contact == crate::models::ContactMode::StickSlip;
     notes.push(Note {
         id: "stick",
-        title: "Sliding, sticking, and the wheel's stop",
+        title: if belt { "Sliding and sticking on the belt" } else { "Sliding, sticking, and the wheel's stop" },
         text: match rs.stick_time_s {
             Some(t) if rs.sticks_while_turning && stick_slip => format!(
-                "Stick–slip: v_rel first reached zero at t = {t:.5} s while the wheel turned at {:.3} m/s, and the contact could carry the force (static μ_s = {:.3} × μ(0)), so the block stuck. It sticks {} times, {:.4} s in all ({:.1} % of the record). In stick the friction force is the contact's reaction, not μN.",
-                rs.wheel_speed_at_first_stick_m_s.unwrap_or(0.0), s.mu_static_ratio, rs.stick_count, rs.stick_total_s,
+                "Stick–slip: v_rel first reached zero at t = {t:.5} s while the {} moved at {:.3} m/s, and the contact could carry the force (static μ_s = {:.3} × μ(0)), so the block stuck. It sticks {} times, {:.4} s in all ({:.1} % of the record). In stick the friction force is the contact's reaction, not μN.",
+                surface(r), rs.wheel_speed_at_first_stick_m_s.unwrap_or(0.0), s.mu_static_ratio, rs.stick_count, rs.stick_total_s,
                 100.0 * rs.stick_total_s / rs.end_time_s.max(1e-12)
             ),
             Some(t) if rs.sticks_while_turning => format!(
-                "v_rel reached zero at t = {t:.5} s while the wheel still turned at {:.3} m/s (the block's quasi-static velocity there: {qs}): \
-                 the vibration brought the block to the wheel's speed, and it would stick. With contact = stop-at-stick (the paper's model, no stick \
+                "v_rel reached zero at t = {t:.5} s while the {surf} still moved at {:.3} m/s (the block's quasi-static velocity there: {qs}): \
+                 the vibration brought the block to the {surf}'s speed, and it would stick. With contact = stop-at-stick (the paper's model, no stick \
                  phase) brakevib ends the run there instead of carrying on with a reversed friction force.",
-                rs.wheel_speed_at_first_stick_m_s.unwrap_or(0.0)
+                rs.wheel_speed_at_first_stick_m_s.unwrap_or(0.0), surf = surface(r)
             ),
             Some(t) => format!(
                 "v_rel reached zero at t = {t:.5} s, {}, when the wheel's speed fell to the block's quasi-static velocity of {qs}: that is \
@@ -239,7 +337,9 @@ pub fn notes(r: &Results) -> Vec<Note> {
         },
     });
     let st = &r.stopping;
-    notes.push(Note {
+    // A belt does not stop: the train's stopping says nothing of its run.
+    if !belt {
+        notes.push(Note {
         id: "stopping",
         title: "Two readings of the stopping",
         text: format!(
@@ -257,6 +357,7 @@ pub fn notes(r: &Results) -> Vec<Note> {
             }
         ),
     });
+    }
     if let Damping::Ratio(_) = s.damping {
         notes.push(Note {
             id: "damping-assumed",
@@ -292,11 +393,6 @@ pub fn notes(r: &Results) -> Vec<Note> {
                 rs.natural_frequency_hz
             ),
         });
-    }
-    compensator_notes(r, &mut notes);
-    notes.push(resonance_note(r));
-    if let Some(mc) = &r.mode_coupling {
-        notes.push(mode_coupling_note(mc));
     }
     notes
 }

@@ -8,6 +8,7 @@
 
 mod block;
 mod compensator;
+mod run;
 mod verdict;
 
 use crate::modal::{LoadState, ModeKind};
@@ -40,7 +41,22 @@ fn row(
 /// The paper's layer over a run: the reproduction table and the notes. Pure: it reads
 /// the computed results and returns text; nothing in the chain depends on it.
 pub fn annotate(r: &Results) -> (Vec<ReproRow>, Vec<Note>) {
-    (reproduction(r), block::notes(r))
+    (reproduction(r), notes(r))
+}
+
+/// Explanations with the current numbers, in the order of the chain: the block's
+/// record, the compensator, the resonance verdict, the mode-coupling model.
+pub fn notes(r: &Results) -> Vec<Note> {
+    let mut notes = block::notes(r);
+    compensator::compensator_notes(r, &mut notes);
+    notes.push(verdict::resonance_note(r));
+    if let Some(mc) = &r.mode_coupling {
+        notes.push(verdict::mode_coupling_note(
+            mc,
+            r.scenario.mc_preload_kn * 1000.0,
+        ));
+    }
+    notes
 }
 
 /// Table 3, Table 4, the dominant frequency and the first two modes.

@@ -4,12 +4,12 @@ use super::Results;
 use crate::modal::ModeKind;
 use crate::resonance::Verdict;
 use crate::results::Note;
-use crate::scenario::FrictionSpeed;
 
 pub(super) fn resonance_note(r: &Results) -> Note {
     let s = &r.scenario;
     let rs = &r.response;
     let pct = |row: &crate::resonance::Row| format!("{:.3} %", row.relative_amplitude * 100.0);
+    let m = s.resonance_margin_percent;
     let driven = |row: &&crate::resonance::Row| row.verdict != Verdict::NotDriven;
     let raw = r
         .resonance
@@ -40,9 +40,14 @@ pub(super) fn resonance_note(r: &Results) -> Note {
         .min_by(|a, b| a.margin_percent.abs().total_cmp(&b.margin_percent.abs()));
     match closest {
         Some(w) => text += &format!(
-            "The measured reading: of the block's own vibration the closest pair of a force and a mode it can drive is {} at {:.1} Hz ({} of the strongest peak) and mode {} ({}) at {:.1} Hz: {:+.1} % apart, {} at the ±{:.0} % margin; amplification {:.2} with the compensator's assumed damping ζ_c = {}. ",
-            w.excitation, w.excitation_hz, pct(w), w.mode_index, w.mode_kind, w.mode_hz, w.margin_percent, w.verdict,
-            s.resonance_margin_percent, w.amplification, s.compensator_damping_ratio
+            "The measured reading: of the block's own vibration the closest pair of a force and a mode it can drive is {} at {:.1} Hz ({} of the strongest peak) and mode {} ({}) at {:.1} Hz: {:+.1} % apart, {}; amplification {:.2} with the compensator's assumed damping ζ_c = {}. ",
+            w.excitation, w.excitation_hz, pct(w), w.mode_index, w.mode_kind, w.mode_hz, w.margin_percent,
+            match w.verdict {
+                Verdict::Resonant => format!("resonant at the ±{m:.0} % margin"),
+                Verdict::NearMargin => format!("outside the ±{m:.0} % margin but within twice it — near the margin, where the amplification decides rather than the rule"),
+                _ => format!("clear: more than twice the ±{m:.0} % margin away"),
+            },
+            w.amplification, s.compensator_damping_ratio
         ),
         None => text += "The analysed spectrum shows no vibration to set against the modes. ",
     }
@@ -63,7 +68,7 @@ pub(super) fn resonance_note(r: &Results) -> Note {
     if harmonics.is_empty() {
         text += &format!(
             "No harmonic stands above the spectrum's leakage floor{}: 2 f_n = {h2:.1} Hz lies {:+.1} % from the paper's own 216.5 Hz, but the model puts no force there, so that closeness is no resonance.",
-            if s.friction_speed == FrictionSpeed::Wheel { " (the model is linear and makes none)" } else { "" },
+            if super::run::nonlinear_because(r).is_none() { " (the run is linear and makes none)" } else { "" },
             (h2 / 216.5 - 1.0) * 100.0
         );
     } else {
@@ -83,6 +88,13 @@ pub(super) fn resonance_note(r: &Results) -> Note {
             crate::resonance::Force::Tangential.reason(ModeKind::Torsion)
         );
     }
+    if rs.invariant_violations > 0 || rs.events_recovered > 0 {
+        text = format!(
+            "The record is not sound — {} samples break the contact's invariants and the solver had to recover {} missed phase changes — \
+             so no verdict rests on it; tighten rtol. {text}",
+            rs.invariant_violations, rs.events_recovered
+        );
+    }
     Note {
         id: "resonance",
         title: "Resonance: two readings",
@@ -91,7 +103,7 @@ pub(super) fn resonance_note(r: &Results) -> Note {
 }
 
 /// What the mode-coupling model says at the scenario's μ, and what its run did.
-pub(super) fn mode_coupling_note(mc: &crate::results::ModeCouplingReport) -> Note {
+pub(super) fn mode_coupling_note(mc: &crate::results::ModeCouplingReport, preload_n: f64) -> Note {
     let onset = match (mc.mu_critical, mc.mu_critical_undamped) {
         (Some(d), Some(u)) => format!(
             "Sliding turns unstable at μ_crit = {d:.4} with this damping; without damping the two frequencies would merge at μ* = {u:.4}{}.",
@@ -109,6 +121,15 @@ pub(super) fn mode_coupling_note(mc: &crate::results::ModeCouplingReport) -> Not
         ),
         (None, None) => "For no μ on the slider does sliding turn unstable: with this geometry (k₂₁ ≤ 0 or symmetric springs) the friction cannot couple the modes into flutter.".to_owned(),
     };
+    let sliding = mc.response.as_ref().map_or(String::new(), |resp| {
+        format!(
+            " The eigenvalues linearise about steady sliding, where the block sits at y_s = {:.3} mm on the contact spring: there the \
+             normal force is N_s = N₀ + k_c y_s = {:.0} N, not the preload N₀ = {:.0} N.",
+            resp.equilibrium_y_m * 1e3,
+            resp.equilibrium_normal_force_n,
+            preload_n
+        )
+    });
     let state = if mc.max_growth_rate_1_s > 0.0 {
         format!(
             "At μ = {:.4} one mode grows at max Re λ = {:.2} 1/s",
@@ -154,6 +175,6 @@ pub(super) fn mode_coupling_note(mc: &crate::results::ModeCouplingReport) -> Not
     Note {
         id: "mode-coupling",
         title: "Mode coupling: friction couples the normal and tangential modes",
-        text: format!("{onset} {state}{measured}.{run}"),
+        text: format!("{onset}{sliding} {state}{measured}.{run}"),
     }
 }

@@ -153,7 +153,7 @@ pub(super) fn Tables() -> impl IntoView {
                 rows.into_iter()
                     .map(|x| {
                         view! {
-                            <tr class:resonant=x.verdict == Verdict::Resonant>
+                            <tr class:resonant=x.verdict == Verdict::Resonant class:near=x.verdict == Verdict::NearMargin>
                                 <td>{x.excitation.clone()}</td><td class="n">{format!("{:.3}", x.excitation_hz)}</td>
                                 <td class="n">{format!("{:.3} %", x.relative_amplitude * 100.0)}</td>
                                 <td class="n">{format!("{} ({})", x.mode_index, x.mode_kind)}</td><td class="n">{format!("{:.1}", x.mode_hz)}</td>

@@ -2,6 +2,8 @@
 //! written out from the key table's formulas — no brakevib model code — and a fixed
 //! sample of random braking stick–slip scenarios.
 
+#![allow(clippy::unwrap_used)] // test code
+
 use brakevib::scenario::{Damping, FrictionSpeed, Material, Scenario, CAST_IRON_K, COMPOSITE_K};
 
 /// μ(v) of the scenario, written out from the key table's formulas.

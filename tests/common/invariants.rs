@@ -5,9 +5,13 @@
 //! slip      (phase 0): F · v_rel ≥ 0 wherever |v_rel| > tol_v   friction opposes the slide
 //! stick     (phase 1): v_rel = 0 and |F| ≤ μ_s N + tol_F         the contact carries F
 //! separated (phase 2): F = 0 (and N = 0)                          no contact, no friction
-//! tol_v = 4 (atol + rtol |ẏ|)        the event's noise level, with room
-//! tol_F = 4 k (atol + rtol |y|) + 10⁻⁹ μ_s N
+//! tol_v = 10 (atol + rtol |ẏ|)       ten times the event's noise level
+//! tol_F = 10 k (atol + rtol |y|) + 10⁻⁹ μ_s N
 //! ```
+//! Ten, because the dense output is as accurate as the tolerances make it, and a few
+//! times ν is what a loose atol allows right after a restart at a tangency (measured:
+//! 4.2 ν at atol = 0.023 m/s); a phase the driver got wrong breaks it by orders of
+//! magnitude (10⁹ ν in the bug this guards against).
 
 use brakevib::models::Series;
 
@@ -45,14 +49,18 @@ pub fn violations(s: &Series, c: &Contact) -> Result<Vec<String>, String> {
     let mut out = Vec::new();
     for k in 0..s.len() {
         let n = normal.map_or(c.normal_force_n, |col| col[k]);
-        let tol_v = 4.0 * (c.atol + c.rtol * v[k].abs());
+        let tol_v = 10.0 * (c.atol + c.rtol * v[k].abs());
         let limit = c.mu_static * n;
-        let tol_f = 4.0 * c.stiffness_n_m * (c.atol + c.rtol * y[k].abs()) + 1e-9 * limit;
-        let bad = match phase[k] {
-            p if p == 0.0 => v_rel[k].abs() > tol_v && f[k] * v_rel[k] < 0.0,
-            p if p == 1.0 => v_rel[k] != 0.0 || f[k].abs() > limit + tol_f,
-            p if p == 2.0 => f[k] != 0.0 || normal.is_some_and(|col| col[k] != 0.0),
-            _ => true,
+        let tol_f = 10.0 * c.stiffness_n_m * (c.atol + c.rtol * y[k].abs()) + 1e-9 * limit;
+        let p = phase[k];
+        let bad = if p == 0.0 {
+            v_rel[k].abs() > tol_v && f[k] * v_rel[k] < 0.0
+        } else if p == 1.0 {
+            v_rel[k] != 0.0 || f[k].abs() > limit + tol_f
+        } else if p == 2.0 {
+            f[k] != 0.0 || normal.is_some_and(|col| col[k] != 0.0)
+        } else {
+            true
         };
         if bad {
             out.push(format!(

@@ -1,0 +1,228 @@
+//! The notes say what the run did: a ring-down only where the record decays, a linear
+//! claim only on a linear run, a growth only where something grew, a belt spoken of
+//! as a belt, a verdict near the margin called so, and the mode-coupling
+//! linearisation's normal force named.
+#![allow(clippy::unwrap_used)] // test code
+
+use brakevib::results::Note;
+use brakevib::scenario::Scenario;
+
+fn run(s: &Scenario) -> brakevib::Results {
+    brakevib::run(s).unwrap()
+}
+
+fn note<'a>(r: &'a brakevib::Results, id: &str) -> &'a Note {
+    r.notes
+        .iter()
+        .find(|n| n.id == id)
+        .unwrap_or_else(|| panic!("no note {id}"))
+}
+
+fn all_text(r: &brakevib::Results) -> String {
+    r.notes
+        .iter()
+        .map(|n| format!("{}: {}", n.title, n.text))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// A block of 1 kg on 10⁴ N/m (f_n = 15.92 Hz) on a belt at `v_b` [m/s], damping
+/// c = 2 N·s/m, an exponential Stribeck law (δ = 1, μ_C = 0.25, μ_S = 0.4, v_S
+/// `v_s` [m/s]) at the relative speed, normal force `n_kn` [kN]. Its Hopf speed in
+/// closed form: c + N μ'(v) = 0 with μ' = −(μ_S − μ_C)/v_S e^{−v/v_S}, so
+/// v_H = v_S ln((μ_S − μ_C) N / (v_S c)).
+fn stribeck_belt(v_b: f64, n_kn: f64, v_s: f64) -> Scenario {
+    let mut s = Scenario::belt_stick_slip();
+    for (k, v) in [
+        ("material", "stribeck"),
+        ("friction_speed", "relative"),
+        ("stribeck_mu_coulomb", "0.25"),
+        ("stribeck_mu_static", "0.4"),
+        ("stribeck_exponent", "1"),
+        ("mu_static_ratio", "1"),
+        ("damping_ratio", "0.01"),
+        ("duration_s", "4"),
+    ] {
+        s.set(k, v).unwrap();
+    }
+    s.initial_speed_kmh = v_b * 3.6;
+    s.normal_force_kn = Some(n_kn);
+    s.stribeck_speed_m_s = v_s;
+    s
+}
+
+fn hopf_speed_m_s(n_kn: f64, v_s: f64) -> f64 {
+    v_s * ((0.4 - 0.25) * n_kn * 1000.0 / (v_s * 2.0)).ln()
+}
+
+#[test]
+fn a_growing_record_is_no_ring_down() {
+    let r = run(&Scenario::negative_damping());
+    let n = note(&r, "ring-down");
+    assert_eq!(n.title, "The start-up vibration grows");
+    assert!(!n.text.contains("decay time"), "{}", n.text);
+    let rd = r.response.ring_down.unwrap();
+    // Fitted before the first stick, the envelope grows near the model's σ₀.
+    assert!(rd.envelope_rate_1_s > 0.0 && rd.model_rate_1_s > 0.0);
+    assert!(
+        (rd.envelope_rate_1_s / rd.model_rate_1_s - 1.0).abs() < 0.25,
+        "{rd:?}"
+    );
+    assert!(n.text.contains(&format!("{:.3}", rd.model_rate_1_s)));
+}
+
+#[test]
+fn a_decay_is_set_against_the_rate_with_the_friction_slope() {
+    // Just above the Hopf speed: sliding is stable, but barely — the slope takes
+    // most of c away, so the model's decay time is far longer than 1/(ζω). The
+    // start-up swing (0.27 m/s) is small against v_S = 1 m/s, so the linear rate holds.
+    let v_h = hopf_speed_m_s(0.1, 1.0);
+    let r = run(&stribeck_belt(1.1 * v_h, 0.1, 1.0));
+    let rd = r.response.ring_down.unwrap();
+    let st = r.stability.as_ref().unwrap();
+    assert!(st.growth_rate_start_1_s < 0.0);
+    assert_eq!(rd.model_rate_1_s, st.growth_rate_start_1_s);
+    let zeta_omega = 0.01 * 100.0;
+    assert!(rd.decay_time_model_s.unwrap() > 2.0 / zeta_omega, "{rd:?}");
+    // Measured: −0.1787 1/s against σ₀ = −0.1825 1/s.
+    assert!(
+        (rd.envelope_rate_1_s / rd.model_rate_1_s - 1.0).abs() < 0.05,
+        "{rd:?}"
+    );
+    // The swings are the block's: within 1 % of its damped frequency.
+    assert!(
+        (rd.frequency_hz / r.response.damped_frequency_hz - 1.0).abs() < 0.01,
+        "{rd:?}"
+    );
+    let n = note(&r, "ring-down");
+    assert_eq!(n.title, "The start-up ring-down");
+    assert!(n.text.contains("friction slope included"), "{}", n.text);
+    assert!(n.text.contains("at rest on the moving belt"), "{}", n.text);
+}
+
+#[test]
+fn the_hopf_speed_of_the_test_law_is_where_sigma_changes_sign() {
+    // The closed form used by the tests above, against the chain's σ at the belt speed.
+    let v_h = hopf_speed_m_s(0.1, 1.0);
+    let sigma = |v: f64| {
+        run(&stribeck_belt(v, 0.1, 1.0))
+            .stability
+            .as_ref()
+            .unwrap()
+            .growth_rate_start_1_s
+    };
+    assert!(sigma(0.999 * v_h) > 0.0 && sigma(1.001 * v_h) < 0.0);
+}
+
+#[test]
+fn a_stick_with_stable_sliding_is_said_to_come_from_the_start_not_from_growth() {
+    // At 1.6 × the Hopf speed steady sliding is stable, but the start-up swing
+    // (ω μ N / k ≈ 2.6 m/s > v_b) reaches the belt's speed: a finite disturbance lands
+    // on a coexisting stick–slip cycle.
+    let v_h = hopf_speed_m_s(1.0, 0.1);
+    let r = run(&stribeck_belt(1.6 * v_h, 1.0, 0.1));
+    let st = r.stability.as_ref().unwrap();
+    assert!(st.max_growth_rate_1_s < 0.0, "{}", st.max_growth_rate_1_s);
+    assert!(r.response.stick_count > 0);
+    let n = note(&r, "stability");
+    assert!(!n.text.contains("grew until"), "{}", n.text);
+    assert!(n.text.contains("coexisting stick–slip cycle"), "{}", n.text);
+    assert!(n.text.contains("depends on the start"), "{}", n.text);
+}
+
+#[test]
+fn a_growth_to_stick_says_so_with_the_frozen_coefficient_caveat() {
+    let r = run(&Scenario::negative_damping());
+    let n = note(&r, "stability");
+    assert!(
+        n.text.contains("grew until the block first stuck"),
+        "{}",
+        n.text
+    );
+    assert!(n.text.contains("frozen-coefficient"), "{}", n.text);
+}
+
+#[test]
+fn stick_slip_on_a_belt_is_not_called_linear_nor_a_braking() {
+    let r = run(&Scenario::belt_stick_slip());
+    let f = note(&r, "block-frequency");
+    assert!(f.text.contains("nonlinear"), "{}", f.text);
+    assert!(!f.text.contains("is linear"), "{}", f.text);
+    let text = all_text(&r);
+    for phrase in [
+        "brake force is applied",
+        "the start of braking",
+        "along the stop",
+        "wheel turned",
+        "Two readings of the stopping",
+        "makes none",
+    ] {
+        assert!(!text.contains(phrase), "{phrase:?} in {text}");
+    }
+}
+
+#[test]
+fn the_paper_preset_stays_linear_in_its_notes() {
+    let r = run(&Scenario::paper_cast_iron());
+    assert!(note(&r, "block-frequency")
+        .text
+        .contains("Eq. (8) is linear"));
+    assert!(note(&r, "resonance")
+        .text
+        .contains("the run is linear and makes none"));
+    assert_eq!(note(&r, "ring-down").title, "The start-up ring-down");
+}
+
+#[test]
+fn a_verdict_within_twice_the_margin_is_near_it() {
+    // negative-damping's ×2 harmonic at 217 Hz is −13.2 % from the rod's 250 Hz.
+    let r = run(&Scenario::negative_damping());
+    let n = note(&r, "resonance");
+    assert!(n.text.contains("near the margin"), "{}", n.text);
+    assert!(!n.text.contains("apart, clear"), "{}", n.text);
+    // A sound record: nothing to disown.
+    assert_eq!(r.response.invariant_violations, 0);
+    assert!(!n.text.contains("not sound"));
+}
+
+#[test]
+fn the_mode_coupling_note_names_the_sliding_normal_force() {
+    let r = run(&Scenario::mode_coupling());
+    let mc = r.mode_coupling.as_ref().unwrap();
+    let resp = mc.response.as_ref().unwrap();
+    let n = note(&r, "mode-coupling");
+    assert!(n.text.contains("N_s = N₀ + k_c y_s"), "{}", n.text);
+    assert!(
+        n.text
+            .contains(&format!("{:.0} N", resp.equilibrium_normal_force_n)),
+        "{}",
+        n.text
+    );
+}
+
+#[test]
+fn no_verdict_rests_on_an_unsound_record() {
+    let s = Scenario::negative_damping();
+    let r = run(&s);
+    // The record's own check finds friction turned along the slide.
+    let setup = brakevib::setup(&s).unwrap();
+    let model = brakevib::inputs::oscillator(&s, &setup.model);
+    let mut series = r.series.clone();
+    assert_eq!(model.violations(&series, s.rtol, s.atol), 0);
+    let j = series.index("friction_n").unwrap();
+    let phase = series.get("phase").unwrap().to_vec();
+    let flipped: Vec<usize> = (0..series.len())
+        .filter(|&k| phase[k] == 0.0)
+        .step_by(100)
+        .collect();
+    for &k in &flipped {
+        series.data[j][k] = -series.data[j][k];
+    }
+    assert_eq!(model.violations(&series, s.rtol, s.atol), flipped.len());
+    // A record with violations gets no verdict.
+    let mut computed = r.computed.clone();
+    computed.response.invariant_violations = flipped.len();
+    let (_, notes) = brakevib::paper::annotate(&computed);
+    let n = notes.iter().find(|n| n.id == "resonance").unwrap();
+    assert!(n.text.starts_with("The record is not sound"), "{}", n.text);
+}
