@@ -238,8 +238,15 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
             );
             // The contact's invariants in every sample: friction opposes the slide, a
             // stick carries at most μ_s N, no friction out of contact.
+            let at_wheel = |n_kn: f64| {
+                let curve = brakevib::inputs::friction_curve(s, n_kn);
+                move |v: f64| curve.mu(v)
+            };
+            let block_law = at_wheel(rs.normal_force_kn);
+            let wheel_speed = s.friction_speed == brakevib::scenario::FrictionSpeed::Wheel;
             let block = invariants::Contact {
                 mu_static: s.mu_static_ratio * r.friction.mu_standstill,
+                kinetic_at_wheel: wheel_speed.then_some(&block_law as &dyn Fn(f64) -> f64),
                 normal_force_n: rs.normal_force_kn * 1000.0,
                 stiffness_n_m: r.compensator.block_model.stiffness_n_m,
                 rtol: s.rtol,
@@ -253,9 +260,10 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
             if let Some(resp) = r.mode_coupling.as_ref().and_then(|m| m.response.as_ref()) {
                 // The coupled run takes μ at the preload and its own tolerances (the
                 // slack only needs to be no tighter than the run's).
+                let coupled_law = at_wheel(s.mc_preload_kn);
                 let coupled = invariants::Contact {
-                    mu_static: s.mu_static_ratio
-                        * brakevib::inputs::friction_curve(s, s.mc_preload_kn).mu(0.0),
+                    mu_static: s.mu_static_ratio * coupled_law(0.0),
+                    kinetic_at_wheel: wheel_speed.then_some(&coupled_law as &dyn Fn(f64) -> f64),
                     rtol: s.rtol.max(1e-8),
                     atol: s.atol.max(1e-13),
                     stiffness_n_m: s.mc_k1_n_m + s.mc_k2_n_m + s.mc_contact_stiffness_n_m,

@@ -8,9 +8,11 @@
 //!
 //! ```text
 //! slip d:  m ÿ = d μ(v_s) N − c ẏ − k y,   v_s = v_rel or v_w,  holds while d·v_rel > 0
-//! stick:   ẏ = v_w,  R = m dv_w/dt + c v_w + k y,             holds while |R| ≤ μ_s N
-//! v_rel = 0 in slip:  stick if |R| ≤ μ_s N, else slip in direction sgn R
-//! R = ±μ_s N in stick: slip in direction ±1
+//! stick:   ẏ = v_w,  R = m dv_w/dt + c v_w + k y,             holds while |R| ≤ H
+//! v_rel = 0 in slip:  stick if |R| ≤ H, else slip in direction sgn R
+//! R = ±H in stick: slip in direction ±1
+//! H = max(μ_s, μ(v_s) at v_rel = 0) N   (Filippov: a law read at the wheel speed that
+//!                                        rises above μ_s holds the block up to μ(v_w) N)
 //! ```
 //! Checked on the negative-damping preset (the tour's step), the variants of it that
 //! a missed event once corrupted, and random braking stick–slip scenarios: the stick
@@ -67,7 +69,8 @@ impl Reference for Block {
     fn margin(&self, p: i8, t: f64, x: [f64; 2]) -> f64 {
         if p == 0 {
             let r = self.reaction(t, x[0]);
-            (self.mu_static * self.n - r).min(self.mu_static * self.n + r)
+            let hold = self.hold_n(t);
+            (hold - r).min(hold + r)
         } else {
             f64::from(p) * (self.v_w(t) - x[1])
         }
@@ -76,7 +79,7 @@ impl Reference for Block {
     /// The phase that holds at v_rel = 0 (the reference's transition rule).
     fn at_zero(&self, t: f64, y: f64) -> i8 {
         let r = self.reaction(t, y);
-        if r.abs() <= self.mu_static * self.n {
+        if r.abs() <= self.hold_n(t) {
             0
         } else if r > 0.0 {
             1
@@ -280,6 +283,27 @@ fn variants_of_the_negative_damping_preset_against_the_reference() {
         }
         agree(&s);
     }
+}
+
+#[test]
+fn a_law_rising_above_its_static_limit_at_the_wheel_speed_against_the_reference() {
+    // μ_C = 0.5 above μ_S = 0.3, read at the wheel speed, on a soft mount (1 kN/m):
+    // the kinetic friction exceeds the static limit, the block is dragged up to the
+    // wheel's speed and held there by it in a sliding mode, and slips again as its
+    // spring's pull reaches μ(v_w) N (8 sticks, 0.64 s in all).
+    let mut s = Scenario::paper_cast_iron();
+    for (k, v) in [
+        ("material", "stribeck"),
+        ("stribeck_mu_coulomb", "0.5"),
+        ("stribeck_mu_static", "0.3"),
+        ("stribeck_speed_m_s", "2"),
+        ("damping_ratio", "0.01"),
+        ("stiffness_n_m", "1000"),
+    ] {
+        s.set(k, v).unwrap();
+    }
+    agree(&s);
+    assert!(chain(&s).count > 2, "the case should stick and slip");
 }
 
 #[test]

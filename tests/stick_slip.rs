@@ -438,11 +438,30 @@ fn grazing_above_the_static_bound_does_not_switch() {
     let miss = grazing(1.0 - 1e-6);
     assert!(miss.events.is_empty(), "{:?}", miss.events);
     assert_eq!(kinds(&miss), vec![SLIP_POS]);
-    // A brief crossing (1e-6 past): the block passes through v_rel = 0 each time,
-    // recorded once per crossing pair at most, still without a phase change.
-    let cross = grazing(1.0 + 1e-6);
-    assert_eq!(kinds(&cross), vec![SLIP_POS]);
-    assert!(cross.events.len() <= 4, "{} events", cross.events.len());
+    // A brief crossing (ε = 1e-6 past): the block reaches v_b at sin t = 1/(1 + ε),
+    // where R = k y = 0.5 − √(2ε + ε²) lies between μ_s N = 0.35 and the kinetic
+    // μ(v_b) N = 0.5. Neither slip direction is consistent there (each one's friction
+    // turns v_rel back), so Filippov's sliding mode holds the block: it sticks until
+    // R = k y, growing at k v_b, reaches 0.5, i.e. for √(2ε + ε²)/v_b, then slips on
+    // in the same direction — never reversed, never with friction along the slide.
+    let eps = 1e-6;
+    let cross = grazing(1.0 + eps);
+    let hold_s = (2.0 * eps + eps * eps).sqrt();
+    let kinds = kinds(&cross);
+    assert!(kinds.len() >= 3, "{kinds:?}");
+    for (i, p) in cross.phases.iter().enumerate() {
+        match i % 2 {
+            0 => assert_eq!(p.kind, SLIP_POS, "{:?}", cross.phases),
+            _ => {
+                assert_eq!(p.kind, Phase::Stick, "{:?}", cross.phases);
+                assert!(
+                    (p.duration_s() / hold_s - 1.0).abs() < 1e-6,
+                    "stuck {} s, closed form {hold_s} s",
+                    p.duration_s()
+                );
+            }
+        }
+    }
 }
 
 #[test]

@@ -10,12 +10,12 @@
 //!
 //! slip (Slip{d}, d = sgn v_rel):  F = d μ(v_s) N,  v_s = v_w (μ at the wheel) or v_rel
 //! stick (Stick):   ẋ = v_w, ẍ = dv_w/dt,  F = R = m dv_w/dt + c_x v_w + k11 x + k12 y
-//!                  holds while |R| ≤ μ_s N,  μ_s = ratio · μ(0)
+//!                  holds while |R| ≤ μ_h N,  μ_h = max(μ_s, μ(v_s) at v_rel = 0), μ_s = ratio · μ(0)
 //! separated (Separated):  N0 + k_c y < 0, N = 0, F = 0 (the block flies free on its springs)
 //!
-//! events  slip:      v_rel = 0 (against d) → stick if |R| ≤ μ_s N, else slip sgn R
+//! events  slip:      v_rel = 0 (against d) → stick if |R| ≤ μ_h N, else slip sgn R
 //!                    N0 + k_c y = 0, falling → separated
-//!         stick:     μ_s N ∓ R = 0, falling → slip ±1
+//!         stick:     μ_h N ∓ R = 0, falling → slip ±1
 //!         separated: N0 + k_c y = 0, rising → slip sgn v_rel (or stick as at v_rel = 0)
 //! ```
 //! Every event function is affine in the state with a time part affine between the
@@ -82,6 +82,28 @@ impl CoupledBlock {
         ratio * self.friction.mu(0.0)
     }
 
+    /// The coefficient that holds the block at v_rel = 0 at `t_s` [s], μ_h [-]: the
+    /// larger of μ_s and μ read where slip reads it, as for the 1-DOF block
+    /// ([`super::FrictionOscillator::hold_mu`], Filippov's sliding mode).
+    #[inline]
+    pub fn hold_mu(&self, t_s: f64) -> f64 {
+        match (self.contact, self.speed) {
+            (Contact::StickSlip { .. }, FrictionSpeed::Wheel) => self
+                .static_mu()
+                .max(self.friction.mu(self.wheel.speed_m_s(t_s))),
+            _ => self.static_mu(),
+        }
+    }
+
+    /// μ_h changes along a braking run (see [`super::FrictionOscillator::hold_varies`]).
+    pub fn hold_varies(&self) -> bool {
+        let v0 = self.wheel.speed_m_s(0.0);
+        matches!(self.wheel, WheelMotion::Braking { .. })
+            && self.speed == FrictionSpeed::Wheel
+            && matches!(self.contact, Contact::StickSlip { .. })
+            && (0..=256).any(|i| self.friction.mu(v0 * f64::from(i) / 256.0) > self.static_mu())
+    }
+
     /// Sliding μ [-] at `t_s` [s] with tangential velocity `xdot_m_s` [m/s].
     #[inline]
     pub fn sliding_mu(&self, t_s: f64, xdot_m_s: f64) -> f64 {
@@ -105,7 +127,7 @@ impl CoupledBlock {
         let r = self.reaction_n(t_s, q[X], q[Y]);
         match self.contact {
             Contact::StickSlip { .. }
-                if r.abs() <= self.static_mu() * self.normal_force_n(q[Y]) =>
+                if r.abs() <= self.hold_mu(t_s) * self.normal_force_n(q[Y]) =>
             {
                 Phase::Stick
             }
@@ -266,23 +288,27 @@ impl Model for CoupledBlock {
                 Self::contact_gap_event(Direction::Falling, "contact_lost", kc),
             ],
             Phase::Stick => {
-                let (ms, k11, k12) = (self.static_mu(), self.k11_n_m, self.k12_n_m);
+                // μ_h N(y) ∓ R: affine while μ_h is constant.
+                let (mh, k11, k12) = (self.hold_mu(0.0), self.k11_n_m, self.k12_n_m);
+                let shape = |weights| {
+                    if self.hold_varies() {
+                        EventShape::General
+                    } else {
+                        EventShape::Affine { weights }
+                    }
+                };
                 vec![
                     Event {
                         name: "stick_limit_positive",
                         direction: Direction::Falling,
                         boundary: true,
-                        shape: EventShape::Affine {
-                            weights: vec![(X, -k11), (Y, ms * kc - k12)],
-                        },
+                        shape: shape(vec![(X, -k11), (Y, mh * kc - k12)]),
                     },
                     Event {
                         name: "stick_limit_negative",
                         direction: Direction::Falling,
                         boundary: true,
-                        shape: EventShape::Affine {
-                            weights: vec![(X, k11), (Y, ms * kc + k12)],
-                        },
+                        shape: shape(vec![(X, k11), (Y, mh * kc + k12)]),
                     },
                 ]
             }
@@ -302,7 +328,7 @@ impl Model for CoupledBlock {
             (Phase::Slip { .. }, _) | (Phase::Separated, _) => gap,
             (Phase::Stick, i) => {
                 let r = self.reaction_n(t, q[X], q[Y]);
-                let limit = self.static_mu() * gap;
+                let limit = self.hold_mu(t) * gap;
                 if i == 0 {
                     limit - r
                 } else {

@@ -11,11 +11,18 @@
 //! v_s    = v_w (FrictionSpeed::Wheel, the paper's §5.1) or v_rel (Relative)
 //! slip (phase Slip{d}, d = sgn v_rel):  F = d · μ(v_s) · N
 //! stick (phase Stick):  ẏ = v_w, ÿ = dv_w/dt,  F = R = m dv_w/dt + c v_w + k y
-//!   holds while |R| ≤ μ_s N,  μ_s = ratio · μ(0), ratio ≥ 1                [2, §3]
-//! events: slip → v_rel = 0 (crossing against d): stick if |R| ≤ μ_s N,
+//!   holds while |R| ≤ μ_h N,  μ_h = max(μ_s, μ(v_s)|_{v_rel = 0})           [2, §3; 5]
+//!   μ_s = ratio · μ(0), ratio ≥ 1
+//! events: slip → v_rel = 0 (crossing against d): stick if |R| ≤ μ_h N,
 //!                                               else slip in direction sgn R
-//!         stick → R = ±μ_s N: slip in direction ±1 (the net force's)
+//!         stick → R = ±μ_h N: slip in direction ±1 (the net force's)
 //! ```
+//! μ_h is μ_s unless the law, read where slip reads it, gives more at v_rel = 0: with
+//! μ at the wheel speed and a law that rises (μ(v_w) > μ_s), a block at v_rel = 0
+//! with μ_s N < |R| < μ(v_w) N has no consistent slip — either direction's friction
+//! turns v_rel back at once — and Filippov's convention [5] holds it: both slip fields
+//! point at v_rel = 0, a sliding mode, which is a stick carried by the kinetic
+//! friction. With μ at v_rel, μ(0) ≤ μ_s and μ_h = μ_s: Leine's switch model as is.
 //! `Contact::StopAtStick` is the paper's model [1]: no stick phase, the run ends at
 //! the first v_rel = 0. It takes the same steps and gives the same samples, bit for
 //! bit, as `block::simulate` (the slip right-hand side is evaluated by the same
@@ -39,6 +46,8 @@
 //!    friction", Automatica 30 (1994) 1083–1138, Eq. (5) (Stribeck curve).
 //! 4. K. Popp, P. Stelter, "Stick-slip vibrations and chaos", Phil. Trans. R. Soc.
 //!    Lond. A 332 (1990) 89–105 (the belt-driven oscillator).
+//! 5. A. F. Filippov, *Differential Equations with Discontinuous Righthand Sides*,
+//!    Kluwer 1988, §2.4 (sliding modes on a discontinuity surface).
 
 use super::{Action, Column, Direction, Event, EventShape, Model, ModelError, Phase, Start};
 use crate::block::BlockModel;
@@ -130,6 +139,29 @@ impl FrictionOscillator {
         ratio * self.friction.mu(0.0)
     }
 
+    /// The coefficient that holds the block at v_rel = 0 at `t_s` [s], μ_h [-]: the
+    /// larger of μ_s and the law read where slip reads it (module doc).
+    #[inline]
+    pub fn hold_mu(&self, t_s: f64) -> f64 {
+        match (self.contact, self.speed) {
+            (Contact::StickSlip { .. }, FrictionSpeed::Wheel) => self
+                .static_mu()
+                .max(self.friction.mu(self.wheel.speed_m_s(t_s))),
+            _ => self.static_mu(),
+        }
+    }
+
+    /// μ_h changes along the run: μ at a braking wheel's speed exceeds μ_s somewhere
+    /// (checked at 257 speeds from v₀ to standstill). The stick events are then not
+    /// affine in t, and are searched as general ones.
+    pub fn hold_varies(&self) -> bool {
+        let v0 = self.wheel.speed_m_s(0.0);
+        matches!(self.wheel, WheelMotion::Braking { .. })
+            && self.speed == FrictionSpeed::Wheel
+            && matches!(self.contact, Contact::StickSlip { .. })
+            && (0..=256).any(|i| self.friction.mu(v0 * f64::from(i) / 256.0) > self.static_mu())
+    }
+
     /// Sliding μ [-] at `t_s` [s] with block velocity `ydot_m_s` [m/s].
     #[inline]
     pub fn sliding_mu(&self, t_s: f64, ydot_m_s: f64) -> f64 {
@@ -153,7 +185,7 @@ impl FrictionOscillator {
     /// Phase that holds at v_rel = 0 (Leine's transition conditions).
     fn phase_at_zero_v_rel(&self, t_s: f64, y_m: f64) -> Phase {
         let r = self.reaction_n(t_s, y_m);
-        if r.abs() <= self.static_mu() * self.normal_force_n {
+        if r.abs() <= self.hold_mu(t_s) * self.normal_force_n {
             Phase::Stick
         } else {
             Phase::Slip {
@@ -164,7 +196,7 @@ impl FrictionOscillator {
 
     /// Samples of this model's record `series` that break the contact's invariants —
     /// slip with F·v_rel < 0 where |v_rel| > 10 (atol + rtol |ẏ|), stick with
-    /// |F| > μ_s N beyond 10 k (atol + rtol |y|) — for a verdict that must not rest on
+    /// |F| > μ_h N beyond 10 k (atol + rtol |y|) — for a verdict that must not rest on
     /// an unsound record. Ten times the event noise, as the dense output is only as
     /// accurate as the tolerances: a loose atol moves v_rel a few noise levels past zero
     /// after a restart at a tangency, a missed phase change by orders of magnitude.
@@ -173,10 +205,11 @@ impl FrictionOscillator {
         let [Some(v), Some(y), Some(v_rel), Some(f), Some(phase)] = cols else {
             return 0;
         };
-        let limit = self.static_mu() * self.normal_force_n;
-        (0..series.len())
+        let t = series.get("t_s").unwrap_or(&[]);
+        (0..series.len().min(t.len()))
             .filter(|&k| {
                 if phase[k] == Phase::Stick.code() {
+                    let limit = self.hold_mu(t[k]) * self.normal_force_n;
                     let tol = 10.0 * self.stiffness_n_m * (atol + rtol * y[k].abs()) + 1e-9 * limit;
                     f[k].abs() > limit + tol
                 } else {
@@ -327,21 +360,27 @@ impl Model for FrictionOscillator {
             }
             Phase::Stick | Phase::Separated => {
                 let k = self.stiffness_n_m;
+                // μ_h(t) N ∓ R: affine in y, and in t between kinks unless μ_h varies.
+                let shape = |w: f64| {
+                    if self.hold_varies() {
+                        EventShape::General
+                    } else {
+                        EventShape::Affine {
+                            weights: vec![(STATE_Y, w)],
+                        }
+                    }
+                };
                 ev.push(Event {
                     name: "stick_limit_positive",
                     direction: Direction::Falling,
                     boundary: true,
-                    shape: EventShape::Affine {
-                        weights: vec![(STATE_Y, -k)],
-                    },
+                    shape: shape(-k),
                 });
                 ev.push(Event {
                     name: "stick_limit_negative",
                     direction: Direction::Falling,
                     boundary: true,
-                    shape: EventShape::Affine {
-                        weights: vec![(STATE_Y, k)],
-                    },
+                    shape: shape(k),
                 });
             }
         }
@@ -354,10 +393,10 @@ impl Model for FrictionOscillator {
             (Phase::Slip { .. }, 0) => self.wheel.speed_m_s(t) - y[STATE_V],
             (Phase::Slip { .. }, _) => y[STATE_V],
             (Phase::Stick | Phase::Separated, 0) => {
-                self.static_mu() * self.normal_force_n - self.reaction_n(t, y[STATE_Y])
+                self.hold_mu(t) * self.normal_force_n - self.reaction_n(t, y[STATE_Y])
             }
             (Phase::Stick | Phase::Separated, _) => {
-                self.static_mu() * self.normal_force_n + self.reaction_n(t, y[STATE_Y])
+                self.hold_mu(t) * self.normal_force_n + self.reaction_n(t, y[STATE_Y])
             }
         }
     }

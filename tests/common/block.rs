@@ -124,6 +124,16 @@ impl Block {
         self.m * self.a_w(t) + self.c * self.v_w(t) + self.k * y
     }
 
+    /// The largest force a stick carries at t [N]: μ_s N, or the kinetic μ N read
+    /// at v_rel = 0 where that is larger (Filippov's sliding mode: a law that rises
+    /// above μ_s, read at the wheel speed, holds the block from both sides).
+    pub fn hold_n(&self, t: f64) -> f64 {
+        let v_w = self.v_w(t);
+        self.mu_static
+            .max(self.law.mu(self.friction_speed(v_w, v_w)))
+            * self.n
+    }
+
     /// The speed μ is taken at [m/s], at wheel speed `v_w` and block velocity `ydot`.
     pub fn friction_speed(&self, v_w: f64, ydot: f64) -> f64 {
         if self.relative {

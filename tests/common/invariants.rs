@@ -3,7 +3,9 @@
 //!
 //! ```text
 //! slip      (phase 0): F · v_rel ≥ 0 wherever |v_rel| > tol_v   friction opposes the slide
-//! stick     (phase 1): v_rel = 0 and |F| ≤ μ_s N + tol_F         the contact carries F
+//! stick     (phase 1): v_rel = 0 and |F| ≤ μ_h N + tol_F         the contact carries F
+//!   μ_h = μ_s, or max(μ_s, μ(v_w)) with μ read at the wheel speed: a law that rises
+//!   above μ_s holds the block in Filippov's sliding mode up to its kinetic value
 //! separated (phase 2): F = 0 (and N = 0)                          no contact, no friction
 //! tol_v = 10 (atol + rtol |ẏ|)       ten times the event's noise level
 //! tol_F = 10 k (atol + rtol |y|) + 10⁻⁹ μ_s N
@@ -16,9 +18,12 @@
 use brakevib::models::Series;
 
 /// What a record must satisfy, and the solver tolerances that set the slack.
-pub struct Contact {
+pub struct Contact<'a> {
     /// Static limit μ_s [-] (μ_s N is the largest force a stick carries).
     pub mu_static: f64,
+    /// μ as a function of the wheel speed [m/s], where the law is read there: a stick
+    /// then carries up to max(μ_s, μ(v_w)) N.
+    pub kinetic_at_wheel: Option<&'a dyn Fn(f64) -> f64>,
     /// Normal force N [N] when the record has no `normal_force_n` column.
     pub normal_force_n: f64,
     /// Stiffness seen by the stick limit [N/m] (its noise is k times that of y).
@@ -46,11 +51,15 @@ pub fn violations(s: &Series, c: &Contact) -> Result<Vec<String>, String> {
     let v = col(s, c.velocity)?;
     let y = col(s, c.displacement)?;
     let normal = s.get("normal_force_n");
+    let v_wheel = col(s, "v_wheel_m_s")?;
     let mut out = Vec::new();
     for k in 0..s.len() {
         let n = normal.map_or(c.normal_force_n, |col| col[k]);
         let tol_v = 10.0 * (c.atol + c.rtol * v[k].abs());
-        let limit = c.mu_static * n;
+        let hold = c
+            .kinetic_at_wheel
+            .map_or(c.mu_static, |mu| c.mu_static.max(mu(v_wheel[k])));
+        let limit = hold * n;
         let tol_f = 10.0 * c.stiffness_n_m * (c.atol + c.rtol * y[k].abs()) + 1e-9 * limit;
         let p = phase[k];
         let bad = if p == 0.0 {
@@ -64,7 +73,7 @@ pub fn violations(s: &Series, c: &Contact) -> Result<Vec<String>, String> {
         };
         if bad {
             out.push(format!(
-                "t = {} s, phase {}: v_rel = {:e} m/s, F = {:e} N, μ_s N = {:e} N",
+                "t = {} s, phase {}: v_rel = {:e} m/s, F = {:e} N, μ_h N = {:e} N",
                 t[k], phase[k], v_rel[k], f[k], limit
             ));
         }
