@@ -1,16 +1,18 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // benchmark set-up: a failure is a failed benchmark
 //! Cost of each stage and of the whole chain, and how it grows with duration,
 //! stiffness, rtol and element count.  `cargo bench --bench chain`
-use brakevib::spectrum::Analyser;
-use brakevib::{block, modal, Engine, Scenario};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use numerics::spectrum::Analyser;
+use physics::contact::BlockColumn;
+use physics::modal;
 use std::hint::black_box;
+use study::{Engine, Scenario};
 
 fn scenarios() -> Vec<(&'static str, Scenario)> {
     let mut stiff = Scenario::paper_cast_iron();
     stiff.stiffness_n_m = 2e7; // 616 Hz block, stability-limited steps after the transient
     let mut long = Scenario::paper_cast_iron();
-    long.stopping_basis = brakevib::scenario::StoppingBasis::BrakeForce;
+    long.stopping_basis = study::scenario::StoppingBasis::BrakeForce;
     long.deceleration_m_s2 = None; // 0.87 m/s² from the brake force
     long.duration_s = None; // 12.7 s braking
     long.sample_rate_hz = 5000.0;
@@ -42,9 +44,10 @@ fn whole_chain(c: &mut Criterion) {
 
 fn stages(c: &mut Criterion) {
     let s = Scenario::paper_cast_iron();
-    let setup = brakevib::setup(&s).unwrap();
-    let motion = block::simulate(
-        &setup.model,
+    let setup = study::setup(&s).unwrap();
+    let oscillator = study::inputs::oscillator(&s, &setup.model);
+    let motion = numerics::events::simulate(
+        &oscillator,
         setup.duration_s,
         s.sample_rate_hz,
         &setup.options,
@@ -52,12 +55,12 @@ fn stages(c: &mut Criterion) {
     .unwrap();
     let mut g = c.benchmark_group("stage");
     g.bench_function("brake+stopping+friction", |b| {
-        b.iter(|| brakevib::setup(black_box(&s)).map(|x| x.duration_s))
+        b.iter(|| study::setup(black_box(&s)).map(|x| x.duration_s))
     });
     g.bench_function("ode", |b| {
         b.iter(|| {
-            block::simulate(
-                &setup.model,
+            numerics::events::simulate(
+                &oscillator,
                 setup.duration_s,
                 s.sample_rate_hz,
                 &setup.options,
@@ -68,15 +71,18 @@ fn stages(c: &mut Criterion) {
     let mut an = Analyser::default();
     g.bench_function("spectrum", |b| {
         b.iter(|| {
-            an.analyse(black_box(&motion.series.v_rel_m_s), s.sample_rate_hz)
-                .map(|r| r.peaks.len())
+            an.analyse(
+                black_box(motion.series.col(BlockColumn::VRel)),
+                s.sample_rate_hz,
+            )
+            .map(|r| r.peaks.len())
         })
     });
     g.bench_function("modal", |b| {
         b.iter(|| {
             (
-                modal::modes(black_box(&brakevib::inputs::modal(&s))).map(|m| m.len()),
-                modal::convergence(&brakevib::inputs::modal(&s)).len(),
+                modal::modes(black_box(&study::inputs::modal(&s))).map(|m| m.len()),
+                modal::convergence(&study::inputs::modal(&s)).len(),
             )
         })
     });
@@ -92,11 +98,16 @@ fn growth(c: &mut Criterion) {
             deceleration_m_s2: Some(11.11 / duration.max(2.832)),
             ..Scenario::paper_cast_iron()
         };
-        let st = brakevib::setup(&s).unwrap();
+        let st = study::setup(&s).unwrap();
         g.bench_with_input(BenchmarkId::new("duration_s", duration), &st, |b, st| {
             b.iter(|| {
-                block::simulate(&st.model, st.duration_s, 10_000.0, &st.options)
-                    .map(|m| m.stats.accepted)
+                numerics::events::simulate(
+                    &study::inputs::oscillator(&s, &st.model),
+                    st.duration_s,
+                    10_000.0,
+                    &st.options,
+                )
+                .map(|m| m.stats.accepted)
             })
         });
     }
@@ -105,11 +116,16 @@ fn growth(c: &mut Criterion) {
             stiffness_n_m: k,
             ..Scenario::paper_cast_iron()
         };
-        let st = brakevib::setup(&s).unwrap();
+        let st = study::setup(&s).unwrap();
         g.bench_with_input(BenchmarkId::new("stiffness_n_m", k), &st, |b, st| {
             b.iter(|| {
-                block::simulate(&st.model, st.duration_s, 10_000.0, &st.options)
-                    .map(|m| m.stats.accepted)
+                numerics::events::simulate(
+                    &study::inputs::oscillator(&s, &st.model),
+                    st.duration_s,
+                    10_000.0,
+                    &st.options,
+                )
+                .map(|m| m.stats.accepted)
             })
         });
     }
@@ -119,11 +135,16 @@ fn growth(c: &mut Criterion) {
             atol: rtol * 1e-3,
             ..Scenario::paper_cast_iron()
         };
-        let st = brakevib::setup(&s).unwrap();
+        let st = study::setup(&s).unwrap();
         g.bench_with_input(BenchmarkId::new("rtol", rtol), &st, |b, st| {
             b.iter(|| {
-                block::simulate(&st.model, st.duration_s, 10_000.0, &st.options)
-                    .map(|m| m.stats.accepted)
+                numerics::events::simulate(
+                    &study::inputs::oscillator(&s, &st.model),
+                    st.duration_s,
+                    10_000.0,
+                    &st.options,
+                )
+                .map(|m| m.stats.accepted)
             })
         });
     }
@@ -136,7 +157,7 @@ fn growth(c: &mut Criterion) {
             ..Scenario::paper_cast_iron()
         };
         g.bench_with_input(BenchmarkId::new("elements", elements), &s, |b, s| {
-            b.iter(|| modal::modes(black_box(&brakevib::inputs::modal(s))).map(|m| m.len()))
+            b.iter(|| modal::modes(black_box(&study::inputs::modal(s))).map(|m| m.len()))
         });
     }
     g.finish();

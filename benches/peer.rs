@@ -4,11 +4,11 @@
 //! check (largest deviation of ẏ from a run at rtol = atol = 1e-12, printed before the
 //! timings). Both solvers are ports of Hairer's DOPRI5 and take the same steps, so the
 //! timings compare the cost per step and of the resampling.  `cargo bench --bench peer`
-use brakevib::block::{self, BlockModel};
-use brakevib::ode::OdeSystem;
-use brakevib::Scenario;
 use criterion::{criterion_group, criterion_main, Criterion};
+use numerics::ode::OdeSystem;
 use ode_solvers::{Dopri5, Vector2};
+use physics::block::{self, BlockModel};
+use study::Scenario;
 
 struct Peer(BlockModel);
 
@@ -47,16 +47,16 @@ fn reference(m: BlockModel, t_end: f64) -> Vec<f64> {
     // The peer's DOP853 stops on this problem (its stiffness test fires at t ≈ 2 ms even
     // at tight tolerances), so the reference is brakevib's DOPRI5 at rtol = atol = 1e-12;
     // scripts/scipy_compare.py checks both against SciPy's DOP853 independently.
-    let opts = brakevib::ode::Options {
+    let opts = numerics::ode::Options {
         rtol: 1e-12,
         atol: 1e-12,
         max_steps: 10_000_000,
-        ..brakevib::ode::Options::default()
+        ..numerics::ode::Options::default()
     };
-    block::simulate_state(&m, t_end, FS, &opts)
+    block::reference_run(&m, t_end, FS, &opts)
         .expect("the reference run finishes")
-        .series
-        .ydot_m_s
+        .states
+        .swap_remove(1)
 }
 
 fn max_dev(a: &[f64], b: &[f64]) -> f64 {
@@ -72,24 +72,24 @@ fn max_dev(a: &[f64], b: &[f64]) -> f64 {
 
 fn bench(c: &mut Criterion) {
     let s = Scenario::paper_cast_iron();
-    let st = brakevib::setup(&s).unwrap();
+    let st = study::setup(&s).unwrap();
     let (m, t_end) = (st.model, st.duration_s);
     let reference = reference(m, t_end);
     let mut g = c.benchmark_group("ode-vs-peer");
     for (rtol, atol) in [(1e-6, 1e-9), (1e-8, 1e-11)] {
-        let opts = brakevib::ode::Options {
+        let opts = numerics::ode::Options {
             rtol,
             atol,
             ..st.options
         };
-        let ours = block::simulate_state(&m, t_end, FS, &opts).unwrap();
+        let ours = block::reference_run(&m, t_end, FS, &opts).unwrap();
         let (peer_stats, peer_v) = peer_dopri5(m, t_end, rtol, atol);
         eprintln!(
             "rtol {rtol:e}: brakevib {} accepted / {} rejected / {} RHS, max |Δẏ| = {:.3e} m/s; ode_solvers {} accepted / {} rejected / {} RHS, max |Δẏ| = {:.3e} m/s",
             ours.stats.accepted,
             ours.stats.rejected,
             ours.stats.rhs_evaluations,
-            max_dev(&ours.series.ydot_m_s, &reference),
+            max_dev(&ours.states[1], &reference),
             peer_stats.accepted_steps,
             peer_stats.rejected_steps,
             peer_stats.num_eval,
@@ -97,7 +97,7 @@ fn bench(c: &mut Criterion) {
         );
         // Equal work: the solve and y, ẏ on the uniform grid (the peer stores the same).
         g.bench_function(format!("brakevib/rtol={rtol:e}"), |b| {
-            b.iter(|| block::simulate_state(&m, t_end, FS, &opts).map(|x| x.series.len()))
+            b.iter(|| block::reference_run(&m, t_end, FS, &opts).map(|x| x.t_s.len()))
         });
         g.bench_function(format!("ode_solvers/rtol={rtol:e}"), |b| {
             b.iter(|| peer_dopri5(m, t_end, rtol, atol).1.len())

@@ -2,9 +2,9 @@
 //! Cost of the solid (axisymmetric-harmonic) model of the compensator: the 30 × 290 mm
 //! rod at a 3 mm mesh, harmonics 0–2, modes to 5 kHz, and its parts.
 //! `cargo bench --bench solid`
-use brakevib::modal::solid::{assemble, eigen_below, Problem, Supports};
-use brakevib::modal::{solid_modes, SolidInput};
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use physics::modal::solid::{assemble, eigen_below, Problem, Supports};
+use physics::modal::{solid_modes, SolidInput};
 use std::hint::black_box;
 
 fn whole(c: &mut Criterion) {
@@ -45,7 +45,7 @@ fn parts(c: &mut Criterion) {
         });
         g.bench_function(BenchmarkId::new("eigen", &name), |b| {
             b.iter(|| {
-                eigen_below(&sys.k, &sys.m, black_box(limit), 60, p.harmonic()).map(|e| e.steps)
+                eigen_below(&sys.k, &sys.m, black_box(limit), 60).map(|e| e.steps)
             })
         });
     }

@@ -9,10 +9,10 @@ cd "$ROOT"
 bash scripts/setup.sh --browser
 
 step() { echo; echo "== $*"; }
-step "format";                       cargo fmt --check
-step "clippy (native)";              cargo clippy --all-targets --quiet -- -D warnings
-step "clippy (wasm32)";              cargo clippy --target wasm32-unknown-unknown --lib --bins --tests --quiet -- -D warnings
-step "native tests";                 cargo test
+step "format";                       cargo fmt --all --check
+step "clippy (native)";              cargo clippy --workspace --all-targets --quiet -- -D warnings
+step "clippy (wasm32)";              cargo clippy --workspace --target wasm32-unknown-unknown --lib --bins --tests --quiet -- -D warnings
+step "native tests";                 cargo test --workspace
 step "numeric tests in wasm32 (Node)"; cargo test --target wasm32-unknown-unknown --test numerics --test compensator --test mode_coupling
 step "browser tests (headless Chromium)"; cargo test --target wasm32-unknown-unknown --test web
 step "trunk build";                  trunk build --release

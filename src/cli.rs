@@ -3,9 +3,9 @@
 use std::io::Write;
 use std::time::Instant;
 
-use brakevib::resonance::Verdict;
-use brakevib::scenario::{Choice, Kind, Scenario, KEYS, PRESETS};
-use brakevib::{Engine, Results};
+use physics::resonance::Verdict;
+use study::scenario::{Choice, Kind, Scenario, KEYS, PRESETS};
+use study::{Engine, Results};
 
 const USAGE: &str = "usage:
   brakevib run [--preset NAME] [--set KEY=VALUE]... [--json | --csv]
@@ -233,12 +233,12 @@ fn text(r: &Results) -> String {
 fn bench(c: Common) -> Result<(), String> {
     let origin = Instant::now();
     let now = move || origin.elapsed().as_secs_f64() * 1e3;
-    let report = brakevib::chain::bench(&c.scenario, c.repeat, &now).map_err(|e| e.to_string())?;
+    let report = study::engine::bench(&c.scenario, c.repeat, &now).map_err(|e| e.to_string())?;
     write_out(&(serde_json::to_string_pretty(&report).map_err(|e| e.to_string())? + "\n"))
 }
 
 /// `brakevib suite [--repeat N]`: the speed targets of the friction-vibration work
-/// (`brakevib::bench`), as JSON.
+/// (`study::bench`), as JSON.
 fn suite(args: &[String]) -> Result<(), String> {
     let repeat = match args {
         [] => 50,
@@ -251,14 +251,14 @@ fn suite(args: &[String]) -> Result<(), String> {
     };
     let origin = Instant::now();
     let now = move || origin.elapsed().as_secs_f64() * 1e3;
-    let report = brakevib::bench::suite(repeat, &now).map_err(|e| e.to_string())?;
+    let report = study::bench::suite(repeat, &now).map_err(|e| e.to_string())?;
     write_out(&(serde_json::to_string_pretty(&report).map_err(|e| e.to_string())? + "\n"))
 }
 
 /// `brakevib map`: a metric over a grid of two keys, one row per point.
 fn map(args: &[String]) -> Result<(), String> {
-    use brakevib::scenario::Choice;
-    use brakevib::study::{self, Axis, Metric};
+    use study::map::{Axis, Metric};
+    use study::scenario::Choice;
     let (mut x, mut y, mut metric) = (None, None, Metric::Growth);
     let mut rest = Vec::new();
     let mut it = args.iter();
@@ -290,7 +290,7 @@ fn map(args: &[String]) -> Result<(), String> {
     let c = parse_common(&rest, false)?;
     let total = x.values.len() * y.values.len();
     let started = Instant::now();
-    let points = study::run_map(&c.scenario, &x, &y, metric, |done, total| {
+    let points = study::map::run_map(&c.scenario, &x, &y, metric, |done, total| {
         // A progress bar on stderr for maps that take more than a moment.
         if started.elapsed().as_secs_f64() > 0.5 || done == total {
             let w = 30 * done / total.max(1);

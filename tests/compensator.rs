@@ -6,11 +6,11 @@
 //! The same bodies run natively and in wasm32 (under Node via wasm-bindgen-test).
 #![allow(clippy::unwrap_used, clippy::excessive_precision)] // test code; published roots
 
-use brakevib::modal::{
+use physics::modal::{
     self, analyse, buckling_loads, line_bending_system, loaded_bending, Line, LoadState, ModeKind,
     Segment, Segments,
 };
-use brakevib::scenario::{BeamTheory, Boundary, Mount, Scenario};
+use study::scenario::{BeamTheory, Boundary, Mount, Scenario};
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -161,7 +161,7 @@ fn the_papers_block_on_table_5s_rod_vibrates_at_about_100_hz() {
         mount: Mount::RodTip,
         ..Scenario::paper_cast_iron()
     };
-    let key = brakevib::inputs::modal(&s);
+    let key = study::inputs::modal(&s);
     let c = modal::coupled_mode(&key).unwrap().unwrap();
     // The frequency equation at M/ρAL = 1.3177 / 1.4381 (Euler–Bernoulli): 100.39 Hz;
     // Timoshenko is a little lower.
@@ -186,7 +186,7 @@ fn the_papers_block_on_table_5s_rod_vibrates_at_about_100_hz() {
     let rod_share = (c.modal_mass_kg - 1.3177) / (RHO * area(d) * l);
     assert!((0.2..0.26).contains(&rod_share), "{rod_share}");
     // Through the chain: the block model takes that mode, and both are reported.
-    let r = brakevib::run(&s).unwrap();
+    let r = study::run(&s).unwrap();
     assert!((r.response.natural_frequency_hz / c.frequency_hz - 1.0).abs() < 1e-12);
     let rep = &r.compensator;
     assert_eq!(rep.block_model.mass_kg, c.modal_mass_kg);
@@ -338,11 +338,11 @@ fn tension_raises_and_compression_lowers_every_frequency() {
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
 fn at_and_beyond_buckling_the_report_is_typed_and_finite() {
     let mut s = Scenario::paper_cast_iron();
-    let key = brakevib::inputs::modal(&s);
+    let key = study::inputs::modal(&s);
     let p_cr_kn = modal::buckling_load_n(&key).unwrap() / 1000.0;
     // 30 × 290 mm clamped–free, Timoshenko: a little under Euler's 233.3 kN.
     assert!((225.0..233.3).contains(&p_cr_kn), "{p_cr_kn}");
-    let state = |s: &Scenario| analyse(&brakevib::inputs::modal(s)).unwrap();
+    let state = |s: &Scenario| analyse(&study::inputs::modal(s)).unwrap();
     s.compensator_axial_force_kn = 0.6 * p_cr_kn;
     let near = state(&s);
     assert_eq!(near.compensator.load_state, LoadState::NearBuckling);
@@ -359,14 +359,14 @@ fn at_and_beyond_buckling_the_report_is_typed_and_finite() {
             .iter()
             .all(|m| m.kind != ModeKind::Bending && m.frequency_hz > 0.0));
         // The whole chain runs, and the page says so.
-        let r = brakevib::run(&s).unwrap();
+        let r = study::run(&s).unwrap();
         assert!(r.notes.iter().any(|n| n.id == "buckled"));
         let json = serde_json::to_value(&r).unwrap();
         assert_eq!(json["compensator"]["load_state"], "buckled");
     }
     // The block on a buckled rod has no stiffness: a typed error naming the key.
     s.mount = Mount::RodTip;
-    let e = brakevib::run(&s).unwrap_err().to_string();
+    let e = study::run(&s).unwrap_err().to_string();
     assert!(
         e.contains("compensator_axial_force_kn") && e.contains("mount"),
         "{e}"

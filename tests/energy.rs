@@ -16,7 +16,8 @@
 #![cfg(not(target_arch = "wasm32"))]
 #![allow(clippy::unwrap_used)] // test code
 
-use brakevib::scenario::Scenario;
+use physics::contact::BlockColumn;
+use study::scenario::Scenario;
 
 mod common;
 
@@ -30,17 +31,17 @@ fn balance(s: &Scenario) -> (f64, f64) {
         ..s.clone()
     };
     let b = Block::of(&s);
-    let r = brakevib::run(&s).unwrap();
+    let r = study::run(&s).unwrap();
     let series = &r.series;
-    let col = |name: &str| series.get(name).unwrap();
+    let col = |c: BlockColumn| series.get(c).unwrap();
     let (t, y, v, vw, v_rel, phase, f_rec) = (
-        col("t_s"),
-        col("y_m"),
-        col("ydot_m_s"),
-        col("v_wheel_m_s"),
-        col("v_rel_m_s"),
-        col("phase"),
-        col("friction_n"),
+        col(BlockColumn::Time),
+        col(BlockColumn::Y),
+        col(BlockColumn::Ydot),
+        col(BlockColumn::VWheel),
+        col(BlockColumn::VRel),
+        col(BlockColumn::Phase),
+        col(BlockColumn::Friction),
     );
     let force = |k: usize| {
         if phase[k] == 1.0 {

@@ -7,11 +7,12 @@
 //! and stiffnesses, not only the preset.
 #![allow(clippy::needless_range_loop, clippy::unwrap_used)] // index loops read like the maths; test code
 
-use brakevib::friction::FrictionCurve;
-use brakevib::mode_coupling::{
+use numerics::events::Model;
+use physics::contact::{Contact, CoupledColumn, Phase};
+use physics::friction::FrictionCurve;
+use physics::mode_coupling::{
     run_response, CouplingResponse, CouplingRun, Eigen, ModeCouplingError, ModeCouplingInput,
 };
-use brakevib::models::{Contact, Model, Phase};
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -632,7 +633,7 @@ fn the_reported_onset_above_the_slider_is_the_routh_hurwitz_boundary() {
         let Some(h) = hurwitz_mu(&p).filter(|h| (0.7..1.9).contains(h)) else {
             continue;
         };
-        let mut s = brakevib::Scenario::mode_coupling();
+        let mut s = study::Scenario::mode_coupling();
         let text = |v: f64| format!("{v}");
         s.apply_pairs([
             ("mc_mass_kg", text(p.mass_kg).as_str()),
@@ -648,7 +649,7 @@ fn the_reported_onset_above_the_slider_is_the_routh_hurwitz_boundary() {
             ("duration_s", "0.05"),
         ])
         .unwrap();
-        let Ok(res) = brakevib::run(&s) else {
+        let Ok(res) = study::run(&s) else {
             continue;
         };
         n += 1;
@@ -765,11 +766,15 @@ fn time_run_records_forces_and_stops_where_v_rel_reaches_zero() {
         .first_stick_s
         .expect("a slow tread sticks as the flutter grows");
     assert!(ts < 2.0 && r.run.end_time_s == ts && r.run.stopped);
-    let t = r.col("t_s");
+    let t = r.col(CoupledColumn::Time);
     assert!(t[t.len() - 1] <= ts);
-    assert!(r.col("xdot_m_s").iter().all(|&v| v < 0.05));
+    assert!(r.col(CoupledColumn::Xdot).iter().all(|&v| v < 0.05));
     // Forces as defined: N = max(0, N0 + k_c y), F = μ N.
-    let (y, n, f) = (r.col("y_m"), r.col("normal_force_n"), r.col("friction_n"));
+    let (y, n, f) = (
+        r.col(CoupledColumn::Y),
+        r.col(CoupledColumn::Normal),
+        r.col(CoupledColumn::Friction),
+    );
     for k in 0..t.len() {
         let want = (p.preload_n + p.contact_stiffness_n_m * y[k]).max(0.0);
         assert!((n[k] - want).abs() <= 1e-9 * p.preload_n);
@@ -817,9 +822,9 @@ fn a_falling_friction_law_acts_as_negative_tangential_damping_in_the_run() {
     assert!((g - sigma).abs() < 0.02 * sigma.abs(), "{g} vs {sigma}");
     // Friction force column uses μ(v_rel).
     let (xd, n, fr) = (
-        r.col("xdot_m_s"),
-        r.col("normal_force_n"),
-        r.col("friction_n"),
+        r.col(CoupledColumn::Xdot),
+        r.col(CoupledColumn::Normal),
+        r.col(CoupledColumn::Friction),
     );
     for k in (0..xd.len()).step_by(97) {
         let v = v_w - xd[k];
@@ -852,9 +857,9 @@ fn decoupled_block_on_a_belt_has_the_closed_form_stick_slip_cycle() {
         run.ode.rtol = 1e-11;
         run.ode.atol = 1e-16;
         let model = p.block(&run, [0.0; 4]);
-        let out = brakevib::models::simulate(&model, 0.2, 20_000.0, &run.ode).unwrap();
+        let out = numerics::events::simulate(&model, 0.2, 20_000.0, &run.ode).unwrap();
         // The normal motion never starts.
-        assert!(out.series.col("y_m").iter().all(|&y| y == 0.0));
+        assert!(out.series.col(CoupledColumn::Y).iter().all(|&y| y == 0.0));
         let w = (k11 / p.mass_kg).sqrt();
         let delta = (ratio - 1.0) * mu_k * n0 / k11;
         let stick = 2.0 * delta / v_b;
@@ -891,8 +896,8 @@ fn decoupled_block_on_a_belt_has_the_closed_form_stick_slip_cycle() {
         // (a sampled maximum is low by at most A (ω/f_s)²/8).
         let amp = (delta * delta + (v_b / w).powi(2)).sqrt();
         let peak = mu_k * n0 / k11 + amp;
-        let t = out.series.col("t_s");
-        let x = out.series.col("x_m");
+        let t = out.series.col(CoupledColumn::Time);
+        let x = out.series.col(CoupledColumn::X);
         let got = t
             .iter()
             .zip(x)
@@ -906,9 +911,9 @@ fn decoupled_block_on_a_belt_has_the_closed_form_stick_slip_cycle() {
         );
         // During stick the block moves with the belt and the contact carries R ≤ μ_S N.
         let (ph, xd, f) = (
-            out.series.col("phase"),
-            out.series.col("xdot_m_s"),
-            out.series.col("friction_n"),
+            out.series.col(CoupledColumn::Phase),
+            out.series.col(CoupledColumn::Xdot),
+            out.series.col(CoupledColumn::Friction),
         );
         for k in 0..t.len() {
             if ph[k] == 1.0 {
@@ -943,10 +948,10 @@ fn flutter_grows_into_loss_of_contact_and_the_run_carries_on() {
         }
     }
     let (y, ph, n, f) = (
-        r.col("y_m"),
-        r.col("phase"),
-        r.col("normal_force_n"),
-        r.col("friction_n"),
+        r.col(CoupledColumn::Y),
+        r.col(CoupledColumn::Phase),
+        r.col(CoupledColumn::Normal),
+        r.col(CoupledColumn::Friction),
     );
     let scale = p.preload_n;
     for k in 0..y.len() {

@@ -4,21 +4,22 @@
 //! linearisation's normal force named.
 #![allow(clippy::unwrap_used)] // test code
 
-use brakevib::results::Note;
-use brakevib::scenario::Scenario;
+use physics::contact::BlockColumn;
+use study::results::Note;
+use study::scenario::Scenario;
 
-fn run(s: &Scenario) -> brakevib::Results {
-    brakevib::run(s).unwrap()
+fn run(s: &Scenario) -> study::Results {
+    study::run(s).unwrap()
 }
 
-fn note<'a>(r: &'a brakevib::Results, id: &str) -> &'a Note {
+fn note<'a>(r: &'a study::Results, id: &str) -> &'a Note {
     r.notes
         .iter()
         .find(|n| n.id == id)
         .unwrap_or_else(|| panic!("no note {id}"))
 }
 
-fn all_text(r: &brakevib::Results) -> String {
+fn all_text(r: &study::Results) -> String {
     r.notes
         .iter()
         .map(|n| format!("{}: {}", n.title, n.text))
@@ -205,24 +206,24 @@ fn no_verdict_rests_on_an_unsound_record() {
     let s = Scenario::negative_damping();
     let r = run(&s);
     // The record's own check finds friction turned along the slide.
-    let setup = brakevib::setup(&s).unwrap();
-    let model = brakevib::inputs::oscillator(&s, &setup.model);
+    let setup = study::setup(&s).unwrap();
+    let model = study::inputs::oscillator(&s, &setup.model);
     let mut series = r.series.clone();
     assert_eq!(model.violations(&series, s.rtol, s.atol), 0);
-    let j = series.index("friction_n").unwrap();
-    let phase = series.get("phase").unwrap().to_vec();
+    let phase = series.col(BlockColumn::Phase).to_vec();
     let flipped: Vec<usize> = (0..series.len())
         .filter(|&k| phase[k] == 0.0)
         .step_by(100)
         .collect();
+    let friction = series.get_mut(BlockColumn::Friction).unwrap();
     for &k in &flipped {
-        series.data[j][k] = -series.data[j][k];
+        friction[k] = -friction[k];
     }
     assert_eq!(model.violations(&series, s.rtol, s.atol), flipped.len());
     // A record with violations gets no verdict.
     let mut computed = r.computed.clone();
     computed.response.invariant_violations = flipped.len();
-    let (_, notes) = brakevib::paper::annotate(&computed);
+    let (_, notes) = study::paper::annotate(&computed);
     let n = notes.iter().find(|n| n.id == "resonance").unwrap();
     assert!(n.text.starts_with("The record is not sound"), "{}", n.text);
 }

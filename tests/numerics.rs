@@ -9,14 +9,15 @@
     clippy::unwrap_used
 )] // published constants; index loops read like the maths; test code
 
-use brakevib::block::{BlockModel, WheelMotion};
-use brakevib::friction::FrictionCurve;
-use brakevib::friction::FrictionLaw;
-use brakevib::modal::{self, lowest_modes, Rod};
-use brakevib::ode::{self, Control, OdeSystem, Options};
-use brakevib::scenario::{BeamTheory, Boundary, FrictionSpeed, Scenario};
-use brakevib::spectrum::Analyser;
+use numerics::ode::{self, Control, OdeSystem, Options};
+use numerics::spectrum::Analyser;
+use physics::block::{BlockModel, WheelMotion};
+use physics::contact::BlockColumn;
+use physics::friction::FrictionCurve;
+use physics::friction::FrictionLaw;
+use physics::modal::{self, lowest_modes, Rod};
 use realfft::num_complex::Complex;
+use study::scenario::{BeamTheory, Boundary, FrictionSpeed, Scenario};
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test;
 
@@ -161,7 +162,7 @@ fn step_budget_and_stiffness_stop_with_typed_errors() {
     assert!(
         matches!(
             e,
-            brakevib::error::OdeError::StepBudget { max_steps: 500, .. }
+            numerics::error::OdeError::StepBudget { max_steps: 500, .. }
         ),
         "{e}"
     );
@@ -172,7 +173,7 @@ fn step_budget_and_stiffness_stop_with_typed_errors() {
     };
     let e =
         ode::integrate(&stiff, 0.0, &[1.0, 0.0], 10.0, &opts, |_| Control::Continue).unwrap_err();
-    let brakevib::error::OdeError::Stiff {
+    let numerics::error::OdeError::Stiff {
         since_s, h_lambda, ..
     } = e
     else {
@@ -181,7 +182,7 @@ fn step_budget_and_stiffness_stop_with_typed_errors() {
     assert!(since_s < 1e-3 && h_lambda > 3.25);
     // The solver names no scenario key; the chain's error adds what to change.
     assert!(!e.to_string().contains("stiffness_n_m"));
-    let shown = brakevib::Error::from(e.clone()).to_string();
+    let shown = study::Error::from(e.clone()).to_string();
     assert!(
         shown.contains("stiffness_n_m") && shown.contains("max_steps"),
         "{shown}"
@@ -214,8 +215,8 @@ fn block_model_with_constant_mu_and_linear_ramp_matches_superposition() {
         speed: FrictionSpeed::Wheel,
     };
     // The chain's own path: the block on the model driver.
-    let motion = brakevib::models::simulate(
-        &brakevib::models::FrictionOscillator::from_block(&m),
+    let motion = numerics::events::simulate(
+        &physics::block::oscillator::FrictionOscillator::from_block(&m),
         1.0,
         5000.0,
         &Options {
@@ -229,10 +230,10 @@ fn block_model_with_constant_mu_and_linear_ramp_matches_superposition() {
     let wd = w * (1.0 - z * z).sqrt();
     let ys = 0.3 * 9514.7 / m.stiffness_n_m;
     let mut worst: f64 = 0.0;
-    for (i, &t) in motion.series.col("t_s").iter().enumerate() {
+    for (i, &t) in motion.series.col(BlockColumn::Time).iter().enumerate() {
         let v = ys * w * w / wd * (-z * w * t).exp() * (wd * t).sin();
-        worst = worst.max((motion.series.col("ydot_m_s")[i] - v).abs());
-        assert!((motion.series.col("v_wheel_m_s")[i] - (11.11 - 3.92 * t)).abs() < 1e-12);
+        worst = worst.max((motion.series.col(BlockColumn::Ydot)[i] - v).abs());
+        assert!((motion.series.col(BlockColumn::VWheel)[i] - (11.11 - 3.92 * t)).abs() < 1e-12);
     }
     assert!(worst < 1e-6 * ys * w, "ẏ deviation {worst:e}");
 }
@@ -404,7 +405,7 @@ fn modes_are_m_orthonormal_ascending_and_satisfy_the_eigen_equation() {
 #[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
 fn mesh_convergence_is_monotone_from_above() {
     let s = Scenario::paper_cast_iron();
-    let conv = modal::convergence(&brakevib::inputs::modal(&s));
+    let conv = modal::convergence(&study::inputs::modal(&s));
     assert!(conv.len() >= 7);
     for w in conv.windows(2) {
         assert!(
@@ -518,7 +519,7 @@ fn paper_presets_give_the_raw_0_3531_hz_and_the_block_frequency() {
         (Scenario::paper_cast_iron(), 0.3531),
         (Scenario::paper_composite(), 0.3530),
     ] {
-        let r = brakevib::run(&s).unwrap();
+        let r = study::run(&s).unwrap();
         let rs = &r.response;
         assert!(
             (rs.raw_peak_hz - 1.0 / 2.832).abs() < 1e-9,
@@ -531,8 +532,8 @@ fn paper_presets_give_the_raw_0_3531_hz_and_the_block_frequency() {
         assert!((peak - 112.6).abs() < 0.1, "analysed {peak}");
         assert!(!rs.sticks, "the paper's reading slides throughout");
         // The block-velocity reading: raw and analysed both at the block's frequency.
-        let bv = brakevib::run(&Scenario {
-            spectrum_signal: brakevib::scenario::SpectrumSignal::BlockVelocity,
+        let bv = study::run(&Scenario {
+            spectrum_signal: study::scenario::SpectrumSignal::BlockVelocity,
             ..s.clone()
         })
         .unwrap();
@@ -551,16 +552,16 @@ fn relative_friction_speed_with_little_damping_sticks() {
     let mut s = Scenario::paper_cast_iron();
     s.friction_speed = FrictionSpeed::Relative;
     // The paper's model: the run ends where v_rel first reaches zero.
-    s.contact = brakevib::scenario::ContactMode::StopAtStick;
-    let r = brakevib::run(&s).unwrap();
+    s.contact = study::scenario::ContactMode::StopAtStick;
+    let r = study::run(&s).unwrap();
     assert!(
         r.response.sticks,
         "c = 37 N·s/m < N|dμ/dv| = 60 N·s/m: the vibration grows until v_rel = 0"
     );
     let ts = r.response.stick_time_s.unwrap();
     assert!(ts > 0.0 && ts < 2.832);
-    assert!(r.series.col("t_s").last().copied().unwrap() <= ts);
+    assert!(r.series.col(BlockColumn::Time).last().copied().unwrap() <= ts);
     // Well damped, it slides to the end of the record.
-    s.damping = brakevib::scenario::Damping::Ratio(0.5);
-    assert!(!brakevib::run(&s).unwrap().response.sticks);
+    s.damping = study::scenario::Damping::Ratio(0.5);
+    assert!(!study::run(&s).unwrap().response.sticks);
 }

@@ -4,8 +4,9 @@
 //! per test below), inside the normal `cargo test`.
 #![cfg(not(target_arch = "wasm32"))]
 
-use brakevib::scenario::{KeySpec, Kind, Scale, Scenario, KEYS};
+use physics::contact::BlockColumn;
 use proptest::prelude::*;
+use study::scenario::{KeySpec, Kind, Scale, Scenario, KEYS};
 
 mod common;
 use common::invariants;
@@ -34,8 +35,8 @@ fn value_for(spec: &'static KeySpec, pick: u8, u: f64) -> String {
             };
             let hi = if open_max { max * (1.0 - 1e-12) } else { max };
             match pick % 6 {
-                0 => brakevib::scenario::fmt_num(lo),
-                1 => brakevib::scenario::fmt_num(hi),
+                0 => study::scenario::fmt_num(lo),
+                1 => study::scenario::fmt_num(hi),
                 2 => spec.get_text(&d),
                 3 if auto => "auto".into(),
                 _ => {
@@ -45,7 +46,7 @@ fn value_for(spec: &'static KeySpec, pick: u8, u: f64) -> String {
                     } else {
                         lo + u * (hi - lo)
                     };
-                    brakevib::scenario::fmt_num(v.clamp(lo, hi))
+                    study::scenario::fmt_num(v.clamp(lo, hi))
                 }
             }
         }
@@ -170,9 +171,9 @@ fn negative_zeros(v: &serde_json::Value, path: &str, out: &mut Vec<String>) {
 
 #[test]
 fn no_preset_reports_a_negative_zero() {
-    for p in brakevib::scenario::PRESETS {
+    for p in study::scenario::PRESETS {
         let s = Scenario::preset(p.name).unwrap();
-        let r = brakevib::run(&s).unwrap();
+        let r = study::run(&s).unwrap();
         let v = serde_json::to_value(&r).unwrap();
         let mut bad = Vec::new();
         negative_zeros(&v, "", &mut bad);
@@ -207,7 +208,7 @@ fn the_null_whitelist_matches_whole_paths_only() {
 }
 
 fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
-    match brakevib::run(s) {
+    match study::run(s) {
         Ok(r) => {
             // serde_json writes NaN and ±∞ as null: a null in a number field is a bug.
             let v = serde_json::to_value(&r).map_err(|e| TestCaseError::fail(e.to_string()))?;
@@ -220,13 +221,13 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
             );
             let series = &r.series;
             for col in [
-                series.col("t_s"),
-                series.col("y_m"),
-                series.col("ydot_m_s"),
-                series.col("v_wheel_m_s"),
-                series.col("v_rel_m_s"),
-                series.col("mu"),
-                series.col("friction_n"),
+                series.col(BlockColumn::Time),
+                series.col(BlockColumn::Y),
+                series.col(BlockColumn::Ydot),
+                series.col(BlockColumn::VWheel),
+                series.col(BlockColumn::VRel),
+                series.col(BlockColumn::Mu),
+                series.col(BlockColumn::Friction),
             ] {
                 prop_assert!(col.iter().all(|x| x.is_finite()));
                 prop_assert_eq!(col.len(), series.len());
@@ -239,11 +240,11 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
             // The contact's invariants in every sample: friction opposes the slide, a
             // stick carries at most μ_s N, no friction out of contact.
             let at_wheel = |n_kn: f64| {
-                let curve = brakevib::inputs::friction_curve(s, n_kn);
+                let curve = study::inputs::friction_curve(s, n_kn);
                 move |v: f64| curve.mu(v)
             };
             let block_law = at_wheel(rs.normal_force_kn);
-            let wheel_speed = s.friction_speed == brakevib::scenario::FrictionSpeed::Wheel;
+            let wheel_speed = s.friction_speed == study::scenario::FrictionSpeed::Wheel;
             let block = invariants::Contact {
                 mu_static: s.mu_static_ratio * r.friction.mu_standstill,
                 kinetic_at_wheel: wheel_speed.then_some(&block_law as &dyn Fn(f64) -> f64),
@@ -282,22 +283,20 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
             prop_assert!(r.modes.iter().all(|m| m.frequency_hz > 0.0));
             // The page's plot code on the same results (SVG backend): every plot draws,
             // and every time plot also on a narrow window (a few samples wide).
-            let t_end = brakevib::plots::time_extent_s(&r);
+            let t_end = view::plots::time_extent_s(&r);
             let a = 0.37 * t_end;
-            let narrow = brakevib::zoom::TimeWindow::new(
-                a,
-                a + (0.002 * t_end).max(brakevib::zoom::MIN_WIDTH_S),
-            )
-            .ok();
+            let narrow =
+                view::zoom::TimeWindow::new(a, a + (0.002 * t_end).max(view::zoom::MIN_WIDTH_S))
+                    .ok();
             let styles = [
-                brakevib::plots::Style::default(),
-                brakevib::plots::Style {
+                view::plots::Style::default(),
+                view::plots::Style {
                     time_window: narrow,
                     ..Default::default()
                 },
             ];
-            for ((id, _), st) in brakevib::plots::PLOTS.iter().flat_map(|p| {
-                let n = if brakevib::plots::TIME_PLOTS.contains(&p.0) {
+            for ((id, _), st) in view::plots::PLOTS.iter().flat_map(|p| {
+                let n = if view::plots::TIME_PLOTS.contains(&p.0) {
                     2
                 } else {
                     1
@@ -309,8 +308,7 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
                     use plotters::prelude::IntoDrawingArea;
                     let root = plotters::prelude::SVGBackend::with_string(&mut svg, (480, 240))
                         .into_drawing_area();
-                    let draw =
-                        brakevib::plots::by_id(id).ok_or_else(|| TestCaseError::fail(*id))?;
+                    let draw = view::plots::by_id(id).ok_or_else(|| TestCaseError::fail(*id))?;
                     let drawn = draw(&root, &r, st);
                     prop_assert!(drawn.is_ok(), "plot {id}: {drawn:?} for {}", s.to_query());
                 }
@@ -321,7 +319,7 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
                 );
             }
             // The cost estimate exists for every scenario that runs.
-            let est = brakevib::Engine::default()
+            let est = study::Engine::default()
                 .estimate(s)
                 .map_err(|e| TestCaseError::fail(e.to_string()))?;
             prop_assert!(est.native_ms.is_finite() && est.native_ms > 0.0);
@@ -406,8 +404,8 @@ proptest! {
     #[test]
     fn brake_and_stopping_follow_the_closed_forms(s in scenario_strategy()) {
         if s.validate().is_ok() {
-            let b = brakevib::brake::compute(&brakevib::inputs::brake(&s));
-            let st = brakevib::stopping::compute(&brakevib::inputs::stopping(&s), &b);
+            let b = physics::brake::compute(&study::inputs::brake(&s));
+            let st = physics::stopping::compute(&study::inputs::stopping(&s), &b);
             let close = |a: f64, e: f64| (a - e).abs() <= 1e-12 * e.abs().max(1e-300);
             // F_b,actual = P·πD²/4 · r_L n_L · axles / N_b · η_c η_r  [N/mm²·mm² = N → kN].
             let fb = s.cylinder_pressure_mpa * std::f64::consts::PI * s.cylinder_diameter_mm.powi(2) / 4.0
@@ -433,7 +431,7 @@ proptest! {
     /// Meshes from one element to thousands, every support and theory.
     #[test]
     fn modal_from_one_to_thousands_of_elements(elements in prop_oneof![1u32..4, 4u32..200, 1000u32..5001], b in 0usize..4, eb in any::<bool>(), d in 1.0..500.0f64, l in 10.0..10_000.0f64) {
-        use brakevib::scenario::{BeamTheory, Boundary};
+        use study::scenario::{BeamTheory, Boundary};
         let s = Scenario {
             elements,
             boundary: [Boundary::ClampedFree, Boundary::PinnedPinned, Boundary::ClampedPinned, Boundary::ClampedClamped][b],
@@ -442,7 +440,7 @@ proptest! {
             compensator_length_mm: l,
             ..Scenario::default()
         };
-        match brakevib::modal::modes(&brakevib::inputs::modal(&s)) {
+        match physics::modal::modes(&study::inputs::modal(&s)) {
             Ok(m) => {
                 prop_assert!(!m.is_empty());
                 prop_assert!(m.iter().all(|x| x.frequency_hz.is_finite() && x.frequency_hz > 0.0));
@@ -462,7 +460,7 @@ fn extremes_that_the_random_cases_keep_small_still_end_cleanly() {
     s.set("duration_s", "100").unwrap();
     s.set("sample_rate_hz", "1000").unwrap();
     s.set("max_steps", "20000").unwrap();
-    let e = brakevib::run(&s).unwrap_err().to_string();
+    let e = study::run(&s).unwrap_err().to_string();
     assert!(
         e.contains("max_steps") && e.contains("stiffness_n_m"),
         "{e}"
@@ -475,7 +473,7 @@ fn extremes_that_the_random_cases_keep_small_still_end_cleanly() {
         ("friction_speed", "relative"),
     ])
     .unwrap();
-    let e = brakevib::run(&c).unwrap_err().to_string();
+    let e = study::run(&c).unwrap_err().to_string();
     assert!(e.contains("mu_k5") && e.contains("(0, 2]"), "{e}");
     // The solid at the far ends of its keys: a fine mesh on the largest rod is refused
     // before it is built, a long thin rod has more modes below 6 kHz than a problem may
@@ -495,7 +493,7 @@ fn extremes_that_the_random_cases_keep_small_still_end_cleanly() {
         let mut t = Scenario::default();
         t.apply_pairs(pairs).unwrap();
         t.set("compensator_model", "solid").unwrap();
-        let e = brakevib::run(&t).unwrap_err().to_string();
+        let e = study::run(&t).unwrap_err().to_string();
         assert!(
             e.contains("solid_mesh_mm") && e.contains("compensator_model"),
             "{e}"
@@ -511,18 +509,18 @@ fn extremes_that_the_random_cases_keep_small_still_end_cleanly() {
     // Zero damping, zero initial speed, duration far beyond the stop.
     let mut z = Scenario::default();
     z.set("damping_ratio", "0").unwrap();
-    assert!(brakevib::run(&z).is_ok());
+    assert!(study::run(&z).is_ok());
     z.set("initial_speed_kmh", "0").unwrap();
     // Stick–slip: a wheel at rest holds the block at rest for the whole record.
-    let r = brakevib::run(&z).unwrap();
+    let r = study::run(&z).unwrap();
     assert_eq!(r.response.stick_count, 1);
     assert!((r.response.stick_total_s - r.response.end_time_s).abs() < 1e-12);
     // The paper's stop-at-stick model has no record to analyse.
     z.set("contact", "stop-at-stick").unwrap();
-    let e = brakevib::run(&z).unwrap_err().to_string();
+    let e = study::run(&z).unwrap_err().to_string();
     assert!(e.contains("record") || e.contains("samples"), "{e}");
     let mut far = Scenario::default();
     far.set("duration_s", "30").unwrap();
-    let r = brakevib::run(&far).unwrap();
+    let r = study::run(&far).unwrap();
     assert!(r.response.sticks && r.response.stick_time_s.unwrap() <= 11.11 / 3.92 + 1e-9);
 }

@@ -20,7 +20,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 #![allow(clippy::unwrap_used)] // test code
 
-use brakevib::scenario::Scenario;
+use study::scenario::Scenario;
 
 mod common;
 
@@ -181,7 +181,7 @@ fn reference(b: &Block, duration_s: f64) -> Sticks {
 
 /// The chain's stick figures for `s`.
 fn chain(s: &Scenario) -> Sticks {
-    let r = brakevib::run(s).unwrap();
+    let r = study::run(s).unwrap();
     assert_eq!(
         r.response.events_recovered, 0,
         "the net had to catch an event"

@@ -2,11 +2,11 @@
 //! evaluated by src/map.rs): its standstill boundary is the closed form c = N |μ'(0)|,
 //! and the budgeted page job gives the same map as the parallel one.
 
-use brakevib::friction::FrictionLaw;
-use brakevib::map::{grid, linspace, GridJob};
-use brakevib::models::FrictionCurve;
-use brakevib::scenario::CAST_IRON_K;
-use brakevib::stability::{stability_with_points, StabilityInput};
+use numerics::grid::{grid, linspace, GridJob};
+use physics::block::stability::{stability_with_points, StabilityInput};
+use physics::friction::FrictionCurve;
+use physics::friction::FrictionLaw;
+use study::scenario::CAST_IRON_K;
 
 /// The paper's block on cast iron at T = 9.5147 kN, braking from 40 km/h.
 fn block(damping_ns_m: f64, normal_force_n: f64) -> StabilityInput {
@@ -72,8 +72,8 @@ fn standstill_boundary_is_c_equals_n_times_the_slope() {
 /// damped onset μ_crit(c_y) of the eigenvalue analysis, found independently of the map.
 #[test]
 fn mode_coupling_map_boundary_is_mu_critical_of_each_row() {
-    use brakevib::study::{axis_named, MapView};
-    use brakevib::Scenario;
+    use study::map::{axis_named, MapView};
+    use study::Scenario;
     let base = Scenario::mode_coupling();
     let x = axis_named("mu_constant", 41).unwrap();
     let y = axis_named("mc_damping_y_ns_m", 7).unwrap();
@@ -83,7 +83,7 @@ fn mode_coupling_map_boundary_is_mu_critical_of_each_row() {
     for (iy, &cy) in y.values.iter().enumerate() {
         let mut s = base.clone();
         s.set("mc_damping_y_ns_m", &cy.to_string()).unwrap();
-        let p = brakevib::inputs::mode_coupling(&s);
+        let p = study::inputs::mode_coupling(&s);
         let mu_c = p.mu_critical(x.values[x.values.len() - 1]);
         for (ix, &mu) in x.values.iter().enumerate() {
             let v = view.at(ix, iy).and_then(|q| q.value).unwrap();
@@ -103,10 +103,10 @@ fn mode_coupling_map_boundary_is_mu_critical_of_each_row() {
 /// A click on the drawn map gives back the values of the cell under it.
 #[test]
 fn a_click_on_the_map_reads_back_the_cell_values() {
-    use brakevib::plots::{stability_map_view, Style};
-    use brakevib::study::{axis_named, MapView};
     use plotters::prelude::*;
-    let base = brakevib::Scenario::paper_cast_iron();
+    use study::map::{axis_named, MapView};
+    use view::plots::{stability_map_view, Style};
+    let base = study::Scenario::paper_cast_iron();
     // damping_ratio is on a linear slider, stiffness on a log one: both scales.
     for (kx, ky) in [
         ("damping_ratio", "normal_force_kn"),

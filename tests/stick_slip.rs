@@ -1,13 +1,16 @@
 //! The stick–slip friction oscillator on the model driver, against closed forms.
 #![allow(clippy::unwrap_used)] // test code
 
-use brakevib::block;
-use brakevib::friction::{FrictionLaw, SpeedLaw};
-use brakevib::models::{
-    simulate, Contact, FrictionCurve, FrictionOscillator, Phase, Run, WheelMotion,
-};
-use brakevib::ode::Options;
-use brakevib::scenario::{FrictionSpeed, Scenario, CAST_IRON_K};
+use numerics::events::simulate;
+use numerics::events::PhaseCode;
+use physics::block;
+use physics::block::oscillator::{Contact, FrictionCurve, FrictionOscillator, WheelMotion};
+use physics::contact::{BlockColumn, Phase};
+use physics::friction::{FrictionLaw, SpeedLaw};
+
+type Run = numerics::events::Run<Phase, BlockColumn>;
+use numerics::ode::Options;
+use study::scenario::{FrictionSpeed, Scenario, CAST_IRON_K};
 
 const SLIP_POS: Phase = Phase::Slip { direction: 1 };
 const SLIP_NEG: Phase = Phase::Slip { direction: -1 };
@@ -145,8 +148,8 @@ fn popp_stelter(m: f64, k: f64, n: f64, mu_k: f64, mu_s: f64, v_b: f64) {
         assert!(e < 1e-6, "{what}: relative error {e:e}");
     }
     // The sampled phase column agrees with the intervals.
-    let t = run.series.get("t_s").unwrap();
-    let ph = run.series.get("phase").unwrap();
+    let t = run.series.get(BlockColumn::Time).unwrap();
+    let ph = run.series.get(BlockColumn::Phase).unwrap();
     for (ti, pi) in t.iter().zip(ph) {
         let p = run
             .phases
@@ -207,7 +210,7 @@ fn growth(model: FrictionOscillator, v_b: f64, duration_s: f64) -> (f64, f64) {
     });
     let measured = num / den;
     // Still small at the end: below 2 % of the belt speed.
-    let ydot = run.series.get("ydot_m_s").unwrap();
+    let ydot = run.series.get(BlockColumn::Ydot).unwrap();
     let amp = ydot.iter().fold(0.0f64, |a, v| a.max(v.abs()));
     assert!(amp < 0.02 * v_b, "amplitude {amp} m/s is not small");
     (measured, sigma)
@@ -298,12 +301,12 @@ fn energy_balance(model: FrictionOscillator, duration_s: f64) {
         ks.contains(&Phase::Stick) && ks.contains(&SLIP_POS),
         "{ks:?}"
     );
-    let col = |c: &str| run.series.get(c).unwrap();
+    let col = |c: BlockColumn| run.series.get(c).unwrap();
     let (y, v, w, e) = (
-        col("y_m"),
-        col("ydot_m_s"),
-        col("work_friction_j"),
-        col("dissipated_j"),
+        col(BlockColumn::Y),
+        col(BlockColumn::Ydot),
+        col(BlockColumn::WorkFriction),
+        col(BlockColumn::Dissipated),
     );
     let energy = |i: usize| 0.5 * m.mass_kg * v[i] * v[i] + 0.5 * m.stiffness_n_m * y[i] * y[i];
     let e0 = energy(0);
@@ -556,34 +559,36 @@ fn event_time_matches_the_closed_form_first_stick() {
 
 // ------------------------------------------------------------ the paper's block
 
-fn same_as_block(s: &Scenario) -> (block::Motion, Run) {
-    let st = brakevib::setup(s).unwrap();
-    let old = block::simulate(&st.model, st.duration_s, s.sample_rate_hz, &st.options).unwrap();
+fn same_as_block(s: &Scenario) -> (numerics::reference::ReferenceRun, Run) {
+    let st = study::setup(s).unwrap();
+    let old =
+        block::reference_run(&st.model, st.duration_s, s.sample_rate_hz, &st.options).unwrap();
     let model = FrictionOscillator::from_block(&st.model);
     let new = simulate(&model, st.duration_s, s.sample_rate_hz, &st.options).unwrap();
     assert_eq!(new.stats, old.stats);
-    assert_eq!(new.series.len(), old.series.len());
-    let cols: [(&str, &Vec<f64>); 7] = [
-        ("t_s", &old.series.t_s),
-        ("y_m", &old.series.y_m),
-        ("ydot_m_s", &old.series.ydot_m_s),
-        ("v_wheel_m_s", &old.series.v_wheel_m_s),
-        ("v_rel_m_s", &old.series.v_rel_m_s),
-        ("mu", &old.series.mu),
-        ("friction_n", &old.series.friction_n),
+    assert_eq!(new.series.len(), old.t_s.len());
+    let cols: [(BlockColumn, &Vec<f64>); 3] = [
+        (BlockColumn::Time, &old.t_s),
+        (BlockColumn::Y, &old.states[0]),
+        (BlockColumn::Ydot, &old.states[1]),
     ];
-    for (name, want) in cols {
-        let got = new.series.get(name).unwrap();
+    for (c, want) in cols {
+        let got = new.series.get(c).unwrap();
         for (i, (a, b)) in got.iter().zip(want.iter()).enumerate() {
-            assert_eq!(a.to_bits(), b.to_bits(), "{name}[{i}]: {a} vs {b}");
+            assert_eq!(a.to_bits(), b.to_bits(), "{c:?}[{i}]: {a} vs {b}");
         }
     }
-    assert_eq!(new.stopped, old.sticks);
+    assert_eq!(new.stopped, old.root_s.is_some());
     assert_eq!(new.end_time_s, old.end_time_s);
-    if let Some(ts) = old.stick_time_s {
+    if let Some(ts) = old.root_s {
         assert_eq!(new.events.last().map(|e| e.t_s), Some(ts));
     }
-    assert!(new.series.get("phase").unwrap().iter().all(|&p| p == 0.0));
+    assert!(new
+        .series
+        .get(BlockColumn::Phase)
+        .unwrap()
+        .iter()
+        .all(|&p| p == 0.0));
     (old, new)
 }
 
@@ -593,7 +598,7 @@ fn stop_at_stick_is_block_simulate_bit_for_bit_on_the_paper_preset() {
     let (old, new) = same_as_block(&s);
     assert_eq!((new.stats.accepted, new.stats.rejected), (3412, 344));
     // Wall time of the ODE stage, both ways (informative; test profile, shared cores).
-    let st = brakevib::setup(&s).unwrap();
+    let st = study::setup(&s).unwrap();
     let model = FrictionOscillator::from_block(&st.model);
     let time = |f: &dyn Fn()| {
         let mut best = f64::INFINITY;
@@ -605,15 +610,15 @@ fn stop_at_stick_is_block_simulate_bit_for_bit_on_the_paper_preset() {
         best
     };
     let t_old = time(&|| {
-        block::simulate(&st.model, st.duration_s, s.sample_rate_hz, &st.options).unwrap();
+        block::reference_run(&st.model, st.duration_s, s.sample_rate_hz, &st.options).unwrap();
     });
     let t_new = time(&|| {
         simulate(&model, st.duration_s, s.sample_rate_hz, &st.options).unwrap();
     });
     eprintln!(
-        "paper preset: {} samples, sticks {:?}; ODE stage block::simulate {t_old:.3} ms, models::simulate {t_new:.3} ms (best of 20)",
-        old.series.len(),
-        old.stick_time_s
+        "paper preset: {} samples, sticks {:?}; ODE stage on the reference {t_old:.3} ms, on the event driver {t_new:.3} ms (best of 20)",
+        old.t_s.len(),
+        old.root_s
     );
 }
 
@@ -633,7 +638,7 @@ fn stop_at_stick_is_block_simulate_on_other_scenarios() {
 
 #[test]
 fn stick_slip_after_the_wheel_stops_runs_to_the_end_of_the_record() {
-    let st = brakevib::setup(&Scenario::paper_cast_iron()).unwrap();
+    let st = study::setup(&Scenario::paper_cast_iron()).unwrap();
     let mut model = FrictionOscillator::from_block(&st.model);
     model.contact = Contact::StickSlip { static_ratio: 1.0 };
     let duration = st.duration_s + 0.5;
@@ -648,13 +653,13 @@ fn stick_slip_after_the_wheel_stops_runs_to_the_end_of_the_record() {
     let last = run.phases.last().unwrap();
     assert!(last.end_s == duration);
     if last.kind == Phase::Stick {
-        let v = run.series.get("ydot_m_s").unwrap();
+        let v = run.series.get(BlockColumn::Ydot).unwrap();
         assert_eq!(*v.last().unwrap(), 0.0);
     }
     // Stick force within the static bound at every stuck sample.
     let (f, ph) = (
-        run.series.get("friction_n").unwrap(),
-        run.series.get("phase").unwrap(),
+        run.series.get(BlockColumn::Friction).unwrap(),
+        run.series.get(BlockColumn::Phase).unwrap(),
     );
     let bound = model.static_mu() * model.normal_force_n;
     for (fi, pi) in f.iter().zip(ph) {

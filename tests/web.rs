@@ -178,9 +178,9 @@ async fn a_link_reproduces_the_state() {
         "{q}"
     );
     // The page's own link loads back into the same scenario.
-    let again = brakevib::Scenario::from_query(&q).unwrap();
+    let again = study::Scenario::from_query(&q).unwrap();
     assert_eq!(again.stiffness_n_m, 1e6);
-    assert_eq!(again.material, brakevib::scenario::Material::Composite);
+    assert_eq!(again.material, study::scenario::Material::Composite);
 }
 
 #[wasm_bindgen_test]

@@ -1,5 +1,5 @@
 //! The moving picture: a schematic of the brake drawn at one instant of the run
-//! ([`crate::plots::schematic`] / [`crate::plots::coupling_schematic`]), with play,
+//! ([`view::plots::schematic`] / [`view::plots::coupling_schematic`]), with play,
 //! pause, a time scrubber and a slow-motion factor. The instant is also the cursor of
 //! every time plot (`Ctx::cursor`), updated a few times a second while playing so that
 //! the plots are not redrawn on every frame.
@@ -12,7 +12,7 @@ use plotters::prelude::IntoDrawingArea;
 
 use super::canvas::Canvas;
 use super::{now_ms, Ctx};
-use crate::plots::{self, Style};
+use view::plots::{self, Style};
 
 /// Slow-motion factors offered: simulated seconds per wall-clock second.
 const SLOW: [(f64, &str); 5] = [
@@ -93,9 +93,12 @@ pub(super) fn Animation(id: &'static str, title: &'static str) -> impl IntoView 
                     r.mode_coupling
                         .as_ref()
                         .and_then(|m| m.response.as_ref())
-                        .and_then(|x| x.col("t_s").last().copied())
+                        .and_then(|x| x.col(physics::contact::CoupledColumn::Time).last().copied())
                 } else {
-                    r.series.col("t_s").last().copied()
+                    r.series
+                        .col(physics::contact::BlockColumn::Time)
+                        .last()
+                        .copied()
                 };
                 t.unwrap_or(1.0)
             })

@@ -14,10 +14,10 @@ use super::plots::Plot;
 use super::tables::Tables;
 use super::tour::TourPanel;
 use super::{download_text, now_ms, Ctx, Out};
-use crate::page::{PageState, View};
-use crate::plots::PLOTS;
-use crate::scenario::{Scenario, PRESETS};
-use crate::{Engine, Results};
+use study::scenario::{Scenario, PRESETS};
+use study::{Engine, Results};
+use view::page::{PageState, View};
+use view::plots::PLOTS;
 
 /// Longest run the page starts on its own, in page time [ms]: the long-task threshold,
 /// so that a slider drag never blocks the page for longer.
@@ -26,7 +26,7 @@ const LIVE_BUDGET_MS: f64 = 50.0;
 const INITIAL_SPEED: f64 = 1.5;
 
 /// What makes a run expensive, in words.
-fn cost_words(e: &crate::chain::CostEstimate) -> String {
+fn cost_words(e: &study::engine::CostEstimate) -> String {
     let mut parts = vec![
         format!("{:.0} solver steps", e.ode_steps),
         format!("{:.0} samples", e.samples),
@@ -98,9 +98,9 @@ pub fn App() -> impl IntoView {
     Effect::new(move |_| {
         let extent = ctx
             .out
-            .with(|o| o.as_ref().map(|o| crate::plots::time_extent_s(&o.results)));
+            .with(|o| o.as_ref().map(|o| view::plots::time_extent_s(&o.results)));
         if let (Some(t), Some(w)) = (extent, ctx.zoom.get_untracked()) {
-            let trimmed = crate::zoom::trimmed(w, t);
+            let trimmed = view::zoom::trimmed(w, t);
             if trimmed != Some(w) {
                 ctx.zoom.set(trimmed);
             }

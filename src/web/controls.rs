@@ -4,9 +4,9 @@
 use leptos::prelude::*;
 
 use super::Ctx;
-use crate::results::shown_value;
-use crate::scenario::{Group, Hint, KeySpec, Kind, Scenario, Value, KEYS, SLIDER_STEPS};
-use crate::Results;
+use study::results::shown_value;
+use study::scenario::{Group, Hint, KeySpec, Kind, Scenario, Value, KEYS, SLIDER_STEPS};
+use study::Results;
 
 /// The hint shown beside a key, from the results (no physics: a field, formatted).
 fn hint_text(spec: &KeySpec, r: Option<&Results>) -> Option<String> {
@@ -21,7 +21,7 @@ fn hint_text(spec: &KeySpec, r: Option<&Results>) -> Option<String> {
 
 /// Six significant digits: derived values (c from ζ, say) stay readable.
 fn fmt_shown(x: f64) -> String {
-    crate::scenario::fmt_num(format!("{x:.5e}").parse().unwrap_or(x))
+    study::scenario::fmt_num(format!("{x:.5e}").parse().unwrap_or(x))
 }
 
 #[component]
@@ -103,7 +103,7 @@ fn Control(spec: &'static KeySpec) -> impl IntoView {
                     prop:value=move || shown().map_or(0.0, |v| slider.position(v)).to_string()
                     on:input=move |ev| {
                         let pos: f64 = event_target_value(&ev).parse().unwrap_or(0.0);
-                        apply(ctx, spec, &crate::scenario::fmt_num(slider.value(pos, count)));
+                        apply(ctx, spec, &study::scenario::fmt_num(slider.value(pos, count)));
                     }/>
                 <input type="text" inputmode="decimal" id=id.clone() class="num" title=range_title.clone()
                     data-testid=format!("input-{}", spec.key)

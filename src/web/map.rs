@@ -4,9 +4,9 @@
 //! arrow keys (Shift: eight cells; Home, End), hear or read what it holds, and set it
 //! with Enter or Space ([`MapView::move_cell`], [`MapView::cell_text`]).
 //!
-//! The cells come from [`crate::study::map_point`] through [`crate::map::GridJob`]; the
-//! picture from [`crate::plots::stability_map_view`], which also says where the cells
-//! lie so that a click can be read back ([`crate::plots::MapFrame::value_at`]).
+//! The cells come from [`study::map::map_point`] through [`numerics::grid::GridJob`]; the
+//! picture from [`view::plots::stability_map_view`], which also says where the cells
+//! lie so that a click can be read back ([`view::plots::MapFrame::value_at`]).
 
 use std::cell::{Cell, RefCell};
 use std::rc::Rc;
@@ -16,11 +16,11 @@ use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea;
 
 use super::{now_ms, Ctx};
-use crate::map::GridJob;
-use crate::page::MapChoice;
-use crate::plots::{self, MapFrame, Style, MAP_CELLS};
-use crate::scenario::Choice;
-use crate::study::{self, MapPoint, MapView, Metric, Reading};
+use numerics::grid::GridJob;
+use study::map::{self as studymap, MapPoint, MapView, Metric, Reading};
+use study::scenario::Choice;
+use view::page::MapChoice;
+use view::plots::{self, MapFrame, Style, MAP_CELLS};
 
 /// Longest slice of map work between two chances for the page to respond [ms].
 const SLICE_MS: f64 = 12.0;
@@ -30,8 +30,8 @@ type CellFn = Box<dyn FnMut(usize, usize) -> MapPoint>;
 struct Job {
     generation: u64,
     grid: GridJob<MapPoint, CellFn>,
-    x: study::Axis,
-    y: study::Axis,
+    x: studymap::Axis,
+    y: studymap::Axis,
     metric: Metric,
 }
 
@@ -106,7 +106,8 @@ pub(super) fn MapPanel() -> impl IntoView {
             let generation = current.get() + 1;
             current.set(generation);
             let (cx, cy) = (x.clone(), y.clone());
-            let cell: CellFn = Box::new(move |i, j| study::map_point(&s, &cx, &cy, i, j, reading));
+            let cell: CellFn =
+                Box::new(move |i, j| studymap::map_point(&s, &cx, &cy, i, j, reading));
             let grid = GridJob::new(x.values.len(), y.values.len(), cell);
             *job.borrow_mut() = Some(Job {
                 generation,
@@ -141,7 +142,7 @@ pub(super) fn MapPanel() -> impl IntoView {
         let Some(c) = canvas.get() else { return };
         let s = ctx.scenario.get_untracked();
         let here = ctx.out.with_untracked(|o| {
-            study::position(&s, o.as_ref().map(|o| o.results.as_ref()), &v.x, &v.y)
+            studymap::position(&s, o.as_ref().map(|o| o.results.as_ref()), &v.x, &v.y)
         });
         let Some(backend) = super::sized_backend(&c, 200) else {
             return;
@@ -188,7 +189,7 @@ pub(super) fn MapPanel() -> impl IntoView {
         // Four significant digits: a click is not more precise than that.
         let round = |v: f64| format!("{v:.3e}").parse().unwrap_or(v);
         let base = ctx.scenario.get_untracked();
-        match study::point_scenario(&base, &v.x, round(vx), &v.y, round(vy)) {
+        match studymap::point_scenario(&base, &v.x, round(vx), &v.y, round(vy)) {
             Ok(s) => {
                 if focus.get_untracked().is_some() {
                     focus.set(Some(v.nearest_cell(Some((vx, vy)))));
@@ -207,7 +208,7 @@ pub(super) fn MapPanel() -> impl IntoView {
         };
         let s = ctx.scenario.get_untracked();
         let here = ctx.out.with_untracked(|o| {
-            study::position(&s, o.as_ref().map(|o| o.results.as_ref()), &v.x, &v.y)
+            studymap::position(&s, o.as_ref().map(|o| o.results.as_ref()), &v.x, &v.y)
         });
         focus.set(Some(v.nearest_cell(here)));
     };
@@ -221,7 +222,7 @@ pub(super) fn MapPanel() -> impl IntoView {
             let (Some(&xv), Some(&yv)) = (v.x.values.get(cell.0), v.y.values.get(cell.1)) else {
                 return;
             };
-            match study::point_scenario(&ctx.scenario.get_untracked(), &v.x, xv, &v.y, yv) {
+            match studymap::point_scenario(&ctx.scenario.get_untracked(), &v.x, xv, &v.y, yv) {
                 Ok(s) => ctx.scenario.set(s),
                 Err(e) => map_error.set(Some(format!("Not set: {e}"))),
             }
@@ -237,7 +238,9 @@ pub(super) fn MapPanel() -> impl IntoView {
 
     let set_axis = move |which: usize, key: String| {
         ctx.map.update(|m| {
-            let k = study::numeric_keys().find(|k| k.key == key).map(|k| k.key);
+            let k = studymap::numeric_keys()
+                .find(|k| k.key == key)
+                .map(|k| k.key);
             if which == 0 {
                 m.x = k;
             } else {
@@ -252,7 +255,7 @@ pub(super) fn MapPanel() -> impl IntoView {
                 aria-label=if which == 0 { "Key across" } else { "Key up" }
                 on:change=move |ev| set_axis(which, event_target_value(&ev))
                 prop:value=selected>
-                {study::numeric_keys().map(|k| view! {
+                {studymap::numeric_keys().map(|k| view! {
                     <option value=k.key selected=move || selected() == k.key>{format!("{} ({})", k.label, k.key)}</option>
                 }).collect_view()}
             </select>

@@ -1,8 +1,8 @@
 //! The browser page (wasm32 only): a thin leptos shell over the core.
 //!
 //! Inputs become a [`Scenario`] through the same key table as the CLI; [`Results`]
-//! become pixels through [`crate::plots`]. No physics here. The page is a set of views
-//! ([`crate::page::View`], `view=` in the URL), each a set of control groups and plots.
+//! become pixels through [`view::plots`]. No physics here. The page is a set of views
+//! ([`view::page::View`], `view=` in the URL), each a set of control groups and plots.
 //!
 //! * [`app`] — the page, its views, the run loop (with the cost gate) and the URL;
 //! * [`controls`] — one slider and text field per key, from the key table;
@@ -28,9 +28,9 @@ use std::rc::Rc;
 use leptos::prelude::*;
 use wasm_bindgen::{JsCast, JsValue};
 
-use crate::page::{MapChoice, View};
-use crate::scenario::Scenario;
-use crate::Results;
+use study::scenario::Scenario;
+use study::Results;
+use view::page::{MapChoice, View};
 
 pub use app::App;
 
@@ -45,8 +45,8 @@ pub fn mount() {
 #[wasm_bindgen::prelude::wasm_bindgen]
 pub fn bench_chain(query: &str, repeat: u32) -> String {
     let report = Scenario::from_query(query)
-        .map_err(crate::Error::from)
-        .and_then(|s| crate::chain::bench(&s, repeat as usize, &now_ms));
+        .map_err(study::Error::from)
+        .and_then(|s| study::engine::bench(&s, repeat as usize, &now_ms));
     match report {
         Ok(r) => serde_json::to_string(&r).unwrap_or_default(),
         Err(e) => serde_json::json!({ "error": e.to_string() }).to_string(),
@@ -57,7 +57,7 @@ pub fn bench_chain(query: &str, repeat: u32) -> String {
 /// scripts/bench.sh): the JSON of `brakevib suite`, or `{"error": …}`.
 #[wasm_bindgen::prelude::wasm_bindgen]
 pub fn bench_suite(repeat: u32) -> String {
-    match crate::bench::suite(repeat as usize, &now_ms) {
+    match study::bench::suite(repeat as usize, &now_ms) {
         Ok(r) => serde_json::to_string(&r).unwrap_or_default(),
         Err(e) => serde_json::json!({ "error": e.to_string() }).to_string(),
     }
@@ -91,7 +91,7 @@ pub(crate) struct Ctx {
     /// The open step of the guided tour (1-based).
     tour: RwSignal<Option<usize>>,
     /// The time window of every time plot (None: the whole record).
-    zoom: RwSignal<Option<crate::zoom::TimeWindow>>,
+    zoom: RwSignal<Option<view::zoom::TimeWindow>>,
 }
 
 /// A plotters backend on canvas `c`, its pixel buffer sized to its CSS box (at least

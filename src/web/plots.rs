@@ -1,7 +1,7 @@
-//! A plot figure: a canvas drawn by [`crate::plots`] through [`super::canvas::Canvas`],
+//! A plot figure: a canvas drawn by [`view::plots`] through [`super::canvas::Canvas`],
 //! redrawn on new results and on resize, with a PNG download.
 //!
-//! The time plots ([`plots::TIME_PLOTS`]) share one time window ([`crate::zoom`]): drag
+//! The time plots ([`plots::TIME_PLOTS`]) share one time window ([`view::zoom`]): drag
 //! across one to zoom all of them, Shift+drag to pan, double-click (or "Whole record")
 //! to reset; with the plot focused, + − ← → and 0 do the same from the keyboard.
 
@@ -11,8 +11,8 @@ use wasm_bindgen::JsCast;
 
 use super::canvas::Canvas;
 use super::{download_url, Ctx};
-use crate::plots::{self, Style, TimeFrame};
-use crate::zoom::TimeWindow;
+use view::plots::{self, Style, TimeFrame};
+use view::zoom::TimeWindow;
 
 /// A drag on a time plot: where it started and where the pointer is [CSS px from the
 /// canvas's left edge], and whether it pans (Shift) or zooms.
@@ -142,7 +142,7 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
     };
     let on_key = move |ev: leptos::ev::KeyboardEvent| {
         let Some(f) = frame.get_value() else { return };
-        if let Some(w) = crate::zoom::after_key(
+        if let Some(w) = view::zoom::after_key(
             &ev.key(),
             ctx.zoom.get_untracked(),
             f.t_s,
@@ -229,13 +229,13 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
 }
 
 /// The plot's text alternative: a one-line summary (also the canvas's description) and
-/// its data as a table on request ([`crate::describe`]).
+/// its data as a table on request ([`view::describe`]).
 #[component]
 pub(super) fn PlotText(id: &'static str) -> impl IntoView {
     let ctx = expect_context::<Ctx>();
     let line = move || {
         ctx.out
-            .with(|o| o.as_ref().map(|o| crate::describe::summary(id, &o.results)))
+            .with(|o| o.as_ref().map(|o| view::describe::summary(id, &o.results)))
             .unwrap_or_default()
     };
     let open = RwSignal::new(false);
@@ -244,7 +244,7 @@ pub(super) fn PlotText(id: &'static str) -> impl IntoView {
         <details class="data" on:toggle=move |ev| open.set(event_target::<web_sys::HtmlDetailsElement>(&ev).open())>
             <summary data-testid=format!("data-{id}")>"Data as a table"</summary>
             {move || open.get().then(|| ctx.out.with(|o| o.as_ref().map(|o| {
-                let t = crate::describe::table(id, &o.results);
+                let t = view::describe::table(id, &o.results);
                 view! {
                     <table data-testid=format!("table-{id}")>
                         <thead><tr>{t.headers.iter().map(|h| view! { <th scope="col">{h.clone()}</th> }).collect_view()}</tr></thead>

@@ -5,10 +5,10 @@
 use leptos::prelude::*;
 
 use super::Ctx;
-use crate::modal::LoadState;
-use crate::page::View;
-use crate::resonance::{Row, Verdict};
-use crate::Results;
+use physics::modal::LoadState;
+use physics::resonance::{Row, Verdict};
+use study::Results;
+use view::page::View;
 
 fn opt_hz(f: Option<f64>) -> String {
     f.map_or_else(|| "not real".to_owned(), |f| format!("{f:.1}"))
@@ -31,7 +31,7 @@ fn CompensatorTables() -> impl IntoView {
         let c = &r.compensator;
         let a = &c.analysis;
         let used = |rod_tip: bool| {
-            if (a.mount == crate::modal::Mount::RodTip) == rod_tip {
+            if (a.mount == physics::modal::Mount::RodTip) == rod_tip {
                 "used"
             } else {
                 ""
@@ -84,10 +84,10 @@ fn CompensatorTables() -> impl IntoView {
             .variants
             .iter()
             .map(|v| view! {
-                <tr><td>{format!("{} ({})", v.geometry, v.source)}</td><td>{crate::choice::Choice::label(v.theory)}</td>
+                <tr><td>{format!("{} ({})", v.geometry, v.source)}</td><td>{physics::choice::Choice::label(v.theory)}</td>
                     <td>{if v.with_block { "with the block" } else { "free rod" }}</td><td>{if v.loaded { "loaded" } else { "unloaded" }}</td>
-                    <td class="n">{opt_hz(v.f1_hz)}</td><td class="n">{dev(v.f1_hz, crate::paper::PAPER_MODES_HZ[0])}</td>
-                    <td class="n">{opt_hz(v.f2_hz)}</td><td class="n">{dev(v.f2_hz, crate::paper::PAPER_MODES_HZ[1])}</td></tr>
+                    <td class="n">{opt_hz(v.f1_hz)}</td><td class="n">{dev(v.f1_hz, study::paper::PAPER_MODES_HZ[0])}</td>
+                    <td class="n">{opt_hz(v.f2_hz)}</td><td class="n">{dev(v.f2_hz, study::paper::PAPER_MODES_HZ[1])}</td></tr>
             })
             .collect_view()
             .into_any()

@@ -1,13 +1,13 @@
 //! The guided tour's panel: the step's title, text and question (from
-//! [`crate::tour`]), Back / Next (also the arrow keys), a link to the step, and a way
+//! [`view::tour`]), Back / Next (also the arrow keys), a link to the step, and a way
 //! out that keeps the current state.
 
 use leptos::prelude::*;
 use wasm_bindgen::JsCast;
 
 use super::Ctx;
-use crate::scenario::PRESETS;
-use crate::tour::{self, TOUR};
+use study::scenario::PRESETS;
+use view::tour::{self, TOUR};
 
 /// Opens step `n` (1-based): its scenario, preset and view.
 pub(super) fn go(ctx: Ctx, n: usize) {

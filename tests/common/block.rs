@@ -4,7 +4,7 @@
 
 #![allow(clippy::unwrap_used)] // test code
 
-use brakevib::scenario::{Damping, FrictionSpeed, Material, Scenario, CAST_IRON_K, COMPOSITE_K};
+use study::scenario::{Damping, FrictionSpeed, Material, Scenario, CAST_IRON_K, COMPOSITE_K};
 
 /// μ(v) of the scenario, written out from the key table's formulas.
 #[derive(Clone, Copy, Debug)]

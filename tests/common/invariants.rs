@@ -15,7 +15,7 @@
 //! 4.2 ν at atol = 0.023 m/s); a phase the driver got wrong breaks it by orders of
 //! magnitude (10⁹ ν in the bug this guards against).
 
-use brakevib::models::Series;
+use numerics::series::{Columns, Series};
 
 /// What a record must satisfy, and the solver tolerances that set the slack.
 pub struct Contact<'a> {
@@ -38,19 +38,20 @@ pub struct Contact<'a> {
     pub displacement: &'static str,
 }
 
-fn col<'a>(s: &'a Series, name: &str) -> Result<&'a [f64], String> {
-    s.get(name).ok_or_else(|| format!("no column {name}"))
+/// A column by its CSV header: the checker reads the record as a CSV reader would.
+fn col<'a, C: Columns>(s: &'a Series<C>, name: &str) -> Result<&'a [f64], String> {
+    s.by_name(name).ok_or_else(|| format!("no column {name}"))
 }
 
 /// Every violated sample as a line of text (empty when the record is sound).
-pub fn violations(s: &Series, c: &Contact) -> Result<Vec<String>, String> {
+pub fn violations<C: Columns>(s: &Series<C>, c: &Contact) -> Result<Vec<String>, String> {
     let t = col(s, "t_s")?;
     let v_rel = col(s, "v_rel_m_s")?;
     let f = col(s, "friction_n")?;
     let phase = col(s, "phase")?;
     let v = col(s, c.velocity)?;
     let y = col(s, c.displacement)?;
-    let normal = s.get("normal_force_n");
+    let normal = s.by_name("normal_force_n");
     let v_wheel = col(s, "v_wheel_m_s")?;
     let mut out = Vec::new();
     for k in 0..s.len() {
@@ -82,7 +83,7 @@ pub fn violations(s: &Series, c: &Contact) -> Result<Vec<String>, String> {
 }
 
 /// The violations of a record as a test failure message (first five and the count).
-pub fn check(s: &Series, c: &Contact) -> Result<(), String> {
+pub fn check<C: Columns>(s: &Series<C>, c: &Contact) -> Result<(), String> {
     let bad = violations(s, c)?;
     if bad.is_empty() {
         return Ok(());

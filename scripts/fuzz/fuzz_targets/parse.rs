@@ -4,10 +4,10 @@
 //! cheap enough for a fuzzer's pace) and every plot drawn to SVG. None may panic.
 #![no_main]
 
-use brakevib::page::PageState;
-use brakevib::plots::{by_id, Style, PLOTS};
-use brakevib::scenario::{Scenario, KEYS};
-use brakevib::Engine;
+use brakevib::view::page::PageState;
+use brakevib::view::plots::{by_id, Style, PLOTS};
+use brakevib::study::scenario::{Scenario, KEYS};
+use brakevib::study::Engine;
 use libfuzzer_sys::fuzz_target;
 use plotters::prelude::{IntoDrawingArea, SVGBackend};
 

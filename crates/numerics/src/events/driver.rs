@@ -1,0 +1,533 @@
+//! The driver: integrates a [`Model`] across its events and resamples it uniformly.
+//!
+//! ```text
+//! segments  [0, κ₁], [κ₁, κ₂], …, [κ_m, T)      κ = the model's kinks in (0, T)
+//! in each, DOPRI5 [1] on y' = f_p(t, y); after every accepted step [t₀, t₀+h]:
+//!   for each event i of phase p, h_i(t) = s_i · g_i(t, y_dense(t)):
+//!     armed:    prove the step free of zeros, or probe, guard and bisect   (locate.rs)
+//!     disarmed: scan 64 probes; arm where h > ν, or fire where h < −ν first
+//!   the earliest zero fires: Switch(q) → restart at t_e in phase q with a fresh
+//!   initial step, Stop → end the run, Record → note it and go on
+//!   none: the net — every boundary event must have h ≥ −ν at the step's end (and,
+//!   for a general g, at every sample in it); a failure is located, fired and counted
+//!   in `Run::events_recovered`
+//! samples t_k = k / f_s, k = 0 … ⌊T f_s⌋ − 1, taken on the dense output of the
+//! phase that holds at t_k (a sample at an event time belongs to the old phase)
+//! ```
+//! Chatter: an event is *armed* only once s·g exceeds the noise level
+//! ν = Σ |w_j| (atol + rtol |y_j|) of its g; after a switch every event of the new
+//! phase starts disarmed, so one that is at zero at the restart time cannot fire
+//! there. A disarmed event is scanned at 64 points of its step: a state that visits
+//! the phase's side and leaves it between two quarter probes (a reverse slip shorter
+//! than a quarter of the first step) fires as it should. The model's `on_event`
+//! returns a phase consistent at the event (Leine's transition conditions [3]). The
+//! step budget `Options::max_steps` is global over all restarts.
+//!
+//! With a model whose events never fire before a stop, the driver takes exactly the
+//! steps of `block::simulate` and samples the same values (the friction oscillator's
+//! `Contact::StopAtStick` relies on it): the zero-free test, the quarter probes and
+//! the bisection are those of `block.rs`, the guard only adds probes.
+//!
+//! References:
+//! 1. E. Hairer, S. P. Nørsett, G. Wanner, *Solving Ordinary Differential Equations I*,
+//!    2nd ed., Springer 1993, §II.4–II.6 (DOPRI5, dense output).
+//! 2. L. F. Shampine, I. Gladwell, R. W. Brankin, "Reliable solution of special event
+//!    location problems for ODEs", ACM TOMS 17 (1991) 11–25 (locate on the interpolant,
+//!    guard against pairs of roots inside a step).
+//! 3. R. I. Leine, D. H. van Campen, A. de Kraker, L. van den Steen, Nonlinear
+//!    Dynamics 16 (1998) 41–54 (switch model).
+
+use super::locate::{self, Arming, Zero};
+use super::{Action, Direction, Event, EventShape, Model, PhaseCode};
+use crate::error::{ModelError, OdeError};
+use crate::ode::{self, Control, DenseStep, OdeSystem, Options, Stats};
+use crate::series::{Columns, Series};
+
+/// A maximal time interval spent in one phase.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct PhaseInterval<P> {
+    /// The phase.
+    pub kind: P,
+    /// Start [s].
+    pub start_s: f64,
+    /// End [s].
+    pub end_s: f64,
+}
+
+impl<P> PhaseInterval<P> {
+    /// Length [s].
+    pub fn duration_s(&self) -> f64 {
+        self.end_s - self.start_s
+    }
+}
+
+/// An event that fired.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EventRecord<P> {
+    /// Located time [s] (the upper end of the final bracket, where s·g ≤ 0).
+    pub t_s: f64,
+    /// Width of the final bisection bracket [s].
+    pub bracket_s: f64,
+    /// Event name.
+    pub name: &'static str,
+    /// g at `t_s` on the dense output [units of g].
+    pub g: f64,
+    /// Phase before.
+    pub from: P,
+    /// Phase after (= `from` for a recorded or stopping event).
+    pub to: P,
+    /// State at `t_s` on the dense output, before the model's projection [state units].
+    pub state: Vec<f64>,
+}
+
+/// A run of the driver.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Run<P, C: Columns> {
+    /// Uniform samples on [0, end): the time, the model's columns, the phase code.
+    pub series: Series<C>,
+    /// Phases in time order (consecutive intervals differ in phase).
+    pub phases: Vec<PhaseInterval<P>>,
+    /// Events in time order (switches, stops and records).
+    pub events: Vec<EventRecord<P>>,
+    /// Solver work summed over all restarts.
+    pub stats: Stats,
+    /// End of the record [s]: the duration, or the stop time.
+    pub end_time_s: f64,
+    /// A stop event (or the start) ended the run.
+    pub stopped: bool,
+    /// Events the search missed and the phase-invariant net caught: a boundary event
+    /// whose g was found on the fired side at a step's end (or, for a general g, at a
+    /// sample), then located on the dense output and fired. Zero on every model of
+    /// this crate; anything else is a bug in a model's event shape.
+    pub events_recovered: u32,
+}
+
+struct PhaseSystem<'a, M: Model + ?Sized> {
+    model: &'a M,
+    phase: M::Phase,
+}
+
+impl<M: Model + ?Sized> OdeSystem for PhaseSystem<'_, M> {
+    fn dim(&self) -> usize {
+        self.model.dim()
+    }
+    #[inline]
+    fn rhs(&self, t: f64, y: &[f64], dydt: &mut [f64]) {
+        self.model.rhs(self.phase, t, y, dydt);
+    }
+}
+
+/// Arming state of one event: `Some(s)` once s·g has exceeded the noise level.
+type Arm = Option<f64>;
+
+/// One accepted step of one phase, as the event search sees it.
+struct StepContext<'a, 's, M: Model + ?Sized> {
+    model: &'a M,
+    phase: M::Phase,
+    events: &'a [Event],
+    step: &'a DenseStep<'s>,
+    opts: &'a Options,
+}
+
+impl<M: Model + ?Sized> StepContext<'_, '_, M> {
+    /// g and its noise level ν of event `i` at `t`.
+    fn g_and_noise(&self, i: usize, t: f64, buf: &mut [f64]) -> (f64, f64) {
+        self.step.eval(t, buf);
+        let g = self.model.event_value(self.phase, i, t, buf);
+        (g, locate::noise(&self.events[i].shape, buf, self.opts))
+    }
+
+    /// Whether event `i` firing at `z` changes the phase: only a boundary can, and
+    /// only if the model, asked at the crossing, does not restart in the same phase.
+    fn changes_phase(&self, i: usize, z: Zero, buf: &mut [f64]) -> bool {
+        if !self.events[i].boundary {
+            return false;
+        }
+        self.step.eval(z.0, buf);
+        let mut y = buf.to_vec();
+        !matches!(
+            self.model.on_event(self.phase, i, z.0, &mut y),
+            Action::Switch(q) if q == self.phase
+        )
+    }
+
+    /// s·g of event `i` at `t`.
+    fn h(&self, i: usize, s: f64, t: f64, buf: &mut [f64]) -> f64 {
+        self.step.eval(t, buf);
+        s * self.model.event_value(self.phase, i, t, buf)
+    }
+
+    /// The earliest zero on [t_from, t₁] over the phase's events (arming those that
+    /// are not yet armed).
+    fn earliest_zero(
+        &self,
+        arms: &mut [Arm],
+        t_from: f64,
+        buf: &mut [f64],
+    ) -> Option<(usize, Zero)> {
+        let t1 = self.step.t1();
+        let mut best: Option<(usize, Zero)> = None;
+        let mut keep = |i: usize, z: Zero| {
+            if best.is_none_or(|(_, b)| z.0 < b.0) {
+                best = Some((i, z));
+            }
+        };
+        for (i, ev) in self.events.iter().enumerate() {
+            let (s, a0) = match arms[i] {
+                Some(s) => (s, t_from),
+                None => {
+                    let scratch = std::cell::RefCell::new(buf.to_vec());
+                    let mut g = |t: f64| self.g_and_noise(i, t, &mut scratch.borrow_mut());
+                    let mut fires = |z: Zero| self.changes_phase(i, z, &mut scratch.borrow_mut());
+                    match locate::scan_disarmed(&mut g, ev.direction, t_from, t1, &mut fires) {
+                        Arming::Armed { sign, at_s } => {
+                            arms[i] = Some(sign);
+                            (sign, at_s)
+                        }
+                        Arming::Fired(z) => {
+                            keep(i, z);
+                            continue;
+                        }
+                        Arming::Quiet => continue,
+                    }
+                }
+            };
+            let bound = locate::chord_bound(&ev.shape, self.step);
+            // Fast path of the zero-free test (most steps end here).
+            if let (Some(b), true) = (bound, a0 == self.step.t0) {
+                let h0 = self.h(i, s, a0, buf);
+                let h1 = self.h(i, s, t1, buf);
+                if h0 > 0.0 && h0.min(h1) > b {
+                    continue;
+                }
+            }
+            let mut hfn = |tt: f64| self.h(i, s, tt, buf);
+            if let Some(z) = locate::locate(&mut hfn, self.step, a0, bound) {
+                keep(i, z);
+            }
+        }
+        best
+    }
+
+    /// The net: the first boundary event found on its fired side (h < −ν) at the
+    /// step's end or, for a general g, at a sample in (t_from, t₁], located on
+    /// [t_from, t_fail] by the disarmed scan.
+    fn missed_boundary(
+        &self,
+        arms: &[Arm],
+        t_from: f64,
+        buf: &mut [f64],
+        sample_rate_hz: f64,
+    ) -> Option<(usize, Zero)> {
+        let t1 = self.step.t1();
+        let mut best: Option<(usize, Zero)> = None;
+        for (i, ev) in self.events.iter().enumerate() {
+            let Some(s) = arms[i].or_else(|| locate::phase_sign(ev.direction)) else {
+                continue;
+            };
+            if !ev.boundary {
+                continue;
+            }
+            let fails = |t: f64, buf: &mut [f64]| {
+                let (g, nu) = self.g_and_noise(i, t, buf);
+                s * g < -nu
+            };
+            let mut t_fail = None;
+            if matches!(ev.shape, EventShape::General) {
+                let mut k = (t_from * sample_rate_hz).floor() + 1.0;
+                while k / sample_rate_hz <= t1 {
+                    if fails(k / sample_rate_hz, buf) {
+                        t_fail = Some(k / sample_rate_hz);
+                        break;
+                    }
+                    k += 1.0;
+                }
+            }
+            if t_fail.is_none() && fails(t1, buf) {
+                t_fail = Some(t1);
+            }
+            let Some(tf) = t_fail else { continue };
+            // Where it fired on [t_from, tf]: as if disarmed there, with h(t_from)
+            // on the phase's side or within the band.
+            let scratch = std::cell::RefCell::new(buf.to_vec());
+            let mut g = |t: f64| self.g_and_noise(i, t, &mut scratch.borrow_mut());
+            let mut fires = |z: Zero| self.changes_phase(i, z, &mut scratch.borrow_mut());
+            let direction = if s > 0.0 {
+                Direction::Falling
+            } else {
+                Direction::Rising
+            };
+            let z = match locate::scan_disarmed(&mut g, direction, t_from, tf, &mut fires) {
+                Arming::Fired(z) => z,
+                Arming::Armed { at_s, .. } => {
+                    let mut hfn = |tt: f64| self.h(i, s, tt, buf);
+                    first_sign_change(&mut hfn, at_s, tf)
+                }
+                Arming::Quiet => continue,
+            };
+            if !self.changes_phase(i, z, buf) {
+                continue;
+            }
+            if best.is_none_or(|(_, b)| z.0 < b.0) {
+                best = Some((i, z));
+            }
+        }
+        best
+    }
+}
+
+/// The first zero of h on [a, b] with h(a) > 0 ≥ h(b), by probing at 64 points
+/// and bisecting the first bracket.
+fn first_sign_change(h: &mut dyn FnMut(f64) -> f64, a: f64, b: f64) -> Zero {
+    const PROBES: usize = 64;
+    let mut lo = a;
+    for p in 1..=PROBES {
+        let tp = a + (b - a) * p as f64 / PROBES as f64;
+        if h(tp) <= 0.0 {
+            return locate::bisect(h, lo, tp);
+        }
+        lo = tp;
+    }
+    (b, 0.0)
+}
+
+/// What the observer found in a step.
+enum Found<P> {
+    Switch { t: f64, y: Vec<f64>, to: P },
+    Stop { t: f64 },
+}
+
+/// Integrates `model` over [0, `duration_s`), sampled at `sample_rate_hz` [Hz], across
+/// its events. `opts.max_steps` bounds the steps of the whole run.
+pub fn simulate<M: Model + ?Sized>(
+    model: &M,
+    duration_s: f64,
+    sample_rate_hz: f64,
+    opts: &Options,
+) -> Result<Run<M::Phase, M::Column>, ModelError> {
+    if !(duration_s > 0.0 && duration_s.is_finite()) {
+        return Err(ModelError::OutOfRange {
+            field: "duration_s",
+            value: duration_s,
+            range: "finite and > 0 s",
+        });
+    }
+    if !(sample_rate_hz > 0.0 && sample_rate_hz.is_finite()) {
+        return Err(ModelError::OutOfRange {
+            field: "sample_rate_hz",
+            value: sample_rate_hz,
+            range: "finite and > 0 Hz",
+        });
+    }
+    model.validate()?;
+    let n = model.dim();
+    let mut y = model.initial_state();
+    if y.len() != n {
+        return Err(ModelError::StateLength {
+            dim: n,
+            got: y.len(),
+        });
+    }
+
+    let n_total = (duration_s * sample_rate_hz + 1e-9).floor().max(1.0) as usize;
+    let sample_t = |k: usize| k as f64 / sample_rate_hz;
+    let mut columns = vec![M::Column::TIME];
+    columns.extend(model.columns());
+    let n_out = columns.len() - 1;
+    columns.push(M::Column::PHASE);
+    let mut series = Series::with_columns(columns, n_total);
+    let mut row = vec![0.0; n_out + 2];
+    let mut push = |series: &mut Series<M::Column>, phase: M::Phase, t: f64, y: &[f64]| {
+        row[0] = t;
+        model.output(phase, t, y, &mut row[1..=n_out]);
+        row[n_out + 1] = phase.code();
+        series.push_row(&row);
+    };
+
+    let start = model.start(&mut y);
+    let mut phase = start.phase;
+    let mut phases = Vec::new();
+    let mut events_out: Vec<EventRecord<M::Phase>> = Vec::new();
+    let mut stats = Stats::default();
+    if start.stop {
+        push(&mut series, phase, 0.0, &y);
+        phases.push(PhaseInterval {
+            kind: phase,
+            start_s: 0.0,
+            end_s: 0.0,
+        });
+        return Ok(Run {
+            series,
+            phases,
+            events: events_out,
+            stats,
+            end_time_s: 0.0,
+            stopped: true,
+            events_recovered: 0,
+        });
+    }
+
+    let mut bounds = vec![0.0];
+    let mut kinks: Vec<f64> = model
+        .kinks_s()
+        .into_iter()
+        .filter(|&k| k > 0.0 && k < duration_s)
+        .collect();
+    kinks.sort_by(f64::total_cmp);
+    bounds.extend(kinks);
+    bounds.push(duration_s);
+
+    let mut next = 0usize;
+    let mut phase_start = 0.0;
+    let mut events = model.events(phase);
+    let mut arms: Vec<Arm> = vec![None; events.len()];
+    let mut buf = vec![0.0; n];
+    let mut t = 0.0;
+    let mut seg = 0usize;
+    let mut stopped_at: Option<f64> = None;
+    let mut recovered = 0u32;
+
+    while seg + 1 < bounds.len() {
+        let t1 = bounds[seg + 1];
+        if t1 - t <= 1e-12 * t1.max(1.0) {
+            seg += 1;
+            t = t1;
+            continue;
+        }
+        let used = stats.accepted + stats.rejected;
+        if used >= opts.max_steps {
+            return Err(OdeError::StepBudget {
+                max_steps: opts.max_steps,
+                t_s: t,
+                t_end_s: duration_s,
+            }
+            .into());
+        }
+        let budget = Options {
+            max_steps: opts.max_steps - used,
+            ..*opts
+        };
+        let sys = PhaseSystem { model, phase };
+        let mut found: Option<Found<M::Phase>> = None;
+        let outcome = ode::integrate(&sys, t, &y, t1, &budget, |step: &DenseStep<'_>| {
+            let mut t_from = step.t0;
+            let end = loop {
+                let ctx = StepContext {
+                    model,
+                    phase,
+                    events: &events,
+                    step,
+                    opts,
+                };
+                // The earliest zero over the events of this phase; else the net.
+                let zero = ctx.earliest_zero(&mut arms, t_from, &mut buf).or_else(|| {
+                    let missed = ctx.missed_boundary(&arms, t_from, &mut buf, sample_rate_hz);
+                    if missed.is_some() {
+                        recovered += 1;
+                    }
+                    missed
+                });
+                let Some((i, (te, bracket))) = zero else {
+                    break step.t1();
+                };
+                step.eval(te, &mut buf);
+                let g_at = model.event_value(phase, i, te, &buf);
+                let state = buf.clone();
+                let mut y_new = buf.clone();
+                let action = model.on_event(phase, i, te, &mut y_new);
+                let to = match action {
+                    Action::Switch(q) => q,
+                    _ => phase,
+                };
+                events_out.push(EventRecord {
+                    t_s: te,
+                    bracket_s: bracket,
+                    name: events[i].name,
+                    g: g_at,
+                    from: phase,
+                    to,
+                    state,
+                });
+                match action {
+                    Action::Record => {
+                        arms[i] = None;
+                        t_from = te;
+                    }
+                    Action::Switch(q) => {
+                        found = Some(Found::Switch {
+                            t: te,
+                            y: y_new,
+                            to: q,
+                        });
+                        break te;
+                    }
+                    Action::Stop => {
+                        found = Some(Found::Stop { t: te });
+                        break te;
+                    }
+                }
+            };
+            while next < n_total && sample_t(next) <= end {
+                let ts = sample_t(next);
+                step.eval(ts, &mut buf);
+                push(&mut series, phase, ts, &buf);
+                next += 1;
+            }
+            if found.is_some() {
+                Control::Stop
+            } else {
+                Control::Continue
+            }
+        });
+        let outcome = outcome
+            .map_err(|e| e.for_whole_run(opts.max_steps, duration_s, stats.stiff_since_s))?;
+        stats.add(outcome.stats);
+        match found {
+            None => {
+                y = outcome.y;
+                t = t1;
+                seg += 1;
+            }
+            Some(Found::Stop { t: te }) => {
+                stopped_at = Some(te);
+                break;
+            }
+            Some(Found::Switch { t: te, y: ye, to }) => {
+                if to != phase {
+                    phases.push(PhaseInterval {
+                        kind: phase,
+                        start_s: phase_start,
+                        end_s: te,
+                    });
+                    phase_start = te;
+                }
+                phase = to;
+                events = model.events(phase);
+                arms = vec![None; events.len()];
+                y = ye;
+                t = te;
+            }
+        }
+    }
+    // The end point of the last step may sit a rounding error below the last sample.
+    while stopped_at.is_none() && next < n_total && sample_t(next) < duration_s {
+        let ts = sample_t(next);
+        push(&mut series, phase, ts, &y);
+        next += 1;
+    }
+    let end_time_s = stopped_at.unwrap_or(duration_s);
+    phases.push(PhaseInterval {
+        kind: phase,
+        start_s: phase_start,
+        end_s: end_time_s,
+    });
+    Ok(Run {
+        series,
+        phases,
+        events: events_out,
+        stats,
+        end_time_s,
+        stopped: stopped_at.is_some(),
+        events_recovered: recovered,
+    })
+}

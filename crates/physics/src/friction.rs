@@ -1,0 +1,370 @@
+//! Friction laws of the brake shoe, paper Eqs. (16), (17) and Fig. 8.
+//!
+//! ```text
+//! Karwatzki:  μ(T, v) = k1 · (T + k2)/(T + k3) · (v + k4)/(v + k5)
+//!             T = shoe (normal) force [kN], v = speed [km/h] (|v| is used)
+//! cast iron:  0.6 (1.6T+100)/(8T+100) · (v+100)/(5v+100)  = k (0.024, 62.5, 12.5, 100, 20)
+//! composite:  0.44 (0.1T+20)/(0.4T+20) · (v+150)/(2v+150) = k (0.055, 200, 50, 150, 75)
+//! ```
+//! With μ at the relative speed, the slope dμ/dv < 0 acts as a negative damping
+//! N |dμ/dv| [N·s/m]: steady sliding is unstable when the block's c is smaller.
+
+use serde::Serialize;
+
+/// At which speed the friction coefficient is evaluated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FrictionSpeed {
+    /// μ at the wheel tread speed: the paper's §5.1 and Eq. (11).
+    Wheel,
+    /// μ at the relative sliding speed v_rel = v_wheel − ẏ, as Eq. (9) writes it.
+    Relative,
+}
+
+crate::choice_enum!(FrictionSpeed, [Wheel => "wheel": "wheel speed", Relative => "relative": "relative speed"]);
+
+/// Cast-iron Karwatzki coefficients (k1…k5) equivalent to the paper's Eq. (16).
+pub const CAST_IRON_K: [f64; 5] = [0.024, 62.5, 12.5, 100.0, 20.0];
+/// Composite Karwatzki coefficients (k1…k5) equivalent to the paper's Eq. (17).
+pub const COMPOSITE_K: [f64; 5] = [0.055, 200.0, 50.0, 150.0, 75.0];
+
+/// A friction law μ(T, v).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "kebab-case", tag = "law")]
+pub enum FrictionLaw {
+    /// Karwatzki form with coefficients k1…k5 (k2, k3 in kN; k4, k5 in km/h).
+    Karwatzki {
+        /// Coefficients k1…k5.
+        k: [f64; 5],
+    },
+    /// Constant μ.
+    Constant {
+        /// Coefficient [-].
+        mu: f64,
+    },
+}
+
+/// A law at a fixed shoe force: μ(v) = scale · (v + k4)/(v + k5), v in km/h.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpeedLaw {
+    /// Force-dependent factor k1 (T+k2)/(T+k3) [-].
+    pub scale: f64,
+    /// k4 [km/h].
+    pub k4: f64,
+    /// k5 [km/h].
+    pub k5: f64,
+}
+
+impl SpeedLaw {
+    /// μ at speed `v_kmh` [km/h] (|v| used).
+    #[inline]
+    pub fn mu(&self, v_kmh: f64) -> f64 {
+        let v = v_kmh.abs();
+        self.scale * (v + self.k4) / (v + self.k5)
+    }
+
+    /// dμ/d|v| [1/(km/h)].
+    #[inline]
+    pub fn dmu_dv_kmh(&self, v_kmh: f64) -> f64 {
+        let d = v_kmh.abs() + self.k5;
+        self.scale * (self.k5 - self.k4) / (d * d)
+    }
+
+    /// dμ/d|v| [1/(m/s)] at speed `v_m_s` [m/s].
+    #[inline]
+    pub fn dmu_dv_m_s(&self, v_m_s: f64) -> f64 {
+        3.6 * self.dmu_dv_kmh(3.6 * v_m_s)
+    }
+}
+
+impl FrictionLaw {
+    /// The law at shoe force `t_kn` [kN].
+    pub fn at_force(&self, t_kn: f64) -> SpeedLaw {
+        match *self {
+            FrictionLaw::Karwatzki { k } => SpeedLaw {
+                scale: k[0] * (t_kn + k[1]) / (t_kn + k[2]),
+                k4: k[3],
+                k5: k[4],
+            },
+            FrictionLaw::Constant { mu } => SpeedLaw {
+                scale: mu,
+                k4: 1.0,
+                k5: 1.0,
+            },
+        }
+    }
+
+    /// μ at shoe force `t_kn` [kN] and speed `v_kmh` [km/h].
+    pub fn mu(&self, t_kn: f64, v_kmh: f64) -> f64 {
+        self.at_force(t_kn).mu(v_kmh)
+    }
+}
+
+/// A friction coefficient as a function of a sliding speed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FrictionCurve {
+    /// Karwatzki's law at a fixed shoe force (speed in km/h inside; this takes m/s).
+    Karwatzki(SpeedLaw),
+    /// Constant μ [-].
+    Constant {
+        /// μ [-], ≥ 0.
+        mu: f64,
+    },
+    /// μ_C + (μ_S − μ_C) exp(−(|v|/v_S)^δ) + μ_v |v| (Stribeck's curve with a viscous term).
+    Stribeck {
+        /// Coulomb level μ_C [-], ≥ 0.
+        mu_coulomb: f64,
+        /// Level at zero speed μ_S [-], ≥ 0.
+        mu_static: f64,
+        /// Stribeck speed v_S [m/s], > 0.
+        stribeck_speed_m_s: f64,
+        /// Exponent δ [-], > 0 (δ ≥ 1 keeps dμ/dv finite at v = 0).
+        exponent: f64,
+        /// Viscous slope μ_v [s/m], ≥ 0.
+        viscous_s_m: f64,
+    },
+}
+
+impl FrictionCurve {
+    /// μ [-] at speed `v_m_s` [m/s] (|v| used).
+    #[inline]
+    pub fn mu(&self, v_m_s: f64) -> f64 {
+        match *self {
+            // 3.6 · v as `block.rs` writes it (same rounding).
+            FrictionCurve::Karwatzki(l) => l.mu(3.6 * v_m_s),
+            FrictionCurve::Constant { mu } => mu,
+            FrictionCurve::Stribeck {
+                mu_coulomb,
+                mu_static,
+                stribeck_speed_m_s,
+                exponent,
+                viscous_s_m,
+            } => {
+                let v = v_m_s.abs();
+                mu_coulomb
+                    + (mu_static - mu_coulomb) * (-(v / stribeck_speed_m_s).powf(exponent)).exp()
+                    + viscous_s_m * v
+            }
+        }
+    }
+
+    /// dμ/d|v| [s/m] at speed `v_m_s` [m/s] (closed form).
+    pub fn dmu_dv(&self, v_m_s: f64) -> f64 {
+        match *self {
+            FrictionCurve::Karwatzki(l) => l.dmu_dv_m_s(v_m_s),
+            FrictionCurve::Constant { .. } => 0.0,
+            FrictionCurve::Stribeck {
+                mu_coulomb,
+                mu_static,
+                stribeck_speed_m_s,
+                exponent,
+                viscous_s_m,
+            } => {
+                let x = v_m_s.abs() / stribeck_speed_m_s;
+                -(mu_static - mu_coulomb) * exponent / stribeck_speed_m_s
+                    * x.powf(exponent - 1.0)
+                    * (-x.powf(exponent)).exp()
+                    + viscous_s_m
+            }
+        }
+    }
+}
+
+impl FrictionCurve {
+    /// The first parameter out of its range, as (field, value, range), or `None`.
+    /// `min_exponent` is the smallest Stribeck δ the caller accepts (1 where dμ/dv must
+    /// stay finite at standstill).
+    pub fn out_of_range(&self, min_exponent: f64) -> Option<(&'static str, f64, &'static str)> {
+        let checks: Vec<(&'static str, f64, bool, &'static str)> = match *self {
+            FrictionCurve::Karwatzki(l) => vec![
+                ("friction.scale", l.scale, true, "finite"),
+                ("friction.k4_kmh", l.k4, l.k4 > 0.0, "> 0 km/h"),
+                ("friction.k5_kmh", l.k5, l.k5 > 0.0, "> 0 km/h"),
+            ],
+            FrictionCurve::Constant { mu } => vec![("friction.mu", mu, mu >= 0.0, "≥ 0")],
+            FrictionCurve::Stribeck {
+                mu_coulomb,
+                mu_static,
+                stribeck_speed_m_s,
+                exponent,
+                viscous_s_m,
+            } => vec![
+                ("friction.mu_coulomb", mu_coulomb, mu_coulomb >= 0.0, "≥ 0"),
+                ("friction.mu_static", mu_static, mu_static >= 0.0, "≥ 0"),
+                (
+                    "friction.stribeck_speed_m_s",
+                    stribeck_speed_m_s,
+                    stribeck_speed_m_s > 0.0,
+                    "> 0 m/s",
+                ),
+                (
+                    "friction.exponent",
+                    exponent,
+                    exponent > 0.0 && exponent >= min_exponent,
+                    if min_exponent >= 1.0 {
+                        "≥ 1 (below, dμ/dv is infinite at v = 0)"
+                    } else {
+                        "> 0"
+                    },
+                ),
+                (
+                    "friction.viscous_s_m",
+                    viscous_s_m,
+                    viscous_s_m >= 0.0,
+                    "≥ 0 s/m",
+                ),
+            ],
+        };
+        checks
+            .into_iter()
+            .find(|(_, v, ok, _)| !(*ok && v.is_finite()))
+            .map(|(f, v, _, r)| (f, v, r))
+    }
+}
+
+/// The paper's Eq. (16), as printed, for checks.
+pub fn paper_eq16(t_kn: f64, v_kmh: f64) -> f64 {
+    0.6 * (1.6 * t_kn + 100.0) / (8.0 * t_kn + 100.0) * (v_kmh + 100.0) / (5.0 * v_kmh + 100.0)
+}
+
+/// The paper's Eq. (17), as printed, for checks.
+pub fn paper_eq17(t_kn: f64, v_kmh: f64) -> f64 {
+    0.44 * (0.1 * t_kn + 20.0) / (0.4 * t_kn + 20.0) * (v_kmh + 150.0) / (2.0 * v_kmh + 150.0)
+}
+
+/// μ and the negative damping along the braking, for the summary and the stability view.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct FrictionSummary {
+    /// Shoe force used [kN].
+    pub normal_force_kn: f64,
+    /// μ at the initial speed [-].
+    pub mu_start: f64,
+    /// μ at standstill [-].
+    pub mu_standstill: f64,
+    /// The negative damping −N dμ/dv at the initial speed [N·s/m]: positive where μ
+    /// falls with speed (with μ at v_rel it takes that much damping away), negative
+    /// where it rises (it adds damping). Effective damping: c − this.
+    pub negative_damping_start_ns_m: f64,
+    /// The negative damping −N dμ/dv at standstill [N·s/m] (signed as above).
+    pub negative_damping_standstill_ns_m: f64,
+}
+
+impl FrictionSummary {
+    /// Summary at shoe force `t_kn` [kN] between `v0_kmh` [km/h] and standstill.
+    pub fn new(law: &FrictionLaw, t_kn: f64, v0_kmh: f64) -> Self {
+        Self::of_curve(&FrictionCurve::Karwatzki(law.at_force(t_kn)), t_kn, v0_kmh)
+    }
+
+    /// Summary of curve `c` under shoe force `t_kn` [kN] between `v0_kmh` [km/h] and
+    /// standstill.
+    pub fn of_curve(c: &FrictionCurve, t_kn: f64, v0_kmh: f64) -> Self {
+        let n = t_kn * 1000.0;
+        let v0 = v0_kmh / 3.6;
+        FrictionSummary {
+            normal_force_kn: t_kn,
+            mu_start: c.mu(v0),
+            mu_standstill: c.mu(0.0),
+            // + 0: a flat law gives +0, not −0.
+            negative_damping_start_ns_m: -n * c.dmu_dv(v0) + 0.0,
+            negative_damping_standstill_ns_m: -n * c.dmu_dv(0.0) + 0.0,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const T: f64 = 9.5147;
+
+    #[test]
+    fn karwatzki_coefficients_equal_the_printed_equations() {
+        for v in [0.0, 5.0, 17.3, 40.0, 120.0] {
+            for t in [1.0, T, 10.46, 50.0] {
+                let ci = FrictionLaw::Karwatzki { k: CAST_IRON_K }.mu(t, v);
+                let co = FrictionLaw::Karwatzki { k: COMPOSITE_K }.mu(t, v);
+                assert!((ci - paper_eq16(t, v)).abs() < 1e-14);
+                assert!((co - paper_eq17(t, v)).abs() < 1e-14);
+            }
+        }
+    }
+
+    #[test]
+    fn fig_8_values_at_0_and_40_kmh() {
+        let ci = FrictionLaw::Karwatzki { k: CAST_IRON_K };
+        let co = FrictionLaw::Karwatzki { k: COMPOSITE_K };
+        assert!((ci.mu(T, 40.0) - 0.1832).abs() < 5e-4, "{}", ci.mu(T, 40.0));
+        assert!((ci.mu(T, 0.0) - 0.3925).abs() < 5e-4, "{}", ci.mu(T, 0.0));
+        assert!((co.mu(T, 40.0) - 0.3199).abs() < 5e-4, "{}", co.mu(T, 40.0));
+        assert!((co.mu(T, 0.0) - 0.3873).abs() < 5e-4, "{}", co.mu(T, 0.0));
+    }
+
+    #[test]
+    fn negative_damping_is_signed_a_rising_mu_adds_damping() {
+        // μ = μ_C + (μ_S − μ_C) e^{−(v/v_S)^δ} + μ_v v: at 2 m/s the exponential is gone
+        // (e^{−(2/0.25)^1.5} ≈ 10⁻¹⁰, 10⁻⁶ N·s/m here) and dμ/dv = μ_v; at standstill with
+        // δ = 1 it is μ_v − (μ_S − μ_C)/v_S.
+        let c = FrictionCurve::Stribeck {
+            mu_coulomb: 0.3,
+            mu_static: 0.45,
+            stribeck_speed_m_s: 0.25,
+            exponent: 1.5,
+            viscous_s_m: 0.04,
+        };
+        let s = FrictionSummary::of_curve(&c, 3.0, 2.0 * 3.6);
+        assert!(
+            (s.negative_damping_start_ns_m + 3000.0 * 0.04).abs() < 1e-5,
+            "{s:?}"
+        );
+        let c1 = FrictionCurve::Stribeck {
+            mu_coulomb: 0.3,
+            mu_static: 0.45,
+            stribeck_speed_m_s: 0.25,
+            exponent: 1.0,
+            viscous_s_m: 0.04,
+        };
+        let s1 = FrictionSummary::of_curve(&c1, 3.0, 7.2);
+        let still = -3000.0 * (0.04 - 0.15 / 0.25);
+        assert!(
+            (s1.negative_damping_standstill_ns_m - still).abs() < 1e-9,
+            "{s1:?}"
+        );
+        assert!(s1.negative_damping_standstill_ns_m > 0.0 && s.negative_damping_start_ns_m < 0.0);
+    }
+
+    #[test]
+    fn slope_matches_a_finite_difference_and_the_negative_damping_figures() {
+        let l = FrictionLaw::Karwatzki { k: CAST_IRON_K }.at_force(T);
+        let h = 1e-5;
+        for v in [0.5, 10.0, 40.0] {
+            let fd = (l.mu(v + h) - l.mu(v - h)) / (2.0 * h);
+            assert!((fd - l.dmu_dv_kmh(v)).abs() < 1e-9);
+        }
+        // −N dμ/dv [N·s/m] against finite differences of the printed Eqs. (16), (17) in
+        // m/s: central at 40 km/h, one-sided 2nd order at standstill (μ uses |v|). Both
+        // laws fall with speed: positive.
+        let n = T * 1000.0;
+        let h = 1e-4;
+        for (law, eq) in [
+            (CAST_IRON_K, paper_eq16 as fn(f64, f64) -> f64),
+            (COMPOSITE_K, paper_eq17),
+        ] {
+            let mu = |v_m_s: f64| eq(T, 3.6 * v_m_s);
+            let s = FrictionSummary::new(&FrictionLaw::Karwatzki { k: law }, T, 40.0);
+            let v0 = 40.0 / 3.6;
+            let start = -n * (mu(v0 + h) - mu(v0 - h)) / (2.0 * h);
+            let still = -n * (-3.0 * mu(0.0) + 4.0 * mu(h) - mu(2.0 * h)) / (2.0 * h);
+            assert!(start > 0.0 && still > 0.0);
+            assert!(
+                (s.negative_damping_start_ns_m / start - 1.0).abs() < 1e-6,
+                "{} vs {start}",
+                s.negative_damping_start_ns_m
+            );
+            assert!(
+                (s.negative_damping_standstill_ns_m / still - 1.0).abs() < 1e-6,
+                "{} vs {still}",
+                s.negative_damping_standstill_ns_m
+            );
+        }
+    }
+}

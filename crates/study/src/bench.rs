@@ -1,0 +1,245 @@
+//! The speed targets of the friction-vibration work, measured by one suite that runs
+//! natively (`brakevib bench --suite`) and in the page (`bench_suite`, used by
+//! `scripts/bench.sh` in headless Chromium). Each case is timed by the caller's clock
+//! `now()` [ms] and reported as median and minimum over its repeats.
+//!
+//! ```text
+//! event-overhead   paper cast-iron preset, ODE stage (solve + 10 kHz samples) on the
+//!                  model driver, with its events (v_rel = 0) against the same model with
+//!                  no events: overhead = with / without − 1            target ≤ 20 %
+//! map-32x32        32 × 32 full nonlinear runs, paper preset, μ at v_rel, stick–slip,
+//!                  amplitude metric (natively in parallel; in the page one cell after
+//!                  another, as the page's map does, reporting the longest cell)
+//!                                              target ≤ 1 s native, ≤ 3 s Chromium
+//! spectrogram      the paper record's STFT (default window)            target ≤ 2 ms
+//! mc-eigen-locus   mode-coupling eigenvalues and a 200-point locus     target ≤ 1 ms
+//! mc-run-1s        mode-coupling nonlinear run of 1 s                  target ≤ 10 ms
+//! solid-3mm        axisymmetric solid FE of the 30 × 290 mm rod at a 3 mm mesh,
+//!                  harmonics 0–2, modes to 5 kHz                       target ≤ 100 ms
+//! ```
+
+use serde::Serialize;
+
+use crate::engine::{setup, Timing};
+use crate::error::Error;
+use crate::scenario::Scenario;
+use crate::{inputs, map as study};
+use numerics::error::ModelError;
+use numerics::events::{self as models, Event, Model, Start};
+use numerics::stft::{SpectrogramInput, Stft};
+use physics::contact::{BlockColumn, Phase};
+
+/// A model with another model's dynamics and none of its events.
+struct NoEvents<'a, M>(&'a M);
+
+impl<M: Model> Model for NoEvents<'_, M> {
+    type Phase = M::Phase;
+    type Column = M::Column;
+
+    fn dim(&self) -> usize {
+        self.0.dim()
+    }
+    fn validate(&self) -> Result<(), ModelError> {
+        self.0.validate()
+    }
+    fn initial_state(&self) -> Vec<f64> {
+        self.0.initial_state()
+    }
+    fn start(&self, y: &mut [f64]) -> Start<M::Phase> {
+        self.0.start(y)
+    }
+    fn rhs(&self, phase: M::Phase, t: f64, y: &[f64], dydt: &mut [f64]) {
+        self.0.rhs(phase, t, y, dydt)
+    }
+    fn events(&self, _phase: M::Phase) -> Vec<Event> {
+        Vec::new()
+    }
+    fn event_value(&self, phase: M::Phase, index: usize, t: f64, y: &[f64]) -> f64 {
+        self.0.event_value(phase, index, t, y)
+    }
+    fn on_event(
+        &self,
+        phase: M::Phase,
+        index: usize,
+        t: f64,
+        y: &mut [f64],
+    ) -> models::Action<M::Phase> {
+        self.0.on_event(phase, index, t, y)
+    }
+    fn columns(&self) -> Vec<M::Column> {
+        self.0.columns()
+    }
+    fn output(&self, phase: M::Phase, t: f64, y: &[f64], out: &mut [f64]) {
+        self.0.output(phase, t, y, out)
+    }
+    fn kinks_s(&self) -> Vec<f64> {
+        self.0.kinks_s()
+    }
+}
+
+/// One case: its timing, its target, and what it did.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Case {
+    /// Case name (module doc).
+    pub name: &'static str,
+    /// Timing [ms].
+    pub time: Timing,
+    /// The target [ms] (for `event-overhead`: the target ratio − 1, 0.2).
+    pub target: f64,
+    /// Extra figures: the overhead ratio, steps, cells, the longest cell [ms], ….
+    pub detail: Vec<(&'static str, f64)>,
+}
+
+/// The whole suite.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Suite {
+    /// Repeats of each short case (the map runs once).
+    pub repeat: usize,
+    /// The cases.
+    pub cases: Vec<Case>,
+}
+
+fn timed<T>(
+    repeat: usize,
+    now: &dyn Fn() -> f64,
+    mut f: impl FnMut() -> Result<T, Error>,
+) -> Result<(Timing, T), Error> {
+    let mut last = f()?;
+    let mut times = Vec::with_capacity(repeat);
+    for _ in 0..repeat.max(1) {
+        let t0 = now();
+        last = f()?;
+        times.push(now() - t0);
+    }
+    Ok((Timing::of(times), last))
+}
+
+/// Runs the suite (module doc) with clock `now` [ms]; the map once, the rest
+/// `repeat` times after a warm-up.
+pub fn suite(repeat: usize, now: &dyn Fn() -> f64) -> Result<Suite, Error> {
+    let mut cases = Vec::new();
+    let paper = Scenario::paper_cast_iron();
+    let st = setup(&paper)?;
+    let osc = inputs::oscillator(&paper, &st.model);
+    let run = |m: &dyn Model<Phase = Phase, Column = BlockColumn>| {
+        models::simulate(m, st.duration_s, paper.sample_rate_hz, &st.options).map_err(Error::from)
+    };
+    let (with, r) = timed(repeat, now, || run(&osc))?;
+    let (without, _) = timed(repeat, now, || run(&NoEvents(&osc)))?;
+    cases.push(Case {
+        name: "event-overhead",
+        time: with,
+        target: 0.2,
+        detail: vec![
+            ("without_events_median_ms", without.median_ms),
+            (
+                "overhead",
+                with.median_ms / without.median_ms.max(1e-9) - 1.0,
+            ),
+            ("steps", r.stats.accepted as f64),
+        ],
+    });
+
+    let mut stft = Stft::default();
+    let record = r.series.col(paper.spectrum_signal.column()).to_vec();
+    let window = SpectrogramInput::default_for(
+        st.duration_s,
+        st.model.natural_frequency_hz(),
+        paper.sample_rate_hz,
+    );
+    let (t, g) = timed(repeat, now, || {
+        stft.compute(&record, &window).map_err(Error::from)
+    })?;
+    cases.push(Case {
+        name: "spectrogram",
+        time: t,
+        target: 2.0,
+        detail: vec![("frames", g.frames() as f64), ("bins", g.bins() as f64)],
+    });
+
+    let mc = Scenario::mode_coupling();
+    let input = inputs::mode_coupling(&mc);
+    let span = crate::scenario::keys::friction_coefficient_slider();
+    let (t, n) = timed(repeat, now, || {
+        let e = input.eigenvalues(mc.mu_constant);
+        let locus = input.locus(span.lo, span.hi, crate::engine::LOCUS_POINTS);
+        Ok(e.len() + locus.len())
+    })?;
+    cases.push(Case {
+        name: "mc-eigen-locus",
+        time: t,
+        target: 1.0,
+        detail: vec![("locus_points", (n - 4) as f64)],
+    });
+    let mc_st = setup(&mc)?;
+    let mut mc_run = inputs::coupling_run(&mc, mc_st.model.wheel, 1.0);
+    mc_run.duration_s = 1.0;
+    let (t, resp) = timed(repeat, now, || {
+        physics::mode_coupling::run_response(&input, &mc_run).map_err(Error::from)
+    })?;
+    cases.push(Case {
+        name: "mc-run-1s",
+        time: t,
+        target: 10.0,
+        detail: vec![
+            ("steps", resp.run.stats.accepted as f64),
+            ("samples", resp.run.series.len() as f64),
+        ],
+    });
+
+    let solid = physics::modal::SolidInput::plain_rod(30.0, 290.0);
+    let (t, modes) = timed(repeat.min(10), now, || {
+        physics::modal::solid_modes(&solid).map_err(Error::from)
+    })?;
+    cases.push(Case {
+        name: "solid-3mm",
+        time: t,
+        target: 100.0,
+        detail: vec![
+            ("dof", modes.dof() as f64),
+            ("modes", modes.modes.len() as f64),
+        ],
+    });
+
+    let mut base = paper.clone();
+    base.set("friction_speed", "relative")?;
+    let (x, y) = study::default_axes(&base, 32).ok_or(Error::NoMapAxes)?;
+    let reading = study::Reading::Full(study::Metric::Amplitude);
+    let t0 = now();
+    #[allow(unused_mut)] // set by the page's cell loop only
+    let mut longest = 0.0f64;
+    let cells;
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let pts = study::run_map(&base, &x, &y, study::Metric::Amplitude, |_, _| {});
+        cells = pts.len();
+        let _ = reading;
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        let mut job = numerics::grid::GridJob::new(x.values.len(), y.values.len(), |i, j| {
+            study::map_point(&base, &x, &y, i, j, reading)
+        });
+        while !job.is_done() {
+            let c0 = now();
+            job.step(1);
+            longest = longest.max(now() - c0);
+        }
+        cells = job.done();
+    }
+    let total = now() - t0;
+    cases.push(Case {
+        name: "map-32x32",
+        time: Timing {
+            median_ms: total,
+            min_ms: total,
+        },
+        target: if cfg!(target_arch = "wasm32") {
+            3000.0
+        } else {
+            1000.0
+        },
+        detail: vec![("cells", cells as f64), ("longest_cell_ms", longest)],
+    });
+    Ok(Suite { repeat, cases })
+}

@@ -1,0 +1,315 @@
+//! The study layer's errors: a scenario that cannot be read, and every stage's own
+//! failure wrapped with the keys to change and what to do.
+//!
+//! Each layer below speaks its own terms — the integrator of steps and times
+//! ([`OdeError`]), the rod of its supports and meshes ([`ModalError`]) — and this layer
+//! adds the scenario's words: [`Error::keys`] names the keys to change, as a field a
+//! test or the page can read, and the message says what to do. Nothing is flattened
+//! to a string.
+
+use numerics::error::{ModelError, OdeError, SpectrumError};
+use numerics::stft::SpectrogramError;
+use physics::block::stability::StabilityError;
+use physics::modal::ModalError;
+use physics::mode_coupling::ModeCouplingError;
+use thiserror::Error;
+
+/// A scenario could not be read or is out of range.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ScenarioError {
+    /// The key is not a scenario key.
+    #[error("unknown key `{key}`{}; `brakevib keys` lists them", hint.as_ref().map(|h| format!(" (did you mean {h}?)")).unwrap_or_default())]
+    UnknownKey {
+        /// The key as given.
+        key: String,
+        /// The closest known key, if any is close.
+        hint: Option<String>,
+    },
+    /// The preset is not known.
+    #[error("unknown preset `{name}`; known presets: {known}")]
+    UnknownPreset {
+        /// The name as given.
+        name: String,
+        /// The known names.
+        known: String,
+    },
+    /// The value is not of the key's type (or not finite).
+    #[error("{key} = `{value}` is not a valid value: {label} must be in {range}")]
+    Parse {
+        /// The key.
+        key: &'static str,
+        /// Label with symbol.
+        label: &'static str,
+        /// The text given.
+        value: String,
+        /// Allowed range with unit.
+        range: String,
+    },
+    /// A text key's value does not parse.
+    #[error("{key} = `{value}` is not valid: {label}: {reason}")]
+    InvalidText {
+        /// The key.
+        key: &'static str,
+        /// Its label.
+        label: &'static str,
+        /// The text given.
+        value: String,
+        /// Why, naming the part, its unit and range.
+        reason: String,
+    },
+    /// `mount = rod-tip` puts the block at a free end the supports do not have.
+    #[error("mount = rod-tip puts the block at the compensator's free end, but boundary = {boundary} has none: set boundary = clamped-free or mount = spring")]
+    MountNeedsFreeEnd {
+        /// The supports.
+        boundary: &'static str,
+    },
+    /// The solid model has a fixed end face, no tip mass and no axial load.
+    #[error("compensator_model = solid has a fixed end face, no tip mass and no axial load, so it does not apply to {key} = {value}: set {key} = {needs} or compensator_model = beam")]
+    SolidNotApplicable {
+        /// The key that rules the solid out.
+        key: &'static str,
+        /// Its value (with unit).
+        value: String,
+        /// The value the solid needs.
+        needs: &'static str,
+    },
+    /// The value is outside the key's range.
+    #[error("{key} = {value} is out of range: {label} must be in {range}")]
+    OutOfRange {
+        /// The key.
+        key: &'static str,
+        /// Label with symbol.
+        label: &'static str,
+        /// The value given.
+        value: String,
+        /// Allowed range with unit.
+        range: String,
+    },
+    /// Both ways of giving the damping were used.
+    #[error("damping_ratio [-] and damping_ns_m [N·s/m] give the same quantity: set one of them, not both")]
+    BothDamping,
+    /// An argument is not `KEY=VALUE` or a query part is badly escaped.
+    #[error("`{item}` is not of the form KEY=VALUE (or has a bad %-escape)")]
+    Malformed {
+        /// The item as given.
+        item: String,
+    },
+    /// The friction law leaves (0, 2] within the braking.
+    #[error("the friction law gives μ = {mu:.4} at {v_kmh:.1} km/h and N = {normal_force_kn:.3} kN; μ must stay in (0, 2] from standstill to initial_speed_kmh: with material = custom, raise mu_k5 [km/h] or lower mu_k1 [-] or mu_k4 [km/h]")]
+    FrictionOutOfRange {
+        /// μ found [-].
+        mu: f64,
+        /// At speed [km/h].
+        v_kmh: f64,
+        /// Normal force [kN].
+        normal_force_kn: f64,
+    },
+    /// Duration × sample rate is too large a record.
+    #[error("duration_s × sample_rate_hz = {samples:.0} samples exceeds the limit of {max}: lower sample_rate_hz [Hz] or duration_s [s]")]
+    TooManySamples {
+        /// Samples requested.
+        samples: f64,
+        /// The limit.
+        max: usize,
+    },
+}
+
+impl ScenarioError {
+    /// The keys the error names (the one out of range, the pair that clashes, …).
+    pub fn keys(&self) -> Vec<&'static str> {
+        use crate::scenario::KEYS;
+        let named = |k: &str| KEYS.iter().find(|s| s.key == k).map(|s| s.key);
+        match self {
+            ScenarioError::UnknownKey { .. }
+            | ScenarioError::UnknownPreset { .. }
+            | ScenarioError::Malformed { .. } => Vec::new(),
+            ScenarioError::Parse { key, .. }
+            | ScenarioError::InvalidText { key, .. }
+            | ScenarioError::OutOfRange { key, .. } => named(key).into_iter().collect(),
+            ScenarioError::MountNeedsFreeEnd { .. } => vec!["mount", "boundary"],
+            ScenarioError::SolidNotApplicable { key, .. } => named(key)
+                .into_iter()
+                .chain(["compensator_model"])
+                .collect(),
+            ScenarioError::BothDamping => vec!["damping_ratio", "damping_ns_m"],
+            ScenarioError::FrictionOutOfRange { .. } => vec!["material", "mu_k1", "mu_k4", "mu_k5"],
+            ScenarioError::TooManySamples { .. } => vec!["sample_rate_hz", "duration_s"],
+        }
+    }
+}
+
+/// Any failure of the chain: a stage's own error, with the keys to change.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum Error {
+    /// Bad scenario.
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    /// The ODE solver failed.
+    #[error("{source}; {}", ode_remedy(source))]
+    Ode {
+        /// The solver's failure.
+        source: OdeError,
+    },
+    /// A model's parameters are out of range (the solve's own failures are `Ode`).
+    #[error("{source}; check the block's keys (block_mass_kg, stiffness_n_m, damping, normal_force_kn, the friction law)")]
+    Model {
+        /// The model's failure.
+        source: ModelError,
+    },
+    /// The spectrum could not be computed.
+    #[error("{source}; {}", spectrum_remedy(source))]
+    Spectrum {
+        /// The spectrum's failure.
+        source: SpectrumError,
+    },
+    /// The spectrogram could not be computed.
+    #[error("the spectrogram: {source}; change spectrogram_window_s [s] or spectrogram_overlap")]
+    Spectrogram {
+        /// The STFT's failure.
+        source: SpectrogramError,
+    },
+    /// The stability of sliding could not be computed.
+    #[error("the stability of sliding: {source}")]
+    Stability {
+        /// The stability stage's failure.
+        source: StabilityError,
+    },
+    /// The beam model of the compensator failed.
+    #[error("{source}; change elements, boundary or the rod's keys")]
+    Modal {
+        /// The rod's failure.
+        source: ModalError,
+    },
+    /// The solid model of the compensator failed.
+    #[error("compensator_model = solid: {source} (solid_mesh_mm [mm] sets the mesh; compensator_model = beam avoids the solid)")]
+    Solid {
+        /// The solid's failure.
+        source: ModalError,
+    },
+    /// The block sits at the tip of a rod that buckles under its load.
+    #[error("the compensator buckles: compensator_axial_force_kn = {axial_force_kn} kN is at or beyond its buckling load of {buckling_load_kn:.4} kN, so with mount = rod-tip the block has no stiffness (no real frequency): lower compensator_axial_force_kn [kN] or set mount = spring")]
+    RodTipBuckled {
+        /// The axial force [kN].
+        axial_force_kn: f64,
+        /// The buckling load [kN].
+        buckling_load_kn: f64,
+    },
+    /// The mode-coupling model failed.
+    #[error("mode coupling: {source}; change the mc_* keys or mu_constant")]
+    ModeCoupling {
+        /// The mode-coupling stage's failure.
+        source: ModeCouplingError,
+    },
+    /// A map has no two numeric keys to put on its axes.
+    #[error("no two numeric keys to put on the map's axes: give --x and --y")]
+    NoMapAxes,
+}
+
+impl Error {
+    /// The keys to change, as the message names them.
+    pub fn keys(&self) -> Vec<&'static str> {
+        match self {
+            Error::Scenario(e) => e.keys(),
+            Error::Ode { source } => ode_keys(source).to_vec(),
+            Error::Model { .. } => vec![
+                "block_mass_kg",
+                "stiffness_n_m",
+                "normal_force_kn",
+                "material",
+            ],
+            Error::Spectrum { .. } => vec!["sample_rate_hz", "duration_s"],
+            Error::Spectrogram { .. } => vec!["spectrogram_window_s", "spectrogram_overlap"],
+            Error::Stability { .. } => vec!["stiffness_n_m", "block_mass_kg"],
+            Error::Modal { .. } => vec!["elements", "boundary"],
+            Error::Solid { .. } => vec!["solid_mesh_mm", "compensator_model"],
+            Error::RodTipBuckled { .. } => vec!["compensator_axial_force_kn", "mount"],
+            Error::ModeCoupling { .. } => vec!["mc_mass_kg", "mu_constant"],
+            Error::NoMapAxes => Vec::new(),
+        }
+    }
+}
+
+/// What to change when the ODE solver fails, naming the keys.
+pub fn ode_remedy(e: &OdeError) -> &'static str {
+    match e {
+        OdeError::StepBudget { .. } => "raise max_steps, loosen rtol/atol, or shorten duration_s",
+        OdeError::StepSizeUnderflow { .. } => {
+            "loosen rtol, lower stiffness_n_m [N/m] or raise block_mass_kg [kg]"
+        }
+        OdeError::Stiff { .. } => {
+            "lower stiffness_n_m, raise block_mass_kg, shorten duration_s, or raise max_steps"
+        }
+        OdeError::NonFinite { .. } => {
+            "check stiffness_n_m, block_mass_kg and the friction law (material, mu_k1 … mu_k5)"
+        }
+        OdeError::Options(_) => "check rtol and atol",
+    }
+}
+
+fn ode_keys(e: &OdeError) -> &'static [&'static str] {
+    match e {
+        OdeError::StepBudget { .. } => &["max_steps", "rtol", "atol", "duration_s"],
+        OdeError::StepSizeUnderflow { .. } => &["rtol", "stiffness_n_m", "block_mass_kg"],
+        OdeError::Stiff { .. } => &["stiffness_n_m", "block_mass_kg", "duration_s", "max_steps"],
+        OdeError::NonFinite { .. } => &["stiffness_n_m", "block_mass_kg", "material"],
+        OdeError::Options(_) => &["rtol", "atol"],
+    }
+}
+
+/// What to change when the spectrum cannot be computed, naming the keys.
+pub fn spectrum_remedy(e: &SpectrumError) -> &'static str {
+    match e {
+        SpectrumError::TooShort { .. } => {
+            "raise sample_rate_hz or duration_s, or avoid an immediate stick"
+        }
+        SpectrumError::NonFinite => "check stiffness_n_m, block_mass_kg and the friction law",
+    }
+}
+
+impl From<OdeError> for Error {
+    fn from(source: OdeError) -> Self {
+        Error::Ode { source }
+    }
+}
+
+impl From<ModelError> for Error {
+    fn from(e: ModelError) -> Self {
+        match e {
+            ModelError::Ode(source) => Error::Ode { source },
+            source => Error::Model { source },
+        }
+    }
+}
+
+impl From<SpectrumError> for Error {
+    fn from(source: SpectrumError) -> Self {
+        Error::Spectrum { source }
+    }
+}
+
+impl From<SpectrogramError> for Error {
+    fn from(source: SpectrogramError) -> Self {
+        Error::Spectrogram { source }
+    }
+}
+
+impl From<StabilityError> for Error {
+    fn from(source: StabilityError) -> Self {
+        Error::Stability { source }
+    }
+}
+
+impl From<ModalError> for Error {
+    fn from(source: ModalError) -> Self {
+        match source {
+            ModalError::Solid { source } => Error::Solid { source: *source },
+            source => Error::Modal { source },
+        }
+    }
+}
+
+impl From<ModeCouplingError> for Error {
+    fn from(source: ModeCouplingError) -> Self {
+        Error::ModeCoupling { source }
+    }
+}

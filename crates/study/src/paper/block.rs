@@ -1,0 +1,398 @@
+//! The notes on the block's record: the raw peak, the block's frequency, the start-up
+//! vibration, negative damping and stability, stick and slip, the stopping, and what
+//! is assumed.
+
+use super::run::{nonlinear_because, surface};
+use super::{kmh, Results};
+use crate::results::Note;
+use crate::scenario::{Choice, Damping, FrictionSpeed, SpectrumSignal, WheelMode};
+
+pub(super) fn signal_name(s: SpectrumSignal) -> &'static str {
+    s.label()
+}
+
+/// The spectrum's signal as recorded, and its unit.
+fn signal_series(r: &Results) -> (&[f64], &'static str) {
+    let signal = r.scenario.spectrum_signal;
+    (r.series.col(signal.column()), signal.unit())
+}
+
+/// A value with its unit, to 4 significant figures.
+fn with_unit(v: f64, unit: &str) -> String {
+    let mag = if v == 0.0 {
+        0.0
+    } else {
+        v.abs().log10().floor()
+    };
+    if !(-3.0..=5.0).contains(&mag) {
+        format!("{v:.3e} {unit}")
+    } else {
+        let decimals = (3.0 - mag).max(0.0) as usize;
+        format!("{v:.decimals$} {unit}")
+    }
+}
+
+/// The analysed peak is the block's start-up ring-down: a peak within 2 % of the damped
+/// frequency while the velocity record shows a decaying ring.
+pub(super) fn peak_is_ring_down(r: &Results) -> bool {
+    let rs = &r.response;
+    // Only a vibration that dies away is a ring-down: no stick, and sliding stable.
+    let decays = rs.stick_count == 0
+        && r.stability
+            .as_ref()
+            .is_none_or(|st| st.max_growth_rate_1_s < 0.0);
+    match (rs.peak_hz, rs.ring_down) {
+        (Some(f), Some(rd)) => {
+            decays
+                && rs.damped_frequency_hz > 0.0
+                && (f / rs.damped_frequency_hz - 1.0).abs() < 0.02
+                && rd.decay_time_s.is_some()
+        }
+        _ => false,
+    }
+}
+
+/// Stability of steady sliding, frozen at each speed of the run, and what the run did.
+fn stability_note(r: &Results, stab: &physics::block::stability::Stability) -> Note {
+    let s = &r.scenario;
+    let rs = &r.response;
+    let belt = s.wheel_motion == WheelMode::Constant;
+    let unstable: f64 = stab
+        .unstable_intervals
+        .iter()
+        .map(|i| i.end_s - i.start_s)
+        // From +0: an empty f64 `sum()` is −0, which prints as "-0.000".
+        .fold(0.0, |a, d| a + d);
+    let moving = |t: f64| rs.wheel_stop_s.is_none_or(|stop| t < stop);
+    let sticks: Vec<f64> = r
+        .phases
+        .iter()
+        .filter(|p| p.kind == "stick" && moving(p.start_s))
+        .map(|p| p.start_s)
+        .collect();
+    let (title, text) = match s.friction_speed {
+        FrictionSpeed::Wheel => (
+            if belt { "Stability of steady sliding on the belt" } else { "Stability of sliding along the stop" },
+            format!(
+                "With μ at the wheel speed the block's motion does not change μ, so the friction adds no damping: the growth rate is \
+                 σ = −c/(2m) = {:.2} 1/s {}, and sliding is {} whatever the slope of μ(v). Set friction_speed = relative to let the slope act.",
+                stab.max_growth_rate_1_s,
+                if belt { "at the belt speed" } else { "all along the stop" },
+                if stab.max_growth_rate_1_s < 0.0 { "stable" } else { "neutral (no damping)" }
+            ),
+        ),
+        FrictionSpeed::Relative => {
+            let linear = if belt {
+                format!(
+                    "At the belt speed {:.3} m/s the block is m ÿ + (c + N dμ/dv) ẏ + k y = 0 about steady sliding: c + N dμ/dv = {:.1} N·s/m, \
+                     σ = {:.3} 1/s, so steady sliding is {}.",
+                    s.initial_speed_kmh / 3.6,
+                    stab.effective_damping_start_ns_m,
+                    stab.growth_rate_start_1_s,
+                    if stab.growth_rate_start_1_s > 0.0 { "unstable" } else { "stable" }
+                )
+            } else {
+                format!(
+                    "Frozen at each speed of the stop, the block is m ÿ + (c + N dμ/dv) ẏ + k y = 0: σ = {:.2} 1/s at the start, {:.2} 1/s at \
+                     standstill (c + N dμ/dv = {:.1} and {:.1} N·s/m).{}",
+                    stab.growth_rate_start_1_s,
+                    stab.growth_rate_standstill_1_s,
+                    stab.effective_damping_start_ns_m,
+                    stab.effective_damping_standstill_ns_m,
+                    if unstable > 0.0 {
+                        format!(
+                            " Sliding is unstable for {unstable:.3} s of the record, where a small vibration grows by e^{:.1} by the \
+                             frozen-coefficient count — a linear figure that holds while the vibration is small and says nothing once the motion \
+                             saturates in stick or reversal.",
+                            stab.e_folds
+                        )
+                    } else {
+                        " Sliding is stable all along the stop.".to_owned()
+                    }
+                )
+            };
+            let outcome = match (sticks.first(), stab.max_growth_rate_1_s > 0.0) {
+                (Some(&t), false) => format!(
+                    " Yet the block sticks {} times, first at t = {t:.4} s: steady sliding is stable all along, so no small vibration grew — the \
+                     start-up's finite disturbance reached a coexisting stick–slip cycle that the linearisation cannot see. That verdict depends on \
+                     the start: a gentler one may slide on.",
+                    sticks.len()
+                ),
+                (Some(&t), true) => format!(
+                    " In the run the vibration grew until the block first stuck at t = {t:.4} s; from there stick–slip bounds it ({} stick phases).",
+                    sticks.len()
+                ),
+                (None, true) => " In the run it did not grow to a stick.".to_owned(),
+                (None, false) => String::new(),
+            };
+            (
+                if belt { "Stability of steady sliding on the belt" } else { "Stability of sliding along the stop" },
+                linear + &outcome,
+            )
+        }
+    };
+    Note {
+        id: "stability",
+        title,
+        text,
+    }
+}
+
+/// The block's notes with the current numbers, in the order of the chain.
+pub(super) fn notes(r: &Results) -> Vec<Note> {
+    let s = &r.scenario;
+    let rs = &r.response;
+    let sp = &r.spectrum;
+    let fr = &r.friction;
+    let mut notes = Vec::new();
+    let ring = peak_is_ring_down(r);
+    let ring_words = if ring {
+        " — the block's start-up ring-down (see \"The start-up ring-down\")"
+    } else {
+        ""
+    };
+
+    let analysed = match sp.peaks.first() {
+        None => "finds no peak above 2/T".to_owned(),
+        Some(p) if p.drift => format!(
+            "peaks at {:.2} Hz, only {:.1} periods in the record: the slow drift of the braking, not a vibration{}",
+            p.freq_hz,
+            p.periods_in_record,
+            sp.peaks.iter().find(|q| !q.drift).map_or(String::new(), |q| format!(" (the largest vibration peak is at {:.2} Hz)", q.freq_hz))
+        ),
+        Some(p) => format!("peaks at {:.2} Hz{ring_words}", p.freq_hz),
+    };
+    let (sig, unit) = signal_series(r);
+    let (first, last) = (
+        sig.first().copied().unwrap_or(0.0),
+        sig.last().copied().unwrap_or(0.0),
+    );
+    let name = signal_name(s.spectrum_signal);
+    notes.push(Note {
+        id: "raw-peak",
+        title: "Why the paper's 0.353 Hz is 1/T",
+        text: if sp.raw_peak_in_first_bin {
+            format!(
+                "The raw FFT of the {name} (no detrend, no window) over T = {:.4} s has its largest bin at bin 1, f = 1/T = {:.4} Hz. \
+                 Over the record the {name} goes from {} to {}; a trend of that size puts its energy into the lowest bins, \
+                 so a peak in bin 1 says how long the record was, not how the block vibrates. \
+                 Detrended and Hann-windowed, the same signal {analysed}.",
+                sp.record_s, sp.raw_peak.freq_hz, with_unit(first, unit), with_unit(last, unit)
+            )
+        } else {
+            format!(
+                "The raw FFT of the {name} peaks at {:.4} Hz (bin {}); the resolution is 1/T = {:.4} Hz. The analysed spectrum {analysed}.",
+                sp.raw_peak.freq_hz, sp.raw_peak.bin, sp.resolution_hz
+            )
+        },
+    });
+    let belt = s.wheel_motion == WheelMode::Constant;
+    let step = if belt {
+        "the step of friction force when the block, at rest, meets the moving belt"
+    } else {
+        "the step of friction force at the start of braking"
+    };
+    notes.push(Note {
+        id: "block-frequency",
+        title: "The block's own frequency",
+        text: format!(
+            "√(k/m)/2π = √({:.4e} N/m / {:.4} kg)/2π = {:.2} Hz (damped: {:.2} Hz). {}",
+            s.stiffness_n_m, s.block_mass_kg, rs.natural_frequency_hz, rs.damped_frequency_hz,
+            match nonlinear_because(r) {
+                None => format!(
+                    "With μ at the wheel speed and one slip direction throughout, Eq. (8) is linear: the block vibrates at this frequency alone, \
+                     excited by {step}, and makes no harmonics — a linear oscillator responds only at its own frequency and at the frequencies \
+                     of its force{}. Twice or three times f_n is not an excitation of this run.",
+                    if belt { ", here constant" } else { ", here a slow ramp" }
+                ),
+                Some(why) => format!(
+                    "This run is nonlinear — {why}: harmonics of the vibration are possible, and the resonance table lists those that stand \
+                     clearly above the spectrum's leakage floor."
+                ),
+            }
+        ),
+    });
+    if let Some(rd) = rs.ring_down {
+        let amp = sp.peaks.first().map(|p| with_unit(p.amplitude, unit));
+        let start = if belt {
+            "The block starts at rest on the moving belt, so friction acts on it as a step at t = 0"
+        } else {
+            "The brake force is applied as a step at t = 0"
+        };
+        let window = rs.first_stick_s.map_or(String::new(), |t| {
+            format!(", fitted before the first stick at t = {t:.4} s")
+        });
+        let slope = match s.friction_speed {
+            FrictionSpeed::Relative => {
+                "−(c + N dμ/dv)/(2m) at the start, the friction slope included"
+            }
+            FrictionSpeed::Wheel => "−ζω: with μ at the wheel speed the friction adds no damping",
+        };
+        let model = format!("the model's σ₀ = {:.3} 1/s ({slope})", rd.model_rate_1_s);
+        let measured = format!(
+            "Measured from the block-velocity record{window}: amplitude {:.3} m/s at t = 0 from the fitted envelope (largest swing {:.3} m/s), \
+             envelope rate {:.3} 1/s over {} half swings",
+            rd.initial_amplitude_m_s, rd.largest_swing_m_s, rd.envelope_rate_1_s, rd.swings
+        );
+        let (title, text) = match (rd.decay_time_s, rd.decay_time_model_s) {
+            (Some(tau), model_tau) => (
+                "The start-up ring-down",
+                format!(
+                    "{start}, so the block starts ringing at {:.2} Hz, and the ring dies away. {measured}: decay time τ = −1/σ = {tau:.4} s, \
+                     against {model}{}. {}",
+                    rd.frequency_hz,
+                    model_tau.map_or(" — it says sliding does not decay there, so the decay is the nonlinearity's".to_owned(), |t| format!(", τ₀ = {t:.4} s")),
+                    match (ring, amp) {
+                        (true, Some(a)) => format!(
+                            "The analysed spectrum's peak at {:.2} Hz is this ring-down. Its Hann window is nearly zero over the first τ, so the peak's \
+                             tone-corrected amplitude ({a}) says where the block rings, not how strongly: the real swing is {:.3} m/s.",
+                            rs.peak_hz.unwrap_or(0.0), rd.largest_swing_m_s
+                        ),
+                        _ => "The analysed spectrum's largest peak is not this ring-down.".to_owned(),
+                    }
+                ),
+            ),
+            (None, _) => (
+                "The start-up vibration grows",
+                format!(
+                    "{start}, so the block starts vibrating at {:.2} Hz — and the vibration grows: it is no ring-down. {measured}, against {model}. {}",
+                    rd.frequency_hz,
+                    if rd.model_rate_1_s > 0.0 {
+                        "Steady sliding is unstable: the falling μ–v curve takes more damping away than c gives, and feeds the vibration."
+                    } else {
+                        "The model says steady sliding is stable at the start: the growth comes from where σ(t) turns positive later in the run, or from the nonlinearity."
+                    }
+                ),
+            ),
+        };
+        notes.push(Note {
+            id: "ring-down",
+            title,
+            text,
+        });
+    }
+    let c = rs.damping_ns_m;
+    notes.push(Note {
+        id: "negative-damping",
+        title: "When a falling μ–v curve acts as negative damping",
+        text: match s.friction_speed {
+            FrictionSpeed::Wheel => format!(
+                "μ is evaluated at the wheel speed (the paper's §5.1): the block's motion does not change μ, so the equation is a linear \
+                 oscillator under a slowly rising force and nothing feeds the vibration. With μ at the relative speed, the slope would add \
+                 N dμ/dv to the damping, that is, take away −N dμ/dv = {:.0} N·s/m at {} km/h and {:.0} N·s/m at standstill (positive where μ \
+                 falls with speed), against c = {c:.1} N·s/m.",
+                fr.negative_damping_start_ns_m, kmh(s.initial_speed_kmh), fr.negative_damping_standstill_ns_m
+            ),
+            FrictionSpeed::Relative => format!(
+                "μ is evaluated at v_rel: linearised, the friction adds N dμ/dv to the damping (a falling μ takes damping away). Effective damping \
+                 c + N dμ/dv = {:.1} N·s/m at {} km/h and {:.1} N·s/m at standstill (c = {c:.1} N·s/m). Where it is negative, steady sliding is \
+                 unstable and the vibration grows.",
+                c - fr.negative_damping_start_ns_m, kmh(s.initial_speed_kmh), c - fr.negative_damping_standstill_ns_m
+            ),
+        },
+    });
+    if let Some(stab) = &r.stability {
+        notes.push(stability_note(r, stab));
+    }
+    let ms = |dt: f64| format!("{:.2} ms", dt * 1e3);
+    let qs = format!("{:.2} mm/s", rs.quasi_static_velocity_m_s * 1e3);
+    let stop_words = |t: f64| match rs.wheel_stop_s {
+        Some(stop) => format!("{} before the wheel stops (t = {stop:.5} s)", ms(stop - t)),
+        None => "the belt moving at constant speed".to_owned(),
+    };
+    let stick_slip = s.contact == crate::scenario::ContactMode::StickSlip;
+    notes.push(Note {
+        id: "stick",
+        title: if belt { "Sliding and sticking on the belt" } else { "Sliding, sticking, and the wheel's stop" },
+        text: match rs.stick_time_s {
+            Some(t) if rs.sticks_while_turning && stick_slip => format!(
+                "Stick–slip: v_rel first reached zero at t = {t:.5} s while the {} moved at {:.3} m/s, and the contact could carry the force (static μ_s = {:.3} × μ(0)), so the block stuck. It sticks {} times, {:.4} s in all ({:.1} % of the record). In stick the friction force is the contact's reaction, not μN.",
+                surface(r), rs.wheel_speed_at_first_stick_m_s.unwrap_or(0.0), s.mu_static_ratio, rs.stick_count, rs.stick_total_s,
+                100.0 * rs.stick_total_s / rs.end_time_s.max(1e-12)
+            ),
+            Some(t) if rs.sticks_while_turning => format!(
+                "v_rel reached zero at t = {t:.5} s while the {surf} still moved at {:.3} m/s (the block's quasi-static velocity there: {qs}): \
+                 the vibration brought the block to the {surf}'s speed, and it would stick. With contact = stop-at-stick (the paper's model, no stick \
+                 phase) brakevib ends the run there instead of carrying on with a reversed friction force.",
+                rs.wheel_speed_at_first_stick_m_s.unwrap_or(0.0), surf = surface(r)
+            ),
+            Some(t) => format!(
+                "v_rel reached zero at t = {t:.5} s, {}, when the wheel's speed fell to the block's quasi-static velocity of {qs}: that is \
+                 the end of the stop, not a stick while the wheel turns.{}",
+                stop_words(t),
+                if stick_slip { " The block then rests on the stopped wheel." } else { " The run ends there." }
+            ),
+            None => match rs.wheel_stop_s {
+                Some(stop) if stop > rs.end_time_s => format!(
+                    "The block slides throughout the record: v_rel stays above {:.2} mm/s (its least, at t = {:.5} s), {} before the wheel stops at \
+                     t = {stop:.5} s, after the record's end. Near the wheel's stop v_rel reaches zero when the wheel's speed falls to the block's \
+                     quasi-static velocity ({qs} here): that would be the end of the stop, not a stick.",
+                    rs.min_relative_velocity_m_s * 1e3, rs.min_relative_velocity_time_s, ms(stop - rs.min_relative_velocity_time_s)
+                ),
+                _ => format!(
+                    "The block slides throughout the record: v_rel stays above {:.2} mm/s (its least, at t = {:.5} s).",
+                    rs.min_relative_velocity_m_s * 1e3, rs.min_relative_velocity_time_s
+                ),
+            },
+        },
+    });
+    let st = &r.stopping;
+    // A belt does not stop: the train's stopping says nothing of its run.
+    if !belt {
+        notes.push(Note {
+        id: "stopping",
+        title: "Two readings of the stopping",
+        text: format!(
+            "Table 4 takes the deceleration as braking efficiency × g = {:.3} m/s² ({:.2} s, {:.2} m). The brake force of Table 3 gives \
+             {} × {} × {:.2} kN / {:.0} kg = {:.3} m/s² ({:.2} s, {:.1} m). Adhesion limit {:.2} g = {:.2} m/s²: {}.",
+            st.paper.deceleration_m_s2, st.paper.braking_time_s, st.paper.stopping_distance_m,
+            s.blocks, s.mu_design, r.brake.block_force_actual_kn, s.vehicle_mass_kg,
+            st.brake_force.deceleration_m_s2, st.brake_force.braking_time_s, st.brake_force.stopping_distance_m,
+            s.adhesion_limit, st.adhesion_limit_m_s2,
+            match (st.paper.exceeds_adhesion, st.brake_force.exceeds_adhesion) {
+                (true, true) => "both readings exceed it",
+                (true, false) => "the paper's reading exceeds it, the brake-force reading does not",
+                (false, true) => "the brake-force reading exceeds it",
+                (false, false) => "neither exceeds it",
+            }
+        ),
+    });
+    }
+    if let Damping::Ratio(_) = s.damping {
+        notes.push(Note {
+            id: "damping-assumed",
+            title: "Damping is an assumption",
+            text: format!(
+                "The paper gives no damping for the block. brakevib uses ζ = {:.3} (c = {c:.1} N·s/m); the default 0.02 is an assumption.",
+                rs.damping_ratio
+            ),
+        });
+    }
+    if let Some(t) = rs.stiff_since_s {
+        let h = rs
+            .stable_step_s
+            .map_or("no limit".to_owned(), |h| format!("h ≤ {h:.3e} s"));
+        notes.push(Note {
+            id: "stiff",
+            title: "The solver is held by stability",
+            text: format!(
+                "From t = {t:.4} s the vibration has died down but DOPRI5's step stays at its stability limit: the problem is stiff there. Along the direction of the block's eigenvalues the method is stable for h·|λ| ≤ {:.2} (with |λ| = ω = {:.0} 1/s: {h}). The result is still accurate; it costs {} steps. A very stiff mount over a long record can exhaust the step budget.",
+                rs.stability_h_lambda,
+                rs.natural_frequency_hz * std::f64::consts::TAU,
+                rs.steps_accepted + rs.steps_rejected
+            ),
+        });
+    }
+    let nyquist = s.sample_rate_hz / 2.0;
+    if rs.natural_frequency_hz > nyquist {
+        notes.push(Note {
+            id: "nyquist",
+            title: "Sample rate too low",
+            text: format!(
+                "The block's {:.1} Hz is above the Nyquist frequency f_s/2 = {nyquist:.1} Hz: the spectrum cannot show it. Raise sample_rate_hz.",
+                rs.natural_frequency_hz
+            ),
+        });
+    }
+    notes
+}

@@ -1,0 +1,662 @@
+//! The key table: every scenario key's name, unit, range, default, slider, group, label
+//! and help, with the parsing and checking they drive. Nothing outside this module
+//! names a scenario key.
+
+use serde::Serialize;
+use std::fmt;
+
+use super::{
+    BeamTheory, Boundary, CompensatorModel, ContactMode, Damping, FrictionSpeed, Material,
+    ModelKind, Mount, Scenario, Segments, SpectrumSignal, StoppingBasis, WheelMode,
+};
+use crate::error::ScenarioError;
+pub use physics::choice::Choice;
+
+/// A key's value in typed form.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    /// A real number.
+    Real(f64),
+    /// A whole number.
+    Count(u32),
+    /// One of the key's choices.
+    Choice(&'static str),
+    /// Free text in the key's syntax (checked by its [`Kind::Text`] parser).
+    Text(String),
+    /// `auto`: derived from other stages.
+    Auto,
+    /// Not given this way (the other damping key is in use).
+    Absent,
+}
+
+/// What values a key takes.
+#[derive(Clone, Copy, Debug)]
+pub enum Kind {
+    /// Real number in a range; `open_min`/`open_max` exclude the bound; `auto` allows the
+    /// text `auto`.
+    Real {
+        min: f64,
+        max: f64,
+        open_min: bool,
+        open_max: bool,
+        auto: bool,
+    },
+    /// Whole number in `min..=max`.
+    Count { min: u32, max: u32 },
+    /// One of the names.
+    Choice(&'static [&'static str]),
+    /// Text in a syntax of its own: `check` returns the canonical text or why it is
+    /// refused; `syntax` describes the form (for the range column and messages).
+    Text {
+        check: fn(&str) -> Result<String, String>,
+        syntax: &'static str,
+    },
+}
+
+/// The query parameter that names a preset (`preset=paper-composite`).
+pub const PRESET_PARAM: &str = "preset";
+
+/// The span of the constant friction coefficient's slider (the mode-coupling locus).
+pub fn friction_coefficient_slider() -> Slider {
+    KEYS.iter()
+        .find(|k| k.key == "mu_constant")
+        .map_or(lin(0.0, 1.0), |k| k.slider)
+}
+
+/// The largest constant μ a scenario accepts [-] (`mu_constant`'s range): the mode-
+/// coupling onset is searched up to here, beyond the slider's span.
+pub fn friction_coefficient_max() -> f64 {
+    KEYS.iter()
+        .find(|k| k.key == "mu_constant")
+        .and_then(|k| match k.kind {
+            Kind::Real { max, .. } => Some(max),
+            _ => None,
+        })
+        .unwrap_or(2.0)
+}
+
+/// The default axes of the stability map of the paper's block (x, y).
+pub const MAP_AXES: [&str; 2] = ["damping_ratio", "normal_force_kn"];
+
+/// The default axes of the mode-coupling model's stability map (x, y): the friction
+/// coefficient against the normal damping, whose unequal share with c_x moves the onset
+/// (the damping paradox).
+pub const MODE_COUPLING_MAP_AXES: [&str; 2] = ["mu_constant", "mc_damping_y_ns_m"];
+
+/// The two keys that give the block's damping (one or the other, not both).
+pub(super) const DAMPING_KEYS: [&str; 2] = ["damping_ratio", "damping_ns_m"];
+
+/// A value a key shows when it is `auto` (from the results) or given the other way.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Derived {
+    /// ζ from c.
+    DampingRatio,
+    /// c from ζ.
+    DampingCoefficient,
+    /// The deceleration the stopping stage settled on.
+    Deceleration,
+    /// The simulated time (the braking time).
+    Duration,
+    /// The normal force (the actual block force).
+    NormalForce,
+    /// The spectrogram's window (10 periods of f_n).
+    SpectrogramWindow,
+}
+
+/// A value from the results shown beside a key as a hint (not its value).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Hint {
+    /// The force in the rod line that the brake chain implies.
+    RodLineForce,
+}
+
+/// How a slider maps its position to a value.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Scale {
+    /// Equal steps of value.
+    Linear,
+    /// Equal steps of ln(value) (wide spans: stiffness, tolerances).
+    Log,
+}
+
+/// A key's slider on the page: `lo..=hi` on `scale` (inside the key's valid range).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Slider {
+    /// Value at the left end.
+    pub lo: f64,
+    /// Value at the right end.
+    pub hi: f64,
+    /// Linear or logarithmic.
+    pub scale: Scale,
+}
+
+/// Positions of a slider (0 … STEPS).
+pub const SLIDER_STEPS: f64 = 1000.0;
+
+impl Slider {
+    /// The slider position (0 … [`SLIDER_STEPS`]) of value `v`, clamped to the span.
+    pub fn position(&self, v: f64) -> f64 {
+        let p = match self.scale {
+            Scale::Log => (v.max(self.lo).ln() - self.lo.ln()) / (self.hi.ln() - self.lo.ln()),
+            Scale::Linear => (v - self.lo) / (self.hi - self.lo),
+        };
+        (p.clamp(0.0, 1.0) * SLIDER_STEPS).round()
+    }
+
+    /// The value at slider position `pos`, rounded to three significant digits (whole
+    /// numbers when `count`) so that slider values read well and keep the URL short.
+    pub fn value(&self, pos: f64, count: bool) -> f64 {
+        let p = (pos / SLIDER_STEPS).clamp(0.0, 1.0);
+        let v = match self.scale {
+            Scale::Log => (self.lo.ln() + p * (self.hi.ln() - self.lo.ln())).exp(),
+            Scale::Linear => self.lo + p * (self.hi - self.lo),
+        };
+        if count {
+            return v.round();
+        }
+        let mag = 10f64.powf(v.abs().log10().floor() - 2.0);
+        if v == 0.0 || !mag.is_finite() {
+            v
+        } else {
+            (v / mag).round() * mag
+        }
+    }
+}
+
+/// Groups of keys, in the order of the chain.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Group {
+    /// Brake rigging (Eqs. 1–7).
+    Rigging,
+    /// Vehicle and braking (Table 4).
+    Braking,
+    /// Friction law.
+    Friction,
+    /// Brake block model (Eqs. 8–15).
+    Block,
+    /// ODE solver and resampling.
+    Solver,
+    /// Spectrum.
+    Spectrum,
+    /// Compensator modal analysis.
+    Compensator,
+    /// Resonance verdict.
+    Resonance,
+    /// The mode-coupling model.
+    ModeCoupling,
+}
+
+impl Group {
+    /// Every group, in chain order.
+    pub const ALL: [Group; 9] = [
+        Group::Rigging,
+        Group::Braking,
+        Group::Friction,
+        Group::Block,
+        Group::Solver,
+        Group::Spectrum,
+        Group::Compensator,
+        Group::Resonance,
+        Group::ModeCoupling,
+    ];
+
+    /// Heading for the group.
+    pub fn title(self) -> &'static str {
+        match self {
+            Group::Rigging => "Brake rigging",
+            Group::Braking => "Vehicle and braking",
+            Group::Friction => "Friction",
+            Group::Block => "Brake block",
+            Group::Solver => "Solver",
+            Group::Spectrum => "Spectrum",
+            Group::Compensator => "Compensator",
+            Group::Resonance => "Resonance",
+            Group::ModeCoupling => "Mode coupling",
+        }
+    }
+}
+
+/// One scenario key: name, meaning, unit, range and accessors.
+pub struct KeySpec {
+    /// Name as used on the CLI and in the URL.
+    pub key: &'static str,
+    /// Group of the chain it belongs to.
+    pub group: Group,
+    /// Short label with the symbol, e.g. "Normal force N".
+    pub label: &'static str,
+    /// Unit, e.g. "kN" (empty for dimensionless).
+    pub unit: &'static str,
+    /// Allowed values.
+    pub kind: Kind,
+    /// The page's slider: a practical span inside the valid range, and its scale.
+    pub slider: Slider,
+    /// Help: where the default comes from, what `auto` means, what to watch.
+    pub note: &'static str,
+    /// What the key shows when it is `auto` or absent.
+    pub derived: Option<Derived>,
+    /// A value from the results shown beside the key.
+    pub hint: Option<Hint>,
+    /// Reads the value.
+    pub get: fn(&Scenario) -> Value,
+    /// Writes an already checked value.
+    pub set: fn(&mut Scenario, Value),
+}
+
+impl fmt::Debug for KeySpec {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("KeySpec").field("key", &self.key).finish()
+    }
+}
+
+impl KeySpec {
+    /// Looks a key up by name.
+    pub fn find(key: &str) -> Result<&'static KeySpec, ScenarioError> {
+        KEYS.iter()
+            .find(|s| s.key == key)
+            .ok_or_else(|| ScenarioError::UnknownKey {
+                key: key.to_owned(),
+                hint: closest_key(key).map(str::to_owned),
+            })
+    }
+
+    /// The allowed range as text, e.g. `(0, 1000] kg` or `cast-iron|composite`.
+    pub fn range_text(&self) -> String {
+        let unit = if self.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {}", self.unit)
+        };
+        match self.kind {
+            Kind::Real {
+                min,
+                max,
+                open_min,
+                open_max,
+                auto,
+                ..
+            } => format!(
+                "{}{}, {}{}{}{}",
+                if open_min { "(" } else { "[" },
+                fmt_num(min),
+                fmt_num(max),
+                if open_max { ")" } else { "]" },
+                unit,
+                if auto { " or auto" } else { "" }
+            ),
+            Kind::Count { min, max } => format!("{min}..={max}{unit} (whole number)"),
+            Kind::Choice(names) => names.join("|"),
+            Kind::Text { syntax, .. } => syntax.to_owned(),
+        }
+    }
+
+    fn range_error(&self, value: String) -> ScenarioError {
+        ScenarioError::OutOfRange {
+            key: self.key,
+            label: self.label,
+            value,
+            range: self.range_text(),
+        }
+    }
+
+    /// Parses text into a checked value.
+    pub fn parse(&self, text: &str) -> Result<Value, ScenarioError> {
+        let text = text.trim();
+        let bad = || ScenarioError::Parse {
+            key: self.key,
+            label: self.label,
+            value: text.to_owned(),
+            range: self.range_text(),
+        };
+        let v = match self.kind {
+            Kind::Real { auto, .. } => {
+                if auto && text.eq_ignore_ascii_case("auto") {
+                    Value::Auto
+                } else {
+                    let x: f64 = text.parse().map_err(|_| bad())?;
+                    if !x.is_finite() {
+                        return Err(bad());
+                    }
+                    Value::Real(x)
+                }
+            }
+            Kind::Count { .. } => Value::Count(text.parse().map_err(|_| bad())?),
+            Kind::Choice(names) => {
+                Value::Choice(names.iter().copied().find(|n| *n == text).ok_or_else(bad)?)
+            }
+            Kind::Text { check, .. } => {
+                Value::Text(check(text).map_err(|reason| ScenarioError::InvalidText {
+                    key: self.key,
+                    label: self.label,
+                    value: text.to_owned(),
+                    reason,
+                })?)
+            }
+        };
+        self.check(&v)?;
+        Ok(v)
+    }
+
+    /// Checks a typed value against the range.
+    pub fn check(&self, v: &Value) -> Result<(), ScenarioError> {
+        match (self.kind, v) {
+            (_, Value::Absent) => Ok(()),
+            (Kind::Real { auto: true, .. }, Value::Auto) => Ok(()),
+            (
+                Kind::Real {
+                    min,
+                    max,
+                    open_min,
+                    open_max,
+                    ..
+                },
+                &Value::Real(x),
+            ) => {
+                let lo = if open_min { x > min } else { x >= min };
+                let hi = if open_max { x < max } else { x <= max };
+                if x.is_finite() && lo && hi {
+                    Ok(())
+                } else {
+                    Err(self.range_error(fmt_num(x)))
+                }
+            }
+            (Kind::Count { min, max }, &Value::Count(n)) => {
+                if (min..=max).contains(&n) {
+                    Ok(())
+                } else {
+                    Err(self.range_error(n.to_string()))
+                }
+            }
+            (Kind::Choice(names), Value::Choice(c)) if names.contains(c) => Ok(()),
+            (Kind::Text { check, .. }, Value::Text(t)) => {
+                check(t)
+                    .map(|_| ())
+                    .map_err(|reason| ScenarioError::InvalidText {
+                        key: self.key,
+                        label: self.label,
+                        value: t.clone(),
+                        reason,
+                    })
+            }
+            (_, other) => Err(self.range_error(format!("{other:?}"))),
+        }
+    }
+
+    /// Sets this key in `s` back to its value in `preset`; a key the preset gives the
+    /// other way (the damping) switches `s` back to the preset's way.
+    pub fn reset(&self, s: &mut Scenario, preset: &Scenario) {
+        match (self.get)(preset) {
+            Value::Absent => s.damping = preset.damping,
+            v => (self.set)(s, v),
+        }
+    }
+
+    /// The current value as text (`auto` for derived values).
+    pub fn get_text(&self, s: &Scenario) -> String {
+        match (self.get)(s) {
+            Value::Real(x) => fmt_num(x),
+            Value::Count(n) => n.to_string(),
+            Value::Choice(c) => c.to_owned(),
+            Value::Text(t) => t,
+            Value::Auto | Value::Absent => "auto".to_owned(),
+        }
+    }
+}
+
+/// Shortest text that reads back to the same f64.
+pub fn fmt_num(x: f64) -> String {
+    let s = format!("{x}");
+    if s.len() > 12 {
+        let e = format!("{x:e}");
+        if e.len() < s.len() {
+            return e;
+        }
+    }
+    s
+}
+
+fn closest_key(key: &str) -> Option<&'static str> {
+    // A small edit-distance hint for typos ("stifness_n_m" → "stiffness_n_m").
+    fn distance(a: &str, b: &str) -> usize {
+        let b: Vec<char> = b.chars().collect();
+        let mut row: Vec<usize> = (0..=b.len()).collect();
+        for (i, ca) in a.chars().enumerate() {
+            let mut prev = row[0];
+            row[0] = i + 1;
+            for (j, cb) in b.iter().enumerate() {
+                let cur = row[j + 1];
+                row[j + 1] = (prev + usize::from(ca != *cb)).min(row[j] + 1).min(cur + 1);
+                prev = cur;
+            }
+        }
+        row[b.len()]
+    }
+    KEYS.iter()
+        .map(|s| (distance(key, s.key), s.key))
+        .filter(|(d, _)| *d <= 3)
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, k)| k)
+}
+
+const fn real(min: f64, max: f64, open_min: bool, open_max: bool) -> Kind {
+    Kind::Real {
+        min,
+        max,
+        open_min,
+        open_max,
+        auto: false,
+    }
+}
+const fn real_auto(min: f64, max: f64, open_min: bool, open_max: bool) -> Kind {
+    Kind::Real {
+        min,
+        max,
+        open_min,
+        open_max,
+        auto: true,
+    }
+}
+const fn lin(lo: f64, hi: f64) -> Slider {
+    Slider {
+        lo,
+        hi,
+        scale: Scale::Linear,
+    }
+}
+const fn log(lo: f64, hi: f64) -> Slider {
+    Slider {
+        lo,
+        hi,
+        scale: Scale::Log,
+    }
+}
+/// Choices and texts have no slider.
+const NO_SLIDER: Slider = lin(0.0, 1.0);
+
+/// The `compensator_segments` syntax: the canonical text of a valid profile.
+fn segments_check(text: &str) -> Result<String, String> {
+    text.parse::<Segments>()
+        .map(|s| s.to_string())
+        .map_err(|e| e.to_string())
+}
+
+macro_rules! key {
+    (real $key:literal, $g:ident, $label:literal, $unit:literal, $kind:expr, $sl:expr, $note:literal, $($f:tt)+) => {
+        KeySpec {
+            key: $key, group: Group::$g, label: $label, unit: $unit, kind: $kind, slider: $sl, note: $note, derived: None, hint: None,
+            get: |s| Value::Real(s.$($f)+),
+            set: |s, v| if let Value::Real(x) = v { s.$($f)+ = x },
+        }
+    };
+    (opt $key:literal, $g:ident, $label:literal, $unit:literal, $kind:expr, $sl:expr, $note:literal, $f:ident, $d:ident) => {
+        KeySpec {
+            key: $key, group: Group::$g, label: $label, unit: $unit, kind: $kind, slider: $sl, note: $note, derived: Some(Derived::$d), hint: None,
+            get: |s| s.$f.map_or(Value::Auto, Value::Real),
+            set: |s, v| s.$f = if let Value::Real(x) = v { Some(x) } else { None },
+        }
+    };
+    (count $key:literal, $g:ident, $label:literal, $kind:expr, $sl:expr, $note:literal, $f:ident) => {
+        KeySpec {
+            key: $key, group: Group::$g, label: $label, unit: "", kind: $kind, slider: $sl, note: $note, derived: None, hint: None,
+            get: |s| Value::Count(s.$f),
+            set: |s, v| if let Value::Count(n) = v { s.$f = n },
+        }
+    };
+    (choice $key:literal, $g:ident, $label:literal, $t:ty, $note:literal, $f:ident) => {
+        KeySpec {
+            key: $key, group: Group::$g, label: $label, unit: "", kind: Kind::Choice(<$t>::NAMES), slider: NO_SLIDER, note: $note, derived: None, hint: None,
+            get: |s| Value::Choice(s.$f.name()),
+            set: |s, v| if let Value::Choice(c) = v { if let Some(x) = <$t>::from_name(c) { s.$f = x } },
+        }
+    };
+}
+
+/// Every scenario key, in chain order.
+pub static KEYS: &[KeySpec] = &[
+    key!(real "cylinder_diameter_mm", Rigging, "Cylinder diameter D_c", "mm", real(10.0, 1000.0, false, false), lin(100.0, 400.0), "Table 2: 203 mm", cylinder_diameter_mm),
+    key!(real "cylinder_pressure_mpa", Rigging, "Cylinder pressure P", "MPa", real(0.0, 2.0, true, false), lin(0.1, 1.0), "Table 2: 0.38 N/mm²", cylinder_pressure_mpa),
+    key!(real "leverage_ratio", Rigging, "Leverage ratio r_L", "", real(0.0, 50.0, true, false), lin(1.0, 6.0), "Table 2: 366:174 = 2.1034", leverage_ratio),
+    key!(count "levers_per_axle", Rigging, "Levers per axle n_L", Kind::Count { min: 1, max: 16 }, lin(1.0, 4.0), "Table 2: 2", levers_per_axle),
+    key!(count "axles", Rigging, "Braked axles", Kind::Count { min: 1, max: 32 }, lin(1.0, 12.0), "Table 3 implies 6 (Eq. 5 writes ×12)", axles),
+    key!(count "blocks", Rigging, "Brake blocks N_b", Kind::Count { min: 1, max: 256 }, lin(4.0, 48.0), "Table 2: 24", blocks),
+    key!(real "cylinder_efficiency", Rigging, "Cylinder efficiency η_c", "", real(0.0, 1.0, true, false), lin(0.5, 1.0), "Table 2: 0.9", cylinder_efficiency),
+    key!(real "rigging_efficiency", Rigging, "Rigging efficiency η_r", "", real(0.0, 1.0, true, false), lin(0.5, 1.0), "Table 2: 0.9", rigging_efficiency),
+    key!(real "mu_design", Rigging, "Design friction μ", "", real(0.0, 1.0, true, false), lin(0.1, 0.6), "Table 2: 0.3; used for the brake-force deceleration", mu_design),
+    key!(real "vehicle_mass_kg", Braking, "Vehicle mass", "kg", real(100.0, 1e7, false, false), log(10000.0, 200000.0), "Table 1: 86 500 kg", vehicle_mass_kg),
+    key!(real "braking_efficiency", Braking, "Braking efficiency", "", real(0.0, 1.0, true, false), lin(0.05, 1.0), "Table 4: 40 %, the paper's deceleration = efficiency × g", braking_efficiency),
+    key!(real "initial_speed_kmh", Braking, "Initial speed v₀", "km/h", real(0.0, 400.0, false, false), lin(0.0, 160.0), "Table 1: 40 km/h", initial_speed_kmh),
+    key!(real "adhesion_limit", Braking, "Adhesion limit", "g", real(0.0, 1.0, true, false), lin(0.05, 0.4), "wheel–rail adhesion, roughly 0.1–0.3 g; flags a deceleration above it", adhesion_limit),
+    key!(choice "stopping_basis", Braking, "Deceleration basis", StoppingBasis, "what sets the deceleration when deceleration_m_s2 = auto", stopping_basis),
+    key!(opt "deceleration_m_s2", Braking, "Wheel deceleration a", "m/s²", real_auto(0.0, 20.0, true, false), lin(0.2, 5.0), "auto = the stopping stage's deceleration; presets: Eq. 13's 3.92", deceleration_m_s2, Deceleration),
+    key!(opt "duration_s", Braking, "Simulated time T", "s", real_auto(0.0, 100.0, true, false), log(0.2, 20.0), "auto = the braking time v₀/a; presets: 2.832 s", duration_s, Duration),
+    key!(real "block_mass_kg", Block, "Block mass m", "kg", real(0.0, 1000.0, true, false), log(0.1, 20.0), "Table 5: 1.3177 kg", block_mass_kg),
+    key!(real "stiffness_n_m", Block, "Stiffness k", "N/m", real(0.0, 1e10, true, false), log(10000.0, 100000000.0), "Table 5: 6.6040e5 N/m", stiffness_n_m),
+    KeySpec {
+        key: "damping_ratio",
+        group: Group::Block,
+        label: "Damping ratio ζ",
+        unit: "",
+        kind: real(0.0, 10.0, false, false),
+        slider: lin(0.0, 0.5),
+        derived: Some(Derived::DampingRatio),
+        hint: None,
+        note: "not in the paper: 0.02 assumed; give this or damping_ns_m, not both",
+        get: |s| match s.damping {
+            Damping::Ratio(z) => Value::Real(z),
+            Damping::Coefficient(_) => Value::Absent,
+        },
+        set: |s, v| {
+            if let Value::Real(z) = v {
+                s.damping = Damping::Ratio(z)
+            }
+        },
+    },
+    KeySpec {
+        key: "damping_ns_m",
+        group: Group::Block,
+        label: "Damping c",
+        unit: "N·s/m",
+        kind: real(0.0, 1e8, false, false),
+        slider: lin(0.0, 2000.0),
+        derived: Some(Derived::DampingCoefficient),
+        hint: None,
+        note: "not in the paper; give this or damping_ratio, not both",
+        get: |s| match s.damping {
+            Damping::Coefficient(c) => Value::Real(c),
+            Damping::Ratio(_) => Value::Absent,
+        },
+        set: |s, v| {
+            if let Value::Real(c) = v {
+                s.damping = Damping::Coefficient(c)
+            }
+        },
+    },
+    key!(opt "normal_force_kn", Block, "Normal force N", "kN", real_auto(0.0, 1000.0, true, false), lin(1.0, 40.0), "auto = actual block force (10.48 kN); presets: Fig. 8's 9.5147 kN", normal_force_kn, NormalForce),
+    key!(choice "material", Friction, "Shoe material", Material, "cast-iron = Eq. 16, composite = Eq. 17", material),
+    key!(real "mu_constant", Friction, "Constant μ", "", real(0.0, 2.0, true, false), lin(0.05, 0.6), "used by material = constant", mu_constant),
+    key!(real "mu_k1", Friction, "Karwatzki k1", "", real(0.0, 10.0, true, false), log(0.001, 0.2), "material = custom: μ = k1 (T+k2)/(T+k3) (v+k4)/(v+k5)", mu_coefficients[0]),
+    key!(real "mu_k2", Friction, "Karwatzki k2", "kN", real(0.0, 1000.0, false, false), log(1.0, 500.0), "material = custom", mu_coefficients[1]),
+    key!(real "mu_k3", Friction, "Karwatzki k3", "kN", real(0.0, 1000.0, true, false), log(1.0, 500.0), "material = custom", mu_coefficients[2]),
+    key!(real "mu_k4", Friction, "Karwatzki k4", "km/h", real(0.0, 1000.0, false, false), log(1.0, 500.0), "material = custom", mu_coefficients[3]),
+    key!(real "mu_k5", Friction, "Karwatzki k5", "km/h", real(0.0, 1000.0, true, false), log(1.0, 500.0), "material = custom", mu_coefficients[4]),
+    key!(choice "friction_speed", Friction, "Friction speed", FrictionSpeed, "wheel = the paper's §5.1; relative = μ(v_rel), Eq. 9", friction_speed),
+    key!(real "mu_static_ratio", Friction, "Static friction ratio μ_s/μ(0)", "", real(1.0, 5.0, false, false), lin(1.0, 2.0), "μ_s = ratio × μ(v_rel = 0) of the law; 1 = no static excess", mu_static_ratio),
+    key!(choice "contact", Friction, "Contact", ContactMode, "stick-slip: the block sticks while the contact carries the force; stop-at-stick: the paper's model, the run ends at the first v_rel = 0", contact),
+    key!(choice "wheel_motion", Braking, "Wheel motion", WheelMode, "braking: v₀ − a t; constant: v₀ throughout (mass on a moving belt)", wheel_motion),
+    key!(real "stribeck_mu_coulomb", Friction, "Stribeck μ_C", "", real(0.0, 2.0, true, false), lin(0.05, 0.6), "material = stribeck: μ = μ_C + (μ_S − μ_C) exp(−(|v|/v_S)^δ) + μ_v |v|", stribeck_mu_coulomb),
+    key!(real "stribeck_mu_static", Friction, "Stribeck μ_S", "", real(0.0, 2.0, true, false), lin(0.05, 0.8), "material = stribeck: μ at standstill", stribeck_mu_static),
+    key!(real "stribeck_speed_m_s", Friction, "Stribeck speed v_S", "m/s", real(0.001, 100.0, false, false), log(0.01, 20.0), "material = stribeck: where μ falls from μ_S to μ_C", stribeck_speed_m_s),
+    key!(real "stribeck_exponent", Friction, "Stribeck exponent δ", "", real(1.0, 5.0, false, false), lin(1.0, 3.0), "material = stribeck; δ ≥ 1 keeps dμ/dv finite at standstill", stribeck_exponent),
+    key!(real "stribeck_viscous_s_m", Friction, "Viscous slope μ_v", "s/m", real(0.0, 1.0, false, false), lin(0.0, 0.05), "material = stribeck: rising part of the curve", stribeck_viscous_s_m),
+    key!(real "rtol", Solver, "Relative tolerance", "", real(1e-13, 0.1, false, false), log(1e-10, 0.001), "DOPRI5 rtol", rtol),
+    key!(real "atol", Solver, "Absolute tolerance", "", real(1e-16, 1.0, false, false), log(1e-14, 1e-06), "DOPRI5 atol (m and m/s)", atol),
+    key!(count "max_steps", Solver, "Step budget", Kind::Count { min: 100, max: 10_000_000 }, log(1000.0, 1000000.0), "accepted + rejected steps before the solver gives up", max_steps),
+    key!(real "sample_rate_hz", Solver, "Sample rate f_s", "Hz", real(1.0, 1e6, false, false), log(500.0, 50000.0), "uniform resampling of the dense output", sample_rate_hz),
+    key!(choice "spectrum_signal", Spectrum, "Spectrum signal", SpectrumSignal, "presets: relative-velocity, the signal behind the paper's 0.3531 Hz", spectrum_signal),
+    key!(opt "spectrogram_window_s", Spectrum, "Spectrogram window", "s", real_auto(0.005, 10.0, false, false), log(0.01, 1.0), "auto = 10 periods of f_n (≥ 50 ms, ≤ a quarter of the record): long enough to resolve f_n, short enough to follow a ring-down", spectrogram_window_s, SpectrogramWindow),
+    key!(real "spectrogram_overlap", Spectrum, "Spectrogram overlap", "", real(0.0, 0.95, false, false), lin(0.0, 0.95), "share of each window that the next one repeats", spectrogram_overlap),
+    key!(real "compensator_diameter_mm", Compensator, "Rod diameter d", "mm", real(1.0, 500.0, false, false), lin(10.0, 60.0), "§7: 30 mm", compensator_diameter_mm),
+    key!(real "compensator_length_mm", Compensator, "Rod length L", "mm", real(10.0, 10000.0, false, false), lin(100.0, 600.0), "§7: 290 mm", compensator_length_mm),
+    key!(real "youngs_modulus_gpa", Compensator, "Young's modulus E", "GPa", real(1.0, 1000.0, false, false), lin(50.0, 400.0), "Table 6: 200 GPa", youngs_modulus_gpa),
+    key!(real "density_kg_m3", Compensator, "Density ρ", "kg/m³", real(100.0, 30000.0, false, false), lin(1000.0, 20000.0), "Table 6: 7850 kg/m³", density_kg_m3),
+    key!(real "poisson_ratio", Compensator, "Poisson's ratio ν", "", real(0.0, 0.499, false, false), lin(0.0, 0.49), "Table 6: 0.29", poisson_ratio),
+    KeySpec {
+        key: "compensator_segments",
+        group: Group::Compensator,
+        label: "Profile (segments)",
+        unit: "mm",
+        kind: Kind::Text {
+            check: segments_check,
+            syntax: "DxL[tP],… (e.g. 30x120,24x170t3) or empty",
+        },
+        slider: NO_SLIDER,
+        derived: None,
+        hint: None,
+        note: "segments from the fixed end, diameter x length [mm], tP = threaded with pitch P [mm] (stiffness from the root diameter, mass from the mean); empty = the plain rod of compensator_diameter_mm × compensator_length_mm",
+        get: |s| Value::Text(s.compensator_segments.to_string()),
+        set: |s, v| {
+            if let Value::Text(t) = v {
+                if let Ok(x) = t.parse() {
+                    s.compensator_segments = x
+                }
+            }
+        },
+    },
+    key!(choice "mount", Compensator, "Block mount", Mount, "spring = the paper's (the block on its own k); rod-tip = the block's mass at the compensator's free end (needs boundary = clamped-free)", mount),
+    KeySpec {
+        key: "compensator_axial_force_kn",
+        group: Group::Compensator,
+        label: "Axial force P",
+        unit: "kN",
+        kind: real(-10000.0, 10000.0, false, false),
+        slider: lin(-100.0, 300.0),
+        derived: None,
+        hint: Some(Hint::RodLineForce),
+        note: "compression positive, tension negative; beyond the buckling load it is accepted and reported as buckled (no real bending frequency)",
+        get: |s| Value::Real(s.compensator_axial_force_kn),
+        set: |s, v| {
+            if let Value::Real(x) = v {
+                s.compensator_axial_force_kn = x
+            }
+        },
+    },
+    key!(real "yield_strength_mpa", Compensator, "Yield strength σ_y", "MPa", real(0.0, 5000.0, true, false), lin(200.0, 1500.0), "Table 6: AISI 1045, 589 MPa", yield_strength_mpa),
+    key!(choice "boundary", Compensator, "Supports", Boundary, "the paper: one end fixed (clamped-free)", boundary),
+    key!(choice "beam_theory", Compensator, "Beam theory", BeamTheory, "timoshenko: shear (Cowper κ) and rotary inertia", beam_theory),
+    key!(count "elements", Compensator, "Elements", Kind::Count { min: 1, max: 5000 }, log(1.0, 400.0), "beam elements along the rod", elements),
+    key!(choice "compensator_model", Compensator, "Compensator model", CompensatorModel, "beam = Timoshenko/Euler–Bernoulli elements; solid = axisymmetric solid with Fourier harmonics 0–2 (fixed end face: needs mount = spring, boundary = clamped-free, no axial force); its modes then feed the resonance table", compensator_model),
+    key!(real "solid_mesh_mm", Compensator, "Solid mesh size h", "mm", real(0.5, 50.0, false, false), lin(2.0, 15.0), "element size of the solid model (compensator_model = solid); the paper's Fig. 17 goes down to 3 mm; finer is slower (about 30 ms at 3 mm, 8 ms at 5 mm for 30 × 290 mm)", solid_mesh_mm),
+    key!(real "resonance_margin_percent", Resonance, "Resonance margin", "%", real(0.0, 100.0, true, false), lin(1.0, 50.0), "|f_exc − f_mode| / f_mode within this is resonant", resonance_margin_percent),
+    key!(choice "model", ModeCoupling, "Model", ModelKind, "block = the paper's; mode-coupling adds Hoffmann et al.'s 2-DOF analysis and its time response", model),
+    key!(real "mc_mass_kg", ModeCoupling, "Block mass m", "kg", real(0.0, 1000.0, true, false), log(0.1, 10.0), "mode coupling (preset: 1 kg)", mc_mass_kg),
+    key!(real "mc_k1_n_m", ModeCoupling, "Spring k₁", "N/m", real(0.0, 1e10, true, false), log(1e4, 1e8), "mode coupling: spring at α₁", mc_k1_n_m),
+    key!(real "mc_k2_n_m", ModeCoupling, "Spring k₂", "N/m", real(0.0, 1e10, true, false), log(1e4, 1e8), "mode coupling: spring at α₂", mc_k2_n_m),
+    key!(real "mc_alpha1_deg", ModeCoupling, "Angle α₁", "°", real(0.0, 180.0, false, false), lin(0.0, 180.0), "from the tangential axis x", mc_alpha1_deg),
+    key!(real "mc_alpha2_deg", ModeCoupling, "Angle α₂", "°", real(0.0, 180.0, false, false), lin(0.0, 180.0), "α₂ = 180° − α₁ with k₁ = k₂ is symmetric: no flutter", mc_alpha2_deg),
+    key!(real "mc_contact_stiffness_n_m", ModeCoupling, "Contact stiffness k_c", "N/m", real(0.0, 1e10, true, false), log(1e4, 1e8), "normal force N = N₀ + k_c y", mc_contact_stiffness_n_m),
+    key!(real "mc_preload_kn", ModeCoupling, "Preload N₀", "kN", real(0.0, 1000.0, true, false), lin(0.5, 40.0), "presses the block on the tread", mc_preload_kn),
+    key!(real "mc_damping_x_ns_m", ModeCoupling, "Damping c_x", "N·s/m", real(0.0, 1e6, false, false), lin(0.0, 200.0), "tangential; unequal c_x, c_y can lower μ_crit", mc_damping_x_ns_m),
+    key!(real "mc_damping_y_ns_m", ModeCoupling, "Damping c_y", "N·s/m", real(0.0, 1e6, false, false), lin(0.0, 200.0), "normal", mc_damping_y_ns_m),
+    key!(real "compensator_damping_ratio", Resonance, "Compensator damping ζ_c", "", real(0.0, 0.5, false, false), lin(0.0, 0.05), "not in the paper: 0.005 assumed (steel rod with clamped end and threads); sets the amplification", compensator_damping_ratio),
+];

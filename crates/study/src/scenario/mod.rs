@@ -1,0 +1,569 @@
+//! The one parameter set of brakevib, and how it is given.
+//!
+//! A [`Scenario`] is shared by the CLI (`--set KEY=VALUE`), the URL query of the web
+//! app, the tests and the benchmarks. Every key is described once, in [`KEYS`]
+//! ([`keys`]): its unit, its allowed range, its default, its slider's span and scale,
+//! its group, label and help. Parsing, validation, the `brakevib keys` listing, the URL
+//! round trip ([`query`]) and the sliders of the web page are all driven by that table,
+//! so they cannot disagree. Each stage takes its own typed input, built from the
+//! scenario in one place ([`crate::inputs`]); the stage modules own their enums and
+//! constants, which this module re-exports for the key table.
+//!
+//! Defaults are the paper's cast-iron case ([`Scenario::paper_cast_iron`]). The paper
+//! gives no damping for the brake block; brakevib assumes a damping ratio of 0.02 and
+//! says so wherever the value is shown.
+
+pub mod keys;
+pub mod query;
+
+use serde::Serialize;
+
+use crate::error::ScenarioError;
+
+pub use physics::friction::{FrictionSpeed, CAST_IRON_K, COMPOSITE_K};
+pub use physics::modal::{BeamTheory, Boundary, Mount, Segments};
+pub mod choices;
+
+pub use choices::{CompensatorModel, ContactMode, Material, ModelKind, SpectrumSignal, WheelMode};
+pub use keys::{
+    fmt_num, Choice, Derived, Group, Hint, KeySpec, Kind, Scale, Slider, Value, KEYS, PRESET_PARAM,
+    SLIDER_STEPS,
+};
+pub use numerics::spectrum::MAX_SAMPLES;
+pub use physics::resonance::COMPENSATOR_DAMPING_RATIO;
+pub use physics::stopping::{StoppingBasis, G_M_S2};
+pub use query::{PageParams, PAGE_PARAMS};
+
+/// Damping of the brake block, given one of two ways.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Damping {
+    /// Damping ratio ζ = c / (2√(k m)) [-].
+    Ratio(f64),
+    /// Viscous damping coefficient c [N·s/m].
+    Coefficient(f64),
+}
+
+/// Every input of the chain. Field names carry their units; [`KEYS`] gives the ranges.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Scenario {
+    /// Brake cylinder diameter D_c [mm], 10 ≤ D_c ≤ 1000.
+    pub cylinder_diameter_mm: f64,
+    /// Brake cylinder pressure P [MPa = N/mm²], 0 < P ≤ 2.
+    pub cylinder_pressure_mpa: f64,
+    /// Leverage ratio r_L [-], 0 < r_L ≤ 50 (paper: 366/174).
+    pub leverage_ratio: f64,
+    /// Levers per axle n_L [-], 1 ≤ n_L ≤ 16.
+    pub levers_per_axle: u32,
+    /// Braked axles of the vehicle [-], 1 ≤ axles ≤ 32 (Table 3 implies 6).
+    pub axles: u32,
+    /// Brake blocks of the vehicle N_b [-], 1 ≤ N_b ≤ 256.
+    pub blocks: u32,
+    /// Brake cylinder efficiency η_c [-], 0 < η_c ≤ 1.
+    pub cylinder_efficiency: f64,
+    /// Rigging efficiency η_r [-], 0 < η_r ≤ 1.
+    pub rigging_efficiency: f64,
+    /// Design friction coefficient for the brake-force deceleration [-], 0 < μ ≤ 1.
+    pub mu_design: f64,
+    /// Vehicle mass [kg], 100 ≤ m ≤ 10⁷.
+    pub vehicle_mass_kg: f64,
+    /// Braking efficiency [-] (paper: 0.4, deceleration = efficiency × g), 0 < η ≤ 1.
+    pub braking_efficiency: f64,
+    /// Speed at the start of braking [km/h], 0 ≤ v₀ ≤ 400.
+    pub initial_speed_kmh: f64,
+    /// Wheel–rail adhesion limit as a fraction of g [-], 0 < limit ≤ 1.
+    pub adhesion_limit: f64,
+    /// What sets the deceleration when `deceleration_m_s2` is `None`.
+    pub stopping_basis: StoppingBasis,
+    /// Wheel deceleration of the vibration model [m/s²], 0 < a ≤ 20; `None` = from stopping.
+    pub deceleration_m_s2: Option<f64>,
+    /// Simulated time [s], 0 < T ≤ 100; `None` = the braking time.
+    pub duration_s: Option<f64>,
+    /// Equivalent block mass m [kg], 0 < m ≤ 1000.
+    pub block_mass_kg: f64,
+    /// Mounting stiffness k [N/m], 0 < k ≤ 10¹⁰.
+    pub stiffness_n_m: f64,
+    /// Block damping, as a ratio ζ ∈ [0, 10] or a coefficient c ∈ [0, 10⁸] N·s/m.
+    pub damping: Damping,
+    /// Normal force on the block N [kN], 0 < N ≤ 1000; `None` = actual block force.
+    pub normal_force_kn: Option<f64>,
+    /// Friction law of the shoe.
+    pub material: Material,
+    /// Constant friction coefficient [-] for `material = constant`, 0 < μ ≤ 2.
+    pub mu_constant: f64,
+    /// Karwatzki coefficients k1…k5 for `material = custom` (see [`physics::friction`]).
+    pub mu_coefficients: [f64; 5],
+    /// At which speed μ is evaluated.
+    pub friction_speed: FrictionSpeed,
+    /// Static friction μ_s / μ(v_rel = 0) [-], 1 ≤ ratio ≤ 5.
+    pub mu_static_ratio: f64,
+    /// How the contact treats v_rel = 0.
+    pub contact: ContactMode,
+    /// How the wheel tread moves.
+    pub wheel_motion: WheelMode,
+    /// Stribeck Coulomb level μ_C [-], 0 < μ_C ≤ 2 (`material = stribeck`).
+    pub stribeck_mu_coulomb: f64,
+    /// Stribeck level at standstill μ_S [-], 0 < μ_S ≤ 2.
+    pub stribeck_mu_static: f64,
+    /// Stribeck speed v_S [m/s], 0.001 ≤ v_S ≤ 100.
+    pub stribeck_speed_m_s: f64,
+    /// Stribeck exponent δ [-], 1 ≤ δ ≤ 5 (δ ≥ 1 keeps dμ/dv finite at standstill).
+    pub stribeck_exponent: f64,
+    /// Viscous slope μ_v [s/m], 0 ≤ μ_v ≤ 1.
+    pub stribeck_viscous_s_m: f64,
+    /// Relative tolerance of the ODE solver [-], 10⁻¹³ ≤ rtol ≤ 0.1.
+    pub rtol: f64,
+    /// Absolute tolerance of the ODE solver [m, m/s], 10⁻¹⁶ ≤ atol ≤ 1.
+    pub atol: f64,
+    /// Step budget of the ODE solver [steps], 100 ≤ n ≤ 10⁷.
+    pub max_steps: u32,
+    /// Uniform resampling rate of the solution [Hz], 1 ≤ f_s ≤ 10⁶.
+    pub sample_rate_hz: f64,
+    /// Signal the spectrum stage analyses.
+    pub spectrum_signal: SpectrumSignal,
+    /// Spectrogram window length [s], 0.005 ≤ T_w ≤ 10; `None` = 10 periods of f_n
+    /// (at least 50 ms, at most a quarter of the record).
+    pub spectrogram_window_s: Option<f64>,
+    /// Spectrogram frame overlap [-], 0 ≤ overlap ≤ 0.95.
+    pub spectrogram_overlap: f64,
+    /// Compensator rod diameter [mm], 1 ≤ d ≤ 500.
+    pub compensator_diameter_mm: f64,
+    /// Compensator rod length [mm], 10 ≤ L ≤ 10000.
+    pub compensator_length_mm: f64,
+    /// Stepped or threaded profile from the fixed end (diameters and lengths in mm, at
+    /// most 16 segments); empty = the plain rod of the two keys above.
+    pub compensator_segments: Segments,
+    /// Where the block sits: on its own spring (the paper's) or at the rod's free end.
+    pub mount: Mount,
+    /// Axial force in the compensator [kN], compression positive, −10⁴ ≤ P ≤ 10⁴.
+    pub compensator_axial_force_kn: f64,
+    /// Yield strength of the rod [MPa], 0 < σ_y ≤ 5000 (AISI 1045: 589).
+    pub yield_strength_mpa: f64,
+    /// Young's modulus of the rod E [GPa], 1 ≤ E ≤ 1000.
+    pub youngs_modulus_gpa: f64,
+    /// Density of the rod ρ [kg/m³], 100 ≤ ρ ≤ 30000.
+    pub density_kg_m3: f64,
+    /// Poisson's ratio of the rod ν [-], 0 ≤ ν ≤ 0.499.
+    pub poisson_ratio: f64,
+    /// Supports of the rod.
+    pub boundary: Boundary,
+    /// Beam theory of the bending elements.
+    pub beam_theory: BeamTheory,
+    /// Finite elements along the rod [-], 1 ≤ n ≤ 5000.
+    pub elements: u32,
+    /// Which model gives the compensator's modes: beam (default) or axisymmetric solid.
+    pub compensator_model: CompensatorModel,
+    /// Element size of the solid model h [mm], 0.5 ≤ h ≤ 50 (the solid's own limits).
+    pub solid_mesh_mm: f64,
+    /// Margin within which an excitation counts as resonant [%], 0 < margin ≤ 100.
+    pub resonance_margin_percent: f64,
+    /// Which model: the paper's block, or the mode-coupling model beside it.
+    pub model: ModelKind,
+    /// Mode-coupling block mass m [kg], 0 < m ≤ 1000.
+    pub mc_mass_kg: f64,
+    /// Spring 1 stiffness k₁ [N/m], 0 < k₁ ≤ 10¹⁰.
+    pub mc_k1_n_m: f64,
+    /// Spring 2 stiffness k₂ [N/m], 0 < k₂ ≤ 10¹⁰.
+    pub mc_k2_n_m: f64,
+    /// Spring 1 angle α₁ from the tangential axis [°], 0 ≤ α₁ ≤ 180.
+    pub mc_alpha1_deg: f64,
+    /// Spring 2 angle α₂ [°], 0 ≤ α₂ ≤ 180.
+    pub mc_alpha2_deg: f64,
+    /// Contact stiffness k_c [N/m], 0 < k_c ≤ 10¹⁰.
+    pub mc_contact_stiffness_n_m: f64,
+    /// Preload N₀ [kN], 0 < N₀ ≤ 1000.
+    pub mc_preload_kn: f64,
+    /// Tangential damping c_x [N·s/m], 0 ≤ c_x ≤ 10⁶.
+    pub mc_damping_x_ns_m: f64,
+    /// Normal damping c_y [N·s/m], 0 ≤ c_y ≤ 10⁶.
+    pub mc_damping_y_ns_m: f64,
+    /// Modal damping ratio of the compensator ζ_c [-], 0 ≤ ζ_c ≤ 0.5; used for the
+    /// amplification of each excitation–mode pair. Not in the paper: 0.005 assumed (see
+    /// [`COMPENSATOR_DAMPING_RATIO`]).
+    pub compensator_damping_ratio: f64,
+}
+
+impl Scenario {
+    /// The paper's cast-iron case: Tables 1, 2, 5 and 6, Eq. (13), Fig. 8's 9.5147 kN.
+    pub fn paper_cast_iron() -> Self {
+        Scenario {
+            cylinder_diameter_mm: 203.0,
+            cylinder_pressure_mpa: 0.38,
+            leverage_ratio: 366.0 / 174.0,
+            levers_per_axle: 2,
+            axles: 6,
+            blocks: 24,
+            cylinder_efficiency: 0.9,
+            rigging_efficiency: 0.9,
+            mu_design: 0.3,
+            vehicle_mass_kg: 86_500.0,
+            braking_efficiency: 0.4,
+            initial_speed_kmh: 40.0,
+            adhesion_limit: 0.15,
+            stopping_basis: StoppingBasis::Efficiency,
+            deceleration_m_s2: Some(3.92),
+            duration_s: Some(2.832),
+            block_mass_kg: 1.3177,
+            stiffness_n_m: 6.6040e5,
+            damping: Damping::Ratio(0.02),
+            normal_force_kn: Some(9.5147),
+            material: Material::CastIron,
+            mu_constant: 0.3,
+            mu_coefficients: CAST_IRON_K,
+            friction_speed: FrictionSpeed::Wheel,
+            mu_static_ratio: 1.0,
+            contact: ContactMode::StickSlip,
+            wheel_motion: WheelMode::Braking,
+            stribeck_mu_coulomb: 0.25,
+            stribeck_mu_static: 0.4,
+            stribeck_speed_m_s: 1.0,
+            stribeck_exponent: 2.0,
+            stribeck_viscous_s_m: 0.0,
+            rtol: 1e-6,
+            atol: 1e-9,
+            max_steps: 200_000,
+            sample_rate_hz: 10_000.0,
+            spectrum_signal: SpectrumSignal::RelativeVelocity,
+            spectrogram_window_s: None,
+            spectrogram_overlap: 0.75,
+            compensator_diameter_mm: 30.0,
+            compensator_length_mm: 290.0,
+            compensator_segments: Segments::default(),
+            mount: Mount::Spring,
+            compensator_axial_force_kn: 0.0,
+            yield_strength_mpa: 589.0,
+            youngs_modulus_gpa: 200.0,
+            density_kg_m3: 7850.0,
+            poisson_ratio: 0.29,
+            boundary: Boundary::ClampedFree,
+            beam_theory: BeamTheory::Timoshenko,
+            elements: 40,
+            compensator_model: CompensatorModel::Beam,
+            solid_mesh_mm: 5.0,
+            resonance_margin_percent: 10.0,
+            compensator_damping_ratio: COMPENSATOR_DAMPING_RATIO,
+            model: ModelKind::Block,
+            mc_mass_kg: 1.0,
+            mc_k1_n_m: 1.0e6,
+            mc_k2_n_m: 0.5e6,
+            mc_alpha1_deg: 30.0,
+            mc_alpha2_deg: 150.0,
+            mc_contact_stiffness_n_m: 1.0e6,
+            mc_preload_kn: 10.0,
+            mc_damping_x_ns_m: 20.0,
+            mc_damping_y_ns_m: 5.0,
+        }
+    }
+
+    /// The paper's composite case: as cast iron, with Eq. (17).
+    pub fn paper_composite() -> Self {
+        Scenario {
+            material: Material::Composite,
+            ..Self::paper_cast_iron()
+        }
+    }
+
+    /// The classic limit cycle of a mass on a moving belt (Popp & Stelter 1990): a 1 kg
+    /// block on a 10⁴ N/m spring, no damping, Coulomb friction μ_K = 0.3 with μ_S = 0.45
+    /// (`mu_static_ratio` 1.5), N = 1 kN, the belt at a constant 0.1 m/s for 2 s. Stick
+    /// 2Δ/v_b = 0.3 s and slip 0.0327 s per cycle, Δ = (μ_S − μ_K)N/k = 15 mm.
+    pub fn belt_stick_slip() -> Self {
+        Scenario {
+            wheel_motion: WheelMode::Constant,
+            initial_speed_kmh: 0.36,
+            duration_s: Some(2.0),
+            block_mass_kg: 1.0,
+            stiffness_n_m: 1e4,
+            damping: Damping::Ratio(0.0),
+            normal_force_kn: Some(1.0),
+            material: Material::Constant,
+            mu_constant: 0.3,
+            mu_static_ratio: 1.5,
+            contact: ContactMode::StickSlip,
+            spectrum_signal: SpectrumSignal::BlockVelocity,
+            ..Self::paper_cast_iron()
+        }
+    }
+
+    /// The paper's block with μ at the relative speed and half its assumed damping
+    /// (ζ = 0.01): c = 18.6 N·s/m against N|dμ/dv| = 60–538 N·s/m, so sliding is unstable
+    /// all along the stop and the vibration grows until the block sticks and slips.
+    pub fn negative_damping() -> Self {
+        Scenario {
+            friction_speed: FrictionSpeed::Relative,
+            damping: Damping::Ratio(0.01),
+            contact: ContactMode::StickSlip,
+            spectrum_signal: SpectrumSignal::BlockVelocity,
+            ..Self::paper_cast_iron()
+        }
+    }
+
+    /// Hoffmann et al.'s mode-coupling model with springs k₁ = 1 MN/m at 30° and
+    /// k₂ = 0.5 MN/m at 150°, k_c = 1 MN/m, N₀ = 10 kN, c_x = 20 and c_y = 5 N·s/m, and
+    /// constant μ = 0.3: above the damped μ_crit = 0.263 (undamped 0.289), so one mode
+    /// grows. The numbers are chosen (not the paper's): modes at 159 and 195 Hz that
+    /// merge at 178 Hz inside the μ slider's range, N₀ of the order of the block force.
+    pub fn mode_coupling() -> Self {
+        Scenario {
+            model: ModelKind::ModeCoupling,
+            material: Material::Constant,
+            mu_constant: 0.3,
+            ..Self::paper_cast_iron()
+        }
+    }
+
+    /// A named preset, or an error listing the known names.
+    pub fn preset(name: &str) -> Result<Self, ScenarioError> {
+        PRESETS
+            .iter()
+            .find(|p| p.name == name)
+            .map(|p| (p.build)())
+            .ok_or_else(|| ScenarioError::UnknownPreset {
+                name: name.to_owned(),
+                known: PRESETS
+                    .iter()
+                    .map(|p| p.name)
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            })
+    }
+
+    /// Damping coefficient c [N·s/m] whichever way it was given.
+    pub fn damping_ns_m(&self) -> f64 {
+        match self.damping {
+            Damping::Ratio(z) => 2.0 * z * (self.stiffness_n_m * self.block_mass_kg).sqrt(),
+            Damping::Coefficient(c) => c,
+        }
+    }
+
+    /// Damping ratio ζ [-] whichever way it was given.
+    pub fn damping_ratio(&self) -> f64 {
+        match self.damping {
+            Damping::Ratio(z) => z,
+            Damping::Coefficient(c) => c / (2.0 * (self.stiffness_n_m * self.block_mass_kg).sqrt()),
+        }
+    }
+
+    /// Sets one key from its text form, checking type and range.
+    pub fn set(&mut self, key: &str, value: &str) -> Result<(), ScenarioError> {
+        let spec = KeySpec::find(key)?;
+        let v = spec.parse(value)?;
+        (spec.set)(self, v);
+        Ok(())
+    }
+
+    /// The text form of one key's value (as `set` reads it back).
+    pub fn get(&self, key: &str) -> Result<String, ScenarioError> {
+        Ok(KeySpec::find(key)?.get_text(self))
+    }
+
+    /// Applies `KEY=VALUE` pairs in order. Giving both damping keys is an error.
+    pub fn apply_pairs<'a, I>(&mut self, pairs: I) -> Result<(), ScenarioError>
+    where
+        I: IntoIterator<Item = (&'a str, &'a str)>,
+    {
+        let (mut ratio, mut coeff) = (false, false);
+        for (k, v) in pairs {
+            ratio |= k == keys::DAMPING_KEYS[0];
+            coeff |= k == keys::DAMPING_KEYS[1];
+            if ratio && coeff {
+                return Err(ScenarioError::BothDamping);
+            }
+            self.set(k, v)?;
+        }
+        self.validate()
+    }
+
+    /// Parses one `KEY=VALUE` argument into its two halves.
+    pub fn split_pair(arg: &str) -> Result<(&str, &str), ScenarioError> {
+        arg.split_once('=')
+            .map(|(k, v)| (k.trim(), v.trim()))
+            .ok_or_else(|| ScenarioError::Malformed {
+                item: arg.to_owned(),
+            })
+    }
+
+    /// Checks every key's range and the constraints between keys.
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        for spec in KEYS {
+            spec.check(&(spec.get)(self))?;
+        }
+        if self.mount == Mount::RodTip && self.boundary != Boundary::ClampedFree {
+            return Err(ScenarioError::MountNeedsFreeEnd {
+                boundary: self.boundary.name(),
+            });
+        }
+        if self.compensator_model == CompensatorModel::Solid {
+            let refuse = |key: &'static str, value: String, needs: &'static str| {
+                Err(ScenarioError::SolidNotApplicable { key, value, needs })
+            };
+            if self.mount != Mount::Spring {
+                return refuse("mount", self.mount.name().to_owned(), "spring");
+            }
+            if self.boundary != Boundary::ClampedFree {
+                return refuse("boundary", self.boundary.name().to_owned(), "clamped-free");
+            }
+            if self.compensator_axial_force_kn != 0.0 {
+                return refuse(
+                    "compensator_axial_force_kn",
+                    format!("{} kN", self.compensator_axial_force_kn),
+                    "0",
+                );
+            }
+        }
+        if let Some(t) = self.duration_s {
+            let n = t * self.sample_rate_hz;
+            if n > MAX_SAMPLES as f64 {
+                return Err(ScenarioError::TooManySamples {
+                    samples: n,
+                    max: MAX_SAMPLES,
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Default for Scenario {
+    fn default() -> Self {
+        Scenario::paper_cast_iron()
+    }
+}
+
+/// A named starting point for a scenario.
+pub struct Preset {
+    /// Name used by `--preset` and `preset=`.
+    pub name: &'static str,
+    /// One-line description.
+    pub description: &'static str,
+    /// Builds the scenario.
+    pub build: fn() -> Scenario,
+}
+
+/// The presets, in the order `brakevib presets` lists them.
+pub const PRESETS: &[Preset] = &[
+    Preset {
+        name: "paper-cast-iron",
+        description: "Kunla & Suebsomran 2026, cast-iron shoe (Eq. 16), 40 km/h at 3.92 m/s², T = 2.832 s, N = 9.5147 kN; damping ratio 0.02 assumed",
+        build: Scenario::paper_cast_iron,
+    },
+    Preset {
+        name: "paper-composite",
+        description: "Kunla & Suebsomran 2026, composite shoe (Eq. 17), otherwise as paper-cast-iron; damping ratio 0.02 assumed",
+        build: Scenario::paper_composite,
+    },
+    Preset {
+        name: "belt-stick-slip",
+        description: "mass on a belt at 0.1 m/s, Coulomb μ_K = 0.3, μ_S = 0.45, no damping: the classic stick–slip limit cycle (watch the stick shading, the phase portrait and the harmonics of 3 Hz)",
+        build: Scenario::belt_stick_slip,
+    },
+    Preset {
+        name: "mode-coupling",
+        description: "Hoffmann et al.'s 2-DOF block on inclined springs, constant μ = 0.3 above the damped μ_crit = 0.263: two modes merge and one grows (watch the root locus and the frequencies against μ)",
+        build: Scenario::mode_coupling,
+    },
+    Preset {
+        name: "negative-damping",
+        description: "the paper's block with μ at v_rel and ζ = 0.01: the falling μ–v curve is negative damping, the ring grows into stick–slip during the stop (watch σ(t) and the spectrogram)",
+        build: Scenario::negative_damping,
+    },
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_field_round_trips_through_the_query() {
+        let mut s = Scenario::paper_composite();
+        s.set("stiffness_n_m", "1.5e6").unwrap();
+        s.set("damping_ns_m", "55").unwrap();
+        s.set("duration_s", "auto").unwrap();
+        s.set("boundary", "pinned-pinned").unwrap();
+        let back = Scenario::from_query(&s.to_query()).unwrap();
+        assert_eq!(back, s);
+    }
+
+    #[test]
+    fn presets_validate() {
+        for p in PRESETS {
+            (p.build)().validate().unwrap();
+        }
+    }
+
+    #[test]
+    fn out_of_range_names_key_unit_and_range() {
+        let mut s = Scenario::default();
+        let e = s.set("normal_force_kn", "0").unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "normal_force_kn = 0 is out of range: Normal force N must be in (0, 1000] kN or auto"
+        );
+        let e = s.set("block_mass_kg", "nan").unwrap_err().to_string();
+        assert!(
+            e.contains("block_mass_kg") && e.contains("kg") && e.contains("(0, 1000]"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn both_damping_keys_is_an_error() {
+        let mut s = Scenario::default();
+        let e = s
+            .apply_pairs([("damping_ratio", "0.1"), ("damping_ns_m", "10")])
+            .unwrap_err();
+        assert!(matches!(e, ScenarioError::BothDamping));
+    }
+
+    #[test]
+    fn unknown_key_suggests_the_closest() {
+        let e = Scenario::default()
+            .set("stifness_n_m", "1")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("did you mean stiffness_n_m"), "{e}");
+    }
+
+    #[test]
+    fn query_decoding_rejects_bad_escapes() {
+        assert!(Scenario::from_query("rtol=%zz").is_err());
+        assert!(Scenario::from_query("preset=nope").is_err());
+        let s = Scenario::from_query("?preset=paper-composite&elements=12").unwrap();
+        assert_eq!(s.material, Material::Composite);
+        assert_eq!(s.elements, 12);
+    }
+
+    #[test]
+    fn the_solid_keys_parse_check_their_range_and_refuse_what_the_solid_cannot_model() {
+        let mut s = Scenario::default();
+        assert_eq!(s.compensator_model, CompensatorModel::Beam);
+        assert_eq!(s.solid_mesh_mm, 5.0);
+        s.set("compensator_model", "solid").unwrap();
+        s.set("solid_mesh_mm", "3").unwrap();
+        assert_eq!(s.compensator_model, CompensatorModel::Solid);
+        assert_eq!(s.solid_mesh_mm, 3.0);
+        assert!(s.validate().is_ok());
+        let e = s.clone().set("compensator_model", "shell").unwrap_err();
+        assert!(e.to_string().contains("compensator_model"), "{e}");
+        for bad in ["0.4", "51", "-1", "nan"] {
+            let e = s.clone().set("solid_mesh_mm", bad).unwrap_err();
+            assert!(e.to_string().contains("solid_mesh_mm"), "{bad}: {e}");
+        }
+        for (k, v) in [
+            ("mount", "rod-tip"),
+            ("boundary", "clamped-clamped"),
+            ("compensator_axial_force_kn", "-5"),
+        ] {
+            let mut t = s.clone();
+            t.set(k, v).unwrap();
+            let e = t.validate().unwrap_err();
+            assert!(
+                matches!(e, ScenarioError::SolidNotApplicable { key, .. } if key == k),
+                "{k}: {e}"
+            );
+        }
+        // The URL keeps both keys.
+        let back = Scenario::from_query(&s.to_query()).unwrap();
+        assert_eq!(back, s);
+    }
+}
