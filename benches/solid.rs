@@ -44,9 +44,7 @@ fn parts(c: &mut Criterion) {
             })
         });
         g.bench_function(BenchmarkId::new("eigen", &name), |b| {
-            b.iter(|| {
-                eigen_below(&sys.k, &sys.m, black_box(limit), 60).map(|e| e.steps)
-            })
+            b.iter(|| eigen_below(&sys.k, &sys.m, black_box(limit), 60).map(|e| e.steps))
         });
     }
     g.finish();

@@ -283,33 +283,29 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
             prop_assert!(r.modes.iter().all(|m| m.frequency_hz > 0.0));
             // The page's plot code on the same results (SVG backend): every plot draws,
             // and every time plot also on a narrow window (a few samples wide).
-            let t_end = view::plots::time_extent_s(&r);
+            let t_end = view::figures::time_extent_s(&r);
             let a = 0.37 * t_end;
             let narrow =
                 view::zoom::TimeWindow::new(a, a + (0.002 * t_end).max(view::zoom::MIN_WIDTH_S))
                     .ok();
             let styles = [
-                view::plots::Style::default(),
-                view::plots::Style {
+                view::kit::Style::default(),
+                view::kit::Style {
                     time_window: narrow,
                     ..Default::default()
                 },
             ];
-            for ((id, _), st) in view::plots::PLOTS.iter().flat_map(|p| {
-                let n = if view::plots::TIME_PLOTS.contains(&p.0) {
-                    2
-                } else {
-                    1
-                };
-                styles.iter().take(n).map(move |st| (p, st))
+            for (figure, st) in view::figures::Figure::ALL.into_iter().flat_map(|f| {
+                let n = if f.has_time_axis() { 2 } else { 1 };
+                styles.iter().take(n).map(move |st| (f, st))
             }) {
+                let id = figure.id();
                 let mut svg = String::new();
                 {
                     use plotters::prelude::IntoDrawingArea;
                     let root = plotters::prelude::SVGBackend::with_string(&mut svg, (480, 240))
                         .into_drawing_area();
-                    let draw = view::plots::by_id(id).ok_or_else(|| TestCaseError::fail(*id))?;
-                    let drawn = draw(&root, &r, st);
+                    let drawn = figure.draw(&root, &r, st);
                     prop_assert!(drawn.is_ok(), "plot {id}: {drawn:?} for {}", s.to_query());
                 }
                 prop_assert!(

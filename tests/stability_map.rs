@@ -105,7 +105,8 @@ fn mode_coupling_map_boundary_is_mu_critical_of_each_row() {
 fn a_click_on_the_map_reads_back_the_cell_values() {
     use plotters::prelude::*;
     use study::map::{axis_named, MapView};
-    use view::plots::{stability_map_view, Style};
+    use view::figures::stability_map_view;
+    use view::kit::Style;
     let base = study::Scenario::paper_cast_iron();
     // damping_ratio is on a linear slider, stiffness on a log one: both scales.
     for (kx, ky) in [

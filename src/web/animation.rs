@@ -1,5 +1,5 @@
 //! The moving picture: a schematic of the brake drawn at one instant of the run
-//! ([`view::plots::schematic`] / [`view::plots::coupling_schematic`]), with play,
+//! ([`Figure::Schematic`] / [`Figure::CouplingSchematic`]), with play,
 //! pause, a time scrubber and a slow-motion factor. The instant is also the cursor of
 //! every time plot (`Ctx::cursor`), updated a few times a second while playing so that
 //! the plots are not redrawn on every frame.
@@ -12,7 +12,8 @@ use plotters::prelude::IntoDrawingArea;
 
 use super::canvas::Canvas;
 use super::{now_ms, Ctx};
-use view::plots::{self, Style};
+use view::figures::Figure;
+use view::kit::Style;
 
 /// Slow-motion factors offered: simulated seconds per wall-clock second.
 const SLOW: [(f64, &str); 5] = [
@@ -71,7 +72,8 @@ fn tick(a: Anim, last: Rc<Cell<f64>>, last_cursor: Rc<Cell<f64>>) {
 }
 
 #[component]
-pub(super) fn Animation(id: &'static str, title: &'static str) -> impl IntoView {
+pub(super) fn Animation(figure: Figure) -> impl IntoView {
+    let (id, title) = (figure.id(), figure.title());
     let ctx = expect_context::<Ctx>();
     let canvas = NodeRef::<leptos::html::Canvas>::new();
     let a = Anim {
@@ -89,7 +91,7 @@ pub(super) fn Animation(id: &'static str, title: &'static str) -> impl IntoView 
         let end = ctx.out.with(|o| {
             o.as_ref().map(|o| {
                 let r = &o.results;
-                let t = if id == "coupling-schematic" {
+                let t = if figure == Figure::CouplingSchematic {
                     r.mode_coupling
                         .as_ref()
                         .and_then(|m| m.response.as_ref())
@@ -133,8 +135,9 @@ pub(super) fn Animation(id: &'static str, title: &'static str) -> impl IntoView 
             cursor_s: Some(t),
             time_window: None,
         };
-        let res = plots::by_id::<Canvas>(id)
-            .map_or(Ok(()), |f| f(&root, &out.results, &style).map(|_| ()));
+        let res = figure
+            .draw::<Canvas>(&root, &out.results, &style)
+            .map(|_| ());
         plot_error.set(res.err().map(|e| e.to_string()));
         draws.update(|d| *d += 1);
     });
@@ -147,7 +150,7 @@ pub(super) fn Animation(id: &'static str, title: &'static str) -> impl IntoView 
         }
     };
     view! {
-        <figure class="plot animation" data-testid=format!("plot-{id}") class:dim=move || super::tour::dimmed(ctx, id) class:lit=move || super::tour::lit(ctx, id)>
+        <figure class="plot animation" data-testid=format!("plot-{id}") class:dim=move || super::tour::dimmed(ctx, figure) class:lit=move || super::tour::lit(ctx, figure)>
             <figcaption>
                 <span>{title}</span>
                 <button data-testid=format!("play-{id}") aria-pressed=move || a.playing.get().to_string() on:click=play>
@@ -183,7 +186,7 @@ pub(super) fn Animation(id: &'static str, title: &'static str) -> impl IntoView 
                 <button data-testid=format!("cursor-off-{id}") on:click=move |_| { a.playing.set(false); ctx.cursor.set(None); }>"Hide cursor"</button>
             </div>
             <div class="field-error">{move || plot_error.get().unwrap_or_default()}</div>
-            <super::plots::PlotText id=id/>
+            <super::plots::PlotText figure=figure/>
         </figure>
     }
 }

@@ -16,8 +16,9 @@ use super::tour::TourPanel;
 use super::{download_text, now_ms, Ctx, Out};
 use study::scenario::{Scenario, PRESETS};
 use study::{Engine, Results};
-use view::page::{PageState, View};
-use view::plots::PLOTS;
+use view::figures::Figure;
+use view::page::PageState;
+use view::views::View;
 
 /// Longest run the page starts on its own, in page time [ms]: the long-task threshold,
 /// so that a slider drag never blocks the page for longer.
@@ -98,7 +99,7 @@ pub fn App() -> impl IntoView {
     Effect::new(move |_| {
         let extent = ctx
             .out
-            .with(|o| o.as_ref().map(|o| view::plots::time_extent_s(&o.results)));
+            .with(|o| o.as_ref().map(|o| view::figures::time_extent_s(&o.results)));
         if let (Some(t), Some(w)) = (extent, ctx.zoom.get_untracked()) {
             let trimmed = view::zoom::trimmed(w, t);
             if trimmed != Some(w) {
@@ -247,12 +248,10 @@ pub fn App() -> impl IntoView {
             <section class="results">
                 <Readouts/>
                 <div class="plots">
-                    {move || ctx.view.get().plots().iter().filter_map(|id| PLOTS.iter().find(|(p, _)| p == id)).map(|&(id, title)| if id == "stability-map" {
-                        view! { <MapPanel/> }.into_any()
-                    } else if id == "schematic" || id == "coupling-schematic" {
-                        view! { <Animation id=id title=title/> }.into_any()
-                    } else {
-                        view! { <Plot id=id title=title/> }.into_any()
+                    {move || ctx.view.get().figures().iter().map(|&figure| match figure {
+                        Figure::StabilityMap => view! { <MapPanel/> }.into_any(),
+                        Figure::Schematic | Figure::CouplingSchematic => view! { <Animation figure=figure/> }.into_any(),
+                        _ => view! { <Plot figure=figure/> }.into_any(),
                     }).collect_view()}
                 </div>
                 <Notes/>

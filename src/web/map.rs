@@ -5,8 +5,8 @@
 //! with Enter or Space ([`MapView::move_cell`], [`MapView::cell_text`]).
 //!
 //! The cells come from [`study::map::map_point`] through [`numerics::grid::GridJob`]; the
-//! picture from [`view::plots::stability_map_view`], which also says where the cells
-//! lie so that a click can be read back ([`view::plots::MapFrame::value_at`]).
+//! picture from [`view::figures::stability_map_view`], which also says where the cells
+//! lie so that a click can be read back ([`view::figures::MapFrame::value_at`]).
 
 use std::cell::{Cell, RefCell};
 use std::rc::Rc;
@@ -19,8 +19,9 @@ use super::{now_ms, Ctx};
 use numerics::grid::GridJob;
 use study::map::{self as studymap, MapPoint, MapView, Metric, Reading};
 use study::scenario::Choice;
+use view::figures::{self as plots, Figure, MapFrame, MAP_CELLS};
+use view::kit::Style;
 use view::page::MapChoice;
-use view::plots::{self, MapFrame, Style, MAP_CELLS};
 
 /// Longest slice of map work between two chances for the page to respond [ms].
 const SLICE_MS: f64 = 12.0;
@@ -267,7 +268,7 @@ pub(super) fn MapPanel() -> impl IntoView {
     };
 
     view! {
-        <figure class="plot map" data-testid="plot-stability-map" class:dim=move || super::tour::dimmed(ctx, "stability-map") class:lit=move || super::tour::lit(ctx, "stability-map")>
+        <figure class="plot map" data-testid="plot-stability-map" class:dim=move || super::tour::dimmed(ctx, Figure::StabilityMap) class:lit=move || super::tour::lit(ctx, Figure::StabilityMap)>
             <figcaption>
                 <span>"Stability map"</span>
                 <button class="png" data-testid="map-reset"
@@ -310,7 +311,7 @@ pub(super) fn MapPanel() -> impl IntoView {
             </p>
             <p class="hint">"Click the map to set the two keys to the point under the pointer; or focus it (Tab), move a cell with the arrow keys (Shift: eight) and set it with Enter."</p>
             <div class="field-error">{move || map_error.get().unwrap_or_default()}</div>
-            <super::plots::PlotText id="stability-map"/>
+            <super::plots::PlotText figure=Figure::StabilityMap/>
         </figure>
     }
 }

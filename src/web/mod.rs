@@ -2,7 +2,7 @@
 //!
 //! Inputs become a [`Scenario`] through the same key table as the CLI; [`Results`]
 //! become pixels through [`view::plots`]. No physics here. The page is a set of views
-//! ([`view::page::View`], `view=` in the URL), each a set of control groups and plots.
+//! ([`view::views::View`], `view=` in the URL), each a set of control groups and figures.
 //!
 //! * [`app`] — the page, its views, the run loop (with the cost gate) and the URL;
 //! * [`controls`] — one slider and text field per key, from the key table;
@@ -30,7 +30,8 @@ use wasm_bindgen::{JsCast, JsValue};
 
 use study::scenario::Scenario;
 use study::Results;
-use view::page::{MapChoice, View};
+use view::page::MapChoice;
+use view::views::View;
 
 pub use app::App;
 

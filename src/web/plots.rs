@@ -1,7 +1,7 @@
-//! A plot figure: a canvas drawn by [`view::plots`] through [`super::canvas::Canvas`],
+//! A plot figure: a canvas drawn by [`view::figures`] through [`super::canvas::Canvas`],
 //! redrawn on new results and on resize, with a PNG download.
 //!
-//! The time plots ([`plots::TIME_PLOTS`]) share one time window ([`view::zoom`]): drag
+//! The time plots ([`Figure::has_time_axis`]) share one time window ([`view::zoom`]): drag
 //! across one to zoom all of them, Shift+drag to pan, double-click (or "Whole record")
 //! to reset; with the plot focused, + − ← → and 0 do the same from the keyboard.
 
@@ -11,7 +11,8 @@ use wasm_bindgen::JsCast;
 
 use super::canvas::Canvas;
 use super::{download_url, Ctx};
-use view::plots::{self, Style, TimeFrame};
+use view::figures::{self, Figure};
+use view::kit::{Style, TimeFrame};
 use view::zoom::TimeWindow;
 
 /// A drag on a time plot: where it started and where the pointer is [CSS px from the
@@ -33,14 +34,15 @@ fn px_per_css(c: &web_sys::HtmlCanvasElement) -> f64 {
 }
 
 #[component]
-pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
+pub(super) fn Plot(figure: Figure) -> impl IntoView {
+    let (id, title) = (figure.id(), figure.title());
     let ctx = expect_context::<Ctx>();
     let canvas = NodeRef::<leptos::html::Canvas>::new();
     let log = ctx.log_amplitude;
     let size_tick = RwSignal::new(0u32);
     let draws = RwSignal::new(0u32);
     let plot_error = RwSignal::new(None::<String>);
-    let timed = plots::TIME_PLOTS.contains(&id);
+    let timed = figure.has_time_axis();
     // Where the last drawing put its time axis, and the longest record it shows [s].
     let frame = StoredValue::new(None::<TimeFrame>);
     let record_s = StoredValue::new(0.0f64);
@@ -79,8 +81,7 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
             // Only the time plots follow the window (the others need not redraw).
             time_window: if timed { ctx.zoom.get() } else { None },
         };
-        let res = plots::by_id::<Canvas>(id)
-            .map_or(Ok(Default::default()), |f| f(&root, &out.results, &style));
+        let res = figure.draw::<Canvas>(&root, &out.results, &style);
         match res {
             Ok(d) => {
                 frame.set_value(d.time);
@@ -89,7 +90,7 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
             }
             Err(e) => plot_error.set(Some(e.to_string())),
         }
-        record_s.set_value(plots::time_extent_s(&out.results));
+        record_s.set_value(figures::time_extent_s(&out.results));
         draws.update(|d| *d += 1);
     });
 
@@ -176,7 +177,7 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
         }
     };
     view! {
-        <figure class="plot" data-testid=format!("plot-{id}") class:dim=move || super::tour::dimmed(ctx, id) class:lit=move || super::tour::lit(ctx, id)>
+        <figure class="plot" data-testid=format!("plot-{id}") class:dim=move || super::tour::dimmed(ctx, figure) class:lit=move || super::tour::lit(ctx, figure)>
             <figcaption>
                 <span>{title}</span>
                 {(id == "spectrum").then(|| view! {
@@ -223,19 +224,20 @@ pub(super) fn Plot(id: &'static str, title: &'static str) -> impl IntoView {
                 <p class="hint" class:hidden=move || shown.get().is_none()>"Drag across to zoom every time plot; Shift+drag or ◀ ▶ pans, double-click shows the whole record. Focused: + − ← → 0."</p>
             })}
             <div class="field-error">{move || plot_error.get().unwrap_or_default()}</div>
-            <PlotText id=id/>
+            <PlotText figure=figure/>
         </figure>
     }
 }
 
 /// The plot's text alternative: a one-line summary (also the canvas's description) and
-/// its data as a table on request ([`view::describe`]).
+/// its data as a table on request ([`Figure::summary`], [`Figure::table`]).
 #[component]
-pub(super) fn PlotText(id: &'static str) -> impl IntoView {
+pub(super) fn PlotText(figure: Figure) -> impl IntoView {
+    let id = figure.id();
     let ctx = expect_context::<Ctx>();
     let line = move || {
         ctx.out
-            .with(|o| o.as_ref().map(|o| view::describe::summary(id, &o.results)))
+            .with(|o| o.as_ref().map(|o| figure.summary(&o.results)))
             .unwrap_or_default()
     };
     let open = RwSignal::new(false);
@@ -244,7 +246,7 @@ pub(super) fn PlotText(id: &'static str) -> impl IntoView {
         <details class="data" on:toggle=move |ev| open.set(event_target::<web_sys::HtmlDetailsElement>(&ev).open())>
             <summary data-testid=format!("data-{id}")>"Data as a table"</summary>
             {move || open.get().then(|| ctx.out.with(|o| o.as_ref().map(|o| {
-                let t = view::describe::table(id, &o.results);
+                let t = figure.table(&o.results);
                 view! {
                     <table data-testid=format!("table-{id}")>
                         <thead><tr>{t.headers.iter().map(|h| view! { <th scope="col">{h.clone()}</th> }).collect_view()}</tr></thead>

@@ -8,7 +8,7 @@ use super::Ctx;
 use physics::modal::LoadState;
 use physics::resonance::{Row, Verdict};
 use study::Results;
-use view::page::View;
+use view::views::View;
 
 fn opt_hz(f: Option<f64>) -> String {
     f.map_or_else(|| "not real".to_owned(), |f| format!("{f:.1}"))

@@ -3,6 +3,7 @@
 //! out that keeps the current state.
 
 use leptos::prelude::*;
+use view::figures::Figure;
 use wasm_bindgen::JsCast;
 
 use super::Ctx;
@@ -22,20 +23,20 @@ pub(super) fn go(ctx: Ctx, n: usize) {
     ctx.scenario.set(s);
 }
 
-/// Whether plot `id` is dimmed by the open tour step (not one of its plots).
-pub(super) fn dimmed(ctx: Ctx, id: &str) -> bool {
+/// Whether `figure` is dimmed by the open tour step (not one of its figures).
+pub(super) fn dimmed(ctx: Ctx, figure: Figure) -> bool {
     ctx.tour
         .get()
         .and_then(tour::step)
-        .is_some_and(|s| !s.highlights(id))
+        .is_some_and(|s| !s.highlights(figure))
 }
 
-/// Whether plot `id` is one the open tour step names (and so is outlined).
-pub(super) fn lit(ctx: Ctx, id: &str) -> bool {
+/// Whether `figure` is one the open tour step names (and so is outlined).
+pub(super) fn lit(ctx: Ctx, figure: Figure) -> bool {
     ctx.tour
         .get()
         .and_then(tour::step)
-        .is_some_and(|s| !s.plots.is_empty() && s.plots.contains(&id))
+        .is_some_and(|s| !s.figures.is_empty() && s.figures.contains(&figure))
 }
 
 #[component]

@@ -390,6 +390,7 @@ impl Engine {
             spectrogram_grid: grid,
             mode_coupling,
             series: motion.series,
+            wheel: model.wheel,
         };
         let (reproduction, notes) = paper::annotate(&computed);
         let results = Results {

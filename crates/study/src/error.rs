@@ -117,20 +117,15 @@ pub enum ScenarioError {
 impl ScenarioError {
     /// The keys the error names (the one out of range, the pair that clashes, …).
     pub fn keys(&self) -> Vec<&'static str> {
-        use crate::scenario::KEYS;
-        let named = |k: &str| KEYS.iter().find(|s| s.key == k).map(|s| s.key);
         match self {
             ScenarioError::UnknownKey { .. }
             | ScenarioError::UnknownPreset { .. }
             | ScenarioError::Malformed { .. } => Vec::new(),
             ScenarioError::Parse { key, .. }
             | ScenarioError::InvalidText { key, .. }
-            | ScenarioError::OutOfRange { key, .. } => named(key).into_iter().collect(),
+            | ScenarioError::OutOfRange { key, .. } => vec![*key],
             ScenarioError::MountNeedsFreeEnd { .. } => vec!["mount", "boundary"],
-            ScenarioError::SolidNotApplicable { key, .. } => named(key)
-                .into_iter()
-                .chain(["compensator_model"])
-                .collect(),
+            ScenarioError::SolidNotApplicable { key, .. } => vec![*key, "compensator_model"],
             ScenarioError::BothDamping => vec!["damping_ratio", "damping_ns_m"],
             ScenarioError::FrictionOutOfRange { .. } => vec!["material", "mu_k1", "mu_k4", "mu_k5"],
             ScenarioError::TooManySamples { .. } => vec!["sample_rate_hz", "duration_s"],

@@ -150,6 +150,10 @@ pub struct Computed {
     /// The uniform time series (not in the JSON report).
     #[serde(skip)]
     pub series: Series<BlockColumn>,
+    /// The tread's motion the block rubbed on (not in the JSON report: its speed and
+    /// deceleration are in `response`).
+    #[serde(skip)]
+    pub wheel: physics::wheel::WheelMotion,
 }
 
 /// A block as a 1-DOF oscillator: mass, stiffness and √(k/m)/2π.

@@ -6,10 +6,11 @@
 //! window, which tour step — is pure data here, parsed from and written to the URL,
 //! so it is tested natively.
 
-pub mod describe;
+pub mod figures;
+pub mod kit;
 pub mod page;
-pub mod plots;
 pub mod tour;
+pub mod views;
 pub mod zoom;
 
 pub use {numerics, physics, study};

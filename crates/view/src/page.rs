@@ -2,120 +2,10 @@
 //! preset it started from, the view, and why a link's parameters were not used. Pure,
 //! so that the native tests and the fuzzer drive the same code the page runs at load.
 
+use crate::views::View;
 use crate::zoom::TimeWindow;
 use study::map::{Axis, Metric};
-use study::scenario::{query, Choice, Group, Scenario, PRESETS, PRESET_PARAM};
-
-/// A view of the page: a set of control groups and plots.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum View {
-    /// The paper's chain, stage by stage (the default).
-    Paper,
-    /// Friction and the block's response: the μ–v law, the friction force, the motion.
-    Friction,
-    /// The compensator: its mount, load, buckling, profile, modes, their convergence
-    /// and the resonance verdict.
-    Compensator,
-    /// Mode coupling: the 2-DOF model's root locus, modes against μ and time response.
-    ModeCoupling,
-}
-
-impl View {
-    /// Every view, in the order of the page's tabs.
-    pub const ALL: [View; 4] = [
-        View::Paper,
-        View::Friction,
-        View::Compensator,
-        View::ModeCoupling,
-    ];
-
-    /// The name in the URL (`view=`).
-    pub fn name(self) -> &'static str {
-        match self {
-            View::Paper => "paper",
-            View::Friction => "friction",
-            View::Compensator => "compensator",
-            View::ModeCoupling => "mode-coupling",
-        }
-    }
-
-    /// The tab's title.
-    pub fn title(self) -> &'static str {
-        match self {
-            View::Paper => "The paper's chain",
-            View::Friction => "Friction, stick–slip and stability",
-            View::Compensator => "The compensator",
-            View::ModeCoupling => "Mode coupling",
-        }
-    }
-
-    /// The control groups the view shows.
-    pub fn groups(self) -> &'static [Group] {
-        match self {
-            View::Paper => &Group::ALL,
-            View::Friction => &[
-                Group::Friction,
-                Group::Block,
-                Group::Braking,
-                Group::Solver,
-                Group::Spectrum,
-            ],
-            // The block's mass is the tip mass with mount = rod-tip.
-            View::Compensator => &[
-                Group::Compensator,
-                Group::Block,
-                Group::Resonance,
-                Group::Spectrum,
-            ],
-            View::ModeCoupling => &[Group::ModeCoupling, Group::Friction, Group::Braking],
-        }
-    }
-
-    /// The plots (ids of [`crate::plots::PLOTS`]) the view shows, in order.
-    pub fn plots(self) -> &'static [&'static str] {
-        match self {
-            View::Paper => &[
-                "schematic",
-                "velocity",
-                "friction",
-                "spectrum",
-                "resonance",
-                "friction-law",
-                "convergence",
-            ],
-            View::Friction => &[
-                "schematic",
-                "friction-law",
-                "velocity",
-                "friction",
-                "phase-portrait",
-                "stability",
-                "stability-map",
-                "spectrogram",
-                "spectrum",
-            ],
-            View::Compensator => &[
-                "resonance",
-                "convergence",
-                "solid-convergence",
-                "solid-mode",
-                "spectrum",
-            ],
-            View::ModeCoupling => &[
-                "coupling-schematic",
-                "root-locus",
-                "coupling-modes",
-                "coupling-response",
-                "stability-map",
-            ],
-        }
-    }
-
-    /// The view named `name`.
-    pub fn from_name(name: &str) -> Option<View> {
-        View::ALL.into_iter().find(|v| v.name() == name)
-    }
-}
+use study::scenario::{query, Choice, Scenario, PRESETS, PRESET_PARAM};
 
 /// What the page shows at load.
 #[derive(Clone, Debug, PartialEq)]
@@ -387,10 +277,6 @@ mod tests {
         // A typo of a scenario key is still an error.
         assert!(PageState::from_query("elemnts=12").notice.is_some());
         for v in View::ALL {
-            assert!(v
-                .plots()
-                .iter()
-                .all(|id| crate::plots::PLOTS.iter().any(|(p, _)| p == id)));
             assert_eq!(View::from_name(v.name()), Some(v));
         }
     }

@@ -4,7 +4,8 @@
 //! one question with its answer. The text lives here, beside the notes of
 //! [`study::paper`], not in the page code; `tour=N` (1-based) in a link opens step N.
 
-use crate::page::View;
+use crate::figures::Figure;
+use crate::views::View;
 use study::scenario::Scenario;
 
 /// One step of the tour.
@@ -18,8 +19,8 @@ pub struct Step {
     pub set: &'static [(&'static str, &'static str)],
     /// The view.
     pub view: View,
-    /// The plots that matter (ids of [`crate::plots::PLOTS`]); empty: none dimmed.
-    pub plots: &'static [&'static str],
+    /// The figures that matter; empty: none dimmed.
+    pub figures: &'static [Figure],
     /// The time window of the time plots [s] (start, end); `None`: the whole record.
     pub zoom_s: Option<(f64, f64)>,
     /// What to look at and why.
@@ -45,9 +46,9 @@ impl Step {
             .and_then(|(a, b)| crate::zoom::TimeWindow::new(a, b).ok())
     }
 
-    /// Whether plot `id` is one of the step's (always, when the step names none).
-    pub fn highlights(&self, id: &str) -> bool {
-        self.plots.is_empty() || self.plots.contains(&id)
+    /// Whether `figure` is one of the step's (always, when the step names none).
+    pub fn highlights(&self, figure: Figure) -> bool {
+        self.figures.is_empty() || self.figures.contains(&figure)
     }
 }
 
@@ -58,7 +59,7 @@ pub const TOUR: [Step; 12] = [
         preset: "paper-cast-iron",
         set: &[],
         view: View::Paper,
-        plots: &[],
+        figures: &[],
         zoom_s: None,
         text: "The chain starts at the brake cylinder: piston force, lever ratio, rigging losses, shared over the blocks. The reproduction table below the plots sets the paper's printed numbers beside brakevib's and says where each difference comes from.",
         question: "Eq. (5) as printed multiplies by 12; Table 3 gives 12.92 kN per block. Which is it?",
@@ -69,7 +70,7 @@ pub const TOUR: [Step; 12] = [
         preset: "paper-cast-iron",
         set: &[],
         view: View::Paper,
-        plots: &["velocity"],
+        figures: &[Figure::Velocity],
         zoom_s: None,
         text: "The paper stops the train at 0.4 g (braking efficiency × g) in 2.832 s. Wheel–rail adhesion allows much less, and the brake force of Table 3 gives less still: the reproduction table shows the deceleration both ways.",
         question: "Set stopping_basis = brake-force and deceleration_m_s2 = auto. How long does the stop take now?",
@@ -80,7 +81,7 @@ pub const TOUR: [Step; 12] = [
         preset: "paper-cast-iron",
         set: &[],
         view: View::Friction,
-        plots: &["friction-law", "friction"],
+        figures: &[Figure::FrictionLaw, Figure::Friction],
         zoom_s: None,
         text: "Karwatzki's law gives μ as a function of speed and shoe force: it rises as the train slows. The dot on the curve is the operating point moving along it during the stop.",
         question: "Switch material to composite. What happens to μ over the stop?",
@@ -91,7 +92,7 @@ pub const TOUR: [Step; 12] = [
         preset: "paper-cast-iron",
         set: &[],
         view: View::Paper,
-        plots: &["schematic", "velocity"],
+        figures: &[Figure::Schematic, Figure::Velocity],
         zoom_s: Some((0.0, 0.3)),
         text: "The brake force is applied as a step, so the block on its spring rings at its own frequency, about 112.7 Hz, and the ring dies away in a few tenths of a second (decay time 1/(ζω) ≈ 0.07 s). The time plots open on the first 0.3 s, where the ring is: drag across any time plot to zoom further, double-click for the whole record. Play the picture slowly and watch the block's velocity panel.",
         question: "Raise damping_ratio from 0.02 to 0.1. What happens to the ring?",
@@ -102,7 +103,7 @@ pub const TOUR: [Step; 12] = [
         preset: "paper-cast-iron",
         set: &[],
         view: View::Paper,
-        plots: &["spectrum"],
+        figures: &[Figure::Spectrum],
         zoom_s: None,
         text: "The paper's \"dominant frequency\" of 0.3531 Hz is bin 1 of a raw FFT over T = 2.832 s: 1/T, the record length. Detrended and windowed, the same record peaks at the block's own 112.6 Hz.",
         question: "Move the record length: set duration_s = 2. Where does the paper's peak go?",
@@ -113,7 +114,7 @@ pub const TOUR: [Step; 12] = [
         preset: "paper-cast-iron",
         set: &[],
         view: View::Compensator,
-        plots: &["convergence", "resonance"],
+        figures: &[Figure::Convergence, Figure::Resonance],
         zoom_s: None,
         text: "The compensator is a rod fixed at one end: its first bending modes follow from the finite elements, converging as the mesh refines. The paper's 216.5 and 1298.3 Hz fit a 27.89 × 300 mm rod better than the stated 30 × 290 mm.",
         question: "Set compensator_diameter_mm = 27.89 and compensator_length_mm = 300. How close is the first mode to 216.5 Hz?",
@@ -124,7 +125,7 @@ pub const TOUR: [Step; 12] = [
         preset: "paper-cast-iron",
         set: &[],
         view: View::Compensator,
-        plots: &["resonance"],
+        figures: &[Figure::Resonance],
         zoom_s: None,
         text: "The paper compares 0.353 Hz with 216.5 Hz and finds them far apart. The frequency to compare is the block's 112.6 Hz; its second harmonic would sit 4 % from the first mode — but the paper's model is linear and makes no harmonics, so nothing excites it there.",
         question: "Which lines does the resonance table list as excitations, and why not 2 f_n?",
@@ -135,7 +136,7 @@ pub const TOUR: [Step; 12] = [
         preset: "negative-damping",
         set: &[],
         view: View::Friction,
-        plots: &["stability", "velocity"],
+        figures: &[Figure::Stability, Figure::Velocity],
         zoom_s: None,
         text: "Take μ at the relative speed v_rel instead of the wheel's: a μ that falls with speed then adds −N|dμ/dv| to the damping. Where that beats the damper, sliding is unstable and the vibration grows — shaded in the growth-rate plot.",
         question: "How many times e can the vibration grow during this stop?",
@@ -146,7 +147,7 @@ pub const TOUR: [Step; 12] = [
         preset: "belt-stick-slip",
         set: &[],
         view: View::Friction,
-        plots: &["phase-portrait", "schematic"],
+        figures: &[Figure::PhasePortrait, Figure::Schematic],
         zoom_s: None,
         text: "A block on a belt at constant speed with μ_s > μ_k: it sticks and rides with the belt until the spring pulls harder than static friction can hold, slips, and sticks again — the classic limit cycle. Stick is the vertical line of the phase portrait at v_rel = 0.",
         question: "Raise mu_static_ratio. What happens to the stick time?",
@@ -157,7 +158,7 @@ pub const TOUR: [Step; 12] = [
         preset: "negative-damping",
         set: &[],
         view: View::Friction,
-        plots: &["stability-map"],
+        figures: &[Figure::StabilityMap],
         zoom_s: None,
         text: "Any two keys on the axes, each cell coloured by the growth rate: the boundary σ = 0 is where the damper just beats the falling μ–v curve, c = N|dμ/dv|. Click the map to set the two keys; the amplitude and stick readings run full simulations in the background.",
         question: "Where does this scenario (ζ = 0.01, μ at v_rel) lie on the map, and what would make it stable?",
@@ -168,7 +169,7 @@ pub const TOUR: [Step; 12] = [
         preset: "mode-coupling",
         set: &[],
         view: View::ModeCoupling,
-        plots: &["root-locus", "coupling-modes"],
+        figures: &[Figure::RootLocus, Figure::CouplingModes],
         zoom_s: None,
         text: "Friction couples the block's tangential and normal modes: as μ rises, their frequencies approach and merge, and one mode's damping turns negative — flutter, with constant μ. The root locus shows the pair leaving the stable half-plane.",
         question: "Set mc_damping_y_ns_m = 20 (equal to c_x). Does the onset move up or down?",
@@ -179,7 +180,7 @@ pub const TOUR: [Step; 12] = [
         preset: "paper-cast-iron",
         set: &[("compensator_axial_force_kn", "150")],
         view: View::Compensator,
-        plots: &["resonance"],
+        figures: &[Figure::Resonance],
         zoom_s: None,
         text: "The compensator sits in the rigging's force line and carries an axial force while braking. Compression lowers every bending frequency towards zero at the buckling load; the compensator tables give the safety factor and the loaded frequencies.",
         question: "At 150 kN compression, how far does the first bending frequency fall, and how safe is the rod against buckling?",
@@ -203,10 +204,10 @@ mod tests {
                 .scenario()
                 .unwrap_or_else(|e| panic!("step {}: {e}", i + 1));
             assert!(study::run(&s).is_ok(), "step {} runs", i + 1);
-            for id in st.plots {
+            for f in st.figures {
                 assert!(
-                    st.view.plots().contains(id),
-                    "step {}: {id} not in its view",
+                    st.view.figures().contains(f),
+                    "step {}: {f:?} not in its view",
                     i + 1
                 );
             }
@@ -217,11 +218,12 @@ mod tests {
                     .zoom()
                     .unwrap_or_else(|| panic!("step {}: bad window", i + 1));
                 let r = study::run(&s).unwrap();
-                assert!(w.end_s <= crate::plots::time_extent_s(&r), "step {}", i + 1);
-                assert!(st
-                    .plots
-                    .iter()
-                    .any(|p| crate::plots::TIME_PLOTS.contains(p)));
+                assert!(
+                    w.end_s <= crate::figures::time_extent_s(&r),
+                    "step {}",
+                    i + 1
+                );
+                assert!(st.figures.iter().any(|f| f.has_time_axis()));
             }
         }
         assert_eq!(step(0), None);

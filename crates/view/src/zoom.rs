@@ -1,7 +1,7 @@
 //! The time window that every time plot shows: drag a range to zoom in, pan, zoom out,
 //! reset. Pure logic, shared by the page (pointer and keyboard), its links
 //! (`zoom_s=START,END`) and the guided tour; the plots read it through
-//! [`crate::plots::Style::time_window`] and say where their time axis lies through
+//! [`crate::kit::Style::time_window`] and say where their time axis lies through
 //! [`TimeFrame`], so that a drag in pixels becomes a window in seconds.
 //!
 //! A window is in the record's own time [s] and is the same on every time plot. Each
@@ -120,7 +120,7 @@ impl TimeWindow {
 }
 
 /// Where a time plot's time axis lies on its backend: pixel columns `px.0..px.1` show
-/// `t_s.0..t_s.1`. Every time plot returns one ([`crate::plots::Drawn`]).
+/// `t_s.0..t_s.1`. Every time plot returns one ([`crate::kit::Drawn`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TimeFrame {
     /// Plotting area's left and right edge in backend pixels.

@@ -5,7 +5,8 @@
 #![no_main]
 
 use brakevib::view::page::PageState;
-use brakevib::view::plots::{by_id, Style, PLOTS};
+use brakevib::view::figures::Figure;
+use brakevib::view::kit::Style;
 use brakevib::study::scenario::{Scenario, KEYS};
 use brakevib::study::Engine;
 use libfuzzer_sys::fuzz_target;
@@ -27,12 +28,10 @@ fuzz_target!(|data: &[u8]| {
     if let Ok(est) = engine.estimate(&page.scenario) {
         if est.native_ms < 20.0 {
             if let Ok(r) = engine.run(&page.scenario) {
-                for (id, _) in PLOTS {
+                for figure in Figure::ALL {
                     let mut svg = String::new();
                     let root = SVGBackend::with_string(&mut svg, (320, 200)).into_drawing_area();
-                    if let Some(draw) = by_id(id) {
-                        let _ = draw(&root, &r, &Style::default());
-                    }
+                    let _ = figure.draw(&root, &r, &Style::default());
                 }
             }
         }

@@ -1,0 +1,127 @@
+//! The beam model's frequencies of the compensator's first modes against the number of elements, with the paper's Fig. 17 beside them.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::kit::table::*;
+use crate::kit::*;
+use crate::kit::{BLUE, GREEN, RED};
+use study::results::Results;
+
+/// (6) Mesh convergence of the first two bending modes (the paper's Fig. 17).
+pub(super) fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<Drawn, PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let c = &r.convergence;
+    let n_max = c.last().map_or(128.0, |p| f64::from(p.elements)).max(2.0);
+    let (a_lo, a_hi) = range(c.iter().map(|p| p.f1_hz).chain([216.5]));
+    let (b_lo, b_hi) = range(c.iter().filter_map(|p| p.f2_hz).chain([1298.3]));
+    let mut chart = ChartBuilder::on(root)
+        .margin(st.px(8.0))
+        .caption("Mesh convergence of modes 1 and 2", st.font(13.0))
+        .x_label_area_size(st.px(34.0))
+        .y_label_area_size(st.px(52.0))
+        .right_y_label_area_size(st.px(52.0))
+        .build_cartesian_2d((1.0..n_max * 1.2).log_scale(), a_lo..a_hi)
+        .map_err(err)?
+        .set_secondary_coord((1.0..n_max * 1.2).log_scale(), b_lo..b_hi);
+    // Label the meshes that were computed (powers of two), not every log tick.
+    chart
+        .configure_mesh()
+        .x_desc("elements (log)")
+        .y_desc("f₁ [Hz]")
+        .x_label_formatter(&|v| {
+            let n = v.round();
+            if (v - n).abs() < 1e-6 && n >= 1.0 && (n as u64).is_power_of_two() {
+                format!("{n:.0}")
+            } else {
+                String::new()
+            }
+        })
+        .label_style(st.font(11.0))
+        .axis_desc_style(st.font(12.0))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(err)?;
+    secondary_axis(&mut chart, "f₂ [Hz]", st)?;
+    let p1: Vec<(f64, f64)> = c.iter().map(|p| (f64::from(p.elements), p.f1_hz)).collect();
+    let p2: Vec<(f64, f64)> = c
+        .iter()
+        .filter_map(|p| Some((f64::from(p.elements), p.f2_hz?)))
+        .collect();
+    chart
+        .draw_series(LineSeries::new(p1.clone(), st.line(BLUE, 1.5)))
+        .map_err(err)?;
+    chart
+        .draw_series(
+            p1.iter()
+                .map(|&p| Circle::new(p, st.px(3.0), BLUE.filled())),
+        )
+        .map_err(err)?;
+    chart
+        .draw_secondary_series(LineSeries::new(p2.clone(), st.line(GREEN, 1.5)))
+        .map_err(err)?;
+    chart
+        .draw_secondary_series(
+            p2.iter()
+                .map(|&p| Circle::new(p, st.px(3.0), GREEN.filled())),
+        )
+        .map_err(err)?;
+    chart
+        .draw_series(std::iter::once(PathElement::new(
+            vec![(1.0, 216.5), (n_max * 1.2, 216.5)],
+            st.line(RED, 1.0),
+        )))
+        .map_err(err)?;
+    chart
+        .draw_secondary_series(std::iter::once(PathElement::new(
+            vec![(1.0, 1298.3), (n_max * 1.2, 1298.3)],
+            st.line(RED, 1.0),
+        )))
+        .map_err(err)?;
+    legend(
+        root,
+        chart.plotting_area().get_pixel_range(),
+        &[
+            ("f₁ (left axis)", BLUE),
+            ("f₂ (right axis)", GREEN),
+            ("paper: 216.5 / 1298.3 Hz", RED),
+        ],
+        Corner::UpperRight,
+        st,
+    )?;
+    done(root)
+}
+
+/// The figure's text alternative: one sentence with the numbers that matter.
+pub(super) fn summary(r: &Results) -> String {
+    {
+        let last = r.convergence.last();
+        format!(
+                "The first bending frequency against the element count converges to {} with {} elements.",
+                last.map_or("–".into(), |c| format!("{:.2} Hz", c.f1_hz)),
+                last.map_or(0, |c| c.elements)
+            )
+    }
+}
+
+/// The figure's data as a small table.
+pub(super) fn table(r: &Results) -> DataTable {
+    DataTable {
+        headers: vec!["elements".into(), "f₁ [Hz]".into(), "f₂ [Hz]".into()],
+        rows: r
+            .convergence
+            .iter()
+            .map(|c| {
+                vec![
+                    c.elements.to_string(),
+                    num(c.f1_hz),
+                    c.f2_hz.map_or("–".into(), num),
+                ]
+            })
+            .collect(),
+    }
+}

@@ -1,0 +1,93 @@
+//! The friction force F and the coefficient μ against time, stick shaded.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::kit::table::*;
+use crate::kit::BLUE;
+use crate::kit::*;
+use study::results::Results;
+
+/// (2) Friction force and μ against time (μ on the right axis).
+pub(super) fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<Drawn, PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let s = &r.series;
+    let t = s.col(BlockColumn::Time);
+    let span = st.span(0.0, t.last().copied().unwrap_or(1.0).max(1e-9));
+    let k = in_span(t, span);
+    let col = |c: BlockColumn| s.col(c).get(k.clone()).unwrap_or(&[]);
+    let (flo, fhi) = range(col(BlockColumn::Friction).iter().copied());
+    let (mlo, mhi) = range(col(BlockColumn::Mu).iter().copied());
+    let mut chart = ChartBuilder::on(root)
+        .margin(st.px(8.0))
+        .caption("Friction force F_u and coefficient μ", st.font(14.0))
+        .x_label_area_size(st.px(34.0))
+        .y_label_area_size(st.px(52.0))
+        .right_y_label_area_size(st.px(48.0))
+        .build_cartesian_2d(span.0..span.1, flo..fhi)
+        .map_err(err)?
+        .set_secondary_coord(span.0..span.1, mlo..mhi);
+    axes(&mut chart, "t [s]", "F_u [N]", st)?;
+    secondary_axis(&mut chart, "μ [-]", st)?;
+    shade_sticks(&mut chart, r, flo, fhi)?;
+    draw_cursor(&mut chart, st, flo, fhi)?;
+    let cols = columns(root);
+    chart
+        .draw_series(LineSeries::new(
+            decimate(
+                col(BlockColumn::Time),
+                col(BlockColumn::Friction),
+                span.0,
+                span.1,
+                cols,
+            ),
+            st.line(BLUE, 1.2),
+        ))
+        .map_err(err)?;
+    chart
+        .draw_secondary_series(LineSeries::new(
+            decimate(
+                col(BlockColumn::Time),
+                col(BlockColumn::Mu),
+                span.0,
+                span.1,
+                cols,
+            ),
+            st.line(ORANGE, 1.2),
+        ))
+        .map_err(err)?;
+    let area = chart.plotting_area().get_pixel_range();
+    legend(
+        root,
+        area.clone(),
+        &[("F_u (left axis)", BLUE), ("μ (right axis)", ORANGE)],
+        Corner::UpperLeft,
+        st,
+    )?;
+    done_time(root, area.0, span)
+}
+
+/// The figure's text alternative: one sentence with the numbers that matter.
+pub(super) fn summary(r: &Results) -> String {
+    let s = &r.series;
+    let t_end = s.col(BlockColumn::Time).last().copied().unwrap_or(0.0);
+    format!(
+            "The friction force stays within ±{:.0} N and μ between {:.3} and {:.3} over the {t_end:.3} s record.",
+            max_abs(s.col(BlockColumn::Friction)),
+            s.col(BlockColumn::Mu).iter().copied().fold(f64::INFINITY, f64::min),
+            s.col(BlockColumn::Mu).iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        )
+}
+
+/// The figure's data as a small table.
+pub(super) fn table(r: &Results) -> DataTable {
+    let s = &r.series;
+    {
+        use BlockColumn::*;
+        sampled(s, &[Time, Y, Ydot, Friction, Mu, Phase])
+    }
+}

@@ -1,0 +1,79 @@
+//! Phase portraits: the friction force against v_rel, and the displacement against the velocity.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::kit::BLUE;
+use crate::kit::*;
+use study::results::Results;
+
+/// (9) Phase portraits: the friction force against v_rel (the characteristic the motion
+/// traces; stick is the vertical stretch at v_rel = 0) and y against ẏ.
+pub(super) fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<Drawn, PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let s = &r.series;
+    let step = (s.len() / 4000).max(1);
+    let pick = |a: BlockColumn, b: BlockColumn| -> Vec<(f64, f64)> {
+        s.col(a)
+            .iter()
+            .zip(s.col(b))
+            .step_by(step)
+            .map(|(x, y)| (*x, *y))
+            .collect()
+    };
+    let halves = root.split_evenly((1, 2));
+    for (area, (xs, ys, xd, yd, title, xscale, yscale)) in halves.iter().zip([
+        (
+            BlockColumn::VRel,
+            BlockColumn::Friction,
+            "v_rel [m/s]",
+            "F_u [N]",
+            "Friction force against v_rel",
+            1.0,
+            1.0,
+        ),
+        (
+            BlockColumn::Ydot,
+            BlockColumn::Y,
+            "ẏ [m/s]",
+            "y [mm]",
+            "Displacement against velocity",
+            1.0,
+            1e3,
+        ),
+    ]) {
+        let pts: Vec<(f64, f64)> = pick(xs, ys)
+            .into_iter()
+            .map(|(x, y)| (x * xscale, y * yscale))
+            .collect();
+        let (xlo, xhi) = range(pts.iter().map(|p| p.0));
+        let (ylo, yhi) = range(pts.iter().map(|p| p.1));
+        let mut chart = ChartBuilder::on(area)
+            .margin(st.px(8.0))
+            .caption(title, st.font(12.0))
+            .x_label_area_size(st.px(34.0))
+            .y_label_area_size(st.px(52.0))
+            .build_cartesian_2d(xlo..xhi, ylo..yhi)
+            .map_err(err)?;
+        axes(&mut chart, xd, yd, st)?;
+        chart
+            .draw_series(LineSeries::new(pts, st.line(BLUE, 1.0)))
+            .map_err(err)?;
+    }
+    done(root)
+}
+
+/// The figure's text alternative: one sentence with the numbers that matter.
+pub(super) fn summary(r: &Results) -> String {
+    let s = &r.series;
+    format!(
+            "The friction force against v_rel (stick is the vertical line at v_rel = 0) and y against ẏ; y spans {:.3} mm.",
+            (s.col(BlockColumn::Y).iter().copied().fold(f64::NEG_INFINITY, f64::max)
+                - s.col(BlockColumn::Y).iter().copied().fold(f64::INFINITY, f64::min))
+                * 1e3
+        )
+}

@@ -1,0 +1,217 @@
+//! The raw spectrum (the paper's reading) and the analysed one, the compensator's modes as bands.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::kit::table::*;
+use crate::kit::*;
+use crate::kit::{BLUE, RED};
+use study::results::Results;
+
+/// Upper frequency of the spectrum plot [Hz]: the interesting band, below Nyquist.
+pub fn spectrum_fmax(r: &Results) -> f64 {
+    let nyq = r.spectrum.sample_rate_hz / 2.0;
+    let peak = r
+        .response
+        .peak_hz
+        .unwrap_or(r.response.natural_frequency_hz);
+    let mode2 = r
+        .modes
+        .iter()
+        .filter(|m| m.kind == ModeKind::Bending)
+        .nth(1)
+        .map_or(0.0, |m| m.frequency_hz);
+    (1.15 * (4.5 * peak).max(mode2).max(5.0 * r.spectrum.resolution_hz)).min(nyq)
+}
+
+/// (3) Raw and analysed single-sided amplitude spectra with peaks, resolution and modes.
+pub(super) fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<Drawn, PlotError> {
+    root.fill(&WHITE).map_err(err)?;
+    let sp = &r.spectrum;
+    let fmax = spectrum_fmax(r);
+    let cols = columns(root);
+    let pts = |s: &numerics::spectrum::Spectrum| -> Vec<(f64, f64)> {
+        let n = ((fmax / s.bin_hz).ceil() as usize + 1).min(s.amplitude.len());
+        let f: Vec<f64> = (0..n).map(|k| s.freq_hz(k)).collect();
+        decimate(&f, &s.amplitude[..n], 0.0, fmax, cols)
+    };
+    let raw = pts(&sp.raw);
+    let ana = pts(&sp.analysed);
+    let top = raw
+        .iter()
+        .chain(&ana)
+        .map(|p| p.1)
+        .fold(0.0f64, f64::max)
+        .max(1e-300);
+    let title = format!(
+        "Amplitude spectrum of the {} — Δf = 1/T = {:.4} Hz",
+        r.scenario.spectrum_signal.label(),
+        sp.resolution_hz
+    );
+    let mut builder = ChartBuilder::on(root);
+    builder
+        .margin(st.px(8.0))
+        .caption(title, st.font(13.0))
+        .x_label_area_size(st.px(34.0))
+        .y_label_area_size(st.px(56.0));
+    let floor = top * 1e-7;
+    let clamp = |v: Vec<(f64, f64)>| -> Vec<(f64, f64)> {
+        v.into_iter().map(|(f, a)| (f, a.max(floor))).collect()
+    };
+    macro_rules! draw_body {
+        ($chart:ident, $ylo:expr, $yhi:expr) => {{
+            $chart
+                .configure_mesh()
+                .x_desc("f [Hz]")
+                .y_desc(format!("amplitude [{}]", r.scenario.spectrum_signal.unit()))
+                .y_label_formatter(&|v| {
+                    if st.log_amplitude {
+                        format!("{v:.0e}")
+                    } else {
+                        format!("{v:.3}")
+                    }
+                })
+                .label_style(st.font(11.0))
+                .axis_desc_style(st.font(12.0))
+                .light_line_style(WHITE.mix(0.0))
+                .draw()
+                .map_err(err)?;
+            let band = r.scenario.resonance_margin_percent / 100.0;
+            for m in r.modes.iter().filter(|m| m.frequency_hz <= fmax) {
+                let (a, b) = (
+                    m.frequency_hz * (1.0 - band),
+                    (m.frequency_hz * (1.0 + band)).min(fmax),
+                );
+                $chart
+                    .draw_series(std::iter::once(Rectangle::new(
+                        [(a, $ylo), (b, $yhi)],
+                        RED.mix(0.08).filled(),
+                    )))
+                    .map_err(err)?;
+                $chart
+                    .draw_series(std::iter::once(PathElement::new(
+                        vec![(m.frequency_hz, $ylo), (m.frequency_hz, $yhi)],
+                        st.line(RED, 1.0),
+                    )))
+                    .map_err(err)?;
+                $chart
+                    .draw_series(std::iter::once(Text::new(
+                        format!("mode {} {:.0} Hz", m.index, m.frequency_hz),
+                        (m.frequency_hz, $yhi),
+                        st.font(10.0).color(&RED),
+                    )))
+                    .map_err(err)?;
+            }
+            $chart
+                .draw_series(LineSeries::new(clamp(raw), st.line(GREY, 1.0)))
+                .map_err(err)?;
+            $chart
+                .draw_series(LineSeries::new(clamp(ana), st.line(BLUE, 1.3)))
+                .map_err(err)?;
+            if let Some(p) = sp.peaks.first() {
+                $chart
+                    .draw_series(std::iter::once(Circle::new(
+                        (p.freq_hz, p.amplitude.max(floor)),
+                        st.px(4.0),
+                        BLUE.filled(),
+                    )))
+                    .map_err(err)?;
+                $chart
+                    .draw_series(std::iter::once(Text::new(
+                        format!(" analysed peak {:.2} Hz", p.freq_hz),
+                        (p.freq_hz, p.amplitude.max(floor)),
+                        st.font(11.0).color(&BLUE),
+                    )))
+                    .map_err(err)?;
+            }
+            let rp = &sp.raw_peak;
+            $chart
+                .draw_series(std::iter::once(Circle::new(
+                    (rp.freq_hz, rp.amplitude.max(floor)),
+                    st.px(4.0),
+                    INK.filled(),
+                )))
+                .map_err(err)?;
+            let tag = if sp.raw_peak_in_first_bin {
+                format!(" ← raw peak {:.4} Hz = 1/T (bin 1)", rp.freq_hz)
+            } else {
+                format!(" raw peak {:.2} Hz", rp.freq_hz)
+            };
+            $chart
+                .draw_series(std::iter::once(Text::new(
+                    tag,
+                    (rp.freq_hz, rp.amplitude.max(floor)),
+                    st.font(11.0),
+                )))
+                .map_err(err)?;
+            legend(
+                root,
+                $chart.plotting_area().get_pixel_range(),
+                &[
+                    ("raw (paper: rectangular, no detrend)", GREY),
+                    ("analysed (detrend, Hann, padded)", BLUE),
+                    ("compensator modes ± margin", RED),
+                ],
+                Corner::UpperRight,
+                st,
+            )?;
+        }};
+    }
+    if st.log_amplitude {
+        let mut chart = builder
+            .build_cartesian_2d(0.0..fmax, (floor..top * 3.0).log_scale())
+            .map_err(err)?;
+        draw_body!(chart, floor, top * 3.0);
+    } else {
+        let mut chart = builder
+            .build_cartesian_2d(0.0..fmax, 0.0..top * 1.08)
+            .map_err(err)?;
+        draw_body!(chart, 0.0, top * 1.08);
+    }
+    done(root)
+}
+
+/// The figure's text alternative: one sentence with the numbers that matter.
+pub(super) fn summary(r: &Results) -> String {
+    let rs = &r.response;
+    format!(
+        "The raw spectrum peaks at {:.4} Hz{}; the analysed one {}.",
+        rs.raw_peak_hz,
+        if rs.raw_peak_in_first_bin {
+            " (bin 1: 1/T, the record length)"
+        } else {
+            ""
+        },
+        rs.peak_hz
+            .map_or("shows no peak above 2/T".into(), |f| format!(
+                "peaks at {f:.2} Hz"
+            ))
+    )
+}
+
+/// The figure's data as a small table.
+pub(super) fn table(r: &Results) -> DataTable {
+    DataTable {
+        headers: vec![
+            "peak".into(),
+            "frequency [Hz]".into(),
+            "amplitude".into(),
+            "periods in record [-]".into(),
+        ],
+        rows: std::iter::once(("raw", &r.spectrum.raw_peak))
+            .chain(r.spectrum.peaks.iter().map(|p| ("analysed", p)))
+            .map(|(k, p)| {
+                vec![
+                    k.into(),
+                    num(p.freq_hz),
+                    num(p.amplitude),
+                    num(p.periods_in_record),
+                ]
+            })
+            .collect(),
+    }
+}

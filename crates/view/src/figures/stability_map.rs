@@ -1,0 +1,311 @@
+//! A reading over two keys (growth rate, amplitude or share in stick), the boundary σ = 0 and the scenario marked.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::kit::*;
+use crate::kit::{BLUE, RED};
+use study::results::Results;
+
+/// Where a map's cells lie on the backend, so that a click can be turned back into the
+/// two keys' values ([`MapFrame::value_at`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MapFrame {
+    /// Plotting area in backend pixels: x from `px.0` to `px.1`, y from `py.0` (top) to
+    /// `py.1` (bottom).
+    pub px: (i32, i32),
+    /// See `px`.
+    pub py: (i32, i32),
+    /// Axis-space range across (the value, or its natural log on a log axis).
+    pub u: (f64, f64),
+    /// Axis-space range up.
+    pub w: (f64, f64),
+    /// Whether each axis is logarithmic.
+    pub log: (bool, bool),
+}
+
+impl MapFrame {
+    /// The (x, y) values under backend pixel (`x_px`, `y_px`), or `None` outside the
+    /// plotting area.
+    pub fn value_at(&self, x_px: f64, y_px: f64) -> Option<(f64, f64)> {
+        let fx = (x_px - f64::from(self.px.0)) / f64::from(self.px.1 - self.px.0).max(1.0);
+        let fy = (f64::from(self.py.1) - y_px) / f64::from(self.py.1 - self.py.0).max(1.0);
+        if !((0.0..=1.0).contains(&fx) && (0.0..=1.0).contains(&fy)) {
+            return None;
+        }
+        let back = |f: f64, (a, b): (f64, f64), log: bool| {
+            let u = a + f * (b - a);
+            if log {
+                u.exp()
+            } else {
+                u
+            }
+        };
+        Some((back(fx, self.u, self.log.0), back(fy, self.w, self.log.1)))
+    }
+}
+
+/// Axis-space coordinate of a key value (natural log on a log-scaled key).
+pub(crate) fn axis_space(axis: &study::map::Axis) -> (bool, Vec<f64>) {
+    let log = axis.key.slider.scale == study::scenario::Scale::Log
+        && axis.values.iter().all(|v| *v > 0.0);
+    let u = axis
+        .values
+        .iter()
+        .map(|&v| if log { v.ln() } else { v })
+        .collect();
+    (log, u)
+}
+
+/// Cell edges in axis space: midpoints between values, half a step beyond the ends.
+pub(crate) fn cell_edges(u: &[f64]) -> Vec<f64> {
+    let n = u.len();
+    if n == 0 {
+        return Vec::new();
+    }
+    if n == 1 {
+        let h = (u[0].abs() * 0.05).max(1e-9);
+        return vec![u[0] - h, u[0] + h];
+    }
+    let mut e = Vec::with_capacity(n + 1);
+    e.push(u[0] - 0.5 * (u[1] - u[0]));
+    for k in 0..n - 1 {
+        e.push(0.5 * (u[k] + u[k + 1]));
+    }
+    e.push(u[n - 1] + 0.5 * (u[n - 1] - u[n - 2]));
+    e
+}
+
+pub(crate) fn axis_title(axis: &study::map::Axis, log: bool) -> String {
+    let unit = if axis.key.unit.is_empty() {
+        "-"
+    } else {
+        axis.key.unit
+    };
+    format!(
+        "{} [{unit}]{}",
+        axis.key.label,
+        if log { ", log scale" } else { "" }
+    )
+}
+
+/// The stability map of `view` (any two keys, any metric): cells coloured by the metric
+/// (growth: red unstable, blue stable, the boundary σ = 0 drawn; amplitude and stick
+/// fraction: from white to purple), cells not computed yet in grey, the scenario at
+/// `here` marked, and the keyboard's cell `focus` (ix, iy) outlined. Returns where the
+/// cells lie, for clicks.
+pub fn stability_map_view<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    view: &study::map::MapView,
+    here: Option<(f64, f64)>,
+    focus: Option<(usize, usize)>,
+    caption: &str,
+    st: &Style,
+) -> Result<MapFrame, PlotError> {
+    use study::map::Metric;
+    root.fill(&WHITE).map_err(err)?;
+    let (nx, ny) = (view.x.values.len(), view.y.values.len());
+    let (logx, u) = axis_space(&view.x);
+    let (logy, w) = axis_space(&view.y);
+    let (eu, ew) = (cell_edges(&u), cell_edges(&w));
+    let (Some(&u0), Some(&u1), Some(&w0), Some(&w1)) =
+        (eu.first(), eu.last(), ew.first(), ew.last())
+    else {
+        return Err(PlotError(
+            "a map needs at least one value on each axis".into(),
+        ));
+    };
+    let (ulo, uhi) = (u0.min(u1), u0.max(u1));
+    let (wlo, whi) = (w0.min(w1), w0.max(w1));
+    let fmt_axis = |log: bool| {
+        move |v: &f64| {
+            let x = if log { v.exp() } else { *v };
+            study::scenario::fmt_num(format!("{x:.3e}").parse().unwrap_or(x))
+        }
+    };
+    let (fx, fy) = (fmt_axis(logx), fmt_axis(logy));
+    let mut chart = ChartBuilder::on(root)
+        .margin(st.px(8.0))
+        .caption(caption, st.font(13.0))
+        .x_label_area_size(st.px(34.0))
+        .y_label_area_size(st.px(56.0))
+        .build_cartesian_2d(ulo..uhi, wlo..whi)
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc(axis_title(&view.x, logx))
+        .y_desc(axis_title(&view.y, logy))
+        .x_label_formatter(&fx)
+        .y_label_formatter(&fy)
+        .label_style(st.font(11.0))
+        .axis_desc_style(st.font(12.0))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(err)?;
+    let vmax = view
+        .points
+        .iter()
+        .filter_map(|p| p.value)
+        .map(f64::abs)
+        .fold(1e-300, f64::max);
+    const PURPLE: RGBColor = RGBColor(0x6a, 0x3d, 0x9a);
+    let colour = |v: Option<f64>| -> RGBAColor {
+        match (view.metric, v) {
+            (_, None) => GREY.mix(0.25),
+            (Metric::Growth, Some(v)) if v > 0.0 => {
+                RED.mix(0.15 + 0.85 * (v / vmax).sqrt().min(1.0))
+            }
+            (Metric::Growth, Some(v)) => BLUE.mix(0.15 + 0.85 * (-v / vmax).sqrt().min(1.0)),
+            (_, Some(v)) => PURPLE.mix(0.05 + 0.95 * (v.abs() / vmax).sqrt().min(1.0)),
+        }
+    };
+    let mut cells = Vec::with_capacity(nx * ny);
+    for iy in 0..ny {
+        for ix in 0..nx {
+            let v = view.at(ix, iy).and_then(|p| p.value);
+            let pending = view.at(ix, iy).is_none();
+            let c = if pending { GREY.mix(0.08) } else { colour(v) };
+            cells.push(Rectangle::new(
+                [(eu[ix], ew[iy]), (eu[ix + 1], ew[iy + 1])],
+                c.filled(),
+            ));
+        }
+    }
+    chart.draw_series(cells).map_err(err)?;
+    if view.metric == Metric::Growth {
+        // The boundary σ = 0 between neighbouring cells of opposite sign.
+        let val = |ix: usize, iy: usize| view.at(ix, iy).and_then(|p| p.value);
+        let mut edges = Vec::new();
+        for iy in 0..ny {
+            for ix in 0..nx {
+                let Some(a) = val(ix, iy) else { continue };
+                if let Some(b) = val(ix + 1, iy) {
+                    if (a > 0.0) != (b > 0.0) {
+                        edges.push(vec![(eu[ix + 1], ew[iy]), (eu[ix + 1], ew[iy + 1])]);
+                    }
+                }
+                if let Some(b) = (iy + 1 < ny).then(|| val(ix, iy + 1)).flatten() {
+                    if (a > 0.0) != (b > 0.0) {
+                        edges.push(vec![(eu[ix], ew[iy + 1]), (eu[ix + 1], ew[iy + 1])]);
+                    }
+                }
+            }
+        }
+        chart
+            .draw_series(
+                edges
+                    .into_iter()
+                    .map(|e| PathElement::new(e, st.line(INK, 2.0))),
+            )
+            .map_err(err)?;
+    }
+    // The scenario, where it lies on the map (a point far outside would overflow the
+    // backend's pixel coordinates).
+    let mark = here.and_then(|(x, y)| {
+        let to = |v: f64, log: bool| {
+            if log {
+                (v > 0.0).then(|| v.ln())
+            } else {
+                Some(v)
+            }
+        };
+        let (a, b) = (to(x, logx)?, to(y, logy)?);
+        ((ulo..=uhi).contains(&a) && (wlo..=whi).contains(&b)).then_some((a, b))
+    });
+    chart
+        .draw_series(mark.map(|p| Circle::new(p, st.px(5.0), INK.filled())))
+        .map_err(err)?;
+    // The keyboard's cell: a dark outline on a white one, visible on any colour.
+    if let Some((ix, iy)) = focus.filter(|&(ix, iy)| ix < nx && iy < ny) {
+        for (c, w) in [(WHITE, 4.0), (INK, 2.0)] {
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(eu[ix], ew[iy]), (eu[ix + 1], ew[iy + 1])],
+                    st.line(c, w),
+                )))
+                .map_err(err)?;
+        }
+    }
+    let (rx, ry) = chart.plotting_area().get_pixel_range();
+    let max_label = format!(
+        "largest |{}| = {}",
+        view.metric.column(),
+        study::scenario::fmt_num(format!("{vmax:.3e}").parse().unwrap_or(vmax))
+    );
+    let entries: Vec<(&str, RGBColor)> = match view.metric {
+        Metric::Growth => vec![
+            ("σ > 0: unstable", RED),
+            ("σ < 0: stable", BLUE),
+            ("σ = 0", INK),
+            ("this scenario", INK),
+        ],
+        _ => vec![(max_label.as_str(), PURPLE), ("this scenario", INK)],
+    };
+    legend(
+        root,
+        (rx.clone(), ry.clone()),
+        &entries,
+        Corner::UpperRight,
+        st,
+    )?;
+    root.present().map_err(err)?;
+    Ok(MapFrame {
+        px: (rx.start, rx.end),
+        py: (ry.start, ry.end),
+        u: (ulo, uhi),
+        w: (wlo, whi),
+        log: (logx, logy),
+    })
+}
+
+/// (10) The stability map of the scenario's model over its default axes (their slider
+/// spans): the instant growth reading, as the page first shows it, at
+/// [`STATIC_MAP_CELLS`] cells a side (the page's own map has [`MAP_CELLS`]).
+pub(super) fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    r: &Results,
+    st: &Style,
+) -> Result<Drawn, PlotError> {
+    let Some((x, y)) = study::map::default_axes(&r.scenario, STATIC_MAP_CELLS) else {
+        return note(root, "No map axes.", st);
+    };
+    let view = study::map::MapView::quick_growth(&r.scenario, x, y);
+    let here = study::map::position(&r.scenario, Some(r), &view.x, &view.y);
+    stability_map_view(
+        root,
+        &view,
+        here,
+        None,
+        &map_caption(&r.scenario, view.metric),
+        st,
+    )
+    .map(|_| Drawn::default())
+}
+
+/// Cells along each axis of the page's map.
+pub const MAP_CELLS: usize = 32;
+
+/// Cells along each axis of the map drawn from a [`Results`] alone (SVG, tests).
+pub const STATIC_MAP_CELLS: usize = 16;
+
+/// The caption of a map of `metric` for scenario `s`.
+pub fn map_caption(s: &study::Scenario, metric: study::map::Metric) -> String {
+    use study::map::Metric;
+    let model = match s.model {
+        study::scenario::ModelKind::Block => format!("μ at the {}", s.friction_speed.label()),
+        study::scenario::ModelKind::ModeCoupling => "mode-coupling block".to_owned(),
+    };
+    match metric {
+        Metric::Growth => format!("Stability map: largest growth rate σ [1/s], {model}"),
+        Metric::Amplitude => format!("Vibration amplitude [m/s] of full runs, {model}"),
+        Metric::Stick => format!("Share of the record in stick, {model}"),
+    }
+}
+
+/// The figure's text alternative: one sentence with the numbers that matter.
+pub(super) fn summary(r: &Results) -> String {
+    {
+        let [x, y] = study::map::axis_keys(&r.scenario);
+        format!("Growth rate σ over {x} × {y}: red where sliding is unstable, blue where it is stable, the boundary σ = 0 drawn, the scenario marked.")
+    }
+}
