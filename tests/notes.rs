@@ -208,7 +208,7 @@ fn no_verdict_rests_on_an_unsound_record() {
     // The record's own check finds friction turned along the slide.
     let setup = study::setup(&s).unwrap();
     let model = study::inputs::oscillator(&s, &setup.model);
-    let mut series = r.series.clone();
+    let mut series = (*r.series).clone();
     assert_eq!(model.violations(&series, s.rtol, s.atol), 0);
     let phase = series.col(BlockColumn::Phase).to_vec();
     let flipped: Vec<usize> = (0..series.len())

@@ -117,6 +117,9 @@ pub fn App() -> impl IntoView {
 
     Effect::new(move |_| {
         let s = ctx.scenario.get();
+        // The view's stages; the engine reuses every stage whose input is unchanged, so
+        // a switch of view computes only what the new view adds.
+        let needs = ctx.view.get().needs();
         let approval = approvals.get();
         let approved = approval != approved_seen.get();
         approved_seen.set(approval);
@@ -138,7 +141,7 @@ pub fn App() -> impl IntoView {
         }
         pending.set(None);
         let t0 = now_ms();
-        let res = engine.borrow_mut().run(&s);
+        let res = engine.borrow_mut().run_for(&s, needs);
         let ms = now_ms() - t0;
         let first = runs.get() == 0;
         runs.set(runs.get() + 1);

@@ -14,8 +14,8 @@
 //! * every analysed peak that is not drift (≥ 5 periods in the record);
 //! * a harmonic h·f (h = 2…4) of such a peak only where the analysed spectrum has a
 //!   line there that stands clearly above the leakage floor
-//!   ([`crate::spectrum::Spectrum::line_near`]: a local maximum within ±(2/T + 0.5 % of
-//!   h·f) at least [`crate::spectrum::LINE_PROMINENCE`] = 10 × (20 dB) above the median
+//!   ([`numerics::spectrum::Spectrum::line_near`]: a local maximum within ±(2/T + 0.5 % of
+//!   h·f) at least [`numerics::spectrum::LINE_PROMINENCE`] = 10 × (20 dB) above the median
 //!   of the sidelobes around it) and no more than 60 dB below the strongest peak
 //!   ([`MIN_RELATIVE_AMPLITUDE`]: the dynamic range trusted of a detrended,
 //!   Hann-windowed record whose lines are not stationary). A linear model (μ at the
@@ -46,6 +46,7 @@ use serde::Serialize;
 use std::fmt;
 
 use crate::modal::{Mode, ModeKind};
+use numerics::spectrum::Reading;
 
 /// The assumed modal damping ratio of the compensator rod [-].
 ///
@@ -297,6 +298,111 @@ pub fn table(
         }
     }
     rows
+}
+
+/// Half-width of the window in which a line is looked for at `f_hz` [Hz]: the Hann
+/// main lobe's 2/T plus 0.5 % of f for the spread of the fundamental's estimate.
+fn line_tolerance_hz(sp: &Reading, f_hz: f64) -> f64 {
+    2.0 * sp.resolution_hz + 0.005 * f_hz
+}
+
+/// The harmonic number h ≥ 2 (up to 20) of `f0` that `f` is, if any.
+fn harmonic_of(sp: &Reading, f: f64, f0: f64) -> Option<u32> {
+    let h = (f / f0).round();
+    ((2.0..=20.0).contains(&h) && (f - h * f0).abs() <= line_tolerance_hz(sp, f))
+        .then_some(h as u32)
+}
+
+/// The measured excitations (see [`physics::resonance`] for the rule). Analysed peaks
+/// that are harmonics of a lower analysed peak are listed as that peak's harmonics.
+pub fn excitations(sp: &Reading, natural_frequency_hz: f64) -> Vec<Excitation> {
+    let top = sp.peaks.first().map_or(0.0, |p| p.amplitude);
+    let rel = |a: f64| if top > 0.0 { a / top } else { 0.0 };
+    let taken = |out: &[Excitation], f: f64| {
+        out.iter()
+            .any(|e| (e.frequency_hz - f).abs() <= line_tolerance_hz(sp, f))
+    };
+    // Non-drift peaks from the lowest frequency up, each with its rank.
+    let mut peaks: Vec<(usize, &numerics::spectrum::Peak)> = sp
+        .peaks
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| !p.drift)
+        .map(|(i, p)| (i + 1, p))
+        .collect();
+    peaks.sort_by(|a, b| a.1.freq_hz.total_cmp(&b.1.freq_hz));
+    let mut out: Vec<Excitation> = Vec::new();
+    let mut fundamentals: Vec<(Source, f64)> = Vec::new();
+    for (rank, p) in peaks {
+        if taken(&out, p.freq_hz) {
+            continue;
+        }
+        let base = fundamentals
+            .iter()
+            .find_map(|&(src, f0)| harmonic_of(sp, p.freq_hz, f0).map(|h| (src, h)));
+        let (source, h) = base.unwrap_or((Source::AnalysedPeak { rank }, 1));
+        if h == 1 {
+            fundamentals.push((source, p.freq_hz));
+        }
+        out.push(Excitation::new(
+            source,
+            h,
+            p.freq_hz,
+            p.amplitude,
+            rel(p.amplitude),
+            Force::Tangential,
+        ));
+    }
+    for (source, f) in fundamentals.clone() {
+        for h in 2..=MAX_HARMONIC {
+            let fh = f * f64::from(h);
+            if taken(&out, fh) {
+                continue;
+            }
+            let line = sp
+                .analysed
+                .line_near(fh, line_tolerance_hz(sp, fh), sp.record_s);
+            if let Some(l) = line.filter(|l| rel(l.amplitude) >= MIN_RELATIVE_AMPLITUDE) {
+                out.push(Excitation::new(
+                    source,
+                    h,
+                    l.freq_hz,
+                    l.amplitude,
+                    rel(l.amplitude),
+                    Force::Tangential,
+                ));
+            }
+        }
+    }
+    let fn_hz = natural_frequency_hz;
+    let is_harmonic = fundamentals
+        .iter()
+        .any(|&(_, f0)| harmonic_of(sp, fn_hz, f0).is_some());
+    if !taken(&out, fn_hz) && !is_harmonic {
+        let line = sp
+            .analysed
+            .line_near(fn_hz, line_tolerance_hz(sp, fn_hz), sp.record_s);
+        if let Some(l) = line.filter(|l| rel(l.amplitude) >= MIN_RELATIVE_AMPLITUDE) {
+            out.push(Excitation::new(
+                Source::BlockNatural,
+                1,
+                l.freq_hz,
+                l.amplitude,
+                rel(l.amplitude),
+                Force::Tangential,
+            ));
+        }
+    }
+    out.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
+    out.push(Excitation::new(
+        Source::RawPeak,
+        1,
+        sp.raw_peak.freq_hz,
+        sp.raw_peak.amplitude,
+        1.0,
+        Force::Tangential,
+    ));
+    out
 }
 
 #[cfg(test)]

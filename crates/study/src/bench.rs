@@ -20,7 +20,7 @@
 
 use serde::Serialize;
 
-use crate::engine::{setup, Timing};
+use crate::engine::{setup, Engine, Needs, StageTimes};
 use crate::error::Error;
 use crate::scenario::Scenario;
 use crate::{inputs, map as study};
@@ -242,4 +242,97 @@ pub fn suite(repeat: usize, now: &dyn Fn() -> f64) -> Result<Suite, Error> {
         detail: vec![("cells", cells as f64), ("longest_cell_ms", longest)],
     });
     Ok(Suite { repeat, cases })
+}
+
+/// Median and minimum of repeated timings [ms].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Timing {
+    /// Median [ms].
+    pub median_ms: f64,
+    /// Minimum [ms].
+    pub min_ms: f64,
+}
+
+impl Timing {
+    /// Median and minimum of `v` [ms].
+    pub(crate) fn of(mut v: Vec<f64>) -> Self {
+        v.sort_by(f64::total_cmp);
+        Timing {
+            median_ms: v.get(v.len() / 2).copied().unwrap_or(0.0),
+            min_ms: v.first().copied().unwrap_or(0.0),
+        }
+    }
+}
+
+/// Per-stage timings of a stage.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct StageTimings {
+    /// brake + stopping + friction.
+    pub brake: Timing,
+    /// ODE solve, resampling and the derived columns.
+    pub ode: Timing,
+    /// Both spectra.
+    pub spectrum: Timing,
+    /// Modes and mesh convergence.
+    pub modal: Timing,
+    /// Resonance table, reproduction and notes.
+    pub resonance: Timing,
+}
+
+/// What `brakevib bench` prints (and the page's `bench_chain` returns).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct BenchReport {
+    /// Runs timed.
+    pub repeat: usize,
+    /// Whole chain, every stage recomputed.
+    pub chain: Timing,
+    /// Whole chain with the modal stage reused (a slider outside the compensator moved).
+    pub chain_modal_cached: Timing,
+    /// Each stage.
+    pub stages: StageTimings,
+    /// Accepted ODE steps.
+    pub steps_accepted: u32,
+    /// Rejected ODE steps.
+    pub steps_rejected: u32,
+    /// RHS evaluations.
+    pub rhs_evaluations: u32,
+    /// Uniform samples.
+    pub samples: usize,
+}
+
+/// Runs the chain `repeat` times (after one warm-up run) and times it with `now` [ms].
+pub fn bench(s: &Scenario, repeat: usize, now: &dyn Fn() -> f64) -> Result<BenchReport, Error> {
+    let repeat = repeat.max(1);
+    let mut cold = Engine::default();
+    let (first, _) = cold.run_timed(s, Needs::ALL, now)?;
+    let mut times = Vec::with_capacity(repeat);
+    for _ in 0..repeat {
+        cold.forget();
+        times.push(cold.run_timed(s, Needs::ALL, now)?.1);
+    }
+    // A slider outside the compensator: every stage but the modal one recomputed.
+    let mut warm = Engine::default();
+    warm.run(s)?;
+    let mut cached = Vec::with_capacity(repeat);
+    for _ in 0..repeat {
+        warm.forget_all_but_modes();
+        cached.push(warm.run_timed(s, Needs::ALL, now)?.1.total_ms);
+    }
+    let pick = |f: fn(&StageTimes) -> f64| Timing::of(times.iter().map(f).collect());
+    Ok(BenchReport {
+        repeat,
+        chain: pick(|t| t.total_ms),
+        chain_modal_cached: Timing::of(cached),
+        stages: StageTimings {
+            brake: pick(|t| t.brake_ms),
+            ode: pick(|t| t.ode_ms),
+            spectrum: pick(|t| t.spectrum_ms),
+            modal: pick(|t| t.modal_ms),
+            resonance: pick(|t| t.resonance_ms),
+        },
+        steps_accepted: first.response.steps_accepted,
+        steps_rejected: first.response.steps_rejected,
+        rhs_evaluations: first.response.rhs_evaluations,
+        samples: first.response.samples,
+    })
 }

@@ -12,7 +12,10 @@ use numerics::stft::{RidgePoint, Spectrogram};
 use physics::block::stability::Stability;
 use physics::block::RingDown;
 use physics::brake::BrakeForces;
-use physics::contact::BlockColumn;
+use physics::contact::{BlockColumn, Phase};
+use std::sync::Arc;
+
+use crate::error::Error;
 use physics::friction::FrictionSummary;
 use physics::modal::{Compensator, ConvergencePoint, Mode};
 use physics::resonance::{Excitation, Row};
@@ -138,18 +141,18 @@ pub struct Computed {
     pub phases: Vec<PhaseSpan>,
     /// Frozen-speed stability of sliding along the braking (`None` if it cannot be
     /// computed for this scenario).
-    pub stability: Option<Stability>,
+    pub stability: Staged<Stability>,
     /// The short-time spectrum's parameters and ridge (`None` for a record shorter
     /// than two windows).
-    pub spectrogram: Option<SpectrogramSummary>,
+    pub spectrogram: Staged<SpectrogramSummary>,
     /// The mode-coupling model (`model = mode-coupling`), else `None`.
-    pub mode_coupling: Option<ModeCouplingReport>,
+    pub mode_coupling: Staged<ModeCouplingReport>,
     /// The whole short-time spectrum (not in the JSON report).
     #[serde(skip)]
-    pub spectrogram_grid: Option<Spectrogram>,
+    pub spectrogram_grid: Option<Arc<Spectrogram>>,
     /// The uniform time series (not in the JSON report).
     #[serde(skip)]
-    pub series: Series<BlockColumn>,
+    pub series: Arc<Series<BlockColumn>>,
     /// The tread's motion the block rubbed on (not in the JSON report: its speed and
     /// deceleration are in `response`).
     #[serde(skip)]
@@ -195,17 +198,109 @@ pub struct CompensatorReport {
     pub rod_line_force_kn: f64,
 }
 
+/// The contact's phase as the JSON names it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PhaseKind {
+    /// Sliding.
+    Slip,
+    /// Sticking.
+    Stick,
+    /// Out of contact (the mode-coupling block in flight).
+    Separated,
+}
+
 /// A maximal interval of one contact phase.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct PhaseSpan {
-    /// `slip` or `stick`.
-    pub kind: &'static str,
+    /// Slip, stick or separated.
+    pub kind: PhaseKind,
     /// For slip, the sign of v_rel (+1: the tread is faster than the block); 0 in stick.
     pub direction: i8,
     /// Start [s].
     pub start_s: f64,
     /// End [s].
     pub end_s: f64,
+}
+
+impl PhaseSpan {
+    /// The span of a run's phase interval.
+    pub fn of(p: &numerics::events::PhaseInterval<Phase>) -> PhaseSpan {
+        let (kind, direction) = match p.kind {
+            Phase::Slip { direction } => (PhaseKind::Slip, direction),
+            Phase::Stick => (PhaseKind::Stick, 0),
+            Phase::Separated => (PhaseKind::Separated, 0),
+        };
+        PhaseSpan {
+            kind,
+            direction,
+            start_s: p.start_s,
+            end_s: p.end_s,
+        }
+    }
+}
+
+/// A stage's output in the results, or why it is not there. In the JSON a stage that
+/// is not there is `null`, as before; the page can say why.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Staged<T> {
+    /// Computed.
+    Done(T),
+    /// Not computed: the view these results are for does not show it (the CLI and the
+    /// JSON compute every stage the scenario has).
+    NotNeeded,
+    /// The stage failed; the error says why and what to change.
+    Failed(Error),
+}
+
+impl<T> Staged<T> {
+    /// The output, if computed.
+    pub fn as_ref(&self) -> Option<&T> {
+        match self {
+            Staged::Done(v) => Some(v),
+            _ => None,
+        }
+    }
+
+    /// The stage's error, if it failed.
+    pub fn error(&self) -> Option<&Error> {
+        match self {
+            Staged::Failed(e) => Some(e),
+            _ => None,
+        }
+    }
+
+    /// The stage's result as an option, its error dropped (the caller has said why
+    /// elsewhere).
+    pub fn done(self) -> Option<T> {
+        match self {
+            Staged::Done(v) => Some(v),
+            _ => None,
+        }
+    }
+
+    /// Whether it was computed.
+    pub fn is_done(&self) -> bool {
+        matches!(self, Staged::Done(_))
+    }
+}
+
+impl<T> From<Result<T, Error>> for Staged<T> {
+    fn from(r: Result<T, Error>) -> Self {
+        match r {
+            Ok(v) => Staged::Done(v),
+            Err(e) => Staged::Failed(e),
+        }
+    }
+}
+
+impl<T: Serialize> Serialize for Staged<T> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            Staged::Done(v) => v.serialize(s),
+            _ => s.serialize_none(),
+        }
+    }
 }
 
 /// The short-time spectrum in the JSON report: its parameters and its ridge.

@@ -1,6 +1,7 @@
 //! The page's views: which control groups and which figures each shows.
 
 use crate::figures::Figure;
+use study::engine::Needs;
 use study::scenario::Group;
 
 /// A view of the page: a set of control groups and figures.
@@ -106,6 +107,18 @@ impl View {
                 Figure::StabilityMap,
             ],
         }
+    }
+
+    /// The stages the view's figures read, and the stability of sliding, which its
+    /// notes read in every view.
+    pub fn needs(self) -> Needs {
+        self.figures().iter().fold(
+            Needs {
+                stability: true,
+                ..Needs::CORE
+            },
+            |n, f| n.and(f.needs()),
+        )
     }
 
     /// The view named `name`.

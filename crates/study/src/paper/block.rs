@@ -4,7 +4,7 @@
 
 use super::run::{nonlinear_because, surface};
 use super::{kmh, Results};
-use crate::results::Note;
+use crate::results::{Note, PhaseKind};
 use crate::scenario::{Choice, Damping, FrictionSpeed, SpectrumSignal, WheelMode};
 
 pub(super) fn signal_name(s: SpectrumSignal) -> &'static str {
@@ -67,7 +67,7 @@ fn stability_note(r: &Results, stab: &physics::block::stability::Stability) -> N
     let sticks: Vec<f64> = r
         .phases
         .iter()
-        .filter(|p| p.kind == "stick" && moving(p.start_s))
+        .filter(|p| p.kind == PhaseKind::Stick && moving(p.start_s))
         .map(|p| p.start_s)
         .collect();
     let (title, text) = match s.friction_speed {
@@ -291,7 +291,7 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
             ),
         },
     });
-    if let Some(stab) = &r.stability {
+    if let Some(stab) = r.stability.as_ref() {
         notes.push(stability_note(r, stab));
     }
     let ms = |dt: f64| format!("{:.2} ms", dt * 1e3);

@@ -50,7 +50,7 @@ pub fn notes(r: &Results) -> Vec<Note> {
     let mut notes = block::notes(r);
     compensator::compensator_notes(r, &mut notes);
     notes.push(verdict::resonance_note(r));
-    if let Some(mc) = &r.mode_coupling {
+    if let Some(mc) = r.mode_coupling.as_ref() {
         notes.push(verdict::mode_coupling_note(
             mc,
             r.scenario.mc_preload_kn * 1000.0,

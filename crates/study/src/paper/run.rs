@@ -2,6 +2,7 @@
 //! whether the run is linear.
 
 use super::Results;
+use crate::results::PhaseKind;
 use crate::scenario::{FrictionSpeed, WheelMode};
 
 /// The surface the block rubs on, as the notes name it.
@@ -17,7 +18,7 @@ pub(super) fn surface(r: &Results) -> &'static str {
 /// the wheel's stop ends the stop; it does not make the stop nonlinear.
 pub(super) fn nonlinear_because(r: &Results) -> Option<String> {
     let moving = |t: f64| r.response.wheel_stop_s.is_none_or(|stop| t < stop);
-    let count = |kind: &str, reverse: bool| {
+    let count = |kind: PhaseKind, reverse: bool| {
         r.phases
             .iter()
             .filter(|p| p.kind == kind && moving(p.start_s) && (!reverse || p.direction < 0))
@@ -29,7 +30,7 @@ pub(super) fn nonlinear_because(r: &Results) -> Option<String> {
             "μ is taken at v_rel, so the block's own motion changes its friction force".to_owned(),
         );
     }
-    match count("stick", false) {
+    match count(PhaseKind::Stick, false) {
         0 => {}
         n => why.push(format!(
             "the block sticks {n} time{} while the {} moves",
@@ -37,7 +38,7 @@ pub(super) fn nonlinear_because(r: &Results) -> Option<String> {
             surface(r)
         )),
     }
-    match count("slip", true) {
+    match count(PhaseKind::Slip, true) {
         0 => {}
         n => why.push(format!(
             "the slip reverses {n} time{}, flipping the friction force",

@@ -15,7 +15,7 @@ pub(super) fn draw<DB: DrawingBackend>(
     st: &Style,
 ) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
-    let Some(mc) = &r.mode_coupling else {
+    let Some(mc) = r.mode_coupling.as_ref() else {
         return note(
             root,
             "Set model = mode-coupling to see its modes against μ.",

@@ -32,6 +32,7 @@ use plotters::prelude::{DrawingArea, DrawingBackend};
 use crate::kit::table::DataTable;
 use crate::kit::{Drawn, PlotError, Style};
 use physics::contact::{BlockColumn, CoupledColumn};
+use study::engine::Needs;
 use study::results::Results;
 
 pub use spectrum::spectrum_fmax;
@@ -160,6 +161,35 @@ impl Figure {
                 | Figure::Spectrogram
                 | Figure::CouplingResponse
         )
+    }
+
+    /// The stages the figure reads beyond those every result has (the block's run, its
+    /// spectrum, the modes and the resonance table).
+    pub fn needs(self) -> Needs {
+        let only = |stability, spectrogram, mode_coupling| Needs {
+            stability,
+            spectrogram,
+            mode_coupling,
+        };
+        match self {
+            Figure::Stability => only(true, false, false),
+            Figure::Spectrogram => only(false, true, false),
+            Figure::RootLocus
+            | Figure::CouplingModes
+            | Figure::CouplingResponse
+            | Figure::CouplingSchematic => only(false, false, true),
+            Figure::Velocity
+            | Figure::Friction
+            | Figure::Spectrum
+            | Figure::Resonance
+            | Figure::FrictionLaw
+            | Figure::Convergence
+            | Figure::PhasePortrait
+            | Figure::StabilityMap
+            | Figure::Schematic
+            | Figure::SolidConvergence
+            | Figure::SolidMode => Needs::CORE,
+        }
     }
 
     /// Draws the figure of `r` on `root` with style `st`.

@@ -16,7 +16,7 @@ pub(super) fn draw<DB: DrawingBackend>(
     st: &Style,
 ) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
-    let Some(mc) = &r.mode_coupling else {
+    let Some(mc) = r.mode_coupling.as_ref() else {
         return note(root, "Set model = mode-coupling to see the root locus.", st);
     };
     let branch = |k: usize| -> Vec<(f64, f64)> {
@@ -100,7 +100,7 @@ pub(super) fn draw<DB: DrawingBackend>(
 /// The figure's text alternative: one sentence with the numbers that matter.
 pub(super) fn summary(r: &Results) -> String {
     {
-        match &r.mode_coupling {
+        match r.mode_coupling.as_ref() {
             Some(mc) => format!(
                 "Mode coupling at μ = {:.3}: onset μ_crit = {}, max Re λ = {:.2} 1/s{}.",
                 mc.mu,
@@ -126,6 +126,7 @@ pub(super) fn table(r: &Results) -> DataTable {
         ],
         rows: r
             .mode_coupling
+            .as_ref()
             .iter()
             .flat_map(|mc| {
                 let step = mc.locus.len().div_ceil(TABLE_ROWS).max(1);

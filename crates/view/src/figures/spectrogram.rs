@@ -16,11 +16,7 @@ pub(super) fn draw<DB: DrawingBackend>(
 ) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let Some(g) = &r.spectrogram_grid else {
-        return note(
-            root,
-            "The record is shorter than two spectrogram windows.",
-            st,
-        );
+        return note(root, &why_not(&r.spectrogram, "The spectrogram"), st);
     };
     let (frames, bins) = (g.times_s.len(), g.freqs_hz.len());
     if frames == 0 || bins < 2 {
@@ -127,7 +123,7 @@ pub(super) fn draw<DB: DrawingBackend>(
 
 /// The figure's text alternative: one sentence with the numbers that matter.
 pub(super) fn summary(r: &Results) -> String {
-    match &r.spectrogram {
+    match r.spectrogram.as_ref() {
         Some(g) => format!(
             "Short-time spectrum with a {:.0} ms window; its ridge runs from {} to {}.",
             g.window_s * 1e3,
@@ -138,7 +134,7 @@ pub(super) fn summary(r: &Results) -> String {
                 .last()
                 .map_or("–".into(), |p| format!("{:.1} Hz", p.f_hz))
         ),
-        None => "No spectrogram for this scenario.".into(),
+        None => why_not(&r.spectrogram, "The spectrogram"),
     }
 }
 
@@ -148,6 +144,7 @@ pub(super) fn table(r: &Results) -> DataTable {
         headers: vec!["t [s]".into(), "ridge f [Hz]".into(), "amplitude".into()],
         rows: r
             .spectrogram
+            .as_ref()
             .iter()
             .flat_map(|g| {
                 let step = g.ridge.len().div_ceil(TABLE_ROWS).max(1);

@@ -15,12 +15,8 @@ pub(super) fn draw<DB: DrawingBackend>(
     st: &Style,
 ) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
-    let Some(stab) = &r.stability else {
-        return note(
-            root,
-            "The stability of sliding is not available for this scenario.",
-            st,
-        );
+    let Some(stab) = r.stability.as_ref() else {
+        return note(root, &why_not(&r.stability, "The stability of sliding"), st);
     };
     let t1 = stab.sigma.last().map_or(1.0, |p| p.t_s).max(1e-9);
     let span = st.span(0.0, t1);
@@ -77,7 +73,7 @@ pub(super) fn draw<DB: DrawingBackend>(
 
 /// The figure's text alternative: one sentence with the numbers that matter.
 pub(super) fn summary(r: &Results) -> String {
-    match &r.stability {
+    match r.stability.as_ref() {
             Some(st) => format!(
                 "The growth rate σ along the stop peaks at {:.2} 1/s; sliding is unstable for {:.3} s in all, {:.2} e-folds of growth.",
                 st.max_growth_rate_1_s,
@@ -85,7 +81,7 @@ pub(super) fn summary(r: &Results) -> String {
                 st.unstable_intervals.iter().map(|i| i.end_s - i.start_s).fold(0.0, |a, d| a + d),
                 st.e_folds
             ),
-            None => "No stability reading for this scenario.".into(),
+            None => why_not(&r.stability, "The stability of sliding"),
         }
 }
 
@@ -95,6 +91,7 @@ pub(super) fn table(r: &Results) -> DataTable {
         headers: vec!["t [s]".into(), "σ [1/s]".into(), "unstable".into()],
         rows: r
             .stability
+            .as_ref()
             .iter()
             .flat_map(|st| {
                 let step = st.sigma.len().div_ceil(TABLE_ROWS).max(1);

@@ -107,6 +107,14 @@ pub(crate) fn done_time<DB: DrawingBackend>(
     })
 }
 
+/// Why a stage's output is not in the results, as a figure's note says it.
+pub(crate) fn why_not<T>(staged: &study::results::Staged<T>, what: &str) -> String {
+    match staged {
+        study::results::Staged::Failed(e) => format!("{what} could not be computed: {e}"),
+        _ => format!("{what} is not computed for this view."),
+    }
+}
+
 /// Presents a plot without a time axis.
 pub(crate) fn done<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>) -> Result<Drawn, PlotError> {
     root.present().map_err(err)?;
@@ -381,7 +389,7 @@ pub(crate) fn shade_sticks<DB: DrawingBackend, Y: Ranged<ValueType = f64>>(
         .draw_series(
             r.phases
                 .iter()
-                .filter(|p| p.kind == "stick")
+                .filter(|p| p.kind == study::results::PhaseKind::Stick)
                 .filter_map(|p| {
                     let (a, b) = (p.start_s.max(x.start), p.end_s.min(x.end));
                     (a < b).then(|| Rectangle::new([(a, lo), (b, hi)], RED.mix(0.12).filled()))

@@ -1,0 +1,120 @@
+use super::run::fit_growth;
+use super::*;
+
+#[test]
+fn validate_names_field_unit_and_range() {
+    let mut p = ModeCouplingInput::preset();
+    assert_eq!(p.validate(), Ok(()));
+    p.mass_kg = -1.0;
+    assert_eq!(
+        p.validate().map_err(|e| e.to_string()),
+        Err("mass_kg = -1 is out of range: block mass m [kg] must be in (0, ∞)".into())
+    );
+    let mut p = ModeCouplingInput::preset();
+    p.alpha2_deg = 190.0;
+    assert_eq!(
+        p.validate().map_err(|e| e.to_string()),
+        Err("alpha2_deg = 190 is out of range: spring angle α2 [deg] must be in [0, 180]".into())
+    );
+    let mut p = ModeCouplingInput::preset();
+    p.damping_y_ns_m = f64::NAN;
+    assert!(matches!(
+        p.validate(),
+        Err(ModeCouplingError::OutOfRange {
+            field: "damping_y_ns_m",
+            ..
+        })
+    ));
+    // Invalid input: NaN eigenvalues and no μ_crit, no panic or endless Schur loop.
+    assert!(p.eigenvalues(0.3).iter().all(|e| e.re_1_s.is_nan()));
+    assert_eq!(p.mu_critical(1.0), None);
+    assert!(ModeCouplingInput::preset().eigenvalues(f64::NAN)[0]
+        .re_1_s
+        .is_nan());
+}
+
+#[test]
+fn preset_flutters_inside_the_unit_interval() {
+    let p = ModeCouplingInput::preset();
+    let (k11, k12, k22) = p.spring_stiffness_n_m();
+    assert!((k11 - 1.125e6).abs() < 1e-6 && (k22 - 0.375e6).abs() < 1e-6);
+    assert!((k12 - 3f64.sqrt() / 4.0 * 0.5e6).abs() < 1e-6);
+    let u = p.mu_critical_undamped().unwrap();
+    assert!((u - 0.288_675).abs() < 1e-6, "{u}");
+    let d = p.mu_critical(1.0).unwrap();
+    assert!(d > 0.0 && d < u, "{d}");
+    assert!(
+        (p.merge_frequency_hz().unwrap() - 1.25e6f64.sqrt() / std::f64::consts::TAU).abs() < 1e-9
+    );
+    // K(0) has eigenvalues 1.0 and 1.5 MN/m (tr = 2.5e6, det = 1.5e12).
+    let k = p.stiffness_matrix(0.0);
+    assert!((k[0][0] + k[1][1] - 2.5e6).abs() < 1e-6);
+    assert!((k[0][0] * k[1][1] - k[0][1] * k[1][0] - 1.5e12).abs() < 1.0);
+}
+
+#[test]
+fn eigenvalues_come_sorted_in_conjugate_pairs() {
+    let p = ModeCouplingInput::preset();
+    for mu in [0.0, 0.2, 0.4] {
+        let e = p.eigenvalues(mu);
+        for w in e.windows(2) {
+            assert!(w[0].im_rad_s <= w[1].im_rad_s);
+        }
+        for i in 0..2 {
+            let (a, b) = (e[i], e[3 - i]);
+            assert!((a.im_rad_s + b.im_rad_s).abs() < 1e-9 * b.modulus_1_s());
+            assert!((a.re_1_s - b.re_1_s).abs() < 1e-9 * b.modulus_1_s());
+            assert!((a.frequency_hz - b.im_rad_s / std::f64::consts::TAU).abs() < 1e-9);
+        }
+    }
+}
+
+#[test]
+fn equilibrium_is_a_rest_point_of_the_nonlinear_model() {
+    use numerics::events::Model;
+    let p = ModeCouplingInput::preset();
+    let ([x, y], n) = p.equilibrium(0.3).unwrap();
+    let run = CouplingRun::new(FrictionCurve::Constant { mu: 0.3 }, 5.0);
+    let m = p.block(&run, [x, y, 0.0, 0.0]);
+    let mut d = [0.0; 4];
+    m.rhs(Phase::Slip { direction: 1 }, 0.0, &[x, y, 0.0, 0.0], &mut d);
+    assert!(d.iter().all(|v| v.abs() < 1e-9), "{d:?}");
+    let det0 = p.stiffness_determinant_n2_m2(0.0);
+    let det = p.stiffness_determinant_n2_m2(0.3);
+    assert!((n - p.preload_n * det0 / det).abs() < 1e-9 * n);
+}
+
+#[test]
+fn growth_fit_recovers_a_synthetic_envelope() {
+    let (sigma, w) = (3.0, 2.0 * std::f64::consts::PI * 150.0);
+    let t: Vec<f64> = (0..20_000).map(|k| k as f64 / 20_000.0).collect();
+    let s: Vec<f64> = t
+        .iter()
+        .map(|&t| 1e-6 * (sigma * t).exp() * (w * t + 0.3).cos())
+        .collect();
+    let (g, n, _) = fit_growth(&t, &s, 1.0);
+    assert!(n > 250);
+    assert!((g.unwrap() - sigma).abs() < 1e-3 * sigma, "{g:?}");
+    // The window ends at the limit.
+    let (_, n2, end) = fit_growth(&t, &s, 1e-6 * (sigma * 0.5).exp());
+    assert!(n2 < n && end.unwrap() <= 0.5);
+}
+
+#[test]
+fn run_rejects_bad_settings() {
+    let p = ModeCouplingInput::preset();
+    let mut r = CouplingRun::new(FrictionCurve::Constant { mu: 0.3 }, 5.0);
+    r.sample_rate_hz = 100.0;
+    assert!(matches!(
+        run_response(&p, &r),
+        Err(ModeCouplingError::OutOfRange {
+            field: "sample_rate_hz",
+            ..
+        })
+    ));
+    let r = CouplingRun::new(FrictionCurve::Constant { mu: 2.5 }, 5.0);
+    assert!(matches!(
+        run_response(&p, &r),
+        Err(ModeCouplingError::OutOfRange { field: "mu", .. })
+    ));
+}

@@ -1,0 +1,123 @@
+//! The stages before the block's run: the brake forces, the stopping, the friction law
+//! at the block's normal force, and the block model on its mount.
+
+use crate::error::{Error, ScenarioError};
+use crate::inputs;
+use crate::results::BlockOneDof;
+use crate::scenario::{Scenario, MAX_SAMPLES};
+use numerics::ode::Options;
+use physics::block::BlockModel;
+use physics::brake::{self, BrakeForces};
+use physics::friction::FrictionSummary;
+use physics::modal::{self, Mount};
+use physics::stopping::{self, Stopping};
+
+/// The stages before the ODE: forces, stopping, friction and the block model.
+#[derive(Clone, Debug)]
+pub struct Setup {
+    /// Eqs. (1)–(7).
+    pub brake: BrakeForces,
+    /// Eqs. (1)–(7) as printed.
+    pub brake_as_printed: BrakeForces,
+    /// Table 4, two readings.
+    pub stopping: Stopping,
+    /// Friction summary.
+    pub friction: FrictionSummary,
+    /// Eq. (8) in SI units.
+    pub model: BlockModel,
+    /// The block on its own spring (the scenario's m and k) and, with `mount = rod-tip`,
+    /// the coupled mode's m and k that the model uses instead.
+    pub spring_mount: BlockOneDof,
+    /// Simulated time [s].
+    pub duration_s: f64,
+    /// Normal force [kN].
+    pub normal_force_kn: f64,
+    /// Solver options.
+    pub options: Options,
+}
+
+/// Validates the scenario and builds everything the ODE stage needs.
+pub fn setup(s: &Scenario) -> Result<Setup, Error> {
+    setup_with(s, modal::coupled_mode)
+}
+
+/// [`setup`], with `coupled_mode` for the block at the rod's tip (the engine passes
+/// its cached one).
+pub(super) fn setup_with(
+    s: &Scenario,
+    mut coupled_mode: impl FnMut(
+        &physics::modal::ModalInput,
+    ) -> Result<
+        Option<physics::modal::CoupledMode>,
+        physics::modal::ModalError,
+    >,
+) -> Result<Setup, Error> {
+    s.validate()?;
+    let rigging = inputs::brake(s);
+    let brake = brake::compute(&rigging);
+    let brake_as_printed = brake::paper_literal(&rigging);
+    let stopping = stopping::compute(&inputs::stopping(s), &brake);
+    let decel = s
+        .deceleration_m_s2
+        .unwrap_or(stopping.basis_deceleration_m_s2);
+    let duration_s = s.duration_s.unwrap_or(s.initial_speed_kmh / 3.6 / decel);
+    let n = duration_s * s.sample_rate_hz;
+    if n > MAX_SAMPLES as f64 {
+        return Err(ScenarioError::TooManySamples {
+            samples: n,
+            max: MAX_SAMPLES,
+        }
+        .into());
+    }
+    let normal_force_kn = s.normal_force_kn.unwrap_or(brake.block_force_actual_kn);
+    let curve = inputs::friction_curve(s, normal_force_kn);
+    // μ(v) is monotonic in v at a fixed force (Karwatzki; Stribeck without a viscous
+    // term): its extremes over the braking are at standstill and at the initial speed.
+    for v_kmh in [0.0, s.initial_speed_kmh] {
+        let mu = curve.mu(v_kmh / 3.6);
+        if !(mu > 0.0 && mu <= 2.0) {
+            return Err(ScenarioError::FrictionOutOfRange {
+                mu,
+                v_kmh,
+                normal_force_kn,
+            }
+            .into());
+        }
+    }
+    let friction = FrictionSummary::of_curve(&curve, normal_force_kn, s.initial_speed_kmh);
+    let spring_mount = BlockOneDof::of(s.block_mass_kg, s.stiffness_n_m);
+    let mount = match s.mount {
+        Mount::Spring => spring_mount,
+        Mount::RodTip => {
+            let key = inputs::modal(s);
+            match coupled_mode(&key)? {
+                Some(c) => BlockOneDof::of(c.modal_mass_kg, c.modal_stiffness_n_m),
+                None => {
+                    return Err(Error::RodTipBuckled {
+                        axial_force_kn: s.compensator_axial_force_kn,
+                        buckling_load_kn: modal::buckling_load_n(&key)? / 1000.0,
+                    })
+                }
+            }
+        }
+    };
+    let model = inputs::block(
+        s,
+        normal_force_kn,
+        decel,
+        mount.mass_kg,
+        mount.stiffness_n_m,
+    );
+    let options = inputs::solver(s);
+    Ok(Setup {
+        brake,
+        brake_as_printed,
+        stopping,
+        friction,
+        model,
+        spring_mount,
+        duration_s,
+        normal_force_kn,
+        options,
+    })
+}

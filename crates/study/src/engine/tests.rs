@@ -1,0 +1,120 @@
+use super::*;
+
+#[test]
+fn the_estimate_flags_the_runs_that_would_block_a_page() {
+    let mut e = Engine::default();
+    let paper = Scenario::paper_cast_iron();
+    let est = e.estimate(&paper).unwrap();
+    // 3756 steps measured; the estimate is within 10 % and the run well under 50 ms.
+    assert!((est.ode_steps / 3756.0 - 1.0).abs() < 0.1, "{est:?}");
+    assert!(est.native_ms < 20.0 && !est.modal_cached, "{est:?}");
+    e.run(&paper).unwrap();
+    let cached = e.estimate(&paper).unwrap();
+    assert!(cached.modal_cached && cached.native_ms < est.native_ms);
+    let heavy = |pairs: &[(&str, &str)]| {
+        let mut s = paper.clone();
+        s.apply_pairs(pairs.iter().copied()).unwrap();
+        Engine::default().estimate(&s).unwrap().native_ms
+    };
+    assert!(heavy(&[("elements", "5000")]) > 50.0);
+    assert!(heavy(&[("duration_s", "1"), ("sample_rate_hz", "1e6")]) > 50.0);
+    // Stiffness bounds the step by stability: 46 400 steps measured at 1e10 N/m, 1 s.
+    let mut s = paper.clone();
+    s.apply_pairs([
+        ("stiffness_n_m", "1e10"),
+        ("duration_s", "1"),
+        ("sample_rate_hz", "1000"),
+    ])
+    .unwrap();
+    let est = Engine::default().estimate(&s).unwrap();
+    assert!(
+        est.ode_steps > 40_000.0 && est.ode_steps <= f64::from(s.max_steps),
+        "{est:?}"
+    );
+    // An invalid scenario is an error, not an estimate.
+    let mut bad = paper;
+    bad.block_mass_kg = -1.0;
+    assert!(Engine::default().estimate(&bad).is_err());
+}
+
+#[test]
+fn the_estimate_counts_the_solid_and_its_mesh() {
+    let paper = Scenario::paper_cast_iron();
+    let with = |h: &str| {
+        let mut s = paper.clone();
+        s.apply_pairs([("compensator_model", "solid"), ("solid_mesh_mm", h)])
+            .unwrap();
+        s
+    };
+    let e = Engine::default();
+    let beam = e.estimate(&paper).unwrap().native_ms;
+    let (coarse, fine) = (
+        e.estimate(&with("5")).unwrap().native_ms,
+        e.estimate(&with("3")).unwrap().native_ms,
+    );
+    // About 8 ms at 5 mm and 30 ms at 3 mm natively, plus the convergence series.
+    assert!(
+        coarse - beam > 8.0 && coarse - beam < 30.0,
+        "{beam} {coarse}"
+    );
+    assert!(fine - beam > 30.0 && fine - beam < 100.0, "{beam} {fine}");
+    // The solid's modes are cached like the beam's, keyed by both inputs.
+    let mut e = Engine::default();
+    let s = with("5");
+    let r = e.run(&s).unwrap();
+    assert_eq!(r.compensator.analysis.model, "solid");
+    assert!(e.estimate(&s).unwrap().modal_cached);
+    assert!(!e.estimate(&with("4")).unwrap().modal_cached);
+    assert!(!e.estimate(&paper).unwrap().modal_cached);
+}
+
+#[test]
+fn a_slider_reruns_only_the_stages_its_key_feeds() {
+    let mut e = Engine::default();
+    let mut s = Scenario::paper_cast_iron();
+    let first = e.run(&s).unwrap();
+    let base = e.computed();
+    assert_eq!(
+        (base.block_run, base.modal, base.stability, base.spectrogram),
+        (1, 1, 1, 1)
+    );
+    // The same scenario again: nothing is computed.
+    e.run(&s).unwrap();
+    assert_eq!(e.computed(), base);
+    // A compensator key: the rod again, not the block's run, its spectrum or σ(t).
+    s.set("compensator_diameter_mm", "32").unwrap();
+    let rod = e.run(&s).unwrap();
+    let c = e.computed();
+    assert_eq!(
+        (c.modal, c.block_run, c.spectrum, c.stability, c.spectrogram),
+        (2, 1, 1, 1, 1)
+    );
+    assert_eq!(rod.series, first.series);
+    assert_ne!(rod.modes, first.modes);
+    // The block's stiffness: its run, spectrum, σ(t) and spectrogram, not the rod.
+    s.set("stiffness_n_m", "7e5").unwrap();
+    e.run(&s).unwrap();
+    let c = e.computed();
+    assert_eq!(
+        (c.modal, c.block_run, c.spectrum, c.stability, c.spectrogram),
+        (2, 2, 2, 2, 2)
+    );
+    // A view without the spectrogram does not compute it, and says so.
+    s.set("stiffness_n_m", "7.5e5").unwrap();
+    let r = e
+        .run_for(
+            &s,
+            Needs {
+                stability: true,
+                ..Needs::CORE
+            },
+        )
+        .unwrap();
+    assert_eq!(e.computed().spectrogram, 2);
+    assert_eq!(r.spectrogram, crate::results::Staged::NotNeeded);
+    assert!(r.stability.is_done());
+    // The reused results are the fresh ones, to the bit.
+    let fresh = run(&s).unwrap();
+    assert_eq!(r.series, fresh.series);
+    assert_eq!(r.response, fresh.response);
+}
