@@ -7,10 +7,10 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use numerics::ode::OdeSystem;
 use ode_solvers::{Dopri5, Vector2};
-use physics::block::{self, BlockModel};
+use physics::block::{self, Block};
 use study::Scenario;
 
-struct Peer(BlockModel);
+struct Peer(Block);
 
 impl ode_solvers::System<f64, Vector2<f64>> for Peer {
     fn system(&self, t: f64, y: &Vector2<f64>, dy: &mut Vector2<f64>) {
@@ -25,7 +25,7 @@ const FS: f64 = 10_000.0;
 
 /// The peer's solve with dense output on the grid: its statistics and ẏ samples.
 fn peer_dopri5(
-    m: BlockModel,
+    m: Block,
     t_end: f64,
     rtol: f64,
     atol: f64,
@@ -43,7 +43,7 @@ fn peer_dopri5(
     (stats, s.y_out().iter().map(|y| y[1]).collect())
 }
 
-fn reference(m: BlockModel, t_end: f64) -> Vec<f64> {
+fn reference(m: Block, t_end: f64) -> Vec<f64> {
     // The peer's DOP853 stops on this problem (its stiffness test fires at t ≈ 2 ms even
     // at tight tolerances), so the reference is brakevib's DOPRI5 at rtol = atol = 1e-12;
     // scripts/scipy_compare.py checks both against SciPy's DOP853 independently.

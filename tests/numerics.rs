@@ -11,7 +11,7 @@
 
 use numerics::ode::{self, Control, OdeSystem, Options};
 use numerics::spectrum::Analyser;
-use physics::block::{BlockModel, WheelMotion};
+use physics::block::{Block, WheelMotion};
 use physics::contact::BlockColumn;
 use physics::friction::FrictionCurve;
 use physics::friction::FrictionLaw;
@@ -202,12 +202,12 @@ fn step_budget_and_stiffness_stop_with_typed_errors() {
 fn block_model_with_constant_mu_and_linear_ramp_matches_superposition() {
     // Constant μ and wheel-speed friction: the force is a constant step, so ẏ is the
     // closed-form step response whatever the wheel does (until v_rel = 0).
-    let m = BlockModel {
+    let m = Block {
         mass_kg: 1.3177,
         damping_ns_m: 37.32,
         stiffness_n_m: 6.604e5,
         normal_force_n: 9514.7,
-        law: FrictionCurve::Karwatzki(FrictionLaw::Constant { mu: 0.3 }.at_force(9.5147)),
+        friction: FrictionCurve::Karwatzki(FrictionLaw::Constant { mu: 0.3 }.at_force(9.5147)),
         wheel: WheelMotion::Braking {
             v0_m_s: 11.11,
             deceleration_m_s2: 3.92,

@@ -4,23 +4,28 @@
 
 use numerics::grid::{grid, linspace, GridJob};
 use physics::block::stability::{stability_with_points, StabilityInput};
-use physics::friction::FrictionCurve;
-use physics::friction::FrictionLaw;
+use physics::block::Block;
+use physics::friction::{FrictionCurve, FrictionLaw, FrictionSpeed};
+use physics::wheel::WheelMotion;
 use study::scenario::CAST_IRON_K;
 
 /// The paper's block on cast iron at T = 9.5147 kN, braking from 40 km/h.
 fn block(damping_ns_m: f64, normal_force_n: f64) -> StabilityInput {
     StabilityInput {
-        mass_kg: 1.3177,
-        stiffness_n_m: 6.6040e5,
-        damping_ns_m,
-        normal_force_n,
-        friction: FrictionCurve::Karwatzki(
-            FrictionLaw::Karwatzki { k: CAST_IRON_K }.at_force(9.5147),
-        ),
-        friction_at_relative_speed: true,
-        v0_m_s: 40.0 / 3.6,
-        deceleration_m_s2: 3.92,
+        block: Block {
+            mass_kg: 1.3177,
+            stiffness_n_m: 6.6040e5,
+            damping_ns_m,
+            normal_force_n,
+            friction: FrictionCurve::Karwatzki(
+                FrictionLaw::Karwatzki { k: CAST_IRON_K }.at_force(9.5147),
+            ),
+            speed: FrictionSpeed::Relative,
+            wheel: WheelMotion::Braking {
+                v0_m_s: 40.0 / 3.6,
+                deceleration_m_s2: 3.92,
+            },
+        },
         duration_s: 3.0,
     }
 }

@@ -3,8 +3,8 @@
 
 use numerics::events::simulate;
 use numerics::events::PhaseCode;
-use physics::block;
 use physics::block::oscillator::{Contact, FrictionCurve, FrictionOscillator, WheelMotion};
+use physics::block::{self, Block};
 use physics::contact::{BlockColumn, Phase};
 use physics::friction::{FrictionLaw, SpeedLaw};
 
@@ -38,13 +38,15 @@ fn belt(
     static_ratio: f64,
 ) -> FrictionOscillator {
     FrictionOscillator {
-        mass_kg: m,
-        damping_ns_m: c,
-        stiffness_n_m: k,
-        normal_force_n: n,
-        friction,
-        speed,
-        wheel: WheelMotion::Constant { v_m_s: v_b },
+        block: Block {
+            mass_kg: m,
+            damping_ns_m: c,
+            stiffness_n_m: k,
+            normal_force_n: n,
+            friction,
+            speed,
+            wheel: WheelMotion::Constant { v_m_s: v_b },
+        },
         contact: Contact::StickSlip { static_ratio },
         y0_m: 0.0,
         ydot0_m_s: 0.0,
@@ -183,11 +185,11 @@ fn popp_stelter_limit_cycle_slow_belt_large_ratio() {
 /// F ≈ μ(v_b) N − N μ'(v_b) ẏ, so m ÿ + (c + N μ') ẏ + k (y − y*) = 0 and the
 /// envelope grows as e^{σt}, σ = (N |μ'| − c)/(2m) when μ' < 0.
 fn growth(model: FrictionOscillator, v_b: f64, duration_s: f64) -> (f64, f64) {
-    let n = model.normal_force_n;
-    let slope = model.friction.dmu_dv(v_b);
+    let n = model.block.normal_force_n;
+    let slope = model.block.friction.dmu_dv(v_b);
     assert!(slope < 0.0);
-    let sigma = (n * slope.abs() - model.damping_ns_m) / (2.0 * model.mass_kg);
-    let y_star = model.friction.mu(v_b) * n / model.stiffness_n_m;
+    let sigma = (n * slope.abs() - model.block.damping_ns_m) / (2.0 * model.block.mass_kg);
+    let y_star = model.block.friction.mu(v_b) * n / model.block.stiffness_n_m;
     let mut m = model;
     m.y0_m = y_star;
     m.ydot0_m_s = 1e-5 * v_b;
@@ -308,7 +310,8 @@ fn energy_balance(model: FrictionOscillator, duration_s: f64) {
         col(BlockColumn::WorkFriction),
         col(BlockColumn::Dissipated),
     );
-    let energy = |i: usize| 0.5 * m.mass_kg * v[i] * v[i] + 0.5 * m.stiffness_n_m * y[i] * y[i];
+    let energy =
+        |i: usize| 0.5 * m.block.mass_kg * v[i] * v[i] + 0.5 * m.block.stiffness_n_m * y[i] * y[i];
     let e0 = energy(0);
     let mut scale = 0.0f64;
     let mut worst = 0.0f64;
@@ -342,7 +345,7 @@ fn energy_balance_braking_wheel_with_damping() {
         0.3,
         1.6,
     );
-    m.wheel = WheelMotion::Braking {
+    m.block.wheel = WheelMotion::Braking {
         v0_m_s: 0.3,
         deceleration_m_s2: 0.1,
     };
@@ -661,7 +664,7 @@ fn stick_slip_after_the_wheel_stops_runs_to_the_end_of_the_record() {
         run.series.get(BlockColumn::Friction).unwrap(),
         run.series.get(BlockColumn::Phase).unwrap(),
     );
-    let bound = model.static_mu() * model.normal_force_n;
+    let bound = model.static_mu() * model.block.normal_force_n;
     for (fi, pi) in f.iter().zip(ph) {
         if *pi == 1.0 {
             assert!(fi.abs() <= bound * (1.0 + 1e-9), "R = {fi} > {bound}");
@@ -694,8 +697,8 @@ fn out_of_range_parameters_are_refused_with_the_field() {
         "contact.static_ratio = 0.5 is out of range: it must be ≥ 1"
     );
     m.contact = Contact::StickSlip { static_ratio: 1.0 };
-    m.mass_kg = f64::NAN;
+    m.block.mass_kg = f64::NAN;
     assert!(simulate(&m, 1.0, 10.0, &Options::default()).is_err());
-    m.mass_kg = 1.0;
+    m.block.mass_kg = 1.0;
     assert!(simulate(&m, -1.0, 10.0, &Options::default()).is_err());
 }

@@ -8,7 +8,7 @@ use crate::scenario::{CompensatorModel, ContactMode, Material, WheelMode};
 use numerics::ode::Options;
 use physics::block::oscillator::FrictionOscillator;
 use physics::block::stability::StabilityInput;
-use physics::block::{BlockModel, WheelMotion};
+use physics::block::{Block, WheelMotion};
 use physics::brake::BrakeInput;
 use physics::contact::Contact;
 use physics::friction::{FrictionCurve, FrictionLaw, CAST_IRON_K, COMPOSITE_K};
@@ -72,7 +72,7 @@ pub fn friction_curve(s: &Scenario, normal_force_kn: f64) -> FrictionCurve {
 
 /// The block on the wheel as the model driver runs it: Eq. (8) with the scenario's
 /// contact (stick–slip or the paper's stop at the first stick) and wheel motion.
-pub fn oscillator(s: &Scenario, block: &BlockModel) -> FrictionOscillator {
+pub fn oscillator(s: &Scenario, block: &Block) -> FrictionOscillator {
     let mut o = FrictionOscillator::from_block(block);
     o.contact = match s.contact {
         ContactMode::StopAtStick => Contact::StopAtStick,
@@ -122,8 +122,8 @@ pub fn block(
     deceleration_m_s2: f64,
     mass_kg: f64,
     stiffness_n_m: f64,
-) -> BlockModel {
-    BlockModel {
+) -> Block {
+    Block {
         mass_kg,
         damping_ns_m: match s.damping {
             crate::scenario::Damping::Ratio(z) => 2.0 * z * (stiffness_n_m * mass_kg).sqrt(),
@@ -131,7 +131,7 @@ pub fn block(
         },
         stiffness_n_m,
         normal_force_n: normal_force_kn * 1000.0,
-        law: friction_curve(s, normal_force_kn),
+        friction: friction_curve(s, normal_force_kn),
         wheel: match s.wheel_motion {
             WheelMode::Braking => WheelMotion::Braking {
                 v0_m_s: s.initial_speed_kmh / 3.6,
@@ -147,16 +147,9 @@ pub fn block(
 
 /// The stability stage's input: the block, its friction and the wheel's motion over
 /// `duration_s` [s].
-pub fn stability(s: &Scenario, block: &BlockModel, duration_s: f64) -> StabilityInput {
+pub fn stability(block: &Block, duration_s: f64) -> StabilityInput {
     StabilityInput {
-        mass_kg: block.mass_kg,
-        stiffness_n_m: block.stiffness_n_m,
-        damping_ns_m: block.damping_ns_m,
-        normal_force_n: block.normal_force_n,
-        friction: block.law,
-        friction_at_relative_speed: s.friction_speed == physics::friction::FrictionSpeed::Relative,
-        v0_m_s: block.wheel_speed(0.0),
-        deceleration_m_s2: -block.wheel.accel_m_s2(0.0),
+        block: *block,
         duration_s,
     }
 }
@@ -197,10 +190,9 @@ pub fn coupling_run(
     };
     run.duration_s = duration_s.min(1.0);
     run.sample_rate_hz = s.sample_rate_hz.min(20_000.0);
-    // Tolerances well below the 1 µm disturbance, loose enough for the page.
-    run.ode.rtol = 1e-8;
-    run.ode.atol = 1e-13;
-    run.ode.max_steps = s.max_steps;
+    // The scenario's tolerances, as for the block: atol [m, m/s] must stay well below
+    // the run's 1 µm disturbance for its growth rate to be measured.
+    run.ode = solver(s);
     run
 }
 

@@ -127,7 +127,7 @@ pub fn metric(s: &Scenario, m: Metric) -> Result<f64, Error> {
     }
     match m {
         Metric::Growth => {
-            let input = inputs::stability(s, &st.model, st.duration_s);
+            let input = inputs::stability(&st.model, st.duration_s);
             physics::block::stability::stability(&input)
                 .map(|r| r.max_growth_rate_1_s)
                 .map_err(Error::from)
@@ -174,7 +174,7 @@ pub fn quick_growth(s: &Scenario, speeds: usize) -> Result<f64, Error> {
         return metric(s, Metric::Growth);
     }
     let st = setup(s)?;
-    let input = inputs::stability(s, &st.model, st.duration_s);
+    let input = inputs::stability(&st.model, st.duration_s);
     let v0 = input.wheel_speed_m_s(0.0);
     Ok(map::linspace(0.0, v0, speeds.max(2))
         .into_iter()
@@ -575,7 +575,7 @@ mod tests {
         for p in &pts {
             let s = point_scenario(&base, &x, p.x, &y, p.y).unwrap();
             let st = setup(&s).unwrap();
-            let boundary = st.model.normal_force_n * st.model.law.dmu_dv(0.0).abs();
+            let boundary = st.model.normal_force_n * st.model.friction.dmu_dv(0.0).abs();
             let sigma = p.value.unwrap();
             if (p.x - boundary).abs() > 1.0 {
                 assert_eq!(sigma > 0.0, p.x < boundary, "{p:?} boundary {boundary}");

@@ -421,8 +421,14 @@ pub fn shown_value(
         Value::Count(n) => Some(f64::from(n)),
         Value::Choice(_) | Value::Text(_) => None,
         Value::Auto | Value::Absent => match spec.derived? {
-            Derived::DampingRatio => Some(s.damping_ratio()),
-            Derived::DampingCoefficient => Some(s.damping_ns_m()),
+            // With results at hand, the block model's own: with `mount = rod-tip` its
+            // m and k are the coupled mode's, not the scenario's.
+            Derived::DampingRatio => {
+                Some(r.map_or_else(|| s.damping_ratio(), |r| r.response.damping_ratio))
+            }
+            Derived::DampingCoefficient => {
+                Some(r.map_or_else(|| s.damping_ns_m(), |r| r.response.damping_ns_m))
+            }
             Derived::Deceleration => r.map(|r| r.response.deceleration_m_s2),
             Derived::Duration => r.map(|r| r.response.duration_s),
             Derived::NormalForce => r.map(|r| r.response.normal_force_kn),

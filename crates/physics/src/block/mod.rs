@@ -19,33 +19,61 @@
 pub mod oscillator;
 pub mod stability;
 
-use numerics::error::OdeError;
+use numerics::error::{ModelError, OdeError};
 use numerics::ode::{OdeSystem, Options};
 use numerics::reference::ReferenceRun;
 
 use crate::friction::{FrictionCurve, FrictionSpeed};
 pub use crate::wheel::WheelMotion;
 
-/// Parameters of Eq. (8) in SI units.
+/// The brake block of Eq. (8) in SI units: the one parameter type of every model of it
+/// — the stick–slip oscillator ([`oscillator::FrictionOscillator`]), the stability of
+/// its sliding ([`stability::StabilityInput`]) and the reference solver.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct BlockModel {
-    /// m [kg].
+pub struct Block {
+    /// m [kg], > 0.
     pub mass_kg: f64,
-    /// c [N·s/m].
+    /// c [N·s/m], ≥ 0.
     pub damping_ns_m: f64,
-    /// k [N/m].
+    /// k [N/m], ≥ 0.
     pub stiffness_n_m: f64,
-    /// N [N].
+    /// N [N], ≥ 0.
     pub normal_force_n: f64,
     /// μ(v) at this N (speed in m/s).
-    pub law: FrictionCurve,
+    pub friction: FrictionCurve,
     /// The wheel tread's motion.
     pub wheel: WheelMotion,
     /// Speed at which μ is evaluated.
     pub speed: FrictionSpeed,
 }
 
-impl BlockModel {
+impl Block {
+    /// Checks each parameter against the range its doc gives; the error names the
+    /// field, its unit and its range.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        ModelError::require("mass_kg", self.mass_kg, self.mass_kg > 0.0, "> 0 kg")?;
+        ModelError::require(
+            "damping_ns_m",
+            self.damping_ns_m,
+            self.damping_ns_m >= 0.0,
+            "≥ 0 N·s/m",
+        )?;
+        ModelError::require(
+            "stiffness_n_m",
+            self.stiffness_n_m,
+            self.stiffness_n_m >= 0.0,
+            "≥ 0 N/m",
+        )?;
+        ModelError::require(
+            "normal_force_n",
+            self.normal_force_n,
+            self.normal_force_n >= 0.0,
+            "≥ 0 N",
+        )?;
+        self.wheel.validate()?;
+        oscillator::validate_curve(&self.friction)
+    }
+
     /// Wheel tread speed [m/s] at `t_s` [s], Eq. (13).
     #[inline]
     pub fn wheel_speed(&self, t_s: f64) -> f64 {
@@ -65,7 +93,7 @@ impl BlockModel {
             FrictionSpeed::Wheel => vw,
             FrictionSpeed::Relative => vw - ydot,
         };
-        let mu = self.law.mu(vs);
+        let mu = self.friction.mu(vs);
         (mu, mu * self.normal_force_n)
     }
 
@@ -89,7 +117,8 @@ impl BlockModel {
             return 0.0;
         }
         // + 0: a flat law gives +0, not the −0 of a deceleration times a zero slope.
-        self.normal_force_n * self.wheel.accel_m_s2(t_s) * self.law.dmu_dv(vw) / self.stiffness_n_m
+        self.normal_force_n * self.wheel.accel_m_s2(t_s) * self.friction.dmu_dv(vw)
+            / self.stiffness_n_m
             + 0.0
     }
 
@@ -210,7 +239,7 @@ pub fn ring_down(t_s: &[f64], ydot_m_s: &[f64], model_rate_1_s: f64) -> Option<R
     })
 }
 
-impl OdeSystem for BlockModel {
+impl OdeSystem for Block {
     fn dim(&self) -> usize {
         2
     }
@@ -231,7 +260,7 @@ impl OdeSystem for BlockModel {
 /// [`oscillator::FrictionOscillator`] with `Contact::StopAtStick` against, bit for bit.
 /// A block that starts at v_rel = 0 (the wheel at rest) stops at t = 0.
 pub fn reference_run(
-    m: &BlockModel,
+    m: &Block,
     duration_s: f64,
     sample_rate_hz: f64,
     opts: &Options,
@@ -264,13 +293,13 @@ mod tests {
     use super::*;
     use crate::friction::FrictionLaw;
 
-    fn constant_force_model(c: f64) -> BlockModel {
-        BlockModel {
+    fn constant_force_model(c: f64) -> Block {
+        Block {
             mass_kg: 1.3177,
             damping_ns_m: c,
             stiffness_n_m: 6.604e5,
             normal_force_n: 1000.0,
-            law: FrictionCurve::Karwatzki(FrictionLaw::Constant { mu: 0.3 }.at_force(1.0)),
+            friction: FrictionCurve::Karwatzki(FrictionLaw::Constant { mu: 0.3 }.at_force(1.0)),
             wheel: WheelMotion::Braking {
                 v0_m_s: 11.11,
                 deceleration_m_s2: 3.92,
@@ -384,7 +413,7 @@ mod tests {
     #[test]
     fn quasi_static_velocity_is_the_rate_of_the_static_deflection() {
         let mut m = constant_force_model(1.0);
-        m.law = FrictionCurve::Karwatzki(
+        m.friction = FrictionCurve::Karwatzki(
             FrictionLaw::Karwatzki {
                 k: crate::friction::CAST_IRON_K,
             }
@@ -393,7 +422,7 @@ mod tests {
         m.normal_force_n = 9514.7;
         // Central difference of F(v_wheel(t))/k.
         let t = 1.0;
-        let f = |t: f64| m.law.mu(m.wheel_speed(t)) * m.normal_force_n / m.stiffness_n_m;
+        let f = |t: f64| m.friction.mu(m.wheel_speed(t)) * m.normal_force_n / m.stiffness_n_m;
         let fd = (f(t + 1e-5) - f(t - 1e-5)) / 2e-5;
         assert!((m.quasi_static_velocity(t) / fd - 1.0).abs() < 1e-6);
         assert_eq!(m.quasi_static_velocity(10.0), 0.0);

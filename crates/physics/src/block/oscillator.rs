@@ -53,7 +53,7 @@ use numerics::error::ModelError;
 use numerics::events::{Action, Direction, Event, EventShape, Model, PhaseCode, Start};
 use numerics::series::Series;
 
-use crate::block::BlockModel;
+use crate::block::Block;
 pub use crate::contact::Contact;
 use crate::contact::{BlockColumn, Phase};
 pub use crate::friction::FrictionCurve;
@@ -75,20 +75,8 @@ pub(crate) fn validate_curve(curve: &FrictionCurve) -> Result<(), ModelError> {
 /// The block on the wheel (or a belt), Eq. (8) with stick–slip.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FrictionOscillator {
-    /// m [kg], > 0.
-    pub mass_kg: f64,
-    /// c [N·s/m], ≥ 0.
-    pub damping_ns_m: f64,
-    /// k [N/m], ≥ 0.
-    pub stiffness_n_m: f64,
-    /// N [N], ≥ 0.
-    pub normal_force_n: f64,
-    /// μ(v).
-    pub friction: FrictionCurve,
-    /// Speed μ is evaluated at.
-    pub speed: FrictionSpeed,
-    /// Surface motion.
-    pub wheel: WheelMotion,
+    /// The block, its friction and the tread.
+    pub block: Block,
     /// Stick treatment.
     pub contact: Contact,
     /// y(0) [m].
@@ -105,16 +93,11 @@ const STATE_Y: usize = 0;
 const STATE_V: usize = 1;
 
 impl FrictionOscillator {
-    /// The paper's block model ([`BlockModel`]) on the new driver, stopping at stick.
-    pub fn from_block(b: &BlockModel) -> Self {
+    /// The block at rest, stopping at the first stick (the paper's model); set
+    /// `contact` for stick–slip.
+    pub fn from_block(b: &Block) -> Self {
         FrictionOscillator {
-            mass_kg: b.mass_kg,
-            damping_ns_m: b.damping_ns_m,
-            stiffness_n_m: b.stiffness_n_m,
-            normal_force_n: b.normal_force_n,
-            friction: b.law,
-            speed: b.speed,
-            wheel: b.wheel,
+            block: *b,
             contact: Contact::StopAtStick,
             y0_m: 0.0,
             ydot0_m_s: 0.0,
@@ -129,17 +112,17 @@ impl FrictionOscillator {
             Contact::StopAtStick => 1.0,
             Contact::StickSlip { static_ratio } => static_ratio,
         };
-        ratio * self.friction.mu(0.0)
+        ratio * self.block.friction.mu(0.0)
     }
 
     /// The coefficient that holds the block at v_rel = 0 at `t_s` [s], μ_h [-]: the
     /// larger of μ_s and the law read where slip reads it (module doc).
     #[inline]
     pub fn hold_mu(&self, t_s: f64) -> f64 {
-        match (self.contact, self.speed) {
+        match (self.contact, self.block.speed) {
             (Contact::StickSlip { .. }, FrictionSpeed::Wheel) => self
                 .static_mu()
-                .max(self.friction.mu(self.wheel.speed_m_s(t_s))),
+                .max(self.block.friction.mu(self.block.wheel.speed_m_s(t_s))),
             _ => self.static_mu(),
         }
     }
@@ -148,37 +131,38 @@ impl FrictionOscillator {
     /// (checked at 257 speeds from v₀ to standstill). The stick events are then not
     /// affine in t, and are searched as general ones.
     pub fn hold_varies(&self) -> bool {
-        let v0 = self.wheel.speed_m_s(0.0);
-        matches!(self.wheel, WheelMotion::Braking { .. })
-            && self.speed == FrictionSpeed::Wheel
+        let v0 = self.block.wheel.speed_m_s(0.0);
+        matches!(self.block.wheel, WheelMotion::Braking { .. })
+            && self.block.speed == FrictionSpeed::Wheel
             && matches!(self.contact, Contact::StickSlip { .. })
-            && (0..=256).any(|i| self.friction.mu(v0 * f64::from(i) / 256.0) > self.static_mu())
+            && (0..=256)
+                .any(|i| self.block.friction.mu(v0 * f64::from(i) / 256.0) > self.static_mu())
     }
 
     /// Sliding μ [-] at `t_s` [s] with block velocity `ydot_m_s` [m/s].
     #[inline]
     pub fn sliding_mu(&self, t_s: f64, ydot_m_s: f64) -> f64 {
-        let vw = self.wheel.speed_m_s(t_s);
-        let vs = match self.speed {
+        let vw = self.block.wheel.speed_m_s(t_s);
+        let vs = match self.block.speed {
             FrictionSpeed::Wheel => vw,
             FrictionSpeed::Relative => vw - ydot_m_s,
         };
-        self.friction.mu(vs)
+        self.block.friction.mu(vs)
     }
 
     /// Reaction R [N] the contact carries while stuck at `t_s` [s] with displacement
     /// `y_m` [m]: m dv_w/dt + c v_w + k y.
     #[inline]
     pub fn reaction_n(&self, t_s: f64, y_m: f64) -> f64 {
-        self.mass_kg * self.wheel.accel_m_s2(t_s)
-            + self.damping_ns_m * self.wheel.speed_m_s(t_s)
-            + self.stiffness_n_m * y_m
+        self.block.mass_kg * self.block.wheel.accel_m_s2(t_s)
+            + self.block.damping_ns_m * self.block.wheel.speed_m_s(t_s)
+            + self.block.stiffness_n_m * y_m
     }
 
     /// Phase that holds at v_rel = 0 (Leine's transition conditions).
     fn phase_at_zero_v_rel(&self, t_s: f64, y_m: f64) -> Phase {
         let r = self.reaction_n(t_s, y_m);
-        if r.abs() <= self.hold_mu(t_s) * self.normal_force_n {
+        if r.abs() <= self.hold_mu(t_s) * self.block.normal_force_n {
             Phase::Stick
         } else {
             Phase::Slip {
@@ -203,8 +187,9 @@ impl FrictionOscillator {
         (0..series.len().min(t.len()))
             .filter(|&k| {
                 if phase[k] == crate::contact::Phase::Stick.code() {
-                    let limit = self.hold_mu(t[k]) * self.normal_force_n;
-                    let tol = 10.0 * self.stiffness_n_m * (atol + rtol * y[k].abs()) + 1e-9 * limit;
+                    let limit = self.hold_mu(t[k]) * self.block.normal_force_n;
+                    let tol =
+                        10.0 * self.block.stiffness_n_m * (atol + rtol * y[k].abs()) + 1e-9 * limit;
                     f[k].abs() > limit + tol
                 } else {
                     v_rel[k].abs() > 10.0 * (atol + rtol * v[k].abs()) && f[k] * v_rel[k] < 0.0
@@ -235,28 +220,9 @@ impl Model for FrictionOscillator {
     }
 
     fn validate(&self) -> Result<(), ModelError> {
-        ModelError::require("mass_kg", self.mass_kg, self.mass_kg > 0.0, "> 0 kg")?;
-        ModelError::require(
-            "damping_ns_m",
-            self.damping_ns_m,
-            self.damping_ns_m >= 0.0,
-            "≥ 0 N·s/m",
-        )?;
-        ModelError::require(
-            "stiffness_n_m",
-            self.stiffness_n_m,
-            self.stiffness_n_m >= 0.0,
-            "≥ 0 N/m",
-        )?;
-        ModelError::require(
-            "normal_force_n",
-            self.normal_force_n,
-            self.normal_force_n >= 0.0,
-            "≥ 0 N",
-        )?;
+        self.block.validate()?;
         ModelError::require("y0_m", self.y0_m, true, "finite (m)")?;
         ModelError::require("ydot0_m_s", self.ydot0_m_s, true, "finite (m/s)")?;
-        self.wheel.validate()?;
         if let Contact::StickSlip { static_ratio } = self.contact {
             ModelError::require(
                 "contact.static_ratio",
@@ -265,7 +231,7 @@ impl Model for FrictionOscillator {
                 "≥ 1",
             )?;
         }
-        validate_curve(&self.friction)
+        Ok(())
     }
 
     fn initial_state(&self) -> Vec<f64> {
@@ -276,7 +242,7 @@ impl Model for FrictionOscillator {
     }
 
     fn start(&self, y: &mut [f64]) -> Start<Phase> {
-        let vw = self.wheel.speed_m_s(0.0);
+        let vw = self.block.wheel.speed_m_s(0.0);
         let v_rel = vw - y[STATE_V];
         let slip = |direction| Start {
             phase: Phase::Slip { direction },
@@ -309,24 +275,26 @@ impl Model for FrictionOscillator {
             Phase::Slip { direction } => {
                 // The expressions of `BlockModel::rhs` (StopAtStick is bit-for-bit it).
                 let mu = self.sliding_mu(t, y[STATE_V]);
-                let f = mu * self.normal_force_n * if direction < 0 { -1.0 } else { 1.0 };
+                let f = mu * self.block.normal_force_n * if direction < 0 { -1.0 } else { 1.0 };
                 dydt[STATE_Y] = y[STATE_V];
-                let inv_m = 1.0 / self.mass_kg;
-                dydt[STATE_V] =
-                    (f - self.damping_ns_m * y[STATE_V] - self.stiffness_n_m * y[STATE_Y]) * inv_m;
+                let inv_m = 1.0 / self.block.mass_kg;
+                dydt[STATE_V] = (f
+                    - self.block.damping_ns_m * y[STATE_V]
+                    - self.block.stiffness_n_m * y[STATE_Y])
+                    * inv_m;
                 if self.track_energy {
                     dydt[2] = f * y[STATE_V];
-                    dydt[3] = self.damping_ns_m * y[STATE_V] * y[STATE_V];
+                    dydt[3] = self.block.damping_ns_m * y[STATE_V] * y[STATE_V];
                 }
             }
             // The block is always pressed on: it never separates.
             Phase::Stick | Phase::Separated => {
-                let vw = self.wheel.speed_m_s(t);
+                let vw = self.block.wheel.speed_m_s(t);
                 dydt[STATE_Y] = vw;
                 dydt[STATE_V] = 0.0;
                 if self.track_energy {
                     dydt[2] = self.reaction_n(t, y[STATE_Y]) * vw;
-                    dydt[3] = self.damping_ns_m * vw * vw;
+                    dydt[3] = self.block.damping_ns_m * vw * vw;
                 }
             }
         }
@@ -356,7 +324,7 @@ impl Model for FrictionOscillator {
                 }
             }
             Phase::Stick | Phase::Separated => {
-                let k = self.stiffness_n_m;
+                let k = self.block.stiffness_n_m;
                 // μ_h(t) N ∓ R: affine in y, and in t between kinks unless μ_h varies.
                 let shape = |w: f64| {
                     if self.hold_varies() {
@@ -387,13 +355,13 @@ impl Model for FrictionOscillator {
     #[inline]
     fn event_value(&self, phase: Phase, index: usize, t: f64, y: &[f64]) -> f64 {
         match (phase, index) {
-            (Phase::Slip { .. }, 0) => self.wheel.speed_m_s(t) - y[STATE_V],
+            (Phase::Slip { .. }, 0) => self.block.wheel.speed_m_s(t) - y[STATE_V],
             (Phase::Slip { .. }, _) => y[STATE_V],
             (Phase::Stick | Phase::Separated, 0) => {
-                self.hold_mu(t) * self.normal_force_n - self.reaction_n(t, y[STATE_Y])
+                self.hold_mu(t) * self.block.normal_force_n - self.reaction_n(t, y[STATE_Y])
             }
             (Phase::Stick | Phase::Separated, _) => {
-                self.hold_mu(t) * self.normal_force_n + self.reaction_n(t, y[STATE_Y])
+                self.hold_mu(t) * self.block.normal_force_n + self.reaction_n(t, y[STATE_Y])
             }
         }
     }
@@ -402,12 +370,12 @@ impl Model for FrictionOscillator {
         match (phase, index, self.contact) {
             (Phase::Slip { .. }, 0, Contact::StopAtStick) => Action::Stop,
             (Phase::Slip { .. }, 0, Contact::StickSlip { .. }) => {
-                y[STATE_V] = self.wheel.speed_m_s(t);
+                y[STATE_V] = self.block.wheel.speed_m_s(t);
                 Action::Switch(self.phase_at_zero_v_rel(t, y[STATE_Y]))
             }
             (Phase::Slip { .. }, _, _) => Action::Record,
             (Phase::Stick | Phase::Separated, i, _) => {
-                y[STATE_V] = self.wheel.speed_m_s(t);
+                y[STATE_V] = self.block.wheel.speed_m_s(t);
                 Action::Switch(Phase::Slip {
                     direction: if i == 0 { 1 } else { -1 },
                 })
@@ -426,7 +394,7 @@ impl Model for FrictionOscillator {
 
     #[inline]
     fn output(&self, phase: Phase, t: f64, y: &[f64], out: &mut [f64]) {
-        let vw = self.wheel.speed_m_s(t);
+        let vw = self.block.wheel.speed_m_s(t);
         out[0] = y[STATE_Y];
         out[2] = vw;
         match phase {
@@ -437,14 +405,14 @@ impl Model for FrictionOscillator {
                 out[1] = v;
                 out[3] = vw - v;
                 out[4] = mu;
-                out[5] = mu * self.normal_force_n * if direction < 0 { -1.0 } else { 1.0 };
+                out[5] = mu * self.block.normal_force_n * if direction < 0 { -1.0 } else { 1.0 };
             }
             Phase::Stick | Phase::Separated => {
                 let r = self.reaction_n(t, y[STATE_Y]);
                 out[1] = vw;
                 out[3] = 0.0;
-                out[4] = if self.normal_force_n > 0.0 {
-                    r / self.normal_force_n
+                out[4] = if self.block.normal_force_n > 0.0 {
+                    r / self.block.normal_force_n
                 } else {
                     0.0
                 };
@@ -458,6 +426,6 @@ impl Model for FrictionOscillator {
     }
 
     fn kinks_s(&self) -> Vec<f64> {
-        self.wheel.stop_s().into_iter().collect()
+        self.block.wheel.stop_s().into_iter().collect()
     }
 }

@@ -206,7 +206,7 @@ impl Engine {
 
         // σ of steady sliding at the start (the friction slope included), the model's
         // rate for the start-up vibration's envelope.
-        let stability_input = inputs::stability(s, &model, duration);
+        let stability_input = inputs::stability(&model, duration);
         let sigma0 = stability_input.growth_rate_at_time_1_s(0.0);
         let response =
             response::response(&model, &block, &spectrum, s, duration, normal_kn, sigma0);

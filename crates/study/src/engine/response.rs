@@ -7,14 +7,14 @@ use numerics::events::{PhaseInterval, Run};
 use super::cache::BlockRun;
 use numerics::ode;
 use numerics::spectrum::Reading;
-use physics::block::{self, BlockModel};
+use physics::block::{self, Block};
 use physics::contact::{BlockColumn, Phase};
 
 use crate::results::{PhaseSpan, Response};
 use crate::scenario::Scenario;
 
 pub(super) fn response(
-    m: &BlockModel,
+    m: &Block,
     block: &BlockRun,
     sp: &Reading,
     s: &Scenario,

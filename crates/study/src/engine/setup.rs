@@ -6,7 +6,7 @@ use crate::inputs;
 use crate::results::BlockOneDof;
 use crate::scenario::{Scenario, MAX_SAMPLES};
 use numerics::ode::Options;
-use physics::block::BlockModel;
+use physics::block::Block;
 use physics::brake::{self, BrakeForces};
 use physics::friction::FrictionSummary;
 use physics::modal::{self, Mount};
@@ -24,7 +24,7 @@ pub struct Setup {
     /// Friction summary.
     pub friction: FrictionSummary,
     /// Eq. (8) in SI units.
-    pub model: BlockModel,
+    pub model: Block,
     /// The block on its own spring (the scenario's m and k) and, with `mount = rod-tip`,
     /// the coupled mode's m and k that the model uses instead.
     pub spring_mount: BlockOneDof,

@@ -196,8 +196,13 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
         id: "block-frequency",
         title: "The block's own frequency",
         text: format!(
-            "√(k/m)/2π = √({:.4e} N/m / {:.4} kg)/2π = {:.2} Hz (damped: {:.2} Hz). {}",
-            s.stiffness_n_m, s.block_mass_kg, rs.natural_frequency_hz, rs.damped_frequency_hz,
+            "√(k/m)/2π = √({:.4e} N/m / {:.4} kg)/2π = {:.2} Hz (damped: {:.2} Hz){}. {}",
+            r.compensator.block_model.stiffness_n_m, r.compensator.block_model.mass_kg, rs.natural_frequency_hz, rs.damped_frequency_hz,
+            if s.mount == physics::modal::Mount::RodTip {
+                ", the coupled mode's modal stiffness and mass with the block at the rod's tip"
+            } else {
+                ""
+            },
             match nonlinear_because(r) {
                 None => format!(
                     "With μ at the wheel speed and one slip direction throughout, Eq. (8) is linear: the block vibrates at this frequency alone, \

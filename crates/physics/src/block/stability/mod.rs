@@ -58,7 +58,9 @@ use thiserror::Error;
 
 use numerics::quadrature;
 
-use crate::friction::FrictionCurve;
+use crate::block::Block;
+use crate::friction::FrictionSpeed;
+use crate::wheel::WheelMotion;
 
 /// Samples of σ along the stop.
 pub const SIGMA_POINTS: usize = 400;
@@ -90,26 +92,12 @@ pub enum StabilityError {
     },
 }
 
-/// The block, its friction curve and the braking.
+/// The block (its friction curve, the speed μ is read at, the braking) and the time
+/// span looked at.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StabilityInput {
-    /// m [kg], > 0.
-    pub mass_kg: f64,
-    /// k [N/m], ≥ 0.
-    pub stiffness_n_m: f64,
-    /// c [N·s/m], ≥ 0.
-    pub damping_ns_m: f64,
-    /// N [N], ≥ 0.
-    pub normal_force_n: f64,
-    /// μ(v), v in m/s.
-    pub friction: FrictionCurve,
-    /// μ at the relative speed v − ẏ (true: the slope feeds back as damping) or at the
-    /// wheel speed (false, the paper's §5.1: no feedback).
-    pub friction_at_relative_speed: bool,
-    /// Initial wheel speed v₀ [m/s], ≥ 0.
-    pub v0_m_s: f64,
-    /// Deceleration a [m/s²], ≥ 0 (0 = constant speed).
-    pub deceleration_m_s2: f64,
+    /// The block.
+    pub block: Block,
     /// Time span T looked at [s], > 0.
     pub duration_s: f64,
 }
@@ -177,32 +165,41 @@ fn check(
 impl StabilityInput {
     /// Checks each field's range; the error names the field, its unit and its range.
     pub fn validate(&self) -> Result<(), StabilityError> {
-        check("mass_kg", self.mass_kg, self.mass_kg > 0.0, "> 0 kg")?;
+        let b = &self.block;
+        check("mass_kg", b.mass_kg, b.mass_kg > 0.0, "> 0 kg")?;
         check(
             "stiffness_n_m",
-            self.stiffness_n_m,
-            self.stiffness_n_m >= 0.0,
+            b.stiffness_n_m,
+            b.stiffness_n_m >= 0.0,
             "≥ 0 N/m",
         )?;
         check(
             "damping_ns_m",
-            self.damping_ns_m,
-            self.damping_ns_m >= 0.0,
+            b.damping_ns_m,
+            b.damping_ns_m >= 0.0,
             "≥ 0 N·s/m",
         )?;
         check(
             "normal_force_n",
-            self.normal_force_n,
-            self.normal_force_n >= 0.0,
+            b.normal_force_n,
+            b.normal_force_n >= 0.0,
             "≥ 0 N",
         )?;
-        check("v0_m_s", self.v0_m_s, self.v0_m_s >= 0.0, "≥ 0 m/s")?;
-        check(
-            "deceleration_m_s2",
-            self.deceleration_m_s2,
-            self.deceleration_m_s2 >= 0.0,
-            "≥ 0 m/s² (0 = constant speed)",
-        )?;
+        match b.wheel {
+            WheelMotion::Braking {
+                v0_m_s,
+                deceleration_m_s2,
+            } => {
+                check("v0_m_s", v0_m_s, v0_m_s >= 0.0, "≥ 0 m/s")?;
+                check(
+                    "deceleration_m_s2",
+                    deceleration_m_s2,
+                    deceleration_m_s2 >= 0.0,
+                    "≥ 0 m/s² (0 = constant speed)",
+                )?;
+            }
+            WheelMotion::Constant { v_m_s } => check("v0_m_s", v_m_s, v_m_s >= 0.0, "≥ 0 m/s")?,
+        }
         check(
             "duration_s",
             self.duration_s,
@@ -214,7 +211,7 @@ impl StabilityInput {
 
     fn validate_friction(&self) -> Result<(), StabilityError> {
         // δ < 1 makes dμ/dv infinite at v = 0: σ would be too.
-        match self.friction.out_of_range(1.0) {
+        match self.block.friction.out_of_range(1.0) {
             Some((field, value, range)) => Err(StabilityError::OutOfRange {
                 field,
                 value,
@@ -224,25 +221,30 @@ impl StabilityInput {
         }
     }
 
-    /// Wheel speed v(t) = max(v₀ − a t, 0) [m/s] at `t_s` [s].
+    /// Wheel speed v(t) [m/s] at `t_s` [s].
     #[inline]
     pub fn wheel_speed_m_s(&self, t_s: f64) -> f64 {
-        (self.v0_m_s - self.deceleration_m_s2 * t_s).max(0.0)
+        self.block.wheel.speed_m_s(t_s)
+    }
+
+    /// Speed at the start v₀ [m/s].
+    pub fn v0_m_s(&self) -> f64 {
+        self.block.wheel.speed_m_s(0.0)
     }
 
     /// Time the wheel stops, v₀/a [s], if it does (a > 0).
     pub fn stop_s(&self) -> Option<f64> {
-        (self.deceleration_m_s2 > 0.0).then(|| self.v0_m_s / self.deceleration_m_s2)
+        self.block.wheel.stop_s()
     }
 
     /// Effective damping c_eff [N·s/m] at wheel speed `v_m_s` [m/s]: c + N μ'(v) with μ
     /// at the relative speed, c with μ at the wheel speed.
     #[inline]
     pub fn effective_damping_ns_m(&self, v_m_s: f64) -> f64 {
-        if self.friction_at_relative_speed {
-            self.damping_ns_m + self.normal_force_n * self.friction.dmu_dv(v_m_s)
-        } else {
-            self.damping_ns_m
+        let b = &self.block;
+        match b.speed {
+            FrictionSpeed::Relative => b.damping_ns_m + b.normal_force_n * b.friction.dmu_dv(v_m_s),
+            FrictionSpeed::Wheel => b.damping_ns_m,
         }
     }
 
@@ -250,9 +252,9 @@ impl StabilityInput {
     #[inline]
     pub fn growth_rate_at_speed_1_s(&self, v_m_s: f64) -> f64 {
         growth_rate_1_s(
-            self.mass_kg,
+            self.block.mass_kg,
             self.effective_damping_ns_m(v_m_s),
-            self.stiffness_n_m,
+            self.block.stiffness_n_m,
         )
     }
 
@@ -282,19 +284,20 @@ pub fn growth_rate_1_s(mass_kg: f64, c_ns_m: f64, stiffness_n_m: f64) -> f64 {
 /// Frozen-speed stability with [`SIGMA_POINTS`] samples (see the module doc).
 ///
 /// ```
-/// use brakevib_physics::friction::FrictionCurve;
 /// use brakevib_physics::block::stability::{stability, StabilityInput};
-/// let s = StabilityInput {
+/// use brakevib_physics::block::Block;
+/// use brakevib_physics::friction::{FrictionCurve, FrictionSpeed};
+/// use brakevib_physics::wheel::WheelMotion;
+/// let block = Block {
 ///     mass_kg: 1.3177,
 ///     stiffness_n_m: 6.604e5,
 ///     damping_ns_m: 0.0,
 ///     normal_force_n: 1000.0,
 ///     friction: FrictionCurve::Constant { mu: 0.3 },
-///     friction_at_relative_speed: true,
-///     v0_m_s: 10.0,
-///     deceleration_m_s2: 0.0,
-///     duration_s: 1.0,
+///     speed: FrictionSpeed::Relative,
+///     wheel: WheelMotion::Constant { v_m_s: 10.0 },
 /// };
+/// let s = StabilityInput { block, duration_s: 1.0 };
 /// // A flat curve feeds nothing back: no damping, no growth.
 /// let r = stability(&s)?;
 /// assert_eq!((r.max_growth_rate_1_s, r.e_folds), (0.0, 0.0));
@@ -396,9 +399,9 @@ pub fn stability_with_points(
     }
 
     Ok(Stability {
-        effective_damping_start_ns_m: input.effective_damping_ns_m(input.v0_m_s),
+        effective_damping_start_ns_m: input.effective_damping_ns_m(input.v0_m_s()),
         effective_damping_standstill_ns_m: input.effective_damping_ns_m(0.0),
-        growth_rate_start_1_s: input.growth_rate_at_speed_1_s(input.v0_m_s),
+        growth_rate_start_1_s: input.growth_rate_at_speed_1_s(input.v0_m_s()),
         growth_rate_standstill_1_s: input.growth_rate_at_speed_1_s(0.0),
         sigma,
         unstable_intervals,

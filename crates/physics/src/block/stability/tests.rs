@@ -1,22 +1,34 @@
 use super::*;
-use crate::friction::{FrictionLaw, CAST_IRON_K};
+use crate::block::Block;
+use crate::friction::{FrictionCurve, FrictionLaw, FrictionSpeed, CAST_IRON_K};
+use crate::wheel::WheelMotion;
 
 /// The paper's block (m, k, N at T = 9.5147 kN) on cast iron, braking from 40 km/h,
 /// with damping `c` [N·s/m].
 fn paper(c: f64) -> StabilityInput {
     StabilityInput {
-        mass_kg: 1.3177,
-        stiffness_n_m: 6.6040e5,
-        damping_ns_m: c,
-        normal_force_n: 9514.7,
-        friction: FrictionCurve::Karwatzki(
-            FrictionLaw::Karwatzki { k: CAST_IRON_K }.at_force(9.5147),
-        ),
-        friction_at_relative_speed: true,
-        v0_m_s: 40.0 / 3.6,
-        deceleration_m_s2: 3.92,
+        block: Block {
+            mass_kg: 1.3177,
+            stiffness_n_m: 6.6040e5,
+            damping_ns_m: c,
+            normal_force_n: 9514.7,
+            friction: FrictionCurve::Karwatzki(
+                FrictionLaw::Karwatzki { k: CAST_IRON_K }.at_force(9.5147),
+            ),
+            speed: FrictionSpeed::Relative,
+            wheel: WheelMotion::Braking {
+                v0_m_s: 40.0 / 3.6,
+                deceleration_m_s2: 3.92,
+            },
+        },
         duration_s: 3.0,
     }
+}
+
+/// `input` with its block changed by `f`.
+fn with(mut input: StabilityInput, f: impl FnOnce(&mut Block)) -> StabilityInput {
+    f(&mut input.block);
+    input
 }
 
 /// μ' of cast iron in s/m by hand: scale (k5 − k4)/(3.6 v + k5)² · 3.6.
@@ -39,7 +51,8 @@ fn eigen_sigma(m: f64, c: f64, k: f64) -> f64 {
 fn growth_rate_is_the_closed_form_when_underdamped() {
     let s = paper(37.3);
     for v in [0.0, 1.0, 5.0, 11.11] {
-        let want = (s.normal_force_n * cast_iron_slope(v).abs() - 37.3) / (2.0 * s.mass_kg);
+        let want =
+            (s.block.normal_force_n * cast_iron_slope(v).abs() - 37.3) / (2.0 * s.block.mass_kg);
         let got = s.growth_rate_at_speed_1_s(v);
         assert!(
             (got - want).abs() <= 1e-12 * want.abs().max(1.0),
@@ -47,16 +60,15 @@ fn growth_rate_is_the_closed_form_when_underdamped() {
         );
     }
     // A Stribeck curve with δ = 1 has the slope −(μ_S − μ_C)/v_S + μ_v at v = 0.
-    let st = StabilityInput {
-        friction: FrictionCurve::Stribeck {
+    let st = with(s, |b| {
+        b.friction = FrictionCurve::Stribeck {
             mu_coulomb: 0.3,
             mu_static: 0.4,
             stribeck_speed_m_s: 0.5,
             exponent: 1.0,
             viscous_s_m: 0.01,
-        },
-        ..s
-    };
+        }
+    });
     let slope = -(0.4 - 0.3) / 0.5 + 0.01;
     let want = -(37.3 + 9514.7 * slope) / (2.0 * 1.3177);
     assert!((st.growth_rate_at_speed_1_s(0.0) - want).abs() <= 1e-12 * want.abs());
@@ -104,21 +116,18 @@ fn growth_rate_is_the_larger_real_root_when_overdamped() {
 #[test]
 fn wheel_speed_friction_gives_the_free_decay_everywhere() {
     for c in [0.0, 37.3, 5000.0] {
-        let s = StabilityInput {
-            friction_at_relative_speed: false,
-            ..paper(c)
-        };
+        let s = with(paper(c), |b| b.speed = FrictionSpeed::Wheel);
         let r = stability(&s).unwrap();
-        let free = eigen_sigma(s.mass_kg, c, s.stiffness_n_m);
+        let free = eigen_sigma(s.block.mass_kg, c, s.block.stiffness_n_m);
         assert!(r
             .sigma
             .iter()
             .all(|p| (p.sigma_1_s - free).abs() <= 1e-9 * free.abs().max(1.0)));
-        if c < 2.0 * (s.mass_kg * s.stiffness_n_m).sqrt() {
+        if c < 2.0 * (s.block.mass_kg * s.block.stiffness_n_m).sqrt() {
             assert!(r
                 .sigma
                 .iter()
-                .all(|p| p.sigma_1_s == -c / (2.0 * s.mass_kg)));
+                .all(|p| p.sigma_1_s == -c / (2.0 * s.block.mass_kg)));
         }
         assert_eq!(r.effective_damping_start_ns_m, c);
         assert_eq!(r.effective_damping_standstill_ns_m, c);
@@ -130,10 +139,10 @@ fn wheel_speed_friction_gives_the_free_decay_everywhere() {
 #[test]
 fn constant_speed_e_folds_are_sigma_times_duration() {
     let s = StabilityInput {
-        deceleration_m_s2: 0.0,
-        v0_m_s: 2.0,
         duration_s: 2.5,
-        ..paper(37.3)
+        ..with(paper(37.3), |b| {
+            b.wheel = WheelMotion::Constant { v_m_s: 2.0 }
+        })
     };
     let r = stability(&s).unwrap();
     let sigma = s.growth_rate_at_speed_1_s(2.0);
@@ -168,8 +177,13 @@ fn braking_e_folds_equal_the_closed_form_integral() {
     assert!(s.growth_rate_at_time_1_s(iv.start_s + 1e-6) > 0.0);
     // Underdamped throughout: σ = −(c + N μ'(v))/(2m), and with v = v₀ − a t,
     // ∫ −N μ'(v(t))/(2m) dt = N (μ(v(t₂)) − μ(v(t₁)))/(2 m a).
-    let (m, n, a, c) = (s.mass_kg, s.normal_force_n, s.deceleration_m_s2, 300.0);
-    let mu = |v: f64| s.friction.mu(v);
+    let (m, n, a, c) = (
+        s.block.mass_kg,
+        s.block.normal_force_n,
+        -s.block.wheel.accel_m_s2(0.0),
+        300.0,
+    );
+    let mu = |v: f64| s.block.friction.mu(v);
     let moving = n * (mu(0.0) - mu(s.wheel_speed_m_s(iv.start_s))) / (2.0 * m * a)
         - c * (stop - iv.start_s) / (2.0 * m);
     let still = s.growth_rate_at_speed_1_s(0.0) * (3.0 - stop);
@@ -188,16 +202,15 @@ fn braking_e_folds_equal_the_closed_form_integral() {
 fn stribeck_hump_is_unstable_on_a_band_whose_boundaries_are_zeros() {
     // δ = 2: |μ'| rises from 0 at v = 0 to a maximum near v_S/√2 and falls again,
     // so sliding is unstable on a band of speeds: two crossings along the stop.
-    let s = StabilityInput {
-        friction: FrictionCurve::Stribeck {
+    let s = with(paper(100.0), |b| {
+        b.friction = FrictionCurve::Stribeck {
             mu_coulomb: 0.3,
             mu_static: 0.4,
             stribeck_speed_m_s: 3.0,
             exponent: 2.0,
             viscous_s_m: 0.0,
-        },
-        ..paper(100.0)
-    };
+        }
+    });
     let r = stability(&s).unwrap();
     assert_eq!(r.unstable_intervals.len(), 1, "{:?}", r.unstable_intervals);
     let iv = r.unstable_intervals[0];
@@ -252,18 +265,17 @@ fn paper_block_is_unstable_all_along_and_sigma_grid_is_as_documented() {
 
 #[test]
 fn validate_names_field_unit_and_range() {
-    let s = StabilityInput {
-        mass_kg: 0.0,
-        ..paper(1.0)
-    };
+    let s = with(paper(1.0), |b| b.mass_kg = 0.0);
     assert_eq!(
         s.validate().unwrap_err().to_string(),
         "mass_kg = 0 is out of range: it must be > 0 kg"
     );
-    let s = StabilityInput {
-        deceleration_m_s2: f64::NAN,
-        ..paper(1.0)
-    };
+    let s = with(paper(1.0), |b| {
+        b.wheel = WheelMotion::Braking {
+            v0_m_s: 1.0,
+            deceleration_m_s2: f64::NAN,
+        }
+    });
     assert!(matches!(
         stability(&s),
         Err(StabilityError::OutOfRange {
@@ -271,16 +283,15 @@ fn validate_names_field_unit_and_range() {
             ..
         })
     ));
-    let s = StabilityInput {
-        friction: FrictionCurve::Stribeck {
+    let s = with(paper(1.0), |b| {
+        b.friction = FrictionCurve::Stribeck {
             mu_coulomb: 0.3,
             mu_static: 0.4,
             stribeck_speed_m_s: 3.0,
             exponent: 0.5,
             viscous_s_m: 0.0,
-        },
-        ..paper(1.0)
-    };
+        }
+    });
     assert_eq!(
         s.validate().unwrap_err().to_string(),
         "friction.exponent = 0.5 is out of range: it must be ≥ 1 (below, dμ/dv is infinite at v = 0)"
