@@ -323,11 +323,14 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
         Err(e) => {
             let msg = e.to_string();
             prop_assert!(!msg.is_empty());
-            // Every error names a key to change, or (modal) the numerical cause.
-            let named = KEYS.iter().any(|k| msg.contains(k.key))
-                || msg.contains("positive definite")
-                || msg.contains("converge");
-            prop_assert!(named, "error names no cause: {msg}");
+            // Every error carries the keys to change, as a field: real keys, named in
+            // its message too.
+            let keys = e.keys();
+            prop_assert!(!keys.is_empty(), "error names no key: {msg}");
+            for k in keys {
+                prop_assert!(KEYS.iter().any(|s| s.key == k), "{k} is no key ({msg})");
+                prop_assert!(msg.contains(k), "the message does not name {k}: {msg}");
+            }
         }
     }
     Ok(())

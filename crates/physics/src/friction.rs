@@ -233,7 +233,7 @@ pub fn paper_eq17(t_kn: f64, v_kmh: f64) -> f64 {
 }
 
 /// μ and the negative damping along the braking, for the summary and the stability view.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct FrictionSummary {
     /// Shoe force used [kN].
     pub normal_force_kn: f64,
@@ -247,6 +247,37 @@ pub struct FrictionSummary {
     pub negative_damping_start_ns_m: f64,
     /// The negative damping −N dμ/dv at standstill [N·s/m] (signed as above).
     pub negative_damping_standstill_ns_m: f64,
+    /// The law over the run's speeds, from standstill up: μ and its slope at each.
+    pub curve: Vec<CurvePoint>,
+}
+
+/// The friction law at one speed.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct CurvePoint {
+    /// Speed [km/h].
+    pub v_kmh: f64,
+    /// μ [-].
+    pub mu: f64,
+    /// dμ/dv [s/m].
+    pub dmu_dv_s_m: f64,
+}
+
+/// Points of [`FrictionSummary::curve`].
+pub const CURVE_POINTS: usize = 101;
+
+/// The curve `c` at [`CURVE_POINTS`] speeds from standstill to `v_max_kmh` [km/h].
+pub fn sampled_curve(c: &FrictionCurve, v_max_kmh: f64) -> Vec<CurvePoint> {
+    (0..CURVE_POINTS)
+        .map(|i| {
+            let v_kmh = v_max_kmh * i as f64 / (CURVE_POINTS - 1) as f64;
+            CurvePoint {
+                v_kmh,
+                mu: c.mu(v_kmh / 3.6),
+                // + 0: a flat law gives +0, not −0.
+                dmu_dv_s_m: c.dmu_dv(v_kmh / 3.6) + 0.0,
+            }
+        })
+        .collect()
 }
 
 impl FrictionSummary {
@@ -267,6 +298,7 @@ impl FrictionSummary {
             // + 0: a flat law gives +0, not −0.
             negative_damping_start_ns_m: -n * c.dmu_dv(v0) + 0.0,
             negative_damping_standstill_ns_m: -n * c.dmu_dv(0.0) + 0.0,
+            curve: sampled_curve(c, 1.1 * v0_kmh.max(1.0)),
         }
     }
 }

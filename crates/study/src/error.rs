@@ -146,7 +146,7 @@ pub enum Error {
         source: OdeError,
     },
     /// A model's parameters are out of range (the solve's own failures are `Ode`).
-    #[error("{source}; check the block's keys (block_mass_kg, stiffness_n_m, damping, normal_force_kn, the friction law)")]
+    #[error("{source}; change {}", model_keys(source).join(" or "))]
     Model {
         /// The model's failure.
         source: ModelError,
@@ -164,7 +164,7 @@ pub enum Error {
         source: SpectrogramError,
     },
     /// The stability of sliding could not be computed.
-    #[error("the stability of sliding: {source}")]
+    #[error("the stability of sliding: {source}; change {}", stability_keys(source).join(" or "))]
     Stability {
         /// The stability stage's failure.
         source: StabilityError,
@@ -190,7 +190,7 @@ pub enum Error {
         buckling_load_kn: f64,
     },
     /// The mode-coupling model failed.
-    #[error("mode coupling: {source}; change the mc_* keys or mu_constant")]
+    #[error("mode coupling: {source}; change {}", coupling_keys(source).join(" or "))]
     ModeCoupling {
         /// The mode-coupling stage's failure.
         source: ModeCouplingError,
@@ -206,22 +206,102 @@ impl Error {
         match self {
             Error::Scenario(e) => e.keys(),
             Error::Ode { source } => ode_keys(source).to_vec(),
-            Error::Model { .. } => vec![
-                "block_mass_kg",
-                "stiffness_n_m",
-                "normal_force_kn",
-                "material",
-            ],
+            Error::Model { source } => model_keys(source),
             Error::Spectrum { .. } => vec!["sample_rate_hz", "duration_s"],
             Error::Spectrogram { .. } => vec!["spectrogram_window_s", "spectrogram_overlap"],
-            Error::Stability { .. } => vec!["stiffness_n_m", "block_mass_kg"],
+            Error::Stability { source } => stability_keys(source),
             Error::Modal { .. } => vec!["elements", "boundary"],
             Error::Solid { .. } => vec!["solid_mesh_mm", "compensator_model"],
             Error::RodTipBuckled { .. } => vec!["compensator_axial_force_kn", "mount"],
-            Error::ModeCoupling { .. } => vec!["mc_mass_kg", "mu_constant"],
+            Error::ModeCoupling { source } => coupling_keys(source),
             Error::NoMapAxes => Vec::new(),
         }
     }
+}
+
+/// The scenario keys that set a model's field (the block's, the wheel's, the
+/// contact's, the friction law's, the driver's), by the field's own name.
+fn model_keys(e: &ModelError) -> Vec<&'static str> {
+    match e {
+        ModelError::OutOfRange { field, .. } => field_keys(field),
+        ModelError::Ode(o) => ode_keys(o).to_vec(),
+        ModelError::StateLength { .. } => field_keys(""),
+    }
+}
+
+/// The keys that set the stability stage's field.
+fn stability_keys(e: &StabilityError) -> Vec<&'static str> {
+    match e {
+        StabilityError::OutOfRange { field, .. } => field_keys(field),
+        StabilityError::TooFewPoints { .. } => vec!["duration_s"],
+    }
+}
+
+/// The keys that set the mode-coupling stage's inputs.
+fn coupling_keys(e: &ModeCouplingError) -> Vec<&'static str> {
+    match e {
+        ModeCouplingError::OutOfRange { field, .. } => match *field {
+            "mass_kg" => vec!["mc_mass_kg"],
+            "k1_n_m" => vec!["mc_k1_n_m"],
+            "k2_n_m" => vec!["mc_k2_n_m"],
+            "preload_n" => vec!["mc_preload_kn"],
+            "alpha1_deg" => vec!["mc_alpha1_deg"],
+            "alpha2_deg" => vec!["mc_alpha2_deg"],
+            "contact_stiffness_n_m" => vec!["mc_contact_stiffness_n_m"],
+            "damping_x_ns_m" => vec!["mc_damping_x_ns_m"],
+            "damping_y_ns_m" => vec!["mc_damping_y_ns_m"],
+            "mu" => vec!["mu_constant", "material"],
+            "wheel_speed_m_s" => vec!["initial_speed_kmh"],
+            "duration_s" => vec!["duration_s"],
+            "sample_rate_hz" => vec!["sample_rate_hz"],
+            _ => vec![
+                "mc_mass_kg",
+                "mc_k1_n_m",
+                "mc_k2_n_m",
+                "mc_contact_stiffness_n_m",
+            ],
+        },
+        ModeCouplingError::NoSteadySliding { .. } => {
+            vec!["mu_constant", "mc_alpha1_deg", "mc_alpha2_deg"]
+        }
+        ModeCouplingError::Ode(o) => ode_keys(o).to_vec(),
+        ModeCouplingError::Model(m) => model_keys(m),
+    }
+}
+
+/// The scenario keys that set a field of the physics' inputs, by its own name.
+fn field_keys(field: &str) -> Vec<&'static str> {
+    let keys: &[&'static str] = match field {
+        "mass_kg" => &["block_mass_kg", "mc_mass_kg"],
+        "stiffness_n_m" => &["stiffness_n_m"],
+        "damping_ns_m" => &["damping_ratio", "damping_ns_m"],
+        "damping_x_ns_m" => &["mc_damping_x_ns_m"],
+        "damping_y_ns_m" => &["mc_damping_y_ns_m"],
+        "normal_force_n" => &["normal_force_kn"],
+        "preload_n" => &["mc_preload_kn"],
+        "contact_stiffness_n_m" => &["mc_contact_stiffness_n_m"],
+        "contact.static_ratio" => &["mu_static_ratio"],
+        "v0_m_s" | "wheel.v0_m_s" | "wheel.v_m_s" => &["initial_speed_kmh"],
+        "deceleration_m_s2" | "wheel.deceleration_m_s2" => &["deceleration_m_s2"],
+        "duration_s" => &["duration_s"],
+        "sample_rate_hz" => &["sample_rate_hz"],
+        "friction.mu" => &["mu_constant"],
+        "friction.mu_coulomb" => &["stribeck_mu_coulomb"],
+        "friction.mu_static" => &["stribeck_mu_static"],
+        "friction.stribeck_speed_m_s" => &["stribeck_speed_m_s"],
+        "friction.exponent" => &["stribeck_exponent"],
+        "friction.viscous_s_m" => &["stribeck_viscous_s_m"],
+        "friction.scale" => &["material", "mu_k1"],
+        "friction.k4_kmh" => &["mu_k4"],
+        "friction.k5_kmh" => &["mu_k5"],
+        _ => &[
+            "block_mass_kg",
+            "stiffness_n_m",
+            "normal_force_kn",
+            "material",
+        ],
+    };
+    keys.to_vec()
 }
 
 /// What to change when the ODE solver fails, naming the keys.

@@ -243,9 +243,9 @@ mod tests {
         assert!(w.start_s == 0.0 && w.end_s > 4.0 * decay_s && w.end_s < 8.0 * decay_s);
         // Step 3: composite against cast iron.
         let mut s = step(3).unwrap().scenario().unwrap();
-        let iron = study::run(&s).unwrap().friction;
+        let iron = study::run(&s).unwrap().friction.clone();
         s.set("material", "composite").unwrap();
-        let comp = study::run(&s).unwrap().friction;
+        let comp = study::run(&s).unwrap().friction.clone();
         assert!((comp.mu_start - 0.32).abs() < 0.01 && (comp.mu_standstill - 0.39).abs() < 0.01);
         assert!((iron.mu_start - 0.18).abs() < 0.01);
         let ratio = iron.negative_damping_standstill_ns_m / comp.negative_damping_standstill_ns_m;

@@ -36,6 +36,7 @@ use crate::results::{
 use crate::scenario::{ModelKind, Scenario};
 use numerics::spectrum::Analyser;
 use numerics::stft::{SpectrogramInput, Stft};
+use physics::contact::BlockColumn;
 use physics::modal::{self, ModalInput, ModeKind, Mount};
 use physics::resonance;
 
@@ -180,7 +181,7 @@ impl Engine {
             brake,
             brake_as_printed,
             stopping,
-            friction,
+            mut friction,
             model,
             spring_mount,
             duration_s: duration,
@@ -192,6 +193,21 @@ impl Engine {
         let block = self
             .cache
             .block_run(&oscillator, duration, s.sample_rate_hz, &opts)?;
+        // The law over the speeds the run read it at (its operating points).
+        let speed = match model.speed {
+            physics::friction::FrictionSpeed::Wheel => BlockColumn::VWheel,
+            physics::friction::FrictionSpeed::Relative => BlockColumn::VRel,
+        };
+        let v_run_kmh = 3.6
+            * block
+                .series
+                .col(speed)
+                .iter()
+                .fold(0.0f64, |a, v| a.max(v.abs()));
+        friction.curve = physics::friction::sampled_curve(
+            &model.friction,
+            1.1 * s.initial_speed_kmh.max(v_run_kmh).max(1.0),
+        );
         let t2 = now();
         let spectrum = self.cache.spectrum(
             &mut self.analyser,

@@ -22,24 +22,22 @@ pub(super) fn draw<DB: DrawingBackend>(
         FrictionSpeed::Wheel => r.series.col(BlockColumn::VWheel),
         FrictionSpeed::Relative => r.series.col(BlockColumn::VRel),
     };
-    let v_run = speed.iter().fold(0.0f64, |a, v| a.max(v.abs())) * 3.6;
-    let vmax = r.scenario.initial_speed_kmh.max(v_run).max(1.0) * 1.1;
-    let karwatzki = |k| FrictionCurve::Karwatzki(FrictionLaw::Karwatzki { k }.at_force(t));
-    let laws = [
-        (karwatzki(CAST_IRON_K), GREY, "cast iron, Eq. 16"),
-        (karwatzki(COMPOSITE_K), GREEN, "composite, Eq. 17"),
-        (
-            study::inputs::friction_curve(&r.scenario, t),
-            BLUE,
-            "selected",
-        ),
-    ];
-    let curve = |l: &FrictionCurve| -> Vec<(f64, f64)> {
-        (0..=200)
-            .map(|i| vmax * i as f64 / 200.0)
-            .map(|v| (v, l.mu(v / 3.6)))
+    // The selected law as the results sampled it over the run's speeds; the paper's
+    // two shoes at the same force beside it (Eqs. 16 and 17, closed forms).
+    let selected: Vec<(f64, f64)> = r.friction.curve.iter().map(|p| (p.v_kmh, p.mu)).collect();
+    let vmax = selected.last().map_or(1.0, |p| p.0);
+    let paper = |k| -> Vec<(f64, f64)> {
+        let law = FrictionCurve::Karwatzki(FrictionLaw::Karwatzki { k }.at_force(t));
+        selected
+            .iter()
+            .map(|&(v, _)| (v, law.mu(v / 3.6)))
             .collect()
     };
+    let laws = [
+        (paper(CAST_IRON_K), GREY, "cast iron, Eq. 16"),
+        (paper(COMPOSITE_K), GREEN, "composite, Eq. 17"),
+        (selected.clone(), BLUE, "selected"),
+    ];
     let trace: Vec<(f64, f64)> = speed
         .iter()
         .zip(r.series.col(BlockColumn::Mu))
@@ -47,7 +45,7 @@ pub(super) fn draw<DB: DrawingBackend>(
         .collect();
     let (lo, hi) = range(
         laws.iter()
-            .flat_map(|(l, _, _)| curve(l))
+            .flat_map(|(l, _, _)| l.iter().copied())
             .map(|p| p.1)
             .chain(trace.iter().map(|p| p.1)),
     );
@@ -69,7 +67,7 @@ pub(super) fn draw<DB: DrawingBackend>(
     for (l, c, name) in laws {
         let w = if name == "selected" { 2.2 } else { 1.2 };
         chart
-            .draw_series(LineSeries::new(curve(&l), st.line(c, w)))
+            .draw_series(LineSeries::new(l, st.line(c, w)))
             .map_err(err)?;
     }
     // The operating point's path over the run (stick: the vertical stretch at v = 0).

@@ -259,34 +259,25 @@ pub fn stability_map_view<DB: DrawingBackend>(
 }
 
 /// (10) The stability map of the scenario's model over its default axes (their slider
-/// spans): the instant growth reading, as the page first shows it, at
-/// [`STATIC_MAP_CELLS`] cells a side (the page's own map has [`MAP_CELLS`]).
+/// spans): from one run's results, the note of where a map is computed.
 pub(super) fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
     st: &Style,
 ) -> Result<Drawn, PlotError> {
-    let Some((x, y)) = study::map::default_axes(&r.scenario, STATIC_MAP_CELLS) else {
-        return note(root, "No map axes.", st);
-    };
-    let view = study::map::MapView::quick_growth(&r.scenario, x, y);
-    let here = study::map::position(&r.scenario, Some(r), &view.x, &view.y);
-    stability_map_view(
+    // A map is many runs: the page computes it in its map panel, the command line with
+    // `brakevib map`, and both draw it with `stability_map_view`. From one run's
+    // results there is only the scenario's own point.
+    let [x, y] = study::map::axis_keys(&r.scenario);
+    note(
         root,
-        &view,
-        here,
-        None,
-        &map_caption(&r.scenario, view.metric),
+        &format!("The stability map over {x} × {y} is computed in the page's map panel, or by `brakevib map`."),
         st,
     )
-    .map(|_| Drawn::default())
 }
 
 /// Cells along each axis of the page's map.
 pub const MAP_CELLS: usize = 32;
-
-/// Cells along each axis of the map drawn from a [`Results`] alone (SVG, tests).
-pub const STATIC_MAP_CELLS: usize = 16;
 
 /// The caption of a map of `metric` for scenario `s`.
 pub fn map_caption(s: &study::Scenario, metric: study::map::Metric) -> String {

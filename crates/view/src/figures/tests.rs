@@ -5,7 +5,6 @@ use crate::kit::labels::Rect;
 use crate::kit::record::{Record, Recorder};
 use crate::kit::{decimate, in_span, Drawn, Style, TimeWindow};
 use physics::resonance::Verdict;
-use stability_map::STATIC_MAP_CELLS;
 
 #[test]
 fn decimation_keeps_the_envelope_and_bounds_the_size() {
@@ -150,37 +149,36 @@ fn a_time_window_zooms_every_time_plot_and_its_frame_reads_it_back() {
 #[test]
 fn every_plot_draws_its_series_and_its_axes_with_units() {
     let r = study::run(&study::Scenario::paper_cast_iron()).unwrap();
-    // (plot, axis labels it must carry, fewest points of its longest line)
-    let expect: [(&str, &[&str], usize); 10] = [
-        ("velocity", &["t [s]", "v [m/s]"], 400),
-        ("friction", &["t [s]", "F_u [N]", "μ [-]"], 400),
-        ("spectrum", &["f [Hz]", "amplitude [m/s]"], 400),
-        ("resonance", &["f [Hz] (log)", "harmonic"], 0),
-        ("friction-law", &["v [km/h]", "μ [-]"], 50),
-        ("convergence", &["elements (log)", "f₁ [Hz]"], 5),
-        ("stability", &["t [s]", "σ [1/s]"], 100),
-        ("spectrogram", &["t [s]", "f [Hz]"], 2),
+    // (plot, texts it must carry, fewest points of its longest line; `None` for a
+    // figure that draws no long line: its markers are checked elsewhere)
+    let expect: [(&str, &[&str], Option<usize>); 10] = [
+        ("velocity", &["t [s]", "v [m/s]"], Some(400)),
+        ("friction", &["t [s]", "F_u [N]", "μ [-]"], Some(400)),
+        ("spectrum", &["f [Hz]", "amplitude [m/s]"], Some(400)),
+        ("resonance", &["f [Hz] (log)", "harmonic"], None),
+        ("friction-law", &["v [km/h]", "μ [-]"], Some(50)),
+        ("convergence", &["elements (log)", "f₁ [Hz]"], Some(5)),
+        ("stability", &["t [s]", "σ [1/s]"], Some(100)),
+        ("spectrogram", &["t [s]", "f [Hz]"], Some(2)),
         (
             "phase-portrait",
             &["v_rel [m/s]", "F_u [N]", "ẏ [m/s]", "y [mm]"],
-            1000,
+            Some(1000),
         ),
-        (
-            "stability-map",
-            &["Damping ratio ζ [-]", "Normal force N [kN]"],
-            0,
-        ),
+        ("stability-map", &["damping_ratio × normal_force_kn"], None),
     ];
     for (id, labels, points) in expect {
         let svg = svg_of(id, &r);
         for l in labels {
-            assert!(svg.contains(l), "{id}: no axis label {l}");
+            assert!(svg.contains(l), "{id}: no text {l}");
         }
-        let longest = polylines(&svg).into_iter().max().unwrap_or(0);
-        assert!(
-            longest >= points,
-            "{id}: longest line has {longest} points, want ≥ {points}"
-        );
+        if let Some(points) = points {
+            let longest = polylines(&svg).into_iter().max().unwrap_or(0);
+            assert!(
+                longest >= points,
+                "{id}: longest line has {longest} points, want ≥ {points}"
+            );
+        }
     }
     // The mode-coupling plots on the model's preset.
     let mc = study::run(&study::Scenario::mode_coupling()).unwrap();
@@ -210,11 +208,11 @@ fn every_plot_draws_its_series_and_its_axes_with_units() {
     .unwrap();
     let far = study::run(&far).unwrap();
     assert!(svg_of("root-locus", &far).contains("off the chart"));
-    // The spectrogram is an image of cells; the map one cell per grid point.
+    // The spectrogram is an image of cells. The map needs many runs: from one run's
+    // results its figure says where it is computed, and draws no map of its own.
     assert!(svg_of("spectrogram", &r).matches("<rect").count() > 1000);
-    assert!(
-        svg_of("stability-map", &r).matches("<rect").count() >= STATIC_MAP_CELLS * STATIC_MAP_CELLS
-    );
+    let map = svg_of("stability-map", &r);
+    assert!(map.contains("brakevib map") && map.matches("<rect").count() < 10);
     // The schematics show the instant, the phase and the exaggeration they use.
     let at = Style {
         cursor_s: Some(0.05),
