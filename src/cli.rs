@@ -288,7 +288,6 @@ fn map(args: &[String]) -> Result<(), String> {
         return Err(format!("--x and --y name the same key {}", x.key.key));
     }
     let c = parse_common(&rest, false)?;
-    let total = x.values.len() * y.values.len();
     let started = Instant::now();
     let points = study::map::run_map(&c.scenario, &x, &y, metric, |done, total| {
         // A progress bar on stderr for maps that take more than a moment.
@@ -300,7 +299,6 @@ fn map(args: &[String]) -> Result<(), String> {
             }
         }
     });
-    let _ = total;
     let out = match c.format {
         Format::Json => {
             let v = serde_json::json!({

@@ -198,16 +198,6 @@ pub struct Rod {
 }
 
 impl Rod {
-    /// The scenario's compensator.
-    pub fn from_input(s: &ModalInput) -> Self {
-        Rod {
-            diameter_m: s.compensator_diameter_mm / 1000.0,
-            length_m: s.compensator_length_mm / 1000.0,
-            youngs_pa: s.youngs_modulus_gpa * 1e9,
-            density_kg_m3: s.density_kg_m3,
-            poisson: s.poisson_ratio,
-        }
-    }
     /// Area A [m²].
     pub fn area_m2(&self) -> f64 {
         std::f64::consts::PI * self.diameter_m.powi(2) / 4.0
