@@ -175,9 +175,14 @@ pub fn coupled_mode(s: &ModalInput) -> Result<Option<CoupledMode>, ModalError> {
     if s.boundary != Boundary::ClampedFree {
         return Ok(None);
     }
+    let p = s.axial_force_n();
+    // At or beyond the buckling load the loaded stiffness is singular or indefinite:
+    // no real frequency (as `analyse` reports the rod buckled).
+    if p > 0.0 && p >= buckling_load_n(s)? {
+        return Ok(None);
+    }
     let line = s.line(true);
     let mut sys = line_bending_system(&line, s.boundary, s.beam_theory, s.elements);
-    let p = s.axial_force_n();
     if p != 0.0 {
         let kg = sys.kg.clone();
         sys.k.add_scaled(&kg, -p);

@@ -313,32 +313,9 @@ pub fn convergence(s: &ModalInput) -> Vec<ConvergencePoint> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::DVector;
 
     #[test]
-    fn band_cholesky_solves_like_dense() {
-        let mut a = Band::zeros(6, 2);
-        for i in 0..6 {
-            a.add(i, i, 4.0 + i as f64);
-            if i >= 1 {
-                a.add(i, i - 1, -1.0);
-            }
-            if i >= 2 {
-                a.add(i, i - 2, 0.5);
-            }
-        }
-        let dense = a.to_dense();
-        let rhs = DVector::from_fn(6, |i, _| (i as f64).sin() + 1.0);
-        let want = dense.clone().cholesky().unwrap().solve(&rhs);
-        let mut x: Vec<f64> = rhs.iter().copied().collect();
-        a.cholesky("test").unwrap().solve(&mut x);
-        for i in 0..6 {
-            assert!((x[i] - want[i]).abs() < 1e-13);
-        }
-    }
-
-    #[test]
-    fn subspace_iteration_agrees_with_the_dense_solver() {
+    fn the_banded_solver_agrees_with_the_dense_solver_on_a_rod() {
         let rod = Rod {
             diameter_m: 0.03,
             length_m: 0.29,
@@ -346,7 +323,7 @@ mod tests {
             density_kg_m3: 7850.0,
             poisson: 0.29,
         };
-        let ne = 60usize; // 120 DOF > DENSE_MAX_DOF
+        let ne = 60usize; // 120 DOF
         let sys = bending_system(
             &rod,
             Boundary::ClampedFree,
