@@ -32,11 +32,12 @@ raw, gz, q = int(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
 if "error" in w:
     sys.exit("wasm bench failed: " + w["error"])
 print(f"scenario: {q}; {n['repeat']} runs; ODE {n['steps_accepted']} accepted / {n['steps_rejected']} rejected steps, {n['rhs_evaluations']} RHS, {n['samples']} samples")
-print(f"{'median [ms]':<34}{'native':>10}{'Chromium':>10}")
+print(f"{'median [ms]':<52}{'native':>10}{'Chromium':>10}")
 rows = [("whole chain (every stage)", n["chain"], w["chain"]), ("whole chain (modal reused)", n["chain_modal_cached"], w["chain_modal_cached"])]
-rows += [(f"  {k}", n["stages"][k], w["stages"][k]) for k in ["brake", "ode", "spectrum", "modal", "resonance"]]
+rows += [(f"  {k}", n["stages"][k], w["stages"][k]) for k in ["brake", "ode", "spectrum", "modal", "views", "resonance"]]
+rows += [(f"move {m['key']} in {m['view']} (target {m['target_ms']:g})", m["time"], wm["time"]) for m, wm in zip(n["slider_moves"], w["slider_moves"])]
 for name, a, b in rows:
-    print(f"{name:<34}{a['median_ms']:>10.3f}{b['median_ms']:>10.3f}")
+    print(f"{name:<52}{a['median_ms']:>10.3f}{b['median_ms']:>10.3f}")
 print(f"release wasm: {raw/1024:.0f} KiB raw, {gz/1024:.0f} KiB gzipped")
 print("(Chromium's performance.now() is coarsened to 0.1 ms; medians over many runs)")
 PY

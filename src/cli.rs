@@ -233,7 +233,13 @@ fn text(r: &Results) -> String {
 fn bench(c: Common) -> Result<(), String> {
     let origin = Instant::now();
     let now = move || origin.elapsed().as_secs_f64() * 1e3;
-    let report = study::bench::bench(&c.scenario, c.repeat, &now).map_err(|e| e.to_string())?;
+    let report = study::bench::bench(
+        &c.scenario,
+        c.repeat,
+        &brakevib::bench::slider_cases(),
+        &now,
+    )
+    .map_err(|e| e.to_string())?;
     write_out(&(serde_json::to_string_pretty(&report).map_err(|e| e.to_string())? + "\n"))
 }
 

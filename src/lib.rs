@@ -16,5 +16,7 @@
 
 pub use {numerics, physics, study, view};
 
+pub mod bench;
+
 #[cfg(target_arch = "wasm32")]
 pub mod web;

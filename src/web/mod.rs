@@ -47,7 +47,9 @@ pub fn mount() {
 pub fn bench_chain(query: &str, repeat: u32) -> String {
     let report = Scenario::from_query(query)
         .map_err(study::Error::from)
-        .and_then(|s| study::bench::bench(&s, repeat as usize, &now_ms));
+        .and_then(|s| {
+            study::bench::bench(&s, repeat as usize, &crate::bench::slider_cases(), &now_ms)
+        });
     match report {
         Ok(r) => serde_json::to_string(&r).unwrap_or_default(),
         Err(e) => serde_json::json!({ "error": e.to_string() }).to_string(),

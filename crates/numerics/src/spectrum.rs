@@ -370,14 +370,16 @@ fn horner(coef: &[f64], s: f64) -> f64 {
 fn find_peaks(s: &Spectrum, min_hz: f64, separation_hz: f64, record_s: f64) -> Vec<Peak> {
     let a = &s.amplitude;
     let first = ((min_hz / s.bin_hz).ceil() as usize).max(1);
-    let mut cands: Vec<usize> = (first..a.len().saturating_sub(1))
-        .filter(|&k| a[k] > a[k - 1] && a[k] >= a[k + 1])
-        .collect();
-    cands.sort_by(|&i, &j| a[j].total_cmp(&a[i]));
-    let top = cands.first().map_or(0.0, |&k| a[k]);
+    let maxima =
+        || (first..a.len().saturating_sub(1)).filter(|&k| a[k] > a[k - 1] && a[k] >= a[k + 1]);
+    let top = maxima().fold(0.0f64, |t, k| t.max(a[k]));
     if !(top > 0.0) {
         return Vec::new();
     }
+    // Only maxima above the floor can be reported: sorting just those (stably, largest
+    // first) gives the same order as sorting all, for a fraction of the work.
+    let mut cands: Vec<usize> = maxima().filter(|&k| a[k] >= PEAK_FLOOR * top).collect();
+    cands.sort_by(|&i, &j| a[j].total_cmp(&a[i]));
     let mut out: Vec<Peak> = Vec::new();
     for k in cands {
         if a[k] < PEAK_FLOOR * top || out.len() == MAX_PEAKS {

@@ -22,11 +22,12 @@ use serde::Serialize;
 
 use crate::engine::{setup, Engine, Needs, StageTimes};
 use crate::error::Error;
+use crate::scenario::keys::{fmt_num, KeySpec, Kind, Value, SLIDER_STEPS};
 use crate::scenario::Scenario;
 use crate::{inputs, map as study};
 use numerics::error::ModelError;
 use numerics::events::{self as models, Event, Model, Start};
-use numerics::stft::{SpectrogramInput, Stft};
+use numerics::stft::Stft;
 use physics::contact::{BlockColumn, Phase};
 
 /// A model with another model's dynamics and none of its events.
@@ -142,11 +143,7 @@ pub fn suite(repeat: usize, now: &dyn Fn() -> f64) -> Result<Suite, Error> {
 
     let mut stft = Stft::default();
     let record = r.series.col(paper.spectrum_signal.column()).to_vec();
-    let window = SpectrogramInput::default_for(
-        st.duration_s,
-        st.model.natural_frequency_hz(),
-        paper.sample_rate_hz,
-    );
+    let window = inputs::spectrogram(&paper, st.duration_s, st.model.natural_frequency_hz());
     let (t, g) = timed(repeat, now, || {
         stft.compute(&record, &window).map_err(Error::from)
     })?;
@@ -275,8 +272,90 @@ pub struct StageTimings {
     pub spectrum: Timing,
     /// Modes and mesh convergence.
     pub modal: Timing,
-    /// Resonance table, reproduction and notes.
+    /// The stages only some views need (σ(t), spectrogram, mode coupling).
+    pub views: Timing,
+    /// The response's measures, resonance table, reproduction and notes.
     pub resonance: Timing,
+}
+
+/// A slider move to time: the view it is moved in (whose figures decide what is
+/// computed) and the key. The app builds these from its views.
+#[derive(Clone, Copy, Debug)]
+pub struct SliderCase {
+    /// The view's name (`view=`).
+    pub view: &'static str,
+    /// What the view's figures need.
+    pub needs: Needs,
+    /// The key the slider sets.
+    pub key: &'static str,
+    /// The target [ms] of compute per move.
+    pub target_ms: f64,
+}
+
+/// A slider move's timing and what it recomputed.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SliderTiming {
+    /// The view's name.
+    pub view: &'static str,
+    /// The key moved.
+    pub key: &'static str,
+    /// The two values the slider alternates between (ten of its 1 000 steps apart).
+    pub values: [f64; 2],
+    /// Compute per move [ms].
+    pub time: Timing,
+    /// The target [ms].
+    pub target_ms: f64,
+    /// The stages each move computed anew (the rest were reused).
+    pub recomputed: Vec<&'static str>,
+}
+
+/// Times slider moves: an engine warmed at the scenario, then the slider moved ten of
+/// its steps and back, `repeat` times, each move computing what its view needs.
+pub fn slider_moves(
+    s: &Scenario,
+    cases: &[SliderCase],
+    repeat: usize,
+    now: &dyn Fn() -> f64,
+) -> Result<Vec<SliderTiming>, Error> {
+    let mut out = Vec::with_capacity(cases.len());
+    for case in cases {
+        let spec = KeySpec::find(case.key)?;
+        let v0 = match (spec.get)(s) {
+            Value::Real(v) => v,
+            Value::Count(n) => f64::from(n),
+            _ => return Err(Error::NoSlider { key: spec.key }),
+        };
+        let count = matches!(spec.kind, Kind::Count { .. });
+        let pos = spec.slider.position(v0);
+        let step = if pos + 10.0 <= SLIDER_STEPS {
+            10.0
+        } else {
+            -10.0
+        };
+        let v1 = spec.slider.value(pos + step, count);
+        let mut moved = s.clone();
+        moved.set(case.key, &fmt_num(v1))?;
+        let mut engine = Engine::default();
+        engine.run_for(s, case.needs)?;
+        let before = engine.computed();
+        let mut times = Vec::with_capacity(repeat);
+        for i in 0..repeat.max(1) {
+            let at = if i % 2 == 0 { &moved } else { s };
+            let t0 = now();
+            engine.run_for(at, case.needs)?;
+            times.push(now() - t0);
+        }
+        let moves = repeat.max(1) as u32;
+        out.push(SliderTiming {
+            view: case.view,
+            key: case.key,
+            values: [v0, v1],
+            time: Timing::of(times),
+            target_ms: case.target_ms,
+            recomputed: engine.computed().since(&before, moves),
+        });
+    }
+    Ok(out)
 }
 
 /// What `brakevib bench` prints (and the page's `bench_chain` returns).
@@ -298,10 +377,18 @@ pub struct BenchReport {
     pub rhs_evaluations: u32,
     /// Uniform samples.
     pub samples: usize,
+    /// Slider moves in their views (the caller's cases).
+    pub slider_moves: Vec<SliderTiming>,
 }
 
 /// Runs the chain `repeat` times (after one warm-up run) and times it with `now` [ms].
-pub fn bench(s: &Scenario, repeat: usize, now: &dyn Fn() -> f64) -> Result<BenchReport, Error> {
+/// Then times the slider moves `sliders` on the scenario.
+pub fn bench(
+    s: &Scenario,
+    repeat: usize,
+    sliders: &[SliderCase],
+    now: &dyn Fn() -> f64,
+) -> Result<BenchReport, Error> {
     let repeat = repeat.max(1);
     let mut cold = Engine::default();
     let (first, _) = cold.run_timed(s, Needs::ALL, now)?;
@@ -328,11 +415,59 @@ pub fn bench(s: &Scenario, repeat: usize, now: &dyn Fn() -> f64) -> Result<Bench
             ode: pick(|t| t.ode_ms),
             spectrum: pick(|t| t.spectrum_ms),
             modal: pick(|t| t.modal_ms),
+            views: pick(|t| t.views_ms),
             resonance: pick(|t| t.resonance_ms),
         },
         steps_accepted: first.response.steps_accepted,
         steps_rejected: first.response.steps_rejected,
         rhs_evaluations: first.response.rhs_evaluations,
         samples: first.response.samples,
+        slider_moves: slider_moves(s, sliders, repeat, now)?,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_timed_slider_move_recomputes_only_what_its_key_feeds() {
+        let paper = Needs {
+            stability: true,
+            ..Needs::CORE
+        };
+        let cases = [
+            SliderCase {
+                view: "paper",
+                needs: paper,
+                key: "stiffness_n_m",
+                target_ms: 3.0,
+            },
+            SliderCase {
+                view: "compensator",
+                needs: paper,
+                key: "compensator_length_mm",
+                target_ms: 1.5,
+            },
+        ];
+        let s = Scenario::paper_cast_iron();
+        let moves = slider_moves(&s, &cases, 2, &|| 0.0).unwrap();
+        assert_eq!(moves[0].recomputed, ["block_run", "spectrum", "stability"]);
+        assert_eq!(moves[1].recomputed, ["modal"]);
+        // Ten slider steps apart, both valid.
+        for m in &moves {
+            assert!(m.values[0] != m.values[1], "{m:?}");
+        }
+        let e = slider_moves(
+            &s,
+            &[SliderCase {
+                key: "material",
+                ..cases[0]
+            }],
+            1,
+            &|| 0.0,
+        )
+        .unwrap_err();
+        assert_eq!(e.keys(), ["material"]);
+    }
 }

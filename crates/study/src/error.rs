@@ -198,6 +198,12 @@ pub enum Error {
     /// A map has no two numeric keys to put on its axes.
     #[error("no two numeric keys to put on the map's axes: give --x and --y")]
     NoMapAxes,
+    /// A slider move was asked of a key that has no numeric slider.
+    #[error("{key} has no numeric slider to move")]
+    NoSlider {
+        /// The key.
+        key: &'static str,
+    },
 }
 
 impl Error {
@@ -215,6 +221,7 @@ impl Error {
             Error::RodTipBuckled { .. } => vec!["compensator_axial_force_kn", "mount"],
             Error::ModeCoupling { source } => coupling_keys(source),
             Error::NoMapAxes => Vec::new(),
+            Error::NoSlider { key } => vec![key],
         }
     }
 }

@@ -221,3 +221,44 @@ pub fn solid(s: &Scenario) -> physics::modal::SolidInput {
 pub fn solid_if_selected(s: &Scenario) -> Option<physics::modal::SolidInput> {
     (s.compensator_model == CompensatorModel::Solid).then(|| solid(s))
 }
+
+/// The short-time spectrum's window over a record of `duration_s` [s] whose block has
+/// natural frequency `natural_frequency_hz` [Hz]: the default window unless the scenario
+/// sets `spectrogram_window_s`, and the scenario's overlap.
+pub fn spectrogram(
+    s: &Scenario,
+    duration_s: f64,
+    natural_frequency_hz: f64,
+) -> numerics::stft::SpectrogramInput {
+    let mut window = numerics::stft::SpectrogramInput::default_for(
+        duration_s,
+        natural_frequency_hz,
+        s.sample_rate_hz,
+    );
+    if let Some(w) = s.spectrogram_window_s {
+        window.window_s = w;
+    }
+    window.overlap = s.spectrogram_overlap;
+    window
+}
+
+/// What the resonance check compares, beyond the excitations and the modes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ResonanceCheck {
+    /// The compensator's modal damping ratio ζ [-].
+    pub damping_ratio: f64,
+    /// The margin a mode must keep from an excitation [%].
+    pub margin_percent: f64,
+    /// The block sits at the rod's tip, so the first bending mode is the block's own
+    /// vibration and is not checked against itself.
+    pub block_is_first_bending: bool,
+}
+
+/// The resonance check's settings.
+pub fn resonance(s: &Scenario) -> ResonanceCheck {
+    ResonanceCheck {
+        damping_ratio: s.compensator_damping_ratio,
+        margin_percent: s.resonance_margin_percent,
+        block_is_first_bending: s.mount == crate::scenario::Mount::RodTip,
+    }
+}

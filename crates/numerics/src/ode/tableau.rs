@@ -78,8 +78,27 @@ pub(super) fn stability_modulus_sq(p: &[f64; 8], r: f64, dir: (f64, f64)) -> f64
 /// Largest r such that the method is stable, |R(s·e^{iθ})| ≤ 1, for every 0 < s ≤ r:
 /// the limit of h·|λ| for an eigenvalue λ of direction θ = arg λ ∈ [π/2, π]
 /// (3.307 on the negative real axis, 2.08 along the ray of damping ratio 0.02).
-/// Found by scanning s in steps of 10⁻³ and bisecting the first crossing to 10⁻¹².
+/// Found by scanning s in steps of 10⁻³ and bisecting the first crossing to 10⁻¹²
+/// (some 3 300 evaluations of R, so the last sixteen directions asked are remembered).
 pub fn stability_radius(theta: f64) -> f64 {
+    thread_local!(static MEMO: std::cell::RefCell<Vec<(u64, f64)>> =
+        const { std::cell::RefCell::new(Vec::new()) });
+    let key = theta.to_bits();
+    if let Some(r) = MEMO.with(|m| m.borrow().iter().find(|e| e.0 == key).map(|e| e.1)) {
+        return r;
+    }
+    let r = scan_stability_radius(theta);
+    MEMO.with(|m| {
+        let mut m = m.borrow_mut();
+        if m.len() >= 16 {
+            m.remove(0);
+        }
+        m.push((key, r));
+    });
+    r
+}
+
+fn scan_stability_radius(theta: f64) -> f64 {
     let p = stability_polynomial();
     let dir = (theta.cos(), theta.sin());
     // |R| > 1 + 10⁻¹⁴, squared.

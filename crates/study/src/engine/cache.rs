@@ -11,6 +11,7 @@ use numerics::spectrum::{Analyser, Reading};
 use numerics::stft::{Spectrogram, SpectrogramInput, Stft};
 use physics::block::oscillator::FrictionOscillator;
 use physics::block::stability::{self, Stability, StabilityInput};
+use physics::block::Block;
 use physics::contact::{BlockColumn, Phase};
 use physics::modal::{self, Analysis, CoupledMode, ModalError, ModalInput};
 use physics::mode_coupling::{CouplingRun, ModeCouplingInput};
@@ -19,7 +20,7 @@ use physics::wheel::WheelMotion;
 use super::ModalKey;
 use crate::error::Error;
 use crate::inputs;
-use crate::results::{ModeCouplingReport, Staged};
+use crate::results::{ModeCouplingReport, Response, Staged};
 use crate::scenario::{Scenario, SpectrumSignal};
 
 /// The block's run, its record shared with the results, and its invariant check.
@@ -57,6 +58,25 @@ pub struct StageCounts {
     pub mode_coupling: u32,
 }
 
+impl StageCounts {
+    /// The stages computed in every one of `moves` runs since `before`.
+    pub fn since(&self, before: &StageCounts, moves: u32) -> Vec<&'static str> {
+        [
+            ("block_run", self.block_run, before.block_run),
+            ("spectrum", self.spectrum, before.spectrum),
+            ("modal", self.modal, before.modal),
+            ("coupled_mode", self.coupled_mode, before.coupled_mode),
+            ("stability", self.stability, before.stability),
+            ("spectrogram", self.spectrogram, before.spectrogram),
+            ("mode_coupling", self.mode_coupling, before.mode_coupling),
+        ]
+        .into_iter()
+        .filter(|&(_, now, then)| now.saturating_sub(then) >= moves)
+        .map(|(name, _, _)| name)
+        .collect()
+    }
+}
+
 #[derive(Debug, Default)]
 pub(super) struct Cache {
     pub(super) counts: StageCounts,
@@ -68,7 +88,12 @@ pub(super) struct Cache {
     stability: Option<(StabilityInput, Staged<Stability>)>,
     spectrogram: Option<((u64, SpectrumSignal, SpectrogramInput), Arc<Spectrogram>)>,
     mode_coupling: Option<((ModeCouplingInput, CouplingRun), ModeCouplingReport)>,
+    response: Option<(ResponseKey, Response)>,
 }
+
+/// What the response's measures depend on: the run (by its generation), the signal its
+/// spectrum reads, the block, the duration [s], the normal force [kN] and σ₀ [1/s].
+pub(super) type ResponseKey = (u64, SpectrumSignal, Block, f64, f64, f64);
 
 impl Cache {
     /// The block at the free end of the rod (`mount = rod-tip`), kept by its input.
@@ -133,6 +158,18 @@ impl Cache {
         let r = analyser.analyse(block.series.col(signal.column()), sample_rate_hz)?;
         self.spectrum = Some((key, r.clone()));
         Ok(r)
+    }
+
+    /// The response's measures, kept while their inputs stay (a compensator slider).
+    pub(super) fn response(&mut self, key: ResponseKey, f: impl FnOnce() -> Response) -> Response {
+        if let Some((k, r)) = &self.response {
+            if *k == key {
+                return r.clone();
+            }
+        }
+        let r = f();
+        self.response = Some((key, r.clone()));
+        r
     }
 
     /// The modal stage (beam, and the solid where it is selected).

@@ -35,9 +35,9 @@ use crate::results::{
 };
 use crate::scenario::{ModelKind, Scenario};
 use numerics::spectrum::Analyser;
-use numerics::stft::{SpectrogramInput, Stft};
+use numerics::stft::Stft;
 use physics::contact::BlockColumn;
-use physics::modal::{self, ModalInput, ModeKind, Mount};
+use physics::modal::{self, ModalInput, ModeKind};
 use physics::resonance;
 
 use cache::Cache;
@@ -60,7 +60,9 @@ pub struct StageTimes {
     pub spectrum_ms: f64,
     /// Modes and convergence.
     pub modal_ms: f64,
-    /// Resonance table, stability, spectrogram, mode coupling, reproduction and notes.
+    /// The stages only some views need: σ(t), the spectrogram, mode coupling.
+    pub views_ms: f64,
+    /// The response's measures, the resonance table, reproduction and notes.
     pub resonance_ms: f64,
     /// Whole chain.
     pub total_ms: f64,
@@ -223,45 +225,13 @@ impl Engine {
         // σ of steady sliding at the start (the friction slope included), the model's
         // rate for the start-up vibration's envelope.
         let stability_input = inputs::stability(&model, duration);
-        let sigma0 = stability_input.growth_rate_at_time_1_s(0.0);
-        let response =
-            response::response(&model, &block, &spectrum, s, duration, normal_kn, sigma0);
-        let excitations = resonance::excitations(&spectrum, response.natural_frequency_hz);
-        // With the block at the rod's tip, the first bending mode is the block's own
-        // vibration (its model is that mode): it is not checked against itself.
-        let checked: Vec<modal::Mode> = analysis
-            .modes
-            .iter()
-            .filter(|m| !(s.mount == Mount::RodTip && m.kind == ModeKind::Bending && m.order == 1))
-            .cloned()
-            .collect();
-        let resonance = resonance::table(
-            &excitations,
-            &checked,
-            s.compensator_damping_ratio,
-            s.resonance_margin_percent,
-        );
-        let compensator = CompensatorReport {
-            block_model: BlockOneDof::of(model.mass_kg, model.stiffness_n_m),
-            spring_mount,
-            rod_line_force_kn: brake.rod_line_force_kn,
-            analysis: analysis.compensator.clone(),
-        };
         let stability = if needs.stability {
             self.cache.stability(&stability_input)
         } else {
             Staged::NotNeeded
         };
         let (spectrogram, spectrogram_grid) = if needs.spectrogram {
-            let mut window = SpectrogramInput::default_for(
-                duration,
-                model.natural_frequency_hz(),
-                s.sample_rate_hz,
-            );
-            if let Some(w) = s.spectrogram_window_s {
-                window.window_s = w;
-            }
-            window.overlap = s.spectrogram_overlap;
+            let window = inputs::spectrogram(s, duration, model.natural_frequency_hz());
             match self
                 .cache
                 .spectrogram(&mut self.stft, &block, s.spectrum_signal, &window)
@@ -284,6 +254,43 @@ impl Engine {
             Staged::Done(self.cache.mode_coupling(s, model.wheel, duration))
         } else {
             Staged::NotNeeded
+        };
+        let t5 = now();
+        let sigma0 = stability_input.growth_rate_at_time_1_s(0.0);
+        let response = self.cache.response(
+            (
+                block.generation,
+                s.spectrum_signal,
+                model,
+                duration,
+                normal_kn,
+                sigma0,
+            ),
+            || response::response(&model, &block, &spectrum, s, duration, normal_kn, sigma0),
+        );
+        let excitations = resonance::excitations(&spectrum, response.natural_frequency_hz);
+        // With the block at the rod's tip, the first bending mode is the block's own
+        // vibration (its model is that mode): it is not checked against itself.
+        let check = inputs::resonance(s);
+        let checked: Vec<modal::Mode> = analysis
+            .modes
+            .iter()
+            .filter(|m| {
+                !(check.block_is_first_bending && m.kind == ModeKind::Bending && m.order == 1)
+            })
+            .cloned()
+            .collect();
+        let resonance = resonance::table(
+            &excitations,
+            &checked,
+            check.damping_ratio,
+            check.margin_percent,
+        );
+        let compensator = CompensatorReport {
+            block_model: BlockOneDof::of(model.mass_kg, model.stiffness_n_m),
+            spring_mount,
+            rod_line_force_kn: brake.rod_line_force_kn,
+            analysis: analysis.compensator.clone(),
         };
         let computed = Computed {
             scenario: s.clone(),
@@ -312,14 +319,15 @@ impl Engine {
             reproduction,
             notes,
         };
-        let t5 = now();
+        let t6 = now();
         let times = StageTimes {
             brake_ms: t1 - t0,
             ode_ms: t2 - t1,
             spectrum_ms: t3 - t2,
             modal_ms: t4 - t3,
-            resonance_ms: t5 - t4,
-            total_ms: t5 - t0,
+            views_ms: t5 - t4,
+            resonance_ms: t6 - t5,
+            total_ms: t6 - t0,
         };
         Ok((results, times))
     }
