@@ -192,6 +192,10 @@ pub struct Analyser {
     input: Vec<f64>,
     output: Vec<Complex<f64>>,
     scratch: Vec<Complex<f64>>,
+    /// The Hann window of the last record's length.
+    hann: Vec<f64>,
+    /// The detrended, windowed record.
+    windowed: Vec<f64>,
 }
 
 impl Default for Analyser {
@@ -201,6 +205,8 @@ impl Default for Analyser {
             input: Vec::new(),
             output: Vec::new(),
             scratch: Vec::new(),
+            hann: Vec::new(),
+            windowed: Vec::new(),
         }
     }
 }
@@ -269,12 +275,17 @@ impl Analyser {
         );
         let raw_peak = Peak::new(raw.freq_hz(bin), amp, bin, record_s);
 
-        let windowed = hann_detrended(x);
+        if self.hann.len() != l {
+            self.hann = hann_window(l);
+        }
+        let mut windowed = std::mem::take(&mut self.windowed);
+        hann_detrended_into(x, &self.hann, &mut windowed);
         let nfft = (2 * l).next_power_of_two();
-        let spec = self.dft(&windowed, nfft);
+        let amplitude = single_sided(self.dft(&windowed, nfft), nfft, l as f64 / 2.0);
+        self.windowed = windowed;
         let analysed = Spectrum {
             bin_hz: sample_rate_hz / nfft as f64,
-            amplitude: single_sided(spec, nfft, l as f64 / 2.0),
+            amplitude,
         };
         let min_peak_hz = 2.0 * resolution_hz;
         let peaks = find_peaks(&analysed, min_peak_hz, 3.0 * resolution_hz, record_s);
@@ -298,18 +309,18 @@ impl Analyser {
 /// rectangular window, Σw for a window).
 fn single_sided(spec: &[Complex<f64>], nfft: usize, gain: f64) -> Vec<f64> {
     let half = nfft / 2;
-    (0..=half)
-        .map(|k| {
-            // √(re² + im²): `norm` is `hypot`, several times slower, and a spectrum of
-            // finite samples cannot overflow here.
-            let a = (spec[k].re * spec[k].re + spec[k].im * spec[k].im).sqrt() / gain;
-            if k == 0 || (nfft.is_multiple_of(2) && k == half) {
-                a
-            } else {
-                2.0 * a
-            }
-        })
-        .collect()
+    // √(re² + im²): `norm` is `hypot`, several times slower, and a spectrum of finite
+    // samples cannot overflow here. Every bin doubled but DC and (even nfft) Nyquist,
+    // which the fix-up below halves back exactly.
+    let mut out: Vec<f64> = spec[..=half]
+        .iter()
+        .map(|c| 2.0 * ((c.re * c.re + c.im * c.im).sqrt() / gain))
+        .collect();
+    out[0] *= 0.5;
+    if nfft.is_multiple_of(2) && half > 0 {
+        out[half] *= 0.5;
+    }
+    out
 }
 
 /// Order of the least-squares polynomial removed before windowing.
@@ -319,25 +330,51 @@ pub const DETREND_ORDER: usize = 3;
 /// a braking record: the wheel's ramp and the quasi-static deflection), then applies a
 /// periodic Hann window.
 pub fn hann_detrended(x: &[f64]) -> Vec<f64> {
+    let mut out = Vec::new();
+    hann_detrended_into(x, &hann_window(x.len()), &mut out);
+    out
+}
+
+/// The periodic Hann window 0.5 (1 − cos(2π i / n)), cos by rotation (no trig per
+/// sample).
+fn hann_window(n: usize) -> Vec<f64> {
+    let (sin_w, cos_w) = (std::f64::consts::TAU / n as f64).sin_cos();
+    let (mut c, mut sn) = (1.0f64, 0.0f64);
+    (0..n)
+        .map(|_| {
+            let w = 0.5 * (1.0 - c);
+            (c, sn) = (c * cos_w - sn * sin_w, sn * cos_w + c * sin_w);
+            w
+        })
+        .collect()
+}
+
+/// [`hann_detrended`] of `x` with its window `hann` (of the same length) into `out`.
+fn hann_detrended_into(x: &[f64], hann: &[f64], out: &mut Vec<f64>) {
     const P: usize = DETREND_ORDER + 1;
     let n = x.len();
+    out.clear();
     if n < 2 * P {
-        return x.to_vec();
+        out.extend_from_slice(x);
+        return;
     }
     // Normal equations of the fit in s ∈ [−1, 1] (well conditioned for degree 3):
-    // G c = r with G_jk = Σ s^(j+k), r_j = Σ s^j x.
+    // G c = r with G_jk = Σ s^(j+k), r_j = Σ s^j x. The powers by a shallow tree, so
+    // that the sums are not one long chain of dependent products.
     let scale = 2.0 / (n - 1) as f64;
     let mut moments = [0.0; 2 * P - 1];
     let mut rhs = [0.0; P];
     for (i, &v) in x.iter().enumerate() {
         let s = i as f64 * scale - 1.0;
-        let mut p = 1.0;
-        for (k, m) in moments.iter_mut().enumerate() {
-            *m += p;
-            if k < P {
-                rhs[k] += p * v;
-            }
-            p *= s;
+        let s2 = s * s;
+        let s3 = s2 * s;
+        let s4 = s2 * s2;
+        let p = [1.0, s, s2, s3, s4, s4 * s, s3 * s3];
+        for (m, pk) in moments.iter_mut().zip(p) {
+            *m += pk;
+        }
+        for (r, pk) in rhs.iter_mut().zip(p) {
+            *r += pk * v;
         }
     }
     let g = nalgebra::SMatrix::<f64, P, P>::from_fn(|j, k| moments[j + k]);
@@ -345,19 +382,10 @@ pub fn hann_detrended(x: &[f64]) -> Vec<f64> {
         let sol = ch.solve(&nalgebra::SVector::<f64, P>::from_column_slice(&rhs));
         std::array::from_fn(|k| sol[k])
     });
-    // Hann window 0.5 (1 − cos(2π i / n)) with cos by rotation: no trig per sample.
-    let (sin_w, cos_w) = (std::f64::consts::TAU / n as f64).sin_cos();
-    let (mut c, mut sn) = (1.0f64, 0.0f64);
-    x.iter()
-        .enumerate()
-        .map(|(i, &v)| {
-            let s = i as f64 * scale - 1.0;
-            let trend = horner(&coef, s);
-            let out = (v - trend) * 0.5 * (1.0 - c);
-            (c, sn) = (c * cos_w - sn * sin_w, sn * cos_w + c * sin_w);
-            out
-        })
-        .collect()
+    out.extend(x.iter().zip(hann).enumerate().map(|(i, (&v, &w))| {
+        let s = i as f64 * scale - 1.0;
+        (v - horner(&coef, s)) * w
+    }));
 }
 
 #[inline]

@@ -124,8 +124,8 @@ pub struct Computed {
     pub friction: FrictionSummary,
     /// Block response.
     pub response: Response,
-    /// Both spectrum readings of the selected signal.
-    pub spectrum: Reading,
+    /// Both spectrum readings of the selected signal (shared with the engine's cache).
+    pub spectrum: Arc<Reading>,
     /// Compensator modes under its axial load, ascending (no bending modes when it
     /// buckles).
     pub modes: Vec<Mode>,

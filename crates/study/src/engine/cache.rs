@@ -82,7 +82,7 @@ pub(super) struct Cache {
     pub(super) counts: StageCounts,
     generation: u64,
     block: Option<(BlockKey, Arc<BlockRun>)>,
-    spectrum: Option<((u64, SpectrumSignal, f64), Reading)>,
+    spectrum: Option<((u64, SpectrumSignal, f64), Arc<Reading>)>,
     pub(super) modal: Option<(ModalKey, Analysis)>,
     coupled: Option<(ModalInput, Option<CoupledMode>)>,
     stability: Option<(StabilityInput, Staged<Stability>)>,
@@ -147,16 +147,16 @@ impl Cache {
         block: &BlockRun,
         signal: SpectrumSignal,
         sample_rate_hz: f64,
-    ) -> Result<Reading, Error> {
+    ) -> Result<Arc<Reading>, Error> {
         let key = (block.generation, signal, sample_rate_hz);
         if let Some((k, r)) = &self.spectrum {
             if *k == key {
-                return Ok(r.clone());
+                return Ok(Arc::clone(r));
             }
         }
         self.counts.spectrum += 1;
-        let r = analyser.analyse(block.series.col(signal.column()), sample_rate_hz)?;
-        self.spectrum = Some((key, r.clone()));
+        let r = Arc::new(analyser.analyse(block.series.col(signal.column()), sample_rate_hz)?);
+        self.spectrum = Some((key, Arc::clone(&r)));
         Ok(r)
     }
 
