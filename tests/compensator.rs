@@ -1,4 +1,4 @@
-//! The compensator as a part (issue #11, parts 1–3) against closed forms written out
+//! The compensator as a part against closed forms written out
 //! here, independently of the library: the cantilever with a tip mass, Euler buckling
 //! and the pinned–pinned beam under axial load, and a stepped, threaded rod by field
 //! transfer matrices. Each closed form is solved by bracketing and bisection.

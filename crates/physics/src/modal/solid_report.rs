@@ -1,4 +1,4 @@
-//! The solid model in the chain (`compensator_model = solid`, issue #11 part 4): its
+//! The solid model in the chain (`compensator_model = solid`): its
 //! modes replace the beam's in the resonance table and the notes, and the report
 //! compares both models.
 //!

@@ -1,5 +1,5 @@
 //! Solid model of the compensator rod: axisymmetric ring elements with Fourier
-//! harmonics in θ (issue #11, part 4). Pure computation, no web dependency.
+//! harmonics in θ. Pure computation, no web dependency.
 //!
 //! ```
 //! use brakevib_physics::modal::{solid_modes, SolidInput, SolidModeKind};
