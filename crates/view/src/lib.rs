@@ -8,9 +8,12 @@
 
 pub mod figures;
 pub mod kit;
+pub mod motion;
 pub mod page;
+pub mod readouts;
 pub mod tour;
 pub mod views;
+pub mod words;
 pub mod zoom;
 
 pub use {numerics, physics, study};

@@ -7,6 +7,41 @@ use crate::zoom::TimeWindow;
 use study::map::{Axis, Metric};
 use study::scenario::{query, Choice, Scenario, PRESETS, PRESET_PARAM};
 
+/// One input of a printed report: a key whose value differs from the preset's.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ChangedKey {
+    /// The label on screen, with its unit.
+    pub label: String,
+    /// The key (as in the link).
+    pub key: &'static str,
+    /// The scenario's value.
+    pub value: String,
+    /// The preset's.
+    pub preset: String,
+}
+
+/// The keys of `s` whose values differ from `preset`'s, in the key table's order: the
+/// printed report's inputs, so that a report of a preset opens with the few keys moved
+/// instead of every field.
+pub fn changed_keys(s: &Scenario, preset: &Scenario) -> Vec<ChangedKey> {
+    study::scenario::KEYS
+        .iter()
+        .filter_map(|k| {
+            let (value, was) = (k.get_text(s), k.get_text(preset));
+            (value != was).then(|| ChangedKey {
+                label: if k.unit.is_empty() {
+                    k.label.to_owned()
+                } else {
+                    format!("{} [{}]", k.label, k.unit)
+                },
+                key: k.key,
+                value,
+                preset: was,
+            })
+        })
+        .collect()
+}
+
 /// What the page shows at load.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PageState {
@@ -107,9 +142,15 @@ impl PageState {
                 notices.push(format!("The link's parameters were not used: {e}"));
             }
         }
+        // The view and the model go together: a link's view sets the model, a link
+        // without one opens the view of its model.
+        state.view = View::for_scenario(&state.scenario, View::Paper);
         if let Some(v) = page.get("view") {
             match View::from_name(v) {
-                Some(view) => state.view = view,
+                Some(view) => {
+                    state.view = view;
+                    state.scenario = view.scenario(&state.scenario);
+                }
                 None => notices.push(format!(
                     "The link's view `{v}` is not one of {}; showing {}.",
                     View::ALL.map(View::name).join(", "),
@@ -201,6 +242,45 @@ impl PageState {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_report_lists_only_the_keys_moved_from_the_preset() {
+        let p = Scenario::preset("negative-damping").expect("a preset");
+        assert!(changed_keys(&p, &p).is_empty());
+        let mut s = p.clone();
+        s.set("stiffness_n_m", "7e5").expect("valid");
+        let c = changed_keys(&s, &p);
+        assert_eq!(c.len(), 1);
+        assert_eq!((c[0].key, c[0].value.as_str()), ("stiffness_n_m", "700000"));
+        assert!(c[0].label.ends_with("[N/m]"), "{}", c[0].label);
+    }
+
+    #[test]
+    fn a_view_shows_its_model() {
+        use study::scenario::ModelKind;
+        // The mode-coupling tab sets the model; the preset's mc_* values stay.
+        let p = PageState::from_query("?preset=paper-cast-iron&view=mode-coupling");
+        assert_eq!(p.scenario.model, ModelKind::ModeCoupling);
+        assert_eq!(p.view, View::ModeCoupling);
+        // A link to the mode-coupling preset without a view opens its view.
+        let q = PageState::from_query("?preset=mode-coupling");
+        assert_eq!(
+            (q.view, q.scenario.model),
+            (View::ModeCoupling, ModelKind::ModeCoupling)
+        );
+        // The other views return to the block, and come back to it.
+        let back = View::Friction.scenario(&q.scenario);
+        assert_eq!(back.model, ModelKind::Block);
+        assert_eq!(View::for_scenario(&back, View::ModeCoupling), View::Paper);
+        assert_eq!(
+            View::for_scenario(&back, View::Compensator),
+            View::Compensator
+        );
+        assert_eq!(
+            View::ModeCoupling.scenario(&back).mc_mass_kg,
+            q.scenario.mc_mass_kg
+        );
+    }
 
     #[test]
     fn a_link_gives_its_scenario_or_the_default_with_a_notice() {

@@ -73,7 +73,7 @@ pub const TOUR: [Step; 12] = [
         figures: &[Figure::Velocity],
         zoom_s: None,
         text: "The paper stops the train at 0.4 g (braking efficiency × g) in 2.832 s. Wheel–rail adhesion allows much less, and the brake force of Table 3 gives less still: the reproduction table shows the deceleration both ways.",
-        question: "Set stopping_basis = brake-force and deceleration_m_s2 = auto. How long does the stop take now?",
+        question: "Set “Deceleration basis” to brake-force and tick “auto” beside “Wheel deceleration a”. How long does the stop take now?",
         answer: "About 12.7 s at 0.87 m/s², four and a half times the paper's record — and the record length matters for everything the spectrum says.",
     },
     Step {
@@ -95,7 +95,7 @@ pub const TOUR: [Step; 12] = [
         figures: &[Figure::Schematic, Figure::Velocity],
         zoom_s: Some((0.0, 0.3)),
         text: "The brake force is applied as a step, so the block on its spring rings at its own frequency, about 112.7 Hz, and the ring dies away in a few tenths of a second (decay time 1/(ζω) ≈ 0.07 s). The time plots open on the first 0.3 s, where the ring is: drag across any time plot to zoom further, double-click for the whole record. Play the picture slowly and watch the block's velocity panel.",
-        question: "Raise damping_ratio from 0.02 to 0.1. What happens to the ring?",
+        question: "Raise “Damping ratio ζ” from 0.02 to 0.1. What happens to the ring?",
         answer: "It dies five times faster: the decay time 1/(ζω) falls from about 0.07 s to 0.014 s. The frequency hardly moves (ω_d = ω√(1 − ζ²)).",
     },
     Step {
@@ -106,7 +106,7 @@ pub const TOUR: [Step; 12] = [
         figures: &[Figure::Spectrum],
         zoom_s: None,
         text: "The paper's \"dominant frequency\" of 0.3531 Hz is bin 1 of a raw FFT over T = 2.832 s: 1/T, the record length. Detrended and windowed, the same record peaks at the block's own 112.6 Hz.",
-        question: "Move the record length: set duration_s = 2. Where does the paper's peak go?",
+        question: "Move the record length: set “Simulated time T” to 2 s. Where does the paper's peak go?",
         answer: "To 0.5 Hz — exactly 1/T. A peak that follows the record length is not a vibration of the block.",
     },
     Step {
@@ -117,7 +117,7 @@ pub const TOUR: [Step; 12] = [
         figures: &[Figure::Convergence, Figure::Resonance],
         zoom_s: None,
         text: "The compensator is a rod fixed at one end: its first bending modes follow from the finite elements, converging as the mesh refines. The paper's 216.5 and 1298.3 Hz fit a 27.89 × 300 mm rod better than the stated 30 × 290 mm.",
-        question: "Set compensator_diameter_mm = 27.89 and compensator_length_mm = 300. How close is the first mode to 216.5 Hz?",
+        question: "Set “Rod diameter d” to 27.89 mm and “Rod length L” to 300 mm. How close is the first mode to 216.5 Hz?",
         answer: "Within about 0.6 % (Timoshenko beam): the paper's figures are those of that geometry.",
     },
     Step {
@@ -150,7 +150,7 @@ pub const TOUR: [Step; 12] = [
         figures: &[Figure::PhasePortrait, Figure::Schematic],
         zoom_s: None,
         text: "A block on a belt at constant speed with μ_s > μ_k: it sticks and rides with the belt until the spring pulls harder than static friction can hold, slips, and sticks again — the classic limit cycle. Stick is the vertical line of the phase portrait at v_rel = 0.",
-        question: "Raise mu_static_ratio. What happens to the stick time?",
+        question: "Raise “Static friction ratio μ_s/μ(0)”. What happens to the stick time?",
         answer: "It grows in proportion to μ_s − μ_k: the closed form is 2Δ/v_b with Δ = (μ_s − μ_k)N/k, which brakevib reproduces to 10⁻⁶.",
     },
     Step {
@@ -172,7 +172,7 @@ pub const TOUR: [Step; 12] = [
         figures: &[Figure::RootLocus, Figure::CouplingModes],
         zoom_s: None,
         text: "Friction couples the block's tangential and normal modes: as μ rises, their frequencies approach and merge, and one mode's damping turns negative — flutter, with constant μ. The root locus shows the pair leaving the stable half-plane.",
-        question: "Set mc_damping_y_ns_m = 20 (equal to c_x). Does the onset move up or down?",
+        question: "Set “Damping c_y” to 20 N·s/m (equal to “Damping c_x”). Does the onset move up or down?",
         answer: "Up, towards the undamped merging point: with unequal damping the onset is lower than without damping at all — Hoffmann & Gaul's damping paradox.",
     },
     Step {
@@ -204,9 +204,15 @@ mod tests {
                 .scenario()
                 .unwrap_or_else(|e| panic!("step {}: {e}", i + 1));
             assert!(study::run(&s).is_ok(), "step {} runs", i + 1);
+            assert_eq!(
+                st.view.model(),
+                s.model,
+                "step {}: the view shows its model",
+                i + 1
+            );
             for f in st.figures {
                 assert!(
-                    st.view.figures().contains(f),
+                    st.view.shown_figures(&s).contains(f),
                     "step {}: {f:?} not in its view",
                     i + 1
                 );
@@ -229,6 +235,25 @@ mod tests {
         assert_eq!(step(0), None);
         assert_eq!(step(1).map(|s| s.title), Some(TOUR[0].title));
         assert_eq!(step(TOUR.len() + 1), None);
+    }
+
+    #[test]
+    fn the_words_are_the_labels_on_screen_not_key_names() {
+        for (i, st) in TOUR.iter().enumerate() {
+            for words in [st.text, st.question, st.answer] {
+                for k in study::scenario::KEYS {
+                    // A key's name with an underscore would be one only a CLI user knows.
+                    if k.key.contains('_') {
+                        assert!(
+                            !words.contains(k.key),
+                            "step {} names `{}`: {words}",
+                            i + 1,
+                            k.key
+                        );
+                    }
+                }
+            }
+        }
     }
 
     #[test]

@@ -170,7 +170,13 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
     let name = signal_name(s.spectrum_signal);
     notes.push(Note {
         id: "raw-peak",
-        title: "Why the paper's 0.353 Hz is 1/T",
+        // The paper's 0.353 Hz is its braking record's bin 1: on a belt, or where the raw
+        // peak lies elsewhere, the title does not speak of it.
+        title: match (sp.raw_peak_in_first_bin, s.wheel_motion) {
+            (true, WheelMode::Braking) => "Why the paper's 0.353 Hz is 1/T",
+            (true, _) => "Why the raw spectrum peaks at 1/T",
+            (false, _) => "The raw spectrum's peak and the analysed one",
+        },
         text: if sp.raw_peak_in_first_bin {
             format!(
                 "The raw FFT of the {name} (no detrend, no window) over T = {:.4} s has its largest bin at bin 1, f = 1/T = {:.4} Hz. \

@@ -13,6 +13,7 @@ mod friction;
 mod friction_law;
 mod phase_portrait;
 mod resonance;
+mod reuse;
 mod root_locus;
 mod schematic;
 mod solid_convergence;

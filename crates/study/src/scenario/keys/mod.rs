@@ -255,6 +255,30 @@ impl fmt::Debug for KeySpec {
 }
 
 impl KeySpec {
+    /// Whether scenario `s` uses the key: a law's coefficients only with that law, the
+    /// solid's mesh only with the solid, the static ratio only with stick and slip, the
+    /// mode-coupling keys only with that model. The page folds away the keys that do
+    /// not apply; they keep their values and still travel in the link.
+    pub fn applies(&self, s: &Scenario) -> bool {
+        use super::{CompensatorModel, ContactMode, Material, ModelKind};
+        let k = self.key;
+        if k == "mu_constant" {
+            s.material == Material::Constant
+        } else if k.starts_with("mu_k") {
+            s.material == Material::Custom
+        } else if k.starts_with("stribeck_") {
+            s.material == Material::Stribeck
+        } else if k == "solid_mesh_mm" {
+            s.compensator_model == CompensatorModel::Solid
+        } else if k == "mu_static_ratio" {
+            s.contact == ContactMode::StickSlip
+        } else if k.starts_with("mc_") {
+            s.model == ModelKind::ModeCoupling
+        } else {
+            true
+        }
+    }
+
     /// Looks a key up by name.
     pub fn find(key: &str) -> Result<&'static KeySpec, ScenarioError> {
         KEYS.iter()
