@@ -14,15 +14,7 @@ use super::canvas::Canvas;
 use super::{now_ms, Ctx};
 use view::figures::Figure;
 use view::kit::Style;
-
-/// Slow-motion factors offered: simulated seconds per wall-clock second.
-const SLOW: [(f64, &str); 5] = [
-    (1e-1, "1/10"),
-    (1e-2, "1/100"),
-    (1e-3, "1/1000"),
-    (1e-4, "1/10 000"),
-    (1.0, "real time"),
-];
+use view::motion::SLOW;
 
 /// How often the time plots follow the picture while it plays [ms].
 const CURSOR_EVERY_MS: f64 = 150.0;
@@ -83,6 +75,7 @@ pub(super) fn Animation(figure: Figure) -> impl IntoView {
         end: RwSignal::new(1.0),
         cursor: ctx.cursor,
     };
+    let chosen = StoredValue::new(false);
     let draws = RwSignal::new(0u32);
     let plot_error = RwSignal::new(None::<String>);
 
@@ -105,6 +98,16 @@ pub(super) fn Animation(figure: Figure) -> impl IntoView {
                 t.unwrap_or(1.0)
             })
         });
+        // Until the user picks a speed, one period of the run's dominant vibration
+        // lasts about 5 s on screen.
+        if !chosen.get_value() {
+            if let Some(f) = ctx
+                .out
+                .with(|o| o.as_ref().map(|o| view::motion::dominant_hz(&o.results)))
+            {
+                a.slow.set(view::motion::slow_motion_for(f));
+            }
+        }
         if let Some(e) = end {
             a.end.set(e);
             if a.t.get_untracked() > e {
@@ -175,7 +178,7 @@ pub(super) fn Animation(figure: Figure) -> impl IntoView {
                 </label>
                 <label>"slow motion "
                     <select data-testid=format!("slow-{id}") on:change=move |ev| {
-                        if let Ok(v) = event_target_value(&ev).parse::<f64>() { a.slow.set(v); }
+                        if let Ok(v) = event_target_value(&ev).parse::<f64>() { chosen.set_value(true); a.slow.set(v); }
                     }>
                         {SLOW.iter().map(|&(f, name)| view! {
                             <option value=f.to_string() selected=move || a.slow.get() == f>{format!("×{name}")}</option>

@@ -5,17 +5,18 @@ use std::collections::BTreeMap;
 use std::rc::Rc;
 
 use leptos::prelude::*;
-use wasm_bindgen::JsValue;
+use wasm_bindgen::{JsCast, JsValue};
 
 use super::animation::Animation;
-use super::controls::ParamGroup;
+use super::controls::{KeyGroup, ParamGroup};
 use super::map::MapPanel;
 use super::plots::Plot;
+use super::print::PrintHead;
 use super::tables::Tables;
 use super::tour::TourPanel;
 use super::{download_text, now_ms, Ctx, Out};
 use study::scenario::{Scenario, PRESETS};
-use study::{Engine, Results};
+use study::Engine;
 use view::figures::Figure;
 use view::page::PageState;
 use view::views::View;
@@ -115,12 +116,15 @@ pub fn App() -> impl IntoView {
         set_url(&ctx);
     });
 
-    Effect::new(move |_| {
-        let s = ctx.scenario.get();
+    // One run per animation frame: the input events of a drag that arrive within a
+    // frame set the scenario, and the frame computes the latest one (the latest value
+    // wins).
+    let run_now = move || {
+        let s = ctx.scenario.get_untracked();
         // The view's stages; the engine reuses every stage whose input is unchanged, so
         // a switch of view computes only what the new view adds.
-        let needs = ctx.view.get().needs();
-        let approval = approvals.get();
+        let needs = ctx.view.get_untracked().needs();
+        let approval = approvals.get_untracked();
         let approved = approval != approved_seen.get();
         approved_seen.set(approval);
         let estimate = engine.borrow().estimate(&s);
@@ -165,6 +169,45 @@ pub fn App() -> impl IntoView {
                 "Not computed: {e}. The plots show the last good result."
             ))),
         }
+    };
+    let scheduled = Rc::new(std::cell::Cell::new(false));
+    Effect::new(move |_| {
+        ctx.scenario.track();
+        ctx.view.track();
+        approvals.track();
+        if scheduled.replace(true) {
+            return;
+        }
+        let in_frame = {
+            let scheduled = Rc::clone(&scheduled);
+            let run_now = run_now.clone();
+            wasm_bindgen::closure::Closure::once_into_js(move || {
+                scheduled.set(false);
+                run_now();
+            })
+        };
+        let asked = web_sys::window().map(|w| w.request_animation_frame(in_frame.unchecked_ref()));
+        if !matches!(asked, Some(Ok(_))) {
+            // No frames to wait for: run at once.
+            scheduled.set(false);
+            run_now();
+        }
+    });
+
+    // The figures on screen change with the view and the compensator model only: a
+    // memo, so that a slider move keeps every canvas.
+    let shown = Memo::new(move |_| ctx.view.get().shown_figures(&ctx.scenario.read()));
+    // The view follows the model: a preset or a `model` choice of the other model opens
+    // its view.
+    Effect::new(move |_| {
+        let model = ctx.scenario.with(|s| s.model);
+        let current = ctx.view.get_untracked();
+        if current.model() != model {
+            let next = ctx
+                .scenario
+                .with_untracked(|s| View::for_scenario(s, current));
+            ctx.view.set(next);
+        }
     });
 
     let on_preset = move |ev: leptos::ev::Event| {
@@ -178,6 +221,12 @@ pub fn App() -> impl IntoView {
         }
     };
     let copied = RwSignal::new(false);
+    // On a phone: the header's secondary buttons and the controls' panel, each behind a
+    // button.
+    let menu_open = RwSignal::new(false);
+    let params_open = RwSignal::new(false);
+    // A printed report shows every note whole.
+    super::print::open_notes_before_print();
     let copy_link = move |_| {
         if let Some(w) = web_sys::window() {
             let href = w.location().href().unwrap_or_default();
@@ -197,18 +246,21 @@ pub fn App() -> impl IntoView {
     };
 
     view! {
+        <PrintHead/>
         <header class="top">
             <div class="title">
                 <h1>"brakevib"</h1>
                 <p class="sub">"Friction-induced vibration of a railway tread brake — the whole chain of Kunla & Suebsomran (2026), computed in your browser."</p>
             </div>
-            <div class="actions">
+            <div class="actions" class:open=move || menu_open.get()>
                 <label for="preset">"Preset "</label>
                 <select id="preset" data-testid="preset" on:change=on_preset prop:value=move || ctx.preset.get()>
                     {PRESETS.iter().map(|p| view! { <option value=p.name title=p.description>{p.name}</option> }).collect_view()}
                 </select>
+                <button class="menu-toggle" data-testid="menu-toggle" aria-expanded=move || menu_open.get().to_string()
+                    on:click=move |_| menu_open.update(|m| *m = !*m)>"Menu"</button>
                 <button data-testid="tour-start" on:click=move |_| super::tour::go(ctx, ctx.tour.get_untracked().unwrap_or(1))>"Guided tour"</button>
-                <button data-testid="present" aria-pressed=move || ctx.present.get().to_string()
+                <button class="secondary" data-testid="present" aria-pressed=move || ctx.present.get().to_string()
                     on:click=move |_| {
                         let on = !ctx.present.get_untracked();
                         ctx.present.set(on);
@@ -216,10 +268,10 @@ pub fn App() -> impl IntoView {
                             let _ = b.class_list().toggle_with_force("present", on);
                         }
                     }>{move || if ctx.present.get() { "Normal size" } else { "Presentation mode" }}</button>
-                <button data-testid="print" on:click=move |_| { if let Some(w) = web_sys::window() { let _ = w.print(); } }>"Print report"</button>
-                <button data-testid="copy-link" on:click=copy_link>{move || if copied.get() { "Link copied" } else { "Copy link" }}</button>
-                <button data-testid="download-series" on:click=download_series>"Time series CSV"</button>
-                <button data-testid="download-spectrum" on:click=download_spectrum>"Spectrum CSV"</button>
+                <button class="secondary" data-testid="print" on:click=move |_| { if let Some(w) = web_sys::window() { let _ = w.print(); } }>"Print report"</button>
+                <button class="secondary" data-testid="copy-link" on:click=copy_link>{move || if copied.get() { "Link copied" } else { "Copy link" }}</button>
+                <button class="secondary" data-testid="download-series" on:click=download_series>"Time series CSV"</button>
+                <button class="secondary" data-testid="download-spectrum" on:click=download_spectrum>"Spectrum CSV"</button>
             </div>
         </header>
         <div class="error-banner" data-testid="run-error" role="alert" class:hidden=move || run_error.get().is_none() && notice.get().is_none()>
@@ -239,19 +291,32 @@ pub fn App() -> impl IntoView {
                     class:active=move || ctx.view.get() == v
                     aria-pressed=move || (ctx.view.get() == v).to_string()
                     on:click=move |_| {
+                        let s = ctx.scenario.get_untracked();
+                        let next = v.scenario(&s);
                         ctx.view.set(v);
+                        if next != s {
+                            ctx.scenario.set(next);
+                        }
                         set_url(&ctx);
                     }>{v.title()}</button>
             }).collect_view()}
         </nav>
         <main class="layout">
-            <aside class="params" aria-label="Parameters">
-                {move || ctx.view.get().groups().iter().map(|&g| view! { <ParamGroup group=g/> }).collect_view()}
+            <aside class="params" id="params" aria-label="Parameters" class:open=move || params_open.get()>
+                <button class="params-close" data-testid="params-close" on:click=move |_| params_open.set(false)>"Close"</button>
+                {move || {
+                    let v = ctx.view.get();
+                    view! {
+                        <KeyGroup view=v/>
+                        {v.groups().iter().map(|&g| view! { <ParamGroup group=g view=v/> }).collect_view()}
+                    }
+                }}
             </aside>
             <section class="results">
                 <Readouts/>
+                <SolidOffer/>
                 <div class="plots">
-                    {move || ctx.view.get().figures().iter().map(|&figure| match figure {
+                    {move || shown.get().into_iter().map(|figure| match figure {
                         Figure::StabilityMap => view! { <MapPanel/> }.into_any(),
                         Figure::Schematic | Figure::CouplingSchematic => view! { <Animation figure=figure/> }.into_any(),
                         _ => view! { <Plot figure=figure/> }.into_any(),
@@ -261,42 +326,88 @@ pub fn App() -> impl IntoView {
                 <Tables/>
             </section>
         </main>
+        <button class="params-toggle" data-testid="params-toggle" aria-controls="params"
+            aria-expanded=move || params_open.get().to_string()
+            on:click=move |_| params_open.update(|o| *o = !*o)>
+            {move || if params_open.get() { "Show the results" } else { "Parameters" }}
+        </button>
         <footer class="foot">
             "brakevib computes everything client-side; nothing leaves the page. Source study: N. Kunla, A. Suebsomran, Sound & Vibration 60(1) 3813, 2026."
         </footer>
     }
 }
 
+/// The view's readout cards ([`view::readouts`]); a card is re-rendered only when its
+/// text changes.
 #[component]
 fn Readouts() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
-    let r = move || ctx.out.with(|o| o.as_ref().map(|o| o.results.clone()));
-    let field = move |f: fn(&Results) -> String| move || r().map(|r| f(&r)).unwrap_or_default();
+    let cards = move || {
+        let v = ctx.view.get();
+        ctx.out
+            .with(|o| o.as_ref().map(|o| view::readouts::readouts(v, &o.results)))
+            .unwrap_or_default()
+    };
     view! {
-        <div class="readouts">
-            <div class="card"><span class="k">"Block natural frequency"</span><span class="v" data-testid="readout-natural-hz">{field(|r| format!("{:.2} Hz", r.response.natural_frequency_hz))}</span></div>
-            <div class="card"><span class="k">"Raw peak (paper's reading)"</span><span class="v" data-testid="readout-raw-peak">{field(|r| format!("{:.4} Hz{}", r.response.raw_peak_hz, if r.response.raw_peak_in_first_bin { " = 1/T" } else { "" }))}</span></div>
-            <div class="card"><span class="k">"Analysed peak"</span><span class="v" data-testid="readout-peak">{field(|r| r.response.peak_hz.map_or("none".into(), |f| format!("{f:.2} Hz{}", if r.response.peak_is_drift { " (drift)" } else { "" })))}</span></div>
-            <div class="card"><span class="k">"Resolution 1/T"</span><span class="v" data-testid="readout-resolution">{field(|r| format!("{:.4} Hz", r.response.resolution_hz))}</span></div>
-            <div class="card"><span class="k">"Contact"</span><span class="v" data-testid="status">{field(|r| match r.response.stick_time_s { Some(t) => format!("sticks at {t:.4} s"), None => "slides throughout".into() })}</span></div>
-            <div class="card"><span class="k">"Solver"</span><span class="v small" data-testid="solver-stats">{field(|r| format!("{} acc. / {} rej. steps, {} RHS", r.response.steps_accepted, r.response.steps_rejected, r.response.rhs_evaluations))}</span></div>
+        <div class="readouts" data-testid="readouts">
+            <For each=cards key=|c| (c.id, c.value.clone()) children=|c| view! {
+                <div class="card"><span class="k">{c.label}</span><span class="v" data-testid=c.id>{c.value}</span></div>
+            }/>
             <div class="card"><span class="k">"Chain computed in"</span><span class="v" data-testid="compute-ms">{move || ctx.out.with(|o| o.as_ref().map(|o| format!("{:.1} ms", o.ms))).unwrap_or_default()}</span></div>
         </div>
     }
 }
 
+/// The compensator view's offer of the solid model, where the beam is selected.
+#[component]
+fn SolidOffer() -> impl IntoView {
+    let ctx = expect_context::<Ctx>();
+    let offered = Memo::new(move |_| ctx.view.get().offers_solid(&ctx.scenario.read()));
+    let choose = move |_| {
+        let mut next = ctx.scenario.get_untracked();
+        if next.set("compensator_model", "solid").is_ok() {
+            ctx.scenario.set(next);
+        }
+    };
+    view! {
+        <div class="offer" data-testid="solid-offer" class:hidden=move || !offered.get()>
+            <p>"The modes come from the beam model. The axisymmetric solid (harmonics 0–2, the same profile) tells how far a short, thick rod departs from it."</p>
+            <button data-testid="use-solid" on:click=choose>"Compute the solid model too"</button>
+        </div>
+    }
+}
+
+/// The notes the view shows, in the chain's order, each collapsed to its first
+/// sentence; a note's DOM stays while its text does not change.
 #[component]
 fn Notes() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
+    let notes = move || {
+        let ids = ctx.view.get().notes();
+        ctx.out
+            .with(|o| {
+                o.as_ref().map(|o| {
+                    ids.iter()
+                        .filter_map(|id| o.results.notes.iter().find(|n| n.id == *id).cloned())
+                        .collect::<Vec<_>>()
+                })
+            })
+            .unwrap_or_default()
+    };
     view! {
         <section class="notes" aria-label="Teaching notes">
             <h2>"What the numbers say"</h2>
-            {move || ctx.out.with(|o| o.as_ref().map(|o| o.results.notes.iter().map(|n| view! {
-                <article class="note" data-testid=format!("note-{}", n.id)>
-                    <h3>{n.title}</h3>
-                    <p>{n.text.clone()}</p>
-                </article>
-            }).collect_view()))}
+            <For each=notes key=|n| (n.id, n.text.clone()) children=|n| {
+                let (first, rest) = view::words::first_sentence(&n.text);
+                let (first, rest) = (first.to_owned(), rest.to_owned());
+                let more = !rest.is_empty();
+                view! {
+                    <details class="note" data-testid=format!("note-{}", n.id)>
+                        <summary><strong>{n.title}</strong>" "<span class="lead">{first}</span>{more.then(|| view! { <span class="more">" more"</span> })}</summary>
+                        <p>{rest}</p>
+                    </details>
+                }
+            }/>
         </section>
     }
 }

@@ -7,6 +7,7 @@ use super::Ctx;
 use study::results::shown_value;
 use study::scenario::{Group, Hint, KeySpec, Kind, Scenario, Value, KEYS, SLIDER_STEPS};
 use study::Results;
+use view::views::View;
 
 /// The hint shown beside a key, from the results (no physics: a field, formatted).
 fn hint_text(spec: &KeySpec, r: Option<&Results>) -> Option<String> {
@@ -24,13 +25,70 @@ fn fmt_shown(x: f64) -> String {
     study::scenario::fmt_num(format!("{x:.5e}").parse().unwrap_or(x))
 }
 
+/// A group's keys: those the scenario uses, then the others folded away (a law not
+/// selected, the solid's mesh with the beam), kept reachable and in the link.
 #[component]
-pub(super) fn ParamGroup(group: Group) -> impl IntoView {
-    let keys: Vec<&'static KeySpec> = KEYS.iter().filter(|k| k.group == group).collect();
+pub(super) fn ParamGroup(group: Group, view: View) -> impl IntoView {
+    let ctx = expect_context::<Ctx>();
+    // The view's key keys sit in their own group on top.
+    let keys: Vec<&'static KeySpec> = KEYS
+        .iter()
+        .filter(|k| k.group == group && !view.key_keys().contains(&k.key))
+        .collect();
+    // Which keys apply changes only with a choice (the law, the model): a memo, so a
+    // slider move re-renders no control.
+    let keys0 = keys.clone();
+    let split = Memo::new(move |_| {
+        let s = ctx.scenario.read();
+        keys0.iter().map(|k| k.applies(&s)).collect::<Vec<bool>>()
+    });
+    let keys2 = keys.clone();
+    let used = move || {
+        let on = split.get();
+        keys2
+            .iter()
+            .zip(on)
+            .filter(|(_, a)| *a)
+            .map(|(&spec, _)| view! { <Control spec=spec/> })
+            .collect_view()
+    };
+    let unused_keys = move || {
+        let on = split.get();
+        keys.iter()
+            .zip(on)
+            .filter(|(_, a)| !*a)
+            .map(|(&spec, _)| spec)
+            .collect::<Vec<_>>()
+    };
     view! {
-        <details class="group" open=true>
+        <details class="group" open=true data-testid=format!("group-{}", group.title())>
             <summary>{group.title()}</summary>
-            {keys.into_iter().map(|spec| view! { <Control spec=spec/> }).collect_view()}
+            {used}
+            {move || {
+                let rest = unused_keys();
+                (!rest.is_empty()).then(|| view! {
+                    <details class="unused" data-testid="unused-keys">
+                        <summary>{format!("Not used by this scenario ({})", rest.len())}</summary>
+                        {rest.into_iter().map(|spec| view! { <Control spec=spec/> }).collect_view()}
+                    </details>
+                })
+            }}
+        </details>
+    }
+}
+
+/// The view's three or four most important keys, on top of its controls.
+#[component]
+pub(super) fn KeyGroup(view: View) -> impl IntoView {
+    let specs: Vec<&'static KeySpec> = view
+        .key_keys()
+        .iter()
+        .filter_map(|k| KeySpec::find(k).ok())
+        .collect();
+    view! {
+        <details class="group key-group" open=true data-testid="key-group">
+            <summary>"Key parameters"</summary>
+            {specs.into_iter().map(|spec| view! { <Control spec=spec/> }).collect_view()}
         </details>
     }
 }

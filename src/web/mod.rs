@@ -11,6 +11,7 @@
 //! * [`map`] — the stability map: axes, metric, background cells, click to set;
 //! * [`tour`] — the guided tour's panel, its keys and the dimming of other plots;
 //! * [`tables`] — the reproduction and resonance tables;
+//! * [`print`] — the printed report's head and unfolded notes;
 //! * [`canvas`] — plotters' canvas backend with text measured by the canvas.
 
 mod animation;
@@ -19,6 +20,7 @@ mod canvas;
 mod controls;
 mod map;
 mod plots;
+mod print;
 mod tables;
 mod tour;
 
@@ -123,6 +125,27 @@ pub(crate) fn plot_scale(present: bool) -> f64 {
     } else {
         dpr
     }
+}
+
+/// Sets `visible` while `el` is on screen or within one screen of it
+/// (IntersectionObserver; without one, always).
+pub(crate) fn observe_visibility(el: &web_sys::Element, visible: RwSignal<bool>) {
+    let cb = wasm_bindgen::closure::Closure::<dyn FnMut(js_sys::Array)>::new(
+        move |entries: js_sys::Array| {
+            for e in entries.iter() {
+                if let Ok(e) = e.dyn_into::<web_sys::IntersectionObserverEntry>() {
+                    visible.set(e.is_intersecting());
+                }
+            }
+        },
+    );
+    let init = web_sys::IntersectionObserverInit::new();
+    init.set_root_margin("100% 0px");
+    match web_sys::IntersectionObserver::new_with_options(cb.as_ref().unchecked_ref(), &init) {
+        Ok(obs) => obs.observe(el),
+        Err(_) => visible.set(true),
+    }
+    cb.forget();
 }
 
 pub(crate) fn download_url(name: &str, url: &str) {

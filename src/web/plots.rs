@@ -49,7 +49,13 @@ pub(super) fn Plot(figure: Figure) -> impl IntoView {
     let shown = RwSignal::new(None::<(f64, f64)>);
     let drag = RwSignal::new(None::<Drag>);
 
-    // Redraw when the container changes size.
+    // Only a canvas on screen (or within a screen of it) draws; one off screen draws
+    // when it comes into view.
+    let visible = RwSignal::new(false);
+    // What the canvas shows now: the results, the style and the size it was drawn with.
+    let last = StoredValue::new_local(None::<(std::rc::Rc<study::Results>, Style, u32)>);
+
+    // Redraw when the container changes size, and learn when it is on screen.
     Effect::new(move |_| {
         let Some(el) = canvas.get() else { return };
         let cb = wasm_bindgen::closure::Closure::<dyn FnMut(js_sys::Array)>::new(
@@ -61,19 +67,14 @@ pub(super) fn Plot(figure: Figure) -> impl IntoView {
             obs.observe(&el);
         }
         cb.forget();
+        super::observe_visibility(&el, visible);
     });
 
     Effect::new(move |_| {
-        size_tick.track();
+        let tick = size_tick.get();
         let log_amplitude = log.get();
         let cursor_s = ctx.cursor.get();
         let Some(out) = ctx.out.get() else { return };
-        let Some(el) = canvas.get() else { return };
-        let c: web_sys::HtmlCanvasElement = el;
-        let Some(backend) = super::sized_backend(&c, 200) else {
-            return;
-        };
-        let root = backend.into_drawing_area();
         let style = Style {
             scale: super::plot_scale(ctx.present.get()),
             log_amplitude,
@@ -81,6 +82,25 @@ pub(super) fn Plot(figure: Figure) -> impl IntoView {
             // Only the time plots follow the window (the others need not redraw).
             time_window: if timed { ctx.zoom.get() } else { None },
         };
+        if !visible.get() {
+            return;
+        }
+        // The same drawing as the one on the canvas: keep it.
+        let unchanged = last.with_value(|l| {
+            l.as_ref().is_some_and(|(r, st, t)| {
+                *st == style && *t == tick && figure.same_drawing(r, &out.results)
+            })
+        });
+        last.set_value(Some((out.results.clone(), style, tick)));
+        if unchanged {
+            return;
+        }
+        let Some(el) = canvas.get() else { return };
+        let c: web_sys::HtmlCanvasElement = el;
+        let Some(backend) = super::sized_backend(&c, 200) else {
+            return;
+        };
+        let root = backend.into_drawing_area();
         let res = figure.draw::<Canvas>(&root, &out.results, &style);
         match res {
             Ok(d) => {

@@ -117,26 +117,42 @@ fn CompensatorTables() -> impl IntoView {
 #[component]
 pub(super) fn Tables() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
+    // The rows as text: a row's DOM stays while its text does not change (most moves
+    // change no number of the brake and the stop).
     let repro = move || {
-        ctx.out.with(|o| {
-            o.as_ref().map(|o| {
-                o.results
-                    .reproduction
-                    .iter()
-                    .map(|r| {
-                        let off = r.deviation_percent.abs() > 0.5;
-                        view! {
-                            <tr class:off=off>
-                                <td>{r.source}</td><td>{r.quantity}</td><td class="n">{format!("{}", r.paper)}</td>
-                                <td class="n">{format!("{:.4}", r.computed)}</td><td>{r.unit}</td>
-                                <td class="n">{format!("{:+.2} %", r.deviation_percent)}</td><td class="why">{r.reason.clone()}</td>
-                            </tr>
-                        }
-                    })
-                    .collect_view()
+        ctx.out
+            .with(|o| {
+                o.as_ref().map(|o| {
+                    o.results
+                        .reproduction
+                        .iter()
+                        .map(|r| {
+                            (
+                                r.deviation_percent.abs() > 0.5,
+                                [
+                                    r.source.to_owned(),
+                                    r.quantity.to_owned(),
+                                    format!("{}", r.paper),
+                                    format!("{:.4}", r.computed),
+                                    r.unit.to_owned(),
+                                    format!("{:+.2} %", r.deviation_percent),
+                                    r.reason.clone(),
+                                ],
+                            )
+                        })
+                        .collect::<Vec<_>>()
+                })
             })
-        })
+            .unwrap_or_default()
     };
+    // The paper's comparison belongs to the paper's view of a braked wheel, not a belt.
+    let paper_table = move || {
+        ctx.view.get() == View::Paper
+            && ctx
+                .scenario
+                .with(|s| s.wheel_motion == study::scenario::WheelMode::Braking)
+    };
+    let resonance_tables = move || matches!(ctx.view.get(), View::Paper | View::Compensator);
     let resonance = move || {
         ctx.out.with(|o| {
             o.as_ref().map(|o| {
@@ -185,11 +201,20 @@ pub(super) fn Tables() -> impl IntoView {
     let damping = move || ctx.scenario.with(|s| s.compensator_damping_ratio);
     view! {
         <section class="tables">
+            <div class:hidden=move || !paper_table()>
             <h2>"The paper against brakevib"</h2>
             <table data-testid="repro-table">
                 <thead><tr><th>"Source"</th><th>"Quantity"</th><th>"Paper"</th><th>"brakevib"</th><th>"Unit"</th><th>"Deviation"</th><th>"Why"</th></tr></thead>
-                <tbody>{repro}</tbody>
+                <tbody><For each=repro key=|row| row.clone() children=|(off, [src, q, paper, computed, unit, dev, why])| view! {
+                    <tr class:off=off>
+                        <td>{src}</td><td>{q}</td><td class="n">{paper}</td>
+                        <td class="n">{computed}</td><td>{unit}</td>
+                        <td class="n">{dev}</td><td class="why">{why}</td>
+                    </tr>
+                }/></tbody>
             </table>
+            </div>
+            <div class:hidden=move || !resonance_tables()>
             <h2>"Resonance (for each measured excitation, the closest mode its force can drive)"</h2>
             <p class="table-note">"Excitations are lines measured in the analysed spectrum (amplitude relative to its strongest peak); a harmonic is listed only where it stands 20 dB above the leakage floor. Amplification with the compensator's assumed damping ζ_c = "{damping}"."</p>
             <table data-testid="resonance-table">
@@ -201,6 +226,7 @@ pub(super) fn Tables() -> impl IntoView {
                 <thead><tr><th>"Mode"</th><th>"Kind"</th><th>"f [Hz]"</th><th>"Why not"</th></tr></thead>
                 <tbody>{undriven}</tbody>
             </table>
+            </div>
             {move || matches!(ctx.view.get(), View::Paper | View::Compensator).then(|| view! { <CompensatorTables/> })}
         </section>
     }

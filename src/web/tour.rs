@@ -23,6 +23,19 @@ pub(super) fn go(ctx: Ctx, n: usize) {
     ctx.scenario.set(s);
 }
 
+/// Scrolls the page so that `figure`'s panel is on screen, below the tour's panel.
+fn scroll_to(figure: Figure) {
+    let Some(doc) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    let sel = format!("[data-testid='plot-{}']", figure.id());
+    if let Ok(Some(el)) = doc.query_selector(&sel) {
+        let opts = web_sys::ScrollIntoViewOptions::new();
+        opts.set_block(web_sys::ScrollLogicalPosition::Center);
+        el.scroll_into_view_with_scroll_into_view_options(&opts);
+    }
+}
+
 /// Whether `figure` is dimmed by the open tour step (not one of its figures).
 pub(super) fn dimmed(ctx: Ctx, figure: Figure) -> bool {
     ctx.tour
@@ -72,6 +85,23 @@ pub(super) fn TourPanel() -> impl IntoView {
         let _ = w.add_event_listener_with_callback("keydown", handler.as_ref().unchecked_ref());
     }
     handler.forget();
+
+    // Each step brings its first lit plot into view (after the view has rendered it).
+    Effect::new(move |_| {
+        let Some(first) = ctx
+            .tour
+            .get()
+            .and_then(tour::step)
+            .and_then(|st| st.figures.first().copied())
+        else {
+            return;
+        };
+        let scroll = wasm_bindgen::closure::Closure::once_into_js(move || scroll_to(first));
+        if let Some(w) = web_sys::window() {
+            let _ =
+                w.set_timeout_with_callback_and_timeout_and_arguments_0(scroll.unchecked_ref(), 80);
+        }
+    });
 
     let step = move || ctx.tour.get().and_then(tour::step);
     let n = move || ctx.tour.get().unwrap_or(1);
