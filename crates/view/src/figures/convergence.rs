@@ -19,12 +19,23 @@ pub(super) fn draw<DB: DrawingBackend>(
     let n_max = c.last().map_or(128.0, |p| f64::from(p.elements)).max(2.0);
     let (a_lo, a_hi) = range(c.iter().map(|p| p.f1_hz).chain([216.5]));
     let (b_lo, b_hi) = range(c.iter().filter_map(|p| p.f2_hz).chain([1298.3]));
+    // Both curves rise to the paper's lines across the whole width: the legend gets a
+    // band of its own above them.
+    let entries = [
+        ("f₁ (left axis)", BLUE),
+        ("f₂ (right axis)", GREEN),
+        ("paper: 216.5 / 1298.3 Hz", RED),
+    ];
+    let caption = "Mesh convergence of modes 1 and 2";
+    let plot_h = plot_height(root, caption, &st.font(13.0), st.px(8.0), x_area(st))?;
+    let a_hi = legend_room(root, &entries, (a_lo, a_hi), plot_h, st)?;
+    let b_hi = legend_room(root, &entries, (b_lo, b_hi), plot_h, st)?;
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
-        .caption("Mesh convergence of modes 1 and 2", st.font(13.0))
-        .x_label_area_size(st.px(34.0))
-        .y_label_area_size(st.px(52.0))
-        .right_y_label_area_size(st.px(52.0))
+        .caption(caption, st.font(13.0))
+        .x_label_area_size(x_area(st))
+        .y_label_area_size(y_area(root, (a_lo, a_hi), st)?)
+        .right_y_label_area_size(y_area(root, (b_lo, b_hi), st)?)
         .build_cartesian_2d((1.0..n_max * 1.2).log_scale(), a_lo..a_hi)
         .map_err(err)?
         .set_secondary_coord((1.0..n_max * 1.2).log_scale(), b_lo..b_hi);
@@ -33,6 +44,7 @@ pub(super) fn draw<DB: DrawingBackend>(
         .configure_mesh()
         .x_desc("elements (log)")
         .y_desc("f₁ [Hz]")
+        .y_label_formatter(&|v| ticks::Ticks::new(a_lo, a_hi).label(*v))
         .x_label_formatter(&|v| {
             let n = v.round();
             if (v - n).abs() < 1e-6 && n >= 1.0 && (n as u64).is_power_of_two() {
@@ -41,8 +53,8 @@ pub(super) fn draw<DB: DrawingBackend>(
                 String::new()
             }
         })
-        .label_style(st.font(11.0))
-        .axis_desc_style(st.font(12.0))
+        .label_style(st.font(TICK_PT))
+        .axis_desc_style(st.font(AXIS_TITLE_PT))
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(err)?;
@@ -52,6 +64,14 @@ pub(super) fn draw<DB: DrawingBackend>(
         .iter()
         .filter_map(|p| Some((f64::from(p.elements), p.f2_hz?)))
         .collect();
+    let mut ink = Ink::default();
+    ink.add(root, &chart, &p1);
+    ink.add(root, &chart, &[(1.0, 216.5), (n_max * 1.2, 216.5)]);
+    {
+        let sec = chart.borrow_secondary();
+        ink.add(root, sec, &p2);
+        ink.add(root, sec, &[(1.0, 1298.3), (n_max * 1.2, 1298.3)]);
+    }
     chart
         .draw_series(LineSeries::new(p1.clone(), st.line(BLUE, 1.5)))
         .map_err(err)?;
@@ -82,15 +102,11 @@ pub(super) fn draw<DB: DrawingBackend>(
             st.line(RED, 1.0),
         )))
         .map_err(err)?;
-    legend(
+    legend_clear(
         root,
         chart.plotting_area().get_pixel_range(),
-        &[
-            ("f₁ (left axis)", BLUE),
-            ("f₂ (right axis)", GREEN),
-            ("paper: 216.5 / 1298.3 Hz", RED),
-        ],
-        Corner::UpperRight,
+        &entries,
+        &ink,
         st,
     )?;
     done(root)

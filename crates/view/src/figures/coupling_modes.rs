@@ -53,8 +53,8 @@ pub(super) fn draw<DB: DrawingBackend>(
         let mut chart = ChartBuilder::on(area)
             .margin(st.px(8.0))
             .caption(title, st.font(12.0))
-            .x_label_area_size(st.px(34.0))
-            .y_label_area_size(st.px(52.0))
+            .x_label_area_size(x_area(st))
+            .y_label_area_size(y_area(root, (lo, hi), st)?)
             .build_cartesian_2d(mu_lo..mu_hi, lo..hi)
             .map_err(err)?;
         axes(&mut chart, "μ [-]", ydesc, st)?;

@@ -37,11 +37,15 @@ pub(super) fn draw<DB: DrawingBackend>(
     let (x, y) = (um(col(CoupledColumn::X)), um(col(CoupledColumn::Y)));
     let halves = root.split_evenly((2, 1));
     let (lo, hi) = range(x.iter().chain(&y).copied());
+    let entries = [("x tangential", BLUE), ("y normal", ORANGE)];
+    let caption = "Displacements from the disturbance";
+    let plot_h = plot_height(&halves[0], caption, &st.font(12.0), st.px(8.0), x_area(st))?;
+    let hi = legend_room(root, &entries, (lo, hi), plot_h, st)?;
     let mut chart = ChartBuilder::on(&halves[0])
         .margin(st.px(8.0))
-        .caption("Displacements from the disturbance", st.font(12.0))
-        .x_label_area_size(st.px(30.0))
-        .y_label_area_size(st.px(56.0))
+        .caption(caption, st.font(12.0))
+        .x_label_area_size(x_area(st))
+        .y_label_area_size(y_area(root, (lo, hi), st)?)
         .build_cartesian_2d(t0..t1, lo..hi)
         .map_err(err)?;
     axes(&mut chart, "t [s]", "x, y [µm]", st)?;
@@ -55,19 +59,13 @@ pub(super) fn draw<DB: DrawingBackend>(
             .map_err(err)?;
     }
     let area = chart.plotting_area().get_pixel_range();
-    legend(
-        root,
-        area.clone(),
-        &[("x tangential", BLUE), ("y normal", ORANGE)],
-        Corner::UpperLeft,
-        st,
-    )?;
+    legend(root, area.clone(), &entries, Corner::UpperLeft, st)?;
     let (nlo, nhi) = range(col(CoupledColumn::Normal).iter().copied());
     let mut chart = ChartBuilder::on(&halves[1])
         .margin(st.px(8.0))
         .caption("Normal force N = max(0, N₀ + k_c y)", st.font(12.0))
-        .x_label_area_size(st.px(30.0))
-        .y_label_area_size(st.px(56.0))
+        .x_label_area_size(x_area(st))
+        .y_label_area_size(y_area(root, (nlo, nhi), st)?)
         .build_cartesian_2d(t0..t1, nlo..nhi)
         .map_err(err)?;
     axes(&mut chart, "t [s]", "N [N]", st)?;

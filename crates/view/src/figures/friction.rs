@@ -22,12 +22,17 @@ pub(super) fn draw<DB: DrawingBackend>(
     let col = |c: BlockColumn| s.col(c).get(k.clone()).unwrap_or(&[]);
     let (flo, fhi) = range(col(BlockColumn::Friction).iter().copied());
     let (mlo, mhi) = range(col(BlockColumn::Mu).iter().copied());
+    let entries = [("F_u (left axis)", BLUE), ("μ (right axis)", ORANGE)];
+    let caption = "Friction force F_u and coefficient μ";
+    let plot_h = plot_height(root, caption, &st.font(14.0), st.px(8.0), x_area(st))?;
+    let fhi = legend_room(root, &entries, (flo, fhi), plot_h, st)?;
+    let mhi = legend_room(root, &entries, (mlo, mhi), plot_h, st)?;
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
-        .caption("Friction force F_u and coefficient μ", st.font(14.0))
-        .x_label_area_size(st.px(34.0))
-        .y_label_area_size(st.px(52.0))
-        .right_y_label_area_size(st.px(48.0))
+        .caption(caption, st.font(14.0))
+        .x_label_area_size(x_area(st))
+        .y_label_area_size(y_area(root, (flo, fhi), st)?)
+        .right_y_label_area_size(y_area(root, (mlo, mhi), st)?)
         .build_cartesian_2d(span.0..span.1, flo..fhi)
         .map_err(err)?
         .set_secondary_coord(span.0..span.1, mlo..mhi);
@@ -61,13 +66,7 @@ pub(super) fn draw<DB: DrawingBackend>(
         ))
         .map_err(err)?;
     let area = chart.plotting_area().get_pixel_range();
-    legend(
-        root,
-        area.clone(),
-        &[("F_u (left axis)", BLUE), ("μ (right axis)", ORANGE)],
-        Corner::UpperLeft,
-        st,
-    )?;
+    legend(root, area.clone(), &entries, Corner::UpperLeft, st)?;
     done_time(root, area.0, span)
 }
 

@@ -4,7 +4,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::kit::*;
-use crate::kit::{BLUE, GREEN};
+use crate::kit::{BLUE, GREEN, RED};
 use physics::friction::{FrictionCurve, FrictionLaw, FrictionSpeed};
 use study::results::Results;
 use study::scenario::{CAST_IRON_K, COMPOSITE_K};
@@ -52,8 +52,8 @@ pub(super) fn draw<DB: DrawingBackend>(
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
         .caption(format!("Friction law μ(v) at N = {t:.4} kN"), st.font(13.0))
-        .x_label_area_size(st.px(34.0))
-        .y_label_area_size(st.px(48.0))
+        .x_label_area_size(x_area(st))
+        .y_label_area_size(y_area(root, (lo.min(0.0).max(lo - 0.05), hi), st)?)
         .build_cartesian_2d(0.0..vmax, lo.min(0.0).max(lo - 0.05)..hi)
         .map_err(err)?;
     axes(&mut chart, "v [km/h]", "μ [-]", st)?;
@@ -64,30 +64,43 @@ pub(super) fn draw<DB: DrawingBackend>(
             BLUE.mix(0.05).filled(),
         )))
         .map_err(err)?;
+    let mut ink = Ink::default();
     for (l, c, name) in laws {
         let w = if name == "selected" { 2.2 } else { 1.2 };
+        ink.add(root, &chart, &l);
         chart
             .draw_series(LineSeries::new(l, st.line(c, w)))
             .map_err(err)?;
     }
-    // The operating point's path over the run (stick: the vertical stretch at v = 0).
-    let step = (trace.len() / 2000).max(1);
-    chart
-        .draw_series(LineSeries::new(
-            trace.iter().step_by(step).copied(),
-            st.line(ORANGE, 1.0),
-        ))
-        .map_err(err)?;
-    legend(
+    // The operating point's path over the run, one line per phase run, so that no
+    // line joins a slip sample to a stick one: stick (the mobilised R/N, anywhere in
+    // ±μ_s) is the stretch at its speed, drawn apart in the stick colour.
+    let phase = r.series.col(BlockColumn::Phase);
+    let mut stuck = false;
+    for run in path::runs(phase) {
+        let stick = phase.get(run.start) == Some(&1.0);
+        stuck |= stick;
+        let drawn = path::thin(&chart, trace.get(run).unwrap_or(&[]));
+        ink.add(root, &chart, &drawn);
+        let c = if stick { RED } else { ORANGE };
+        chart
+            .draw_series(LineSeries::new(drawn, st.line(c, 1.0)))
+            .map_err(err)?;
+    }
+    let mut entries = vec![
+        ("cast iron, Eq. 16", GREY),
+        ("composite, Eq. 17", GREEN),
+        ("selected", BLUE),
+        ("operating point, slip", ORANGE),
+    ];
+    if stuck {
+        entries.push(("operating point, stick (R/N)", RED));
+    }
+    legend_clear(
         root,
         chart.plotting_area().get_pixel_range(),
-        &[
-            ("cast iron, Eq. 16", GREY),
-            ("composite, Eq. 17", GREEN),
-            ("selected", BLUE),
-            ("operating point over the run", ORANGE),
-        ],
-        Corner::UpperRight,
+        &entries,
+        &ink,
         st,
     )?;
     done(root)

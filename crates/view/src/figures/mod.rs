@@ -24,6 +24,8 @@ mod stability_map;
 mod velocity;
 
 #[cfg(test)]
+mod drawn_tests;
+#[cfg(test)]
 mod tests;
 
 use plotters::coord::Shift;

@@ -3,12 +3,13 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::kit::BLUE;
 use crate::kit::*;
+use crate::kit::{BLUE, RED};
 use study::results::Results;
 
 /// (9) Phase portraits: the friction force against v_rel (the characteristic the motion
-/// traces; stick is the vertical stretch at v_rel = 0) and y against ẏ.
+/// traces; stick is the vertical stretch at v_rel = 0, drawn in the stick colour) and
+/// y against ẏ.
 pub(super) fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     r: &Results,
@@ -16,36 +17,40 @@ pub(super) fn draw<DB: DrawingBackend>(
 ) -> Result<Drawn, PlotError> {
     root.fill(&WHITE).map_err(err)?;
     let s = &r.series;
-    let step = (s.len() / 4000).max(1);
     let pick = |a: BlockColumn, b: BlockColumn| -> Vec<(f64, f64)> {
         s.col(a)
             .iter()
             .zip(s.col(b))
-            .step_by(step)
             .map(|(x, y)| (*x, *y))
             .collect()
     };
+    let phase = s.col(BlockColumn::Phase);
     let halves = root.split_evenly((1, 2));
-    for (area, (xs, ys, xd, yd, title, xscale, yscale)) in halves.iter().zip([
-        (
-            BlockColumn::VRel,
-            BlockColumn::Friction,
-            "v_rel [m/s]",
-            "F_u [N]",
-            "Friction force against v_rel",
-            1.0,
-            1.0,
-        ),
-        (
-            BlockColumn::Ydot,
-            BlockColumn::Y,
-            "ẏ [m/s]",
-            "y [mm]",
-            "Displacement against velocity",
-            1.0,
-            1e3,
-        ),
-    ]) {
+    let mut drawn = Drawn::default();
+    for (k, (area, (xs, ys, xd, yd, title, xscale, yscale))) in halves
+        .iter()
+        .zip([
+            (
+                BlockColumn::VRel,
+                BlockColumn::Friction,
+                "v_rel [m/s]",
+                "F_u [N]",
+                "Friction force against v_rel",
+                1.0,
+                1.0,
+            ),
+            (
+                BlockColumn::Ydot,
+                BlockColumn::Y,
+                "ẏ [m/s]",
+                "y [mm]",
+                "Displacement against velocity",
+                1.0,
+                1e3,
+            ),
+        ])
+        .enumerate()
+    {
         let pts: Vec<(f64, f64)> = pick(xs, ys)
             .into_iter()
             .map(|(x, y)| (x * xscale, y * yscale))
@@ -55,16 +60,30 @@ pub(super) fn draw<DB: DrawingBackend>(
         let mut chart = ChartBuilder::on(area)
             .margin(st.px(8.0))
             .caption(title, st.font(12.0))
-            .x_label_area_size(st.px(34.0))
-            .y_label_area_size(st.px(52.0))
+            .x_label_area_size(x_area(st))
+            .y_label_area_size(y_area(area, (ylo, yhi), st)?)
             .build_cartesian_2d(xlo..xhi, ylo..yhi)
             .map_err(err)?;
         axes(&mut chart, xd, yd, st)?;
-        chart
-            .draw_series(LineSeries::new(pts, st.line(BLUE, 1.0)))
-            .map_err(err)?;
+        let (px, py) = chart.plotting_area().get_pixel_range();
+        drawn.xy[k] = Some(XyFrame {
+            px: (px.start, px.end, py.start, py.end),
+            x: (xlo, xhi),
+            y: (ylo, yhi),
+        });
+        // Every sample within half a pixel of the drawn line (thinned in pixels, not
+        // by a stride), one line per phase run: no line joins slip to stick.
+        for run in path::runs(phase) {
+            let stick = phase.get(run.start) == Some(&1.0);
+            let drawn = path::thin(&chart, pts.get(run).unwrap_or(&[]));
+            let c = if stick { RED } else { BLUE };
+            chart
+                .draw_series(LineSeries::new(drawn, st.line(c, 1.0)))
+                .map_err(err)?;
+        }
     }
-    done(root)
+    done(root)?;
+    Ok(drawn)
 }
 
 /// The figure's text alternative: one sentence with the numbers that matter.

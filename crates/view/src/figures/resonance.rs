@@ -58,26 +58,42 @@ pub(super) fn draw<DB: DrawingBackend>(
     } else {
         (0.1, 1e4)
     };
+    let entries = [
+        ("mode (B bending, A axial, T torsion)", RED),
+        ("block natural frequency", GREEN),
+        ("analysed peak, harmonic (measured lines only)", BLUE),
+        ("raw peak (paper)", INK),
+    ];
+    let caption = format!(
+        "Excitations against compensator modes (±{:.0} % band)",
+        r.scenario.resonance_margin_percent
+    );
+    // The mode lines span the plot's width, so the legend gets a band of its own above
+    // the harmonics (and the mode labels hang from the lines' tops, beside it).
+    let plot_h = plot_height(root, &caption, &st.font(13.0), st.px(8.0), x_area(st))?;
+    let top = legend_room(root, &entries, (0.0, 5.0), plot_h, st)?;
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
-        .caption(
-            format!(
-                "Excitations against compensator modes (±{:.0} % band)",
-                r.scenario.resonance_margin_percent
-            ),
-            st.font(13.0),
-        )
-        .x_label_area_size(st.px(34.0))
-        .y_label_area_size(st.px(40.0))
-        .build_cartesian_2d((lo..hi).log_scale(), 0.0..5.0)
+        .caption(caption, st.font(13.0))
+        .x_label_area_size(x_area(st))
+        .y_label_area_size(y_area(root, (0.0, 5.0), st)?)
+        .build_cartesian_2d((lo..hi).log_scale(), 0.0..top)
         .map_err(err)?;
     chart
         .configure_mesh()
         .x_desc("f [Hz] (log)")
         .y_desc("harmonic")
         .y_labels(6)
-        .label_style(st.font(11.0))
-        .axis_desc_style(st.font(12.0))
+        // No harmonic numbers in the legend's band.
+        .y_label_formatter(&|v| {
+            if *v <= 5.0 + 1e-9 {
+                ticks::Ticks::new(0.0, 5.0).label(*v)
+            } else {
+                String::new()
+            }
+        })
+        .label_style(st.font(TICK_PT))
+        .axis_desc_style(st.font(AXIS_TITLE_PT))
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(err)?;
@@ -95,12 +111,6 @@ pub(super) fn draw<DB: DrawingBackend>(
     let (px, py) = chart.plotting_area().get_pixel_range();
     let area = Rect::from_ranges(px, py).shift(-base.0, -base.1);
     let area_px = (area.x0..area.x1, area.y0..area.y1);
-    let entries = [
-        ("mode (B bending, A axial, T torsion)", RED),
-        ("block natural frequency", GREEN),
-        ("analysed peak, harmonic (measured lines only)", BLUE),
-        ("raw peak (paper)", INK),
-    ];
     let legend_box = legend_rect(root, &area_px, &entries, None, Corner::UpperLeft, st)?;
     let on_axis = |f: f64| f > 0.0 && f.is_finite();
     let radius = st.px(4.5);

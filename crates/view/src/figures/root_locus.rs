@@ -26,7 +26,17 @@ pub(super) fn draw<DB: DrawingBackend>(
             .filter(|p| p.0.is_finite() && p.1.is_finite())
             .collect()
     };
-    let all: Vec<(f64, f64)> = (0..4).flat_map(branch).collect();
+    // The upper half-plane only: the eigenvalues come in conjugate pairs, so the lower
+    // half is its mirror, and framing the two upper branches makes their merging at
+    // μ_crit fill the plot instead of a kink between ±Im.
+    let upper: Vec<usize> = (0..4)
+        .filter(|&k| mc.locus.iter().any(|p| p.eigenvalues[k].im_rad_s > 0.0))
+        .collect();
+    let all: Vec<(f64, f64)> = upper
+        .iter()
+        .flat_map(|&k| branch(k))
+        .filter(|p| p.1 >= 0.0)
+        .collect();
     let (xlo, xhi) = range(all.iter().map(|p| p.0).chain([0.0]));
     let (ylo, yhi) = range(all.iter().map(|p| p.1));
     let mut chart = ChartBuilder::on(root)
@@ -40,8 +50,8 @@ pub(super) fn draw<DB: DrawingBackend>(
             ),
             st.font(13.0),
         )
-        .x_label_area_size(st.px(34.0))
-        .y_label_area_size(st.px(60.0))
+        .x_label_area_size(x_area(st))
+        .y_label_area_size(y_area(root, (ylo, yhi), st)?)
         .build_cartesian_2d(xlo..xhi, ylo..yhi)
         .map_err(err)?;
     axes(&mut chart, "Re λ [1/s]", "Im λ [rad/s]", st)?;
@@ -51,13 +61,20 @@ pub(super) fn draw<DB: DrawingBackend>(
             st.line(GREY, 1.0),
         )))
         .map_err(err)?;
-    for k in 0..4 {
-        let b = branch(k);
+    let mut ink = Ink::default();
+    ink.add(root, &chart, &[(0.0, ylo), (0.0, yhi)]);
+    for &k in &upper {
+        let b: Vec<(f64, f64)> = branch(k).into_iter().filter(|p| p.1 >= 0.0).collect();
+        let drawn = path::thin(&chart, &b);
+        ink.add(root, &chart, &drawn);
         chart
-            .draw_series(LineSeries::new(b.clone(), st.line(BLUE, 1.4)))
+            .draw_series(LineSeries::new(drawn, st.line(BLUE, 1.4)))
             .map_err(err)?;
         // An arrowhead every quarter of the branch, pointing towards rising μ.
         for w in b.windows(2).step_by((b.len() / 4).max(1)).skip(1) {
+            for p in path::pixels(root, &chart, &[w[1]]) {
+                ink.mark(crate::kit::labels::Rect::around(p, st.px(4.0) as i32));
+            }
             chart
                 .draw_series(std::iter::once(TriangleMarker::new(
                     w[1],
@@ -74,7 +91,16 @@ pub(super) fn draw<DB: DrawingBackend>(
     let inside = |e: &&physics::mode_coupling::Eigen| {
         (xlo - wx..=xhi + wx).contains(&e.re_1_s) && (ylo - wy..=yhi + wy).contains(&e.im_rad_s)
     };
-    let shown: Vec<_> = mc.eigenvalues.iter().filter(inside).collect();
+    let shown: Vec<_> = mc
+        .eigenvalues
+        .iter()
+        .filter(|e| e.im_rad_s >= 0.0)
+        .filter(inside)
+        .collect();
+    let marks: Vec<(f64, f64)> = shown.iter().map(|e| (e.re_1_s, e.im_rad_s)).collect();
+    for p in path::pixels(root, &chart, &marks) {
+        ink.mark(crate::kit::labels::Rect::around(p, st.px(5.0) as i32));
+    }
     chart
         .draw_series(
             shown
@@ -82,16 +108,16 @@ pub(super) fn draw<DB: DrawingBackend>(
                 .map(|e| Circle::new((e.re_1_s, e.im_rad_s), st.px(5.0), RED.filled())),
         )
         .map_err(err)?;
-    let mark = if shown.len() == mc.eigenvalues.len() {
+    let mark = if shown.len() == mc.eigenvalues.iter().filter(|e| e.im_rad_s >= 0.0).count() {
         "λ at this μ"
     } else {
         "λ at this μ (some off the chart: the law's slope damps or drives x)"
     };
-    legend(
+    legend_clear(
         root,
         chart.plotting_area().get_pixel_range(),
         &[("λ(μ), ▲ towards rising μ", BLUE), (mark, RED)],
-        Corner::UpperLeft,
+        &ink,
         st,
     )?;
     done(root)
@@ -102,7 +128,7 @@ pub(super) fn summary(r: &Results) -> String {
     {
         match r.mode_coupling.as_ref() {
             Some(mc) => format!(
-                "Mode coupling at μ = {:.3}: onset μ_crit = {}, max Re λ = {:.2} 1/s{}.",
+                "Mode coupling at μ = {:.3}: onset μ_crit = {}, max Re λ = {:.2} 1/s{}; the root locus frames the upper half-plane (Im λ ≥ 0, the lower is its mirror), where the two frequencies merge.",
                 mc.mu,
                 mc.mu_critical.map_or("none".into(), |m| format!("{m:.4}")),
                 mc.max_growth_rate_1_s,

@@ -68,8 +68,8 @@ pub(super) fn draw<DB: DrawingBackend>(
         }
         let mut chart = ChartBuilder::on(panel)
             .margin(st.px(6.0))
-            .x_label_area_size(st.px(34.0))
-            .y_label_area_size(st.px(56.0))
+            .x_label_area_size(x_area(st))
+            .y_label_area_size(y_area(root, (lo, hi), st)?)
             .build_cartesian_2d((h_lo..h_hi).log_scale(), lo..hi)
             .map_err(err)?;
         chart
@@ -78,8 +78,9 @@ pub(super) fn draw<DB: DrawingBackend>(
             .y_desc(y_desc)
             .x_labels(4)
             .y_labels(4)
-            .label_style(st.font(10.0))
-            .axis_desc_style(st.font(11.0))
+            .y_label_formatter(&|v| ticks::Ticks::new(lo, hi).label(*v))
+            .label_style(st.font(TICK_PT))
+            .axis_desc_style(st.font(AXIS_TITLE_PT))
             .light_line_style(WHITE.mix(0.0))
             .draw()
             .map_err(err)?;

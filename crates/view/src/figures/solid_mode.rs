@@ -70,8 +70,8 @@ pub(super) fn draw<DB: DrawingBackend>(
     let (y_lo, y_hi) = range(undeformed.iter().chain(&deformed).map(|p| p.1).chain([0.0]));
     let mut chart = ChartBuilder::on(&left)
         .margin(st.px(6.0))
-        .x_label_area_size(st.px(34.0))
-        .y_label_area_size(st.px(48.0))
+        .x_label_area_size(x_area(st))
+        .y_label_area_size(y_area(root, (y_lo, y_hi), st)?)
         .build_cartesian_2d(x_lo..x_hi, y_lo..y_hi)
         .map_err(err)?;
     axes(&mut chart, "z [mm]", "r [mm]", st)?;
@@ -132,8 +132,8 @@ pub(super) fn draw<DB: DrawingBackend>(
     let (y_lo, y_hi) = range(lines.iter().flatten().map(|p| p.1));
     let mut chart = ChartBuilder::on(&right)
         .margin(st.px(6.0))
-        .x_label_area_size(st.px(34.0))
-        .y_label_area_size(st.px(48.0))
+        .x_label_area_size(x_area(st))
+        .y_label_area_size(y_area(root, (y_lo, y_hi), st)?)
         .build_cartesian_2d(x_lo..x_hi, y_lo..y_hi)
         .map_err(err)?;
     axes(&mut chart, "z + y/2 [mm] (oblique)", "x + 0.35 y [mm]", st)?;

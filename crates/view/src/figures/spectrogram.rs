@@ -58,8 +58,8 @@ pub(super) fn draw<DB: DrawingBackend>(
             ),
             st.font(13.0),
         )
-        .x_label_area_size(st.px(34.0))
-        .y_label_area_size(st.px(52.0))
+        .x_label_area_size(x_area(st))
+        .y_label_area_size(y_area(root, (0.0, f_top), st)?)
         .build_cartesian_2d(t0..t1, 0.0..f_top)
         .map_err(err)?;
     axes(&mut chart, "t [s]", "f [Hz]", st)?;

@@ -52,11 +52,19 @@ pub(super) fn draw<DB: DrawingBackend>(
         r.scenario.spectrum_signal.label(),
         sp.resolution_hz
     );
+    // The mode lines span the plot's height, the lines its width: the legend gets a
+    // band of its own above the data's top, which the mode lines stop at.
+    let entries = [
+        ("raw (paper: rectangular, no detrend)", GREY),
+        ("analysed (detrend, Hann, padded)", BLUE),
+        ("compensator modes ± margin", RED),
+    ];
+    let plot_h = plot_height(root, &title, &st.font(13.0), st.px(8.0), x_area(st))?;
     let mut builder = ChartBuilder::on(root);
     builder
         .margin(st.px(8.0))
         .caption(title, st.font(13.0))
-        .x_label_area_size(st.px(34.0))
+        .x_label_area_size(x_area(st))
         .y_label_area_size(st.px(56.0));
     let floor = top * 1e-7;
     let clamp = |v: Vec<(f64, f64)>| -> Vec<(f64, f64)> {
@@ -75,12 +83,13 @@ pub(super) fn draw<DB: DrawingBackend>(
                         format!("{v:.3}")
                     }
                 })
-                .label_style(st.font(11.0))
-                .axis_desc_style(st.font(12.0))
+                .label_style(st.font(TICK_PT))
+                .axis_desc_style(st.font(AXIS_TITLE_PT))
                 .light_line_style(WHITE.mix(0.0))
                 .draw()
                 .map_err(err)?;
             let band = r.scenario.resonance_margin_percent / 100.0;
+            let mut ink = Ink::default();
             for m in r.modes.iter().filter(|m| m.frequency_hz <= fmax) {
                 let (a, b) = (
                     m.frequency_hz * (1.0 - band),
@@ -92,11 +101,10 @@ pub(super) fn draw<DB: DrawingBackend>(
                         RED.mix(0.08).filled(),
                     )))
                     .map_err(err)?;
+                let line = vec![(m.frequency_hz, $ylo), (m.frequency_hz, $yhi)];
+                ink.add(root, &$chart, &line);
                 $chart
-                    .draw_series(std::iter::once(PathElement::new(
-                        vec![(m.frequency_hz, $ylo), (m.frequency_hz, $yhi)],
-                        st.line(RED, 1.0),
-                    )))
+                    .draw_series(std::iter::once(PathElement::new(line, st.line(RED, 1.0))))
                     .map_err(err)?;
                 $chart
                     .draw_series(std::iter::once(Text::new(
@@ -106,11 +114,24 @@ pub(super) fn draw<DB: DrawingBackend>(
                     )))
                     .map_err(err)?;
             }
+            let (raw, ana) = (clamp(raw), clamp(ana));
+            ink.add(root, &$chart, &raw);
+            ink.add(root, &$chart, &ana);
+            let peaks: Vec<(f64, f64)> = sp
+                .peaks
+                .first()
+                .iter()
+                .map(|p| (p.freq_hz, p.amplitude.max(floor)))
+                .chain([(sp.raw_peak.freq_hz, sp.raw_peak.amplitude.max(floor))])
+                .collect();
+            for p in path::pixels(root, &$chart, &peaks) {
+                ink.mark(crate::kit::labels::Rect::around(p, st.px(4.0) as i32));
+            }
             $chart
-                .draw_series(LineSeries::new(clamp(raw), st.line(GREY, 1.0)))
+                .draw_series(LineSeries::new(raw, st.line(GREY, 1.0)))
                 .map_err(err)?;
             $chart
-                .draw_series(LineSeries::new(clamp(ana), st.line(BLUE, 1.3)))
+                .draw_series(LineSeries::new(ana, st.line(BLUE, 1.3)))
                 .map_err(err)?;
             if let Some(p) = sp.peaks.first() {
                 $chart
@@ -148,27 +169,26 @@ pub(super) fn draw<DB: DrawingBackend>(
                     st.font(11.0),
                 )))
                 .map_err(err)?;
-            legend(
+            legend_clear(
                 root,
                 $chart.plotting_area().get_pixel_range(),
-                &[
-                    ("raw (paper: rectangular, no detrend)", GREY),
-                    ("analysed (detrend, Hann, padded)", BLUE),
-                    ("compensator modes ± margin", RED),
-                ],
-                Corner::UpperRight,
+                &entries,
+                &ink,
                 st,
             )?;
         }};
     }
     if st.log_amplitude {
+        let (l0, l1) = (floor.log10(), (top * 3.0).log10());
+        let ytop = 10f64.powf(legend_room(root, &entries, (l0, l1), plot_h, st)?);
         let mut chart = builder
-            .build_cartesian_2d(0.0..fmax, (floor..top * 3.0).log_scale())
+            .build_cartesian_2d(0.0..fmax, (floor..ytop).log_scale())
             .map_err(err)?;
         draw_body!(chart, floor, top * 3.0);
     } else {
+        let ytop = legend_room(root, &entries, (0.0, top * 1.08), plot_h, st)?;
         let mut chart = builder
-            .build_cartesian_2d(0.0..fmax, 0.0..top * 1.08)
+            .build_cartesian_2d(0.0..fmax, 0.0..ytop)
             .map_err(err)?;
         draw_body!(chart, 0.0, top * 1.08);
     }

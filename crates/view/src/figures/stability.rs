@@ -27,17 +27,21 @@ pub(super) fn draw<DB: DrawingBackend>(
         .map(|p| (p.t_s, p.sigma_1_s))
         .collect();
     let (lo, hi) = range(pts.iter().map(|p| p.1).chain([0.0]));
+    let entries = [
+        ("σ = max Re λ at the speed of t", BLUE),
+        ("σ > 0: sliding unstable", RED),
+    ];
+    let caption = format!(
+        "Growth rate σ(t) of sliding — {:.1} e-folds in the stop",
+        stab.e_folds
+    );
+    let plot_h = plot_height(root, &caption, &st.font(13.0), st.px(8.0), x_area(st))?;
+    let hi = legend_room(root, &entries, (lo, hi), plot_h, st)?;
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
-        .caption(
-            format!(
-                "Growth rate σ(t) of sliding — {:.1} e-folds in the stop",
-                stab.e_folds
-            ),
-            st.font(13.0),
-        )
-        .x_label_area_size(st.px(34.0))
-        .y_label_area_size(st.px(52.0))
+        .caption(caption, st.font(13.0))
+        .x_label_area_size(x_area(st))
+        .y_label_area_size(y_area(root, (lo, hi), st)?)
         .build_cartesian_2d(span.0..span.1, lo..hi)
         .map_err(err)?;
     axes(&mut chart, "t [s]", "σ [1/s]", st)?;
@@ -58,16 +62,7 @@ pub(super) fn draw<DB: DrawingBackend>(
         .draw_series(LineSeries::new(pts, st.line(BLUE, 1.6)))
         .map_err(err)?;
     let area = chart.plotting_area().get_pixel_range();
-    legend(
-        root,
-        area.clone(),
-        &[
-            ("σ = max Re λ at the speed of t", BLUE),
-            ("σ > 0: sliding unstable", RED),
-        ],
-        Corner::UpperRight,
-        st,
-    )?;
+    legend(root, area.clone(), &entries, Corner::UpperRight, st)?;
     done_time(root, area.0, span)
 }
 

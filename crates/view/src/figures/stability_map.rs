@@ -127,7 +127,7 @@ pub fn stability_map_view<DB: DrawingBackend>(
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
         .caption(caption, st.font(13.0))
-        .x_label_area_size(st.px(34.0))
+        .x_label_area_size(x_area(st))
         .y_label_area_size(st.px(56.0))
         .build_cartesian_2d(ulo..uhi, wlo..whi)
         .map_err(err)?;
@@ -137,8 +137,8 @@ pub fn stability_map_view<DB: DrawingBackend>(
         .y_desc(axis_title(&view.y, logy))
         .x_label_formatter(&fx)
         .y_label_formatter(&fy)
-        .label_style(st.font(11.0))
-        .axis_desc_style(st.font(12.0))
+        .label_style(st.font(TICK_PT))
+        .axis_desc_style(st.font(AXIS_TITLE_PT))
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(err)?;

@@ -183,7 +183,9 @@ fn every_plot_draws_its_series_and_its_axes_with_units() {
     // The mode-coupling plots on the model's preset.
     let mc = study::run(&study::Scenario::mode_coupling()).unwrap();
     for (id, labels, points) in [
-        ("root-locus", &["Re λ [1/s]", "Im λ [rad/s]"][..], 150),
+        // Thinned in pixels (every sample within half a pixel of the line drawn):
+        // a smooth locus needs few points.
+        ("root-locus", &["Re λ [1/s]", "Im λ [rad/s]"][..], 20),
         ("coupling-modes", &["μ [-]", "f [Hz]", "ζ [-]"][..], 0),
         ("coupling-response", &["x, y [µm]", "N [N]"][..], 400),
     ] {
@@ -424,10 +426,11 @@ fn the_mode_plots_labels_never_overlap_leave_the_canvas_or_hide_under_the_legend
                     legend[0]
                 ));
             }
-            let labels: Vec<&(String, Rect)> = rec
+            let labels: Vec<(&String, &Rect)> = rec
                 .texts
                 .iter()
-                .filter(|(t, _)| is_placed_label(t))
+                .filter(|t| is_placed_label(&t.text))
+                .map(|t| (&t.text, &t.rect))
                 .collect();
             for (i, (t, b)) in labels.iter().enumerate() {
                 if !canvas.contains(b) {
@@ -436,7 +439,7 @@ fn the_mode_plots_labels_never_overlap_leave_the_canvas_or_hide_under_the_legend
                 if b.overlaps(&legend[0]) {
                     faults.push(format!("{at}: {t:?} {b:?} is under the legend"));
                 }
-                if rec.circles.iter().any(|c| c.overlaps(b)) {
+                if rec.circles.iter().any(|c| c.0.overlaps(b)) {
                     faults.push(format!("{at}: {t:?} {b:?} covers a marker"));
                 }
                 for (u, c) in &labels[i + 1..] {
@@ -447,7 +450,11 @@ fn the_mode_plots_labels_never_overlap_leave_the_canvas_or_hide_under_the_legend
             }
             // Every mode and labelled excitation is either labelled or counted, in a
             // note on the legend.
-            let note = rec.texts.iter().find(|(t, _)| t.contains("left out"));
+            let note = rec
+                .texts
+                .iter()
+                .find(|t| t.text.contains("left out"))
+                .map(|t| (&t.text, &t.rect));
             let left_out: usize = note
                 .and_then(|(t, _)| t.split(' ').next()?.parse().ok())
                 .unwrap_or(0);
@@ -494,7 +501,7 @@ fn the_mode_plot_draws_its_labels_on_svg_and_says_what_it_leaves_out() {
         assert!(svg.contains(&format!(">\n{l}\n</text>")), "no label {l}");
     }
     assert!(!svg.contains("left out"));
-    let svg = svg_at((300, 180));
+    let svg = svg_at((240, 150));
     assert!(svg.contains("labels left out: see the table"));
 }
 

@@ -42,18 +42,22 @@ pub(super) fn draw<DB: DrawingBackend>(
                 .iter()
                 .flat_map(|(v, _, _)| v.get(k.clone()).unwrap_or(&[]).iter().copied()),
         );
+        let mut entries: Vec<(&str, RGBColor)> = series.iter().map(|(_, c, l)| (*l, *c)).collect();
+        if top && stick_mark.is_some() {
+            entries.push(("first v_rel = 0; stick shaded", RED));
+        }
+        let caption = if top {
+            "Wheel and relative velocity"
+        } else {
+            "Block velocity ẏ"
+        };
+        let plot_h = plot_height(half, caption, &st.font(12.0), st.px(6.0), x_area(st))?;
+        let hi = legend_room(root, &entries, (lo, hi), plot_h, st)?;
         let mut chart = ChartBuilder::on(half)
             .margin(st.px(6.0))
-            .caption(
-                if top {
-                    "Wheel and relative velocity"
-                } else {
-                    "Block velocity ẏ"
-                },
-                st.font(12.0),
-            )
-            .x_label_area_size(st.px(30.0))
-            .y_label_area_size(st.px(56.0))
+            .caption(caption, st.font(12.0))
+            .x_label_area_size(x_area(st))
+            .y_label_area_size(y_area(root, (lo, hi), st)?)
             .build_cartesian_2d(span.0..span.1, lo..hi)
             .map_err(err)?;
         axes(&mut chart, "t [s]", "v [m/s]", st)?;
@@ -80,10 +84,6 @@ pub(super) fn draw<DB: DrawingBackend>(
                     st.line(RED, 1.5),
                 )))
                 .map_err(err)?;
-        }
-        let mut entries: Vec<(&str, RGBColor)> = series.iter().map(|(_, c, l)| (*l, *c)).collect();
-        if top && stick_mark.is_some() {
-            entries.push(("first v_rel = 0; stick shaded", RED));
         }
         let area = chart.plotting_area().get_pixel_range();
         px = area.0.clone();

@@ -7,10 +7,15 @@
 //! costs two points per pixel and its envelope is drawn exactly.
 
 pub mod labels;
+mod legend;
+pub mod path;
 #[cfg(test)]
 pub(crate) mod record;
 pub mod sketch;
 pub mod table;
+pub mod ticks;
+
+pub(crate) use legend::*;
 
 use plotters::chart::DualCoordChartContext;
 use plotters::coord::ranged1d::ValueFormatter;
@@ -19,7 +24,6 @@ use plotters::prelude::*;
 pub(crate) use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 pub use crate::zoom::{TimeFrame, TimeWindow};
-use labels::Rect;
 use study::results::Results;
 
 // What every figure draws with, beside plotters' prelude.
@@ -50,12 +54,33 @@ pub struct Style {
 }
 
 /// What a drawn plot tells its caller: where its time axis lies, for a plot that has
-/// one (so that a drag on it can be read back as a time window).
+/// one (so that a drag on it can be read back as a time window), and where its x–y
+/// panels lie (so that a test can map samples to pixels as plotters does).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Drawn {
     /// The time axis of a time plot.
     pub time: Option<TimeFrame>,
+    /// The x–y panels of a plot of one column against another (the phase portraits).
+    pub xy: [Option<XyFrame>; 2],
 }
+
+/// An x–y panel: its plotting area [px] and the values its axes span.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct XyFrame {
+    /// The plotting area's pixels: x from `.0` to `.1`, y from `.2` (top) to `.3`
+    /// (bottom), ends exclusive, as plotters' `get_pixel_range`.
+    pub px: (i32, i32, i32, i32),
+    /// The x axis's span, left to right.
+    pub x: (f64, f64),
+    /// The y axis's span, bottom to top.
+    pub y: (f64, f64),
+}
+
+/// Font size [px at scale 1] of the tick labels.
+pub const TICK_PT: f64 = 11.0;
+/// Font size [px at scale 1] of the axis titles (no other text has it: a test tells
+/// the titles by it).
+pub const AXIS_TITLE_PT: f64 = 12.0;
 
 impl Default for Style {
     fn default() -> Self {
@@ -104,6 +129,7 @@ pub(crate) fn done_time<DB: DrawingBackend>(
             px: (px.start, px.end),
             t_s: (a, b),
         }),
+        ..Drawn::default()
     })
 }
 
@@ -174,149 +200,32 @@ pub fn decimate(x: &[f64], y: &[f64], x0: f64, x1: f64, columns: usize) -> Vec<(
     out
 }
 
-/// Corner of the plotting area for a legend.
-#[derive(Clone, Copy)]
-pub(crate) enum Corner {
-    UpperLeft,
-    UpperRight,
+/// Height [px] of an x axis's label area: the ticks, a row of tick labels and, in a
+/// row of its own below them, the axis title.
+pub(crate) fn x_area(st: &Style) -> u32 {
+    10 + st.px(TICK_PT + AXIS_TITLE_PT + 10.0)
 }
 
-/// The box [px, in `root`'s coordinates] that [`legend_noted`] draws for `entries` (and
-/// a `note` under them) in `corner` of `plot`: measured with the backend's own text
-/// measurement, so that a plot can keep its labels out of the legend before drawing it.
-pub(crate) fn legend_rect<DB: DrawingBackend>(
+/// Width [px] of a y axis's label area over [`lo`, `hi`]: the ticks, the widest of the
+/// tick labels plotters puts there (as [`ticks::Ticks`] writes them) and, in a column
+/// of its own, the axis title.
+pub(crate) fn y_area<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
-    plot: &(std::ops::Range<i32>, std::ops::Range<i32>),
-    entries: &[(&str, RGBColor)],
-    note: Option<&str>,
-    corner: Corner,
+    (lo, hi): (f64, f64),
     st: &Style,
-) -> Result<Rect, PlotError> {
-    let fit = legend_fit(root, plot, entries, note, st)?;
-    legend_box(root, plot, entries, note, corner, &fit)
+) -> Result<u32, PlotError> {
+    use plotters::coord::types::RangedCoordf64;
+    let t = ticks::Ticks::new(lo, hi);
+    let font = st.font(TICK_PT);
+    let mut widest = 0u32;
+    for v in RangedCoordf64::from(lo..hi).key_points(11) {
+        widest = widest.max(root.estimate_text_size(&t.label(v), &font).map_err(err)?.0);
+    }
+    Ok(10 + widest + st.px(AXIS_TITLE_PT + 8.0))
 }
 
-/// Smallest share of its type a legend is shrunk to so that it fits its plot.
-pub(crate) const LEGEND_MIN_SHRINK: f64 = 0.6;
-
-/// The style a legend is drawn in: `st`, its type and spacing made smaller (to
-/// [`LEGEND_MIN_SHRINK`] at most) where the legend would be wider than the plot — on a
-/// phone, or in presentation mode.
-pub(crate) fn legend_fit<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    plot: &(std::ops::Range<i32>, std::ops::Range<i32>),
-    entries: &[(&str, RGBColor)],
-    note: Option<&str>,
-    st: &Style,
-) -> Result<Style, PlotError> {
-    let natural = legend_box(root, plot, entries, note, Corner::UpperLeft, st)?;
-    let width = natural.x1 - natural.x0;
-    let room = plot.0.end - plot.0.start - 2 * st.px(6.0) as i32;
-    if width <= room || width <= 0 || room <= 0 {
-        return Ok(*st);
-    }
-    let shrink = (f64::from(room) / f64::from(width)).max(LEGEND_MIN_SHRINK);
-    Ok(Style {
-        scale: st.scale * shrink,
-        ..*st
-    })
-}
-
-/// [`legend_rect`] in style `st` as given (no fitting).
-pub(crate) fn legend_box<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    plot: &(std::ops::Range<i32>, std::ops::Range<i32>),
-    entries: &[(&str, RGBColor)],
-    note: Option<&str>,
-    corner: Corner,
-    st: &Style,
-) -> Result<Rect, PlotError> {
-    let font = st.font(11.0);
-    let pad = st.px(6.0) as i32;
-    let swatch = st.px(16.0) as i32;
-    let line_h = st.px(15.0) as i32;
-    let mut w = 0i32;
-    for (name, _) in entries {
-        w = w.max(root.estimate_text_size(name, &font).map_err(err)?.0 as i32);
-    }
-    let mut bw = w + swatch + 3 * pad;
-    if let Some(note) = note {
-        bw = bw.max(root.estimate_text_size(note, &font).map_err(err)?.0 as i32 + 2 * pad);
-    }
-    let lines = entries.len() + usize::from(note.is_some());
-    let bh = line_h * lines as i32 + pad;
-    let (x0, y0) = match corner {
-        Corner::UpperLeft => (plot.0.start + pad, plot.1.start + pad),
-        Corner::UpperRight => (plot.0.end - pad - bw, plot.1.start + pad),
-    };
-    Ok(Rect::at(x0, y0, bw, bh))
-}
-
-/// A legend drawn in pixel space, sized with the backend's own text measurement (so a
-/// canvas backend never falls back to plotters' DOM-based font layout); returns its
-/// box [px].
-pub(crate) fn legend<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    plot: (std::ops::Range<i32>, std::ops::Range<i32>),
-    entries: &[(&str, RGBColor)],
-    corner: Corner,
-    st: &Style,
-) -> Result<Rect, PlotError> {
-    legend_noted(root, plot, entries, None, corner, st)
-}
-
-/// A [`legend`] with a `note` on a line of its own under the entries, in the box
-/// [`legend_rect`] gives; returns that box [px].
-pub(crate) fn legend_noted<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    plot: (std::ops::Range<i32>, std::ops::Range<i32>),
-    entries: &[(&str, RGBColor)],
-    note: Option<&str>,
-    corner: Corner,
-    st: &Style,
-) -> Result<Rect, PlotError> {
-    let st = &legend_fit(root, &plot, entries, note, st)?;
-    let rect = legend_box(root, &plot, entries, note, corner, st)?;
-    let font = st.font(11.0);
-    let pad = st.px(6.0) as i32;
-    let swatch = st.px(16.0) as i32;
-    let line_h = st.px(15.0) as i32;
-    let (x0, y0, x1, y1) = (rect.x0, rect.y0, rect.x1, rect.y1);
-    root.draw(&Rectangle::new(
-        [(x0, y0), (x1, y1)],
-        WHITE.mix(0.85).filled(),
-    ))
-    .map_err(err)?;
-    root.draw(&Rectangle::new([(x0, y0), (x1, y1)], GREY.stroke_width(1)))
-        .map_err(err)?;
-    let middle = |i: usize| y0 + pad / 2 + line_h * i as i32 + line_h / 2;
-    let left_centre = font.clone().pos(Pos::new(HPos::Left, VPos::Center));
-    for (i, (name, c)) in entries.iter().enumerate() {
-        let y = middle(i);
-        root.draw(&PathElement::new(
-            vec![(x0 + pad, y), (x0 + pad + swatch, y)],
-            c.stroke_width(st.px(2.0)),
-        ))
-        .map_err(err)?;
-        root.draw(&Text::new(
-            name.to_string(),
-            (x0 + 2 * pad + swatch, y),
-            left_centre.clone(),
-        ))
-        .map_err(err)?;
-    }
-    if let Some(note) = note {
-        root.draw(&Text::new(
-            note.to_owned(),
-            (x0 + pad, middle(entries.len())),
-            left_centre,
-        ))
-        .map_err(err)?;
-    }
-    Ok(rect)
-}
-
-/// Axes, labels and tick styles shared by every plot (no minor grid).
+/// Axes, labels and tick styles shared by every plot (no minor grid); the tick labels
+/// written by [`ticks::Ticks`] for each axis's span.
 pub(crate) fn axes<DB, X, Y>(
     chart: &mut ChartContext<'_, DB, Cartesian2d<X, Y>>,
     x_desc: &str,
@@ -325,21 +234,27 @@ pub(crate) fn axes<DB, X, Y>(
 ) -> Result<(), PlotError>
 where
     DB: DrawingBackend,
-    X: Ranged + ValueFormatter<X::ValueType>,
-    Y: Ranged + ValueFormatter<Y::ValueType>,
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
 {
+    let (xr, yr) = (chart.x_range(), chart.y_range());
+    let tx = ticks::Ticks::new(xr.start, xr.end);
+    let ty = ticks::Ticks::new(yr.start, yr.end);
     chart
         .configure_mesh()
         .x_desc(x_desc)
         .y_desc(y_desc)
-        .label_style(st.font(11.0))
-        .axis_desc_style(st.font(12.0))
+        .x_label_formatter(&|v| tx.label(*v))
+        .y_label_formatter(&|v| ty.label(*v))
+        .label_style(st.font(TICK_PT))
+        .axis_desc_style(st.font(AXIS_TITLE_PT))
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(err)
 }
 
-/// The right-hand axis of a plot with two value axes.
+/// The right-hand axis of a plot with two value axes, its labels as [`axes`] writes
+/// them.
 pub(crate) fn secondary_axis<DB, CT, X, Y>(
     chart: &mut DualCoordChartContext<'_, DB, CT, Cartesian2d<X, Y>>,
     y_desc: &str,
@@ -349,13 +264,16 @@ where
     DB: DrawingBackend,
     CT: CoordTranslate,
     X: Ranged + ValueFormatter<X::ValueType>,
-    Y: Ranged + ValueFormatter<Y::ValueType>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
 {
+    let yr = chart.borrow_secondary().y_range();
+    let ty = ticks::Ticks::new(yr.start, yr.end);
     chart
         .configure_secondary_axes()
         .y_desc(y_desc)
-        .label_style(st.font(11.0))
-        .axis_desc_style(st.font(12.0))
+        .y_label_formatter(&|v| ty.label(*v))
+        .label_style(st.font(TICK_PT))
+        .axis_desc_style(st.font(AXIS_TITLE_PT))
         .draw()
         .map_err(err)
 }

@@ -1,0 +1,191 @@
+//! What every figure of every preset draws, read off the recording backend: legends
+//! over no data, axis titles clear of the tick labels, x–y curves within a pixel of
+//! every sample.
+
+use plotters::coord::ranged1d::Ranged;
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::*;
+
+use super::*;
+use crate::kit::labels::Rect;
+use crate::kit::path::distance;
+use crate::kit::record::{Line, Record, Recorder};
+use crate::kit::{AXIS_TITLE_PT, BLUE, GREEN, GREY, ORANGE, RED, TICK_PT};
+
+/// The colours a figure draws its data in (lines and markers; axes, ticks and the
+/// cursor are ink and black).
+const DATA: [RGBColor; 5] = [BLUE, ORANGE, RED, GREEN, GREY];
+
+fn is_data(rgb: (u8, u8, u8)) -> bool {
+    DATA.iter().any(|c| (c.0, c.1, c.2) == rgb)
+}
+
+/// Draws `f` of `r` on a recorder of `size` [px]: the record and what the plot said.
+fn record(f: Figure, r: &Results, size: (u32, u32)) -> (Record, Drawn) {
+    let log = std::rc::Rc::new(std::cell::RefCell::new(Record::default()));
+    let drawn = {
+        let root = Recorder {
+            size,
+            log: log.clone(),
+        }
+        .into_drawing_area();
+        f.draw(&root, r, &Style::default()).unwrap()
+    };
+    (
+        std::rc::Rc::try_unwrap(log).ok().unwrap().into_inner(),
+        drawn,
+    )
+}
+
+/// Whether the segment `a`–`b` [px] passes through the box `r`.
+fn segment_hits(a: (i32, i32), b: (i32, i32), r: &Rect) -> bool {
+    let inside = |x: f64, y: f64| {
+        x >= f64::from(r.x0) && x < f64::from(r.x1) && y >= f64::from(r.y0) && y < f64::from(r.y1)
+    };
+    let (ax, ay, bx, by) = (
+        f64::from(a.0),
+        f64::from(a.1),
+        f64::from(b.0),
+        f64::from(b.1),
+    );
+    let steps = ((bx - ax).abs().max((by - ay).abs()) * 2.0).ceil().max(1.0) as usize;
+    (0..=steps).any(|k| {
+        let u = k as f64 / steps as f64;
+        inside(ax + u * (bx - ax), ay + u * (by - ay))
+    })
+}
+
+/// The faults of one drawn figure: a legend over a data line or marker drawn before
+/// it, an axis title over a tick label.
+fn faults_of(at: &str, rec: &Record) -> Vec<String> {
+    let mut faults = Vec::new();
+    for (legend, _, seq) in rec.rects.iter().filter(|x| x.1) {
+        // The legend's own swatches are drawn after its box.
+        let under = |s: usize| s < *seq;
+        for l in rec.lines.iter().filter(|l| under(l.seq) && is_data(l.rgb)) {
+            if let Some(w) = l
+                .points
+                .windows(2)
+                .find(|w| segment_hits(w[0], w[1], legend))
+            {
+                faults.push(format!(
+                    "{at}: the legend {legend:?} covers a line of {:?} at {:?}",
+                    l.rgb, w
+                ));
+                break;
+            }
+        }
+        for (c, _) in rec.circles.iter().filter(|c| under(c.1)) {
+            if c.overlaps(legend) {
+                faults.push(format!("{at}: the legend {legend:?} covers a marker {c:?}"));
+                break;
+            }
+        }
+    }
+    let titles = rec
+        .texts
+        .iter()
+        .filter(|t| (t.size - AXIS_TITLE_PT).abs() < 1e-9);
+    for t in titles {
+        for o in rec.texts.iter().filter(|o| (o.size - TICK_PT).abs() < 1e-9) {
+            if t.rect.overlaps(&o.rect) {
+                faults.push(format!(
+                    "{at}: the axis title {:?} {:?} touches the label {:?} {:?}",
+                    t.text, t.rect, o.text, o.rect
+                ));
+            }
+        }
+    }
+    faults
+}
+
+/// Every preset's results, by name.
+fn presets() -> Vec<(&'static str, Results)> {
+    study::scenario::PRESETS
+        .iter()
+        .map(|p| (p.name, study::run(&(p.build)()).unwrap()))
+        .collect()
+}
+
+#[test]
+fn no_legend_covers_data_and_no_axis_title_touches_a_tick_label() {
+    let mut faults = Vec::new();
+    for (name, r) in presets() {
+        for f in Figure::ALL {
+            for size in [(800, 400), (640, 360)] {
+                let (rec, _) = record(f, &r, size);
+                let at = format!("{name} {} at {}×{}", f.id(), size.0, size.1);
+                faults.extend(faults_of(&at, &rec));
+            }
+        }
+    }
+    assert!(faults.is_empty(), "{}", faults.join("\n"));
+}
+
+/// Distance [px] from `p` to the nearest of `lines`.
+fn distance_to(p: (f64, f64), lines: &[&Line]) -> f64 {
+    let f = |q: (i32, i32)| (f64::from(q.0), f64::from(q.1));
+    lines
+        .iter()
+        .flat_map(|l| {
+            let one = l.points.first().map(|&q| distance(p, f(q), f(q)));
+            l.points
+                .windows(2)
+                .map(|w| distance(p, f(w[0]), f(w[1])))
+                .chain(one)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn the_phase_portrait_draws_every_sample_within_a_pixel() {
+    for (name, r) in presets() {
+        let (rec, drawn) = record(Figure::PhasePortrait, &r, (800, 400));
+        let s = &r.series;
+        let panels = [
+            (BlockColumn::VRel, BlockColumn::Friction, 1.0),
+            (BlockColumn::Ydot, BlockColumn::Y, 1e3),
+        ];
+        for (frame, (xc, yc, yscale)) in drawn.xy.iter().zip(panels) {
+            let frame = frame.unwrap_or_else(|| panic!("{name}: no x–y frame"));
+            let box_ = Rect::new(frame.px.0, frame.px.2, frame.px.1, frame.px.3).inflate(1);
+            // The data lines drawn inside this panel.
+            let lines: Vec<&Line> = rec
+                .lines
+                .iter()
+                .filter(|l| is_data(l.rgb) && l.points.len() > 1)
+                .filter(|l| {
+                    l.points
+                        .iter()
+                        .all(|&q| box_.contains(&Rect::new(q.0, q.1, q.0, q.1)))
+                })
+                .collect();
+            let points: usize = lines.iter().map(|l| l.points.len()).sum();
+            let x = RangedCoordf64::from(frame.x.0..frame.x.1);
+            let y = RangedCoordf64::from(frame.y.0..frame.y.1);
+            let mut worst = (0.0f64, 0usize);
+            for (i, (&a, &b)) in s.col(xc).iter().zip(s.col(yc)).enumerate() {
+                let p = (
+                    f64::from(x.map(&a, (frame.px.0, frame.px.1 - 1))),
+                    f64::from(y.map(&(b * yscale), (frame.px.3 - 1, frame.px.2))),
+                );
+                let d = distance_to(p, &lines);
+                if d > worst.0 {
+                    worst = (d, i);
+                }
+            }
+            assert!(
+                worst.0 <= 1.0,
+                "{name} {xc:?}: sample {} lies {:.2} px off the drawn path ({points} points in {} lines)",
+                worst.1,
+                worst.0,
+                lines.len()
+            );
+            eprintln!(
+                "{name} {xc:?}: {points} points drawn in {} lines, worst {:.2} px",
+                lines.len(),
+                worst.0
+            );
+        }
+    }
+}
