@@ -278,6 +278,7 @@ where
         .map_err(err)
 }
 
+/// The span of the finite `vals` with 5 % to spare at either end.
 pub(crate) fn range(vals: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = vals
         .filter(|v| v.is_finite())
@@ -287,7 +288,17 @@ pub(crate) fn range(vals: impl Iterator<Item = f64>) -> (f64, f64) {
     if !lo.is_finite() {
         return (0.0, 1.0);
     }
-    let pad = ((hi - lo) * 0.05).max(1e-12 * hi.abs().max(1.0));
+    // Values that do not vary (an undamped σ of exactly 0, a constant force) get an
+    // axis of ±5 % of their size, ±1 about zero: not one of ±10⁻¹² whose every tick
+    // reads alike.
+    let magnitude = lo.abs().max(hi.abs());
+    let pad = if hi - lo > 1e-9 * magnitude {
+        (hi - lo) * 0.05
+    } else if magnitude > 0.0 {
+        0.05 * magnitude
+    } else {
+        1.0
+    };
     (lo - pad, hi + pad)
 }
 
