@@ -25,6 +25,8 @@ mod stability_map;
 mod velocity;
 
 #[cfg(test)]
+mod drawn_tests;
+#[cfg(test)]
 mod tests;
 
 use plotters::coord::Shift;
