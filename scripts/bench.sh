@@ -3,6 +3,7 @@
 #   1. `brakevib bench` natively (release build),
 #   2. the same chain in headless Chromium (the release page's wasm),
 #   3. the release wasm's size, raw and gzipped.
+#   4. the page's latency after a slider move (scripts/latency.mjs).
 # Usage: scripts/bench.sh [QUERY] [REPEAT]   e.g. scripts/bench.sh preset=paper-composite 300
 set -euo pipefail
 source "$(dirname "$0")/env.sh"
@@ -61,3 +62,8 @@ for a, b in zip(n["cases"], w["cases"]):
     det = lambda c: ", ".join(f"{k} {v:g}" for k, v in c["detail"])
     print(f"{a['name']:<18}{a['time']['median_ms']:>12.2f}{b['time']['median_ms']:>15.2f}{t:>10}  {det(a)} | {det(b)}")
 PY
+# The page's answer to a slider, as a user feels it: busy time after an input event,
+# long tasks, the first result after navigation (printed, not asserted).
+echo
+echo "page latency (desktop 1400 × 900, stiffness slider, 40 moves):"
+node scripts/latency.mjs dist 40

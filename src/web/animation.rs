@@ -124,11 +124,25 @@ pub(super) fn Animation(figure: Figure) -> impl IntoView {
         }
     });
 
+    // Drawn only while on screen (it comes up to date when scrolled into view).
+    let visible = RwSignal::new(false);
+    let css_px = StoredValue::new(None::<(f64, f64)>);
+    let size_tick = RwSignal::new(0u32);
+    Effect::new(move |_| {
+        if let Some(el) = canvas.get() {
+            super::observe_size(&el, css_px, Some(size_tick));
+            super::observe_visibility(&el, visible);
+        }
+    });
     Effect::new(move |_| {
         let t = a.t.get();
+        size_tick.track();
         let Some(out) = ctx.out.get() else { return };
+        if !visible.get() {
+            return;
+        }
         let Some(c) = canvas.get() else { return };
-        let Some(backend) = super::sized_backend(&c, 160) else {
+        let Some(backend) = super::sized_backend(&c, 160, css_px.get_value()) else {
             return;
         };
         let root = backend.into_drawing_area();

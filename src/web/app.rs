@@ -47,15 +47,25 @@ fn initial_state() -> PageState {
 }
 
 fn set_url(ctx: &Ctx) {
-    let s = ctx.scenario.get_untracked();
+    // Signals of a page already gone (a test's unmounted app, a timer after it): no URL.
+    let (Some(s), Some(view), Some(log_amplitude), Some(map), Some(tour), Some(zoom)) = (
+        ctx.scenario.try_get_untracked(),
+        ctx.view.try_get_untracked(),
+        ctx.log_amplitude.try_get_untracked(),
+        ctx.map.try_get_untracked(),
+        ctx.tour.try_get_untracked(),
+        ctx.zoom.try_get_untracked(),
+    ) else {
+        return;
+    };
     let page = PageState {
         scenario: s.clone(),
         preset: PRESETS[0].name,
-        view: ctx.view.get_untracked(),
-        log_amplitude: ctx.log_amplitude.get_untracked(),
-        map: ctx.map.get_untracked(),
-        tour: ctx.tour.get_untracked(),
-        zoom: ctx.zoom.get_untracked(),
+        view,
+        log_amplitude,
+        map,
+        tour,
+        zoom,
         notice: None,
     };
     if let Some(w) = web_sys::window() {
@@ -63,6 +73,29 @@ fn set_url(ctx: &Ctx) {
             let url = format!("?{}{}", s.to_query(), page.page_query());
             let _ = h.replace_state_with_url(&JsValue::NULL, "", Some(&url));
         }
+    }
+}
+
+thread_local! {
+    static URL_PENDING: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// [`set_url`] a quarter of a second after the last run of a drag, not on every frame
+/// (`history.replaceState` costs about a millisecond).
+fn set_url_soon(ctx: Ctx) {
+    if URL_PENDING.with(|p| p.replace(true)) {
+        return;
+    }
+    let later = wasm_bindgen::closure::Closure::once_into_js(move || {
+        URL_PENDING.with(|p| p.set(false));
+        set_url(&ctx);
+    });
+    let asked = web_sys::window().map(|w| {
+        w.set_timeout_with_callback_and_timeout_and_arguments_0(later.unchecked_ref(), 250)
+    });
+    if !matches!(asked, Some(Ok(_))) {
+        URL_PENDING.with(|p| p.set(false));
+        set_url(&ctx);
     }
 }
 
@@ -120,7 +153,10 @@ pub fn App() -> impl IntoView {
     // frame set the scenario, and the frame computes the latest one (the latest value
     // wins).
     let run_now = move || {
-        let s = ctx.scenario.get_untracked();
+        // A frame after the page is gone runs nothing.
+        let Some(s) = ctx.scenario.try_get_untracked() else {
+            return;
+        };
         // The view's stages; the engine reuses every stage whose input is unchanged, so
         // a switch of view computes only what the new view adds.
         let needs = ctx.view.get_untracked().needs();
@@ -163,7 +199,7 @@ pub fn App() -> impl IntoView {
                     ms,
                 }));
                 run_error.set(None);
-                set_url(&ctx);
+                set_url_soon(ctx);
             }
             Err(e) => run_error.set(Some(format!(
                 "Not computed: {e}. The plots show the last good result."

@@ -26,6 +26,12 @@ impl Canvas {
             ctx,
         })
     }
+
+    /// Clears the whole buffer (a canvas kept at its size keeps its last drawing).
+    pub(super) fn clear(&self, width: u32, height: u32) {
+        self.ctx
+            .clear_rect(0.0, 0.0, f64::from(width), f64::from(height));
+    }
 }
 
 type CanvasError = DrawingErrorKind<<CanvasBackend as DrawingBackend>::ErrorType>;

@@ -128,10 +128,12 @@ fn Control(spec: &'static KeySpec) -> impl IntoView {
         }
     };
     let range_title = format!("{}: {}. {}", spec.key, spec.range_text(), spec.note);
+    // The key's text, for choices and text fields.
+    let text = Memo::new(move |_| ctx.scenario.with(|s| spec.get_text(s)));
     let input = match spec.kind {
         Kind::Choice(names) => view! {
             <select id=id.clone() data-testid=format!("input-{}", spec.key) title=range_title.clone()
-                prop:value=move || spec.get_text(&ctx.scenario.get())
+                prop:value=text
                 on:change=move |ev| apply(ctx, spec, &event_target_value(&ev))>
                 {names.iter().map(|n| view! { <option value=*n>{*n}</option> }).collect_view()}
             </select>
@@ -141,7 +143,7 @@ fn Control(spec: &'static KeySpec) -> impl IntoView {
             <input type="text" id=id.clone() class="text" title=range_title.clone()
                 data-testid=format!("input-{}", spec.key)
                 placeholder="e.g. 30x120,24x170t3"
-                prop:value=move || spec.get_text(&ctx.scenario.get())
+                prop:value=text
                 on:change=move |ev| apply(ctx, spec, &event_target_value(&ev))/>
         }
         .into_any(),
@@ -149,12 +151,15 @@ fn Control(spec: &'static KeySpec) -> impl IntoView {
             let slider = spec.slider;
             let count = matches!(spec.kind, Kind::Count { .. });
             let auto_ok = matches!(spec.kind, Kind::Real { auto: true, .. });
-            let is_auto = move || matches!((spec.get)(&ctx.scenario.get()), Value::Auto);
-            let shown = move || {
-                let s = ctx.scenario.get();
+            // Memos: a move elsewhere re-runs them, but touches this control's DOM only
+            // where its own value changed.
+            let is_auto = Memo::new(move |_| ctx.scenario.with(|s| matches!((spec.get)(s), Value::Auto)));
+            let derived = Memo::new(move |_| ctx.scenario.with(|s| matches!((spec.get)(s), Value::Auto | Value::Absent)));
+            let shown_memo = Memo::new(move |_| {
                 let r = ctx.out.with(|o| o.as_ref().map(|o| o.results.clone()));
-                shown_value(spec, &s, r.as_deref())
-            };
+                ctx.scenario.with(|s| shown_value(spec, s, r.as_deref()))
+            });
+            let shown = move || shown_memo.get();
             view! {
                 <input type="range" min="0" max=SLIDER_STEPS.to_string() step="1" class="slider"
                     aria-label=format!("{}{}", spec.label, unit) data-testid=format!("slider-{}", spec.key)
@@ -165,7 +170,7 @@ fn Control(spec: &'static KeySpec) -> impl IntoView {
                     }/>
                 <input type="text" inputmode="decimal" id=id.clone() class="num" title=range_title.clone()
                     data-testid=format!("input-{}", spec.key)
-                    class:derived=move || matches!((spec.get)(&ctx.scenario.get()), Value::Auto | Value::Absent)
+                    class:derived=move || derived.get()
                     prop:value=move || shown().map_or_else(|| "auto".to_owned(), fmt_shown)
                     on:change=move |ev| apply(ctx, spec, &event_target_value(&ev))/>
                 {auto_ok.then(|| view! {
@@ -173,7 +178,7 @@ fn Control(spec: &'static KeySpec) -> impl IntoView {
                         prop:checked=is_auto
                         on:change=move |ev| {
                             let on = event_target::<web_sys::HtmlInputElement>(&ev).checked();
-                            let text = if on { "auto".to_owned() } else { shown().map_or_else(|| "1".to_owned(), fmt_shown) };
+                            let text = if on { "auto".to_owned() } else { shown_memo.get_untracked().map_or_else(|| "1".to_owned(), fmt_shown) };
                             apply(ctx, spec, &text);
                         }/>"auto"</label>
                 })}

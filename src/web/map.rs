@@ -145,7 +145,7 @@ pub(super) fn MapPanel() -> impl IntoView {
         let here = ctx.out.with_untracked(|o| {
             studymap::position(&s, o.as_ref().map(|o| o.results.as_ref()), &v.x, &v.y)
         });
-        let Some(backend) = super::sized_backend(&c, 200) else {
+        let Some(backend) = super::sized_backend(&c, 200, None) else {
             return;
         };
         let root = backend.into_drawing_area();

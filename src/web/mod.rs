@@ -100,18 +100,34 @@ pub(crate) struct Ctx {
 }
 
 /// A plotters backend on canvas `c`, its pixel buffer sized to its CSS box (at least
-/// 300 × `min_height` CSS px) times the device-pixel ratio.
-fn sized_backend(c: &web_sys::HtmlCanvasElement, min_height: i32) -> Option<canvas::Canvas> {
+/// 300 × `min_height` CSS px) times the device-pixel ratio. The buffer is resized only
+/// when that size changed: a resize clears the canvas and invalidates the page's
+/// layout, which the next canvas's size query would then recompute.
+///
+/// `css_px`: the box's size as the last ResizeObserver entry gave it, so that a redraw
+/// does not query (and so force) the layout; without one, the box is measured.
+fn sized_backend(
+    c: &web_sys::HtmlCanvasElement,
+    min_height: i32,
+    css_px: Option<(f64, f64)>,
+) -> Option<canvas::Canvas> {
     let dpr = web_sys::window()
         .map_or(1.0, |w| w.device_pixel_ratio())
         .max(1.0);
-    let (w, h) = (
-        f64::from(c.client_width().max(300)),
-        f64::from(c.client_height().max(min_height)),
-    );
-    c.set_width((w * dpr) as u32);
-    c.set_height((h * dpr) as u32);
-    canvas::Canvas::new(c.clone())
+    let (w, h) =
+        css_px.unwrap_or_else(|| (f64::from(c.client_width()), f64::from(c.client_height())));
+    let (w, h) = (w.max(300.0), h.max(f64::from(min_height)));
+    let (bw, bh) = ((w * dpr) as u32, (h * dpr) as u32);
+    let kept = c.width() == bw && c.height() == bh;
+    if !kept {
+        c.set_width(bw);
+        c.set_height(bh);
+    }
+    let backend = canvas::Canvas::new(c.clone())?;
+    if kept {
+        backend.clear(bw, bh);
+    }
+    Some(backend)
 }
 
 /// Scale of a plot's fonts and strokes: the device-pixel ratio, ×1.5 in presentation
@@ -127,7 +143,35 @@ pub(crate) fn plot_scale(present: bool) -> f64 {
     }
 }
 
-/// Sets `visible` while `el` is on screen or within one screen of it
+/// Keeps `css_px` at `el`'s CSS box size [px] (ResizeObserver), and ticks `tick` on
+/// every change, so that redraws need not query the layout.
+pub(crate) fn observe_size(
+    el: &web_sys::Element,
+    css_px: StoredValue<Option<(f64, f64)>>,
+    tick: Option<RwSignal<u32>>,
+) {
+    let cb = wasm_bindgen::closure::Closure::<dyn FnMut(js_sys::Array)>::new(
+        move |entries: js_sys::Array| {
+            if let Some(e) = entries
+                .iter()
+                .last()
+                .and_then(|e| e.dyn_into::<web_sys::ResizeObserverEntry>().ok())
+            {
+                let r = e.content_rect();
+                css_px.set_value(Some((r.width(), r.height())));
+            }
+            if let Some(t) = tick {
+                t.update(|t| *t = t.wrapping_add(1));
+            }
+        },
+    );
+    if let Ok(obs) = web_sys::ResizeObserver::new(cb.as_ref().unchecked_ref()) {
+        obs.observe(el);
+    }
+    cb.forget();
+}
+
+/// Sets `visible` while `el` is on screen or within a tenth of a screen of it
 /// (IntersectionObserver; without one, always).
 pub(crate) fn observe_visibility(el: &web_sys::Element, visible: RwSignal<bool>) {
     let cb = wasm_bindgen::closure::Closure::<dyn FnMut(js_sys::Array)>::new(
@@ -140,7 +184,7 @@ pub(crate) fn observe_visibility(el: &web_sys::Element, visible: RwSignal<bool>)
         },
     );
     let init = web_sys::IntersectionObserverInit::new();
-    init.set_root_margin("100% 0px");
+    init.set_root_margin("10% 0px");
     match web_sys::IntersectionObserver::new_with_options(cb.as_ref().unchecked_ref(), &init) {
         Ok(obs) => obs.observe(el),
         Err(_) => visible.set(true),

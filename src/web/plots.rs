@@ -7,7 +7,6 @@
 
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea;
-use wasm_bindgen::JsCast;
 
 use super::canvas::Canvas;
 use super::{download_url, Ctx};
@@ -52,21 +51,15 @@ pub(super) fn Plot(figure: Figure) -> impl IntoView {
     // Only a canvas on screen (or within a screen of it) draws; one off screen draws
     // when it comes into view.
     let visible = RwSignal::new(false);
+    // The canvas's CSS box [px], from its ResizeObserver.
+    let css_px = StoredValue::new(None::<(f64, f64)>);
     // What the canvas shows now: the results, the style and the size it was drawn with.
     let last = StoredValue::new_local(None::<(std::rc::Rc<study::Results>, Style, u32)>);
 
     // Redraw when the container changes size, and learn when it is on screen.
     Effect::new(move |_| {
         let Some(el) = canvas.get() else { return };
-        let cb = wasm_bindgen::closure::Closure::<dyn FnMut(js_sys::Array)>::new(
-            move |_entries: js_sys::Array| {
-                size_tick.update(|t| *t = t.wrapping_add(1));
-            },
-        );
-        if let Ok(obs) = web_sys::ResizeObserver::new(cb.as_ref().unchecked_ref()) {
-            obs.observe(&el);
-        }
-        cb.forget();
+        super::observe_size(&el, css_px, Some(size_tick));
         super::observe_visibility(&el, visible);
     });
 
@@ -97,7 +90,7 @@ pub(super) fn Plot(figure: Figure) -> impl IntoView {
         }
         let Some(el) = canvas.get() else { return };
         let c: web_sys::HtmlCanvasElement = el;
-        let Some(backend) = super::sized_backend(&c, 200) else {
+        let Some(backend) = super::sized_backend(&c, 200, css_px.get_value()) else {
             return;
         };
         let root = backend.into_drawing_area();

@@ -62,8 +62,10 @@ try {
   check('raw reading 0.3531 Hz = 1/T shown', true);
   check('analysed reading ≈ 112.6 Hz shown', (await page.getByTestId('readout-peak').textContent()).startsWith('112.6'));
   for (const id of ['velocity', 'friction', 'spectrum', 'resonance', 'friction-law', 'convergence']) {
-    await page.waitForFunction((id) => Number(document.querySelector(`[data-testid=canvas-${id}]`)?.dataset.draws ?? 0) >= 1, id, { timeout: 5000 }).catch(() => {});
+    // A canvas draws when it comes on screen.
     const c = page.getByTestId(`canvas-${id}`);
+    await c.scrollIntoViewIfNeeded();
+    await page.waitForFunction((id) => Number(document.querySelector(`[data-testid=canvas-${id}]`)?.dataset.draws ?? 0) >= 1, id, { timeout: 5000 }).catch(() => {});
     const [draws, w, cw] = await c.evaluate((el) => [Number(el.dataset.draws), el.width, el.clientWidth]);
     check(`plot ${id} drawn at device-pixel resolution`, draws >= 1 && w >= 2 * cw - 2, `draws=${draws} width=${w} css=${cw}`);
   }
@@ -75,10 +77,12 @@ try {
 
   // Drag the stiffness slider: readouts and plots follow while dragging.
   const slider = page.getByTestId('slider-stiffness_n_m');
+  await page.getByTestId('canvas-velocity').scrollIntoViewIfNeeded();
   await slider.scrollIntoViewIfNeeded();
   const box = await slider.boundingBox();
   const fnBefore = await page.getByTestId('readout-natural-hz').textContent();
-  const drawsBefore = Number(await page.getByTestId('canvas-spectrum').getAttribute('data-draws'));
+  // A plot on screen beside the slider follows it.
+  const drawsBefore = Number(await page.getByTestId('canvas-velocity').getAttribute('data-draws'));
   await page.mouse.move(box.x + box.width * 0.55, box.y + box.height / 2);
   await page.mouse.down();
   const seen = new Set();
@@ -89,8 +93,8 @@ try {
   }
   await page.mouse.up();
   check('natural frequency follows the drag', seen.size >= 3 && !seen.has(fnBefore), [...seen].join(' | '));
-  const drawsAfter = Number(await page.getByTestId('canvas-spectrum').getAttribute('data-draws'));
-  check('spectrum redrawn while dragging', drawsAfter >= drawsBefore + 3, `${drawsBefore} → ${drawsAfter}`);
+  const drawsAfter = Number(await page.getByTestId('canvas-velocity').getAttribute('data-draws'));
+  check('the velocities redrawn while dragging', drawsAfter >= drawsBefore + 3, `${drawsBefore} → ${drawsAfter}`);
   const url = page.url();
   check('URL carries the scenario', url.includes('stiffness_n_m=') && url.includes('material=cast-iron'), url);
 
@@ -120,6 +124,8 @@ try {
 
   // The views: each tab shows its own plots, drawn.
   const drawn = async (p, id) => {
+    // A canvas draws when it comes on screen.
+    await p.getByTestId(`canvas-${id}`).scrollIntoViewIfNeeded().catch(() => {});
     await p.waitForFunction((id) => Number(document.querySelector(`[data-testid=canvas-${id}]`)?.dataset.draws ?? 0) >= 1, id, { timeout: 10000 }).catch(() => {});
     return Number((await p.getByTestId(`canvas-${id}`).getAttribute('data-draws').catch(() => '0')) ?? 0) >= 1;
   };
@@ -144,7 +150,8 @@ try {
   // Every control is reachable with Tab and shows where the focus is.
   const kbd = await page3.evaluate(() => {
     const sel = 'button, select, input, summary, a[href], canvas[tabindex], [tabindex="0"]';
-    const all = [...document.querySelectorAll(sel)].filter((e) => e.offsetParent !== null && !e.disabled && e.tabIndex >= 0);
+    // Visible ones: a folded <details>'s content (the keys a scenario does not use) is not.
+    const all = [...document.querySelectorAll(sel)].filter((e) => e.checkVisibility() && !e.disabled && e.tabIndex >= 0);
     all.forEach((e, i) => { e.dataset.kbd = String(i); });
     document.activeElement?.blur();
     return all.length;
@@ -172,7 +179,18 @@ try {
   for (const id of ['velocity', 'friction', 'stability', 'spectrogram']) {
     if (await page3.getByTestId(`canvas-${id}`).count()) timeIds.push(id);
   }
-  const windows = async () => Promise.all(timeIds.map((id) => page3.getByTestId(`canvas-${id}`).getAttribute('data-time-s')));
+  // Each plot as the user sees it: scrolled on screen, where it draws.
+  const windows = async () => {
+    const out = [];
+    for (const id of timeIds) {
+      const c = page3.getByTestId(`canvas-${id}`);
+      const draws = Number(await c.getAttribute('data-draws'));
+      await c.scrollIntoViewIfNeeded();
+      await page3.waitForFunction(([id, d]) => Number(document.querySelector(`[data-testid=canvas-${id}]`).dataset.draws) > d, [id, draws], { timeout: 1500 }).catch(() => {});
+      out.push(await c.getAttribute('data-time-s'));
+    }
+    return out;
+  };
   const zoomOf = () => new URL(page3.url()).searchParams.get('zoom_s');
   const whole = await windows();
   await page3.getByTestId('canvas-velocity').scrollIntoViewIfNeeded();
@@ -183,7 +201,6 @@ try {
   await page3.mouse.move(vBox.x + vBox.width * 0.45, vBox.y + vBox.height * 0.4, { steps: 5 });
   await page3.mouse.up();
   await page3.waitForFunction(() => location.search.includes('zoom_s='), null, { timeout: 5000 }).catch(() => {});
-  await page3.waitForFunction((ids) => new Set(ids.map((id) => document.querySelector(`[data-testid=canvas-${id}]`).dataset.timeS)).size === 1, timeIds, { timeout: 5000 }).catch(() => {});
   const zoomed = await windows();
   const [za, zb] = (zoomOf() ?? '').split(',').map(Number);
   check('a drag on one time plot zooms every time plot to the same window',
@@ -294,7 +311,7 @@ try {
   }
   // The compensator's solid model: its convergence and mode-shape plots draw.
   await page3.goto(`${origin}${base}index.html?view=compensator&compensator_model=solid`, { waitUntil: 'load' });
-  await page3.getByTestId('readout-natural-hz').filter({ hasText: 'Hz' }).waitFor({ timeout: 20000 });
+  await page3.getByTestId('readout-f1').filter({ hasText: 'Hz' }).waitFor({ timeout: 20000 });
   for (const id of ['solid-convergence', 'solid-mode']) {
     check(`the compensator view draws ${id} with the solid model`, await drawn(page3, id));
   }
@@ -313,9 +330,15 @@ try {
     await t.goto(`${origin}${base}index.html?tour=1`, { waitUntil: 'load' });
     await t.getByTestId('readout-natural-hz').filter({ hasText: 'Hz' }).waitFor({ timeout: 20000 });
     let walked = 0;
+    const litOffScreen = [];
     for (let n = 1; n <= steps; n++) {
       await t.getByTestId('tour-step').filter({ hasText: `Step ${n} of ${steps}` }).waitFor({ timeout: 10000 }).catch(() => {});
       const ok = (await t.getByTestId('tour-step').textContent()) === `Step ${n} of ${steps}` && t.url().includes(`tour=${n}`);
+      // The step brings a plot it lights into view (before anything else scrolls).
+      await t.waitForTimeout(300);
+      const litOnScreen = await t.evaluate(() => [...document.querySelectorAll('figure.plot.lit')].some((f) => {
+        const r = f.getBoundingClientRect(); return r.bottom > 40 && r.top < innerHeight - 40; }));
+      if (!litOnScreen && (await t.locator('figure.plot.lit').count()) > 0) litOffScreen.push(n);
       const lit = await t.locator('figure.plot.lit').evaluateAll((fs) => fs.map((f) => f.dataset.testid.replace('plot-', '')));
       let drawnAll = true;
       for (const id of lit) drawnAll = drawnAll && await drawn(t, id);
@@ -328,6 +351,7 @@ try {
       }
     }
     check('the tour walks all 12 steps, each drawing its highlighted plots', walked === steps, `${walked} of ${steps}`);
+    check('every tour step brings a plot it lights into view', litOffScreen.length === 0, `off screen at steps ${litOffScreen.join(', ')}`);
     await t.getByTestId('tour-question').click();
     check('a step reveals its answer', (await t.getByTestId('tour-answer').isVisible()));
     const viewBefore = t.url().includes('view=compensator');
@@ -336,6 +360,51 @@ try {
     check('leaving the tour keeps the state', viewBefore && t.url().includes('view=compensator') && !t.url().includes('tour=')
       && (await t.getByTestId('tour').getAttribute('class')).includes('hidden'), t.url());
     await t.close();
+  }
+
+  // The page a teacher opens: every view's first screen, on a desktop and a phone,
+  // shows its own model drawn, and never asks to "set … to see" it.
+  for (const [vpName, vp] of [['desktop', { width: 1400, height: 900 }], ['phone', { width: 390, height: 844 }]]) {
+    const p = await browser.newPage({ viewport: vp, isMobile: vpName === 'phone', hasTouch: vpName === 'phone' });
+    p.on('pageerror', (e) => problems.push(`pageerror (${vpName} views): ${e.message}`));
+    for (const v of ['paper', 'friction', 'compensator', 'mode-coupling']) {
+      await p.goto(`${origin}${base}index.html?view=${v}`, { waitUntil: 'load' });
+      await p.getByTestId('compute-ms').filter({ hasText: 'ms' }).waitFor({ timeout: 20000 });
+      await p.waitForFunction(() => [...document.querySelectorAll('canvas[data-draws]')].some((c) => {
+        const r = c.getBoundingClientRect(); return Number(c.dataset.draws) >= 1 && r.top < innerHeight && r.bottom > 0 && r.height > 50; }), null, { timeout: 10000 }).catch(() => {});
+      const [onScreen, setToSee] = await p.evaluate(() => [
+        [...document.querySelectorAll('canvas[data-draws]')].some((c) => {
+          const r = c.getBoundingClientRect(); return Number(c.dataset.draws) >= 1 && r.top < innerHeight && r.bottom > 0 && r.height > 50; }),
+        /\bset [a-z_]+ = [^.]*to see\b/i.test(document.body.innerText)]);
+      check(`${vpName}, ${v} view: the first screen shows a drawn plot and no "set … to see"`, onScreen && !setToSee, `plot ${onScreen}, set-to-see ${setToSee}`);
+      if (v === 'mode-coupling') {
+        const mu = await p.getByTestId('readout-mu-critical').textContent();
+        check(`${vpName}: the mode-coupling tab shows its model: μ_crit in the readouts, the root locus drawn`, /μ_crit = 0\.\d+/.test(mu) && await drawn(p, 'root-locus'), mu);
+      }
+    }
+    await p.close();
+  }
+  // A belt is not the paper's braking record: nothing of its 0.353 Hz on the page.
+  {
+    const p = await browser.newPage({ viewport: { width: 1400, height: 900 } });
+    for (const v of ['paper', 'friction']) {
+      await p.goto(`${origin}${base}index.html?preset=belt-stick-slip&view=${v}`, { waitUntil: 'load' });
+      await p.getByTestId('compute-ms').filter({ hasText: 'ms' }).waitFor({ timeout: 20000 });
+      const text = await p.evaluate(() => document.body.innerText);
+      check(`the belt preset's ${v} view says nothing of the paper's 0.353 Hz`, !/0\.353/.test(text));
+    }
+    // The printed report of a preset: its head names the preset, link and date; it
+    // fits six A4 pages.
+    await p.goto(`${origin}${base}index.html`, { waitUntil: 'load' });
+    await p.getByTestId('readout-raw-peak').filter({ hasText: '1/T' }).waitFor({ timeout: 20000 });
+    for (const c of await p.locator('canvas[data-draws]').all()) await c.scrollIntoViewIfNeeded();
+    await p.waitForTimeout(300);
+    const pdf = (await p.pdf({ format: 'A4' })).toString('latin1');
+    const pages = (pdf.match(/\/Type\s*\/Page(?![a-z])/g) ?? []).length;
+    const head = await p.getByTestId('print-head').textContent();
+    check('the printed report of a preset fits six A4 pages and opens with the preset, link and date',
+      pages >= 1 && pages <= 6 && head.includes('paper-cast-iron') && head.includes('Link') && /20\d\d/.test(head), `${pages} pages; head: ${head.slice(0, 160)}`);
+    await p.close();
   }
 
   // A phone and a tablet: no horizontal scrolling, plots drawn, a slider still works;
@@ -364,11 +433,17 @@ try {
         .slice(0, 3).map((e) => `${e.tagName.toLowerCase()}.${e.className}`)]);
     check(`${name}: no horizontal scrolling`, sw <= iw && wide.length === 0, `scrollWidth ${sw} vs ${iw}; too wide: ${wide.join(', ')}`);
     const fBefore = await p.getByTestId('readout-natural-hz').textContent();
+    // On a phone the controls open from their sticky button.
+    if (name === 'phone') await p.getByTestId('params-toggle').click();
     await p.getByTestId('slider-stiffness_n_m').focus();
     for (let i = 0; i < 5; i++) await p.keyboard.press('ArrowRight');
     await p.waitForFunction((f) => document.querySelector('[data-testid=readout-natural-hz]')?.textContent !== f, fBefore, { timeout: 10000 }).catch(() => {});
     check(`${name}: a slider moves the readout`, (await p.getByTestId('readout-natural-hz').textContent()) !== fBefore);
     const fs0 = await p.evaluate(() => parseFloat(getComputedStyle(document.body).fontSize));
+    if (name === 'phone') {
+      await p.getByTestId('params-toggle').click();
+      await p.getByTestId('menu-toggle').click();
+    }
     await p.getByTestId('present').click();
     const fs1 = await p.evaluate(() => parseFloat(getComputedStyle(document.body).fontSize));
     check(`${name}: presentation mode enlarges the type`, fs1 > fs0, `${fs0} → ${fs1}`);

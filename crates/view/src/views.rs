@@ -200,6 +200,10 @@ impl View {
                 "stick",
                 "stopping",
                 "damping-assumed",
+                "nyquist",
+                "stiff",
+                "buckling-warning",
+                "buckled",
                 "paper-modes",
                 "resonance",
             ],
@@ -210,10 +214,14 @@ impl View {
                 "ring-down",
                 "block-frequency",
                 "damping-assumed",
+                "nyquist",
+                "stiff",
             ],
             View::Compensator => &[
                 "block-mount",
                 "compensator-load",
+                "buckling-warning",
+                "buckled",
                 "paper-modes",
                 "solid-vs-beam",
                 "resonance",
@@ -248,19 +256,22 @@ mod tests {
 
     #[test]
     fn every_note_has_a_view_and_every_listed_note_exists() {
-        let mut emitted = std::collections::BTreeSet::new();
-        for p in PRESETS {
-            let s = Scenario::preset(p.name).expect("a preset");
-            for v in View::ALL {
-                let r = study::run(&v.scenario(&s)).expect("it runs");
-                emitted.extend(r.notes.iter().map(|n| n.id));
-            }
-        }
+        use study::paper::NOTE_IDS;
         let listed: std::collections::BTreeSet<&str> = View::ALL
             .iter()
             .flat_map(|v| v.notes().iter().copied())
             .collect();
-        assert_eq!(emitted, listed);
+        let all: std::collections::BTreeSet<&str> = NOTE_IDS.iter().copied().collect();
+        assert_eq!(listed, all, "every note in some view, and only notes");
+        for p in PRESETS {
+            let s = Scenario::preset(p.name).expect("a preset");
+            for v in View::ALL {
+                let r = study::run(&v.scenario(&s)).expect("it runs");
+                for n in &r.notes {
+                    assert!(NOTE_IDS.contains(&n.id), "{} is not a listed note", n.id);
+                }
+            }
+        }
     }
 
     #[test]

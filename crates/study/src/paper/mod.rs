@@ -19,6 +19,28 @@ use physics::modal::{LoadState, ModeKind};
 
 pub use compensator::PAPER_MODES_HZ;
 
+/// Every note's id, as the notes set it: the page's views pick theirs from this list.
+pub const NOTE_IDS: &[&str] = &[
+    "raw-peak",
+    "block-frequency",
+    "ring-down",
+    "negative-damping",
+    "stability",
+    "stick",
+    "stopping",
+    "damping-assumed",
+    "nyquist",
+    "stiff",
+    "block-mount",
+    "compensator-load",
+    "buckling-warning",
+    "buckled",
+    "paper-modes",
+    "solid-vs-beam",
+    "resonance",
+    "mode-coupling",
+];
+
 fn row(
     source: &'static str,
     quantity: &'static str,
@@ -156,4 +178,34 @@ pub fn reproduction(r: &Results) -> Vec<ReproRow> {
 /// A speed [km/h] as a note prints it: to 0.1 km/h, without a trailing ".0".
 fn kmh(v_kmh: f64) -> String {
     crate::scenario::fmt_num((v_kmh * 10.0).round() / 10.0)
+}
+
+#[cfg(test)]
+mod note_id_tests {
+    /// Every `id: "…"` the notes' sources set is in [`super::NOTE_IDS`], and every
+    /// listed id is set somewhere.
+    #[test]
+    fn every_note_id_is_listed() {
+        let src = [
+            include_str!("block.rs"),
+            include_str!("compensator.rs"),
+            include_str!("verdict.rs"),
+            include_str!("run.rs"),
+        ]
+        .concat();
+        let set: Vec<&str> = src
+            .split("id: \"")
+            .skip(1)
+            .filter_map(|rest| rest.split('"').next())
+            .collect();
+        for id in &set {
+            assert!(
+                super::NOTE_IDS.contains(id),
+                "note id {id} is not in NOTE_IDS"
+            );
+        }
+        for id in super::NOTE_IDS {
+            assert!(set.contains(id), "NOTE_IDS lists {id}, which no note sets");
+        }
+    }
 }

@@ -22,6 +22,11 @@ fn is_data(rgb: (u8, u8, u8)) -> bool {
 
 /// Draws `f` of `r` on a recorder of `size` [px]: the record and what the plot said.
 fn record(f: Figure, r: &Results, size: (u32, u32)) -> (Record, Drawn) {
+    record_styled(f, r, size, &Style::default())
+}
+
+/// [`record`] with style `st`.
+fn record_styled(f: Figure, r: &Results, size: (u32, u32), st: &Style) -> (Record, Drawn) {
     let log = std::rc::Rc::new(std::cell::RefCell::new(Record::default()));
     let drawn = {
         let root = Recorder {
@@ -29,7 +34,7 @@ fn record(f: Figure, r: &Results, size: (u32, u32)) -> (Record, Drawn) {
             log: log.clone(),
         }
         .into_drawing_area();
-        f.draw(&root, r, &Style::default()).unwrap()
+        f.draw(&root, r, st).unwrap()
     };
     (
         std::rc::Rc::try_unwrap(log).ok().unwrap().into_inner(),
@@ -186,6 +191,35 @@ fn the_phase_portrait_draws_every_sample_within_a_pixel() {
                 lines.len(),
                 worst.0
             );
+        }
+    }
+}
+
+/// The moving pictures' lines of text stay inside the canvas, on a phone's width and in
+/// presentation mode's larger type.
+#[test]
+fn the_schematics_clip_no_text() {
+    for (preset, f) in [
+        ("paper-cast-iron", Figure::Schematic),
+        ("negative-damping", Figure::Schematic),
+        ("mode-coupling", Figure::CouplingSchematic),
+    ] {
+        let s = study::scenario::Scenario::preset(preset).unwrap();
+        let r = study::run(&s).unwrap();
+        for (w, scale) in [(340u32, 1.0), (600, 1.5), (800, 1.5)] {
+            let st = Style {
+                scale,
+                ..Style::default()
+            };
+            let (rec, _) = record_styled(f, &r, (w, 230), &st);
+            for t in &rec.texts {
+                assert!(
+                    t.rect.x1 <= w as i32,
+                    "{preset} {f:?} at {w} px ×{scale}: \"{}\" ends at {} px",
+                    t.text,
+                    t.rect.x1
+                );
+            }
         }
     }
 }

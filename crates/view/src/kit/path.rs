@@ -25,7 +25,9 @@ pub const EPS_PX: f64 = 0.5;
 /// to `WINDOW` distances per sample.
 const WINDOW: usize = 256;
 
-/// Distance [px] from `p` to the segment `a`–`b` (to `a` if the two coincide).
+/// Distance [px] from `p` to the segment `a`–`b` (to `a` if the two coincide): the
+/// tests' measure of the guarantee.
+#[cfg(test)]
 pub(crate) fn distance(p: (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
     let (dx, dy) = (b.0 - a.0, b.1 - a.1);
     let l2 = dx * dx + dy * dy;
@@ -37,34 +39,67 @@ pub(crate) fn distance(p: (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
     (p.0 - a.0 - u * dx).hypot(p.1 - a.1 - u * dy)
 }
 
+/// Squared distance [px²] from `p` to the segment `a`–`b` (to `a` if they coincide).
+fn distance2(p: (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let l2 = dx * dx + dy * dy;
+    let u = if l2 > 0.0 {
+        (((p.0 - a.0) * dx + (p.1 - a.1) * dy) / l2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let (ex, ey) = (p.0 - a.0 - u * dx, p.1 - a.1 - u * dy);
+    ex * ex + ey * ey
+}
+
 /// The indices of the points of `px` [px] a polyline keeps so that every point of
 /// `px` lies within `eps` [px] of the segment joining the kept points either side of
 /// it; the first and the last point are kept.
 ///
-/// Greedy: a segment from the last kept point grows one sample at a time for as long
-/// as every sample it passes lies within `eps` of it (and it stands for at most 256
-/// samples); the last sample it could reach is kept and the next segment starts there.
-/// The guarantee holds by construction: no sample is dropped without that check.
+/// From the last kept point a segment's far end is searched by doubling its length
+/// (2, 4, 8, … samples, at most 256) while every sample it passes lies within `eps` of
+/// it, then by bisection between the last end that passed and the first that failed;
+/// the end found is kept and the next segment starts there. The guarantee holds by
+/// construction: no segment is drawn without that check. The cost is O(log L) checks
+/// of O(L) distances per segment of L samples.
 pub fn simplify(px: &[(f64, f64)], eps: f64) -> Vec<usize> {
     let n = px.len();
     if n <= 2 {
         return (0..n).collect();
     }
+    let eps2 = eps * eps;
+    let fits = |a: usize, b: usize| (a + 1..b).all(|i| distance2(px[i], px[a], px[b]) <= eps2);
+    let last = n - 1;
     let mut keep = vec![0];
-    let (mut a, mut j) = (0, 1);
-    while j + 1 < n {
-        let next = j + 1;
-        let fits =
-            next - a <= WINDOW && (a + 1..next).all(|i| distance(px[i], px[a], px[next]) <= eps);
-        if fits {
-            j = next;
-        } else {
-            keep.push(j);
-            a = j;
-            j = a + 1;
+    let mut a = 0;
+    while a < last {
+        // A segment to the next sample passes no sample: it always fits.
+        let mut good = a + 1;
+        let mut bad = None;
+        let mut len = 2;
+        while good < last && good < a + WINDOW {
+            let b = (a + len).min(last).min(a + WINDOW);
+            if fits(a, b) {
+                good = b;
+                len *= 2;
+            } else {
+                bad = Some(b);
+                break;
+            }
         }
+        if let Some(mut hi) = bad {
+            while hi - good > 1 {
+                let mid = good + (hi - good) / 2;
+                if fits(a, mid) {
+                    good = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+        }
+        keep.push(good);
+        a = good;
     }
-    keep.push(n - 1);
     keep
 }
 

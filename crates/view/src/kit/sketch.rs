@@ -134,7 +134,24 @@ pub(crate) fn text_at<DB: DrawingBackend>(
     size: f64,
     st: &Style,
 ) -> Result<(), PlotError> {
-    root.draw(&Text::new(s, at, st.font(size))).map_err(err)
+    // Nothing clipped at the canvas's right edge: a line too long for the room left of
+    // it is set smaller (down to 70 %), and only then shortened with an ellipsis.
+    let room = (i64::from(root.dim_in_pixel().0) - i64::from(at.0) - 4).max(1) as f64;
+    let width = |t: &str, pt: f64| {
+        root.estimate_text_size(t, &st.font(pt))
+            .map_or(0.0, |(w, _)| f64::from(w))
+    };
+    let mut pt = size;
+    let w = width(&s, pt);
+    if w > room {
+        pt = (size * room / w).max(0.7 * size);
+    }
+    let mut line = s;
+    while width(&line, pt) > room && line.chars().count() > 2 {
+        let keep = line.chars().count() - 2;
+        line = line.chars().take(keep).collect::<String>() + "…";
+    }
+    root.draw(&Text::new(line, at, st.font(pt))).map_err(err)
 }
 
 /// Distance the tread has travelled by `t_s` [m] under `wheel`.
