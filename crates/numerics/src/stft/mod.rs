@@ -20,7 +20,11 @@
 //!
 //! **Ridge.** In each frame the largest bin at f ≥ 2/window (two periods per window: the
 //! frame's residual trend and the Hann window's own main lobe, ±2 natural bins around DC,
-//! stay below it) is refined by a parabola through the log-amplitudes of its two
+//! stay below it) is a ridge point only where it is a line: a local maximum inside the
+//! band (not its lowest bin, where the leakage of a trend, falling with f, has its
+//! largest value) standing at least 20 dB ([`RIDGE_FLOOR_RATIO`]) above the frame's
+//! floor, the median of its amplitudes over the band — the rule the resonance table
+//! applies to harmonics. A frame with no such line has no ridge point. It is refined by a parabola through the log-amplitudes of its two
 //! neighbours (Gaussian interpolation [2]), then the frequency by two secant steps on the
 //! ratio of the neighbours under the Hann kernel
 //! W(d) = sinc(d)/(1 − d²) (d in natural bins 1/window [1, Eq. (29)]), and the amplitude
@@ -67,6 +71,9 @@ pub const DB_FLOOR: f64 = -200.0;
 const AMPLITUDE_FLOOR: f64 = 1e-10;
 /// The ridge is searched at f ≥ this many periods per window, i.e. f ≥ 2/window_s.
 pub const RIDGE_MIN_PERIODS: f64 = 2.0;
+/// A ridge point stands at least this many times (20 dB) above its frame's floor, the
+/// median amplitude over the ridge's band.
+pub const RIDGE_FLOOR_RATIO: f64 = 10.0;
 /// Periods of the expected line the default window holds [-].
 pub const DEFAULT_PERIODS: f64 = 10.0;
 /// Shortest default window [s].
@@ -414,6 +421,7 @@ impl Stft {
         out.freqs_hz.extend((0..bins).map(|k| k as f64 * bin_hz));
         out.amplitude.resize(frames * bins, 0.0);
         out.ridge.clear();
+        let mut band = Vec::with_capacity(bins);
         // Centred index u_i = i − (n−1)/2 and Σu² = n(n² − 1)/12 for the frame's line.
         let centre = (n as f64 - 1.0) / 2.0;
         let suu = n as f64 * (n as f64 * n as f64 - 1.0) / 12.0;
@@ -451,7 +459,7 @@ impl Stft {
             }
             row[0] *= 0.5;
             row[half] *= 0.5;
-            if let Some((k, amplitude)) = ridge_peak(row, first_ridge_bin, pad) {
+            if let Some((k, amplitude)) = ridge_peak(row, first_ridge_bin, pad, &mut band) {
                 out.ridge.push(RidgePoint {
                     t_s: out.times_s[j],
                     f_hz: k * bin_hz,
@@ -540,16 +548,24 @@ fn hann_kernel(d: f64) -> f64 {
     }
 }
 
-/// The largest bin at k ≥ `first` (and below the last), refined: returns the peak's
-/// position in bins and its amplitude. `pad` = N/n (padded bins per natural bin).
-fn ridge_peak(a: &[f64], first: usize, pad: f64) -> Option<(f64, f64)> {
+/// The largest bin at k ≥ `first` (and below the last), if it is a line (see the
+/// module's rule), refined: returns the peak's position in bins and its amplitude. `pad` = N/n (padded bins per natural bin).
+fn ridge_peak(a: &[f64], first: usize, pad: f64, band: &mut Vec<f64>) -> Option<(f64, f64)> {
     let last = a.len().checked_sub(2)?;
     if first > last {
         return None;
     }
     let k = (first..=last).max_by(|&i, &j| a[i].total_cmp(&a[j]))?;
     let (l, c, r) = (a[k - 1], a[k], a[k + 1]);
-    if !(c > 0.0) {
+    if !(c > 0.0) || k == first {
+        return None;
+    }
+    // A line, not the band's floor: 20 dB above the median of the band.
+    band.clear();
+    band.extend_from_slice(&a[first..=last]);
+    let mid = band.len() / 2;
+    let (_, median, _) = band.select_nth_unstable_by(mid, f64::total_cmp);
+    if c < RIDGE_FLOOR_RATIO * *median {
         return None;
     }
     if !(l > 0.0 && r > 0.0 && c >= l && c >= r) {

@@ -118,3 +118,19 @@ fn a_slider_reruns_only_the_stages_its_key_feeds() {
     assert_eq!(r.series, fresh.series);
     assert_eq!(r.response, fresh.response);
 }
+
+/// The spectrogram's ridge reports lines only: on the paper's record it follows the
+/// block's ring-down at f_n and ends with it, instead of sliding down the trend's
+/// leakage to the band's edge (it read 117.9 → 24.4 Hz).
+#[test]
+fn the_ridge_is_the_ring_down_and_ends_with_it() {
+    let r = run(&Scenario::paper_cast_iron()).unwrap();
+    let g = r.spectrogram.as_ref().unwrap();
+    assert!(g.ridge.len() >= 20, "{} points", g.ridge.len());
+    let fnat = r.response.natural_frequency_hz;
+    for p in &g.ridge {
+        assert!((p.f_hz - fnat).abs() < 1.0, "{} Hz at {} s", p.f_hz, p.t_s);
+    }
+    // The ring decays with τ ≈ 0.07 s: no line stands out of the floor after 2 s.
+    assert!(g.ridge.iter().all(|p| p.t_s < 2.0));
+}

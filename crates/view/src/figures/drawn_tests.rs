@@ -223,3 +223,25 @@ fn the_schematics_clip_no_text() {
         }
     }
 }
+
+/// A spectrum's axis runs to where the run's lines are: the belt's 3 Hz harmonics get
+/// the width and the compensator's modes are named at the edge; the paper's record keeps
+/// its first mode (the 30 × 290 mm rod's 251 Hz) beside 2 f_n in view.
+#[test]
+fn a_spectrum_axis_is_scaled_to_its_lines() {
+    let belt = study::run(&study::scenario::Scenario::preset("belt-stick-slip").unwrap()).unwrap();
+    let fmax = super::spectrum_fmax(&belt);
+    assert!((6.0..100.0).contains(&fmax), "belt axis to {fmax} Hz");
+    let (rec, _) = record(Figure::Spectrum, &belt, (800, 400));
+    assert!(
+        rec.texts.iter().any(|t| t.text.contains("modes from")),
+        "the modes beyond the axis are named at its edge"
+    );
+    let paper = study::run(&study::scenario::Scenario::preset("paper-cast-iron").unwrap()).unwrap();
+    let fmax = super::spectrum_fmax(&paper);
+    let first_mode = paper.modes[0].frequency_hz;
+    assert!(
+        fmax > first_mode && fmax > 2.0 * paper.response.natural_frequency_hz,
+        "{fmax}"
+    );
+}

@@ -8,20 +8,53 @@ use crate::kit::*;
 use crate::kit::{BLUE, RED};
 use study::results::Results;
 
-/// Upper frequency of the spectrum plot [Hz]: the interesting band, below Nyquist.
+/// Upper frequency of the spectrum plot [Hz]: where the run's lines are. 2.5 times the
+/// highest measured excitation (the analysed peaks, their harmonics standing above the
+/// leakage floor, f_n where a line stands there; the paper's 1/T is not a line), so that
+/// the next harmonic's place is in view; at least five resolutions; below Nyquist. The
+/// compensator's modes above it are named at the right edge, not given the axis.
 pub fn spectrum_fmax(r: &Results) -> f64 {
     let nyq = r.spectrum.sample_rate_hz / 2.0;
-    let peak = r
-        .response
-        .peak_hz
-        .unwrap_or(r.response.natural_frequency_hz);
-    let mode2 = r
+    let top_line = r
+        .excitations
+        .iter()
+        .map(|e| e.frequency_hz)
+        .chain(
+            r.spectrum
+                .peaks
+                .iter()
+                .filter(|p| !p.drift)
+                .map(|p| p.freq_hz),
+        )
+        .filter(|f| f.is_finite() && *f > 2.0 * r.spectrum.resolution_hz)
+        .fold(0.0f64, f64::max);
+    let top = if top_line > 0.0 {
+        top_line
+    } else {
+        r.response.natural_frequency_hz
+    };
+    (2.5 * top).max(5.0 * r.spectrum.resolution_hz).min(nyq)
+}
+
+/// The compensator's modes above the axis: how many, and the lowest [Hz].
+fn modes_beyond(r: &Results, fmax: f64) -> Option<(usize, f64)> {
+    let above: Vec<f64> = r
         .modes
         .iter()
-        .filter(|m| m.kind == ModeKind::Bending)
-        .nth(1)
-        .map_or(0.0, |m| m.frequency_hz);
-    (1.15 * (4.5 * peak).max(mode2).max(5.0 * r.spectrum.resolution_hz)).min(nyq)
+        .map(|m| m.frequency_hz)
+        .filter(|f| *f > fmax)
+        .collect();
+    let first = above.iter().copied().fold(f64::INFINITY, f64::min);
+    (!above.is_empty()).then_some((above.len(), first))
+}
+
+/// Those modes in words for the axis's right edge ("3 modes from 250 Hz →").
+fn beyond_words(n: usize, first_hz: f64) -> String {
+    if n == 1 {
+        format!("mode at {first_hz:.0} Hz →")
+    } else {
+        format!("{n} modes from {first_hz:.0} Hz →")
+    }
 }
 
 /// (3) Raw and analysed single-sided amplitude spectra with peaks, resolution and modes.
@@ -169,6 +202,23 @@ pub(super) fn draw<DB: DrawingBackend>(
                     st.font(11.0),
                 )))
                 .map_err(err)?;
+            if let Some(words) = modes_beyond(r, fmax).map(|(n, f)| beyond_words(n, f)) {
+                let area = $chart.plotting_area().get_pixel_range();
+                let font = st.font(10.0).color(&RED);
+                let w = root
+                    .estimate_text_size(&words, &font)
+                    .map_or(0, |(w, _)| w as i32);
+                let base = root.get_base_pixel();
+                root.draw(&Text::new(
+                    words,
+                    (
+                        area.0.end - base.0 - w - st.px(4.0) as i32,
+                        area.1.end - base.1 - st.px(16.0) as i32,
+                    ),
+                    font,
+                ))
+                .map_err(err)?;
+            }
             legend_clear(
                 root,
                 $chart.plotting_area().get_pixel_range(),
@@ -198,8 +248,12 @@ pub(super) fn draw<DB: DrawingBackend>(
 /// The figure's text alternative: one sentence with the numbers that matter.
 pub(super) fn summary(r: &Results) -> String {
     let rs = &r.response;
+    let fmax = spectrum_fmax(r);
+    let beyond = modes_beyond(r, fmax).map_or(String::new(), |(_, first)| {
+        format!(" The axis runs to {fmax:.0} Hz, where the lines are; the compensator's modes start above it, at {first:.0} Hz.")
+    });
     format!(
-        "The raw spectrum peaks at {:.4} Hz{}; the analysed one {}.",
+        "The raw spectrum peaks at {:.4} Hz{}; the analysed one {}.{beyond}",
         rs.raw_peak_hz,
         if rs.raw_peak_in_first_bin {
             " (bin 1: 1/T, the record length)"
