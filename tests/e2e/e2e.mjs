@@ -384,6 +384,31 @@ try {
     }
     await p.close();
   }
+  // Presentation mode on a projector (1280 × 720): no sticky header, the key sliders
+  // beside the readouts and a drawn plot on the first screen, no control cut off.
+  {
+    const p = await browser.newPage({ viewport: { width: 1280, height: 720 } });
+    await p.goto(`${origin}${base}index.html`, { waitUntil: 'load' });
+    await p.getByTestId('compute-ms').filter({ hasText: 'ms' }).waitFor({ timeout: 20000 });
+    await p.getByTestId('present').click();
+    await p.waitForTimeout(500);
+    const r = await p.evaluate(() => {
+      const header = getComputedStyle(document.querySelector('.top')).position;
+      const group = document.querySelector('[data-testid=key-group]').getBoundingClientRect();
+      const cut = [...document.querySelectorAll('[data-testid=key-group] *, .readouts *')].filter((e) => {
+        if (!e.checkVisibility()) return false;
+        const b = e.getBoundingClientRect(), q = e.parentElement.getBoundingClientRect();
+        return e.scrollWidth > e.clientWidth + 1 || b.right > q.right + 1;
+      }).map((e) => e.dataset.testid ?? e.className ?? e.tagName).slice(0, 4);
+      const plot = [...document.querySelectorAll('canvas[data-draws]')].some((c) => {
+        const b = c.getBoundingClientRect(); return Number(c.dataset.draws) >= 1 && b.top < innerHeight - 100; });
+      return { header, beside: group.top < innerHeight / 2, cut, plot };
+    });
+    check('presentation mode at 1280 × 720: no sticky header, key sliders beside a drawn plot, nothing cut off',
+      r.header !== 'sticky' && r.beside && r.plot && r.cut.length === 0, JSON.stringify(r));
+    await p.screenshot({ path: join(outDir, 'present.png') });
+    await p.close();
+  }
   // A belt is not the paper's braking record: nothing of its 0.353 Hz on the page.
   {
     const p = await browser.newPage({ viewport: { width: 1400, height: 900 } });
