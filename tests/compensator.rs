@@ -573,3 +573,55 @@ fn the_new_keys_parse_round_trip_and_refuse_with_their_names() {
         .to_string();
     assert!(e.contains("mount") && e.contains("boundary"), "{e}");
 }
+
+/// The solid model covers at least the beam's range: on a short, thick rod (40 × 120
+/// mm) whose beam modes run to 33 kHz it finds the torsion and second bending modes
+/// (6.5 and 9.1 kHz) that a fixed 6 kHz limit left out, and its Sturm count proves the
+/// list complete up to its limit.
+#[test]
+fn the_solid_covers_the_beams_range() {
+    let mut s = study::scenario::Scenario::default();
+    for (k, v) in [
+        ("compensator_diameter_mm", "40"),
+        ("compensator_length_mm", "120"),
+        ("compensator_model", "solid"),
+    ] {
+        s.set(k, v).unwrap();
+    }
+    let beam_top = {
+        let mut b = s.clone();
+        b.set("compensator_model", "beam").unwrap();
+        let r = study::run(&b).unwrap();
+        r.modes.iter().map(|m| m.frequency_hz).fold(0.0, f64::max)
+    };
+    let r = study::run(&s).unwrap();
+    let solid = r.compensator.analysis.solid.as_ref().unwrap();
+    assert!(
+        solid.max_frequency_hz >= beam_top,
+        "{} < {beam_top}",
+        solid.max_frequency_hz
+    );
+    for p in &solid.problems {
+        assert_eq!(
+            p.sturm_count, p.found,
+            "{:?}: the count proves the list",
+            p.problem
+        );
+    }
+    let kinds: Vec<_> = r.modes.iter().map(|m| (m.kind, m.frequency_hz)).collect();
+    use physics::modal::ModeKind;
+    assert!(
+        kinds
+            .iter()
+            .filter(|(k, _)| *k == ModeKind::Bending)
+            .count()
+            >= 2,
+        "{kinds:?}"
+    );
+    assert!(
+        kinds
+            .iter()
+            .any(|(k, f)| *k == ModeKind::Torsion && (6000.0..7000.0).contains(f)),
+        "{kinds:?}"
+    );
+}

@@ -198,11 +198,11 @@ pub fn coupling_run(
 
 /// The solid model's input (`compensator_model = solid`): the same profile as the beam
 /// (`compensator_segments`, or the plain rod), E, ρ, ν, the element size
-/// `solid_mesh_mm`, harmonics 0–2 and modes below the fixed
-/// [`physics::modal::SOLID_MAX_FREQUENCY_HZ`] = 6 kHz (above the 30 × 290 mm rod's third
-/// bending, 4057 Hz, and first axial, 4362 Hz, modes). A fixed limit keeps the modal
-/// stage independent of the spectrum, so that it stays cached while the block's keys
-/// move.
+/// `solid_mesh_mm`, harmonics 0–2 and modes below
+/// [`physics::modal::SOLID_MAX_FREQUENCY_HZ`] = 6 kHz, raised by the modal stage to the
+/// beam's range (its highest mode × 1.05) so that the solid can confirm every beam mode.
+/// The limit depends on the rod only, so the modal stage stays cached while the block's
+/// keys move.
 pub fn solid(s: &Scenario) -> physics::modal::SolidInput {
     physics::modal::SolidInput {
         segments: s

@@ -71,8 +71,8 @@ pub use solid::{
 };
 pub use solid_report::{
     analyse_model, chain_kind, chain_modes, convergence_meshes_mm, estimated_entries, solid_report,
-    SolidComparison, SolidReport, SOLID_MAX_FREQUENCY_HZ, SOLID_MAX_HARMONIC,
-    SOLID_MAX_PROFILE_ENTRIES,
+    SolidComparison, SolidReport, SOLID_BEAM_RANGE_MARGIN, SOLID_MAX_FREQUENCY_HZ,
+    SOLID_MAX_HARMONIC, SOLID_MAX_PROFILE_ENTRIES,
 };
 
 mod error;

@@ -25,8 +25,11 @@ use super::{
     SOLID_CONVERGENCE_MESH_MM,
 };
 
-/// Modes of the solid model are sought below this frequency [Hz].
+/// Modes of the solid model are sought below this frequency [Hz], or above it up to
+/// the beam's highest mode × [`SOLID_BEAM_RANGE_MARGIN`].
 pub const SOLID_MAX_FREQUENCY_HZ: f64 = 6000.0;
+/// The solid's range reaches this far past the beam's highest mode [-].
+pub const SOLID_BEAM_RANGE_MARGIN: f64 = 1.05;
 /// Harmonics 0 … this are solved [-] (axial and torsion, bending, ovalling).
 pub const SOLID_MAX_HARMONIC: u32 = 2;
 /// Most stored entries per matrix a run may take [-]: 1.5 × 10⁶, about 4 times
@@ -216,7 +219,16 @@ pub fn analyse_model(
 ) -> Result<Analysis, ModalError> {
     let mut a = analyse(beam)?;
     if let Some(input) = solid {
-        let report = solid_report(input, &a.modes).map_err(|e| ModalError::Solid {
+        // The solid covers at least the beam's range, so that it can say which of the
+        // beam's modes it confirms (its Sturm count proves none is missed below it).
+        let beam_top_hz = a.modes.iter().map(|m| m.frequency_hz).fold(0.0, f64::max);
+        let input = SolidInput {
+            max_frequency_hz: input
+                .max_frequency_hz
+                .max(SOLID_BEAM_RANGE_MARGIN * beam_top_hz),
+            ..input.clone()
+        };
+        let report = solid_report(&input, &a.modes).map_err(|e| ModalError::Solid {
             source: Box::new(e),
         })?;
         a.modes = chain_modes(&report.solution);
