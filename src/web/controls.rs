@@ -111,10 +111,16 @@ fn apply(ctx: Ctx, spec: &'static KeySpec, text: &str) {
 fn Control(spec: &'static KeySpec) -> impl IntoView {
     let ctx = expect_context::<Ctx>();
     let id = format!("key-{}", spec.key);
-    let unit = if spec.unit.is_empty() {
-        String::new()
-    } else {
-        format!(" [{}]", spec.unit)
+    // Label, unit, slider and range as this scenario shows the key (a belt's speed in
+    // m/s); changes only with a choice.
+    let shown_as = Memo::new(move |_| ctx.scenario.with(|s| spec.shown_as(s)));
+    let unit = move || {
+        let u = shown_as.with(|a| a.unit);
+        if u.is_empty() {
+            String::new()
+        } else {
+            format!(" [{u}]")
+        }
     };
     let error = move || ctx.field_errors.with(|m| m.get(spec.key).cloned());
     let reset = move |_| {
@@ -148,7 +154,6 @@ fn Control(spec: &'static KeySpec) -> impl IntoView {
         }
         .into_any(),
         _ => {
-            let slider = spec.slider;
             let count = matches!(spec.kind, Kind::Count { .. });
             let auto_ok = matches!(spec.kind, Kind::Real { auto: true, .. });
             // Memos: a move elsewhere re-runs them, but touches this control's DOM only
@@ -159,20 +164,29 @@ fn Control(spec: &'static KeySpec) -> impl IntoView {
                 let r = ctx.out.with(|o| o.as_ref().map(|o| o.results.clone()));
                 ctx.scenario.with(|s| shown_value(spec, s, r.as_deref()))
             });
-            let shown = move || shown_memo.get();
+            // The value in the shown unit.
+            let shown = move || shown_memo.get().map(|v| v * shown_as.with(|a| a.factor));
+            // A number typed in the shown unit, as the key's text.
+            let from_shown = move |t: String| match t.trim().parse::<f64>() {
+                Ok(x) if shown_as.with_untracked(|a| a.factor != 1.0) => {
+                    study::scenario::fmt_num(x / shown_as.with_untracked(|a| a.factor))
+                }
+                _ => t,
+            };
             view! {
                 <input type="range" min="0" max=SLIDER_STEPS.to_string() step="1" class="slider"
-                    aria-label=format!("{}{}", spec.label, unit) data-testid=format!("slider-{}", spec.key)
-                    prop:value=move || shown().map_or(0.0, |v| slider.position(v)).to_string()
+                    aria-label=move || format!("{}{}", shown_as.with(|a| a.label), unit()) data-testid=format!("slider-{}", spec.key)
+                    prop:value=move || shown().map_or(0.0, |v| shown_as.with(|a| a.slider.position(v))).to_string()
                     on:input=move |ev| {
                         let pos: f64 = event_target_value(&ev).parse().unwrap_or(0.0);
-                        apply(ctx, spec, &study::scenario::fmt_num(slider.value(pos, count)));
+                        let (slider, factor) = shown_as.with_untracked(|a| (a.slider, a.factor));
+                        apply(ctx, spec, &study::scenario::fmt_num(slider.value(pos, count) / factor));
                     }/>
                 <input type="text" inputmode="decimal" id=id.clone() class="num" title=range_title.clone()
                     data-testid=format!("input-{}", spec.key)
                     class:derived=move || derived.get()
                     prop:value=move || shown().map_or_else(|| "auto".to_owned(), fmt_shown)
-                    on:change=move |ev| apply(ctx, spec, &event_target_value(&ev))/>
+                    on:change=move |ev| apply(ctx, spec, &from_shown(event_target_value(&ev)))/>
                 {auto_ok.then(|| view! {
                     <label class="auto"><input type="checkbox" data-testid=format!("auto-{}", spec.key)
                         prop:checked=is_auto
@@ -189,8 +203,8 @@ fn Control(spec: &'static KeySpec) -> impl IntoView {
     view! {
         <div class="control" class:invalid=move || error().is_some()>
             <div class="label-row">
-                <label for=id class="label" title=spec.note>{spec.label}<span class="unit">{unit.clone()}</span></label>
-                <span class="range" data-testid=format!("range-{}", spec.key)>{spec.range_text()}</span>
+                <label for=id class="label" title=spec.note>{move || shown_as.with(|a| a.label)}<span class="unit">{unit}</span></label>
+                <span class="range" data-testid=format!("range-{}", spec.key)>{move || shown_as.with(|a| a.range.clone())}</span>
             </div>
             <div class="inputs">
                 {input}

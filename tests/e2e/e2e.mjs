@@ -418,6 +418,10 @@ try {
       const text = await p.evaluate(() => document.body.innerText);
       check(`the belt preset's ${v} view says nothing of the paper's 0.353 Hz`, !/0\.353/.test(text));
     }
+    // Its speed is a belt speed in m/s, on a slider that reaches 0.1 m/s.
+    const label = await p.locator('label[for=key-initial_speed_kmh]').textContent();
+    const value = await p.getByTestId('input-initial_speed_kmh').inputValue();
+    check('a belt\'s speed is shown as a belt speed in m/s', /Belt speed/.test(label) && /m\/s/.test(label) && value === '0.1', `${label}: ${value}`);
     // The printed report of a preset: its head names the preset, link and date; it
     // fits six A4 pages.
     await p.goto(`${origin}${base}index.html`, { waitUntil: 'load' });

@@ -474,6 +474,32 @@ mod tests {
     use super::*;
 
     #[test]
+    fn a_belt_speed_is_shown_in_m_s_with_a_slider_that_resolves_one_percent() {
+        let belt = Scenario::preset("belt-stick-slip").unwrap();
+        let spec = KeySpec::find("initial_speed_kmh").unwrap();
+        let shown = spec.shown_as(&belt);
+        assert_eq!((shown.label, shown.unit), ("Belt speed v_b", "m/s"));
+        let v = belt.initial_speed_kmh * shown.factor;
+        assert!((v - 0.1).abs() < 1e-12, "{v}");
+        let p = shown.slider.position(v);
+        let (a, b) = (
+            shown.slider.value(p, false),
+            shown.slider.value(p + 1.0, false),
+        );
+        assert!(
+            (b / a - 1.0) < 0.01 && (a / v - 1.0).abs() < 0.01,
+            "{a} {b}"
+        );
+        // A braked wheel keeps the key's own km/h.
+        let wheel = spec.shown_as(&Scenario::default());
+        assert_eq!((wheel.unit, wheel.factor), ("km/h", 1.0));
+        // Every other key is shown as it is.
+        for k in KEYS.iter().filter(|k| k.key != "initial_speed_kmh") {
+            assert_eq!(k.shown_as(&belt).factor, 1.0);
+        }
+    }
+
+    #[test]
     fn every_field_round_trips_through_the_query() {
         let mut s = Scenario::paper_composite();
         s.set("stiffness_n_m", "1.5e6").unwrap();

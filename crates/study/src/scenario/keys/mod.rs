@@ -254,7 +254,52 @@ impl fmt::Debug for KeySpec {
     }
 }
 
+/// How the page shows a key for a scenario: its label and unit, the factor from the
+/// key's unit to the shown one, the slider and the range in the shown unit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Shown {
+    /// The label on screen.
+    pub label: &'static str,
+    /// The unit on screen.
+    pub unit: &'static str,
+    /// Shown value = key value × `factor`.
+    pub factor: f64,
+    /// The slider, in the shown unit.
+    pub slider: Slider,
+    /// The allowed range, in the shown unit.
+    pub range: String,
+}
+
 impl KeySpec {
+    /// How the page shows the key for scenario `s`. On a belt (`wheel_motion =
+    /// constant`) `initial_speed_kmh` is the belt's speed: shown in m/s on a log slider
+    /// of 0.01–10 m/s, whose steps are 0.7 % of the value (the belt's 0.1 m/s can be
+    /// dragged to). The key, the link and the CLI keep km/h.
+    pub fn shown_as(&self, s: &Scenario) -> Shown {
+        if self.key == "initial_speed_kmh" && s.wheel_motion == super::WheelMode::Constant {
+            let f = 1.0 / 3.6;
+            Shown {
+                label: "Belt speed v_b",
+                unit: "m/s",
+                factor: f,
+                slider: Slider {
+                    lo: 0.01,
+                    hi: 10.0,
+                    scale: Scale::Log,
+                },
+                range: format!("[0, {}] m/s", fmt_num((400.0 * f * 10.0).round() / 10.0)),
+            }
+        } else {
+            Shown {
+                label: self.label,
+                unit: self.unit,
+                factor: 1.0,
+                slider: self.slider,
+                range: self.range_text(),
+            }
+        }
+    }
+
     /// Whether scenario `s` uses the key: a law's coefficients only with that law, the
     /// solid's mesh only with the solid, the static ratio only with stick and slip, the
     /// mode-coupling keys only with that model. The page folds away the keys that do
