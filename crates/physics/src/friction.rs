@@ -171,6 +171,60 @@ impl FrictionCurve {
 }
 
 impl FrictionCurve {
+    /// μ and its first three derivatives with respect to the speed, [μ, dμ/dv, d²μ/dv²,
+    /// d³μ/dv³] in [-, s/m, s²/m², s³/m³], at speed `v_m_s` > 0 [m/s] (closed forms; the
+    /// Hopf point's type needs the third). For Stribeck's curve with x = v/v_S and
+    /// g = exp(−x^δ):
+    /// ```text
+    /// g'   = −δ x^(δ−1) g
+    /// g''  = (δ² x^(2δ−2) − δ(δ−1) x^(δ−2)) g
+    /// g''' = (−δ³ x^(3δ−3) + 3δ²(δ−1) x^(2δ−3) − δ(δ−1)(δ−2) x^(δ−3)) g
+    /// μ⁽ⁿ⁾ = (μ_S − μ_C) g⁽ⁿ⁾ / v_Sⁿ  (+ μ_v for n = 1)
+    /// ```
+    /// and for Karwatzki's s (v + k₄)/(v + k₅) (v in km/h, 3.6 per m/s):
+    /// μ⁽ⁿ⁾ = s (k₄ − k₅) (−1)ⁿ n! 3.6ⁿ / (3.6 v + k₅)ⁿ⁺¹.
+    pub fn derivatives(&self, v_m_s: f64) -> [f64; 4] {
+        let v = v_m_s.abs();
+        match *self {
+            FrictionCurve::Karwatzki(l) => {
+                let d = 3.6 * v + l.k5;
+                let a = l.scale * (l.k4 - l.k5);
+                [
+                    self.mu(v),
+                    -a * 3.6 / (d * d),
+                    2.0 * a * 3.6 * 3.6 / (d * d * d),
+                    -6.0 * a * 3.6 * 3.6 * 3.6 / (d * d * d * d),
+                ]
+            }
+            FrictionCurve::Constant { mu } => [mu, 0.0, 0.0, 0.0],
+            FrictionCurve::Stribeck {
+                mu_coulomb,
+                mu_static,
+                stribeck_speed_m_s: vs,
+                exponent: e,
+                viscous_s_m,
+            } => {
+                let x = v / vs;
+                let g = (-x.powf(e)).exp();
+                let amp = mu_static - mu_coulomb;
+                let g1 = -e * x.powf(e - 1.0) * g;
+                let g2 = (e * e * x.powf(2.0 * e - 2.0) - e * (e - 1.0) * x.powf(e - 2.0)) * g;
+                let g3 = (-e * e * e * x.powf(3.0 * e - 3.0)
+                    + 3.0 * e * e * (e - 1.0) * x.powf(2.0 * e - 3.0)
+                    - e * (e - 1.0) * (e - 2.0) * x.powf(e - 3.0))
+                    * g;
+                [
+                    self.mu(v),
+                    amp * g1 / vs + viscous_s_m,
+                    amp * g2 / (vs * vs),
+                    amp * g3 / (vs * vs * vs),
+                ]
+            }
+        }
+    }
+}
+
+impl FrictionCurve {
     /// The first parameter out of its range, as (field, value, range), or `None`.
     /// `min_exponent` is the smallest Stribeck δ the caller accepts (1 where dμ/dv must
     /// stay finite at standstill).
@@ -397,6 +451,48 @@ mod tests {
                 "{} vs {still}",
                 s.negative_damping_standstill_ns_m
             );
+        }
+    }
+
+    #[test]
+    fn derivatives_match_central_differences_of_the_law() {
+        // Each derivative against a central difference of the one below it (step
+        // 10⁻⁵ of the speed, error O(h²) ≈ 10⁻¹⁰ relative), on every law and several
+        // exponents, so a slip in the closed forms' signs or factorials shows.
+        let mut curves = vec![
+            FrictionCurve::Karwatzki(FrictionLaw::Karwatzki { k: CAST_IRON_K }.at_force(T)),
+            FrictionCurve::Karwatzki(FrictionLaw::Karwatzki { k: COMPOSITE_K }.at_force(T)),
+            FrictionCurve::Constant { mu: 0.3 },
+        ];
+        for e in [0.5, 1.0, 1.5, 2.0, 3.0] {
+            curves.push(FrictionCurve::Stribeck {
+                mu_coulomb: 0.3,
+                mu_static: 0.45,
+                stribeck_speed_m_s: 0.25,
+                exponent: e,
+                viscous_s_m: 0.04,
+            });
+        }
+        for c in curves {
+            for v in [0.05, 0.2, 0.7, 3.0, 11.0] {
+                let d = c.derivatives(v);
+                assert_eq!(d[0], c.mu(v));
+                assert!(
+                    (d[1] - c.dmu_dv(v)).abs() <= 1e-12 * (1.0 + d[1].abs()),
+                    "{c:?} {v}"
+                );
+                let h = 1e-5 * v;
+                let (lo, hi) = (c.derivatives(v - h), c.derivatives(v + h));
+                for n in 1..4 {
+                    let fd = (hi[n - 1] - lo[n - 1]) / (2.0 * h);
+                    let scale = d[n].abs().max(fd.abs()).max(1e-6);
+                    assert!(
+                        (d[n] - fd).abs() < 1e-6 * scale,
+                        "{c:?} v {v} n {n}: {} vs {fd}",
+                        d[n]
+                    );
+                }
+            }
         }
     }
 }

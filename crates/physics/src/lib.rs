@@ -20,6 +20,7 @@
 //! | [`friction`] | Karwatzki's and Stribeck's laws μ(v), their slopes |
 //! | [`wheel`] | the tread's motion: a braked wheel or a belt |
 //! | [`contact`] | slip, stick and separation; the records' columns |
+//! | [`cycle`] | the block on a belt: steady sliding, periodic orbits and their multipliers, the Hopf point, continuation |
 //! | [`block`] | the block of Eq. (8): its parameters, the stick–slip oscillator, the stability of sliding, the ring-down |
 //! | [`mode_coupling`] | Hoffmann et al.'s two-degree-of-freedom model, linear and nonlinear |
 //! | [`modal`] | the compensator rod: beam and solid models, buckling, the block at its tip |
@@ -30,6 +31,7 @@ pub mod block;
 pub mod brake;
 pub mod choice;
 pub mod contact;
+pub mod cycle;
 pub mod friction;
 pub mod modal;
 pub mod mode_coupling;

@@ -1,0 +1,347 @@
+//! Closed forms of the belt's steady states: Popp & Stelter's stick–slip cycle, the
+//! exponential Stribeck law's Hopf speed, the normal form computed here by averaging.
+
+use super::continuation::SpecialKind;
+use super::*;
+use crate::friction::FrictionCurve;
+
+/// Popp & Stelter's oscillator: Coulomb μ_K = 0.3, μ_S = 0.45, no damping.
+pub(crate) fn coulomb(v_b: f64) -> Belt {
+    Belt {
+        block: Block {
+            mass_kg: 1.0,
+            damping_ns_m: 0.0,
+            stiffness_n_m: 1e4,
+            normal_force_n: 1000.0,
+            friction: FrictionCurve::Constant { mu: 0.3 },
+            wheel: WheelMotion::Constant { v_m_s: v_b },
+            speed: FrictionSpeed::Relative,
+        },
+        static_ratio: 1.5,
+    }
+}
+
+/// Period and peak of the stick–slip cycle in closed form [4]:
+/// T = 2Δ/v_b + (π + 2 atan(v_b/(ωΔ)))/ω, y_max = μ_K N/k + √(Δ² + (v_b/ω)²).
+pub(crate) fn popp_stelter(b: &Belt) -> (f64, f64) {
+    let (k, n) = (b.block.stiffness_n_m, b.block.normal_force_n);
+    let mu_k = b.block.friction.mu(0.0);
+    let delta = (b.static_ratio - 1.0) * mu_k * n / k;
+    let w = b.omega_rad_s();
+    let v = b.speed_m_s();
+    (
+        2.0 * delta / v + (std::f64::consts::PI + 2.0 * (v / (w * delta)).atan()) / w,
+        mu_k * n / k + (delta * delta + (v / w) * (v / w)).sqrt(),
+    )
+}
+
+/// An exponential Stribeck law (δ = 1) with a viscous part on a damped block.
+pub(crate) fn stribeck(v_b: f64) -> Belt {
+    Belt {
+        block: Block {
+            mass_kg: 1.0,
+            damping_ns_m: 2.0,
+            stiffness_n_m: 1e4,
+            normal_force_n: 1000.0,
+            friction: FrictionCurve::Stribeck {
+                mu_coulomb: 0.3,
+                mu_static: 0.45,
+                stribeck_speed_m_s: 0.25,
+                exponent: 1.0,
+                viscous_s_m: 0.01,
+            },
+            wheel: WheelMotion::Constant { v_m_s: v_b },
+            speed: FrictionSpeed::Relative,
+        },
+        static_ratio: 1.0,
+    }
+}
+
+/// v_H = v_S ln((μ_S − μ_C) N / (v_S (c + N μ_v))).
+fn stribeck_hopf_speed(b: &Belt) -> f64 {
+    let FrictionCurve::Stribeck {
+        mu_coulomb,
+        mu_static,
+        stribeck_speed_m_s: vs,
+        viscous_s_m,
+        ..
+    } = b.block.friction
+    else {
+        unreachable!()
+    };
+    let n = b.block.normal_force_n;
+    vs * ((mu_static - mu_coulomb) * n / (vs * (b.block.damping_ns_m + n * viscous_s_m))).ln()
+}
+
+#[test]
+fn popp_stelter_orbit_period_peak_and_multiplier() {
+    let o = CycleOptions::default();
+    for v_b in [0.02, 0.1, 0.3] {
+        let b = coulomb(v_b);
+        let (t, peak) = popp_stelter(&b);
+        // Undamped Coulomb sliding is a centre: every orbit of reach below v_b/ω is
+        // periodic. The guess lies outside, where the stick–slip cycle is the only one.
+        let guess = b.equilibrium().displacement_m + 3.0 * v_b / b.omega_rad_s();
+        let orbit = find_orbit(&b, guess, &o).unwrap();
+        assert!(
+            (orbit.period_s() - t).abs() < 1e-8 * t,
+            "{v_b}: {} vs {t}",
+            orbit.period_s()
+        );
+        assert!(
+            (orbit.peak_displacement_m() - peak).abs() < 1e-9 * peak,
+            "{v_b}"
+        );
+        assert!(orbit.has_stick() && orbit.stable);
+        // Zero to round-off: the stick forgets where the orbit started.
+        assert!(
+            orbit.nontrivial_multiplier.abs() < 1e-12,
+            "{}",
+            orbit.nontrivial_multiplier
+        );
+        assert!(
+            (orbit.multipliers[0].re - 1.0).abs() < 1e-6,
+            "{:?}",
+            orbit.multipliers
+        );
+        assert!(orbit.multipliers[1].abs() < 1e-6, "{:?}", orbit.multipliers);
+        // The stick collapses the states: P(y₀) does not depend on y₀ (Newton in one step
+        // and a second revolution to confirm).
+        assert!(orbit.iterations <= 2, "{}", orbit.iterations);
+    }
+}
+
+#[test]
+fn map_slope_is_the_return_maps_derivative() {
+    // P'(y₀) from the monodromy and its saltations against a central difference of P,
+    // on sliding orbits (no saltation), an orbit with a slip reversal and stick–slip.
+    let o = CycleOptions::default();
+    let cases = [
+        (stribeck(1.2), 0.3),
+        (stribeck(0.6), 0.1),
+        (coulomb(0.1), 0.5),
+        (stribeck(0.5), 2.5),
+    ];
+    for (b, reach) in cases {
+        let y_eq = b.equilibrium().displacement_m;
+        let u = reach * b.speed_m_s() / b.omega_rad_s();
+        let r = revolution(&b, y_eq + u, &o).unwrap();
+        let h = 1e-5 * u;
+        let p = revolution(&b, y_eq + u + h, &o).unwrap().return_m;
+        let m = revolution(&b, y_eq + u - h, &o).unwrap().return_m;
+        let fd = (p - m) / (2.0 * h);
+        assert!(
+            (r.map_slope - fd).abs() < 1e-5 * (1.0 + fd.abs()),
+            "reach {reach}: P' {} vs {fd} ({} sticks, {} reversals)",
+            r.map_slope,
+            r.sticks,
+            r.reversals
+        );
+    }
+}
+
+#[test]
+fn stribeck_hopf_point_in_closed_form() {
+    // c + N μ'(v) = 0 bisected on the equilibrium grid of a continuation.
+    let v_h = stribeck_hopf_speed(&stribeck(1.0));
+    let make = |v: f64| Ok(stribeck(v));
+    let opts = ContinuationOptions {
+        points: 40,
+        ..ContinuationOptions::default()
+    };
+    let br = continue_branch(&make, 0.3, 2.0, &opts).unwrap();
+    assert_eq!(br.hopf.len(), 1, "{:?}", br.hopf);
+    assert!(
+        (br.hopf[0].value - v_h).abs() < 1e-8 * v_h,
+        "{} vs {v_h}",
+        br.hopf[0].value
+    );
+}
+
+/// ⟨ṙ⟩(r) of the normal form by averaging the velocity equation round a circle:
+/// ṙ = f(r cos θ) cos θ with f(x) = (−c x + N (μ(v_b − x) − μ(v_b)))/m; trapezoidal
+/// rule, exact to round-off for this periodic integrand.
+fn averaged_radial_rate(b: &Belt, r: f64) -> f64 {
+    let (m, c, n) = (
+        b.block.mass_kg,
+        b.block.damping_ns_m,
+        b.block.normal_force_n,
+    );
+    let v = b.speed_m_s();
+    let mu = |s: f64| b.block.friction.mu(s);
+    let f = |x: f64| (-c * x + n * (mu(v - x) - mu(v))) / m;
+    let k = 4096;
+    (0..k)
+        .map(|i| {
+            let th = std::f64::consts::TAU * i as f64 / k as f64;
+            f(r * th.cos()) * th.cos()
+        })
+        .sum::<f64>()
+        / k as f64
+}
+
+#[test]
+fn lyapunov_coefficient_against_averaging() {
+    // At the Hopf speed α = 0 and ⟨ṙ⟩ = a r³ + O(r⁵): a from μ''' against a from μ alone.
+    for (mu_v, c, expo) in [
+        (0.01, 2.0, 1.0),
+        (0.0, 5.0, 1.0),
+        (0.02, 1.0, 1.5),
+        (0.005, 3.0, 2.0),
+    ] {
+        let mut b = stribeck(1.0);
+        b.block.damping_ns_m = c;
+        if let FrictionCurve::Stribeck {
+            ref mut viscous_s_m,
+            ref mut exponent,
+            ..
+        } = b.block.friction
+        {
+            *viscous_s_m = mu_v;
+            *exponent = expo;
+        }
+        let make = |v: f64| {
+            let mut x = b;
+            x.block.wheel = WheelMotion::Constant { v_m_s: v };
+            Ok(x)
+        };
+        let br = continue_branch(
+            &make,
+            0.05,
+            3.0,
+            &ContinuationOptions {
+                points: 10,
+                max_points: 4,
+                ..ContinuationOptions::default()
+            },
+        )
+        .unwrap();
+        let h = br.hopf.first().copied().expect("a Hopf point");
+        let at = make(h.value).unwrap();
+        let r = 1e-3 * h.value;
+        let a_avg = averaged_radial_rate(&at, r) / (r * r * r);
+        assert!(
+            (h.lyapunov_coefficient - a_avg).abs() < 1e-4 * a_avg.abs(),
+            "μ_v {mu_v} c {c} δ {expo}: {} vs {a_avg}",
+            h.lyapunov_coefficient
+        );
+        let kind = if a_avg > 0.0 {
+            HopfKind::Subcritical
+        } else {
+            HopfKind::Supercritical
+        };
+        assert_eq!(h.kind, kind);
+        assert_eq!(
+            h.branch_kind,
+            Some(kind),
+            "the branch leaves on the other side"
+        );
+    }
+}
+
+#[test]
+fn branch_leaves_the_hopf_point_on_the_square_root_law() {
+    // r² = −α(p)/a with α = −c_eff/(2m): the first orbits' half swing of ẏ.
+    let make = |v: f64| Ok(stribeck(v));
+    let br = continue_branch(
+        &make,
+        0.3,
+        2.0,
+        &ContinuationOptions {
+            max_points: 4,
+            ..ContinuationOptions::default()
+        },
+    )
+    .unwrap();
+    let h = br.hopf[0];
+    let o = CycleOptions::default();
+    for pt in &br.branch[1..3] {
+        let b = stribeck(pt.value);
+        let alpha = b.equilibrium().growth_rate_1_s;
+        let predicted = (-alpha / h.lyapunov_coefficient).sqrt();
+        let orbit = find_orbit(&b, pt.section_displacement_m, &o).unwrap();
+        let half_swing =
+            0.5 * (orbit.revolution.max_velocity_m_s - orbit.revolution.min_velocity_m_s);
+        assert!(
+            (half_swing - predicted).abs() < 0.01 * predicted,
+            "v_b {}: {half_swing} vs {predicted}",
+            pt.value
+        );
+    }
+}
+
+#[test]
+fn popp_stelter_along_a_continuation_in_the_belt_speed() {
+    // No Hopf point (c + N μ' = 0 everywhere): the branch starts from a time run.
+    let make = |v: f64| Ok(coulomb(v));
+    let br = continue_branch(&make, 0.02, 0.5, &ContinuationOptions::default()).unwrap();
+    assert!(br.hopf.is_empty());
+    assert!(
+        br.branch.len() >= 90,
+        "{} points: {}",
+        br.branch.len(),
+        br.end
+    );
+    assert!(
+        (br.branch.last().unwrap().value - 0.5).abs() < 1e-12,
+        "{}",
+        br.end
+    );
+    for p in &br.branch {
+        let (t, peak) = popp_stelter(&coulomb(p.value));
+        assert!(
+            (p.period_s - t).abs() < 1e-6 * t,
+            "{}: {} vs {t}",
+            p.value,
+            p.period_s
+        );
+        assert!(
+            (p.peak_displacement_m - peak).abs() < 1e-6 * peak,
+            "{}",
+            p.value
+        );
+        assert!(p.has_stick && p.stable);
+        assert!(p.multipliers[1].abs() < 1e-9, "{:?}", p.multipliers);
+    }
+    assert!(br.special.is_empty(), "{:?}", br.special);
+}
+
+#[test]
+fn stribeck_branch_from_a_subcritical_hopf_to_the_grazing_fold() {
+    // The exponential law's third derivative is negative: subcritical. The unstable
+    // sliding cycle grows with v_b until it grazes v_rel = 0, where it meets the stable
+    // stick–slip cycle (a fold with a corner), which continues back to the range's end.
+    let make = |v: f64| Ok(stribeck(v));
+    let br = continue_branch(&make, 0.2, 4.0, &ContinuationOptions::default()).unwrap();
+    let h = br.hopf[0];
+    assert_eq!(h.kind, HopfKind::Subcritical);
+    let at = |k: SpecialKind| {
+        br.special
+            .iter()
+            .filter(|s| s.kind == k)
+            .map(|s| s.value)
+            .collect::<Vec<_>>()
+    };
+    let (g, f) = (at(SpecialKind::Grazing), at(SpecialKind::Fold));
+    assert!(g.len() == 1 && f == g, "{:?}", br.special);
+    assert_eq!(br.hysteresis, Some((h.value, g[0])));
+    for p in &br.branch {
+        if p.has_stick {
+            assert!(
+                p.stable && p.multipliers[1].abs() < 1e-9 && p.value <= g[0] + 1e-12,
+                "{p:?}"
+            );
+        } else if p.amplitude_m_s > 0.0 {
+            assert!(!p.stable && p.value >= h.value && p.value <= g[0], "{p:?}");
+            assert!(p.max_velocity_m_s < p.value, "{p:?}");
+        }
+    }
+    // The sliding cycle just before the grazing all but touches v_rel = 0.
+    let last_slide = br.branch.iter().rfind(|p| !p.has_stick).unwrap();
+    assert!(
+        last_slide.value - last_slide.max_velocity_m_s < 0.05 * last_slide.value,
+        "{last_slide:?}"
+    );
+    assert_eq!(br.branch.last().unwrap().value, 0.2, "{}", br.end);
+    assert!(br.branch.iter().all(|p| p.segment == 0));
+}
