@@ -1,4 +1,4 @@
-//! `brakevib run | presets | keys | bench`: the native command line over the core.
+//! `brakevib run | presets | keys | bench | map | continue | suite`: the native command line over the core.
 
 use std::io::Write;
 use std::time::Instant;
@@ -12,6 +12,8 @@ const USAGE: &str = "usage:
   brakevib bench [--preset NAME] [--set KEY=VALUE]... [--repeat N]
   brakevib map --x KEY=LO:HI:N --y KEY=LO:HI:N [--metric growth|amplitude|stick]
                [--preset NAME] [--set KEY=VALUE]... [--csv | --json]
+  brakevib continue --key KEY=LO:HI [--points N] [--sweep N] [--preset NAME] [--set KEY=VALUE]...
+               [--csv | --json]   (steady sliding, the Hopf point and the periodic branch)
   brakevib suite [--repeat N]    (the speed targets of stick–slip, map, spectrogram, mode coupling)
   brakevib presets        # names and one-line descriptions
   brakevib keys           # every scenario key: unit, range, default";
@@ -112,6 +114,7 @@ fn dispatch(args: &[String]) -> Result<(), String> {
         }
         "bench" => bench(parse_common(rest, true)?),
         "map" => map(rest),
+        "continue" => continuation(rest),
         "suite" => suite(rest),
         "presets" => {
             let mut out = String::new();
@@ -325,4 +328,132 @@ fn map(args: &[String]) -> Result<(), String> {
         }
     };
     write_out(&out)
+}
+
+/// `brakevib continue`: steady sliding and the periodic branch over one key.
+fn continuation(args: &[String]) -> Result<(), String> {
+    let (mut key, mut points, mut sweep_runs) = (None, 100usize, 0usize);
+    let mut rest = Vec::new();
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let mut value = |flag: &str| {
+            it.next()
+                .cloned()
+                .ok_or_else(|| format!("{flag} needs a value\n{USAGE}"))
+        };
+        match a.as_str() {
+            "--key" => key = Some(value("--key")?),
+            "--sweep" => {
+                let v = value("--sweep")?;
+                sweep_runs = v
+                    .parse()
+                    .ok()
+                    .filter(|n| (2..=1000).contains(n))
+                    .ok_or_else(|| format!("--sweep = `{v}`: a whole number in 2..=1000"))?;
+            }
+            "--points" => {
+                let v = value("--points")?;
+                points = v
+                    .parse()
+                    .ok()
+                    .filter(|n| (4..=2000).contains(n))
+                    .ok_or_else(|| format!("--points = `{v}`: a whole number in 4..=2000"))?;
+            }
+            _ => rest.push(a.clone()),
+        }
+    }
+    let key = key.ok_or_else(|| format!("continue needs --key KEY=LO:HI\n{USAGE}"))?;
+    let mut req = study::cycles::Request::parse(&key, points)?;
+    req.sweep_runs = sweep_runs;
+    let c = parse_common(&rest, false)?;
+    let r = study::cycles::continuation(&c.scenario, &req).map_err(|e| e.to_string())?;
+    let out = match c.format {
+        Format::Json => serde_json::to_string_pretty(&r).map_err(|e| e.to_string())? + "\n",
+        Format::Csv => r.to_csv(),
+        Format::Text => continuation_text(&r),
+    };
+    write_out(&out)
+}
+
+fn continuation_text(r: &study::cycles::Continuation) -> String {
+    let unit = if r.unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {}", r.unit)
+    };
+    let mut o = format!(
+        "steady states over {}{}{}\n",
+        r.key,
+        if r.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" [{}]", r.unit)
+        },
+        if r.frozen {
+            " (the braked wheel frozen at each speed, as a belt)"
+        } else {
+            ""
+        }
+    );
+    o += &study::cycles::describe_equilibrium(r);
+    for h in &r.hopf_points {
+        o += &format!(
+            "Hopf point at {:.6}{unit}: {:?}, first Lyapunov coefficient {:.6e} s/m²\n",
+            h.value, h.kind, h.lyapunov_coefficient
+        );
+    }
+    for s in &r.special {
+        o += &format!("{:?} at {:.6}{unit}\n", s.kind, s.value);
+    }
+    if let Some(h) = r.hysteresis {
+        o += &format!(
+            "hysteresis: stable sliding and a stable cycle coexist from {:.6} to {:.6}{unit}\n",
+            h.from, h.to
+        );
+    }
+    if let Some(sw) = &r.sweep {
+        let jumps = |pts: &[physics::cycle::sweep::SweepPoint]| {
+            pts.windows(2)
+                .filter(|w| w[0].has_stick != w[1].has_stick)
+                .map(|w| {
+                    format!(
+                        "{} between {:.4} and {:.4}{unit}",
+                        if w[1].has_stick {
+                            "into stick–slip"
+                        } else {
+                            "into sliding"
+                        },
+                        w[0].value,
+                        w[1].value
+                    )
+                })
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        o += &format!("up-sweep: {}\n", jumps(&sw.up));
+        o += &format!("down-sweep: {}\n", jumps(&sw.down));
+    }
+    o += &format!(
+        "{} branch points ({}); {} revolutions\n",
+        r.branch.len(),
+        r.end,
+        r.revolutions
+    );
+    o += &format!(
+        "{:>14} {:>12} {:>14} {:>14} {:>10} {:>7} {:>6}\n",
+        r.key, "period_s", "amplitude_m_s", "peak_m", "multiplier", "stable", "stick"
+    );
+    for p in &r.branch {
+        o += &format!(
+            "{:>14.6} {:>12.6} {:>14.6} {:>14.6e} {:>10.3e} {:>7} {:>6}\n",
+            p.value,
+            p.period_s,
+            p.amplitude_m_s,
+            p.peak_displacement_m,
+            p.multipliers[1].re,
+            p.stable,
+            p.has_stick
+        );
+    }
+    o
 }

@@ -195,6 +195,12 @@ pub enum Error {
         /// The mode-coupling stage's failure.
         source: ModeCouplingError,
     },
+    /// The steady states on the belt could not be computed.
+    #[error("steady states: {source}; change {}", cycle_keys(source).join(" or "))]
+    Cycle {
+        /// The continuation's failure.
+        source: physics::cycle::CycleError,
+    },
     /// A map has no two numeric keys to put on its axes.
     #[error("no two numeric keys to put on the map's axes: give --x and --y")]
     NoMapAxes,
@@ -220,6 +226,7 @@ impl Error {
             Error::Solid { .. } => vec!["solid_mesh_mm", "compensator_model"],
             Error::RodTipBuckled { .. } => vec!["compensator_axial_force_kn", "mount"],
             Error::ModeCoupling { source } => coupling_keys(source),
+            Error::Cycle { source } => cycle_keys(source),
             Error::NoMapAxes => Vec::new(),
             Error::NoSlider { key } => vec![key],
         }
@@ -233,6 +240,22 @@ fn model_keys(e: &ModelError) -> Vec<&'static str> {
         ModelError::OutOfRange { field, .. } => field_keys(field),
         ModelError::Ode(o) => ode_keys(o).to_vec(),
         ModelError::StateLength { .. } => field_keys(""),
+    }
+}
+
+/// The keys behind a failure of the steady states.
+fn cycle_keys(e: &physics::cycle::CycleError) -> Vec<&'static str> {
+    use physics::cycle::CycleError as C;
+    match e {
+        C::Model(m) => model_keys(m),
+        C::NotABelt => vec!["wheel_motion"],
+        C::NoSpring { .. } => vec!["stiffness_n_m"],
+        C::Ode(o) => ode_keys(o).to_vec(),
+        C::StuckForGood { .. } => vec!["mu_static_ratio", "stiffness_n_m"],
+        C::OffSection { .. } | C::NoReturn { .. } | C::NoConvergence { .. } => {
+            vec!["initial_displacement_m", "initial_velocity_m_s"]
+        }
+        C::Range { .. } | C::Parameter { .. } => Vec::new(),
     }
 }
 
@@ -292,6 +315,8 @@ fn field_keys(field: &str) -> Vec<&'static str> {
         "deceleration_m_s2" | "wheel.deceleration_m_s2" => &["deceleration_m_s2"],
         "duration_s" => &["duration_s"],
         "sample_rate_hz" => &["sample_rate_hz"],
+        "y0_m" => &["initial_displacement_m"],
+        "ydot0_m_s" => &["initial_velocity_m_s"],
         "friction.mu" => &["mu_constant"],
         "friction.mu_coulomb" => &["stribeck_mu_coulomb"],
         "friction.mu_static" => &["stribeck_mu_static"],

@@ -74,6 +74,8 @@ pub fn friction_curve(s: &Scenario, normal_force_kn: f64) -> FrictionCurve {
 /// contact (stick–slip or the paper's stop at the first stick) and wheel motion.
 pub fn oscillator(s: &Scenario, block: &Block) -> FrictionOscillator {
     let mut o = FrictionOscillator::from_block(block);
+    o.y0_m = s.initial_displacement_m;
+    o.ydot0_m_s = s.initial_velocity_m_s;
     o.contact = match s.contact {
         ContactMode::StopAtStick => Contact::StopAtStick,
         ContactMode::StickSlip => Contact::StickSlip {

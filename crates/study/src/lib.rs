@@ -3,7 +3,8 @@
 //! **Rule of this layer:** it is the only one that knows the scenario and its keys.
 //! The key table ([`scenario::KEYS`]) drives the CLI, the URL, the sliders and the
 //! property tests; [`inputs`] builds each stage's typed input from a scenario, once;
-//! the [`Engine`] runs the physics and keeps what it can reuse; [`paper`] sets the
+//! the [`Engine`] runs the physics and keeps what it can reuse; [`cycles`] continues
+//! the steady states in a key; [`paper`] sets the
 //! paper's numbers beside the chain's and writes the notes; [`map`] and [`bench`] are
 //! studies over many runs. Errors name the key to change ([`Error::keys`]).
 //!
@@ -20,6 +21,7 @@
 //! ```
 
 pub mod bench;
+pub mod cycles;
 pub mod engine;
 pub mod error;
 pub mod inputs;

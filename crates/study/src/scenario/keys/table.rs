@@ -138,6 +138,8 @@ pub static KEYS: &[KeySpec] = &[
         },
     },
     key!(opt "normal_force_kn", Block, "Normal force N", "kN", real_auto(0.0, 1000.0, true, false), lin(1.0, 40.0), "auto = actual block force (10.48 kN); presets: Fig. 8's 9.5147 kN", normal_force_kn, NormalForce),
+    key!(real "initial_displacement_m", Block, "Initial displacement y₀", "m", real(-10.0, 10.0, false, false), lin(-0.05, 0.05), "the block's y at t = 0 from its unloaded rest position; 0 = at rest, as the paper starts", initial_displacement_m),
+    key!(real "initial_velocity_m_s", Block, "Initial velocity ẏ₀", "m/s", real(-100.0, 100.0, false, false), lin(-2.0, 2.0), "the block's ẏ at t = 0 (ground frame); 0 = at rest", initial_velocity_m_s),
     key!(choice "material", Friction, "Shoe material", Material, "cast-iron = Eq. 16, composite = Eq. 17", material),
     key!(real "mu_constant", Friction, "Constant μ", "", real(0.0, 2.0, true, false), lin(0.05, 0.6), "used by material = constant", mu_constant),
     key!(real "mu_k1", Friction, "Karwatzki k1", "", real(0.0, 10.0, true, false), log(0.001, 0.2), "material = custom: μ = k1 (T+k2)/(T+k3) (v+k4)/(v+k5)", mu_coefficients[0]),
