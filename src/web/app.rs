@@ -8,6 +8,7 @@ use leptos::prelude::*;
 use wasm_bindgen::{JsCast, JsValue};
 
 use super::animation::Animation;
+use super::bifurcation::DiagramPanel;
 use super::controls::{KeyGroup, ParamGroup};
 use super::map::MapPanel;
 use super::plots::Plot;
@@ -354,6 +355,7 @@ pub fn App() -> impl IntoView {
                 <div class="plots">
                     {move || shown.get().into_iter().map(|figure| match figure {
                         Figure::StabilityMap => view! { <MapPanel/> }.into_any(),
+                        Figure::Bifurcation => view! { <DiagramPanel/> }.into_any(),
                         Figure::Schematic | Figure::CouplingSchematic => view! { <Animation figure=figure/> }.into_any(),
                         _ => view! { <Plot figure=figure/> }.into_any(),
                     }).collect_view()}

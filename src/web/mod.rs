@@ -16,6 +16,7 @@
 
 mod animation;
 mod app;
+mod bifurcation;
 mod canvas;
 mod controls;
 mod map;

@@ -137,6 +137,31 @@ try {
   for (const id of ['stability', 'spectrogram', 'phase-portrait', 'stability-map']) {
     check(`the friction view draws ${id}`, await drawn(page3, id));
   }
+  // The steady-state diagram: computed in slices, it ends with the Hopf point, the
+  // grazing fold and the hysteresis named, and no error.
+  {
+    const d = page3.getByTestId('canvas-bifurcation');
+    await d.scrollIntoViewIfNeeded().catch(() => {});
+    await page3.waitForFunction(() => document.querySelector('[data-testid=canvas-bifurcation]')?.dataset.done === 'true', null, { timeout: 60000 }).catch(() => {});
+    const points = Number(await d.getAttribute('data-points'));
+    const words = (await page3.getByTestId('diagram-words').textContent()) ?? '';
+    const derr = (await page3.getByTestId('diagram-error').textContent()) ?? '';
+    check('the steady-state diagram follows the branch from the Hopf point', points > 50 && await drawn(page3, 'bifurcation'), `${points} points`);
+    check('the diagram names the Hopf point and the hysteresis', /Hopf point 87\.\d+ km\/h/.test(words) && words.includes('coexist') && derr === '', `${words.slice(0, 160)} | ${derr}`);
+    // A click on a stick–slip orbit runs the block on it: the belt at that speed, the
+    // block started on the orbit's section point.
+    const pick = (await d.getAttribute('data-pick')) ?? '';
+    if (pick) {
+      const [x, y] = pick.split(',').map(Number);
+      await d.click({ position: { x, y } });
+      await page3.waitForFunction(() => location.search.includes('wheel_motion=constant'), null, { timeout: 10000 }).catch(() => {});
+    }
+    const u = new URL(page3.url());
+    check('a click on the branch loads that orbit', pick !== '' && u.searchParams.get('wheel_motion') === 'constant' && Number(u.searchParams.get('initial_displacement_m')) > 0, `${pick} wheel_motion=${u.searchParams.get('wheel_motion')} y0=${u.searchParams.get('initial_displacement_m')}`);
+    await page3.goto(`${origin}${base}index.html?preset=negative-damping&view=friction`, { waitUntil: 'load' });
+    await page3.getByTestId('readout-natural-hz').filter({ hasText: 'Hz' }).waitFor({ timeout: 15000 });
+  }
+
   check('the view is in the URL', page3.url().includes('view=friction'), page3.url());
   await mkdir(outDir, { recursive: true });
   await page3.screenshot({ path: join(outDir, 'friction-view.png'), fullPage: true });
@@ -324,7 +349,7 @@ try {
   // some), sets its view, draws the plots it highlights and dims the others; leaving it
   // keeps the state.
   {
-    const steps = 12;
+    const steps = 13;
     const t = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
     t.on('pageerror', (e) => problems.push(`pageerror (tour): ${e.message}`));
     await t.goto(`${origin}${base}index.html?tour=1`, { waitUntil: 'load' });
@@ -350,7 +375,7 @@ try {
         else await t.getByTestId('tour-next').click();
       }
     }
-    check('the tour walks all 12 steps, each drawing its highlighted plots', walked === steps, `${walked} of ${steps}`);
+    check('the tour walks all 13 steps, each drawing its highlighted plots', walked === steps, `${walked} of ${steps}`);
     check('every tour step brings a plot it lights into view', litOffScreen.length === 0, `off screen at steps ${litOffScreen.join(', ')}`);
     await t.getByTestId('tour-question').click();
     check('a step reveals its answer', (await t.getByTestId('tour-answer').isVisible()));

@@ -69,6 +69,30 @@ impl Request {
     }
 }
 
+impl Request {
+    /// The page's default for `key` around `s`: the belt speed from a twentieth to five
+    /// times the scenario's (where sliding turns unstable and where stick–slip ends lie
+    /// for the presets), any other key over its slider's span (its lower end above zero
+    /// on a log slider).
+    pub fn default_for(s: &Scenario, key: &'static KeySpec, points: usize) -> Self {
+        let (from, to) = if key.key == "initial_speed_kmh" && s.initial_speed_kmh > 0.0 {
+            (
+                s.initial_speed_kmh / 20.0,
+                (5.0 * s.initial_speed_kmh).min(400.0),
+            )
+        } else {
+            (key.slider.lo, key.slider.hi)
+        };
+        Request {
+            key,
+            from,
+            to,
+            points,
+            sweep_runs: 0,
+        }
+    }
+}
+
 /// The Hopf point as reported.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct HopfPoint {

@@ -1,4 +1,4 @@
-//! The guided tour: a dozen steps in the order of the paper and then beyond it. Each
+//! The guided tour: thirteen steps in the order of the paper and then beyond it. Each
 //! step sets a scenario (a preset and a few keys) and a view, names the one or two
 //! plots that matter (the page dims the others), says what to look at and why, and asks
 //! one question with its answer. The text lives here, beside the notes of
@@ -53,7 +53,7 @@ impl Step {
 }
 
 /// The tour.
-pub const TOUR: [Step; 12] = [
+pub const TOUR: [Step; 13] = [
     Step {
         title: "The brake force (Table 3)",
         preset: "paper-cast-iron",
@@ -163,6 +163,17 @@ pub const TOUR: [Step; 12] = [
         text: "Any two keys on the axes, each cell coloured by the growth rate: the boundary σ = 0 is where the damper just beats the falling μ–v curve, c = N|dμ/dv|. Click the map to set the two keys; the amplitude and stick readings run full simulations in the background.",
         question: "Where does this scenario (ζ = 0.01, μ at v_rel) lie on the map, and what would make it stable?",
         answer: "In the red: at standstill N|dμ/dv| beats c by about 520 N·s/m. Only a damping coefficient above N|dμ/dv| at every speed of the stop — about thirty times the damper's 19 N·s/m — crosses the boundary.",
+    },
+    Step {
+        title: "Where stick–slip is born, and why it stays",
+        preset: "negative-damping",
+        set: &[],
+        view: View::Friction,
+        figures: &[Figure::Bifurcation],
+        zoom_s: None,
+        text: "Hold the wheel at each speed and ask what the block settles on: steady sliding (blue) or a cycle (orange), solid where it is stable. Below the Hopf point sliding is unstable. The Hopf point here is subcritical: the cycle born there is unstable and grows until it grazes v_rel = 0, where it meets the stick–slip cycle. Between the two both are stable — the shaded hysteresis.",
+        question: "Tick the sweeps. Where does the down-sweep enter stick–slip, and where does the up-sweep leave it?",
+        answer: "The down-sweep slides on down to the Hopf point, about 87 km/h, and only then jumps into stick–slip; the up-sweep stays in stick–slip far above it, up to near the grazing fold at about 168 km/h (a few steps early, where its last cycle falls inside the unstable one). A squeal that started persists at speeds where sliding is stable.",
     },
     Step {
         title: "Mode coupling: squeal without a falling μ–v curve",
@@ -296,19 +307,31 @@ mod tests {
         let off = (bending[0] / 216.5 - 1.0) * 100.0;
         assert!(off.abs() < 0.8 && off.abs() > 0.3, "{off} %");
         assert!((bending[1] / 1298.3 - 1.0).abs() < 0.03, "{}", bending[1]);
-        // Step 12: 150 kN of compression, safety factor about 1.5, f₁ about 153 Hz.
-        let r = study::run(&step(12).unwrap().scenario().unwrap()).unwrap();
+        // Step 13: 150 kN of compression, safety factor about 1.5, f₁ about 153 Hz.
+        let r = study::run(&step(13).unwrap().scenario().unwrap()).unwrap();
         let sf = r.compensator.analysis.buckling_safety_factor.unwrap();
         assert!((sf - 1.55).abs() < 0.1, "{sf}");
         let f1 = r.compensator.analysis.loaded_bending_hz[0];
         assert!((f1 - 153.0).abs() < 3.0, "{f1}");
-        // Step 11: equal damping raises the onset.
-        let mc = step(11).unwrap().scenario().unwrap();
+        // Step 12: equal damping raises the onset.
+        let mc = step(12).unwrap().scenario().unwrap();
         let unequal = study::inputs::mode_coupling(&mc).mu_critical(1.0).unwrap();
         let mut eq = mc.clone();
         eq.set("mc_damping_y_ns_m", "20").unwrap();
         let equal = study::inputs::mode_coupling(&eq).mu_critical(1.0).unwrap();
         assert!(equal > unequal, "{equal} vs {unequal}");
+        // Step 11: the diagram's Hopf point near 87 km/h, its grazing fold near 168 km/h.
+        let s11 = step(11).unwrap().scenario().unwrap();
+        let key = study::scenario::KeySpec::find("initial_speed_kmh").unwrap();
+        let c =
+            study::cycles::continuation(&s11, &study::cycles::Request::default_for(&s11, key, 60))
+                .unwrap();
+        let (h, g) = (c.hopf.unwrap(), c.hysteresis.unwrap());
+        assert!(
+            (h.value - 87.0).abs() < 1.0 && (g.to - 168.0).abs() < 1.0,
+            "{h:?} {g:?}"
+        );
+        assert_eq!(h.kind, physics::cycle::HopfKind::Subcritical);
         // Step 8: the e-folds of the negative-damping stop.
         let r = study::run(&step(8).unwrap().scenario().unwrap()).unwrap();
         let st = r.stability.as_ref().unwrap();

@@ -88,6 +88,7 @@ impl View {
                 Figure::Friction,
                 Figure::PhasePortrait,
                 Figure::Stability,
+                Figure::Bifurcation,
                 Figure::StabilityMap,
                 Figure::Spectrogram,
                 Figure::Spectrum,

@@ -5,6 +5,7 @@
 //! [`Results`]. Adding a figure is one file here and one variant of [`Figure`]: the
 //! exhaustive matches below, and those of the page, name every other place to touch.
 
+mod bifurcation;
 mod convergence;
 mod coupling_modes;
 mod coupling_response;
@@ -38,6 +39,7 @@ use physics::contact::{BlockColumn, CoupledColumn};
 use study::engine::Needs;
 use study::results::Results;
 
+pub use bifurcation::{braking_envelope, diagram_summary, diagram_view, DiagramFrame, Measure};
 pub use spectrum::spectrum_fmax;
 pub use stability_map::{map_caption, stability_map_view, MapFrame, MAP_CELLS};
 
@@ -78,11 +80,13 @@ pub enum Figure {
     SolidConvergence,
     /// The solid model's first bending mode.
     SolidMode,
+    /// The steady states over a key: sliding, the periodic branch, its birth.
+    Bifurcation,
 }
 
 impl Figure {
     /// Every figure, in the order the page lists them.
-    pub const ALL: [Figure; 17] = [
+    pub const ALL: [Figure; 18] = [
         Figure::Velocity,
         Figure::Friction,
         Figure::Spectrum,
@@ -100,6 +104,7 @@ impl Figure {
         Figure::CouplingSchematic,
         Figure::SolidConvergence,
         Figure::SolidMode,
+        Figure::Bifurcation,
     ];
 
     /// The id in the page's markup, links and tests (`data-testid="plot-…"`).
@@ -122,6 +127,7 @@ impl Figure {
             Figure::CouplingSchematic => "coupling-schematic",
             Figure::SolidConvergence => "solid-convergence",
             Figure::SolidMode => "solid-mode",
+            Figure::Bifurcation => "bifurcation",
         }
     }
 
@@ -150,6 +156,7 @@ impl Figure {
             Figure::CouplingSchematic => "The mode-coupling block, moving",
             Figure::SolidConvergence => "Solid model: mesh convergence",
             Figure::SolidMode => "Solid model: first bending mode",
+            Figure::Bifurcation => "Steady states: where stick–slip is born",
         }
     }
 
@@ -191,7 +198,8 @@ impl Figure {
             | Figure::StabilityMap
             | Figure::Schematic
             | Figure::SolidConvergence
-            | Figure::SolidMode => Needs::CORE,
+            | Figure::SolidMode
+            | Figure::Bifurcation => Needs::CORE,
         }
     }
 
@@ -220,6 +228,7 @@ impl Figure {
             Figure::CouplingSchematic => coupling_schematic::draw(root, r, st),
             Figure::SolidConvergence => solid_convergence::draw(root, r, st),
             Figure::SolidMode => solid_mode::draw(root, r, st),
+            Figure::Bifurcation => bifurcation::draw(root, r, st),
         }
     }
 }
@@ -246,6 +255,7 @@ impl Figure {
             Figure::CouplingSchematic => root_locus::summary(r),
             Figure::SolidConvergence => solid_convergence::summary(r),
             Figure::SolidMode => solid_convergence::summary(r),
+            Figure::Bifurcation => bifurcation::summary(r),
         }
     }
 
@@ -270,6 +280,7 @@ impl Figure {
             Figure::CouplingSchematic => coupling_response::table(r),
             Figure::SolidConvergence => solid_convergence::table(r),
             Figure::SolidMode => solid_convergence::table(r),
+            Figure::Bifurcation => crate::kit::table::default_table(r),
         }
     }
 }

@@ -29,7 +29,8 @@ impl Figure {
             | Figure::Schematic
             | Figure::CouplingSchematic
             | Figure::SolidConvergence
-            | Figure::SolidMode => false,
+            | Figure::SolidMode
+            | Figure::Bifurcation => false,
         }
     }
 }

@@ -73,6 +73,7 @@ pub(super) fn advance(
                     value: p,
                     stable: e.stable,
                     growth_rate_1_s: e.growth_rate_1_s,
+                    displacement_m: e.displacement_m,
                 });
             }
             if end < n {

@@ -74,6 +74,8 @@ pub struct EquilibriumPoint {
     pub stable: bool,
     /// max Re λ [1/s].
     pub growth_rate_1_s: f64,
+    /// y* = μ(v_b) N / k [m].
+    pub displacement_m: f64,
 }
 
 /// A Hopf point.
