@@ -21,6 +21,8 @@ use view::kit::Style;
 const SLICE_MS: f64 = 12.0;
 /// Branch points aimed at.
 const POINTS: usize = 100;
+/// Quiet time after the last change before a new job starts [ms].
+const START_DELAY_MS: u64 = 150;
 /// Runs of each sweep, when asked for.
 const SWEEP_RUNS: usize = 24;
 
@@ -129,7 +131,13 @@ pub(super) fn DiagramPanel() -> impl IntoView {
                     error.set(None);
                     progress.set(0.0);
                     *slot.borrow_mut() = Some(Running { generation, job });
-                    pump(slot.clone(), current.clone(), result, progress, error);
+                    // After a pause: a drag restarts the job at every move, and its
+                    // slices should not take the frames the slider's own runs need.
+                    let (slot, current) = (slot.clone(), current.clone());
+                    set_timeout(
+                        move || pump(slot, current, result, progress, error),
+                        Duration::from_millis(START_DELAY_MS),
+                    );
                 }
                 Err(e) => error.set(Some(e.to_string())),
             }

@@ -16,6 +16,10 @@
 //! mc-run-1s        mode-coupling nonlinear run of 1 s                  target ≤ 10 ms
 //! solid-3mm        axisymmetric solid FE of the 30 × 290 mm rod at a 3 mm mesh,
 //!                  harmonics 0–2, modes to 5 kHz                       target ≤ 100 ms
+//! continuation-100 the paper's block on a belt (negative-damping, the wheel held),
+//!                  a 100-point branch over 2–200 km/h as the page's job steps it,
+//!                  with its longest step        target ≤ 0.5 s native, ≤ 1.5 s Chromium,
+//!                                                          no step over 50 ms
 //! ```
 
 use serde::Serialize;
@@ -195,6 +199,37 @@ pub fn suite(repeat: usize, now: &dyn Fn() -> f64) -> Result<Suite, Error> {
         detail: vec![
             ("dof", modes.dof() as f64),
             ("modes", modes.modes.len() as f64),
+        ],
+    });
+
+    // The paper's block on a belt (negative-damping, its wheel held at each speed): a
+    // 100-point branch over 2–200 km/h, a job's steps as the page runs them, timed one
+    // by one for the longest.
+    let nd = Scenario::negative_damping();
+    let key = crate::scenario::KeySpec::find("initial_speed_kmh")?;
+    let req = crate::cycles::Request::default_for(&nd, key, 100);
+    let mut longest_step = 0.0f64;
+    let (t, c) = timed(repeat.min(10), now, || {
+        let mut job = crate::cycles::Job::new(&nd, req)?;
+        longest_step = 0.0;
+        loop {
+            let s0 = now();
+            let more = job.step()?;
+            longest_step = longest_step.max(now() - s0);
+            if !more {
+                break;
+            }
+        }
+        Ok(job.snapshot())
+    })?;
+    cases.push(Case {
+        name: "continuation-100",
+        time: t,
+        target: 500.0,
+        detail: vec![
+            ("orbits", c.branch.len() as f64),
+            ("revolutions", f64::from(c.revolutions)),
+            ("longest_step_ms", longest_step),
         ],
     });
 
