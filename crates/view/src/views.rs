@@ -87,6 +87,7 @@ impl View {
                 Figure::Velocity,
                 Figure::Friction,
                 Figure::PhasePortrait,
+                Figure::PoincareSection,
                 Figure::Stability,
                 Figure::Bifurcation,
                 Figure::StabilityMap,

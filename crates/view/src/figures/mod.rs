@@ -13,6 +13,7 @@ mod coupling_schematic;
 mod friction;
 mod friction_law;
 mod phase_portrait;
+mod poincare;
 mod resonance;
 mod reuse;
 mod root_locus;
@@ -82,11 +83,13 @@ pub enum Figure {
     SolidMode,
     /// The steady states over a key: sliding, the periodic branch, its birth.
     Bifurcation,
+    /// The run's Poincaré section as a return map.
+    PoincareSection,
 }
 
 impl Figure {
     /// Every figure, in the order the page lists them.
-    pub const ALL: [Figure; 18] = [
+    pub const ALL: [Figure; 19] = [
         Figure::Velocity,
         Figure::Friction,
         Figure::Spectrum,
@@ -105,6 +108,7 @@ impl Figure {
         Figure::SolidConvergence,
         Figure::SolidMode,
         Figure::Bifurcation,
+        Figure::PoincareSection,
     ];
 
     /// The id in the page's markup, links and tests (`data-testid="plot-…"`).
@@ -128,6 +132,7 @@ impl Figure {
             Figure::SolidConvergence => "solid-convergence",
             Figure::SolidMode => "solid-mode",
             Figure::Bifurcation => "bifurcation",
+            Figure::PoincareSection => "poincare",
         }
     }
 
@@ -157,6 +162,7 @@ impl Figure {
             Figure::SolidConvergence => "Solid model: mesh convergence",
             Figure::SolidMode => "Solid model: first bending mode",
             Figure::Bifurcation => "Steady states: where stick–slip is born",
+            Figure::PoincareSection => "Poincaré section",
         }
     }
 
@@ -199,7 +205,8 @@ impl Figure {
             | Figure::Schematic
             | Figure::SolidConvergence
             | Figure::SolidMode
-            | Figure::Bifurcation => Needs::CORE,
+            | Figure::Bifurcation
+            | Figure::PoincareSection => Needs::CORE,
         }
     }
 
@@ -229,6 +236,7 @@ impl Figure {
             Figure::SolidConvergence => solid_convergence::draw(root, r, st),
             Figure::SolidMode => solid_mode::draw(root, r, st),
             Figure::Bifurcation => bifurcation::draw(root, r, st),
+            Figure::PoincareSection => poincare::draw(root, r, st),
         }
     }
 }
@@ -256,6 +264,7 @@ impl Figure {
             Figure::SolidConvergence => solid_convergence::summary(r),
             Figure::SolidMode => solid_convergence::summary(r),
             Figure::Bifurcation => bifurcation::summary(r),
+            Figure::PoincareSection => poincare::summary(r),
         }
     }
 
@@ -281,6 +290,7 @@ impl Figure {
             Figure::SolidConvergence => solid_convergence::table(r),
             Figure::SolidMode => solid_convergence::table(r),
             Figure::Bifurcation => crate::kit::table::default_table(r),
+            Figure::PoincareSection => poincare::table(r),
         }
     }
 }

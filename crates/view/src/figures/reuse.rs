@@ -14,7 +14,10 @@ impl Figure {
     /// the tests by drawing both.
     pub fn same_drawing(self, old: &Results, new: &Results) -> bool {
         match self {
-            Figure::Velocity | Figure::Friction | Figure::PhasePortrait => {
+            Figure::Velocity
+            | Figure::Friction
+            | Figure::PhasePortrait
+            | Figure::PoincareSection => {
                 Arc::ptr_eq(&old.series, &new.series) && old.phases == new.phases
             }
             Figure::Stability => old.stability == new.stability,
