@@ -71,8 +71,8 @@ fn crossings(b: &Belt, y0: f64, periods: f64, period_s: f64) -> Vec<(f64, f64)> 
         .collect()
 }
 
-/// The point's orbit against one period of the driver started on it, and its
-/// stability against a run started 10⁻⁴ of its reach off it.
+/// The point's orbit against one period of the driver started on it (and 30 periods
+/// for a stable one), and its stability against a run started 10⁻⁴ of its reach off it.
 fn check_point(b: &Belt, p: &BranchPoint) {
     if p.amplitude_m_s == 0.0 {
         return; // the Hopf point itself
@@ -92,6 +92,23 @@ fn check_point(b: &Belt, p: &BranchPoint) {
         p.peak_displacement_m
     );
     let rho = p.multipliers[1].re;
+    if p.stable {
+        // A stable orbit holds over a long run: 30 periods later the driver is still
+        // on it, crossing the section at its peak and a period apart.
+        let c = crossings(b, p.section_displacement_m, 30.5, p.period_s);
+        let (t29, y29) = c[28];
+        let (t30, y30) = c[29];
+        assert!(
+            ((t30 - t29) - p.period_s).abs() < 1e-6 * p.period_s
+                && (y30 - p.peak_displacement_m).abs()
+                    < 1e-6 * p.peak_displacement_m.abs().max(1e-9)
+                && (y29 - y30).abs() < 1e-6 * p.peak_displacement_m.abs().max(1e-9),
+            "{}: after 30 periods {t30} s, {y30} m against {} s, {} m",
+            p.value,
+            p.period_s,
+            p.peak_displacement_m
+        );
+    }
     if (rho.abs() - 1.0).abs() < 0.05 {
         return; // too close to neutral to tell in a short run
     }
