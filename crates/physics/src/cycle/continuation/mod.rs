@@ -14,12 +14,16 @@
 //! tangent's p component changes sign.
 //!
 //! **Stick–slip orbits** have P' = 0, so ∂G/∂u = −1 and the branch is a graph over p:
-//! they are followed in p itself, each point one return map away from its guess.
+//! they are followed in p itself, each point one return map away from any start whose
+//! revolution sticks (the stick forgets the start), confirmed by one more revolution.
 //!
 //! **Grazing** joins the two: a sliding orbit's largest ẏ reaches v_b, the orbit touches
-//! v_rel = 0 and from there on sticks. The branch has a corner there (P' jumps to 0); it
-//! is located by bisection along the last step down to 10⁻⁹ of the range and the
-//! continuation goes on along the other kind of orbit.
+//! v_rel = 0 and from there on sticks. The branch has a corner there (P' jumps to 0),
+//! where the corrector fails; the corner is found by the secant method on the mismatch
+//! of the orbit through the grazing point ([`crate::cycle::graze`]), which is smooth in
+//! p, and the continuation goes on along the stick–slip orbits on the side they exist.
+//! Where the branch from a Hopf point finds no stick–slip orbit at all, a second branch
+//! (`segment` 1) starts from a time run at an end of the range where sliding is unstable.
 //!
 //! **Start.** At a Hopf point in the range (a sign change of c + N μ'(v_b) on the
 //! equilibrium grid, bisected): the first orbits at small fixed reach u, each solved for
