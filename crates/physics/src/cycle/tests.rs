@@ -345,3 +345,36 @@ fn stribeck_branch_from_a_subcritical_hopf_to_the_grazing_fold() {
     assert_eq!(br.branch.last().unwrap().value, 0.2, "{}", br.end);
     assert!(br.branch.iter().all(|p| p.segment == 0));
 }
+
+#[test]
+fn a_degenerate_end_of_the_range_starts_the_branch_from_the_other() {
+    // Undamped Coulomb friction with μ_s = μ_k is a centre: the time run at the range's
+    // first end (ratio 1) settles on no isolated orbit, so the branch starts at ratio 2
+    // and comes down; every point is Popp & Stelter's cycle for its ratio.
+    let make = |ratio: f64| {
+        let mut b = coulomb(0.1);
+        b.static_ratio = ratio;
+        Ok(b)
+    };
+    let opts = ContinuationOptions {
+        points: 20,
+        ..ContinuationOptions::default()
+    };
+    let br = continue_branch(&make, 1.0, 2.0, &opts).unwrap();
+    assert!(br.branch.len() >= 19, "{}: {}", br.branch.len(), br.end);
+    assert_eq!(br.branch[0].value, 2.0);
+    for p in br.branch.iter().filter(|p| p.value > 1.0) {
+        let (t, peak) = popp_stelter(&make(p.value).unwrap());
+        assert!(
+            (p.period_s - t).abs() < 1e-6 * t,
+            "{}: {} vs {t}",
+            p.value,
+            p.period_s
+        );
+        assert!(
+            (p.peak_displacement_m - peak).abs() < 1e-6 * peak,
+            "{}",
+            p.value
+        );
+    }
+}

@@ -185,46 +185,58 @@ fn start_from_hopf(tr: &mut Tracer<'_>, out: &mut Branch) -> State {
 
 /// The orbit a time run reaches from the start at the range's first end.
 fn start_from_run(tr: &mut Tracer<'_>, from_lo: bool, out: &mut Branch) -> State {
-    let p = if from_lo { tr.lo } else { tr.hi };
-    let dir = if from_lo { 1.0 } else { -1.0 };
-    let Ok(b) = tr.belt(p) else {
-        return done(out, "the range's first block is refused");
-    };
-    let Some(y) = settled_section(&b, tr.opts.start) else {
-        return done(
-            out,
-            "no Hopf point in the range, and a time run from the start settles on no orbit round steady sliding",
-        );
-    };
+    // The range's first end, and the other where the first gives nothing to follow (a
+    // degenerate end such as undamped Coulomb friction with μ_s = μ_k, a centre).
+    let first = run_start(tr, from_lo, out);
+    match first {
+        Ok(state) => state,
+        Err(why) => match run_start(tr, !from_lo, out) {
+            Ok(state) => state,
+            Err(_) => done(out, why),
+        },
+    }
+}
+
+/// The orbit a time run reaches at one end of the range, and the state that follows it
+/// into the range; or why there is none.
+fn run_start(tr: &mut Tracer<'_>, at_lo: bool, out: &mut Branch) -> Result<State, &'static str> {
+    let p = if at_lo { tr.lo } else { tr.hi };
+    let dir = if at_lo { 1.0 } else { -1.0 };
+    let b = tr
+        .belt(p)
+        .map_err(|_| "the range's first block is refused")?;
+    let y = settled_section(&b, tr.opts.start).ok_or(
+        "no Hopf point in the range, and a time run from the start settles on no orbit round steady sliding",
+    )?;
     let y_eq = b.equilibrium().displacement_m;
-    let Ok(o) = find_orbit(&b, y, &tr.opts.cycle) else {
-        return done(out, "the time run's orbit does not close under shooting");
-    };
+    let o = find_orbit(&b, y, &tr.opts.cycle)
+        .map_err(|_| "the time run's orbit does not close under shooting")?;
     tr.revolutions += o.iterations;
-    out.branch.push(BranchPoint::of(p, &o));
     let u = o.revolution.y0_m - y_eq;
     if o.has_stick() {
-        return State::Stick {
+        out.branch.push(BranchPoint::of(p, &o));
+        return Ok(State::Stick {
             u,
             p,
             o,
             dir,
             du_dp: 0.0,
-        };
+        });
     }
-    let Ok(e) = tr.eval(u, p) else {
-        return done(out, "the time run's orbit cannot be evaluated");
-    };
-    let Some(t) = tr.tangent(u, p, &e, (0.0, dir)) else {
-        return done(out, "the time run's orbit has no tangent");
-    };
-    State::Slip {
+    let e = tr
+        .eval(u, p)
+        .map_err(|_| "the time run's orbit cannot be evaluated")?;
+    let t = tr
+        .tangent(u, p, &e, (0.0, dir))
+        .ok_or("the time run's orbit is degenerate (a centre: every orbit near it closes)")?;
+    out.branch.push(BranchPoint::of(p, &o));
+    Ok(State::Slip {
         u,
         p,
         e,
         t,
         ds: 1.0 / tr.opts.points.max(2) as f64,
-    }
+    })
 }
 
 /// One pseudo-arclength step along sliding orbits.
