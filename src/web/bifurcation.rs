@@ -29,10 +29,17 @@ const SWEEP_RUNS: usize = 24;
 struct Running {
     generation: u64,
     job: Job,
+    /// When the diagram last showed the job's progress [ms].
+    shown_ms: f64,
 }
 
-/// Runs `slot`'s job for one slice, publishes what it found, and schedules the next
-/// slice unless it is done or a newer job replaced it.
+/// Shortest time between two redraws of a diagram still being computed [ms].
+const REDRAW_MS: f64 = 250.0;
+
+/// Runs `slot`'s job for one slice, and schedules the next slice unless it is done or a
+/// newer job replaced it. What it found is published at most every [`REDRAW_MS`] (and
+/// at the end) in a task of its own, so that a slice and the redraw it causes never add
+/// up to one long task.
 fn pump(
     slot: Rc<RefCell<Option<Running>>>,
     current: Rc<Cell<u64>>,
@@ -41,7 +48,7 @@ fn pump(
     error: RwSignal<Option<String>>,
 ) {
     let t0 = now_ms();
-    let more = {
+    let (more, publish) = {
         let mut guard = slot.borrow_mut();
         let Some(r) = guard.as_mut() else { return };
         if r.generation != current.get() {
@@ -57,10 +64,31 @@ fn pump(
                 }
             }
         }
-        progress.set(if more { r.job.progress() } else { 1.0 });
-        out.set(Some(Rc::new(r.job.snapshot())));
-        more
+        if more {
+            progress.set(r.job.progress());
+        }
+        let due = !more || now_ms() - r.shown_ms >= REDRAW_MS;
+        if due {
+            r.shown_ms = now_ms();
+        }
+        (more, due.then(|| Rc::new(r.job.snapshot())))
     };
+    if let Some(snapshot) = publish {
+        let generation = current.get();
+        let current = current.clone();
+        set_timeout(
+            move || {
+                if current.get() == generation {
+                    out.set(Some(snapshot));
+                    if !more {
+                        // Done only once the last result is shown.
+                        progress.set(1.0);
+                    }
+                }
+            },
+            Duration::from_millis(0),
+        );
+    }
     if more {
         set_timeout(
             move || pump(slot, current, out, progress, error),
@@ -130,7 +158,11 @@ pub(super) fn DiagramPanel() -> impl IntoView {
                 Ok(job) => {
                     error.set(None);
                     progress.set(0.0);
-                    *slot.borrow_mut() = Some(Running { generation, job });
+                    *slot.borrow_mut() = Some(Running {
+                        generation,
+                        job,
+                        shown_ms: f64::NEG_INFINITY,
+                    });
                     // After a pause: a drag restarts the job at every move, and its
                     // slices should not take the frames the slider's own runs need.
                     let (slot, current) = (slot.clone(), current.clone());
