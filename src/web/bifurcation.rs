@@ -180,9 +180,11 @@ pub(super) fn DiagramPanel() -> impl IntoView {
         let Some(c) = result.get() else { return };
         let Some(el) = canvas.get() else { return };
         let m = measure.get();
+        // The run's envelope as it stands when the diagram is drawn: a new run restarts
+        // the job, whose result redraws this, so a slider move need not redraw it too.
         let envelope = if c.frozen && c.key == "initial_speed_kmh" {
             ctx.out
-                .with(|o| o.as_ref().map(|o| plots::braking_envelope(&o.results, m)))
+                .with_untracked(|o| o.as_ref().map(|o| plots::braking_envelope(&o.results, m)))
                 .unwrap_or_default()
         } else {
             Vec::new()
