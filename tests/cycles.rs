@@ -238,6 +238,34 @@ fn the_papers_block_frozen_on_a_belt_through_the_study_layer() {
 }
 
 #[test]
+fn the_tours_sweeps_on_the_papers_block_say_what_its_answer_says() {
+    // The page's sweeps (24 runs each way over the default 2–200 km/h) on
+    // negative-damping: down, sliding until the step past the Hopf point; up, stick–slip
+    // until a few steps before the grazing fold (the tour's answer).
+    let s = Scenario::preset("negative-damping").unwrap();
+    let key = KeySpec::find("initial_speed_kmh").unwrap();
+    let mut req = Request::default_for(&s, key, 60);
+    req.sweep_runs = 24;
+    let c = continuation(&s, &req).unwrap();
+    let (h, fold) = (c.hopf.unwrap().value, c.hysteresis.unwrap().to);
+    let sw = c.sweep.unwrap();
+    let step = (req.to - req.from) / 23.0;
+    let enter = sw.down.iter().position(|p| p.has_stick).unwrap();
+    assert!(
+        sw.down[enter].value <= h && h <= sw.down[enter - 1].value,
+        "down-sweep enters stick–slip at {}, the Hopf point is at {h}",
+        sw.down[enter].value
+    );
+    let leave = sw.up.iter().position(|p| !p.has_stick).unwrap();
+    assert!(
+        sw.up[leave].value <= fold && sw.up[leave].value >= fold - 4.0 * step,
+        "up-sweep leaves stick–slip at {}, the fold is at {fold}",
+        sw.up[leave].value
+    );
+    assert!(sw.up[..leave].iter().all(|p| p.has_stick) && sw.up[leave - 1].value > h + step);
+}
+
+#[test]
 fn a_continuation_refuses_what_it_cannot_follow() {
     let s = Scenario::preset("paper-cast-iron").unwrap();
     let e = Request::parse("material=0:1", 10).unwrap_err();

@@ -11,28 +11,16 @@
 //! so the orbit slides on both sides of it), so Γ is smooth in p where the return map
 //! has its corner, and the secant method on Γ finds the grazing to round-off.
 
-use numerics::ode::{integrate, Control, DenseStep, OdeSystem, Options};
+use numerics::ode::{integrate, Control, DenseStep, OdeSystem};
 
+use super::shoot::{slip_options, SlipFlow};
 use super::{Belt, CycleOptions};
 use crate::friction::FrictionSpeed;
 
 /// Forward slip (direction +1) of the block alone, or its time reversal.
 struct Slip<'a> {
-    belt: &'a Belt,
+    flow: SlipFlow<'a>,
     sign: f64,
-}
-
-impl Slip<'_> {
-    fn accel(&self, y: f64, v: f64) -> f64 {
-        let b = &self.belt.block;
-        let vb = self.belt.speed_m_s();
-        let vs = match b.speed {
-            FrictionSpeed::Relative => vb - v,
-            FrictionSpeed::Wheel => vb,
-        };
-        (b.friction.mu(vs) * b.normal_force_n - b.damping_ns_m * v - b.stiffness_n_m * y)
-            / b.mass_kg
-    }
 }
 
 impl OdeSystem for Slip<'_> {
@@ -42,7 +30,7 @@ impl OdeSystem for Slip<'_> {
 
     fn rhs(&self, _t: f64, s: &[f64], ds: &mut [f64]) {
         ds[0] = self.sign * s[1];
-        ds[1] = self.sign * self.accel(s[0], s[1]);
+        ds[1] = self.sign * self.flow.accel(s[0], s[1]).0;
     }
 }
 
@@ -67,18 +55,14 @@ fn to_velocity_zero(
     o: &CycleOptions,
 ) -> Option<f64> {
     let sys = Slip {
-        belt,
+        flow: SlipFlow {
+            belt,
+            direction: 1.0,
+        },
         sign: if backward { -1.0 } else { 1.0 },
     };
     let period = std::f64::consts::TAU / belt.omega_rad_s();
-    let opts = Options {
-        rtol: o.rtol,
-        atol: o.atol,
-        h_max: Some(period / 32.0),
-        max_steps: 200_000,
-        stiffness_test: None,
-        ..Options::default()
-    };
+    let opts = slip_options(o, period, 200_000);
     let mut seen = 0u32;
     let mut found = None;
     let mut last_v = x0[1];

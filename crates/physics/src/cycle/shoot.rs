@@ -51,15 +51,15 @@ pub struct Revolution {
 }
 
 /// The slip phase with its variational equations: state (y, ẏ, Φ₀₀, Φ₀₁, Φ₁₀, Φ₁₁).
-struct SlipFlow<'a> {
-    belt: &'a Belt,
-    direction: f64,
+pub(super) struct SlipFlow<'a> {
+    pub(super) belt: &'a Belt,
+    pub(super) direction: f64,
 }
 
 impl SlipFlow<'_> {
     /// ÿ [m/s²] and ∂ÿ/∂ẏ [1/s] at (y, ẏ).
     #[inline]
-    fn accel(&self, y: f64, v: f64) -> (f64, f64) {
+    pub(super) fn accel(&self, y: f64, v: f64) -> (f64, f64) {
         let b = &self.belt.block;
         let vb = self.belt.speed_m_s();
         let (vs, dvs) = match b.speed {
@@ -116,6 +116,19 @@ fn bisect(g: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
         }
     }
     b
+}
+
+/// The integrator's options for the slip flow: the cycle's tolerances, steps held below
+/// 1/32 of the natural period `period_s` [s] (see the module doc), no stiffness test.
+pub(super) fn slip_options(o: &CycleOptions, period_s: f64, max_steps: u32) -> Options {
+    Options {
+        rtol: o.rtol,
+        atol: o.atol,
+        h_max: Some(period_s / 32.0),
+        max_steps,
+        stiffness_test: None,
+        ..Options::default()
+    }
 }
 
 /// What ended a slip phase.
@@ -245,14 +258,7 @@ pub fn revolution(belt: &Belt, y0_m: f64, o: &CycleOptions) -> Result<Revolution
     let vb = belt.speed_m_s();
     let period_n = std::f64::consts::TAU / belt.omega_rad_s();
     let t_max = f64::from(o.max_periods) * period_n;
-    let opts = Options {
-        rtol: o.rtol,
-        atol: o.atol,
-        h_max: Some(period_n / 32.0),
-        max_steps: 2_000_000,
-        stiffness_test: None,
-        ..Options::default()
-    };
+    let opts = slip_options(o, period_n, 2_000_000);
     let hold = belt.hold_mu() * b.normal_force_n;
     let mut s = [y0_m, 0.0, 1.0, 0.0, 0.0, 1.0];
     let mut t = 0.0;
