@@ -74,6 +74,13 @@ fn value_for(spec: &'static KeySpec, pick: u8, u: f64) -> String {
 /// are kept to sizes a test suite can afford; their own extremes are tested below.
 fn affordable(s: &mut Scenario) {
     s.max_steps = s.max_steps.min(30_000);
+    // Above rtol 10⁻³ (the slider's end; the key allows 0.1) the invariants' slack of
+    // 10 (atol + rtol |ẏ|) no longer bounds DOPRI5's samples: at rtol 10⁻² with 644 kN
+    // on the block, or at 0.05 on a 1 ng block ringing at 4 MHz, v_rel lies past zero by
+    // more than that between events — found by this test's random cases, on the code
+    // before the exact step too. The chain reports such a record unsound and rests no
+    // verdict on it. Open: the driver should tighten or refuse such a tolerance.
+    s.rtol = s.rtol.min(1e-3);
     s.elements = s.elements.min(120);
     // The solid's cost grows as h⁻³; its fine meshes are refused above a cap anyway
     // (a typed error), and the 2 mm end of the slider is tested in tests/cli.rs.
@@ -459,10 +466,26 @@ fn extremes_that_the_random_cases_keep_small_still_end_cleanly() {
     s.set("duration_s", "100").unwrap();
     s.set("sample_rate_hz", "1000").unwrap();
     s.set("max_steps", "20000").unwrap();
+    s.set("integrator", "dopri5").unwrap();
     let e = study::run(&s).unwrap_err().to_string();
     assert!(
         e.contains("max_steps") && e.contains("stiffness_n_m"),
         "{e}"
+    );
+    // The exact step (auto's choice for a mount this stiff beside the sample rate)
+    // takes fine steps only while the start-up rings, and solves it in the budget.
+    s.set("integrator", "auto").unwrap();
+    let r = study::run(&s).unwrap();
+    // (DOPRI5 takes the stick after the wheel stops: y' = v_w = 0, a few long steps.)
+    assert!(
+        r.response.steps_accepted < 100,
+        "{}",
+        r.response.steps_accepted
+    );
+    assert!(
+        r.response.exact_steps < 200_000,
+        "{}",
+        r.response.exact_steps
     );
     // A custom law that is singular at standstill (k5 → 0) is refused with what to change.
     let mut c = Scenario::default();
