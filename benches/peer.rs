@@ -3,11 +3,18 @@
 //! problem: same rtol/atol, dense output at the same 10 kHz, and the same accuracy
 //! check (largest deviation of ẏ from a run at rtol = atol = 1e-12, printed before the
 //! timings). Both solvers are ports of Hairer's DOPRI5 and take the same steps, so the
-//! timings compare the cost per step and of the resampling.  `cargo bench --bench peer`
+//! timings compare the cost per step and of the resampling. Beside them, brakevib's
+//! exact step of the same linear equation (`numerics::ode::exact`, as the event driver
+//! takes it for the block's linear phases): the propagator over each output interval,
+//! whose accuracy does not depend on rtol.  `cargo bench --bench peer`
 use criterion::{criterion_group, criterion_main, Criterion};
-use numerics::ode::OdeSystem;
+use numerics::events::Model;
+use numerics::ode::exact::ExactStepper;
+use numerics::ode::{Control, OdeSystem};
 use ode_solvers::{Dopri5, Vector2};
+use physics::block::oscillator::FrictionOscillator;
 use physics::block::{self, Block};
+use physics::contact::Phase;
 use study::Scenario;
 
 struct Peer(Block);
@@ -43,6 +50,37 @@ fn peer_dopri5(
     (stats, s.y_out().iter().map(|y| y[1]).collect())
 }
 
+/// brakevib's exact step of the block's slip (the model's own linear form and forcing)
+/// with y, ẏ stored on the grid: its exact-step count and the ẏ samples.
+fn exact_grid(m: &Block, t_end: f64, opts: &numerics::ode::Options) -> (u32, Vec<f64>) {
+    let osc = FrictionOscillator::from_block(m);
+    let slip = Phase::Slip { direction: 1 };
+    let mut stepper = ExactStepper::new(osc.linear(slip).expect("the paper's slip is linear"));
+    let n = (t_end * FS).floor() as usize;
+    let (mut y, mut v) = (Vec::with_capacity(n + 1), Vec::with_capacity(n + 1));
+    y.push(0.0);
+    v.push(0.0);
+    let mut buf = [0.0; 2];
+    let out = stepper
+        .integrate(
+            |t| osc.forcing(slip, t),
+            0.0,
+            &[0.0, 0.0],
+            t_end,
+            FS,
+            opts,
+            |d| {
+                d.eval(d.t1(), &mut buf);
+                y.push(buf[0]);
+                v.push(buf[1]);
+                Control::Continue
+            },
+        )
+        .expect("the exact run finishes");
+    v.truncate(n);
+    (out.stats.exact_steps, v)
+}
+
 fn reference(m: Block, t_end: f64) -> Vec<f64> {
     // The peer's DOP853 stops on this problem (its stiffness test fires at t ≈ 2 ms even
     // at tight tolerances), so the reference is brakevib's DOPRI5 at rtol = atol = 1e-12;
@@ -76,7 +114,15 @@ fn bench(c: &mut Criterion) {
     let (m, t_end) = (st.model, st.duration_s);
     let reference = reference(m, t_end);
     let mut g = c.benchmark_group("ode-vs-peer");
-    for (rtol, atol) in [(1e-6, 1e-9), (1e-8, 1e-11)] {
+    let (exact_steps, exact_v) = exact_grid(&m, t_end, &st.options);
+    eprintln!(
+        "exact step: {exact_steps} steps, 0 RHS, max |Δẏ| = {:.3e} m/s",
+        max_dev(&exact_v, &reference)
+    );
+    g.bench_function("brakevib-exact", |b| {
+        b.iter(|| exact_grid(&m, t_end, &st.options).1.len())
+    });
+    for (rtol, atol) in [(1e-6, 1e-9), (1e-8, 1e-11), (1e-10, 1e-13)] {
         let opts = numerics::ode::Options {
             rtol,
             atol,

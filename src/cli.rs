@@ -181,8 +181,8 @@ fn text(r: &Results) -> String {
     }
     let rs = &r.response;
     o += &format!(
-        "\nBlock: f_n = {:.2} Hz, ζ = {:.4}, c = {:.1} N·s/m; steps {} accepted, {} rejected, {} RHS calls\n",
-        rs.natural_frequency_hz, rs.damping_ratio, rs.damping_ns_m, rs.steps_accepted, rs.steps_rejected, rs.rhs_evaluations
+        "\nBlock: f_n = {:.2} Hz, ζ = {:.4}, c = {:.1} N·s/m; steps {} exact, {} accepted, {} rejected, {} RHS calls\n",
+        rs.natural_frequency_hz, rs.damping_ratio, rs.damping_ns_m, rs.exact_steps, rs.steps_accepted, rs.steps_rejected, rs.rhs_evaluations
     );
     o += &format!(
         "Spectrum of the {}: resolution 1/T = {:.4} Hz, raw peak {:.4} Hz{}, analysed peak {}\n",

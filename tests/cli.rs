@@ -199,6 +199,32 @@ fn a_stiff_mount_lists_no_drift_harmonics_and_no_torsion_match() {
     );
     // Hairer's 3.3 is not quoted: the limit along the block's eigenvalues is.
     assert!(text.contains("h·|λ| ≤ 2.08"), "{text}");
+    // With the exact step, the stiff mount holds no solver back: no note of stiffness,
+    // one of the exact solve, and no DOPRI5 step.
+    let (code, out, err) = brakevib(&[
+        "run",
+        "--preset",
+        "paper-cast-iron",
+        "--set",
+        "stiffness_n_m=1.84e7",
+        "--set",
+        "integrator=exact",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let ids: Vec<&str> = v["notes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|n| n["id"].as_str())
+        .collect();
+    assert!(
+        ids.contains(&"solver") && !ids.contains(&"stiff"),
+        "{ids:?}"
+    );
+    assert_eq!(v["response"]["steps_accepted"], 0);
+    assert!(v["response"]["exact_steps"].as_u64().unwrap() >= 28_320);
 }
 
 #[test]

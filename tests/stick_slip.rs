@@ -564,10 +564,14 @@ fn event_time_matches_the_closed_form_first_stick() {
 
 fn same_as_block(s: &Scenario) -> (numerics::reference::ReferenceRun, Run) {
     let st = study::setup(s).unwrap();
-    let old =
-        block::reference_run(&st.model, st.duration_s, s.sample_rate_hz, &st.options).unwrap();
+    // Bit for bit is a claim about DOPRI5's steps: the exact step is held off.
+    let opts = numerics::ode::Options {
+        linear: numerics::ode::LinearStep::Dopri5,
+        ..st.options
+    };
+    let old = block::reference_run(&st.model, st.duration_s, s.sample_rate_hz, &opts).unwrap();
     let model = FrictionOscillator::from_block(&st.model);
-    let new = simulate(&model, st.duration_s, s.sample_rate_hz, &st.options).unwrap();
+    let new = simulate(&model, st.duration_s, s.sample_rate_hz, &opts).unwrap();
     assert_eq!(new.stats, old.stats);
     assert_eq!(new.series.len(), old.t_s.len());
     let cols: [(BlockColumn, &Vec<f64>); 3] = [

@@ -171,6 +171,21 @@ impl FrictionCurve {
 }
 
 impl FrictionCurve {
+    /// μ does not depend on the speed (a constant law, Karwatzki's with k₄ = k₅, or
+    /// Stribeck's with μ_S = μ_C and no viscous term).
+    pub fn is_flat(&self) -> bool {
+        match *self {
+            FrictionCurve::Karwatzki(l) => l.k4 == l.k5 || l.scale == 0.0,
+            FrictionCurve::Constant { .. } => true,
+            FrictionCurve::Stribeck {
+                mu_coulomb,
+                mu_static,
+                viscous_s_m,
+                ..
+            } => mu_static == mu_coulomb && viscous_s_m == 0.0,
+        }
+    }
+
     /// μ and its first three derivatives with respect to the speed, [μ, dμ/dv, d²μ/dv²,
     /// d³μ/dv³] in [-, s/m, s²/m², s³/m³], at speed `v_m_s` > 0 [m/s] (closed forms; the
     /// Hopf point's type needs the third). For Stribeck's curve with x = v/v_S and

@@ -410,6 +410,8 @@ pub struct BenchReport {
     pub steps_rejected: u32,
     /// RHS evaluations.
     pub rhs_evaluations: u32,
+    /// Exact steps.
+    pub exact_steps: u32,
     /// Uniform samples.
     pub samples: usize,
     /// Slider moves in their views (the caller's cases).
@@ -456,6 +458,7 @@ pub fn bench(
         steps_accepted: first.response.steps_accepted,
         steps_rejected: first.response.steps_rejected,
         rhs_evaluations: first.response.rhs_evaluations,
+        exact_steps: first.response.exact_steps,
         samples: first.response.samples,
         slider_moves: slider_moves(s, sliders, repeat, now)?,
     })

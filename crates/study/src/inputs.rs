@@ -5,7 +5,7 @@
 
 use crate::scenario::Scenario;
 use crate::scenario::{CompensatorModel, ContactMode, Material, WheelMode};
-use numerics::ode::Options;
+use numerics::ode::{LinearStep, Options};
 use physics::block::oscillator::FrictionOscillator;
 use physics::block::stability::StabilityInput;
 use physics::block::{Block, WheelMotion};
@@ -110,6 +110,11 @@ pub fn solver(s: &Scenario) -> Options {
         rtol: s.rtol,
         atol: s.atol,
         max_steps: s.max_steps,
+        linear: match s.integrator {
+            crate::scenario::Integrator::Auto => LinearStep::Auto,
+            crate::scenario::Integrator::Exact => LinearStep::Exact,
+            crate::scenario::Integrator::Dopri5 => LinearStep::Dopri5,
+        },
         ..Options::default()
     }
 }

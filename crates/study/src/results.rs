@@ -91,6 +91,8 @@ pub struct Response {
     pub steps_rejected: u32,
     /// RHS evaluations.
     pub rhs_evaluations: u32,
+    /// Exact steps of the phases the model declares linear (no RHS, no rejection).
+    pub exact_steps: u32,
     /// Phase changes the event search missed and the driver's invariant net caught
     /// (located on the dense output and fired late) [-]; 0 on a sound run.
     pub events_recovered: u32,

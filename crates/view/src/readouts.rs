@@ -92,8 +92,8 @@ fn paper(r: &Results) -> Vec<Readout> {
         "solver-stats",
         "Solver",
         format!(
-            "{} acc. / {} rej. steps, {} RHS",
-            resp.steps_accepted, resp.steps_rejected, resp.rhs_evaluations
+            "{} exact + {} acc. / {} rej. steps, {} RHS",
+            resp.exact_steps, resp.steps_accepted, resp.steps_rejected, resp.rhs_evaluations
         ),
     ));
     v

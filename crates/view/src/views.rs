@@ -204,6 +204,7 @@ impl View {
                 "damping-assumed",
                 "nyquist",
                 "stiff",
+                "solver",
                 "buckling-warning",
                 "buckled",
                 "paper-modes",
@@ -218,6 +219,7 @@ impl View {
                 "damping-assumed",
                 "nyquist",
                 "stiff",
+                "solver",
             ],
             View::Compensator => &[
                 "block-mount",

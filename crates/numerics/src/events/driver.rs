@@ -40,7 +40,8 @@
 use super::locate::{self, Arming, Zero};
 use super::{Action, Direction, Event, EventShape, Model, PhaseCode};
 use crate::error::{ModelError, OdeError};
-use crate::ode::{self, Control, DenseStep, OdeSystem, Options, Stats};
+use crate::ode::exact::ExactStepper;
+use crate::ode::{self, Control, DenseStep, LinearStep, OdeSystem, Options, Stats};
 use crate::series::{Columns, Series};
 
 /// A maximal time interval spent in one phase.
@@ -131,6 +132,7 @@ struct StepContext<'a, 's, M: Model + ?Sized> {
 
 impl<M: Model + ?Sized> StepContext<'_, '_, M> {
     /// g and its noise level ν of event `i` at `t`.
+    #[inline]
     fn g_and_noise(&self, i: usize, t: f64, buf: &mut [f64]) -> (f64, f64) {
         self.step.eval(t, buf);
         let g = self.model.event_value(self.phase, i, t, buf);
@@ -152,20 +154,26 @@ impl<M: Model + ?Sized> StepContext<'_, '_, M> {
     }
 
     /// s·g of event `i` at `t`.
+    #[inline]
     fn h(&self, i: usize, s: f64, t: f64, buf: &mut [f64]) -> f64 {
         self.step.eval(t, buf);
         s * self.model.event_value(self.phase, i, t, buf)
     }
 
     /// The earliest zero on [t_from, t₁] over the phase's events (arming those that
-    /// are not yet armed).
+    /// are not yet armed), and whether every event was proved zero-free by the fast
+    /// test (then h(t₁) > B ≥ 0 for each, and the net has nothing to check). `ends`
+    /// keeps each event's h at the end of the last step, (t, h), so that the next
+    /// step's fast test evaluates g once.
     fn earliest_zero(
         &self,
         arms: &mut [Arm],
+        ends: &mut [(f64, f64)],
         t_from: f64,
         buf: &mut [f64],
-    ) -> Option<(usize, Zero)> {
+    ) -> (Option<(usize, Zero)>, bool) {
         let t1 = self.step.t1();
+        let mut clear = true;
         let mut best: Option<(usize, Zero)> = None;
         let mut keep = |i: usize, z: Zero| {
             if best.is_none_or(|(_, b)| z.0 < b.0) {
@@ -176,6 +184,7 @@ impl<M: Model + ?Sized> StepContext<'_, '_, M> {
             let (s, a0) = match arms[i] {
                 Some(s) => (s, t_from),
                 None => {
+                    clear = false;
                     let scratch = std::cell::RefCell::new(buf.to_vec());
                     let mut g = |t: f64| self.g_and_noise(i, t, &mut scratch.borrow_mut());
                     let mut fires = |z: Zero| self.changes_phase(i, z, &mut scratch.borrow_mut());
@@ -195,18 +204,23 @@ impl<M: Model + ?Sized> StepContext<'_, '_, M> {
             let bound = locate::chord_bound(&ev.shape, self.step);
             // Fast path of the zero-free test (most steps end here).
             if let (Some(b), true) = (bound, a0 == self.step.t0) {
-                let h0 = self.h(i, s, a0, buf);
+                let h0 = match ends[i] {
+                    (te, he) if te == a0 => he,
+                    _ => self.h(i, s, a0, buf),
+                };
                 let h1 = self.h(i, s, t1, buf);
+                ends[i] = (t1, h1);
                 if h0 > 0.0 && h0.min(h1) > b {
                     continue;
                 }
             }
+            clear = false;
             let mut hfn = |tt: f64| self.h(i, s, tt, buf);
             if let Some(z) = locate::locate(&mut hfn, self.step, a0, bound) {
                 keep(i, z);
             }
         }
-        best
+        (best, clear && best.is_none())
     }
 
     /// The net: the first boundary event found on its fired side (h < −ν) at the
@@ -378,14 +392,18 @@ pub fn simulate<M: Model + ?Sized>(
     bounds.push(duration_s);
 
     let mut next = 0usize;
+    let mut next_t = 0.0;
     let mut phase_start = 0.0;
     let mut events = model.events(phase);
     let mut arms: Vec<Arm> = vec![None; events.len()];
+    let mut ends: Vec<(f64, f64)> = vec![(f64::NAN, 0.0); events.len()];
     let mut buf = vec![0.0; n];
     let mut t = 0.0;
     let mut seg = 0usize;
     let mut stopped_at: Option<f64> = None;
     let mut recovered = 0u32;
+    let mut steppers: Vec<ExactStepper> = Vec::new();
+    let mut handed_off = false;
 
     while seg + 1 < bounds.len() {
         let t1 = bounds[seg + 1];
@@ -394,7 +412,7 @@ pub fn simulate<M: Model + ?Sized>(
             t = t1;
             continue;
         }
-        let used = stats.accepted + stats.rejected;
+        let used = stats.accepted + stats.rejected + stats.exact_substeps;
         if used >= opts.max_steps {
             return Err(OdeError::StepBudget {
                 max_steps: opts.max_steps,
@@ -409,7 +427,7 @@ pub fn simulate<M: Model + ?Sized>(
         };
         let sys = PhaseSystem { model, phase };
         let mut found: Option<Found<M::Phase>> = None;
-        let outcome = ode::integrate(&sys, t, &y, t1, &budget, |step: &DenseStep<'_>| {
+        let mut observe = |step: &DenseStep<'_>| {
             let mut t_from = step.t0;
             let end = loop {
                 let ctx = StepContext {
@@ -419,8 +437,13 @@ pub fn simulate<M: Model + ?Sized>(
                     step,
                     opts,
                 };
-                // The earliest zero over the events of this phase; else the net.
-                let zero = ctx.earliest_zero(&mut arms, t_from, &mut buf).or_else(|| {
+                // The earliest zero over the events of this phase; else the net (which
+                // a step the fast test cleared for every event passes).
+                let (zero, clear) = ctx.earliest_zero(&mut arms, &mut ends, t_from, &mut buf);
+                let zero = zero.or_else(|| {
+                    if clear {
+                        return None;
+                    }
                     let missed = ctx.missed_boundary(&arms, t_from, &mut buf, sample_rate_hz);
                     if missed.is_some() {
                         recovered += 1;
@@ -451,6 +474,7 @@ pub fn simulate<M: Model + ?Sized>(
                 match action {
                     Action::Record => {
                         arms[i] = None;
+                        ends[i] = (f64::NAN, 0.0);
                         t_from = te;
                     }
                     Action::Switch(q) => {
@@ -467,26 +491,59 @@ pub fn simulate<M: Model + ?Sized>(
                     }
                 }
             };
-            while next < n_total && sample_t(next) <= end {
-                let ts = sample_t(next);
-                step.eval(ts, &mut buf);
-                push(&mut series, phase, ts, &buf);
+            // next_t = sample_t(next), kept so that each sample costs one division.
+            while next < n_total && next_t <= end {
+                step.eval(next_t, &mut buf);
+                push(&mut series, phase, next_t, &buf);
                 next += 1;
+                next_t = sample_t(next);
             }
             if found.is_some() {
                 Control::Stop
             } else {
                 Control::Continue
             }
+        };
+        // The phase's exact step where the model declares it linear (and DOPRI5 has
+        // not been handed the rest of this segment); DOPRI5 otherwise.
+        let linear = match opts.linear {
+            LinearStep::Dopri5 => None,
+            _ if handed_off => None,
+            _ => model.linear(phase),
+        };
+        let stepper = linear.and_then(|lin| {
+            let i = match steppers.iter().position(|s| *s.phase() == lin) {
+                Some(i) => i,
+                None => {
+                    steppers.push(ExactStepper::new(lin));
+                    steppers.len() - 1
+                }
+            };
+            let pays = steppers[i].pays(opts, sample_rate_hz);
+            (opts.linear == LinearStep::Exact || pays).then_some(i)
         });
+        let outcome = match stepper {
+            Some(i) => {
+                let forcing = |tt: f64| model.forcing(phase, tt);
+                steppers[i].integrate(forcing, t, &y, t1, sample_rate_hz, &budget, &mut observe)
+            }
+            None => ode::integrate(&sys, t, &y, t1, &budget, &mut observe),
+        };
         let outcome = outcome
             .map_err(|e| e.for_whole_run(opts.max_steps, duration_s, stats.stiff_since_s))?;
         stats.add(outcome.stats);
         match found {
+            None if outcome.t < t1 => {
+                // The exact step could not resolve the forcing: DOPRI5 goes on.
+                y = outcome.y;
+                t = outcome.t;
+                handed_off = true;
+            }
             None => {
                 y = outcome.y;
                 t = t1;
                 seg += 1;
+                handed_off = false;
             }
             Some(Found::Stop { t: te }) => {
                 stopped_at = Some(te);
@@ -502,8 +559,10 @@ pub fn simulate<M: Model + ?Sized>(
                     phase_start = te;
                 }
                 phase = to;
+                handed_off = false;
                 events = model.events(phase);
                 arms = vec![None; events.len()];
+                ends = vec![(f64::NAN, 0.0); events.len()];
                 y = ye;
                 t = te;
             }

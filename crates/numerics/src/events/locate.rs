@@ -218,6 +218,7 @@ pub(super) fn scan_disarmed(
 }
 
 /// Noise level ν of an affine g at state `y`: Σ |w_j| (atol + rtol |y_j|).
+#[inline]
 pub(super) fn noise(shape: &EventShape, y: &[f64], opts: &Options) -> f64 {
     match shape {
         EventShape::Affine { weights } => weights
@@ -229,6 +230,7 @@ pub(super) fn noise(shape: &EventShape, y: &[f64], opts: &Options) -> f64 {
 }
 
 /// The chord bound B of an affine g over `step` (None for a general g).
+#[inline]
 pub(super) fn chord_bound(shape: &EventShape, step: &DenseStep<'_>) -> Option<f64> {
     match shape {
         EventShape::Affine { weights } => Some(

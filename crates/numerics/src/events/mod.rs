@@ -35,6 +35,7 @@ mod locate;
 pub use driver::{simulate, EventRecord, PhaseInterval, Run};
 
 use crate::error::ModelError;
+pub use crate::ode::exact::LinearPhase;
 use crate::series::Columns;
 
 /// A model's discrete state as its record's phase column writes it.
@@ -151,5 +152,16 @@ pub trait Model {
     /// Times [s] where some f_p or g has a kink; the driver restarts the ODE there.
     fn kinks_s(&self) -> Vec<f64> {
         Vec::new()
+    }
+    /// The equations of `phase` where they are linear with constant coefficients,
+    /// y' = A y + b u(t) with u smooth between kinks: the driver then takes exact steps
+    /// ([`crate::ode::exact`]) as `Options::linear` says. `rhs` must
+    /// equal A y + b u(t) ([`Model::forcing`]) for every state of the phase.
+    fn linear(&self, _phase: Self::Phase) -> Option<LinearPhase> {
+        None
+    }
+    /// (u(t), du/dt) of a phase that [`Model::linear`] declares linear.
+    fn forcing(&self, _phase: Self::Phase, _t_s: f64) -> (f64, f64) {
+        (0.0, 0.0)
     }
 }

@@ -25,6 +25,7 @@
 
 use crate::error::OdeError;
 
+pub mod exact;
 mod tableau;
 
 pub use tableau::{stability_polynomial, stability_radius, stable_step, A, B, B_HAT, C, D, E};
@@ -60,6 +61,9 @@ pub struct Options {
     pub beta: f64,
     /// Run the stiffness test every this many accepted steps; `None` = off.
     pub stiffness_test: Option<u32>,
+    /// Whether the event driver takes exact steps ([`exact`]) in the phases a model
+    /// declares linear.
+    pub linear: LinearStep,
 }
 
 impl Default for Options {
@@ -75,8 +79,25 @@ impl Default for Options {
             fac_max: 10.0,
             beta: 0.04,
             stiffness_test: Some(1000),
+            linear: LinearStep::Auto,
         }
     }
+}
+
+/// The event driver's choice of integrator for a phase a model declares linear.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum LinearStep {
+    /// The exact step where it is the cheaper at the asked accuracy: rtol ≤ 10⁻⁸ (where
+    /// DOPRI5 takes about a step per sample or more, measured on the paper's block), or
+    /// ρ(A)/f_s > 3.3 (DOPRI5 held by its stability limit between samples); DOPRI5
+    /// otherwise, whose error at a looser rtol is small enough and whose steps are
+    /// longer than an output interval.
+    #[default]
+    Auto,
+    /// The exact step in every linear phase.
+    Exact,
+    /// DOPRI5 everywhere.
+    Dopri5,
 }
 
 /// Work counters of a solve.
@@ -91,6 +112,11 @@ pub struct Stats {
     pub rejected: u32,
     /// Right-hand-side evaluations.
     pub rhs_evaluations: u32,
+    /// Exact steps of linear phases ([`exact`]): no right-hand side, no rejection.
+    pub exact_steps: u32,
+    /// Of the exact steps' work, what the step budget counts: the steps beyond one per
+    /// output interval, and those of a level the dense-output test refused.
+    pub exact_substeps: u32,
 }
 
 impl Stats {
@@ -100,6 +126,8 @@ impl Stats {
         self.accepted += o.accepted;
         self.rejected += o.rejected;
         self.rhs_evaluations += o.rhs_evaluations;
+        self.exact_steps += o.exact_steps;
+        self.exact_substeps += o.exact_substeps;
     }
 }
 
@@ -122,7 +150,12 @@ impl DenseStep<'_> {
     /// Component `i` of the solution at `t` (4th-order interpolant, `contd5`).
     #[inline(always)]
     pub fn component(&self, i: usize, t: f64) -> f64 {
-        let s = (t - self.t0) / self.h;
+        self.at_theta(i, (t - self.t0) / self.h)
+    }
+
+    /// Component `i` at θ = (t − t₀)/h.
+    #[inline(always)]
+    fn at_theta(&self, i: usize, s: f64) -> f64 {
         let s1 = 1.0 - s;
         let n = self.n;
         let r = self.rcont;
@@ -142,8 +175,19 @@ impl DenseStep<'_> {
     /// The whole state at `t`.
     #[inline(always)]
     pub fn eval(&self, t: f64, out: &mut [f64]) {
-        for (i, o) in out.iter_mut().enumerate().take(self.n) {
-            *o = self.component(i, t);
+        // One division for all components (it was one per component). At the step's
+        // end (where the samples of an exact step and most event tests fall) the
+        // interpolant is r₀ + r₁, bit for bit what Horner's chain gives there.
+        let s = (t - self.t0) / self.h;
+        let n = self.n;
+        if s == 1.0 {
+            for (i, o) in out.iter_mut().enumerate().take(n) {
+                *o = self.rcont[i] + self.rcont[n + i];
+            }
+            return;
+        }
+        for (i, o) in out.iter_mut().enumerate().take(n) {
+            *o = self.at_theta(i, s);
         }
     }
 }
@@ -545,5 +589,7 @@ pub(crate) fn initial_step<S: OdeSystem + ?Sized>(
     (100.0 * h).min(h1).min(h_max)
 }
 
+#[cfg(test)]
+mod exact_tests;
 #[cfg(test)]
 mod tests;

@@ -50,7 +50,9 @@
 //!    Kluwer 1988, §2.4 (sliding modes on a discontinuity surface).
 
 use numerics::error::ModelError;
-use numerics::events::{Action, Direction, Event, EventShape, Model, PhaseCode, Start};
+use numerics::events::{
+    Action, Direction, Event, EventShape, LinearPhase, Model, PhaseCode, Start,
+};
 use numerics::series::Series;
 
 use crate::block::Block;
@@ -427,5 +429,145 @@ impl Model for FrictionOscillator {
 
     fn kinks_s(&self) -> Vec<f64> {
         self.block.wheel.stop_s().into_iter().collect()
+    }
+
+    /// Slip is linear where F does not depend on ẏ (μ at the wheel speed, or a flat
+    /// law): m ÿ + c ẏ + k y = F(t). Stick is y' = v_w(t), ẏ held. The energy states
+    /// are quadratic, so a run that tracks them is not.
+    fn linear(&self, phase: Phase) -> Option<LinearPhase> {
+        if self.track_energy {
+            return None;
+        }
+        let b = &self.block;
+        match phase {
+            Phase::Slip { .. } if b.speed == FrictionSpeed::Wheel || b.friction.is_flat() => {
+                let inv_m = 1.0 / b.mass_kg;
+                Some(LinearPhase {
+                    a: vec![0.0, 1.0, -b.stiffness_n_m * inv_m, -b.damping_ns_m * inv_m],
+                    b: vec![0.0, inv_m],
+                })
+            }
+            Phase::Slip { .. } => None,
+            Phase::Stick | Phase::Separated => Some(LinearPhase {
+                a: vec![0.0; 4],
+                b: vec![1.0, 0.0],
+            }),
+        }
+    }
+
+    /// Slip: u = F = d μ(v_w) N, du/dt = d N μ'(v_w) dv_w/dt. Stick: u = v_w.
+    fn forcing(&self, phase: Phase, t_s: f64) -> (f64, f64) {
+        let w = &self.block.wheel;
+        match phase {
+            Phase::Slip { direction } => {
+                let d = if direction < 0 { -1.0 } else { 1.0 };
+                let n = self.block.normal_force_n;
+                if self.block.friction.is_flat() {
+                    return (d * n * self.block.friction.mu(0.0), 0.0);
+                }
+                let vw = w.speed_m_s(t_s);
+                let f = &self.block.friction;
+                (d * n * f.mu(vw), d * n * f.dmu_dv(vw) * w.accel_m_s2(t_s))
+            }
+            Phase::Stick | Phase::Separated => (w.speed_m_s(t_s), w.accel_m_s2(t_s)),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::friction::FrictionLaw;
+
+    /// The linear form the oscillator declares, A y + b u(t), is its right-hand side
+    /// for every state and time of every phase it declares linear, on each law and
+    /// friction speed; the phases it does not declare are the nonlinear ones.
+    #[test]
+    fn the_declared_linear_form_is_the_right_hand_side() {
+        let laws = [
+            FrictionCurve::Karwatzki(
+                FrictionLaw::Karwatzki {
+                    k: crate::friction::CAST_IRON_K,
+                }
+                .at_force(10.0),
+            ),
+            FrictionCurve::Constant { mu: 0.3 },
+            FrictionCurve::Stribeck {
+                mu_coulomb: 0.25,
+                mu_static: 0.4,
+                stribeck_speed_m_s: 1.0,
+                exponent: 2.0,
+                viscous_s_m: 0.0,
+            },
+        ];
+        let mut seed = 0x1234_5678_9abc_def0u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for friction in laws {
+            for speed in [FrictionSpeed::Wheel, FrictionSpeed::Relative] {
+                let block = Block {
+                    mass_kg: 1.3177,
+                    damping_ns_m: 40.0,
+                    stiffness_n_m: 6.6e5,
+                    normal_force_n: 9500.0,
+                    friction,
+                    wheel: WheelMotion::Braking {
+                        v0_m_s: 11.11,
+                        deceleration_m_s2: 3.92,
+                    },
+                    speed,
+                };
+                let mut o = FrictionOscillator::from_block(&block);
+                o.contact = Contact::StickSlip { static_ratio: 1.2 };
+                for phase in [
+                    Phase::Slip { direction: 1 },
+                    Phase::Slip { direction: -1 },
+                    Phase::Stick,
+                ] {
+                    let Some(lin) = o.linear(phase) else {
+                        assert!(
+                            matches!(phase, Phase::Slip { .. })
+                                && speed == FrictionSpeed::Relative
+                                && !friction.is_flat(),
+                            "{phase:?} {speed:?} {friction:?} should be linear"
+                        );
+                        continue;
+                    };
+                    for _ in 0..50 {
+                        // Times before and after the wheel stops (2.83 s).
+                        let t = 3.5 * next();
+                        let y = [1e-3 * (next() - 0.5), 2.0 * (next() - 0.5)];
+                        let mut f = [0.0; 2];
+                        o.rhs(phase, t, &y, &mut f);
+                        let (u, du) = o.forcing(phase, t);
+                        for (i, &fi) in f.iter().enumerate() {
+                            let lin_i =
+                                lin.a[2 * i] * y[0] + lin.a[2 * i + 1] * y[1] + lin.b[i] * u;
+                            assert!(
+                                (lin_i - fi).abs() <= 1e-12 * fi.abs().max(1.0),
+                                "{phase:?} {speed:?}: component {i}: {lin_i} vs {fi}"
+                            );
+                        }
+                        // du/dt by a central difference away from the wheel's stop.
+                        if (t - 11.11 / 3.92).abs() > 1e-3 {
+                            let d = 1e-6;
+                            let fd =
+                                (o.forcing(phase, t + d).0 - o.forcing(phase, t - d).0) / (2.0 * d);
+                            assert!(
+                                (fd - du).abs() <= 1e-5 * du.abs().max(1e-3 * u.abs().max(1.0)),
+                                "{phase:?} {speed:?} t = {t}: du/dt {du} vs {fd}"
+                            );
+                        }
+                    }
+                }
+                // Tracking the energy adds quadratic states: never linear.
+                o.track_energy = true;
+                assert!(o.linear(Phase::Stick).is_none());
+            }
+        }
     }
 }

@@ -104,6 +104,7 @@ pub(super) fn response(
         steps_accepted: motion.stats.accepted,
         steps_rejected: motion.stats.rejected,
         rhs_evaluations: motion.stats.rhs_evaluations,
+        exact_steps: motion.stats.exact_steps,
         events_recovered: motion.events_recovered,
         invariant_violations: block.violations,
         samples: series.len(),

@@ -394,6 +394,24 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
             ),
         });
     }
+    if rs.exact_steps > 0 {
+        let rest = if rs.steps_accepted > 0 {
+            format!(
+                ", and DOPRI5 {} steps in the phases that are not linear",
+                rs.steps_accepted + rs.steps_rejected
+            )
+        } else {
+            String::new()
+        };
+        notes.push(Note {
+            id: "solver",
+            title: "How the block's equation was solved",
+            text: format!(
+                "Where Eq. (8) is linear — sliding with μ at the wheel speed (or a μ that does not depend on speed), and sticking — the driver advanced it with the exact propagator of m ÿ + c ẏ + k y = F(t): {} steps{rest}. The record there is the exact solution of the equation with F(t) replaced by cubics that follow it to 1 % of a DOPRI5 step's error, so it does not carry DOPRI5's error of about rtol = {:.0e}. Set integrator = dopri5 to compare.",
+                rs.exact_steps, s.rtol
+            ),
+        });
+    }
     let nyquist = s.sample_rate_hz / 2.0;
     if rs.natural_frequency_hz > nyquist {
         notes.push(Note {

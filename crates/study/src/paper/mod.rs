@@ -31,6 +31,7 @@ pub const NOTE_IDS: &[&str] = &[
     "damping-assumed",
     "nyquist",
     "stiff",
+    "solver",
     "block-mount",
     "compensator-load",
     "buckling-warning",

@@ -107,3 +107,19 @@ impl SpectrumSignal {
         }
     }
 }
+
+/// Which integrator the block's run uses (the `integrator` key).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Integrator {
+    /// The exact propagator in the phases the model declares linear (μ at the wheel
+    /// speed or a flat law, and stick) where it is the cheaper at the scenario's rtol
+    /// (rtol ≤ 10⁻⁸, or a mount stiff beside the sample rate); DOPRI5 elsewhere.
+    Auto,
+    /// The exact propagator in every linear phase, DOPRI5 in the others.
+    Exact,
+    /// DOPRI5 everywhere (the paper's and SciPy's kind of solve, for comparison).
+    Dopri5,
+}
+
+physics::choice_enum!(Integrator, [Auto => "auto": "exact step where it is the cheaper", Exact => "exact": "exact step in every linear phase", Dopri5 => "dopri5": "DOPRI5 everywhere"]);

@@ -25,7 +25,9 @@ pub use physics::friction::{FrictionSpeed, CAST_IRON_K, COMPOSITE_K};
 pub use physics::modal::{BeamTheory, Boundary, Mount, Segments};
 pub mod choices;
 
-pub use choices::{CompensatorModel, ContactMode, Material, ModelKind, SpectrumSignal, WheelMode};
+pub use choices::{
+    CompensatorModel, ContactMode, Integrator, Material, ModelKind, SpectrumSignal, WheelMode,
+};
 pub use keys::{
     fmt_num, Choice, Derived, Group, Hint, KeySpec, Kind, Scale, Slider, Value, KEYS, PRESET_PARAM,
     SLIDER_STEPS,
@@ -122,8 +124,11 @@ pub struct Scenario {
     pub rtol: f64,
     /// Absolute tolerance of the ODE solver [m, m/s], 10⁻¹⁶ ≤ atol ≤ 1.
     pub atol: f64,
-    /// Step budget of the ODE solver [steps], 100 ≤ n ≤ 10⁷.
+    /// Step budget of the ODE solver [steps], 100 ≤ n ≤ 10⁷ (DOPRI5's adaptive steps;
+    /// exact steps are bounded by the output grid and not counted).
     pub max_steps: u32,
+    /// Integrator of the block's run.
+    pub integrator: Integrator,
     /// Uniform resampling rate of the solution [Hz], 1 ≤ f_s ≤ 10⁶.
     pub sample_rate_hz: f64,
     /// Signal the spectrum stage analyses.

@@ -44,6 +44,7 @@ impl Scenario {
             rtol: 1e-6,
             atol: 1e-9,
             max_steps: 200_000,
+            integrator: Integrator::Auto,
             sample_rate_hz: 10_000.0,
             spectrum_signal: SpectrumSignal::RelativeVelocity,
             spectrogram_window_s: None,

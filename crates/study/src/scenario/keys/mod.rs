@@ -6,8 +6,8 @@ use serde::Serialize;
 use std::fmt;
 
 use super::{
-    BeamTheory, Boundary, CompensatorModel, ContactMode, Damping, FrictionSpeed, Material,
-    ModelKind, Mount, Scenario, Segments, SpectrumSignal, StoppingBasis, WheelMode,
+    BeamTheory, Boundary, CompensatorModel, ContactMode, Damping, FrictionSpeed, Integrator,
+    Material, ModelKind, Mount, Scenario, Segments, SpectrumSignal, StoppingBasis, WheelMode,
 };
 use crate::error::ScenarioError;
 
