@@ -176,16 +176,17 @@ impl DenseStep<'_> {
     #[inline(always)]
     pub fn eval(&self, t: f64, out: &mut [f64]) {
         // One division for all components (it was one per component). At the step's
-        // end (where the samples of an exact step and most event tests fall) the
-        // interpolant is r₀ + r₁, bit for bit what Horner's chain gives there.
-        let s = (t - self.t0) / self.h;
+        // end t₀ + h (where the samples of an exact step and most event tests fall) the
+        // interpolant is r₀ + r₁, bit for bit what Horner's chain gives at θ = 1, and
+        // no division is needed.
         let n = self.n;
-        if s == 1.0 {
+        if t == self.t0 + self.h {
             for (i, o) in out.iter_mut().enumerate().take(n) {
                 *o = self.rcont[i] + self.rcont[n + i];
             }
             return;
         }
+        let s = (t - self.t0) / self.h;
         for (i, o) in out.iter_mut().enumerate().take(n) {
             *o = self.at_theta(i, s);
         }
