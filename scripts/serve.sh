@@ -3,8 +3,17 @@
 set -euo pipefail
 source "$(dirname "$0")/env.sh"
 cd "$ROOT"
+start=$SECONDS
 bash scripts/setup.sh
+echo "serve: set-up took $((SECONDS - start)) s"
+if [ -d target/wasm32-unknown-unknown/wasm-release/deps ]; then
+  echo "serve: building the page (release wasm; seconds to a minute after a first build)"
+else
+  echo "serve: building the page for the first time: the release wasm (fat LTO, one codegen unit, opt-level 3) takes about 10 minutes on 2 cores"
+fi
+built=$SECONDS
 trunk build --release
+echo "serve: page built in $((SECONDS - built)) s"
 port="${PORT:-8080}"
 echo
 echo "brakevib is served at  http://127.0.0.1:$port/   (Ctrl-C stops it)"
