@@ -156,6 +156,17 @@ impl<C: Columns> Series<C> {
         }
     }
 
+    /// Appends the samples of `rows`, row-major with `width` values a row (one per
+    /// column, in order), one column at a time.
+    pub fn push_rows(&mut self, rows: &[f64], width: usize) {
+        if width == 0 {
+            return;
+        }
+        for (j, col) in self.data.iter_mut().enumerate().take(width) {
+            col.extend(rows.chunks_exact(width).map(|r| r[j]));
+        }
+    }
+
     /// CSV with a header of the column names; the first column as `{}`, the others as
     /// `{:e}` (both shortest round-trip representations).
     pub fn to_csv(&self) -> String {

@@ -305,6 +305,49 @@ fn first_sign_change(h: &mut dyn FnMut(f64) -> f64, a: f64, b: f64) -> Zero {
     (b, 0.0)
 }
 
+/// Rows staged before they are written, column by column, into the record.
+const SINK_ROWS: usize = 256;
+
+/// The record being written: each sample's row (time, the model's columns, the phase
+/// code) is staged, and every [`SINK_ROWS`] rows are appended to the columns in one
+/// pass each, without a capacity check per value.
+struct Sink<'m, M: Model + ?Sized> {
+    model: &'m M,
+    series: Series<M::Column>,
+    /// Room for [`SINK_ROWS`] rows, of which the first `rows` are staged.
+    staged: Vec<f64>,
+    rows: usize,
+    n_out: usize,
+}
+
+impl<M: Model + ?Sized> Sink<'_, M> {
+    #[inline]
+    fn push(&mut self, phase: M::Phase, t: f64, y: &[f64]) {
+        let width = self.n_out + 2;
+        let base = self.rows * width;
+        let row = &mut self.staged[base..base + width];
+        row[0] = t;
+        self.model.output(phase, t, y, &mut row[1..=self.n_out]);
+        row[self.n_out + 1] = phase.code();
+        self.rows += 1;
+        if self.rows == SINK_ROWS {
+            self.flush();
+        }
+    }
+
+    fn flush(&mut self) {
+        let width = self.n_out + 2;
+        self.series
+            .push_rows(&self.staged[..self.rows * width], width);
+        self.rows = 0;
+    }
+
+    fn finish(mut self) -> Series<M::Column> {
+        self.flush();
+        self.series
+    }
+}
+
 /// What the observer found in a step.
 enum Found<P> {
     Switch { t: f64, y: Vec<f64>, to: P },
@@ -349,13 +392,12 @@ pub fn simulate<M: Model + ?Sized>(
     columns.extend(model.columns());
     let n_out = columns.len() - 1;
     columns.push(M::Column::PHASE);
-    let mut series = Series::with_columns(columns, n_total);
-    let mut row = vec![0.0; n_out + 2];
-    let mut push = |series: &mut Series<M::Column>, phase: M::Phase, t: f64, y: &[f64]| {
-        row[0] = t;
-        model.output(phase, t, y, &mut row[1..=n_out]);
-        row[n_out + 1] = phase.code();
-        series.push_row(&row);
+    let mut sink = Sink {
+        model,
+        series: Series::with_columns(columns, n_total),
+        staged: vec![0.0; SINK_ROWS * (n_out + 2)],
+        rows: 0,
+        n_out,
     };
 
     let start = model.start(&mut y);
@@ -364,14 +406,14 @@ pub fn simulate<M: Model + ?Sized>(
     let mut events_out: Vec<EventRecord<M::Phase>> = Vec::new();
     let mut stats = Stats::default();
     if start.stop {
-        push(&mut series, phase, 0.0, &y);
+        sink.push(phase, 0.0, &y);
         phases.push(PhaseInterval {
             kind: phase,
             start_s: 0.0,
             end_s: 0.0,
         });
         return Ok(Run {
-            series,
+            series: sink.finish(),
             phases,
             events: events_out,
             stats,
@@ -494,7 +536,7 @@ pub fn simulate<M: Model + ?Sized>(
             // next_t = sample_t(next), kept so that each sample costs one division.
             while next < n_total && next_t <= end {
                 step.eval(next_t, &mut buf);
-                push(&mut series, phase, next_t, &buf);
+                sink.push(phase, next_t, &buf);
                 next += 1;
                 next_t = sample_t(next);
             }
@@ -571,7 +613,7 @@ pub fn simulate<M: Model + ?Sized>(
     // The end point of the last step may sit a rounding error below the last sample.
     while stopped_at.is_none() && next < n_total && sample_t(next) < duration_s {
         let ts = sample_t(next);
-        push(&mut series, phase, ts, &y);
+        sink.push(phase, ts, &y);
         next += 1;
     }
     let end_time_s = stopped_at.unwrap_or(duration_s);
@@ -581,7 +623,7 @@ pub fn simulate<M: Model + ?Sized>(
         end_s: end_time_s,
     });
     Ok(Run {
-        series,
+        series: sink.finish(),
         phases,
         events: events_out,
         stats,

@@ -187,8 +187,14 @@ impl DenseStep<'_> {
             return;
         }
         let s = (t - self.t0) / self.h;
-        for (i, o) in out.iter_mut().enumerate().take(n) {
-            *o = self.at_theta(i, s);
+        let s1 = 1.0 - s;
+        // The five coefficient rows as slices: no bounds check per component.
+        let (r0, rest) = self.rcont.split_at(n);
+        let (r1, rest) = rest.split_at(n);
+        let (r2, rest) = rest.split_at(n);
+        let (r3, r4) = rest.split_at(n);
+        for (((((o, a), b), c), d), e) in out.iter_mut().zip(r0).zip(r1).zip(r2).zip(r3).zip(r4) {
+            *o = a + s * (b + s1 * (c + s * (d + s1 * e)));
         }
     }
 }
