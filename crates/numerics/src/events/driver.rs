@@ -38,7 +38,8 @@
 //!    Dynamics 16 (1998) 41–54 (switch model).
 
 use super::locate::{self, Arming, Zero};
-use super::{Action, Direction, Event, EventShape, Model, PhaseCode};
+use super::sink::Sink;
+use super::{Action, Direction, Event, EventShape, Model};
 use crate::error::{ModelError, OdeError};
 use crate::ode::exact::ExactStepper;
 use crate::ode::{self, Control, DenseStep, LinearStep, OdeSystem, Options, Stats};
@@ -305,49 +306,6 @@ fn first_sign_change(h: &mut dyn FnMut(f64) -> f64, a: f64, b: f64) -> Zero {
     (b, 0.0)
 }
 
-/// Rows staged before they are written, column by column, into the record.
-const SINK_ROWS: usize = 256;
-
-/// The record being written: each sample's row (time, the model's columns, the phase
-/// code) is staged, and every [`SINK_ROWS`] rows are appended to the columns in one
-/// pass each, without a capacity check per value.
-struct Sink<'m, M: Model + ?Sized> {
-    model: &'m M,
-    series: Series<M::Column>,
-    /// Room for [`SINK_ROWS`] rows, of which the first `rows` are staged.
-    staged: Vec<f64>,
-    rows: usize,
-    n_out: usize,
-}
-
-impl<M: Model + ?Sized> Sink<'_, M> {
-    #[inline]
-    fn push(&mut self, phase: M::Phase, t: f64, y: &[f64]) {
-        let width = self.n_out + 2;
-        let base = self.rows * width;
-        let row = &mut self.staged[base..base + width];
-        row[0] = t;
-        self.model.output(phase, t, y, &mut row[1..=self.n_out]);
-        row[self.n_out + 1] = phase.code();
-        self.rows += 1;
-        if self.rows == SINK_ROWS {
-            self.flush();
-        }
-    }
-
-    fn flush(&mut self) {
-        let width = self.n_out + 2;
-        self.series
-            .push_rows(&self.staged[..self.rows * width], width);
-        self.rows = 0;
-    }
-
-    fn finish(mut self) -> Series<M::Column> {
-        self.flush();
-        self.series
-    }
-}
-
 /// What the observer found in a step.
 enum Found<P> {
     Switch { t: f64, y: Vec<f64>, to: P },
@@ -392,13 +350,7 @@ pub fn simulate<M: Model + ?Sized>(
     columns.extend(model.columns());
     let n_out = columns.len() - 1;
     columns.push(M::Column::PHASE);
-    let mut sink = Sink {
-        model,
-        series: Series::with_columns(columns, n_total),
-        staged: vec![0.0; SINK_ROWS * (n_out + 2)],
-        rows: 0,
-        n_out,
-    };
+    let mut sink = Sink::new(model, Series::with_columns(columns, n_total), n_out);
 
     let start = model.start(&mut y);
     let mut phase = start.phase;

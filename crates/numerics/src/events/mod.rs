@@ -31,6 +31,7 @@
 
 mod driver;
 mod locate;
+mod sink;
 
 pub use driver::{simulate, EventRecord, PhaseInterval, Run};
 
