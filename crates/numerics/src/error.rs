@@ -179,3 +179,40 @@ pub enum EigenError {
         sturm_count: usize,
     },
 }
+
+/// An interpolant's knots are not usable.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum InterpError {
+    /// Knots and values differ in number.
+    #[error("{knots} knots but {values} values")]
+    Lengths {
+        /// Knots given.
+        knots: usize,
+        /// Values given.
+        values: usize,
+    },
+    /// Too few knots.
+    #[error("{count} points, at least {min} needed")]
+    TooFew {
+        /// Knots given.
+        count: usize,
+        /// Fewest accepted.
+        min: usize,
+    },
+    /// A knot or value is NaN or infinite.
+    #[error("point {index} is not finite")]
+    NotFinite {
+        /// Index of the point (from 0).
+        index: usize,
+    },
+    /// The knots do not increase strictly.
+    #[error("point {index}'s abscissa {value} does not exceed the previous {previous}")]
+    NotIncreasing {
+        /// Index of the point (from 0).
+        index: usize,
+        /// The previous knot.
+        previous: f64,
+        /// This knot.
+        value: f64,
+    },
+}

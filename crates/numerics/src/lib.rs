@@ -16,6 +16,7 @@
 //! | [`spectrum`] | single-sided amplitude spectra: the raw reading and the analysed one |
 //! | [`stft`] | the short-time Fourier transform and its ridge |
 //! | [`quadrature`] | adaptive Simpson, golden-section maximum |
+//! | [`interp`] | monotone piecewise-cubic interpolation (Fritsch–Carlson) |
 //! | [`grid`] | a function over a two-parameter grid: in parallel natively, resumably in slices |
 //! | [`error`] | each method's failures, in its own terms |
 
@@ -23,6 +24,7 @@ pub mod eigen;
 pub mod error;
 pub mod events;
 pub mod grid;
+pub mod interp;
 pub mod ode;
 pub mod quadrature;
 pub mod reference;
