@@ -112,7 +112,7 @@ fn bench(c: &mut Criterion) {
     let s = Scenario::paper_cast_iron();
     let st = study::setup(&s).unwrap();
     let (m, t_end) = (st.model, st.duration_s);
-    let reference = reference(m, t_end);
+    let reference = reference(m.clone(), t_end);
     let mut g = c.benchmark_group("ode-vs-peer");
     let (exact_steps, exact_v) = exact_grid(&m, t_end, &st.options);
     eprintln!(
@@ -129,7 +129,7 @@ fn bench(c: &mut Criterion) {
             ..st.options
         };
         let ours = block::reference_run(&m, t_end, FS, &opts).unwrap();
-        let (peer_stats, peer_v) = peer_dopri5(m, t_end, rtol, atol);
+        let (peer_stats, peer_v) = peer_dopri5(m.clone(), t_end, rtol, atol);
         eprintln!(
             "rtol {rtol:e}: brakevib {} accepted / {} rejected / {} RHS, max |Δẏ| = {:.3e} m/s; ode_solvers {} accepted / {} rejected / {} RHS, max |Δẏ| = {:.3e} m/s",
             ours.stats.accepted,
@@ -146,7 +146,7 @@ fn bench(c: &mut Criterion) {
             b.iter(|| block::reference_run(&m, t_end, FS, &opts).map(|x| x.t_s.len()))
         });
         g.bench_function(format!("ode_solvers/rtol={rtol:e}"), |b| {
-            b.iter(|| peer_dopri5(m, t_end, rtol, atol).1.len())
+            b.iter(|| peer_dopri5(m.clone(), t_end, rtol, atol).1.len())
         });
     }
     g.finish();

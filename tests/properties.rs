@@ -57,6 +57,25 @@ fn value_for(spec: &'static KeySpec, pick: u8, u: f64) -> String {
             _ => ((f64::from(min) + u * f64::from(max - min)).round() as u32).to_string(),
         },
         Kind::Choice(names) => names[pick as usize % names.len()].to_owned(),
+        // A measured μ table: the default, three points, rising, scattered (rises and
+        // falls), a thousand points, one far above the run's speeds.
+        Kind::Text { .. } if spec.key == "mu_table" => match pick % 6 {
+            0 => spec.get_text(&d),
+            1 => "0:0.4,20:0.3,200:0.2".into(),
+            2 => "0:0.1,5:0.2,30:0.35,120:0.5".into(),
+            3 => "0:0.31,2:0.36,3:0.3,7:0.34,9:0.28,15:0.3,40:0.22,41:0.25".into(),
+            4 => (0..1000)
+                .map(|k| {
+                    format!(
+                        "{}:{}",
+                        0.2 * k as f64,
+                        0.2 + 0.2 * (-0.02 * k as f64).exp()
+                    )
+                })
+                .collect::<Vec<_>>()
+                .join(","),
+            _ => "300:0.3,350:0.25,400:0.2".into(),
+        },
         // Text keys (the compensator's profile): empty, stepped, threaded, extremes.
         Kind::Text { .. } => [
             "",

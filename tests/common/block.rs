@@ -23,6 +23,71 @@ pub enum Law {
         delta: f64,
         mu_v: f64,
     },
+    /// A measured table under Fritsch and Carlson's monotone cubic, v [km/h].
+    Table(&'static Hermite),
+}
+
+/// Fritsch and Carlson's (1980) interpolant written out in the Hermite basis,
+/// independently of brakevib's power form: secants, averaged tangents (zero at a data
+/// extremum), the circle of radius 3, and the four basis cubics. Held at its ends.
+#[derive(Debug)]
+pub struct Hermite {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    m: Vec<f64>,
+}
+
+impl Hermite {
+    pub fn new(x: &[f64], y: &[f64]) -> Self {
+        let n = x.len();
+        let d: Vec<f64> = (0..n - 1)
+            .map(|i| (y[i + 1] - y[i]) / (x[i + 1] - x[i]))
+            .collect();
+        let mut m: Vec<f64> = (0..n)
+            .map(|i| match i {
+                0 => d[0],
+                _ if i == n - 1 => d[n - 2],
+                _ if d[i - 1].signum() != d[i].signum() || d[i - 1] == 0.0 || d[i] == 0.0 => 0.0,
+                _ => (d[i - 1] + d[i]) / 2.0,
+            })
+            .collect();
+        for i in 0..n - 1 {
+            if d[i] == 0.0 {
+                m[i] = 0.0;
+                m[i + 1] = 0.0;
+            } else {
+                let (a, b) = (m[i] / d[i], m[i + 1] / d[i]);
+                let r = a.hypot(b);
+                if r > 3.0 {
+                    m[i] = 3.0 / r * a * d[i];
+                    m[i + 1] = 3.0 / r * b * d[i];
+                }
+            }
+        }
+        Hermite {
+            x: x.to_vec(),
+            y: y.to_vec(),
+            m,
+        }
+    }
+
+    pub fn at(&self, v: f64) -> f64 {
+        let n = self.x.len();
+        if v <= self.x[0] {
+            return self.y[0];
+        }
+        if v >= self.x[n - 1] {
+            return self.y[n - 1];
+        }
+        let i = (0..n - 1).find(|&i| v <= self.x[i + 1]).unwrap();
+        let h = self.x[i + 1] - self.x[i];
+        let t = (v - self.x[i]) / h;
+        let (t2, t3) = (t * t, t * t * t);
+        (2.0 * t3 - 3.0 * t2 + 1.0) * self.y[i]
+            + (t3 - 2.0 * t2 + t) * h * self.m[i]
+            + (-2.0 * t3 + 3.0 * t2) * self.y[i + 1]
+            + (t3 - t2) * h * self.m[i + 1]
+    }
 }
 
 impl Law {
@@ -41,6 +106,7 @@ impl Law {
                 delta,
                 mu_v,
             } => mu_c + (mu_s - mu_c) * (-(v / v_s).powf(delta)).exp() + mu_v * v,
+            Law::Table(t) => t.at(3.6 * v),
         }
     }
 }
@@ -89,6 +155,11 @@ impl Block {
                 delta: s.stribeck_exponent,
                 mu_v: s.stribeck_viscous_s_m,
             },
+            // Leaked: a test's few tables live as long as the test.
+            Material::Table => Law::Table(Box::leak(Box::new(Hermite::new(
+                s.mu_table.speeds_kmh(),
+                s.mu_table.mus(),
+            )))),
         };
         Block {
             m,
@@ -175,11 +246,12 @@ pub fn random_braking(rng: &mut Rng, case: usize) -> Scenario {
     } else {
         rng.between(1.0, 1.4)
     };
-    s.material = match case % 4 {
+    s.material = match case % 5 {
         0 => Material::CastIron,
         1 => Material::Composite,
         2 => Material::Stribeck,
-        _ => Material::Custom,
+        3 => Material::Custom,
+        _ => Material::Table,
     };
     s.stribeck_mu_coulomb = rng.between(0.2, 0.3);
     s.stribeck_mu_static = rng.between(0.35, 0.45);
@@ -191,7 +263,29 @@ pub fn random_braking(rng: &mut Rng, case: usize) -> Scenario {
         rng.between(50.0, 150.0),
         rng.between(10.0, 30.0),
     ];
+    s.mu_table = random_table(rng, 1.2 * s.initial_speed_kmh);
     let stop = s.initial_speed_kmh / 3.6 / s.deceleration_m_s2.unwrap();
     s.duration_s = Some((stop + 0.2).min(1.5));
     s
+}
+
+/// A dynamometer-like table from 0 to `v_max_kmh`: 5 to 40 points at uneven speeds, a
+/// falling curve μ∞ + (μ₀ − μ∞) e^(−v/v_c), and measurement scatter of ±0.004 that
+/// makes it rise here and there.
+pub fn random_table(rng: &mut Rng, v_max_kmh: f64) -> study::scenario::MuTable {
+    let n = 5 + (rng.next() * 36.0) as usize;
+    let mut v: Vec<f64> = (0..n - 1).map(|_| rng.between(0.0, v_max_kmh)).collect();
+    v.push(0.0);
+    v.sort_by(f64::total_cmp);
+    v.dedup_by(|a, b| *a - *b < 0.01);
+    let (mu_inf, mu_0, v_c) = (
+        rng.between(0.12, 0.3),
+        rng.between(0.3, 0.45),
+        rng.between(5.0, 40.0),
+    );
+    let mu: Vec<f64> = v
+        .iter()
+        .map(|&x| mu_inf + (mu_0 - mu_inf) * (-x / v_c).exp() + rng.between(-0.004, 0.004))
+        .collect();
+    study::scenario::MuTable::new(&v, &mu).unwrap()
 }

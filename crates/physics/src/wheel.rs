@@ -73,6 +73,22 @@ impl WheelMotion {
         }
     }
 
+    /// Times [s] at which the braking surface passes the speeds `v_m_s` [m/s] strictly
+    /// between its start and standstill (none for a constant speed).
+    pub fn passing_s(&self, v_m_s: &[f64]) -> Vec<f64> {
+        match *self {
+            WheelMotion::Braking {
+                v0_m_s,
+                deceleration_m_s2,
+            } if deceleration_m_s2 > 0.0 => v_m_s
+                .iter()
+                .filter(|&&v| v > 0.0 && v < v0_m_s)
+                .map(|&v| (v0_m_s - v) / deceleration_m_s2)
+                .collect(),
+            _ => Vec::new(),
+        }
+    }
+
     /// Time the surface stops [s], if it does.
     pub fn stop_s(&self) -> Option<f64> {
         match *self {

@@ -43,7 +43,7 @@ pub fn stopping(s: &Scenario) -> StoppingInput {
 }
 
 /// The force-dependent law the scenario's material selects; `None` for the Stribeck
-/// curve, which does not depend on the force.
+/// curve and a measured table, which do not depend on the force.
 pub fn friction_law(s: &Scenario) -> Option<FrictionLaw> {
     Some(match s.material {
         Material::CastIron => FrictionLaw::Karwatzki { k: CAST_IRON_K },
@@ -52,12 +52,15 @@ pub fn friction_law(s: &Scenario) -> Option<FrictionLaw> {
             k: s.mu_coefficients,
         },
         Material::Constant => FrictionLaw::Constant { mu: s.mu_constant },
-        Material::Stribeck => return None,
+        Material::Stribeck | Material::Table => return None,
     })
 }
 
 /// μ(v) of the scenario's material under normal force N [kN] (speed in m/s).
 pub fn friction_curve(s: &Scenario, normal_force_kn: f64) -> FrictionCurve {
+    if s.material == Material::Table {
+        return FrictionCurve::Table(std::sync::Arc::new(s.mu_table.clone()));
+    }
     match friction_law(s) {
         Some(law) => FrictionCurve::Karwatzki(law.at_force(normal_force_kn)),
         None => FrictionCurve::Stribeck {
@@ -156,7 +159,7 @@ pub fn block(
 /// `duration_s` [s].
 pub fn stability(block: &Block, duration_s: f64) -> StabilityInput {
     StabilityInput {
-        block: *block,
+        block: block.clone(),
         duration_s,
     }
 }

@@ -205,6 +205,7 @@ impl View {
                 "nyquist",
                 "stiff",
                 "solver",
+                "mu-table",
                 "buckling-warning",
                 "buckled",
                 "paper-modes",
@@ -220,6 +221,7 @@ impl View {
                 "nyquist",
                 "stiff",
                 "solver",
+                "mu-table",
             ],
             View::Compensator => &[
                 "block-mount",

@@ -382,6 +382,7 @@ pub fn simulate<M: Model + ?Sized>(
         .filter(|&k| k > 0.0 && k < duration_s)
         .collect();
     kinks.sort_by(f64::total_cmp);
+    kinks.dedup();
     bounds.extend(kinks);
     bounds.push(duration_s);
 

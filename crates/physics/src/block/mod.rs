@@ -29,7 +29,7 @@ pub use crate::wheel::WheelMotion;
 /// The brake block of Eq. (8) in SI units: the one parameter type of every model of it
 /// — the stick–slip oscillator ([`oscillator::FrictionOscillator`]), the stability of
 /// its sliding ([`stability::StabilityInput`]) and the reference solver.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Block {
     /// m [kg], > 0.
     pub mass_kg: f64,

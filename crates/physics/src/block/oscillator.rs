@@ -75,7 +75,7 @@ pub(crate) fn validate_curve(curve: &FrictionCurve) -> Result<(), ModelError> {
 }
 
 /// The block on the wheel (or a belt), Eq. (8) with stick–slip.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct FrictionOscillator {
     /// The block, its friction and the tread.
     pub block: Block,
@@ -99,7 +99,7 @@ impl FrictionOscillator {
     /// `contact` for stick–slip.
     pub fn from_block(b: &Block) -> Self {
         FrictionOscillator {
-            block: *b,
+            block: b.clone(),
             contact: Contact::StopAtStick,
             y0_m: 0.0,
             ydot0_m_s: 0.0,
@@ -427,8 +427,16 @@ impl Model for FrictionOscillator {
         }
     }
 
+    /// The wheel's stop, and with μ at the wheel speed the times it passes a measured
+    /// table's speeds, where μ(v_w(t))'s second derivative jumps: restarting there keeps
+    /// the forcing smooth within each segment for either integrator.
     fn kinks_s(&self) -> Vec<f64> {
-        self.block.wheel.stop_s().into_iter().collect()
+        let b = &self.block;
+        let mut k: Vec<f64> = b.wheel.stop_s().into_iter().collect();
+        if b.speed == FrictionSpeed::Wheel {
+            k.extend(b.wheel.passing_s(&b.friction.knots_m_s()));
+        }
+        k
     }
 
     /// Slip is linear where F does not depend on ẏ (μ at the wheel speed, or a flat
@@ -514,7 +522,7 @@ mod tests {
                     damping_ns_m: 40.0,
                     stiffness_n_m: 6.6e5,
                     normal_force_n: 9500.0,
-                    friction,
+                    friction: friction.clone(),
                     wheel: WheelMotion::Braking {
                         v0_m_s: 11.11,
                         deceleration_m_s2: 3.92,

@@ -182,7 +182,7 @@ impl Default for CycleOptions {
 }
 
 /// The block on a belt: its parameters and its static friction.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Belt {
     /// The block; its wheel is `WheelMotion::Constant` (the belt speed v_b [m/s]).
     pub block: Block,
@@ -203,7 +203,7 @@ impl Belt {
             Contact::StickSlip { static_ratio } => static_ratio,
         };
         let b = Belt {
-            block: o.block,
+            block: o.block.clone(),
             static_ratio,
         };
         b.validate()?;

@@ -201,7 +201,7 @@ fn lyapunov_coefficient_against_averaging() {
             *exponent = expo;
         }
         let make = |v: f64| {
-            let mut x = b;
+            let mut x = b.clone();
             x.block.wheel = WheelMotion::Constant { v_m_s: v };
             Ok(x)
         };

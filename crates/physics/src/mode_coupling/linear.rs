@@ -325,7 +325,7 @@ impl ModeCouplingInput {
             preload_n: self.preload_n,
             damping_x_ns_m: self.damping_x_ns_m,
             damping_y_ns_m: self.damping_y_ns_m,
-            friction: run.friction,
+            friction: run.friction.clone(),
             speed: run.speed,
             wheel: run.wheel,
             contact: run.contact,

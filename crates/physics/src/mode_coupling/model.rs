@@ -40,7 +40,7 @@ const XD: usize = 2;
 const YD: usize = 3;
 
 /// The mode-coupling block on the tread (module doc), SI units.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct CoupledBlock {
     /// m [kg], > 0.
     pub mass_kg: f64,

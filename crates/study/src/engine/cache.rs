@@ -120,7 +120,7 @@ impl Cache {
         sample_rate_hz: f64,
         options: &Options,
     ) -> Result<Arc<BlockRun>, Error> {
-        let key = (*oscillator, duration_s, sample_rate_hz, *options);
+        let key = (oscillator.clone(), duration_s, sample_rate_hz, *options);
         if let Some((k, b)) = &self.block {
             if *k == key {
                 return Ok(Arc::clone(b));
@@ -194,7 +194,7 @@ impl Cache {
         }
         self.counts.stability += 1;
         let st: Staged<Stability> = stability::stability(input).map_err(Error::from).into();
-        self.stability = Some((*input, st.clone()));
+        self.stability = Some((input.clone(), st.clone()));
         st
     }
 

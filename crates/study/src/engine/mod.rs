@@ -261,7 +261,7 @@ impl Engine {
             (
                 block.generation,
                 s.spectrum_signal,
-                model,
+                model.clone(),
                 duration,
                 normal_kn,
                 sigma0,

@@ -412,6 +412,9 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
             ),
         });
     }
+    if let Some(n) = table_note(r) {
+        notes.push(n);
+    }
     let nyquist = s.sample_rate_hz / 2.0;
     if rs.natural_frequency_hz > nyquist {
         notes.push(Note {
@@ -424,4 +427,42 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
         });
     }
     notes
+}
+
+/// What a measured μ table does between and beyond its points, and whether the run's
+/// speeds left it.
+fn table_note(r: &Results) -> Option<Note> {
+    let s = &r.scenario;
+    if s.material != crate::scenario::Material::Table {
+        return None;
+    }
+    let t = &s.mu_table;
+    let column = match s.friction_speed {
+        FrictionSpeed::Wheel => physics::contact::BlockColumn::VWheel,
+        FrictionSpeed::Relative => physics::contact::BlockColumn::VRel,
+    };
+    let (lo, hi) = r
+        .series
+        .col(column)
+        .iter()
+        .map(|v| 3.6 * v.abs())
+        .fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(v), b.max(v)));
+    let (t_lo, t_hi) = (t.min_speed_kmh(), t.max_speed_kmh());
+    let outside = if lo.is_finite() && (lo < t_lo || hi > t_hi) {
+        format!(
+            " The run's speeds span {lo:.2}–{hi:.2} km/h, beyond the table's {t_lo}–{t_hi} km/h: there μ is held at the end point's value and its slope is zero, so no negative damping comes from that part. Add points to cover the run."
+        )
+    } else {
+        String::new()
+    };
+    Some(Note {
+        id: "mu-table",
+        title: "Your μ(v) table",
+        text: format!(
+            "μ(v) is your table of {} points from {t_lo} to {t_hi} km/h under a monotone cubic (Fritsch–Carlson): the curve passes through every point, its slope is continuous, and it rises or falls between two points only as they do, so the slope — and the negative damping −N dμ/dv = {:.1} N·s/m at the start, {:.1} N·s/m at standstill — comes from your data, not from an interpolation's overshoot. A table is measured at one shoe force and does not change with N.{outside}",
+            t.speeds_kmh().len(),
+            r.friction.negative_damping_start_ns_m,
+            r.friction.negative_damping_standstill_ns_m,
+        ),
+    })
 }

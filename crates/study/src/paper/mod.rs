@@ -32,6 +32,7 @@ pub const NOTE_IDS: &[&str] = &[
     "nyquist",
     "stiff",
     "solver",
+    "mu-table",
     "block-mount",
     "compensator-load",
     "buckling-warning",

@@ -21,9 +21,12 @@ pub enum Material {
     Custom,
     /// Stribeck's curve with the `stribeck_*` coefficients (independent of the force).
     Stribeck,
+    /// A measured curve, the points of `mu_table` under a monotone cubic (independent
+    /// of the force).
+    Table,
 }
 
-physics::choice_enum!(Material, [CastIron => "cast-iron": "cast iron (Eq. 16)", Composite => "composite": "composite (Eq. 17)", Constant => "constant": "constant μ", Custom => "custom": "custom Karwatzki law", Stribeck => "stribeck": "Stribeck curve"]);
+physics::choice_enum!(Material, [CastIron => "cast-iron": "cast iron (Eq. 16)", Composite => "composite": "composite (Eq. 17)", Constant => "constant": "constant μ", Custom => "custom": "custom Karwatzki law", Stribeck => "stribeck": "Stribeck curve", Table => "table": "measured μ(v) table"]);
 
 /// Which model gives the compensator's modes (the `compensator_model` key).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]

@@ -21,7 +21,7 @@ use serde::Serialize;
 
 use crate::error::ScenarioError;
 
-pub use physics::friction::{FrictionSpeed, CAST_IRON_K, COMPOSITE_K};
+pub use physics::friction::{FrictionSpeed, MuTable, CAST_IRON_K, COMPOSITE_K};
 pub use physics::modal::{BeamTheory, Boundary, Mount, Segments};
 pub mod choices;
 
@@ -102,6 +102,9 @@ pub struct Scenario {
     pub mu_constant: f64,
     /// Karwatzki coefficients k1…k5 for `material = custom` (see [`physics::friction`]).
     pub mu_coefficients: [f64; 5],
+    /// Measured μ(v) for `material = table`: 3 to 1000 points (v [km/h] rising from
+    /// ≥ 0, 0 < μ ≤ 2), interpolated by a monotone cubic, held at its ends beyond them.
+    pub mu_table: MuTable,
     /// At which speed μ is evaluated.
     pub friction_speed: FrictionSpeed,
     /// Static friction μ_s / μ(v_rel = 0) [-], 1 ≤ ratio ≤ 5.

@@ -3,6 +3,21 @@
 
 use super::*;
 
+/// The default `mu_table`: the paper's Eq. (16) at Fig. 8's 9.5147 kN, sampled every
+/// 10 km/h from 0 to 160 km/h and rounded to four decimals, as a dynamometer's table
+/// would give it: switching `material` to `table` keeps the paper's friction within the
+/// rounding and the interpolation's error.
+pub fn default_mu_table() -> MuTable {
+    let law = physics::friction::FrictionLaw::Karwatzki { k: CAST_IRON_K };
+    let v: Vec<f64> = (0..=16).map(|k| 10.0 * k as f64).collect();
+    let mu: Vec<f64> = v
+        .iter()
+        .map(|&x| (law.mu(9.5147, x) * 1e4).round() / 1e4)
+        .collect();
+    // 17 rising speeds and 0.09 < μ < 0.4: within the table's ranges.
+    MuTable::new(&v, &mu).unwrap_or_else(|e| unreachable!("the default μ table: {e}"))
+}
+
 impl Scenario {
     /// The paper's cast-iron case: Tables 1, 2, 5 and 6, Eq. (13), Fig. 8's 9.5147 kN.
     pub fn paper_cast_iron() -> Self {
@@ -32,6 +47,7 @@ impl Scenario {
             material: Material::CastIron,
             mu_constant: 0.3,
             mu_coefficients: CAST_IRON_K,
+            mu_table: default_mu_table(),
             friction_speed: FrictionSpeed::Wheel,
             mu_static_ratio: 1.0,
             contact: ContactMode::StickSlip,

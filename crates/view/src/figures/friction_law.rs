@@ -72,6 +72,22 @@ pub(super) fn draw<DB: DrawingBackend>(
             .draw_series(LineSeries::new(l, st.line(c, w)))
             .map_err(err)?;
     }
+    // A measured table's own points, where the axis shows them.
+    let points: Vec<(f64, f64)> = r
+        .friction
+        .points
+        .iter()
+        .filter(|p| p[0] <= vmax)
+        .map(|p| (p[0], p[1]))
+        .collect();
+    ink.add(root, &chart, &points);
+    chart
+        .draw_series(
+            points
+                .iter()
+                .map(|&p| Circle::new(p, st.px(3.0), BLUE.filled())),
+        )
+        .map_err(err)?;
     // The operating point's path over the run, one line per phase run, so that no
     // line joins a slip sample to a stick one: stick (the mobilised R/N, anywhere in
     // ±μ_s) is the stretch at its speed, drawn apart in the stick colour.
@@ -95,6 +111,9 @@ pub(super) fn draw<DB: DrawingBackend>(
     ];
     if stuck {
         entries.push(("operating point, stick (R/N)", RED));
+    }
+    if !points.is_empty() {
+        entries.push(("measured points (table)", BLUE));
     }
     legend_clear(
         root,

@@ -94,7 +94,7 @@ pub enum StabilityError {
 
 /// The block (its friction curve, the speed μ is read at, the braking) and the time
 /// span looked at.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct StabilityInput {
     /// The block.
     pub block: Block,

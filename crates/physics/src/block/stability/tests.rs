@@ -60,7 +60,7 @@ fn growth_rate_is_the_closed_form_when_underdamped() {
         );
     }
     // A Stribeck curve with δ = 1 has the slope −(μ_S − μ_C)/v_S + μ_v at v = 0.
-    let st = with(s, |b| {
+    let st = with(s.clone(), |b| {
         b.friction = FrictionCurve::Stribeck {
             mu_coulomb: 0.3,
             mu_static: 0.4,

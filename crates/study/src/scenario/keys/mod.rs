@@ -7,7 +7,8 @@ use std::fmt;
 
 use super::{
     BeamTheory, Boundary, CompensatorModel, ContactMode, Damping, FrictionSpeed, Integrator,
-    Material, ModelKind, Mount, Scenario, Segments, SpectrumSignal, StoppingBasis, WheelMode,
+    Material, ModelKind, Mount, MuTable, Scenario, Segments, SpectrumSignal, StoppingBasis,
+    WheelMode,
 };
 use crate::error::ScenarioError;
 
@@ -313,6 +314,8 @@ impl KeySpec {
             s.material == Material::Custom
         } else if k.starts_with("stribeck_") {
             s.material == Material::Stribeck
+        } else if k == "mu_table" {
+            s.material == Material::Table
         } else if k == "solid_mesh_mm" {
             s.compensator_model == CompensatorModel::Solid
         } else if k == "mu_static_ratio" {

@@ -46,6 +46,13 @@ fn segments_check(text: &str) -> Result<String, String> {
         .map_err(|e| e.to_string())
 }
 
+/// The `mu_table` syntax: the canonical key form of a valid table (CSV is accepted too).
+fn mu_table_check(text: &str) -> Result<String, String> {
+    text.parse::<MuTable>()
+        .map(|t| t.to_string())
+        .map_err(|e| e.to_string())
+}
+
 macro_rules! key {
     (real $key:literal, $g:ident, $label:literal, $unit:literal, $kind:expr, $sl:expr, $note:literal, $($f:tt)+) => {
         KeySpec {
@@ -140,7 +147,7 @@ pub static KEYS: &[KeySpec] = &[
     key!(opt "normal_force_kn", Block, "Normal force N", "kN", real_auto(0.0, 1000.0, true, false), lin(1.0, 40.0), "auto = actual block force (10.48 kN); presets: Fig. 8's 9.5147 kN", normal_force_kn, NormalForce),
     key!(real "initial_displacement_m", Block, "Initial displacement y₀", "m", real(-10.0, 10.0, false, false), lin(-0.05, 0.05), "the block's y at t = 0 from its unloaded rest position; 0 = at rest, as the paper starts", initial_displacement_m),
     key!(real "initial_velocity_m_s", Block, "Initial velocity ẏ₀", "m/s", real(-100.0, 100.0, false, false), lin(-2.0, 2.0), "the block's ẏ at t = 0 (ground frame); 0 = at rest", initial_velocity_m_s),
-    key!(choice "material", Friction, "Shoe material", Material, "cast-iron = Eq. 16, composite = Eq. 17", material),
+    key!(choice "material", Friction, "Shoe material", Material, "cast-iron = Eq. 16, composite = Eq. 17; table = your own μ(v) points (mu_table)", material),
     key!(real "mu_constant", Friction, "Constant μ", "", real(0.0, 2.0, true, false), lin(0.05, 0.6), "used by material = constant", mu_constant),
     key!(real "mu_k1", Friction, "Karwatzki k1", "", real(0.0, 10.0, true, false), log(0.001, 0.2), "material = custom: μ = k1 (T+k2)/(T+k3) (v+k4)/(v+k5)", mu_coefficients[0]),
     key!(real "mu_k2", Friction, "Karwatzki k2", "kN", real(0.0, 1000.0, false, false), log(1.0, 500.0), "material = custom", mu_coefficients[1]),
@@ -156,6 +163,28 @@ pub static KEYS: &[KeySpec] = &[
     key!(real "stribeck_speed_m_s", Friction, "Stribeck speed v_S", "m/s", real(0.001, 100.0, false, false), log(0.01, 20.0), "material = stribeck: where μ falls from μ_S to μ_C", stribeck_speed_m_s),
     key!(real "stribeck_exponent", Friction, "Stribeck exponent δ", "", real(1.0, 5.0, false, false), lin(1.0, 3.0), "material = stribeck; δ ≥ 1 keeps dμ/dv finite at standstill", stribeck_exponent),
     key!(real "stribeck_viscous_s_m", Friction, "Viscous slope μ_v", "s/m", real(0.0, 1.0, false, false), lin(0.0, 0.05), "material = stribeck: rising part of the curve", stribeck_viscous_s_m),
+    KeySpec {
+        key: "mu_table",
+        group: Group::Friction,
+        label: "μ(v) table",
+        unit: "km/h",
+        kind: Kind::Text {
+            check: mu_table_check,
+            syntax: "v_kmh:mu,… (3 to 1000 points, speeds rising, 0 < μ ≤ 2), or two-column CSV",
+        },
+        slider: NO_SLIDER,
+        derived: None,
+        hint: None,
+        note: "material = table: a measured curve, interpolated by a monotone cubic (Fritsch–Carlson) so that dμ/dv is continuous and rises or falls only where the points do; held at its end values beyond the table; default: Eq. 16 at 9.5147 kN sampled every 10 km/h",
+        get: |s| Value::Text(s.mu_table.to_string()),
+        set: |s, v| {
+            if let Value::Text(t) = v {
+                if let Ok(x) = t.parse() {
+                    s.mu_table = x
+                }
+            }
+        },
+    },
     key!(real "rtol", Solver, "Relative tolerance", "", real(1e-13, 0.1, false, false), log(1e-10, 0.001), "DOPRI5 rtol", rtol),
     key!(real "atol", Solver, "Absolute tolerance", "", real(1e-16, 1.0, false, false), log(1e-14, 1e-06), "DOPRI5 atol (m and m/s)", atol),
     key!(count "max_steps", Solver, "Step budget", Kind::Count { min: 100, max: 10_000_000 }, log(1000.0, 1000000.0), "DOPRI5's accepted + rejected steps before the solver gives up (exact steps, bounded by the output grid, are not counted)", max_steps),
