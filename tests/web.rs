@@ -307,3 +307,34 @@ async fn the_compensator_view_takes_a_profile_and_a_mount_and_warns_near_bucklin
     assert!(page.text("note-buckling-warning").contains("232"));
     assert!(page.text("variants-table").contains("27.89x300"));
 }
+
+#[wasm_bindgen_test]
+async fn the_friction_view_takes_a_pasted_mu_table_and_names_a_bad_line() {
+    let page = mount_page("view=friction&material=table&friction_speed=relative").await;
+    assert!(
+        until(&page, || page.has("note-mu-table")).await,
+        "no table note"
+    );
+    // Pasted from a spreadsheet: a header, then two columns.
+    page.input(
+        "input-mu_table",
+        "speed_kmh;mu\n0;0.4\n10;0.33\n20;0.3\n45;0.26\n",
+        "change",
+    );
+    settle().await;
+    assert_eq!(page.text("error-mu_table"), "");
+    assert!(
+        until(&page, || search().contains(
+            "mu_table=0%3A0.4%2C10%3A0.33%2C20%3A0.3%2C45%3A0.26"
+        ))
+        .await,
+        "{}",
+        search()
+    );
+    assert!(page.text("note-mu-table").contains("4 points"));
+    // A μ out of range is refused at the field, naming its line.
+    page.input("input-mu_table", "v,mu\n0,0.4\n10,2.5\n20,0.3\n", "change");
+    settle().await;
+    let msg = page.text("error-mu_table");
+    assert!(msg.contains("line 3") && msg.contains("0 < μ ≤ 2"), "{msg}");
+}

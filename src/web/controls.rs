@@ -107,6 +107,16 @@ fn apply(ctx: Ctx, spec: &'static KeySpec, text: &str) {
     }
 }
 
+/// A table's key form `v:mu,v:mu` as one `v, mu` line a point, for the text box (it
+/// reads back as CSV).
+fn table_lines(key_form: &str) -> String {
+    key_form
+        .split(',')
+        .map(|p| p.replacen(':', ", ", 1))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
 #[component]
 fn Control(spec: &'static KeySpec) -> impl IntoView {
     let ctx = expect_context::<Ctx>();
@@ -143,6 +153,35 @@ fn Control(spec: &'static KeySpec) -> impl IntoView {
                 on:change=move |ev| apply(ctx, spec, &event_target_value(&ev))>
                 {names.iter().map(|n| view! { <option value=*n>{*n}</option> }).collect_view()}
             </select>
+        }
+        .into_any(),
+        // A measured μ(v) table: one point a line, as a spreadsheet pastes it, and a
+        // file picker for a dynamometer's CSV export.
+        Kind::Text { .. } if spec.key == "mu_table" => view! {
+            <div class="table-input">
+                <textarea id=id.clone() class="text" rows="5" title=range_title.clone()
+                    data-testid=format!("input-{}", spec.key)
+                    placeholder="v_kmh, mu — one point a line (CSV, header optional)"
+                    prop:value=move || table_lines(&text.get())
+                    on:change=move |ev| apply(ctx, spec, &event_target_value(&ev))></textarea>
+                <label class="file">"Load CSV…"
+                    <input type="file" accept=".csv,.txt,text/csv,text/plain" data-testid=format!("file-{}", spec.key)
+                        on:change=move |ev| {
+                            let input = event_target::<web_sys::HtmlInputElement>(&ev);
+                            if let Some(file) = input.files().and_then(|f| f.get(0)) {
+                                leptos::task::spawn_local(async move {
+                                    let read = wasm_bindgen_futures::JsFuture::from(file.text()).await;
+                                    match read.ok().and_then(|v| v.as_string()) {
+                                        Some(t) => apply(ctx, spec, &t),
+                                        None => ctx.field_errors.update(|m| {
+                                            m.insert(spec.key, format!("{}: the file could not be read as text", file.name()));
+                                        }),
+                                    }
+                                });
+                            }
+                        }/>
+                </label>
+            </div>
         }
         .into_any(),
         Kind::Text { .. } => view! {
