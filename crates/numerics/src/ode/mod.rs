@@ -27,6 +27,7 @@ use crate::error::OdeError;
 
 mod dense;
 pub mod exact;
+pub mod rosenbrock;
 mod tableau;
 
 pub use dense::DenseStep;
@@ -38,6 +39,12 @@ pub trait OdeSystem {
     fn dim(&self) -> usize;
     /// Writes f(t, y) into `dydt` (both of length n).
     fn rhs(&self, t: f64, y: &[f64], dydt: &mut [f64]);
+    /// Writes ∂f/∂y(t, y) into `jac` (n × n, row-major) and returns true, where the
+    /// system has it in closed form; false (the default) lets an implicit method take
+    /// it by differences.
+    fn jacobian(&self, _t: f64, _y: &[f64], _jac: &mut [f64]) -> bool {
+        false
+    }
 }
 
 /// Options of [`integrate`]. Defaults are those of `dopri5.f`.
