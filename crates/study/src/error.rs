@@ -344,7 +344,7 @@ pub fn ode_remedy(e: &OdeError) -> &'static str {
             "loosen rtol, lower stiffness_n_m [N/m] or raise block_mass_kg [kg]"
         }
         OdeError::Stiff { .. } => {
-            "lower stiffness_n_m, raise block_mass_kg, shorten duration_s, or raise max_steps"
+            "set integrator = stiff (an L-stable method for this), or lower stiffness_n_m, raise block_mass_kg, shorten duration_s, or raise max_steps"
         }
         OdeError::NonFinite { .. } => {
             "check stiffness_n_m, block_mass_kg and the friction law (material, mu_k1 … mu_k5)"

@@ -4,8 +4,8 @@
 //! and this module fills it from the scenario's keys.
 
 use crate::scenario::Scenario;
-use crate::scenario::{CompensatorModel, ContactMode, Material, WheelMode};
-use numerics::ode::{LinearStep, Options};
+use crate::scenario::{CompensatorModel, ContactMode, Integrator, Material, WheelMode};
+use numerics::ode::{LinearStep, Method, Options};
 use physics::block::oscillator::FrictionOscillator;
 use physics::block::stability::StabilityInput;
 use physics::block::{Block, WheelMotion};
@@ -114,9 +114,13 @@ pub fn solver(s: &Scenario) -> Options {
         atol: s.atol,
         max_steps: s.max_steps,
         linear: match s.integrator {
-            crate::scenario::Integrator::Auto => LinearStep::Auto,
-            crate::scenario::Integrator::Exact => LinearStep::Exact,
-            crate::scenario::Integrator::Dopri5 => LinearStep::Dopri5,
+            Integrator::Auto | Integrator::Stiff => LinearStep::Auto,
+            Integrator::Exact => LinearStep::Exact,
+            Integrator::Dopri5 => LinearStep::Dopri5,
+        },
+        method: match s.integrator {
+            Integrator::Stiff => Method::Rodas4,
+            _ => Method::Dopri5,
         },
         ..Options::default()
     }

@@ -42,7 +42,7 @@ use super::sink::Sink;
 use super::{Action, Direction, Event, EventShape, Model};
 use crate::error::{ModelError, OdeError};
 use crate::ode::exact::ExactStepper;
-use crate::ode::{self, Control, DenseStep, LinearStep, OdeSystem, Options, Stats};
+use crate::ode::{self, Control, DenseStep, LinearStep, Method, OdeSystem, Options, Stats};
 use crate::series::{Columns, Series};
 
 /// A maximal time interval spent in one phase.
@@ -521,6 +521,9 @@ pub fn simulate<M: Model + ?Sized>(
             Some(i) => {
                 let forcing = |tt: f64| model.forcing(phase, tt);
                 steppers[i].integrate(forcing, t, &y, t1, sample_rate_hz, &budget, &mut observe)
+            }
+            None if opts.method == Method::Rodas4 => {
+                ode::rosenbrock::integrate(&sys, t, &y, t1, &budget, &mut observe)
             }
             None => ode::integrate(&sys, t, &y, t1, &budget, &mut observe),
         };

@@ -73,6 +73,19 @@ pub struct Options {
     /// Whether the event driver takes exact steps ([`exact`]) in the phases a model
     /// declares linear.
     pub linear: LinearStep,
+    /// The event driver's integrator where it takes no exact step.
+    pub method: Method,
+}
+
+/// The event driver's integrator of the phases it does not take exactly.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Method {
+    /// Dormand–Prince 5(4), explicit: the cheaper wherever the problem is not stiff.
+    #[default]
+    Dopri5,
+    /// RODAS4 ([`rosenbrock`]), L-stable: for a stiff phase, where DOPRI5's stability
+    /// limit, not its accuracy, sets the step.
+    Rodas4,
 }
 
 impl Default for Options {
@@ -89,6 +102,7 @@ impl Default for Options {
             beta: 0.04,
             stiffness_test: Some(1000),
             linear: LinearStep::Auto,
+            method: Method::Dopri5,
         }
     }
 }

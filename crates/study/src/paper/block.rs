@@ -387,7 +387,7 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
             id: "stiff",
             title: "The solver is held by stability",
             text: format!(
-                "From t = {t:.4} s the vibration has died down but DOPRI5's step stays at its stability limit: the problem is stiff there. Along the direction of the block's eigenvalues the method is stable for h·|λ| ≤ {:.2} (with |λ| = ω = {:.0} 1/s: {h}). The result is still accurate; it costs {} steps. A very stiff mount over a long record can exhaust the step budget.",
+                "From t = {t:.4} s the vibration has died down but DOPRI5's step stays at its stability limit: the problem is stiff there. Along the direction of the block's eigenvalues the method is stable for h·|λ| ≤ {:.2} (with |λ| = ω = {:.0} 1/s: {h}). The result is still accurate; it costs {} steps. A very stiff mount over a long record can exhaust the step budget: integrator = stiff takes RODAS4 there, an L-stable method whose step only the accuracy limits.",
                 rs.stability_h_lambda,
                 rs.natural_frequency_hz * std::f64::consts::TAU,
                 rs.steps_accepted + rs.steps_rejected
@@ -397,7 +397,12 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
     if rs.exact_steps > 0 {
         let rest = if rs.steps_accepted > 0 {
             format!(
-                ", and DOPRI5 {} steps in the phases that are not linear",
+                ", and {} {} steps in the phases that are not linear",
+                if s.integrator == crate::scenario::Integrator::Stiff {
+                    "RODAS4"
+                } else {
+                    "DOPRI5"
+                },
                 rs.steps_accepted + rs.steps_rejected
             )
         } else {
@@ -409,6 +414,16 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
             text: format!(
                 "Where Eq. (8) is linear — sliding with μ at the wheel speed (or a μ that does not depend on speed), and sticking — the driver advanced it with the exact propagator of m ÿ + c ẏ + k y = F(t): {} steps{rest}. The record there is the exact solution of the equation with F(t) replaced by cubics that follow it to 1 % of a DOPRI5 step's error, so it does not carry DOPRI5's error of about rtol = {:.0e}. Set integrator = dopri5 to compare.",
                 rs.exact_steps, s.rtol
+            ),
+        });
+    } else if s.integrator == crate::scenario::Integrator::Stiff {
+        notes.push(Note {
+            id: "solver",
+            title: "How the block's equation was solved",
+            text: format!(
+                "integrator = stiff: RODAS4, an L-stable Rosenbrock method of order 4 (Hairer and Wanner), took {} steps ({} rejected). Its step is set by the accuracy alone, where DOPRI5's is held by its stability limit once the mount's ω·h passes about 3.3; on a mount that is not stiff DOPRI5 is the cheaper. Set integrator = dopri5 to compare.",
+                rs.steps_accepted + rs.steps_rejected,
+                rs.steps_rejected
             ),
         });
     }

@@ -123,6 +123,10 @@ pub enum Integrator {
     Exact,
     /// DOPRI5 everywhere (the paper's and SciPy's kind of solve, for comparison).
     Dopri5,
+    /// The exact step where it is the cheaper (as `auto`), and RODAS4, L-stable, in
+    /// the other phases: for a mount so stiff that DOPRI5's stability limit holds its
+    /// step far below what the accuracy asks.
+    Stiff,
 }
 
-physics::choice_enum!(Integrator, [Auto => "auto": "exact step where it is the cheaper", Exact => "exact": "exact step in every linear phase", Dopri5 => "dopri5": "DOPRI5 everywhere"]);
+physics::choice_enum!(Integrator, [Auto => "auto": "exact step where it is the cheaper", Exact => "exact": "exact step in every linear phase", Dopri5 => "dopri5": "DOPRI5 everywhere", Stiff => "stiff": "RODAS4 where not exact (stiff mounts)"]);

@@ -1,5 +1,8 @@
 //! RODAS4 against its order conditions, closed forms and published reference values.
 
+// Matrix arithmetic over the tableau reads best with its indices.
+#![allow(clippy::needless_range_loop)]
+
 use super::*;
 
 /// The method's (α_ij, Γ, b) from the transformed coefficients: Γ⁻¹ = diag(1/γ) − C,
