@@ -127,3 +127,38 @@ fn a_stiff_mount_finishes_where_dopri5_runs_out_with_the_same_answer() {
         }
     }
 }
+
+#[test]
+fn auto_redoes_a_run_dopri5_cannot_finish_with_rodas4_and_says_so() {
+    let mut s = Scenario::negative_damping();
+    s.stiffness_n_m = 1e10;
+    s.sample_rate_hz = 1000.0;
+    s.duration_s = Some(2.0);
+    s.max_steps = 50_000;
+    assert_eq!(s.integrator, Integrator::Auto);
+    let auto = study::run(&s).unwrap();
+    let stiff = study::run(&Scenario {
+        integrator: Integrator::Stiff,
+        ..s.clone()
+    })
+    .unwrap();
+    // DOPRI5 ran out at t = 0.826 s (measured); the record is then RODAS4's own.
+    let at = auto.response.stiff_switch_s.unwrap();
+    assert!(at > 0.5 && at < 1.2, "{at}");
+    assert_eq!(
+        auto.series.col(BlockColumn::Ydot),
+        stiff.series.col(BlockColumn::Ydot)
+    );
+    assert_eq!(auto.response.steps_accepted, stiff.response.steps_accepted);
+    let note = auto.notes.iter().find(|n| n.id == "stiff").unwrap();
+    assert!(
+        note.text.contains("RODAS4") && note.text.contains("50000"),
+        "{}",
+        note.text
+    );
+    // Where DOPRI5 copes, auto keeps it: the presets never switch.
+    for p in study::scenario::PRESETS {
+        let r = study::run(&Scenario::preset(p.name).unwrap()).unwrap();
+        assert_eq!(r.response.stiff_switch_s, None, "{}", p.name);
+    }
+}

@@ -103,6 +103,9 @@ pub struct Response {
     pub samples: usize,
     /// From when the step size was held by stability (stiff), if it was [s].
     pub stiff_since_s: Option<f64>,
+    /// Where DOPRI5, held by its stability limit, had used the step budget, if it did
+    /// and `integrator = auto` redid the run with RODAS4 [s].
+    pub stiff_switch_s: Option<f64>,
     /// Stick intervals in the record [-].
     pub stick_count: usize,
     /// Time spent in stick [s].

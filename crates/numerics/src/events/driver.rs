@@ -102,6 +102,9 @@ pub struct Run<P, C: Columns> {
     /// sample), then located on the dense output and fired. Zero on every model of
     /// this crate; anything else is a bug in a model's event shape.
     pub events_recovered: u32,
+    /// Where DOPRI5, held by its stability limit, had used the step budget [s], if it
+    /// did and the run was redone with RODAS4 ([`super::simulate`]).
+    pub stiff_switch_s: Option<f64>,
 }
 
 struct PhaseSystem<'a, M: Model + ?Sized> {
@@ -313,8 +316,9 @@ enum Found<P> {
 }
 
 /// Integrates `model` over [0, `duration_s`), sampled at `sample_rate_hz` [Hz], across
-/// its events. `opts.max_steps` bounds the steps of the whole run.
-pub fn simulate<M: Model + ?Sized>(
+/// its events, with `opts.method` where it takes no exact step. `opts.max_steps` bounds
+/// the steps of the whole run.
+pub(super) fn simulate_with<M: Model + ?Sized>(
     model: &M,
     duration_s: f64,
     sample_rate_hz: f64,
@@ -372,6 +376,7 @@ pub fn simulate<M: Model + ?Sized>(
             end_time_s: 0.0,
             stopped: true,
             events_recovered: 0,
+            stiff_switch_s: None,
         });
     }
 
@@ -586,5 +591,6 @@ pub fn simulate<M: Model + ?Sized>(
         end_time_s,
         stopped: stopped_at.is_some(),
         events_recovered: recovered,
+        stiff_switch_s: None,
     })
 }

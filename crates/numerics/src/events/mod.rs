@@ -33,10 +33,11 @@ mod driver;
 mod locate;
 mod sink;
 
-pub use driver::{simulate, EventRecord, PhaseInterval, Run};
+pub use driver::{EventRecord, PhaseInterval, Run};
 
-use crate::error::ModelError;
+use crate::error::{ModelError, OdeError};
 pub use crate::ode::exact::LinearPhase;
+use crate::ode::{LinearStep, Method, Options};
 use crate::series::Columns;
 
 /// A model's discrete state as its record's phase column writes it.
@@ -164,5 +165,36 @@ pub trait Model {
     /// (u(t), du/dt) of a phase that [`Model::linear`] declares linear.
     fn forcing(&self, _phase: Self::Phase, _t_s: f64) -> (f64, f64) {
         (0.0, 0.0)
+    }
+}
+
+/// Integrates `model` over [0, `duration_s`), sampled at `sample_rate_hz` [Hz], across
+/// its events (the driver: [`driver`]'s module doc). `opts.max_steps` bounds the steps
+/// of the whole run.
+///
+/// Where the choice is automatic (`opts.linear` = [`LinearStep::Auto`] and
+/// `opts.method` = [`Method::Dopri5`]) and DOPRI5 uses its budget while Hairer's test
+/// finds it held by its stability limit ([`OdeError::Stiff`]), the run is done again
+/// with RODAS4, whose step only the accuracy limits, with a budget of its own; the
+/// record says where DOPRI5 stopped ([`Run::stiff_switch_s`]) and its counters are
+/// RODAS4's. Every run DOPRI5 finishes is DOPRI5's, so nothing changes where it copes.
+pub fn simulate<M: Model + ?Sized>(
+    model: &M,
+    duration_s: f64,
+    sample_rate_hz: f64,
+    opts: &Options,
+) -> Result<Run<M::Phase, M::Column>, ModelError> {
+    let auto = opts.linear == LinearStep::Auto && opts.method == Method::Dopri5;
+    match driver::simulate_with(model, duration_s, sample_rate_hz, opts) {
+        Err(ModelError::Ode(OdeError::Stiff { t_s, .. })) if auto => {
+            let stiff = Options {
+                method: Method::Rodas4,
+                ..*opts
+            };
+            let mut run = driver::simulate_with(model, duration_s, sample_rate_hz, &stiff)?;
+            run.stiff_switch_s = Some(t_s);
+            Ok(run)
+        }
+        r => r,
     }
 }

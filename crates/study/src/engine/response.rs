@@ -109,6 +109,7 @@ pub(super) fn response(
         invariant_violations: block.violations,
         samples: series.len(),
         stiff_since_s: motion.stats.stiff_since_s,
+        stiff_switch_s: motion.stiff_switch_s,
         stick_count: sticks.len(),
         stick_total_s,
         first_stick_s: stick_time_s,

@@ -379,7 +379,18 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
             ),
         });
     }
-    if let Some(t) = rs.stiff_since_s {
+    if let Some(t) = rs.stiff_switch_s {
+        notes.push(Note {
+            id: "stiff",
+            title: "The solver was held by stability: RODAS4 took over",
+            text: format!(
+                "DOPRI5's step was held at its stability limit (the mount's ω·h ≤ about 3.3) and it had used the budget of {} steps by t = {t:.4} s, so integrator = auto did the run again with RODAS4, an L-stable Rosenbrock method whose step only the accuracy limits: {} steps ({} rejected). The record is RODAS4's; set integrator = stiff to take it at once, or dopri5 to see DOPRI5 fail.",
+                s.max_steps,
+                rs.steps_accepted + rs.steps_rejected,
+                rs.steps_rejected
+            ),
+        });
+    } else if let Some(t) = rs.stiff_since_s {
         let h = rs
             .stable_step_s
             .map_or("no limit".to_owned(), |h| format!("h ≤ {h:.3e} s"));
@@ -416,12 +427,12 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
                 rs.exact_steps, s.rtol
             ),
         });
-    } else if s.integrator == crate::scenario::Integrator::Stiff {
+    } else if s.integrator == crate::scenario::Integrator::Stiff || rs.stiff_switch_s.is_some() {
         notes.push(Note {
             id: "solver",
             title: "How the block's equation was solved",
             text: format!(
-                "integrator = stiff: RODAS4, an L-stable Rosenbrock method of order 4 (Hairer and Wanner), took {} steps ({} rejected). Its step is set by the accuracy alone, where DOPRI5's is held by its stability limit once the mount's ω·h passes about 3.3; on a mount that is not stiff DOPRI5 is the cheaper. Set integrator = dopri5 to compare.",
+                "RODAS4, an L-stable Rosenbrock method of order 4 (Hairer and Wanner), took {} steps ({} rejected). Its step is set by the accuracy alone, where DOPRI5's is held by its stability limit once the mount's ω·h passes about 3.3; on a mount that is not stiff DOPRI5 is the cheaper. Set integrator = dopri5 to compare.",
                 rs.steps_accepted + rs.steps_rejected,
                 rs.steps_rejected
             ),

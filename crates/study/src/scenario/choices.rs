@@ -117,7 +117,8 @@ impl SpectrumSignal {
 pub enum Integrator {
     /// The exact propagator in the phases the model declares linear (μ at the wheel
     /// speed or a flat law, and stick) where it is the cheaper at the scenario's rtol
-    /// (rtol ≤ 10⁻⁸, or a mount stiff beside the sample rate); DOPRI5 elsewhere.
+    /// (rtol ≤ 10⁻⁸, or a mount stiff beside the sample rate); DOPRI5 elsewhere, and
+    /// RODAS4 for the whole run where DOPRI5 uses its budget held by its stability limit.
     Auto,
     /// The exact propagator in every linear phase, DOPRI5 in the others.
     Exact,
