@@ -245,3 +245,28 @@ fn a_spectrum_axis_is_scaled_to_its_lines() {
         "{fmax}"
     );
 }
+
+#[test]
+fn a_measured_table_s_points_are_drawn_over_the_operating_point_s_path() {
+    let mut s = study::scenario::Scenario::negative_damping();
+    s.set("material", "table").unwrap();
+    s.set("mu_table", "0:0.42,5:0.38,10:0.35,20:0.31,40:0.27,60:0.26")
+        .unwrap();
+    let r = study::run(&s).unwrap();
+    let (rec, _) = record(Figure::FrictionLaw, &r, (800, 400));
+    // Six points, each a white ring and a dot, after every data line.
+    assert_eq!(rec.circles.len(), 12, "{:?}", rec.circles);
+    let last_line = rec
+        .lines
+        .iter()
+        .filter(|l| is_data(l.rgb) && l.points.len() > 2)
+        .map(|l| l.seq)
+        .max()
+        .unwrap();
+    assert!(rec.circles.iter().all(|c| c.1 > last_line));
+    assert!(
+        faults_of("table", &rec).is_empty(),
+        "{:?}",
+        faults_of("table", &rec)
+    );
+}

@@ -72,22 +72,6 @@ pub(super) fn draw<DB: DrawingBackend>(
             .draw_series(LineSeries::new(l, st.line(c, w)))
             .map_err(err)?;
     }
-    // A measured table's own points, where the axis shows them.
-    let points: Vec<(f64, f64)> = r
-        .friction
-        .points
-        .iter()
-        .filter(|p| p[0] <= vmax)
-        .map(|p| (p[0], p[1]))
-        .collect();
-    ink.add(root, &chart, &points);
-    chart
-        .draw_series(
-            points
-                .iter()
-                .map(|&p| Circle::new(p, st.px(3.0), BLUE.filled())),
-        )
-        .map_err(err)?;
     // The operating point's path over the run, one line per phase run, so that no
     // line joins a slip sample to a stick one: stick (the mobilised R/N, anywhere in
     // ±μ_s) is the stretch at its speed, drawn apart in the stick colour.
@@ -103,6 +87,30 @@ pub(super) fn draw<DB: DrawingBackend>(
             .draw_series(LineSeries::new(drawn, st.line(c, 1.0)))
             .map_err(err)?;
     }
+    // A measured table's own points, where the axis shows them, on top of the paths:
+    // a white ring around each, so that the operating point's trace does not hide it.
+    let points: Vec<(f64, f64)> = r
+        .friction
+        .points
+        .iter()
+        .filter(|p| p[0] <= vmax)
+        .map(|p| (p[0], p[1]))
+        .collect();
+    ink.add(root, &chart, &points);
+    chart
+        .draw_series(
+            points
+                .iter()
+                .map(|&p| Circle::new(p, st.px(4.5), WHITE.filled())),
+        )
+        .map_err(err)?;
+    chart
+        .draw_series(
+            points
+                .iter()
+                .map(|&p| Circle::new(p, st.px(3.0), BLUE.filled())),
+        )
+        .map_err(err)?;
     let mut entries = vec![
         ("cast iron, Eq. 16", GREY),
         ("composite, Eq. 17", GREEN),
