@@ -509,7 +509,7 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
         let linear = match opts.linear {
             LinearStep::Dopri5 => None,
             _ if handed_off => None,
-            _ => model.linear(phase),
+            _ => model.linear(phase).filter(|l| ExactStepper::takes(l.dim())),
         };
         let stepper = linear.and_then(|lin| {
             let i = match steppers.iter().position(|s| *s.phase() == lin) {

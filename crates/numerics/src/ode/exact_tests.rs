@@ -258,3 +258,28 @@ fn a_smooth_forcing_takes_long_forcing_steps_and_matches_its_closed_form() {
         "off by {worst:e}, a DOPRI5 local error is {local:e}"
     );
 }
+
+#[test]
+fn only_the_compiled_sizes_are_taken_and_another_is_refused_by_name() {
+    assert!(ExactStepper::takes(2) && ExactStepper::takes(4));
+    assert!(!ExactStepper::takes(1) && !ExactStepper::takes(3) && !ExactStepper::takes(8));
+    // A 3-state phase (x' = −x in each) is refused, not stepped wrongly; the driver asks
+    // `takes` first and gives such a phase to DOPRI5.
+    let lin = LinearPhase {
+        a: vec![-1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0, -1.0],
+        b: vec![0.0; 3],
+    };
+    let mut stepper = ExactStepper::new(lin);
+    let e = stepper
+        .integrate(
+            |_| (0.0, 0.0),
+            0.0,
+            &[1.0; 3],
+            1.0,
+            10.0,
+            &Options::default(),
+            |_| Control::Continue,
+        )
+        .unwrap_err();
+    assert!(e.to_string().contains("2 or 4 states"), "{e}");
+}

@@ -56,8 +56,11 @@ use propagator::{Arrays, Cubic};
 /// The forcing's interpolation error allowed per forcing step, as a fraction of a
 /// DOPRI5 local error (atol + rtol ‖x‖∞).
 const FORCING_TOLERANCE: f64 = 1e-2;
+/// The state sizes the exact step takes: the block's slip and stick (2), and room for a
+/// 4-state linear phase. Another size takes DOPRI5 ([`ExactStepper::takes`]).
+pub const SIZES: [usize; 2] = [2, 4];
 /// Largest state the exact step takes.
-pub const MAX_DIM: usize = 8;
+pub const MAX_DIM: usize = 4;
 /// Finest level: 2^16 emitted steps per output interval (finer hands over to DOPRI5).
 const MAX_LEVEL: usize = 16;
 /// The dense output's error at a quarter of a step, in units of atol + rtol |x|.
@@ -119,6 +122,11 @@ impl ExactStepper {
         &self.lin
     }
 
+    /// Whether the exact step takes a phase of `n` states ([`SIZES`]).
+    pub fn takes(n: usize) -> bool {
+        SIZES.contains(&n)
+    }
+
     /// Whether the exact step is the cheaper at `opts`' accuracy and this output rate
     /// ([`super::LinearStep::Auto`]): rtol ≤ 10⁻⁸ or ρ(A)/f_s > 3.3.
     pub fn pays(&self, opts: &Options, sample_rate_hz: f64) -> bool {
@@ -150,7 +158,8 @@ impl ExactStepper {
     /// output time k / `sample_rate_hz` in (t0, t_end] and at t_end, with `forcing`
     /// giving (u, du/dt) at a time. Returns early, not stopped, where the forcing is
     /// not resolved on one output interval: DOPRI5 takes the rest (module doc). For
-    /// n ≤ [`MAX_DIM`] (an error otherwise: the driver then uses DOPRI5).
+    /// n in [`SIZES`] (an error otherwise; the driver asks [`ExactStepper::takes`] first
+    /// and takes DOPRI5 for another size).
     #[allow(clippy::too_many_arguments)]
     pub fn integrate<U, F>(
         &mut self,
@@ -177,16 +186,12 @@ impl ExactStepper {
         }
         let a = (forcing, t0, y0, t_end, sample_rate_hz, opts, observer);
         // Fixed sizes let the compiler unroll the small products (as for DOPRI5).
+        // Only the sizes of SIZES are compiled: each size is a copy of `run` for every
+        // model and observer (26 copies, 246 KiB of the page's code, when all of 1–8 were).
         match y0.len() {
-            1 => self.run::<1, U, F>(a),
             2 => self.run::<2, U, F>(a),
-            3 => self.run::<3, U, F>(a),
             4 => self.run::<4, U, F>(a),
-            5 => self.run::<5, U, F>(a),
-            6 => self.run::<6, U, F>(a),
-            7 => self.run::<7, U, F>(a),
-            8 => self.run::<8, U, F>(a),
-            _ => Err(OdeError::Options("the exact step takes at most 8 states")),
+            _ => Err(OdeError::Options("the exact step takes 2 or 4 states")),
         }
     }
 
