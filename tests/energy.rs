@@ -117,6 +117,20 @@ fn the_negative_damping_preset_balances_its_energy() {
 }
 
 #[test]
+fn rodas4_s_runs_balance_their_energy_too() {
+    // integrator = stiff: the same balance with RODAS4's steps, on the preset and a
+    // table-law variant with a static excess.
+    let mut s = Scenario::negative_damping();
+    s.integrator = study::scenario::Integrator::Stiff;
+    assert_balanced(&s);
+    s.set("material", "table").unwrap();
+    s.set("mu_table", "0:0.42,5:0.38,10:0.35,20:0.31,40:0.27,80:0.25")
+        .unwrap();
+    s.mu_static_ratio = 1.2;
+    assert_balanced(&s);
+}
+
+#[test]
 fn random_braking_stick_slip_scenarios_balance_their_energy() {
     let mut rng = Rng(0xe4e7_91a5_0c11);
     for case in 0..8 {

@@ -197,9 +197,13 @@ fn random_dynamometer_tables_solve_with_the_contact_s_invariants() {
         );
         for i in 0..phase.len() {
             if phase[i] == 1.0 {
-                // Stick: the contact carries at most the larger of μ_s N and the kinetic
-                // law at the wheel speed (Filippov's sliding mode), plus rounding.
-                let hold = mu_s.max(curve.mu(r.series.col(BlockColumn::VWheel)[i]));
+                // Stick: the contact carries at most μ_s N, or with μ at the wheel speed
+                // the kinetic law there where that is larger (Filippov's sliding mode).
+                let hold = if s.friction_speed == FrictionSpeed::Wheel {
+                    mu_s.max(curve.mu(r.series.col(BlockColumn::VWheel)[i]))
+                } else {
+                    mu_s
+                };
                 assert!(
                     f[i].abs() <= hold * n * (1.0 + 1e-9),
                     "case {case} sample {i}"

@@ -191,15 +191,7 @@ where
     F: FnMut(&DenseStep<'_>) -> Control,
 {
     let n = sys.dim();
-    if y0.len() != n {
-        return Err(OdeError::Options("y0 has the wrong length"));
-    }
-    if !(t_end > t0) || !t0.is_finite() || !t_end.is_finite() {
-        return Err(OdeError::Options("t_end must be finite and after t0"));
-    }
-    if !(opts.rtol > 0.0 && opts.atol >= 0.0) {
-        return Err(OdeError::Options("rtol must be > 0 and atol ≥ 0"));
-    }
+    check_span(n, y0, t0, t_end, opts)?;
     // Small systems run on fixed-size arrays: the compiler then knows every length,
     // drops the bounds checks and unrolls the stage loops (about twice as fast for the
     // block's n = 2). Any other size runs the same code on vectors.
@@ -210,6 +202,27 @@ where
         4 => run::<[f64; 4], S, F>(sys, t0, y0, t_end, opts, observer),
         _ => run::<Vec<f64>, S, F>(sys, t0, y0, t_end, opts, observer),
     }
+}
+
+/// The checks every integrator makes of its arguments: `y0` of the system's length `n`,
+/// a finite span with `t_end` after `t0`, rtol > 0 and atol ≥ 0.
+pub(crate) fn check_span(
+    n: usize,
+    y0: &[f64],
+    t0: f64,
+    t_end: f64,
+    opts: &Options,
+) -> Result<(), OdeError> {
+    if y0.len() != n {
+        return Err(OdeError::Options("y0 has the wrong length"));
+    }
+    if !(t_end > t0) || !t0.is_finite() || !t_end.is_finite() {
+        return Err(OdeError::Options("t_end must be finite and after t0"));
+    }
+    if !(opts.rtol > 0.0 && opts.atol >= 0.0) {
+        return Err(OdeError::Options("rtol must be > 0 and atol ≥ 0"));
+    }
+    Ok(())
 }
 
 /// State storage of the stepper: a fixed-size array or a vector.

@@ -30,7 +30,7 @@
 //!    "Benchmarking stiff ODE solvers for atmospheric chemistry problems II:
 //!    Rosenbrock solvers", Atmospheric Environment 31 (1997) 3459–3472.
 
-use super::{initial_step, Control, DenseStep, OdeSystem, Options, Outcome, Stats};
+use super::{check_span, initial_step, Control, DenseStep, OdeSystem, Options, Outcome, Stats};
 use crate::error::OdeError;
 
 /// Stages.
@@ -152,14 +152,9 @@ where
     F: FnMut(&DenseStep<'_>) -> Control,
 {
     let n = sys.dim();
-    if y0.len() != n || n > MAX_DIM {
-        return Err(OdeError::Options("y0 has the wrong length"));
-    }
-    if !(t_end > t0) || !t0.is_finite() || !t_end.is_finite() {
-        return Err(OdeError::Options("t_end must be finite and after t0"));
-    }
-    if !(opts.rtol > 0.0 && opts.atol >= 0.0) {
-        return Err(OdeError::Options("rtol must be > 0 and atol ≥ 0"));
+    check_span(n, y0, t0, t_end, opts)?;
+    if n > MAX_DIM {
+        return Err(OdeError::Options("RODAS4 takes at most 16 states"));
     }
     let mut stats = Stats::default();
     let h_max = opts.h_max.unwrap_or(t_end - t0).min(t_end - t0);

@@ -377,3 +377,30 @@ fn the_observer_can_stop_and_the_budget_is_kept() {
     .unwrap();
     assert!(out.stopped && out.t > 1.0 && out.t < 10.0);
 }
+
+#[test]
+fn fixed_steps_converge_at_order_4() {
+    // h fixed by h_init = h_max and a tolerance no step fails: halving h divides the
+    // error at t = 10 by about 2⁴ (measured 17, 23, 22 for 50 → 400 steps).
+    let err = |steps: u32| {
+        let h = 10.0 / f64::from(steps);
+        let opts = Options {
+            rtol: 1e3,
+            atol: 1e3,
+            h_init: Some(h),
+            h_max: Some(h),
+            ..Options::default()
+        };
+        let out = integrate(&Oscillator, 0.0, &[1.0, 0.0], 10.0, &opts, |_| {
+            Control::Continue
+        })
+        .unwrap();
+        assert_eq!(out.stats.accepted, steps);
+        (out.y[0] - damped(10.0)).abs()
+    };
+    let e: Vec<f64> = [50, 100, 200, 400].into_iter().map(err).collect();
+    for w in e.windows(2) {
+        let ratio = w[0] / w[1];
+        assert!((12.0..40.0).contains(&ratio), "{e:?}: {ratio}");
+    }
+}
