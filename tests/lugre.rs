@@ -1,7 +1,8 @@
 //! `material = lugre` through the chain: the presets, random scenarios off the presets
 //! against an independent fixed-step RK4 written on LuGre's equations here, the
-//! invariants in every sample, the stiff method against DOPRI5, the map, and the
-//! continuation's refusal.
+//! invariants in every sample, the stiff method against DOPRI5, the map, the
+//! stick–slip orbit's shooting against that RK4, and the continuation round LuGre's
+//! Hopf point.
 
 #![allow(clippy::unwrap_used)] // test code
 
@@ -293,16 +294,100 @@ fn rodas4_and_dopri5_agree_on_the_laboratory_stick_slip() {
 }
 
 #[test]
-fn the_map_takes_lugre_and_the_continuation_says_it_does_not() {
+fn the_map_takes_lugre() {
     let s = Scenario::lugre_stick_slip();
     let g = study::map::metric(&s, study::map::Metric::Growth).unwrap();
     // Belt at 0.1 m/s = 100 v_S: g is flat, σ₂ damps: −N σ₂/(2m) = −0.2 1/s.
     assert!((g + 0.2).abs() < 1e-3, "{g}");
     let stick = study::map::metric(&s, study::map::Metric::Stick).unwrap();
     assert!(stick > 0.3 && stick < 1.0, "{stick}");
-    let req = study::cycles::Request::parse("initial_speed_kmh=0.1:1", 10).unwrap();
-    let err = study::cycles::continuation(&s, &req).unwrap_err();
-    assert!(err.to_string().contains("lugre"), "{err}");
-    assert!(err.keys().contains(&"material"));
     assert_eq!(s.material, Material::LuGre);
+}
+
+#[test]
+fn the_stick_slip_orbit_is_the_independent_rk4s() {
+    // The shooting on (y, w) against RK4 on (y, ẏ, z) from rest, h = 10⁻⁵ s: the
+    // laboratory orbit's period and peak, the last maxima of y interpolated by parabolas.
+    let s = Scenario::lugre_stick_slip();
+    let belt = study::cycles::belt_at(
+        &s,
+        study::scenario::KeySpec::find("initial_speed_kmh").unwrap(),
+        0.36,
+    )
+    .unwrap();
+    let y_guess = physics::cycle::continuation::settled_section(&belt, (0.0, 0.0)).unwrap();
+    let o = physics::cycle::find_orbit(&belt, y_guess, &physics::cycle::CycleOptions::default())
+        .unwrap();
+    let eq = Eq::of(&s);
+    let (h, every) = (1e-5, 10);
+    let xs = eq.rk4(40.0, h, every);
+    let dt = h * every as f64;
+    let mut maxima = Vec::new();
+    for i in 1..xs.len() - 1 {
+        let (a, b, c) = (xs[i - 1][0], xs[i][0], xs[i + 1][0]);
+        if b > a && b >= c {
+            // The parabola through the three samples.
+            let d = a - 2.0 * b + c;
+            let off = if d != 0.0 { 0.5 * (a - c) / d } else { 0.0 };
+            maxima.push((dt * (i as f64 + off), b - 0.25 * (a - c) * off));
+        }
+    }
+    let big: Vec<_> = maxima.iter().filter(|m| m.1 > 0.6).collect();
+    let n = big.len();
+    assert!(n >= 4, "{n} maxima of the stick–slip orbit");
+    let period = big[n - 1].0 - big[n - 2].0;
+    assert!(
+        (o.period_s() - period).abs() < 1e-5 * period,
+        "{} vs {period}",
+        o.period_s()
+    );
+    let peak = big[n - 1].1;
+    assert!(
+        (o.peak_displacement_m() - peak).abs() < 1e-6 * peak,
+        "{} vs {peak}",
+        o.peak_displacement_m()
+    );
+    // The bristles on the section: z₀ = w₀/σ₀ against the RK4's z at that maximum.
+    let z_rk4 = xs[((big[n - 1].0 / dt).round() as usize).min(xs.len() - 1)][2];
+    let z0 = o.revolution.bristle.unwrap().z0_m;
+    assert!((z0 - z_rk4).abs() < 1e-3 * z0.abs(), "{z0} vs {z_rk4}");
+}
+
+#[test]
+fn the_continuation_takes_lugre_round_its_hopf_point() {
+    // The laboratory belt between 2.9 and 3.1 mm/s: a subcritical Hopf point where the
+    // cubic's σ changes sign, its unstable orbits, and the stick–slip orbits that a time
+    // run finds below it.
+    let s = Scenario::lugre_stick_slip();
+    let (lo, hi) = (2.9e-3 * 3.6, 3.1e-3 * 3.6);
+    let req = study::cycles::Request::parse(&format!("initial_speed_kmh={lo}:{hi}"), 8).unwrap();
+    let c = study::cycles::continuation(&s, &req).unwrap();
+    let h = c.hopf.expect("a Hopf point");
+    assert_eq!(h.kind, physics::cycle::HopfKind::Subcritical);
+    assert_eq!(h.branch_kind, Some(physics::cycle::HopfKind::Subcritical));
+    let sigma = |kmh: f64| {
+        let mut x = s.clone();
+        x.initial_speed_kmh = kmh;
+        study::map::metric(&x, study::map::Metric::Growth).unwrap()
+    };
+    assert!(sigma(h.value * (1.0 - 1e-7)) > 0.0 && sigma(h.value * (1.0 + 1e-7)) < 0.0);
+    assert!((h.value / 3.6 - 2.986e-3).abs() < 1e-6, "{}", h.value / 3.6);
+    let orbits: Vec<_> = c.branch.iter().filter(|p| p.amplitude_m_s > 0.0).collect();
+    assert!(
+        orbits.iter().any(|p| !p.stable && !p.has_stick),
+        "the unstable cycle"
+    );
+    assert!(
+        orbits.iter().any(|p| p.stable && p.has_stick),
+        "the stick–slip cycle"
+    );
+    for p in &orbits {
+        assert!(p.bristle_multiplier.is_some());
+        assert!((p.multipliers[0].re - 1.0).abs() < 1e-5, "{p:?}");
+    }
+    let (from, to) = c.hysteresis.map(|r| (r.from, r.to)).expect("hysteresis");
+    assert!(
+        from <= h.value * (1.0 + 1e-9) && to > h.value,
+        "{from}..{to}"
+    );
 }

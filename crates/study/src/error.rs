@@ -259,7 +259,6 @@ fn cycle_keys(e: &physics::cycle::CycleError) -> Vec<&'static str> {
     match e {
         C::Model(m) => model_keys(m),
         C::NotABelt => vec!["wheel_motion"],
-        C::DynamicFriction => vec!["material"],
         C::NoSpring { .. } => vec!["stiffness_n_m"],
         C::Ode(o) => ode_keys(o).to_vec(),
         C::StuckForGood { .. } => vec!["mu_static_ratio", "stiffness_n_m"],

@@ -36,6 +36,22 @@
 //! −1 and a complex pair through the unit circle (a more-state model would show them);
 //! here it reports none, as it must.
 //!
+//! **LuGre** ([`bristle`]). The bristle state w = σ₀ z is a third coordinate: the return
+//! map P(y₀, w₀) is two-dimensional. It is reduced to y₀ by solving the bristles' own
+//! return w*(y₀) first (Newton's method, one to three revolutions: the bristles forget
+//! fast), so that P̃(y₀) = P_y(y₀, w*(y₀)) takes the shooting and the continuation
+//! here unchanged; P̃' = 1 exactly where P has a multiplier 1, and the orbit's
+//! stability is read from both of DP's multipliers (a 3-state flow can also double its
+//! period or shed a torus: the continuation reports both). The flow is continuous
+//! across v_rel = 0, so there is no saltation; the contact has no discrete stick, and an
+//! orbit "sticks" where it creeps, |v_rel| < 0.1 v_S. Steady sliding's stability is the
+//! cubic's ([`stability::lugre`]), the Hopf point where its complex pair crosses, and
+//! the first Lyapunov coefficient comes from Kuznetsov's projection formula on
+//! (y, ẏ, w) with differences for the multilinear forms ([`normal_form`]). Where a
+//! growing cycle reaches the creep its multiplier grows without bound (a slightly
+//! larger orbit creeps and forgets its start): the smooth counterpart of grazing, where
+//! the continuation stops the sliding branch once the multiplier passes 10³.
+//!
 //! **The Hopf point.** Where c + N μ'(v_b) = 0 (μ at v_rel) steady sliding loses
 //! stability in a pair λ = ±iω, ω = √(k/m). Written as ẋ = −ω y + f(x, y), ẏ = ω x with
 //! x = δẏ, y = ω δy and f(x) = (−c x + N (μ(v_b − x) − μ(v_b)))/m, the first Lyapunov
@@ -64,8 +80,12 @@
 //!    problems", in *Applications of Bifurcation Theory*, Academic Press 1977
 //!    (pseudo-arclength continuation).
 
+pub mod bristle;
 pub mod continuation;
+pub mod floquet;
 pub mod graze;
+pub mod normal_form;
+pub mod probe;
 pub mod shoot;
 pub mod sweep;
 #[cfg(test)]
@@ -93,10 +113,6 @@ pub enum CycleError {
     /// Steady states need a surface at a constant speed.
     #[error("periodic orbits need the surface at a constant speed (a belt); this one is braked")]
     NotABelt,
-    /// LuGre's bristle state is a third coordinate of the return map, which the
-    /// shooting here (on y alone) does not carry.
-    #[error("periodic orbits and their continuation take a static friction law; with material = lugre the bristle state z would make the return map two-dimensional, which brakevib does not solve yet (the time runs, the map and the stability reading do take LuGre)")]
-    DynamicFriction,
     /// The block has no spring to bring it back.
     #[error(
         "the block has no stiffness (k = {stiffness_n_m} N/m): it has no steady sliding to circle"
@@ -202,9 +218,6 @@ impl Belt {
         if !matches!(o.block.wheel, WheelMotion::Constant { .. }) {
             return Err(CycleError::NotABelt);
         }
-        if o.block.friction.lugre().is_some() {
-            return Err(CycleError::DynamicFriction);
-        }
         let static_ratio = match o.contact {
             Contact::StopAtStick => 1.0,
             Contact::StickSlip { static_ratio } => static_ratio,
@@ -258,23 +271,32 @@ impl Belt {
         self.oscillator().hold_mu(0.0)
     }
 
+    /// Whether μ is read at v_rel (LuGre always reads it there).
+    fn relative(&self) -> bool {
+        self.block.speed == FrictionSpeed::Relative || self.block.friction.lugre().is_some()
+    }
+
     /// The slope the linearised friction adds to the damping, s N μ'(v_b) [N·s/m]
-    /// (0 with μ at the belt speed).
+    /// (0 with μ at the belt speed; with LuGre the steady-state curve's slope, the
+    /// static reading that the bristles' dynamics corrects).
     pub fn friction_damping_ns_m(&self) -> f64 {
-        match self.block.speed {
-            FrictionSpeed::Relative => {
-                self.block.normal_force_n * self.block.friction.dmu_dv(self.speed_m_s())
-            }
-            FrictionSpeed::Wheel => 0.0,
+        if self.relative() {
+            self.block.normal_force_n * self.block.friction.dmu_dv(self.speed_m_s())
+        } else {
+            0.0
         }
     }
 
-    /// Steady sliding and its stability.
+    /// Steady sliding and its stability (with LuGre: the roots of the cubic that the
+    /// bristle state adds, [`stability::lugre`]).
     pub fn equilibrium(&self) -> Equilibrium {
         let v = self.speed_m_s();
         let b = &self.block;
         let c_eff = b.damping_ns_m + self.friction_damping_ns_m();
-        let rate = stability::growth_rate_1_s(b.mass_kg, c_eff, b.stiffness_n_m);
+        let rate = match b.friction.lugre() {
+            Some(l) => stability::lugre::growth_rate_1_s(b, l, v),
+            None => stability::growth_rate_1_s(b.mass_kg, c_eff, b.stiffness_n_m),
+        };
         Equilibrium {
             displacement_m: b.friction.mu(v) * b.normal_force_n / b.stiffness_n_m,
             effective_damping_ns_m: c_eff,
@@ -283,11 +305,53 @@ impl Belt {
         }
     }
 
+    /// A quantity whose sign change over a parameter is a Hopf point of steady sliding,
+    /// positive where sliding is stable: c + s N μ'(v_b) [N·s/m] with a static law (0
+    /// exactly where the pair ±iω crosses), −max Re λ [1/s] with LuGre.
+    pub fn hopf_indicator(&self) -> f64 {
+        match self.block.friction.lugre() {
+            Some(_) => -self.equilibrium().growth_rate_1_s,
+            None => self.equilibrium().effective_damping_ns_m,
+        }
+    }
+
+    /// The real part α [1/s] of the pair that crosses at a Hopf point: −(c + s N
+    /// μ'(v_b))/(2m) with a static law, max Re λ of the cubic with LuGre.
+    pub fn critical_rate_1_s(&self) -> f64 {
+        match self.block.friction.lugre() {
+            Some(_) => self.equilibrium().growth_rate_1_s,
+            None => -self.equilibrium().effective_damping_ns_m / (2.0 * self.block.mass_kg),
+        }
+    }
+
+    /// The angular frequency of steady sliding's oscillating pair at a Hopf point
+    /// [rad/s]: √(k/m) with a static law; with LuGre Im λ of the cubic's complex pair
+    /// (√(k/m) if it has none).
+    pub fn pair_frequency_rad_s(&self) -> f64 {
+        let Some(l) = self.block.friction.lugre() else {
+            return self.omega_rad_s();
+        };
+        let im = stability::lugre::eigenvalues(&self.block, l, self.speed_m_s())
+            .iter()
+            .map(|e| e.1)
+            .fold(0.0, f64::max);
+        if im > 0.0 {
+            im
+        } else {
+            self.omega_rad_s()
+        }
+    }
+
     /// The first Lyapunov coefficient a [s/m²] of the Hopf normal form at this belt
-    /// speed (module doc): −N μ'''(v_b)/(16 m) with μ at v_rel, `None` with μ at the belt
+    /// speed (module doc): −N μ‴(v_b)/(16 m) with μ at v_rel, `None` with μ at the belt
     /// speed (the friction then does not depend on the motion and there is no Hopf
-    /// point).
+    /// point). With LuGre, Kuznetsov's projection formula on (y, ẏ, w)
+    /// ([`normal_form`]), the pair's real part taken out of the Jacobian so that the
+    /// coefficient is that of the pair at this speed; `None` if it has no complex pair.
     pub fn lyapunov_coefficient(&self) -> Option<f64> {
+        if let Some(l) = self.block.friction.lugre() {
+            return self.lugre_lyapunov(l, 1e-3);
+        }
         match self.block.speed {
             FrictionSpeed::Relative => {
                 let d3 = self.block.friction.derivatives(self.speed_m_s())[3];
@@ -295,6 +359,29 @@ impl Belt {
             }
             FrictionSpeed::Wheel => None,
         }
+    }
+
+    /// LuGre's a [s/m²], its differences taken with the step `frac` · min(|v_b|, v_S)
+    /// in ẏ.
+    pub(crate) fn lugre_lyapunov(&self, l: &crate::friction::LuGre, frac: f64) -> Option<f64> {
+        let v = self.speed_m_s();
+        let b = &self.block;
+        let ev = stability::lugre::eigenvalues(b, l, v);
+        let pair = ev
+            .iter()
+            .filter(|e| e.1 > 0.0)
+            .max_by(|a, b| a.0.total_cmp(&b.0))?;
+        let mut o = self.oscillator();
+        o.track_energy = false;
+        let x = [self.equilibrium().displacement_m, 0.0, v.signum() * l.g(v)];
+        let mut jac = [0.0; 9];
+        o.lugre_jacobian(l, 0.0, &x, &mut jac);
+        for i in 0..3 {
+            jac[4 * i] -= pair.0;
+        }
+        let f = |s: &[f64], out: &mut [f64]| o.lugre_rhs(l, 0.0, s, out);
+        let h = frac * v.abs().min(l.stribeck_speed_m_s);
+        normal_form::first_lyapunov(&f, &x, &jac, pair.1, 1, h)
     }
 }
 
@@ -335,3 +422,5 @@ impl HopfKind {
         }
     }
 }
+#[cfg(test)]
+mod bristle_tests;

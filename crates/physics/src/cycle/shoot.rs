@@ -14,11 +14,13 @@
 
 use numerics::ode::{integrate, Control, DenseStep, OdeSystem, Options};
 
+use super::bristle::BristleRevolution;
+pub use super::floquet::{eigenvalues_2x2, Multiplier};
 use super::{Belt, CycleError, CycleOptions};
 use crate::friction::FrictionSpeed;
 
-/// Probes of the dense output per accepted step.
-pub const PROBES: usize = 16;
+pub use super::probe::PROBES;
+use super::probe::{self, bisect};
 
 /// One revolution from (y₀, ẏ = 0) back to the section.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -48,6 +50,11 @@ pub struct Revolution {
     pub reversals: u32,
     /// Accepted steps of the integrator.
     pub steps: u32,
+    /// With LuGre friction: the bristles' part (the return map is two-dimensional and
+    /// P, `return_m` and `map_slope` are its reduction to y₀, [`super::bristle`]); `None`
+    /// with a static law.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bristle: Option<BristleRevolution>,
 }
 
 /// The slip phase with its variational equations: state (y, ẏ, Φ₀₀, Φ₀₁, Φ₁₀, Φ₁₁).
@@ -99,23 +106,6 @@ impl OdeSystem for SlipFlow<'_> {
         ds[4] = a_y * s[2] + a_v * s[4];
         ds[5] = a_y * s[3] + a_v * s[5];
     }
-}
-
-/// Bisects `g` on [a, b] (g(a) < 0 ≤ g(b), or the reverse) down to adjacent times.
-fn bisect(g: impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
-    let ga = g(a);
-    for _ in 0..200 {
-        let m = 0.5 * (a + b);
-        if m <= a || m >= b {
-            break;
-        }
-        if (g(m) < 0.0) == (ga < 0.0) {
-            a = m;
-        } else {
-            b = m;
-        }
-    }
-    b
 }
 
 /// The integrator's options for the slip flow: the cycle's tolerances, steps held below
@@ -177,19 +167,8 @@ fn slip_phase(
             let (y, v) = (d.component(0, t), d.component(1, t));
             (y, v, flow.accel(y, v).0)
         };
-        let mut last = match prev {
-            Some(p) if p.0 == d.t0 => p,
-            _ => {
-                let (y, v, a) = at(d.t0);
-                (d.t0, y, v, a)
-            }
-        };
-        for j in 1..=PROBES {
-            let t = if j == PROBES {
-                d.t1()
-            } else {
-                d.t0 + d.h * j as f64 / PROBES as f64
-            };
+        let mut last = probe::first(d, prev, at);
+        for t in probe::times(d) {
             let (y, v, a) = at(t);
             let (tp, _, vp, ap) = last;
             let mut events: Vec<(f64, SlipEnd)> = Vec::new();
@@ -252,6 +231,25 @@ pub fn revolution(belt: &Belt, y0_m: f64, o: &CycleOptions) -> Result<Revolution
         return Err(CycleError::OffSection {
             y0_m,
             equilibrium_m: eq.displacement_m,
+        });
+    }
+    if let Some(l) = belt.block.friction.lugre() {
+        let (p, bristle, return_m, map_slope) = super::bristle::reduced(belt, l, y0_m, o)?;
+        let m = bristle.monodromy;
+        return Ok(Revolution {
+            y0_m,
+            return_m,
+            period_s: p.period_s,
+            monodromy: [[m[0][0], m[0][1]], [m[1][0], m[1][1]]],
+            map_slope,
+            max_velocity_m_s: p.v_max,
+            min_velocity_m_s: p.v_min,
+            min_displacement_m: p.y_min,
+            stick_time_s: 0.0,
+            sticks: 0,
+            reversals: 0,
+            steps: p.steps,
+            bristle: Some(bristle),
         });
     }
     let b = &belt.block;
@@ -360,23 +358,8 @@ pub fn revolution(belt: &Belt, y0_m: f64, o: &CycleOptions) -> Result<Revolution
         sticks,
         reversals,
         steps,
+        bristle: None,
     })
-}
-
-/// A Floquet multiplier (re, im) [-].
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
-pub struct Multiplier {
-    /// Real part.
-    pub re: f64,
-    /// Imaginary part.
-    pub im: f64,
-}
-
-impl Multiplier {
-    /// |ρ|.
-    pub fn abs(self) -> f64 {
-        self.re.hypot(self.im)
-    }
 }
 
 /// A periodic orbit: the revolution that returns to its start.
@@ -385,11 +368,18 @@ pub struct Orbit {
     /// The converged revolution.
     pub revolution: Revolution,
     /// The eigenvalues of the monodromy matrix; the first is the one nearer 1 (the
-    /// flow's own direction).
+    /// flow's own direction). With LuGre: the trivial one and the return map's larger
+    /// in modulus.
     pub multipliers: [Multiplier; 2],
-    /// The multiplier that decides stability, P'(y₀) [-] (0 for an orbit with a stick).
+    /// With LuGre: the return map's other multiplier (the bristles' fast decay, or the
+    /// conjugate of a complex pair); `None` with a static law.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bristle_multiplier: Option<Multiplier>,
+    /// The multiplier that decides stability, P'(y₀) [-] (0 for an orbit with a stick);
+    /// with LuGre the modulus of the return map's larger multiplier, signed as its real
+    /// part.
     pub nontrivial_multiplier: f64,
-    /// |P'| < 1.
+    /// |P'| < 1 (with LuGre: both of the return map's multipliers inside the unit circle).
     pub stable: bool,
     /// Newton iterations taken.
     pub iterations: u32,
@@ -412,44 +402,10 @@ impl Orbit {
         r.max_velocity_m_s.abs().max(r.min_velocity_m_s.abs())
     }
 
-    /// Whether the orbit sticks.
+    /// Whether the orbit sticks (with LuGre: creeps, |v_rel| < 0.1 v_S, at some time).
     pub fn has_stick(&self) -> bool {
-        self.revolution.sticks > 0
+        self.revolution.sticks > 0 || self.revolution.bristle.is_some_and(|b| b.creeps > 0)
     }
-}
-
-/// The eigenvalues of a 2 × 2 matrix, the one nearer 1 first.
-pub fn eigenvalues_2x2(m: &[[f64; 2]; 2]) -> [Multiplier; 2] {
-    let tr = m[0][0] + m[1][1];
-    let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
-    let disc = 0.25 * tr * tr - det;
-    let mut e = if disc >= 0.0 {
-        let r = disc.sqrt();
-        // The root of larger magnitude first, the other from the product (no cancellation).
-        let big = 0.5 * tr + r.copysign(tr);
-        let small = if big != 0.0 { det / big } else { 0.0 };
-        [
-            Multiplier { re: big, im: 0.0 },
-            Multiplier { re: small, im: 0.0 },
-        ]
-    } else {
-        let r = (-disc).sqrt();
-        [
-            Multiplier {
-                re: 0.5 * tr,
-                im: r,
-            },
-            Multiplier {
-                re: 0.5 * tr,
-                im: -r,
-            },
-        ]
-    };
-    let dist = |z: Multiplier| (z.re - 1.0).hypot(z.im);
-    if dist(e[1]) < dist(e[0]) {
-        e.swap(0, 1);
-    }
-    e
 }
 
 /// The orbit through the section near `y_guess_m` [m], by Newton's method on
@@ -483,10 +439,28 @@ pub fn find_orbit(belt: &Belt, y_guess_m: f64, o: &CycleOptions) -> Result<Orbit
 
 /// The orbit that the revolution `r` (a converged one) describes.
 pub fn orbit_of(r: Revolution, iterations: u32) -> Orbit {
+    if let Some(b) = r.bristle {
+        let [big, other] = b.map_multipliers;
+        return Orbit {
+            revolution: r,
+            multipliers: [
+                Multiplier {
+                    re: b.trivial_multiplier,
+                    im: 0.0,
+                },
+                big,
+            ],
+            bristle_multiplier: Some(other),
+            nontrivial_multiplier: big.abs().copysign(big.re),
+            stable: big.abs() < 1.0,
+            iterations,
+        };
+    }
     let nontrivial = r.map_slope;
     Orbit {
         revolution: r,
         multipliers: eigenvalues_2x2(&r.monodromy),
+        bristle_multiplier: None,
         nontrivial_multiplier: nontrivial,
         stable: nontrivial.abs() < 1.0,
         iterations,

@@ -2,6 +2,7 @@
 //! or from a time run), pseudo-arclength along sliding orbits, the bisection of a
 //! grazing, stick–slip orbits in p; each transition a bounded piece of work.
 
+use super::reading::check_multipliers;
 use super::tracer::{settled_section, Eval, Tracer};
 use super::{Branch, BranchPoint, EquilibriumPoint, Special, SpecialKind, GRID_PER_STEP};
 use crate::cycle::shoot::{find_orbit, Multiplier, Orbit};
@@ -45,6 +46,13 @@ pub(super) enum State {
 /// Bisections of a grazing at most.
 const GRAZE_ITERS: u32 = 40;
 
+/// With LuGre, a sliding orbit whose multiplier exceeds this [-] is at the edge of the
+/// bristles' creep: there the return map steepens without bound (a slightly larger
+/// orbit creeps and forgets its start), the smooth counterpart of the static law's
+/// grazing corner. On the laboratory belt the multiplier grows from 1 at the Hopf point
+/// to 10³ within 30 % of the belt speed, and then by 1 % per 10⁻⁶ m/s.
+const CREEP_WALL: f64 = 1e3;
+
 /// Ends the branch with `why`.
 fn done(out: &mut Branch, why: &str) -> State {
     out.end += why;
@@ -68,7 +76,7 @@ pub(super) fn advance(
                 // The reach scale: the largest at which a harmonic orbit grazes.
                 tr.u_s = tr.u_s.max(b.speed_m_s().abs() / b.omega_rad_s());
                 let e = b.equilibrium();
-                grid.push((p, e.effective_damping_ns_m));
+                grid.push((p, b.hopf_indicator()));
                 out.equilibrium.push(EquilibriumPoint {
                     value: p,
                     stable: e.stable,
@@ -118,22 +126,22 @@ fn start_from_hopf(tr: &mut Tracer<'_>, out: &mut Branch) -> State {
         return done(out, "the Hopf point's block is refused");
     };
     let omega = b.omega_rad_s();
-    let m = b.block.mass_kg;
     let eq = b.equilibrium();
-    // α'(p) by a central difference of −c_eff/(2m).
+    // α'(p) by a central difference of the crossing pair's real part.
     let dp = 1e-6 * tr.span();
     let alpha = |p: f64| {
         tr.belt(p)
-            .map(|b| -b.equilibrium().effective_damping_ns_m / (2.0 * m))
+            .map(|b| b.critical_rate_1_s())
             .unwrap_or(f64::NAN)
     };
     let d_alpha = (alpha(h.value + dp) - alpha(h.value - dp)) / (2.0 * dp);
     out.branch.push(BranchPoint {
         value: h.value,
-        period_s: std::f64::consts::TAU / omega,
+        period_s: std::f64::consts::TAU / b.pair_frequency_rad_s(),
         amplitude_m_s: 0.0,
         peak_displacement_m: eq.displacement_m,
         multipliers: [Multiplier { re: 1.0, im: 0.0 }; 2],
+        bristle_multiplier: None,
         max_velocity_m_s: 0.0,
         min_velocity_m_s: 0.0,
         stable: false,
@@ -269,6 +277,16 @@ fn slip_step(
             }
             check_multipliers(&e.orbit, &e1.orbit, p1, &mut out.special);
             out.branch.push(BranchPoint::of(p1, &e1.orbit));
+            if e1.orbit.revolution.bristle.is_some() && e1.orbit.multipliers[1].abs() > CREEP_WALL {
+                out.special.push(Special {
+                    value: p1,
+                    kind: SpecialKind::Grazing,
+                });
+                return done(
+                    out,
+                    "the cycle reaches the bristles' creep (its multiplier passes 10³): LuGre's smooth grazing, beyond which the branch turns too steeply to follow",
+                );
+            }
             if u1 < 1e-3 * tr.u_s {
                 return done(out, "the branch returns to steady sliding");
             }
@@ -286,23 +304,29 @@ fn slip_step(
             };
         }
     }
+    // LuGre's orbits have no discrete stick and so no grazing corner: an orbit that
+    // creeps is followed on in p as the stick–slip orbits are, and a failed corrector
+    // takes a shorter step.
+    if tr.belt(p).is_ok_and(|b| b.block.friction.lugre().is_some()) {
+        if let Some((u1, p1, e1, _)) = found {
+            if (tr.lo..=tr.hi).contains(&p1) && p1 != p {
+                out.branch.push(BranchPoint::of(p1, &e1.orbit));
+                return State::Stick {
+                    u: u1,
+                    p: p1,
+                    o: e1.orbit,
+                    dir: if p1 > p { 1.0 } else { -1.0 },
+                    du_dp: (u1 - u) / (p1 - p),
+                };
+            }
+        }
+        return shorter_step(out, (u, p, e), t, ds);
+    }
     // A stick–slip orbit or none: is the branch at a grazing?
     let v_b = tr.belt(p).map(|b| b.speed_m_s()).unwrap_or(f64::NAN);
     let near = e.orbit.revolution.max_velocity_m_s >= 0.95 * v_b;
     if found.is_none() && !near {
-        if ds < 1e-7 {
-            return done(
-                out,
-                "the corrector fails: the branch cannot be followed further",
-            );
-        }
-        return State::Slip {
-            u,
-            p,
-            e,
-            t,
-            ds: 0.5 * ds,
-        };
+        return shorter_step(out, (u, p, e), t, ds);
     }
     // Two starts for the secant on Γ: this orbit's p, and p where its margin
     // v_b − max ẏ, extrapolated from the orbit before, reaches 0.
@@ -332,6 +356,23 @@ fn slip_step(
             out,
             "the grazing orbit cannot be traced ahead of the last sliding orbit",
         ),
+    }
+}
+
+/// The same point again with half the step, or the end where the step is below 10⁻⁷.
+fn shorter_step(out: &mut Branch, (u, p, e): (f64, f64, Eval), t: (f64, f64), ds: f64) -> State {
+    if ds < 1e-7 {
+        return done(
+            out,
+            "the corrector fails: the branch cannot be followed further",
+        );
+    }
+    State::Slip {
+        u,
+        p,
+        e,
+        t,
+        ds: 0.5 * ds,
     }
 }
 
@@ -439,6 +480,27 @@ fn stick_step(
             tr.newton_orbit_at(p1, guess)
                 .filter(|(u1, _)| (u1 - guess).abs() < near)
         });
+    // With LuGre a creep that outlasts the revolution's time ends the branch; any other
+    // failure is the orbit ceasing, bisected below.
+    if found.is_none() {
+        let outlasts = tr.belt(p1).is_ok_and(|b| {
+            b.block.friction.lugre().is_some()
+                && matches!(
+                    crate::cycle::shoot::revolution(
+                        &b,
+                        b.equilibrium().displacement_m + guess,
+                        &tr.opts.cycle
+                    ),
+                    Err(CycleError::NoReturn { .. })
+                )
+        });
+        if outlasts {
+            return done(
+                out,
+                "the creep outlasts the natural periods a revolution may take (CycleOptions::max_periods)",
+            );
+        }
+    }
     let Some((u1, o1)) = found else {
         // No orbit continues the branch at p1: bisect for where it ends.
         let (mut a, mut b) = (p, p1);
@@ -489,63 +551,4 @@ fn stick_step(
         dir,
         du_dp: (u1 - u) / (p1 - p),
     }
-}
-
-/// A multiplier through −1 or a complex pair through the unit circle between two
-/// consecutive orbits.
-fn check_multipliers(a: &Orbit, b: &Orbit, value: f64, special: &mut Vec<Special>) {
-    let (ma, mb) = (a.multipliers[1], b.multipliers[1]);
-    if ma.im == 0.0 && mb.im == 0.0 && (ma.re + 1.0 > 0.0) != (mb.re + 1.0 > 0.0) {
-        special.push(Special {
-            value,
-            kind: SpecialKind::PeriodDoubling,
-        });
-    }
-    if (ma.im != 0.0 || mb.im != 0.0) && (ma.abs() < 1.0) != (mb.abs() < 1.0) {
-        special.push(Special {
-            value,
-            kind: SpecialKind::Torus,
-        });
-    }
-}
-
-/// Where stable sliding and a stable cycle coexist: the stable branch points over
-/// stable sliding, their range widened to the special points (Hopf, fold, grazing)
-/// next to its ends.
-pub(super) fn hysteresis(
-    tr: &Tracer<'_>,
-    branch: &[BranchPoint],
-    special: &[Special],
-) -> Option<(f64, f64)> {
-    let both: Vec<f64> = branch
-        .iter()
-        .filter(|b| b.stable && b.amplitude_m_s > 0.0)
-        .filter(|b| {
-            tr.belt(b.value)
-                .map(|s| s.equilibrium().stable)
-                .unwrap_or(false)
-        })
-        .map(|b| b.value)
-        .collect();
-    let lo = both.iter().copied().fold(f64::INFINITY, f64::min);
-    let hi = both.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    if !(lo <= hi) {
-        return None;
-    }
-    let gap = 3.0 * tr.span() / tr.opts.points.max(2) as f64;
-    let snap = |x: f64, below: bool| {
-        special
-            .iter()
-            .map(|s| s.value)
-            .filter(|&v| {
-                if below {
-                    v <= x && x - v <= gap
-                } else {
-                    v >= x && v - x <= gap
-                }
-            })
-            .min_by(|a, b| (a - x).abs().total_cmp(&(b - x).abs()))
-            .unwrap_or(x)
-    };
-    Some((snap(lo, true), snap(hi, false)))
 }

@@ -25,6 +25,13 @@
 //! Where the branch from a Hopf point finds no stick–slip orbit at all, a second branch
 //! (`segment` 1) starts from a time run at an end of the range where sliding is unstable.
 //!
+//! **LuGre.** Its orbits are the reduced map's ([`crate::cycle::bristle`]); they have
+//! no grazing corner, so the sliding branch is followed by pseudo-arclength until its
+//! multiplier passes 10³ at the edge of the creep (marked as a grazing), and an orbit
+//! that creeps is followed in p as the stick–slip orbits are, by Newton's method from
+//! the last one (its P̃' ≈ 0). The Hopf points are the sign changes of the cubic's
+//! growth rate ([`crate::cycle::Belt::hopf_indicator`]).
+//!
 //! **Start.** At a Hopf point in the range (a sign change of c + N μ'(v_b) on the
 //! equilibrium grid, bisected): the first orbits at small fixed reach u, each solved for
 //! p by the secant method from the normal form's prediction p_H − a r²/α'(p_H). With no
@@ -32,6 +39,7 @@
 //! of the model driver reaches from the given start, at the range's first end.
 
 mod march;
+mod reading;
 mod tracer;
 
 pub use tracer::settled_section;
@@ -107,17 +115,22 @@ pub struct BranchPoint {
     pub amplitude_m_s: f64,
     /// Largest y [m].
     pub peak_displacement_m: f64,
-    /// Floquet multipliers, the trivial one (≈ 1) first.
+    /// Floquet multipliers, the trivial one (≈ 1) first (with LuGre: then the return
+    /// map's larger in modulus).
     pub multipliers: [Multiplier; 2],
+    /// With LuGre: the return map's other multiplier; `None` with a static law.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bristle_multiplier: Option<Multiplier>,
     /// Largest ẏ [m/s] (v_b where the orbit sticks; below it, the margin to grazing).
     pub max_velocity_m_s: f64,
     /// Smallest ẏ [m/s].
     pub min_velocity_m_s: f64,
-    /// |P'| < 1.
+    /// |P'| < 1 (with LuGre: both of the return map's multipliers inside the unit
+    /// circle).
     pub stable: bool,
-    /// The orbit sticks.
+    /// The orbit sticks (with LuGre: creeps, |v_rel| < 0.1 v_S, at some time).
     pub has_stick: bool,
-    /// Time stuck per period [s].
+    /// Time stuck per period [s] (with LuGre: time creeping).
     pub stick_time_s: f64,
     /// y₀ on the section [m] (to start a run on the orbit).
     pub section_displacement_m: f64,
@@ -128,17 +141,19 @@ pub struct BranchPoint {
 
 impl BranchPoint {
     fn of(value: f64, o: &Orbit) -> Self {
+        let creep = o.revolution.bristle.map(|b| b.creep_time_s);
         BranchPoint {
             value,
             period_s: o.period_s(),
             amplitude_m_s: o.amplitude_m_s(),
             peak_displacement_m: o.peak_displacement_m(),
             multipliers: o.multipliers,
+            bristle_multiplier: o.bristle_multiplier,
             max_velocity_m_s: o.revolution.max_velocity_m_s,
             min_velocity_m_s: o.revolution.min_velocity_m_s,
             stable: o.stable,
             has_stick: o.has_stick(),
-            stick_time_s: o.revolution.stick_time_s,
+            stick_time_s: creep.unwrap_or(o.revolution.stick_time_s),
             section_displacement_m: o.revolution.y0_m,
             segment: 0,
         }
@@ -284,7 +299,8 @@ impl<'a> Continuer<'a> {
             }
         }
         if matches!(self.state, State::Done) && self.out.hysteresis.is_none() {
-            self.out.hysteresis = march::hysteresis(&self.tr, &self.out.branch, &self.out.special);
+            self.out.hysteresis =
+                reading::hysteresis(&self.tr, &self.out.branch, &self.out.special);
         }
         Ok(!matches!(self.state, State::Done))
     }

@@ -123,8 +123,15 @@ impl Tracer<'_> {
     /// lies on the stick's limit (R = −μ_h N, a knife edge between sticking and slipping
     /// on), the confirming revolution starts 10⁻⁹ to 10⁻⁴ of the reach scale to either
     /// side, the nearest that sticks. Newton's method in u alone could land on a sliding orbit beside it.
+    /// With LuGre, whose creep does not forget the start exactly, the creeping orbit is
+    /// the one Newton's method finds from `u_guess` (P̃' ≈ 0 there: two revolutions).
     pub fn stick_orbit_at(&mut self, p: f64, u_guess: f64) -> Option<(f64, Orbit)> {
         let b = self.belt(p).ok()?;
+        if b.block.friction.lugre().is_some() {
+            return self
+                .newton_orbit_at(p, u_guess)
+                .filter(|(_, o)| o.has_stick());
+        }
         let y_eq = b.equilibrium().displacement_m;
         let mut u = u_guess.max(1e-6 * self.u_s);
         for _ in 0..16 {
@@ -174,10 +181,10 @@ impl Tracer<'_> {
         None
     }
 
-    /// Hopf points of steady sliding on the grid (p, c + s N μ'(v_b)), bisected to
-    /// adjacent floating-point values.
+    /// Hopf points of steady sliding on the grid (p, [`Belt::hopf_indicator`]), bisected
+    /// to adjacent floating-point values.
     pub fn hopf_points(&self, grid: &[(f64, f64)]) -> Vec<Hopf> {
-        let c_eff = |p: f64| self.belt(p).map(|b| b.equilibrium().effective_damping_ns_m);
+        let c_eff = |p: f64| self.belt(p).map(|b| b.hopf_indicator());
         let mut out = Vec::new();
         for w in grid.windows(2) {
             let ((p0, c0), (p1, c1)) = (w[0], w[1]);
@@ -202,12 +209,29 @@ impl Tracer<'_> {
                 continue;
             };
             let v = belt.speed_m_s();
-            let d = belt.block.friction.derivatives(v);
-            let scale = belt.block.normal_force_n / (16.0 * belt.block.mass_kg)
-                * (d[1].abs() / (v * v) + d[2].abs() / v + d[3].abs());
+            let kind = match belt.block.friction.lugre() {
+                // By differences: degenerate where a is within ten times the change
+                // that doubling their step makes.
+                Some(l) => {
+                    let err = belt
+                        .lugre_lyapunov(l, 2e-3)
+                        .map_or(f64::INFINITY, |a2| (a2 - lc).abs());
+                    if lc.abs() <= 10.0 * err {
+                        HopfKind::Degenerate
+                    } else {
+                        HopfKind::of(lc, 0.0)
+                    }
+                }
+                None => {
+                    let d = belt.block.friction.derivatives(v);
+                    let scale = belt.block.normal_force_n / (16.0 * belt.block.mass_kg)
+                        * (d[1].abs() / (v * v) + d[2].abs() / v + d[3].abs());
+                    HopfKind::of(lc, scale)
+                }
+            };
             out.push(Hopf {
                 value: p,
-                kind: HopfKind::of(lc, scale),
+                kind,
                 lyapunov_coefficient: lc,
                 branch_kind: None,
             });
@@ -217,7 +241,9 @@ impl Tracer<'_> {
 }
 
 /// The last crossing of the section, y [m], in a time run of `b` from `start` (y [m],
-/// ẏ [m/s]) over 60 natural periods: the model driver, independent of the shooting.
+/// ẏ [m/s]) over 60 natural periods (with LuGre at least five times the creep's
+/// loading time 2 N g_max/(k v_b), at most 2000 periods): the model driver,
+/// independent of the shooting.
 pub fn settled_section(b: &Belt, start: (f64, f64)) -> Option<f64> {
     let mut o = b.oscillator();
     o.y0_m = start.0;
@@ -230,7 +256,15 @@ pub fn settled_section(b: &Belt, start: (f64, f64)) -> Option<f64> {
         max_steps: 2_000_000,
         ..Options::default()
     };
-    let run = simulate(&o, 60.0 * period, 1.0 / period, &opts).ok()?;
+    let duration = match b.block.friction.lugre() {
+        Some(l) => {
+            let load = 2.0 * b.block.normal_force_n * l.g_max()
+                / (b.block.stiffness_n_m * b.speed_m_s().abs());
+            (5.0 * load).clamp(60.0 * period, 2000.0 * period)
+        }
+        None => 60.0 * period,
+    };
+    let run = simulate(&o, duration, 1.0 / period, &opts).ok()?;
     let y_eq = b.equilibrium().displacement_m;
     run.events
         .iter()
