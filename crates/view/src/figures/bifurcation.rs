@@ -373,10 +373,15 @@ pub fn diagram_summary(c: &Continuation) -> String {
     };
     if let Some(h) = c.hopf {
         o += &format!(
-            " Steady sliding loses stability at the Hopf point {:.4}{unit} ({}; first Lyapunov coefficient {:.3e} s/m²).",
+            " Steady sliding loses stability at the Hopf point {:.4}{unit} ({}; first Lyapunov coefficient {:.3e} s/m²{}).",
             h.value,
             kind(h.kind),
-            h.lyapunov_coefficient
+            h.lyapunov_coefficient,
+            if c.branch.iter().any(|p| p.bristle_multiplier.is_some()) {
+                ", by Kuznetsov's projection formula on (y, ẏ, z)"
+            } else {
+                ""
+            }
         );
     } else {
         o += " No Hopf point in the range.";
@@ -387,7 +392,15 @@ pub fn diagram_summary(c: &Continuation) -> String {
             .filter(move |s| s.kind == k)
             .map(|s| s.value)
     };
-    for g in at(SpecialKind::Grazing) {
+    // LuGre's orbits carry their bristles' multiplier; their grazing is the edge of the
+    // creep (physics::cycle::continuation).
+    let lugre = c.branch.iter().any(|p| p.bristle_multiplier.is_some());
+    for g in at(SpecialKind::Grazing).filter(|_| lugre) {
+        o += &format!(
+            " At {g:.4}{unit} the branch meets the edge of the bristles' creep (|v_rel| < 0.1 v_S), LuGre's smooth counterpart of a grazing: a sliding cycle whose multiplier passes 10³ there, or a creeping one that ceases."
+        );
+    }
+    for g in at(SpecialKind::Grazing).filter(|_| !lugre) {
         let fold = at(SpecialKind::Fold).any(|f| f == g);
         o += &format!(
             " {} at {g:.4}{unit}: the orbit touches v_rel = 0{}.",
