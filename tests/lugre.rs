@@ -391,3 +391,29 @@ fn the_continuation_takes_lugre_round_its_hopf_point() {
         "{from}..{to}"
     );
 }
+
+#[test]
+fn the_cost_estimate_follows_random_lugre_runs() {
+    // Off the presets, with either solver: the estimate's step count within a factor
+    // 0.5 to 10 of the steps taken (the page asks before a run it thinks would block it,
+    // and learns its own speed from the ratio).
+    let mut rng = Rng(0x5eed_1234_abcd_ef01);
+    for case in 0..12 {
+        let mut s = random_lugre(&mut rng, case % 2 == 0);
+        if case % 3 == 0 {
+            s.integrator = Integrator::Dopri5;
+        }
+        let mut e = study::Engine::default();
+        let est = e.estimate(&s).unwrap();
+        let r = e.run(&s).unwrap();
+        assert_eq!(est.rodas4, r.response.rodas4, "case {case}");
+        let steps = f64::from(r.response.steps_accepted + r.response.steps_rejected);
+        let ratio = est.ode_steps / steps;
+        assert!(
+            (0.5..10.0).contains(&ratio),
+            "case {case}: {} estimated, {steps} taken, for {}",
+            est.ode_steps,
+            s.to_query()
+        );
+    }
+}

@@ -31,11 +31,18 @@ const INITIAL_SPEED: f64 = 1.5;
 /// What makes a run expensive, in words.
 fn cost_words(e: &study::engine::CostEstimate) -> String {
     let mut parts = vec![
-        format!("{:.0} solver steps", e.ode_steps),
+        format!(
+            "{:.0} solver steps{}",
+            e.ode_steps,
+            if e.rodas4 { " (RODAS4)" } else { "" }
+        ),
         format!("{:.0} samples", e.samples),
     ];
     if !e.modal_cached {
         parts.push(format!("{} beam elements", e.elements));
+    }
+    if e.laboratory_ms > 0.0 {
+        parts.push("LuGre's laboratory experiments".to_string());
     }
     parts.join(", ")
 }

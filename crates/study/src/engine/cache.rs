@@ -194,6 +194,13 @@ impl Cache {
         Ok(a)
     }
 
+    /// Whether the laboratory of `law` at `normal_force_n` [N] and `mass_kg` [kg] is held.
+    pub(super) fn lab_cached(&self, law: &LuGre, normal_force_n: f64, mass_kg: f64) -> bool {
+        self.lugre_lab
+            .as_ref()
+            .is_some_and(|(k, _)| *k == (*law, normal_force_n, mass_kg))
+    }
+
     /// LuGre's laboratory experiments at normal force `normal_force_n` [N] and mass
     /// `mass_kg` [kg].
     pub(super) fn lugre_lab(

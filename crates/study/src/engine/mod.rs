@@ -43,8 +43,10 @@ use physics::resonance;
 use cache::Cache;
 pub use cache::StageCounts;
 pub use cost::{
-    CostEstimate, COST_MS_FIXED, COST_MS_MODAL, COST_MS_PER_ELEMENT, COST_MS_PER_SAMPLE,
-    COST_MS_PER_SOLID_ENTRY, COST_MS_PER_STEP, STEPS_PER_PERIOD,
+    CostEstimate, COST_MS_FIXED, COST_MS_LUGRE_LAB, COST_MS_LUGRE_LAB_PER_DECADE, COST_MS_MODAL,
+    COST_MS_PER_ELEMENT, COST_MS_PER_LUGRE_DOPRI5_STEP, COST_MS_PER_RODAS4_STEP,
+    COST_MS_PER_SAMPLE, COST_MS_PER_SOLID_ENTRY, COST_MS_PER_STEP, RODAS4_STEPS_PER_PERIOD,
+    STEPS_PER_PERIOD,
 };
 pub use coupling::LOCUS_POINTS;
 pub use setup::{setup, Setup};
@@ -155,9 +157,7 @@ impl Engine {
     /// Estimates what [`Engine::run`] of `s` will cost, without running it (see
     /// [`cost::estimate`]).
     pub fn estimate(&self, s: &Scenario) -> Result<CostEstimate, Error> {
-        cost::estimate(s, |k| {
-            self.cache.modal.as_ref().is_some_and(|(c, _)| c == k)
-        })
+        cost::estimate(s, &self.cache)
     }
 
     /// Runs the chain: every stage the scenario has.

@@ -134,3 +134,34 @@ fn the_ridge_is_the_ring_down_and_ends_with_it() {
     // The ring decays with τ ≈ 0.07 s: no line stands out of the floor after 2 s.
     assert!(g.ridge.iter().all(|p| p.t_s < 2.0));
 }
+
+#[test]
+fn the_estimate_knows_lugres_integrator_and_its_laboratory() {
+    // Each preset with the solver auto picks and with the other one: the estimate names
+    // the solver the run takes, counts no fewer steps than it takes (and not ten times
+    // more), and charges the laboratory until the engine holds it.
+    let cases = [
+        (Scenario::lugre_brake(), "auto"),
+        (Scenario::lugre_stick_slip(), "auto"),
+        (Scenario::lugre_stick_slip(), "dopri5"),
+    ];
+    for (base, integrator) in cases {
+        let mut s = base;
+        s.apply_pairs([("integrator", integrator), ("max_steps", "10000000")])
+            .unwrap();
+        let mut e = Engine::default();
+        let est = e.estimate(&s).unwrap();
+        assert!(est.laboratory_ms >= COST_MS_LUGRE_LAB, "{est:?}");
+        let r = e.run(&s).unwrap();
+        assert_eq!(est.rodas4, r.response.rodas4, "{integrator}");
+        let steps = f64::from(r.response.steps_accepted + r.response.steps_rejected);
+        assert!(
+            est.ode_steps >= steps && est.ode_steps < 10.0 * steps,
+            "{integrator}: {} estimated, {steps} taken",
+            est.ode_steps
+        );
+        let again = e.estimate(&s).unwrap();
+        assert_eq!(again.laboratory_ms, 0.0);
+        assert!(again.native_ms < est.native_ms);
+    }
+}
