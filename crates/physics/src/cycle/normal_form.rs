@@ -26,7 +26,7 @@
 //! 1. Yu. A. Kuznetsov, *Elements of Applied Bifurcation Theory*, 3rd ed., Springer
 //!    2004, §3.5 (the projection formula), §10.2 (its use with difference formulas).
 
-use nalgebra::{Complex, DMatrix, DVector};
+use nalgebra::Complex;
 
 type C64 = Complex<f64>;
 
@@ -36,7 +36,10 @@ type C64 = Complex<f64>;
 /// `f` writes F(x) into its second argument; `jac` is ∂F/∂x at x* (row-major n × n);
 /// `omega_rad_s` is the crossing pair's frequency ω; `h` is the difference step in the
 /// units of x_k (a small fraction of the scale on which F bends). `None` where the pair
-/// ±iω is not an eigenvalue of the Jacobian to a millionth of ω, or a solve is singular.
+/// ±iω is not an eigenvalue of the Jacobian (the last pivot of A − iω, eliminated with
+/// complete pivoting, above 10⁻⁸ of its largest entry plus 10⁻⁶ ω), or a solve is
+/// singular. The small complex systems are solved here by Gaussian elimination: the
+/// page's wasm does not carry nalgebra's complex SVD and LU for them (25 KiB raw).
 pub fn first_lyapunov(
     f: &dyn Fn(&[f64], &mut [f64]),
     x_star: &[f64],
@@ -49,21 +52,34 @@ pub fn first_lyapunov(
     if jac.len() != n * n || k >= n || !(omega_rad_s > 0.0 && h > 0.0) {
         return None;
     }
-    let a = DMatrix::from_row_slice(n, n, jac).map(|x| C64::new(x, 0.0));
+    let a: Vec<C64> = jac.iter().map(|&x| C64::new(x, 0.0)).collect();
     let iw = C64::new(0.0, omega_rad_s);
-    let eye = DMatrix::<C64>::identity(n, n);
-    let mut q = null_vector(&(&a - &eye * iw), omega_rad_s)?;
+    let shifted = |s: C64, transpose: bool| -> Vec<C64> {
+        (0..n * n)
+            .map(|ij| {
+                let (i, j) = (ij / n, ij % n);
+                let x = if transpose { a[j * n + i] } else { a[ij] };
+                if i == j {
+                    x - s
+                } else {
+                    x
+                }
+            })
+            .collect()
+    };
+    let mut q = null_vector(&shifted(iw, false), n, omega_rad_s)?;
     let scale = q[k].norm();
     if scale == 0.0 {
         return None;
     }
-    q /= C64::new(2.0 * scale, 0.0);
-    let mut p = null_vector(&(a.transpose() + &eye * iw), omega_rad_s)?;
-    let pq = p.dotc(&q);
+    q.iter_mut().for_each(|c| *c /= 2.0 * scale);
+    let mut p = null_vector(&shifted(-iw, true), n, omega_rad_s)?;
+    let dotc = |x: &[C64], y: &[C64]| -> C64 { x.iter().zip(y).map(|(a, b)| a.conj() * b).sum() };
+    let pq = dotc(&p, &q);
     if pq.norm() == 0.0 {
         return None;
     }
-    p /= pq.conj();
+    p.iter_mut().for_each(|c| *c /= pq.conj());
 
     let u: Vec<f64> = q.iter().map(|c| c.re).collect();
     let v: Vec<f64> = q.iter().map(|c| c.im).collect();
@@ -71,7 +87,7 @@ pub fn first_lyapunov(
     let buu = forms.b_diag(&u);
     let bvv = forms.b_diag(&v);
     let buv = forms.b(&u, &v);
-    let b_q_qbar: Vec<f64> = (0..n).map(|i| buu[i] + bvv[i]).collect();
+    let b_q_qbar: Vec<C64> = (0..n).map(|i| C64::new(buu[i] + bvv[i], 0.0)).collect();
     let b_q_q: Vec<C64> = (0..n)
         .map(|i| C64::new(buu[i] - bvv[i], 2.0 * buv[i]))
         .collect();
@@ -79,42 +95,93 @@ pub fn first_lyapunov(
     let c3v = forms.c3(&v);
     let cuuv = forms.c_uuv(&u, &v, &c3v);
     let cvvu = forms.c_uuv(&v, &u, &c3u);
-    let c_q_q_qbar = DVector::from_iterator(
-        n,
-        (0..n).map(|i| C64::new(c3u[i] + cvvu[i], cuuv[i] + c3v[i])),
-    );
+    let c_q_q_qbar: Vec<C64> = (0..n)
+        .map(|i| C64::new(c3u[i] + cvvu[i], cuuv[i] + c3v[i]))
+        .collect();
     // A⁻¹ B(q, q̄) (real) and (2iω − A)⁻¹ B(q, q).
-    let r1 = a.clone().lu().solve(&DVector::from_iterator(
-        n,
-        b_q_qbar.iter().map(|&x| C64::new(x, 0.0)),
-    ))?;
-    let r2 = (&eye * (iw * 2.0) - &a)
-        .lu()
-        .solve(&DVector::from_vec(b_q_q))?;
+    let r1 = solve(a.clone(), n, b_q_qbar)?;
+    let minus_a = shifted(iw * 2.0, false).into_iter().map(|x| -x).collect();
+    let r2 = solve(minus_a, n, b_q_q)?;
     let term2 = forms.b_complex(&u, &v, &r1, 1.0);
     let term3 = forms.b_complex(&u, &v, &r2, -1.0);
-    let c1 = p.dotc(&c_q_q_qbar) * 0.5 - p.dotc(&term2) + p.dotc(&term3) * 0.5;
+    let c1 = dotc(&p, &c_q_q_qbar) * 0.5 - dotc(&p, &term2) + dotc(&p, &term3) * 0.5;
     c1.re.is_finite().then_some(c1.re)
 }
 
-/// The unit null vector of the n × n matrix `m` (rank n − 1 at a Hopf point): the right
-/// singular vector of its smallest singular value, if that is below 10⁻⁶ ω.
-fn null_vector(m: &DMatrix<C64>, omega: f64) -> Option<DVector<C64>> {
-    let n = m.nrows();
-    let svd = m.clone().svd(false, true);
-    let v_t = svd.v_t?;
-    let (i, s) = svd
-        .singular_values
-        .iter()
-        .enumerate()
-        .min_by(|a, b| a.1.total_cmp(b.1))?;
-    if !(*s <= 1e-6 * omega) {
+/// Solves M x = b for the n × n matrix `m` (row-major) by Gaussian elimination with
+/// partial pivoting; `None` if a pivot vanishes.
+fn solve(mut m: Vec<C64>, n: usize, mut b: Vec<C64>) -> Option<Vec<C64>> {
+    for k in 0..n {
+        let piv = (k..n).max_by(|&i, &j| m[i * n + k].norm().total_cmp(&m[j * n + k].norm()))?;
+        if m[piv * n + k].norm() == 0.0 {
+            return None;
+        }
+        for j in 0..n {
+            m.swap(k * n + j, piv * n + j);
+        }
+        b.swap(k, piv);
+        for i in k + 1..n {
+            let l = m[i * n + k] / m[k * n + k];
+            for j in k..n {
+                let t = m[k * n + j];
+                m[i * n + j] -= l * t;
+            }
+            let t = b[k];
+            b[i] -= l * t;
+        }
+    }
+    for k in (0..n).rev() {
+        let s: C64 = (k + 1..n).map(|j| m[k * n + j] * b[j]).sum();
+        b[k] = (b[k] - s) / m[k * n + k];
+    }
+    Some(b)
+}
+
+/// The unit null vector of the n × n matrix `m` (row-major, rank n − 1 at a Hopf point)
+/// by Gaussian elimination with complete pivoting: the last pivot must vanish, to
+/// 10⁻⁸ of the largest entry plus 10⁻⁶ ω, and the free unknown is set to 1.
+fn null_vector(m: &[C64], n: usize, omega: f64) -> Option<Vec<C64>> {
+    let mut a = m.to_vec();
+    let big = a.iter().map(|c| c.norm()).fold(0.0, f64::max);
+    let mut col: Vec<usize> = (0..n).collect();
+    for k in 0..n.saturating_sub(1) {
+        let (pi, pj) = (k..n)
+            .flat_map(|i| (k..n).map(move |j| (i, j)))
+            .max_by(|&(i, j), &(r, c)| a[i * n + j].norm().total_cmp(&a[r * n + c].norm()))?;
+        if a[pi * n + pj].norm() == 0.0 {
+            return None;
+        }
+        for j in 0..n {
+            a.swap(k * n + j, pi * n + j);
+        }
+        for i in 0..n {
+            a.swap(i * n + k, i * n + pj);
+        }
+        col.swap(k, pj);
+        for i in k + 1..n {
+            let l = a[i * n + k] / a[k * n + k];
+            for j in k..n {
+                let t = a[k * n + j];
+                a[i * n + j] -= l * t;
+            }
+        }
+    }
+    let last = a[n * n - 1].norm();
+    if !(last <= 1e-8 * big + 1e-6 * omega) {
         return None;
     }
-    Some(DVector::from_iterator(
-        n,
-        (0..n).map(|j| v_t[(i, j)].conj()),
-    ))
+    let mut x = vec![C64::new(0.0, 0.0); n];
+    x[n - 1] = C64::new(1.0, 0.0);
+    for k in (0..n - 1).rev() {
+        let s: C64 = (k + 1..n).map(|j| a[k * n + j] * x[j]).sum();
+        x[k] = -s / a[k * n + k];
+    }
+    let norm = x.iter().map(|c| c.norm_sqr()).sum::<f64>().sqrt();
+    let mut out = vec![C64::new(0.0, 0.0); n];
+    for (k, &c) in col.iter().enumerate() {
+        out[c] = x[k] / norm;
+    }
+    Some(out)
 }
 
 /// F's multilinear forms at x by differences of step h (module doc).
@@ -152,16 +219,14 @@ impl Forms<'_> {
 
     /// B(u + i·sign·v, w) for complex w = re + i im: with sign = +1 that is B(q, w),
     /// with −1 B(q̄, w).
-    fn b_complex(&self, u: &[f64], v: &[f64], w: &DVector<C64>, sign: f64) -> DVector<C64> {
+    fn b_complex(&self, u: &[f64], v: &[f64], w: &[C64], sign: f64) -> Vec<C64> {
         let wr: Vec<f64> = w.iter().map(|c| c.re).collect();
         let wi: Vec<f64> = w.iter().map(|c| c.im).collect();
         let (b_u_wr, b_v_wi) = (self.b(u, &wr), self.b(v, &wi));
         let (b_u_wi, b_v_wr) = (self.b(u, &wi), self.b(v, &wr));
-        DVector::from_iterator(
-            u.len(),
-            (0..u.len())
-                .map(|i| C64::new(b_u_wr[i] - sign * b_v_wi[i], b_u_wi[i] + sign * b_v_wr[i])),
-        )
+        (0..u.len())
+            .map(|i| C64::new(b_u_wr[i] - sign * b_v_wi[i], b_u_wi[i] + sign * b_v_wr[i]))
+            .collect()
     }
 
     /// C(u, u, u).
