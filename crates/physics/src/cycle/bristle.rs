@@ -32,9 +32,9 @@
 
 use numerics::ode::{rosenbrock, Control, DenseStep, OdeSystem, Options};
 
+use super::belt::{Belt, CycleError, CycleOptions};
 use super::floquet::{eigenvalues_2x2, Multiplier};
 use super::probe::{self, bisect};
-use super::{Belt, CycleError, CycleOptions};
 use crate::block::oscillator::FrictionOscillator;
 use crate::friction::lugre::{LuGre, STICK_FRACTION};
 

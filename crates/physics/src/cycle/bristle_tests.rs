@@ -9,7 +9,10 @@ use numerics::ode::Options;
 use super::bristle::pass;
 use super::continuation::settled_section;
 use super::*;
+use crate::block::Block;
+use crate::friction::FrictionSpeed;
 use crate::friction::{FrictionCurve, LuGre};
+use crate::wheel::WheelMotion;
 
 /// Canudas de Wit et al.'s stick–slip example: 1 kg on 2 N/m, Table I at N = 1 N.
 pub(crate) fn lab(v_b: f64) -> Belt {

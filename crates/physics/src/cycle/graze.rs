@@ -13,8 +13,8 @@
 
 use numerics::ode::{integrate, Control, DenseStep, OdeSystem};
 
+use super::belt::{Belt, CycleOptions};
 use super::shoot::{slip_options, SlipFlow};
-use super::{Belt, CycleOptions};
 use crate::friction::FrictionSpeed;
 
 /// Forward slip (direction +1) of the block alone, or its time reversal.

@@ -14,9 +14,9 @@
 
 use numerics::ode::{integrate, Control, DenseStep, OdeSystem, Options};
 
+use super::belt::{Belt, CycleError, CycleOptions};
 use super::bristle::BristleRevolution;
 pub use super::floquet::{eigenvalues_2x2, Multiplier};
-use super::{Belt, CycleError, CycleOptions};
 use crate::friction::FrictionSpeed;
 
 pub use super::probe::PROBES;

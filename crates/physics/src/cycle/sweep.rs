@@ -11,7 +11,7 @@
 use numerics::events::simulate;
 use numerics::ode::Options;
 
-use super::{Belt, CycleError};
+use super::belt::{Belt, CycleError};
 use crate::contact::{BlockColumn, Phase};
 
 /// What one run of a sweep settled on.

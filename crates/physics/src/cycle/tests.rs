@@ -3,7 +3,10 @@
 
 use super::continuation::SpecialKind;
 use super::*;
+use crate::block::Block;
 use crate::friction::FrictionCurve;
+use crate::friction::FrictionSpeed;
+use crate::wheel::WheelMotion;
 
 /// Popp & Stelter's oscillator: Coulomb μ_K = 0.3, μ_S = 0.45, no damping.
 pub(crate) fn coulomb(v_b: f64) -> Belt {

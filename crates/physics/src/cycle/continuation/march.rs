@@ -5,8 +5,8 @@
 use super::reading::check_multipliers;
 use super::tracer::{settled_section, Eval, Tracer};
 use super::{Branch, BranchPoint, EquilibriumPoint, Special, SpecialKind, GRID_PER_STEP};
+use crate::cycle::belt::{CycleError, HopfKind};
 use crate::cycle::shoot::{find_orbit, Multiplier, Orbit};
-use crate::cycle::{CycleError, HopfKind};
 
 /// Where the continuation stands.
 pub(super) enum State {

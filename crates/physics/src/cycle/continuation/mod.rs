@@ -44,8 +44,8 @@ mod tracer;
 
 pub use tracer::settled_section;
 
+use super::belt::{Belt, CycleError, CycleOptions, HopfKind};
 use super::shoot::{Multiplier, Orbit};
-use super::{Belt, CycleError, CycleOptions, HopfKind};
 use march::State;
 use tracer::Tracer;
 

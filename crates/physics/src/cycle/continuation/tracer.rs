@@ -6,8 +6,8 @@ use numerics::events::simulate;
 use numerics::ode::Options;
 
 use super::{ContinuationOptions, Hopf};
+use crate::cycle::belt::{Belt, CycleError, HopfKind};
 use crate::cycle::shoot::{find_orbit, orbit_of, revolution, Orbit};
-use crate::cycle::{Belt, CycleError, HopfKind};
 
 /// The parameter's blocks, the range, the scales and the work done.
 pub(super) struct Tracer<'a> {
