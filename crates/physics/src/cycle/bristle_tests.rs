@@ -302,3 +302,64 @@ fn random_lugre_belts_close_on_their_time_runs_orbit() {
     eprintln!("{closed} of 8 random belts settled on an orbit");
     assert!(closed >= 3, "{closed} of 8 cases settled on an orbit");
 }
+
+#[test]
+fn the_hopf_coefficient_does_not_depend_on_its_difference_step() {
+    // Softer bristles (σ₀ = 3·10⁴ per newton) on a damped block: the solve
+    // (2iω − A)⁻¹ B(q, q) returns a direction 10⁶ times q's length, whose forms the
+    // differences must take at q's scale (before they did not, and the coefficient
+    // moved between 3.05·10⁶ and 4.89·10⁶ s/m² with the step). Then the first orbits
+    // follow r² = −α/a.
+    let l = LuGre {
+        sigma0_1_m: 3e4,
+        ..LuGre::table_i()
+    };
+    let make = |v: f64| {
+        let mut b = lab(v);
+        b.block.damping_ns_m = 2.0;
+        b.block.friction = FrictionCurve::LuGre(l);
+        b
+    };
+    let (mut a, mut b) = (2.0e-3, 3.5e-3);
+    for _ in 0..100 {
+        let m = 0.5 * (a + b);
+        if (make(m).hopf_indicator() > 0.0) == (make(a).hopf_indicator() > 0.0) {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    let at = make(a);
+    let coeffs: Vec<f64> = [3e-4, 1e-3, 3e-3, 1e-2]
+        .iter()
+        .map(|&frac| at.lugre_lyapunov(&l, frac).unwrap())
+        .collect();
+    for c in &coeffs {
+        assert!((c / coeffs[1] - 1.0).abs() < 1e-3, "{coeffs:?}");
+    }
+    let br = continue_branch(
+        &|v: f64| Ok(make(v)),
+        2.0e-3,
+        3.5e-3,
+        &ContinuationOptions {
+            points: 20,
+            max_points: 4,
+            ..ContinuationOptions::default()
+        },
+    )
+    .unwrap();
+    let h = br.hopf.first().copied().expect("a Hopf point");
+    assert_ne!(h.kind, HopfKind::Degenerate);
+    assert_eq!(h.branch_kind, Some(h.kind));
+    for pt in &br.branch[1..3] {
+        let b = make(pt.value);
+        let predicted = (-b.critical_rate_1_s() / h.lyapunov_coefficient).sqrt();
+        let orbit = find_orbit(&b, pt.section_displacement_m, &CycleOptions::default()).unwrap();
+        let half = 0.5 * (orbit.revolution.max_velocity_m_s - orbit.revolution.min_velocity_m_s);
+        assert!(
+            (half - predicted).abs() < 0.03 * predicted,
+            "v_b {}: {half} vs {predicted}",
+            pt.value
+        );
+    }
+}

@@ -184,6 +184,17 @@ fn null_vector(m: &[C64], n: usize, omega: f64) -> Option<Vec<C64>> {
     Some(out)
 }
 
+/// The factor k that gives k v the length of u (0 where either is zero).
+fn scale_to(u: &[f64], v: &[f64]) -> f64 {
+    let norm = |x: &[f64]| x.iter().map(|a| a * a).sum::<f64>().sqrt();
+    let (nu, nv) = (norm(u), norm(v));
+    if nu > 0.0 && nv > 0.0 {
+        nu / nv
+    } else {
+        0.0
+    }
+}
+
 /// F's multilinear forms at x by differences of step h (module doc).
 struct Forms<'a> {
     f: &'a dyn Fn(&[f64], &mut [f64]),
@@ -209,12 +220,19 @@ impl Forms<'_> {
             .collect()
     }
 
-    /// B(u, v) by polarisation.
+    /// B(u, v) by polarisation, v first scaled to u's length (B is linear in v): the
+    /// stencils then probe F at the scale h|u| whatever v is. Unscaled, a v of 10⁶
+    /// times u's length (the solve (2iω − A)⁻¹ B(q, q) gives such) put the probes a
+    /// metre per second off the equilibrium and the coefficient off by half.
     fn b(&self, u: &[f64], v: &[f64]) -> Vec<f64> {
-        let s: Vec<f64> = u.iter().zip(v).map(|(a, b)| a + b).collect();
-        let d: Vec<f64> = u.iter().zip(v).map(|(a, b)| a - b).collect();
+        let k = scale_to(u, v);
+        if k == 0.0 {
+            return vec![0.0; u.len()];
+        }
+        let s: Vec<f64> = u.iter().zip(v).map(|(a, b)| a + k * b).collect();
+        let d: Vec<f64> = u.iter().zip(v).map(|(a, b)| a - k * b).collect();
         let (bs, bd) = (self.b_diag(&s), self.b_diag(&d));
-        (0..u.len()).map(|i| 0.25 * (bs[i] - bd[i])).collect()
+        (0..u.len()).map(|i| 0.25 * (bs[i] - bd[i]) / k).collect()
     }
 
     /// B(u + i·sign·v, w) for complex w = re + i im: with sign = +1 that is B(q, w),
@@ -239,13 +257,18 @@ impl Forms<'_> {
             .collect()
     }
 
-    /// C(u, u, v) by polarisation, given C(v, v, v).
+    /// C(u, u, v) by polarisation, given C(v, v, v), v scaled to u's length as in
+    /// [`Forms::b`] (C(u, u, kv) = k C(u, u, v), C(kv, kv, kv) = k³ C(v, v, v)).
     fn c_uuv(&self, u: &[f64], v: &[f64], c3v: &[f64]) -> Vec<f64> {
-        let s: Vec<f64> = u.iter().zip(v).map(|(a, b)| a + b).collect();
-        let d: Vec<f64> = u.iter().zip(v).map(|(a, b)| a - b).collect();
+        let k = scale_to(u, v);
+        if k == 0.0 {
+            return vec![0.0; u.len()];
+        }
+        let s: Vec<f64> = u.iter().zip(v).map(|(a, b)| a + k * b).collect();
+        let d: Vec<f64> = u.iter().zip(v).map(|(a, b)| a - k * b).collect();
         let (cs, cd) = (self.c3(&s), self.c3(&d));
         (0..u.len())
-            .map(|i| (cs[i] - cd[i] - 2.0 * c3v[i]) / 6.0)
+            .map(|i| (cs[i] - cd[i] - 2.0 * k * k * k * c3v[i]) / (6.0 * k))
             .collect()
     }
 }
