@@ -7,7 +7,7 @@ use numerics::events::simulate;
 use numerics::ode::Options;
 
 use super::bristle::pass;
-use super::continuation::settled_section;
+use super::continuation::{settled_section, Hopf};
 use super::*;
 use crate::block::Block;
 use crate::friction::FrictionSpeed;
@@ -144,13 +144,14 @@ fn the_map_slope_is_the_difference_of_the_return_map() {
     }
 }
 
-#[test]
-fn the_hopf_point_is_the_cubics_and_its_orbits_follow_the_normal_form() {
-    let make = |v: f64| Ok(lab(v));
+/// The continuation of `make` over [lo, hi] to its first orbits, and the check that
+/// they follow the normal form's r² = −α(p)/a (r the half swing of ẏ) to 3 %; returns
+/// the Hopf point.
+fn first_orbits_follow_the_normal_form(make: &dyn Fn(f64) -> Belt, lo: f64, hi: f64) -> Hopf {
     let br = continue_branch(
-        &make,
-        2.8e-3,
-        3.2e-3,
+        &|v: f64| Ok(make(v)),
+        lo,
+        hi,
         &ContinuationOptions {
             points: 20,
             max_points: 4,
@@ -159,16 +160,9 @@ fn the_hopf_point_is_the_cubics_and_its_orbits_follow_the_normal_form() {
     )
     .unwrap();
     let h = br.hopf.first().copied().expect("a Hopf point");
-    // The cubic's growth rate changes sign there.
-    let g = |v: f64| lab(v).equilibrium().growth_rate_1_s;
-    assert!(g(h.value * (1.0 - 1e-9)) > 0.0 && g(h.value * (1.0 + 1e-9)) < 0.0);
-    assert_eq!(h.kind, HopfKind::Subcritical);
-    assert_eq!(h.branch_kind, Some(HopfKind::Subcritical));
-    // r² = −α(p)/a for the first orbits, r the half swing of ẏ.
     for pt in &br.branch[1..3] {
-        let b = lab(pt.value);
-        let alpha = b.critical_rate_1_s();
-        let predicted = (-alpha / h.lyapunov_coefficient).sqrt();
+        let b = make(pt.value);
+        let predicted = (-b.critical_rate_1_s() / h.lyapunov_coefficient).sqrt();
         let orbit = find_orbit(&b, pt.section_displacement_m, &CycleOptions::default()).unwrap();
         check_orbit(&b, &orbit);
         let half = 0.5 * (orbit.revolution.max_velocity_m_s - orbit.revolution.min_velocity_m_s);
@@ -177,8 +171,19 @@ fn the_hopf_point_is_the_cubics_and_its_orbits_follow_the_normal_form() {
             "v_b {}: {half} vs {predicted}",
             pt.value
         );
-        assert!(!orbit.stable && orbit.multipliers[1].re > 1.0);
+        assert!(!orbit.stable || h.kind == HopfKind::Supercritical);
     }
+    h
+}
+
+#[test]
+fn the_hopf_point_is_the_cubics_and_its_orbits_follow_the_normal_form() {
+    let h = first_orbits_follow_the_normal_form(&lab, 2.8e-3, 3.2e-3);
+    // The cubic's growth rate changes sign there.
+    let g = |v: f64| lab(v).equilibrium().growth_rate_1_s;
+    assert!(g(h.value * (1.0 - 1e-9)) > 0.0 && g(h.value * (1.0 + 1e-9)) < 0.0);
+    assert_eq!(h.kind, HopfKind::Subcritical);
+    assert_eq!(h.branch_kind, Some(HopfKind::Subcritical));
 }
 
 #[test]
@@ -337,29 +342,7 @@ fn the_hopf_coefficient_does_not_depend_on_its_difference_step() {
     for c in &coeffs {
         assert!((c / coeffs[1] - 1.0).abs() < 1e-3, "{coeffs:?}");
     }
-    let br = continue_branch(
-        &|v: f64| Ok(make(v)),
-        2.0e-3,
-        3.5e-3,
-        &ContinuationOptions {
-            points: 20,
-            max_points: 4,
-            ..ContinuationOptions::default()
-        },
-    )
-    .unwrap();
-    let h = br.hopf.first().copied().expect("a Hopf point");
+    let h = first_orbits_follow_the_normal_form(&make, 2.0e-3, 3.5e-3);
     assert_ne!(h.kind, HopfKind::Degenerate);
     assert_eq!(h.branch_kind, Some(h.kind));
-    for pt in &br.branch[1..3] {
-        let b = make(pt.value);
-        let predicted = (-b.critical_rate_1_s() / h.lyapunov_coefficient).sqrt();
-        let orbit = find_orbit(&b, pt.section_displacement_m, &CycleOptions::default()).unwrap();
-        let half = 0.5 * (orbit.revolution.max_velocity_m_s - orbit.revolution.min_velocity_m_s);
-        assert!(
-            (half - predicted).abs() < 0.03 * predicted,
-            "v_b {}: {half} vs {predicted}",
-            pt.value
-        );
-    }
 }

@@ -108,6 +108,21 @@ pub fn first_lyapunov(
     c1.re.is_finite().then_some(c1.re)
 }
 
+/// Subtracts multiples of row k of the n × n matrix `a` (row-major) from the rows below
+/// it so that column k vanishes under the pivot a_kk; returns each row's multiplier.
+fn eliminate_below(a: &mut [C64], n: usize, k: usize) -> Vec<(usize, C64)> {
+    (k + 1..n)
+        .map(|i| {
+            let l = a[i * n + k] / a[k * n + k];
+            for j in k..n {
+                let t = a[k * n + j];
+                a[i * n + j] -= l * t;
+            }
+            (i, l)
+        })
+        .collect()
+}
+
 /// Solves M x = b for the n × n matrix `m` (row-major) by Gaussian elimination with
 /// partial pivoting; `None` if a pivot vanishes.
 fn solve(mut m: Vec<C64>, n: usize, mut b: Vec<C64>) -> Option<Vec<C64>> {
@@ -120,12 +135,7 @@ fn solve(mut m: Vec<C64>, n: usize, mut b: Vec<C64>) -> Option<Vec<C64>> {
             m.swap(k * n + j, piv * n + j);
         }
         b.swap(k, piv);
-        for i in k + 1..n {
-            let l = m[i * n + k] / m[k * n + k];
-            for j in k..n {
-                let t = m[k * n + j];
-                m[i * n + j] -= l * t;
-            }
+        for (i, l) in eliminate_below(&mut m, n, k) {
             let t = b[k];
             b[i] -= l * t;
         }
@@ -158,13 +168,7 @@ fn null_vector(m: &[C64], n: usize, omega: f64) -> Option<Vec<C64>> {
             a.swap(i * n + k, i * n + pj);
         }
         col.swap(k, pj);
-        for i in k + 1..n {
-            let l = a[i * n + k] / a[k * n + k];
-            for j in k..n {
-                let t = a[k * n + j];
-                a[i * n + j] -= l * t;
-            }
-        }
+        eliminate_below(&mut a, n, k);
     }
     let last = a[n * n - 1].norm();
     if !(last <= 1e-8 * big + 1e-6 * omega) {
