@@ -15,9 +15,9 @@ use std::time::Duration;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea;
 
-use super::{now_ms, Ctx};
+use super::{now_ms, workers, Ctx};
 use numerics::grid::GridJob;
-use study::map::{self as studymap, MapPoint, MapView, Metric, Reading};
+use study::map::{self as studymap, MapPoint, MapTask, MapView, Metric, Reading};
 use study::scenario::Choice;
 use view::figures::{self as plots, Figure, MapFrame, MAP_CELLS};
 use view::kit::Style;
@@ -71,6 +71,66 @@ fn pump(
     }
 }
 
+/// One map as a panel asked for it.
+#[derive(Clone)]
+struct Map {
+    s: study::scenario::Scenario,
+    x: studymap::Axis,
+    y: studymap::Axis,
+    reading: Reading,
+    generation: u64,
+}
+
+impl Map {
+    /// The map's first cells from their values (NaN: no value).
+    fn view(&self, prefix: &[f64]) -> MapView {
+        let nx = self.x.values.len().max(1);
+        MapView {
+            x: self.x.clone(),
+            y: self.y.clone(),
+            metric: self.reading.metric(),
+            points: prefix
+                .iter()
+                .enumerate()
+                .map(|(i, &v)| MapPoint {
+                    x: self.x.values[i % nx],
+                    y: self.y.values[i / nx],
+                    value: (!v.is_nan()).then_some(v),
+                })
+                .collect(),
+        }
+    }
+}
+
+fn publish(
+    (shown, cells): (Rc<MapView>, (usize, usize)),
+    out: RwSignal<Option<Rc<MapView>>, LocalStorage>,
+    progress: RwSignal<(usize, usize)>,
+) {
+    progress.try_set(cells);
+    out.try_set(Some(shown));
+}
+
+/// Computes `map` on the page, a slice at a time (where the workers cannot start).
+fn on_page(
+    map: &Map,
+    job: Rc<RefCell<Option<Job>>>,
+    current: Rc<Cell<u64>>,
+    out: RwSignal<Option<Rc<MapView>>, LocalStorage>,
+    progress: RwSignal<(usize, usize)>,
+) {
+    let (s, cx, cy, reading) = (map.s.clone(), map.x.clone(), map.y.clone(), map.reading);
+    let cell: CellFn = Box::new(move |i, j| studymap::map_point(&s, &cx, &cy, i, j, reading));
+    *job.borrow_mut() = Some(Job {
+        generation: map.generation,
+        grid: GridJob::new(map.x.values.len(), map.y.values.len(), cell),
+        x: map.x.clone(),
+        y: map.y.clone(),
+        metric: map.reading.metric(),
+    });
+    pump(job, current, out, progress);
+}
+
 #[component]
 pub(super) fn MapPanel() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
@@ -85,8 +145,12 @@ pub(super) fn MapPanel() -> impl IntoView {
     let size_tick = RwSignal::new(0u32);
     let job: Rc<RefCell<Option<Job>>> = Rc::new(RefCell::new(None));
     let current = Rc::new(Cell::new(0u64));
+    // The workers' generation of this panel's map, and where its cells are computed.
+    let worker_job = StoredValue::new(None::<u64>);
+    let place = RwSignal::new("workers");
 
-    // A new job whenever the scenario, the axes or the metric change.
+    // A new map whenever the scenario, the axes or the metric change: on the workers,
+    // or on the page a slice at a time where they cannot start.
     {
         let (job, current) = (job.clone(), current.clone());
         Effect::new(move |_| {
@@ -106,20 +170,69 @@ pub(super) fn MapPanel() -> impl IntoView {
             };
             let generation = current.get() + 1;
             current.set(generation);
-            let (cx, cy) = (x.clone(), y.clone());
-            let cell: CellFn =
-                Box::new(move |i, j| studymap::map_point(&s, &cx, &cy, i, j, reading));
-            let grid = GridJob::new(x.values.len(), y.values.len(), cell);
-            *job.borrow_mut() = Some(Job {
-                generation,
-                grid,
+            *job.borrow_mut() = None;
+            let map = Map {
+                s,
                 x,
                 y,
-                metric: choice.metric,
-            });
-            pump(job.clone(), current.clone(), view, progress);
+                reading,
+                generation,
+            };
+            let task = MapTask::new(&map.s, &map.x, &map.y, reading);
+            let listener = {
+                let (job, current, map) = (job.clone(), current.clone(), map.clone());
+                let latest = Rc::new(RefCell::new(None::<(Rc<MapView>, (usize, usize))>));
+                Rc::new(move |u: workers::Update<'_>| {
+                    if current.get() != map.generation {
+                        return;
+                    }
+                    match u {
+                        workers::Update::Cells {
+                            prefix,
+                            done,
+                            total,
+                        } => {
+                            let shown = (Rc::new(map.view(prefix)), (done, total));
+                            // The last chunk at once; others at most once a frame.
+                            if done == total {
+                                latest.borrow_mut().take();
+                                publish(shown, view, progress);
+                            } else if latest.borrow_mut().replace(shown).is_none() {
+                                let latest = latest.clone();
+                                request_animation_frame(move || {
+                                    if let Some(shown) = latest.borrow_mut().take() {
+                                        publish(shown, view, progress);
+                                    }
+                                });
+                            }
+                        }
+                        workers::Update::Failed(reason) => {
+                            web_sys::console::warn_1(
+                                &format!("brakevib: the map runs on the page: {reason}").into(),
+                            );
+                            on_page(&map, job.clone(), current.clone(), view, progress);
+                            place.try_set("page");
+                        }
+                    }
+                })
+            };
+            match workers::submit(&task, listener) {
+                Some(g) => {
+                    worker_job.set_value(Some(g));
+                    place.set("workers");
+                }
+                None => {
+                    on_page(&map, job.clone(), current.clone(), view, progress);
+                    place.set("page");
+                }
+            }
         });
     }
+    on_cleanup(move || {
+        if let Some(Some(g)) = worker_job.try_get_value() {
+            workers::cancel(g);
+        }
+    });
 
     // Redraw when the container changes size.
     Effect::new(move |_| {
@@ -301,6 +414,7 @@ pub(super) fn MapPanel() -> impl IntoView {
             </div>
             <canvas node_ref=canvas data-testid="canvas-stability-map" data-draws=move || draws.get().to_string()
                 data-cells=move || progress.get().0.to_string()
+                data-computed-on=move || place.get()
                 data-focus=move || focus.get().map(|(i, j)| format!("{i},{j}")).unwrap_or_default()
                 tabindex="0" aria-keyshortcuts="ArrowLeft ArrowRight ArrowUp ArrowDown Enter"
                 on:focus=on_focus on:blur=move |_| focus.set(None) on:keydown=on_key

@@ -9,6 +9,7 @@
 //! * [`plots`] — the plot figures on canvases;
 //! * [`animation`] — the moving schematic, its scrubber and the time plots' cursor;
 //! * [`map`] — the stability map: axes, metric, background cells, click to set;
+//! * [`workers`] — the map's workers, which run its cells off the main thread;
 //! * [`tour`] — the guided tour's panel, its keys and the dimming of other plots;
 //! * [`tables`] — the reproduction and resonance tables;
 //! * [`print`] — the printed report's head and unfolded notes;
@@ -24,6 +25,7 @@ mod plots;
 mod print;
 mod tables;
 mod tour;
+mod workers;
 
 use std::collections::BTreeMap;
 use std::rc::Rc;
@@ -38,9 +40,13 @@ use view::views::View;
 
 pub use app::App;
 
-/// Mounts the app on `<body>` (the binary's `main` under wasm32).
+/// Mounts the app on `<body>` (the binary's `main` under wasm32). In a map worker,
+/// which starts the same module without a window, it does nothing.
 pub fn mount() {
     console_error_panic_hook::set_once();
+    if web_sys::window().is_none() {
+        return;
+    }
     leptos::mount::mount_to_body(App);
 }
 

@@ -131,6 +131,12 @@ try {
   };
   const page3 = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
   page3.on('pageerror', (e) => problems.push(`pageerror (3): ${e.message}`));
+  // The main thread's long tasks (> 50 ms), to report those while a map runs.
+  await page3.addInitScript(() => {
+    window.__long = [];
+    new PerformanceObserver((l) => { for (const e of l.getEntries()) window.__long.push(e.duration); })
+      .observe({ type: 'longtask', buffered: true });
+  });
   await page3.goto(`${origin}${base}index.html?preset=negative-damping`, { waitUntil: 'load' });
   await page3.getByTestId('readout-natural-hz').filter({ hasText: 'Hz' }).waitFor({ timeout: 15000 });
   await page3.getByTestId('view-friction').click();
@@ -292,6 +298,7 @@ try {
   await page3.waitForFunction(() => location.search.includes('map_x=stiffness_n_m') && location.search.includes('map_y=mu_static_ratio'), null, { timeout: 5000 }).catch(() => {});
   check('the map axes are in the URL', page3.url().includes('map_x=stiffness_n_m') && page3.url().includes('map_y=mu_static_ratio'), page3.url());
   const tMap = Date.now();
+  await page3.evaluate(() => { window.__long = []; });
   await page3.getByTestId('map-metric').selectOption('stick');
   await page3.getByTestId('map-progress').waitFor({ state: 'visible', timeout: 5000 }).catch(() => {});
   const midway = await cells(page3);
@@ -303,7 +310,10 @@ try {
   await page3.waitForFunction(() => Number(document.querySelector('[data-testid=canvas-stability-map]')?.dataset.cells ?? 0) >= 1024, null, { timeout: 60000 }).catch(() => {});
   const mapMs = Date.now() - tMap;
   check('the full-run map fills in the background', midway < 1024 && (await cells(page3)) === 1024, `midway ${midway}, end ${await cells(page3)}`);
-  console.log(`note: 32 × 32 stick-fraction map of full runs in ${mapMs} ms (includes a view switch of ${tabMs} ms); see scripts/bench.sh for the benchmark`);
+  const longDuringMap = await page3.evaluate(() => window.__long);
+  const mapOn = await page3.getByTestId('canvas-stability-map').getAttribute('data-computed-on');
+  check('the map workers computed the cells, not the page', mapOn === 'workers', `computed on ${mapOn}`);
+  console.log(`note: 32 × 32 stick-fraction map of full runs in ${mapMs} ms on the workers (includes a view switch of ${tabMs} ms); main-thread long tasks meanwhile: ${longDuringMap.length} (longest ${Math.round(Math.max(0, ...longDuringMap))} ms, the view switch included); see scripts/map_bench.mjs for the benchmark`);
   const mapBox = await page3.getByTestId('canvas-stability-map').boundingBox();
   const kBefore = new URL(page3.url()).searchParams.get('stiffness_n_m');
   await page3.getByTestId('canvas-stability-map').click({ position: { x: mapBox.width * 0.3, y: mapBox.height * 0.5 } });

@@ -15,10 +15,14 @@
 //! `budget_cells` cells in order and returns, so a page can run a few cells per
 //! animation frame and stay responsive. Stepping to the end gives the same results as
 //! [`grid`] (the cells are independent, so their order of evaluation cannot matter).
+//! [`Handout`] hands a grid's cells out in chunks to workers that answer in any order.
 //!
 //! References:
 //! 1. rayon, data-parallelism library for Rust: `IndexedParallelIterator` and
 //!    `ParallelExtend for Vec` (order-preserving collection).
+
+mod handout;
+pub use handout::Handout;
 
 /// How many progress reports [`grid`] aims at over a whole grid.
 pub const PROGRESS_STEPS: usize = 100;

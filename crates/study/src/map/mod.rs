@@ -14,7 +14,7 @@
 //! stick_fraction = (time in stick) / (run length)
 //! ```
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::engine::setup;
 use crate::error::Error;
@@ -23,8 +23,11 @@ use crate::scenario::{KeySpec, Kind, Scenario};
 use numerics::events as models;
 use numerics::grid as map;
 
+mod task;
+pub use task::{MapTask, MapTaskError};
+
 /// What a map point shows.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Metric {
     /// The largest frozen-speed growth rate σ over the speeds of the stop [1/s].
@@ -217,7 +220,8 @@ pub fn point_scenario(
 pub const QUICK_SPEEDS: usize = 24;
 
 /// What a map cell computes: the full metric, or the page's quick growth reading.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum Reading {
     /// [`metric`] of the full stage (the CLI's map, the page's background map).
     Full(Metric),

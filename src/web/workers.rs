@@ -1,0 +1,289 @@
+//! The map's workers: the page's own wasm module started again in
+//! `navigator.hardwareConcurrency − 1` dedicated workers (at least one), so that the
+//! main thread runs no map cell. A map is a [`study::map::MapTask`] (JSON) cut into
+//! chunks of cells; each idle worker is sent the next chunk and sends back its values,
+//! and is then sent the next; a newer map (a new generation) replaces the old one at
+//! once: replies of an older generation are dropped, and no worker is left idle.
+//!
+//! ```text
+//! page ──{glue URL, WebAssembly.Module}──▶ worker      once: import the glue, instantiate
+//! page ──{gen, task, start, end}─────────▶ worker      map_cells(task, start, end)
+//! page ◀─{gen, start, values: Float64Array}── worker   NaN where a cell has no value
+//! ```
+//! The worker script (`assets/map-worker.js`, copied beside index.html by trunk) is
+//! same-origin, as the page's policy `worker-src 'self'` asks. The module's `main`
+//! runs in each worker too and does nothing there (no window: [`super::mount`]).
+//! Where a worker cannot start (no module workers, the script missing), [`submit`]'s
+//! caller is told once and computes on the page itself, a slice at a time.
+
+use std::cell::RefCell;
+use std::ops::Range;
+use std::rc::Rc;
+
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+use numerics::grid::Handout;
+use study::map::MapTask;
+
+/// The worker script, relative to the page.
+const SCRIPT: &str = "map-worker.js";
+
+/// Most workers, whatever the machine says.
+const MAX_WORKERS: usize = 16;
+
+#[wasm_bindgen]
+extern "C" {
+    /// The URL of this module's JS glue (`import.meta.url` inside it).
+    #[wasm_bindgen(thread_local_v2, js_namespace = ["import", "meta"], js_name = url)]
+    static GLUE_URL: String;
+}
+
+/// Cells `start..end` of the map `task` (JSON of [`MapTask`]): the workers' entry point
+/// (`map_cells` of the module's exports). NaN where a cell has no value (its scenario
+/// does not run; a value is never NaN, [`study::map::map_point`] keeps finite ones).
+#[wasm_bindgen]
+pub fn map_cells(task: &str, start: u32, end: u32) -> Result<Vec<f64>, JsError> {
+    let task = MapTask::from_json(task)?;
+    let cells = task.cells(start as usize..end as usize)?;
+    Ok(cells.into_iter().map(|v| v.unwrap_or(f64::NAN)).collect())
+}
+
+/// What a map's caller hears.
+pub(super) enum Update<'a> {
+    /// Cells so far: the values of the first cells without a gap (NaN: no value), and
+    /// how many of `total` are done in all.
+    Cells {
+        prefix: &'a [f64],
+        done: usize,
+        total: usize,
+    },
+    /// The workers could not start; compute on the page.
+    Failed(String),
+}
+
+type Listener = Rc<dyn Fn(Update<'_>)>;
+
+struct Job {
+    generation: u64,
+    task: String,
+    cells: Handout<f64>,
+    listener: Listener,
+}
+
+struct Pool {
+    workers: Vec<web_sys::Worker>,
+    busy: Vec<bool>,
+    job: Option<Job>,
+    generation: u64,
+    // The handlers live as long as the workers.
+    _handlers: Vec<Closure<dyn FnMut(web_sys::MessageEvent)>>,
+    _errors: Vec<Closure<dyn FnMut(web_sys::Event)>>,
+}
+
+enum State {
+    Untried,
+    Running(Pool),
+    Unavailable,
+}
+
+thread_local! {
+    static POOL: RefCell<State> = const { RefCell::new(State::Untried) };
+}
+
+/// How many workers this page starts.
+pub(super) fn worker_count() -> usize {
+    let cores = web_sys::window().map_or(2.0, |w| w.navigator().hardware_concurrency());
+    let cores = if cores.is_finite() { cores as usize } else { 2 };
+    cores.saturating_sub(1).clamp(1, MAX_WORKERS)
+}
+
+fn set(obj: &js_sys::Object, key: &str, value: &JsValue) {
+    // Setting a property of a fresh plain object cannot fail.
+    let _ = js_sys::Reflect::set(obj, &JsValue::from_str(key), value);
+}
+
+fn start(n: usize) -> Result<Pool, String> {
+    let options = web_sys::WorkerOptions::new();
+    options.set_type(web_sys::WorkerType::Module);
+    let init = js_sys::Object::new();
+    set(
+        &init,
+        "glue",
+        &JsValue::from_str(&GLUE_URL.with(String::clone)),
+    );
+    set(&init, "module", &wasm_bindgen::module());
+    let mut pool = Pool {
+        workers: Vec::with_capacity(n),
+        busy: vec![false; n],
+        job: None,
+        generation: 0,
+        _handlers: Vec::with_capacity(n),
+        _errors: Vec::with_capacity(n),
+    };
+    for index in 0..n {
+        let worker = web_sys::Worker::new_with_options(SCRIPT, &options)
+            .map_err(|e| format!("no worker: {e:?}"))?;
+        let handler =
+            Closure::<dyn FnMut(web_sys::MessageEvent)>::new(move |ev: web_sys::MessageEvent| {
+                on_reply(index, &ev.data());
+            });
+        worker.set_onmessage(Some(handler.as_ref().unchecked_ref()));
+        let error = Closure::<dyn FnMut(web_sys::Event)>::new(move |_ev: web_sys::Event| {
+            fail(format!("worker {index} could not load {SCRIPT}"));
+        });
+        worker.set_onerror(Some(error.as_ref().unchecked_ref()));
+        worker
+            .post_message(&init)
+            .map_err(|e| format!("the module could not be sent: {e:?}"))?;
+        pool.workers.push(worker);
+        pool._handlers.push(handler);
+        pool._errors.push(error);
+    }
+    Ok(pool)
+}
+
+/// Stops every worker and tells the current map's caller.
+fn fail(reason: String) {
+    let listener = POOL.with(|p| {
+        let old = std::mem::replace(&mut *p.borrow_mut(), State::Unavailable);
+        match old {
+            State::Running(pool) => {
+                for w in &pool.workers {
+                    w.terminate();
+                }
+                pool.job.map(|j| j.listener)
+            }
+            _ => None,
+        }
+    });
+    if let Some(l) = listener {
+        l(Update::Failed(reason));
+    }
+}
+
+/// Sends worker `index` the current map's next chunk, if any is left.
+fn dispatch(pool: &mut Pool, index: usize) {
+    let Some(job) = pool.job.as_mut() else {
+        pool.busy[index] = false;
+        return;
+    };
+    let Some(Range { start, end }) = job.cells.next_chunk() else {
+        pool.busy[index] = false;
+        return;
+    };
+    let msg = js_sys::Object::new();
+    set(&msg, "gen", &JsValue::from_f64(job.generation as f64));
+    set(&msg, "task", &JsValue::from_str(&job.task));
+    set(&msg, "start", &JsValue::from_f64(start as f64));
+    set(&msg, "end", &JsValue::from_f64(end as f64));
+    pool.busy[index] = pool.workers[index].post_message(&msg).is_ok();
+}
+
+fn field(data: &JsValue, key: &str) -> JsValue {
+    js_sys::Reflect::get(data, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
+}
+
+fn on_reply(index: usize, data: &JsValue) {
+    if let Some(reason) = field(data, "failed").as_string() {
+        fail(reason);
+        return;
+    }
+    let generation = field(data, "gen").as_f64().map(|g| g as u64);
+    let start = field(data, "start").as_f64().map(|s| s as usize);
+    let end = field(data, "end").as_f64().map(|e| e as usize);
+    let values = field(data, "values")
+        .dyn_into::<js_sys::Float64Array>()
+        .ok();
+    // Fill the current map's cells, hand this worker the next chunk, and take what the
+    // caller is to hear (told after the pool is released: the caller may start a map).
+    let heard = POOL.with(|p| {
+        let mut state = p.borrow_mut();
+        let State::Running(pool) = &mut *state else {
+            return None;
+        };
+        let mut heard = None;
+        if let (Some(job), Some(g), Some(s)) = (pool.job.as_mut(), generation, start) {
+            if job.generation == g {
+                match (values, end) {
+                    (Some(v), _) => job.cells.fill(s, v.to_vec()),
+                    // A chunk the worker could not compute: cells without values.
+                    (None, Some(e)) => job
+                        .cells
+                        .fill(s, std::iter::repeat_n(f64::NAN, e.saturating_sub(s))),
+                    (None, None) => {}
+                }
+                let prefix: Vec<f64> = job.cells.prefix().copied().collect();
+                heard = Some((
+                    job.listener.clone(),
+                    prefix,
+                    job.cells.done(),
+                    job.cells.total(),
+                ));
+            }
+        }
+        dispatch(pool, index);
+        heard
+    });
+    if let Some((listener, prefix, done, total)) = heard {
+        listener(Update::Cells {
+            prefix: &prefix,
+            done,
+            total,
+        });
+    }
+}
+
+/// Starts `task` on the workers (replacing any map they run) and returns its
+/// generation; `listener` hears every chunk, or once that the workers failed. `None`:
+/// no workers on this page; compute on the page.
+pub(super) fn submit(task: &MapTask, listener: Listener) -> Option<u64> {
+    POOL.with(|p| {
+        let mut state = p.borrow_mut();
+        if matches!(*state, State::Untried) {
+            *state = match start(worker_count()) {
+                Ok(pool) => State::Running(pool),
+                Err(e) => {
+                    web_sys::console::warn_1(
+                        &format!("brakevib: the map runs on the page: {e}").into(),
+                    );
+                    State::Unavailable
+                }
+            };
+        }
+        let State::Running(pool) = &mut *state else {
+            return None;
+        };
+        pool.generation += 1;
+        let total = task.total();
+        let n = pool.workers.len();
+        pool.job = Some(Job {
+            generation: pool.generation,
+            task: task.to_json(),
+            // About sixteen chunks a worker, for an even share and a smooth progress bar.
+            cells: Handout::new(total, (total / (16 * n)).clamp(1, 32)),
+            listener,
+        });
+        for index in 0..n {
+            if !pool.busy[index] {
+                dispatch(pool, index);
+            }
+        }
+        Some(pool.generation)
+    })
+}
+
+/// Drops map `generation` if it is still the current one (its caller is gone).
+pub(super) fn cancel(generation: u64) {
+    POOL.with(|p| {
+        if let State::Running(pool) = &mut *p.borrow_mut() {
+            if pool
+                .job
+                .as_ref()
+                .is_some_and(|j| j.generation == generation)
+            {
+                pool.job = None;
+            }
+        }
+    });
+}
