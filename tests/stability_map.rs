@@ -164,3 +164,58 @@ fn a_click_on_the_map_reads_back_the_cell_values() {
         assert_eq!(rects(Some((40, 3))), rects(None));
     }
 }
+
+#[test]
+fn the_amplitude_reading_records_the_full_records_velocity_bit_for_bit() {
+    use physics::contact::BlockColumn;
+    use study::map::{metric, point_scenario, Metric};
+    use study::scenario::{ModelKind, PRESETS};
+    // Every preset of the paper's block, and the corners of the speed suite's map
+    // (the paper's stop with μ at v_rel, stick–slip).
+    let mut cases: Vec<study::Scenario> = PRESETS
+        .iter()
+        .map(|p| (p.build)())
+        .filter(|s| s.model == ModelKind::Block)
+        .collect();
+    let mut base = study::Scenario::paper_cast_iron();
+    base.set("friction_speed", "relative").unwrap();
+    let (x, y) = study::map::default_axes(&base, 32).unwrap();
+    for (i, j) in [(0, 0), (31, 0), (0, 31), (31, 31), (16, 9)] {
+        cases.push(point_scenario(&base, &x, x.values[i], &y, y.values[j]).unwrap());
+    }
+    let mut sticking = 0;
+    for s in &cases {
+        let st = study::setup(s).unwrap();
+        let full = study::inputs::oscillator(s, &st.model);
+        let mut lean = full.clone();
+        lean.velocity_only = true;
+        let run = |m: &physics::block::oscillator::FrictionOscillator| {
+            numerics::events::simulate(m, st.duration_s, s.sample_rate_hz, &st.options).unwrap()
+        };
+        let (a, b) = (run(&full), run(&lean));
+        assert_eq!(b.series.columns().len(), 3, "time, ẏ, phase");
+        for c in [BlockColumn::Time, BlockColumn::Ydot, BlockColumn::Phase] {
+            let (ca, cb) = (a.series.col(c), b.series.col(c));
+            assert_eq!(ca.len(), cb.len());
+            assert!(
+                ca.iter().zip(cb).all(|(p, q)| p.to_bits() == q.to_bits()),
+                "{c:?} differs: {}",
+                s.to_query()
+            );
+        }
+        sticking += usize::from(a.phases.len() > 2);
+        // The metric itself, against the full record's reading.
+        let t = a.series.col(BlockColumn::Time);
+        let v = a.series.col(BlockColumn::Ydot);
+        let want = t
+            .iter()
+            .zip(v)
+            .map(|(&t, &v)| (v - st.model.quasi_static_velocity(t)).abs())
+            .fold(0.0, f64::max);
+        assert_eq!(
+            metric(s, Metric::Amplitude).unwrap().to_bits(),
+            want.to_bits()
+        );
+    }
+    assert!(sticking >= 3, "stick–slip runs among the cases: {sticking}");
+}

@@ -53,6 +53,7 @@ fn belt(
         ydot0_m_s: 0.0,
         mark_turning_points: false,
         track_energy: false,
+        velocity_only: false,
     }
 }
 

@@ -91,6 +91,9 @@ pub struct FrictionOscillator {
     pub mark_turning_points: bool,
     /// Integrate W_f [J] and E_c [J] as two more states (and columns).
     pub track_energy: bool,
+    /// Record ẏ [m/s] alone (the map's amplitude reading): the one column `ydot_m_s`,
+    /// each sample the value the full record has, without the other columns' work.
+    pub velocity_only: bool,
 }
 
 const STATE_Y: usize = 0;
@@ -108,6 +111,7 @@ impl FrictionOscillator {
             z0_m: 0.0,
             mark_turning_points: false,
             track_energy: false,
+            velocity_only: false,
         }
     }
 
@@ -437,6 +441,9 @@ impl Model for FrictionOscillator {
 
     fn columns(&self) -> Vec<BlockColumn> {
         use BlockColumn::*;
+        if self.velocity_only {
+            return vec![Ydot];
+        }
         let mut c = vec![Y, Ydot, VWheel, VRel, Mu, Friction];
         if self.block.friction.lugre().is_some() {
             c.push(Bristle);
@@ -449,6 +456,14 @@ impl Model for FrictionOscillator {
 
     #[inline]
     fn output(&self, phase: Phase, t: f64, y: &[f64], out: &mut [f64]) {
+        if self.velocity_only {
+            // ẏ as the full record below writes it: held at v_w in stick.
+            out[0] = match (phase, &self.block.friction) {
+                (_, FrictionCurve::LuGre(_)) | (Phase::Slip { .. }, _) => y[STATE_V],
+                (Phase::Stick | Phase::Separated, _) => self.block.wheel.speed_m_s(t),
+            };
+            return;
+        }
         if let FrictionCurve::LuGre(ref l) = self.block.friction {
             return self.lugre_output(l, t, y, out);
         }

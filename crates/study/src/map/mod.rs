@@ -144,12 +144,10 @@ pub fn metric(s: &Scenario, m: Metric) -> Result<f64, Error> {
             } else {
                 s.sample_rate_hz
             };
-            let run = models::simulate(
-                &inputs::oscillator(s, &st.model),
-                st.duration_s,
-                rate_hz,
-                &st.options,
-            )?;
+            // The amplitude reads ẏ alone: a record of that one column.
+            let mut model = inputs::oscillator(s, &st.model);
+            model.velocity_only = m == Metric::Amplitude;
+            let run = models::simulate(&model, st.duration_s, rate_hz, &st.options)?;
             if m == Metric::Stick {
                 let stick: f64 = run
                     .phases
