@@ -11,8 +11,9 @@ use std::time::Duration;
 use leptos::prelude::*;
 use plotters::prelude::IntoDrawingArea;
 
+use super::diagram_worker::{self, Heard};
 use super::{now_ms, Ctx};
-use study::cycles::{Continuation, Job, Request};
+use study::cycles::{Continuation, DiagramTask, Job, Request};
 use study::scenario::{KeySpec, WheelMode};
 use view::figures::{self as plots, DiagramFrame, Figure, Measure};
 use view::kit::Style;
@@ -97,6 +98,34 @@ fn pump(
     }
 }
 
+/// Computes the diagram of `req` around `s` on the page, a slice at a time (where the
+/// worker cannot).
+#[allow(clippy::too_many_arguments)]
+fn on_page(
+    s: &study::scenario::Scenario,
+    req: Request,
+    generation: u64,
+    slot: Rc<RefCell<Option<Running>>>,
+    current: Rc<Cell<u64>>,
+    out: RwSignal<Option<Rc<Continuation>>, LocalStorage>,
+    progress: RwSignal<f64>,
+    error: RwSignal<Option<String>>,
+) {
+    match Job::new(s, req) {
+        Ok(job) => {
+            *slot.borrow_mut() = Some(Running {
+                generation,
+                job,
+                shown_ms: f64::NEG_INFINITY,
+            });
+            pump(slot, current, out, progress, error);
+        }
+        Err(e) => {
+            error.try_set(Some(e.to_string()));
+        }
+    }
+}
+
 #[component]
 pub(super) fn DiagramPanel() -> impl IntoView {
     let ctx = expect_context::<Ctx>();
@@ -115,6 +144,9 @@ pub(super) fn DiagramPanel() -> impl IntoView {
     let pick = RwSignal::new(String::new());
     let slot: Rc<RefCell<Option<Running>>> = Rc::new(RefCell::new(None));
     let current = Rc::new(Cell::new(0u64));
+    // The worker's generation of this panel's diagram, and where it is computed.
+    let worker_job = StoredValue::new(None::<u64>);
+    let place = RwSignal::new("workers");
 
     // A new job whenever the scenario, the key, its range or the sweeps change.
     {
@@ -154,27 +186,77 @@ pub(super) fn DiagramPanel() -> impl IntoView {
             req.sweep_runs = if sw { SWEEP_RUNS } else { 0 };
             let generation = current.get() + 1;
             current.set(generation);
-            match Job::new(&s, req) {
-                Ok(job) => {
-                    error.set(None);
-                    progress.set(0.0);
-                    *slot.borrow_mut() = Some(Running {
-                        generation,
-                        job,
-                        shown_ms: f64::NEG_INFINITY,
-                    });
-                    // After a pause: a drag restarts the job at every move, and its
-                    // slices should not take the frames the slider's own runs need.
-                    let (slot, current) = (slot.clone(), current.clone());
-                    set_timeout(
-                        move || pump(slot, current, result, progress, error),
-                        Duration::from_millis(START_DELAY_MS),
-                    );
-                }
-                Err(e) => error.set(Some(e.to_string())),
-            }
+            *slot.borrow_mut() = None;
+            error.set(None);
+            progress.set(0.0);
+            // After a pause: a drag restarts the job at every move.
+            let (slot, current) = (slot.clone(), current.clone());
+            set_timeout(
+                move || {
+                    if current.get() != generation {
+                        return;
+                    }
+                    let listener = {
+                        let (slot, current, s) = (slot.clone(), current.clone(), s.clone());
+                        Rc::new(move |heard: diagram_worker::Heard| {
+                            if current.get() != generation {
+                                return;
+                            }
+                            match heard {
+                                Heard::Progress(p) => {
+                                    progress.try_set(p);
+                                }
+                                Heard::Snapshot(c, done) => {
+                                    result.try_set(Some(Rc::new(c)));
+                                    if done {
+                                        progress.try_set(1.0);
+                                    }
+                                }
+                                Heard::Error(e) => {
+                                    error.try_set(Some(e));
+                                }
+                                Heard::OnPage(reason) => {
+                                    web_sys::console::warn_1(
+                                        &format!(
+                                            "brakevib: the diagram runs on the page: {reason}"
+                                        )
+                                        .into(),
+                                    );
+                                    place.try_set("page");
+                                    on_page(
+                                        &s,
+                                        req,
+                                        generation,
+                                        slot.clone(),
+                                        current.clone(),
+                                        result,
+                                        progress,
+                                        error,
+                                    );
+                                }
+                            }
+                        })
+                    };
+                    match diagram_worker::submit(DiagramTask::new(&s, &req), listener) {
+                        Some(g) => {
+                            worker_job.set_value(Some(g));
+                            place.set("workers");
+                        }
+                        None => {
+                            place.set("page");
+                            on_page(&s, req, generation, slot, current, result, progress, error);
+                        }
+                    }
+                },
+                Duration::from_millis(START_DELAY_MS),
+            );
         });
     }
+    on_cleanup(move || {
+        if let Some(Some(g)) = worker_job.try_get_value() {
+            diagram_worker::cancel(g);
+        }
+    });
 
     Effect::new(move |_| {
         let Some(c) = result.get() else { return };
@@ -293,6 +375,7 @@ pub(super) fn DiagramPanel() -> impl IntoView {
                 data-points=move || result.with(|r| r.as_ref().map_or(0, |c| c.branch.len())).to_string()
                 data-done=move || (progress.get() >= 1.0).to_string()
                 data-pick=move || pick.get()
+                data-computed-on=move || place.get()
                 role="img" aria-label="Steady states over the key; click a branch point to load that orbit" aria-describedby="diagram-words"
                 on:click=on_click></canvas>
             <p class="diagram-words" id="diagram-words" data-testid="diagram-words" aria-live="polite">{move || words().unwrap_or_default()}</p>

@@ -10,6 +10,7 @@
 //! * [`animation`] — the moving schematic, its scrubber and the time plots' cursor;
 //! * [`map`] — the stability map: axes, metric, background cells, click to set;
 //! * [`workers`] — the map's workers, which run its cells off the main thread;
+//! * [`diagram_worker`] — the steady-state diagram's worker;
 //! * [`tour`] — the guided tour's panel, its keys and the dimming of other plots;
 //! * [`tables`] — the reproduction and resonance tables;
 //! * [`print`] — the printed report's head and unfolded notes;
@@ -20,6 +21,7 @@ mod app;
 mod bifurcation;
 mod canvas;
 mod controls;
+mod diagram_worker;
 mod map;
 mod plots;
 mod print;

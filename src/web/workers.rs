@@ -27,7 +27,7 @@ use numerics::grid::Handout;
 use study::map::MapTask;
 
 /// The worker script, relative to the page.
-const SCRIPT: &str = "map-worker.js";
+pub(super) const SCRIPT: &str = "map-worker.js";
 
 /// Most workers, whatever the machine says.
 const MAX_WORKERS: usize = 16;
@@ -72,13 +72,10 @@ struct Job {
 }
 
 struct Pool {
-    workers: Vec<web_sys::Worker>,
+    workers: Vec<Spawned>,
     busy: Vec<bool>,
     job: Option<Job>,
     generation: u64,
-    // The handlers live as long as the workers.
-    _handlers: Vec<Closure<dyn FnMut(web_sys::MessageEvent)>>,
-    _errors: Vec<Closure<dyn FnMut(web_sys::Event)>>,
 }
 
 enum State {
@@ -98,14 +95,35 @@ pub(super) fn worker_count() -> usize {
     cores.saturating_sub(1).clamp(1, MAX_WORKERS)
 }
 
-fn set(obj: &js_sys::Object, key: &str, value: &JsValue) {
+pub(super) fn set(obj: &js_sys::Object, key: &str, value: &JsValue) {
     // Setting a property of a fresh plain object cannot fail.
     let _ = js_sys::Reflect::set(obj, &JsValue::from_str(key), value);
 }
 
-fn start(n: usize) -> Result<Pool, String> {
+/// A started worker and the handlers that live as long as it.
+pub(super) struct Spawned {
+    pub(super) worker: web_sys::Worker,
+    _message: Closure<dyn FnMut(web_sys::MessageEvent)>,
+    _error: Closure<dyn FnMut(web_sys::Event)>,
+}
+
+/// Starts a worker on the page's own module: `on_message` hears its replies,
+/// `on_error` that its script did not load.
+pub(super) fn spawn(
+    mut on_message: impl FnMut(JsValue) + 'static,
+    mut on_error: impl FnMut() + 'static,
+) -> Result<Spawned, String> {
     let options = web_sys::WorkerOptions::new();
     options.set_type(web_sys::WorkerType::Module);
+    let worker = web_sys::Worker::new_with_options(SCRIPT, &options)
+        .map_err(|e| format!("no worker: {e:?}"))?;
+    let message =
+        Closure::<dyn FnMut(web_sys::MessageEvent)>::new(move |ev: web_sys::MessageEvent| {
+            on_message(ev.data())
+        });
+    worker.set_onmessage(Some(message.as_ref().unchecked_ref()));
+    let error = Closure::<dyn FnMut(web_sys::Event)>::new(move |_ev: web_sys::Event| on_error());
+    worker.set_onerror(Some(error.as_ref().unchecked_ref()));
     let init = js_sys::Object::new();
     set(
         &init,
@@ -113,32 +131,28 @@ fn start(n: usize) -> Result<Pool, String> {
         &JsValue::from_str(&GLUE_URL.with(String::clone)),
     );
     set(&init, "module", &wasm_bindgen::module());
+    worker
+        .post_message(&init)
+        .map_err(|e| format!("the module could not be sent: {e:?}"))?;
+    Ok(Spawned {
+        worker,
+        _message: message,
+        _error: error,
+    })
+}
+
+fn start(n: usize) -> Result<Pool, String> {
     let mut pool = Pool {
         workers: Vec::with_capacity(n),
         busy: vec![false; n],
         job: None,
         generation: 0,
-        _handlers: Vec::with_capacity(n),
-        _errors: Vec::with_capacity(n),
     };
     for index in 0..n {
-        let worker = web_sys::Worker::new_with_options(SCRIPT, &options)
-            .map_err(|e| format!("no worker: {e:?}"))?;
-        let handler =
-            Closure::<dyn FnMut(web_sys::MessageEvent)>::new(move |ev: web_sys::MessageEvent| {
-                on_reply(index, &ev.data());
-            });
-        worker.set_onmessage(Some(handler.as_ref().unchecked_ref()));
-        let error = Closure::<dyn FnMut(web_sys::Event)>::new(move |_ev: web_sys::Event| {
-            fail(format!("worker {index} could not load {SCRIPT}"));
-        });
-        worker.set_onerror(Some(error.as_ref().unchecked_ref()));
-        worker
-            .post_message(&init)
-            .map_err(|e| format!("the module could not be sent: {e:?}"))?;
-        pool.workers.push(worker);
-        pool._handlers.push(handler);
-        pool._errors.push(error);
+        pool.workers.push(spawn(
+            move |data| on_reply(index, &data),
+            move || fail(format!("worker {index} could not load {SCRIPT}")),
+        )?);
     }
     Ok(pool)
 }
@@ -150,7 +164,7 @@ fn fail(reason: String) {
         match old {
             State::Running(pool) => {
                 for w in &pool.workers {
-                    w.terminate();
+                    w.worker.terminate();
                 }
                 pool.job.map(|j| j.listener)
             }
@@ -177,10 +191,10 @@ fn dispatch(pool: &mut Pool, index: usize) {
     set(&msg, "task", &JsValue::from_str(&job.task));
     set(&msg, "start", &JsValue::from_f64(start as f64));
     set(&msg, "end", &JsValue::from_f64(end as f64));
-    pool.busy[index] = pool.workers[index].post_message(&msg).is_ok();
+    pool.busy[index] = pool.workers[index].worker.post_message(&msg).is_ok();
 }
 
-fn field(data: &JsValue, key: &str) -> JsValue {
+pub(super) fn field(data: &JsValue, key: &str) -> JsValue {
     js_sys::Reflect::get(data, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED)
 }
 

@@ -143,7 +143,7 @@ try {
   for (const id of ['stability', 'spectrogram', 'phase-portrait', 'stability-map']) {
     check(`the friction view draws ${id}`, await drawn(page3, id));
   }
-  // The steady-state diagram: computed in slices, it ends with the Hopf point, the
+  // The steady-state diagram: computed in its worker, it ends with the Hopf point, the
   // grazing fold and the hysteresis named, and no error.
   {
     const d = page3.getByTestId('canvas-bifurcation');
@@ -154,6 +154,8 @@ try {
     const derr = (await page3.getByTestId('diagram-error').textContent()) ?? '';
     check('the steady-state diagram follows the branch from the Hopf point', points > 50 && await drawn(page3, 'bifurcation'), `${points} points`);
     check('the diagram names the Hopf point and the hysteresis', /Hopf point 87\.\d+ km\/h/.test(words) && words.includes('coexist') && derr === '', `${words.slice(0, 160)} | ${derr}`);
+    const diagramOn = await d.getAttribute('data-computed-on');
+    check('the diagram\'s worker followed the branch, not the page', diagramOn === 'workers', `computed on ${diagramOn}`);
     // A click on a stick–slip orbit runs the block on it: the belt at that speed, the
     // block started on the orbit's section point.
     const pick = (await d.getAttribute('data-pick')) ?? '';

@@ -8,7 +8,7 @@
 //! that the diagram over `initial_speed_kmh` says where a stop would enter and leave
 //! stick–slip if it braked slowly.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use physics::cycle::continuation::{EquilibriumPoint, Hopf};
 use physics::cycle::sweep::{run_one, SweepPoint};
@@ -18,6 +18,9 @@ use crate::engine::setup;
 use crate::error::Error;
 use crate::inputs;
 use crate::scenario::{fmt_num, KeySpec, Kind, Scenario, Value, WheelMode};
+
+mod task;
+pub use task::{DiagramTask, DiagramTaskError};
 
 /// A continuation asked for: the key and its range.
 #[derive(Clone, Copy, Debug)]
@@ -94,7 +97,7 @@ impl Request {
 }
 
 /// The Hopf point as reported.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct HopfPoint {
     /// The key's value there.
     pub value: f64,
@@ -118,7 +121,7 @@ impl From<Hopf> for HopfPoint {
 }
 
 /// A range of the key's values.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Range {
     /// From [the key's unit].
     pub from: f64,
@@ -127,11 +130,13 @@ pub struct Range {
 }
 
 /// The steady states over the key (`brakevib continue --json` prints it).
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Continuation {
-    /// The key.
+    /// The key (not read back from JSON: [`DiagramTask::read`] sets it).
+    #[serde(skip_deserializing)]
     pub key: &'static str,
-    /// Its unit.
+    /// Its unit (as the key).
+    #[serde(skip_deserializing)]
     pub unit: &'static str,
     /// A braking scenario studied with its wheel frozen at each speed.
     pub frozen: bool,
@@ -156,7 +161,7 @@ pub struct Continuation {
 }
 
 /// Time runs over the range, each from the state the previous one ended in.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Sweeps {
     /// From the range's low end up.
     pub up: Vec<SweepPoint>,

@@ -305,7 +305,7 @@ pub struct Equilibrium {
 }
 
 /// Which way a Hopf bifurcation goes.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum HopfKind {
     /// a < 0: a stable cycle is born where sliding turns unstable.

@@ -2,7 +2,7 @@
 //! its return map's Jacobian), which say whether it attracts.
 
 /// A Floquet multiplier (re, im) [-].
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Multiplier {
     /// Real part.
     pub re: f64,

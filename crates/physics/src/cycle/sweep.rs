@@ -15,7 +15,7 @@ use super::belt::{Belt, CycleError};
 use crate::contact::{BlockColumn, Phase};
 
 /// What one run of a sweep settled on.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SweepPoint {
     /// The parameter.
     pub value: f64,

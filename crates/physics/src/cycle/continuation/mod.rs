@@ -78,7 +78,7 @@ impl Default for ContinuationOptions {
 }
 
 /// A point of steady sliding.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct EquilibriumPoint {
     /// The parameter.
     pub value: f64,
@@ -105,7 +105,7 @@ pub struct Hopf {
 }
 
 /// A point of the periodic branch.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct BranchPoint {
     /// The parameter.
     pub value: f64,
@@ -119,7 +119,7 @@ pub struct BranchPoint {
     /// map's larger in modulus).
     pub multipliers: [Multiplier; 2],
     /// With LuGre: the return map's other multiplier; `None` with a static law.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(skip_serializing_if = "Option::is_none", default)]
     pub bristle_multiplier: Option<Multiplier>,
     /// Largest ẏ [m/s] (v_b where the orbit sticks; below it, the margin to grazing).
     pub max_velocity_m_s: f64,
@@ -161,7 +161,7 @@ impl BranchPoint {
 }
 
 /// A special point of the branch.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum SpecialKind {
     /// Steady sliding changes stability, a branch of cycles is born.
@@ -177,7 +177,7 @@ pub enum SpecialKind {
 }
 
 /// A special point and its parameter value.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Special {
     /// The parameter.
     pub value: f64,
