@@ -3,7 +3,8 @@
 #   1. `brakevib bench` natively (release build),
 #   2. the same chain in headless Chromium (the release page's wasm),
 #   3. the release wasm's size, raw and gzipped.
-#   4. the page's latency after a slider move (scripts/latency.mjs).
+#   4. the page's latency after a slider move (scripts/latency.mjs),
+#   5. the page's map on 1, 2 and 4 workers (scripts/map_bench.mjs).
 # Usage: scripts/bench.sh [QUERY] [REPEAT]   e.g. scripts/bench.sh preset=paper-composite 300
 set -euo pipefail
 source "$(dirname "$0")/env.sh"
@@ -67,3 +68,7 @@ PY
 echo
 echo "page latency (desktop 1400 × 900, stiffness slider, 40 moves):"
 node scripts/latency.mjs dist 40
+# The page's 32 × 32 map on its workers (1, 2 and 4), with the main thread's long tasks.
+echo
+echo "page map on workers (the suite's map-32x32, three runs each):"
+node scripts/map_bench.mjs dist 3 1,2,4
