@@ -193,7 +193,8 @@ pub(super) fn DiagramPanel() -> impl IntoView {
             let (slot, current) = (slot.clone(), current.clone());
             set_timeout(
                 move || {
-                    if current.get() != generation {
+                    // A newer job, or the panel gone in the pause.
+                    if current.get() != generation || place.try_get_untracked().is_none() {
                         return;
                     }
                     let listener = {

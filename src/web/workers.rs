@@ -149,10 +149,19 @@ fn start(n: usize) -> Result<Pool, String> {
         generation: 0,
     };
     for index in 0..n {
-        pool.workers.push(spawn(
+        match spawn(
             move |data| on_reply(index, &data),
             move || fail(format!("worker {index} could not load {SCRIPT}")),
-        )?);
+        ) {
+            Ok(w) => pool.workers.push(w),
+            Err(e) => {
+                // No half a pool: the ones started would idle for the page's life.
+                for w in &pool.workers {
+                    w.worker.terminate();
+                }
+                return Err(e);
+            }
+        }
     }
     Ok(pool)
 }
