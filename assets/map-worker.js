@@ -17,7 +17,9 @@ async function diagram(glue, gen, task) {
   try {
     run = new glue.DiagramRun(task);
   } catch (e) {
-    self.postMessage({ gen, error: String(e) });
+    self.postMessage(e instanceof WebAssembly.RuntimeError
+      ? { failed: `the diagram's worker trapped: ${e}` }
+      : { gen, error: String(e), done: true });
     return;
   }
   let shown = -Infinity;
@@ -37,7 +39,14 @@ async function diagram(glue, gen, task) {
       if (diagramGen !== gen) return;
     }
   } catch (e) {
-    self.postMessage({ gen, error: String(e) });
+    if (e instanceof WebAssembly.RuntimeError) {
+      // A trap (a panic): this instance's state is not to be trusted any more.
+      self.postMessage({ failed: `the diagram's worker trapped: ${e}` });
+      return;
+    }
+    let snapshot;
+    try { snapshot = run.snapshot(); } catch { /* the error alone */ }
+    self.postMessage({ gen, error: String(e), snapshot, done: true });
   } finally {
     run.free();
   }
@@ -68,6 +77,10 @@ self.onmessage = async ({ data }) => {
   try {
     reply.values = glue.map_cells(data.task, data.start, data.end);
   } catch (e) {
+    if (e instanceof WebAssembly.RuntimeError) {
+      self.postMessage({ failed: `a map worker trapped: ${e}` });
+      return;
+    }
     reply.error = String(e);
   }
   self.postMessage(reply, reply.values ? [reply.values.buffer] : []);

@@ -207,14 +207,14 @@ pub(super) fn DiagramPanel() -> impl IntoView {
                                 Heard::Progress(p) => {
                                     progress.try_set(p);
                                 }
-                                Heard::Snapshot(c, done) => {
+                                Heard::Snapshot(c, p, done) => {
                                     result.try_set(Some(Rc::new(c)));
-                                    if done {
-                                        progress.try_set(1.0);
-                                    }
+                                    progress.try_set(if done { 1.0 } else { p });
                                 }
                                 Heard::Error(e) => {
+                                    // As on the page: the error, and the job ends.
                                     error.try_set(Some(e));
+                                    progress.try_set(1.0);
                                 }
                                 Heard::OnPage(reason) => {
                                     web_sys::console::warn_1(

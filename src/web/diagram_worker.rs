@@ -6,7 +6,9 @@
 //! page ──{gen, diagram: task}──▶ worker    DiagramRun::new(task), then step … in 40 ms slices
 //! page ◀─{gen, progress}──────── worker    after each slice
 //! page ◀─{gen, snapshot, done}── worker    every 250 ms and at the end (JSON of the Continuation)
-//! page ◀─{gen, error}─────────── worker    the job refused or failed (its message)
+//! page ◀─{gen, error[, snapshot]}── worker the job refused or failed (its message; the
+//!                                          diagram as it stood, if it had started)
+//! page ◀─{failed}──────────────── worker   the module did not start, or trapped
 //! ```
 //! A newer task replaces the older one: the worker drops the older one at its next
 //! slice, and the page drops its replies. A snapshot that does not read back (a number
@@ -55,8 +57,8 @@ impl DiagramRun {
 pub(super) enum Heard {
     /// Share done, 0–1.
     Progress(f64),
-    /// The diagram so far, and whether it is complete.
-    Snapshot(Continuation, bool),
+    /// The diagram so far, the share done (0–1), and whether it is complete.
+    Snapshot(Continuation, f64, bool),
     /// The job refused or failed.
     Error(String),
     /// Compute this diagram on the page.
@@ -87,29 +89,60 @@ fn on_reply(data: &JsValue) {
         return;
     }
     let generation = field(data, "gen").as_f64().map(|g| g as u64);
+    let progress = field(data, "progress").as_f64();
+    let done = field(data, "done").is_truthy();
+    // What the caller hears, in order; a diagram that ended (done, failed, handed to
+    // the page) is forgotten, so nothing later can hand it to the page again.
     let heard = DIAGRAM.with(|d| {
-        let state = d.borrow();
-        let State::Running(w) = &*state else {
+        let mut state = d.borrow_mut();
+        let State::Running(w) = &mut *state else {
             return None;
         };
         let (g, task, listener) = w.current.as_ref()?;
         if Some(*g) != generation {
             return None;
         }
-        let heard = if let Some(e) = field(data, "error").as_string() {
-            Heard::Error(e)
-        } else if let Some(text) = field(data, "snapshot").as_string() {
+        let listener = listener.clone();
+        let mut heard = Vec::with_capacity(2);
+        if let Some(text) = field(data, "snapshot").as_string() {
             match task.read(&text) {
-                Ok(c) => Heard::Snapshot(c, field(data, "done").is_truthy()),
-                Err(e) => Heard::OnPage(e.to_string()),
+                Ok(c) => heard.push(Heard::Snapshot(c, progress.unwrap_or(0.0), done)),
+                Err(e) => heard.push(Heard::OnPage(e.to_string())),
             }
-        } else {
-            Heard::Progress(field(data, "progress").as_f64().unwrap_or(0.0))
-        };
-        Some((listener.clone(), heard))
+        } else if let Some(p) = progress {
+            heard.push(Heard::Progress(p));
+        }
+        if let Some(e) = field(data, "error").as_string() {
+            heard.push(Heard::Error(e));
+        }
+        let ended = done
+            || heard
+                .iter()
+                .any(|h| matches!(h, Heard::Error(_) | Heard::OnPage(_)));
+        if ended {
+            w.current = None;
+            if heard.iter().any(|h| matches!(h, Heard::OnPage(_))) {
+                // The worker would go on sending snapshots that do not read.
+                w.generation += 1;
+                stop(w);
+            }
+        }
+        Some((listener, heard))
     });
     if let Some((listener, heard)) = heard {
-        listener(heard);
+        for h in heard {
+            listener(h);
+        }
+    }
+}
+
+/// Tells the worker to drop its diagram (the worker's current generation is `w`'s).
+fn stop(w: &Worker) {
+    let msg = js_sys::Object::new();
+    set(&msg, "gen", &JsValue::from_f64(w.generation as f64));
+    set(&msg, "stop", &JsValue::TRUE);
+    if w.spawned.worker.post_message(&msg).is_err() {
+        // A worker that takes no message is as good as gone; the next submit finds out.
     }
 }
 
@@ -160,7 +193,10 @@ pub(super) fn submit(task: DiagramTask, listener: Listener) -> Option<u64> {
         let msg = js_sys::Object::new();
         set(&msg, "gen", &JsValue::from_f64(w.generation as f64));
         set(&msg, "diagram", &JsValue::from_str(&task.to_json()));
-        w.spawned.worker.post_message(&msg).ok()?;
+        if w.spawned.worker.post_message(&msg).is_err() {
+            w.current = None;
+            return None;
+        }
         w.current = Some((w.generation, task, listener));
         Some(w.generation)
     })
@@ -174,10 +210,7 @@ pub(super) fn cancel(generation: u64) {
             if w.current.as_ref().is_some_and(|c| c.0 == generation) {
                 w.current = None;
                 w.generation += 1;
-                let msg = js_sys::Object::new();
-                set(&msg, "gen", &JsValue::from_f64(w.generation as f64));
-                set(&msg, "stop", &JsValue::TRUE);
-                let _ = w.spawned.worker.post_message(&msg);
+                stop(w);
             }
         }
     });

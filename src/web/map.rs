@@ -198,9 +198,13 @@ pub(super) fn MapPanel() -> impl IntoView {
                                 latest.borrow_mut().take();
                                 publish(shown, view, progress);
                             } else if latest.borrow_mut().replace(shown).is_none() {
-                                let latest = latest.clone();
+                                let (latest, current) = (latest.clone(), current.clone());
+                                let generation = map.generation;
                                 request_animation_frame(move || {
-                                    if let Some(shown) = latest.borrow_mut().take() {
+                                    let shown = latest.borrow_mut().take();
+                                    if let (Some(shown), true) =
+                                        (shown, current.get() == generation)
+                                    {
                                         publish(shown, view, progress);
                                     }
                                 });
@@ -220,6 +224,9 @@ pub(super) fn MapPanel() -> impl IntoView {
                 Some(g) => {
                     worker_job.set_value(Some(g));
                     place.set("workers");
+                    // The bar runs from the start; the old picture stays until the
+                    // first chunk (a blank map at every slider move would flicker).
+                    progress.set((0, task.total()));
                 }
                 None => {
                     on_page(&map, job.clone(), current.clone(), view, progress);

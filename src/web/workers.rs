@@ -76,6 +76,8 @@ struct Pool {
     busy: Vec<bool>,
     job: Option<Job>,
     generation: u64,
+    /// A message could not be posted: the pool is to fail.
+    lost: bool,
 }
 
 enum State {
@@ -147,6 +149,7 @@ fn start(n: usize) -> Result<Pool, String> {
         busy: vec![false; n],
         job: None,
         generation: 0,
+        lost: false,
     };
     for index in 0..n {
         match spawn(
@@ -168,7 +171,15 @@ fn start(n: usize) -> Result<Pool, String> {
 
 /// Stops every worker and tells the current map's caller.
 fn fail(reason: String) {
-    let listener = POOL.with(|p| {
+    if let Some(l) = stop_all() {
+        l(Update::Failed(reason));
+    }
+}
+
+/// Stops every worker (the page computes from now on) and gives back the current
+/// map's listener.
+fn stop_all() -> Option<Listener> {
+    POOL.with(|p| {
         let old = std::mem::replace(&mut *p.borrow_mut(), State::Unavailable);
         match old {
             State::Running(pool) => {
@@ -179,10 +190,7 @@ fn fail(reason: String) {
             }
             _ => None,
         }
-    });
-    if let Some(l) = listener {
-        l(Update::Failed(reason));
-    }
+    })
 }
 
 /// Sends worker `index` the current map's next chunk, if any is left.
@@ -200,7 +208,12 @@ fn dispatch(pool: &mut Pool, index: usize) {
     set(&msg, "task", &JsValue::from_str(&job.task));
     set(&msg, "start", &JsValue::from_f64(start as f64));
     set(&msg, "end", &JsValue::from_f64(end as f64));
-    pool.busy[index] = pool.workers[index].worker.post_message(&msg).is_ok();
+    pool.busy[index] = true;
+    if pool.workers[index].worker.post_message(&msg).is_err() {
+        // The chunk is handed out and would never come back: no map could complete.
+        pool.busy[index] = false;
+        pool.lost = true;
+    }
 }
 
 pub(super) fn field(data: &JsValue, key: &str) -> JsValue {
@@ -218,42 +231,54 @@ fn on_reply(index: usize, data: &JsValue) {
     let values = field(data, "values")
         .dyn_into::<js_sys::Float64Array>()
         .ok();
+    let error = field(data, "error").as_string();
     // Fill the current map's cells, hand this worker the next chunk, and take what the
     // caller is to hear (told after the pool is released: the caller may start a map).
-    let heard = POOL.with(|p| {
+    // A map that ends (complete, or refused by the worker) is forgotten, so that a
+    // later failure cannot hand it to the page again.
+    let (heard, lost) = POOL.with(|p| {
         let mut state = p.borrow_mut();
         let State::Running(pool) = &mut *state else {
-            return None;
+            return (None, false);
         };
         let mut heard = None;
-        if let (Some(job), Some(g), Some(s)) = (pool.job.as_mut(), generation, start) {
-            if job.generation == g {
-                match (values, end) {
-                    (Some(v), _) => job.cells.fill(s, v.to_vec()),
-                    // A chunk the worker could not compute: cells without values.
-                    (None, Some(e)) => job
-                        .cells
-                        .fill(s, std::iter::repeat_n(f64::NAN, e.saturating_sub(s))),
-                    (None, None) => {}
+        let current = pool.job.as_ref().map(|j| j.generation);
+        if let (Some(g), Some(s)) = (generation, start) {
+            if current == Some(g) {
+                if let Some(e) = error {
+                    // The task itself did not read there: the page computes this map.
+                    heard = pool.job.take().map(|j| (j.listener, Err(e)));
+                } else if let Some(job) = pool.job.as_mut() {
+                    let got = values.map(|v| v.to_vec()).unwrap_or_default();
+                    let n = got.len();
+                    job.cells.fill(s, got);
+                    // Cells the reply left out (a short answer): without values.
+                    let short = end.unwrap_or(s + n).saturating_sub(s + n);
+                    job.cells.fill(s + n, std::iter::repeat_n(f64::NAN, short));
+                    let prefix: Vec<f64> = job.cells.prefix().copied().collect();
+                    let (done, total) = (job.cells.done(), job.cells.total());
+                    heard = Some((job.listener.clone(), Ok((prefix, done, total))));
+                    if done == total {
+                        pool.job = None;
+                    }
                 }
-                let prefix: Vec<f64> = job.cells.prefix().copied().collect();
-                heard = Some((
-                    job.listener.clone(),
-                    prefix,
-                    job.cells.done(),
-                    job.cells.total(),
-                ));
             }
         }
         dispatch(pool, index);
-        heard
+        (heard, pool.lost)
     });
-    if let Some((listener, prefix, done, total)) = heard {
-        listener(Update::Cells {
+    if lost {
+        fail("a map worker took no message".to_string());
+        return;
+    }
+    match heard {
+        Some((listener, Ok((prefix, done, total)))) => listener(Update::Cells {
             prefix: &prefix,
             done,
             total,
-        });
+        }),
+        Some((listener, Err(e))) => listener(Update::Failed(e)),
+        None => {}
     }
 }
 
@@ -261,7 +286,7 @@ fn on_reply(index: usize, data: &JsValue) {
 /// generation; `listener` hears every chunk, or once that the workers failed. `None`:
 /// no workers on this page; compute on the page.
 pub(super) fn submit(task: &MapTask, listener: Listener) -> Option<u64> {
-    POOL.with(|p| {
+    let started = POOL.with(|p| {
         let mut state = p.borrow_mut();
         if matches!(*state, State::Untried) {
             *state = match start(worker_count()) {
@@ -292,8 +317,18 @@ pub(super) fn submit(task: &MapTask, listener: Listener) -> Option<u64> {
                 dispatch(pool, index);
             }
         }
-        Some(pool.generation)
-    })
+        Some((pool.generation, pool.lost))
+    });
+    match started {
+        Some((_, true)) => {
+            // The caller computes this map on the page, told by the `None`.
+            web_sys::console::warn_1(&"brakevib: a map worker took no message".into());
+            let _ = stop_all();
+            None
+        }
+        Some((g, false)) => Some(g),
+        None => None,
+    }
 }
 
 /// Drops map `generation` if it is still the current one (its caller is gone).

@@ -294,6 +294,7 @@ try {
   // fills in the background with a progress bar while the page stays live; a click
   // sets the two keys.
   const cells = async (p) => Number(await p.getByTestId('canvas-stability-map').getAttribute('data-cells'));
+  await page3.waitForFunction(() => Number(document.querySelector('[data-testid=canvas-stability-map]')?.dataset.cells ?? 0) >= 1024, null, { timeout: 10000 }).catch(() => {});
   check('the instant map has all 32 × 32 cells', (await cells(page3)) === 1024, String(await cells(page3)));
   await page3.getByTestId('map-x').selectOption('stiffness_n_m');
   await page3.getByTestId('map-y').selectOption('mu_static_ratio');
