@@ -152,6 +152,19 @@ mod tests {
         assert_eq!(here, there);
         assert!(!there.branch.is_empty() && there.sweep.is_some());
         assert_eq!((there.key, there.unit), (key.key, key.unit));
+        // A number without JSON (NaN is written as null) does not read back: the page
+        // then computes the diagram itself rather than draw a changed number.
+        let mut odd = there.clone();
+        odd.branch[0].period_s = f64::NAN;
+        let text = serde_json::to_string(&odd).unwrap();
+        let task = DiagramTask::new(&s, &Request::default_for(&s, key, 24));
+        assert!(matches!(
+            task.read(&text),
+            Err(DiagramTaskError::Json {
+                what: "snapshot",
+                ..
+            })
+        ));
         // LuGre's points carry the bristles' multiplier, the static laws' do not.
         let mut p = there.branch[0];
         for m in [
