@@ -7,6 +7,10 @@
 //! event-overhead   paper cast-iron preset, ODE stage (solve + 10 kHz samples) on the
 //!                  model driver, with its events (v_rel = 0) against the same model with
 //!                  no events: overhead = with / without − 1            target ≤ 20 %
+//! driver-step      the map's centre cell as one run (paper preset, μ at v_rel,
+//!                  stick–slip): its time, and the right-hand sides it took timed
+//!                  alone; overhead per step = (run − RHS) / steps
+//!                                              target ≤ 1.17 ms (the map's per-cell budget)
 //! map-32x32        32 × 32 full nonlinear runs, paper preset, μ at v_rel, stick–slip,
 //!                  amplitude metric (natively in parallel; in the page one cell after
 //!                  another, as the page's map does, reporting the longest cell)
@@ -119,6 +123,71 @@ fn timed<T>(
     Ok((Timing::of(times), last))
 }
 
+/// The driver's cost per step beside the right-hand side, on the map's kind of run:
+/// the centre cell of map-32x32 (the paper's stop, μ at v_rel, stick–slip), recording
+/// ẏ alone as the amplitude reading does. The same number of right-hand sides as the
+/// run took is timed alone, at states along the record in slip, and the rest of the
+/// run's time (steps, events, the 10 kHz samples) is shared out over its steps.
+fn driver_step(paper: &Scenario, repeat: usize, now: &dyn Fn() -> f64) -> Result<Case, Error> {
+    let mut base = paper.clone();
+    base.set("friction_speed", "relative")?;
+    let (x, y) = study::default_axes(&base, 32).ok_or(Error::NoMapAxes)?;
+    let cell = study::point_scenario(&base, &x, x.values[16], &y, y.values[16])?;
+    let st = setup(&cell)?;
+    // As the amplitude reading runs it: ẏ alone recorded.
+    let mut osc = inputs::oscillator(&cell, &st.model);
+    osc.velocity_only = true;
+    let (t_run, r) = timed(repeat, now, || {
+        models::simulate(&osc, st.duration_s, cell.sample_rate_hz, &st.options).map_err(Error::from)
+    })?;
+    // States to evaluate the right-hand side at: the record's ẏ, y from its integral.
+    let (ts, vs) = (
+        r.series.col(BlockColumn::Time),
+        r.series.col(BlockColumn::Ydot),
+    );
+    let dt = 1.0 / cell.sample_rate_hz;
+    let ys: Vec<f64> = vs
+        .iter()
+        .scan(0.0, |y, v| {
+            *y += v * dt;
+            Some(*y)
+        })
+        .collect();
+    let n_rhs = r.stats.rhs_evaluations as usize;
+    let slip = Phase::Slip { direction: 1 };
+    let (t_rhs, _) = timed(repeat, now, || {
+        let mut state = osc.initial_state();
+        let mut dydt = vec![0.0; osc.dim()];
+        let mut sum = 0.0;
+        for i in 0..n_rhs {
+            let k = i % ts.len().max(1);
+            state[0] = ys[k];
+            state[1] = vs[k];
+            osc.rhs(slip, ts[k], &state, &mut dydt);
+            sum += dydt[1];
+        }
+        Ok(std::hint::black_box(sum))
+    })?;
+    let steps = f64::from(r.stats.accepted + r.stats.rejected).max(1.0);
+    Ok(Case {
+        name: "driver-step",
+        time: t_run,
+        // The map's budget per cell: 0.6 s on two cores over 1024 cells.
+        target: 2.0 * 600.0 / 1024.0,
+        detail: vec![
+            ("steps", steps),
+            ("samples", ts.len() as f64),
+            ("rhs_evaluations", n_rhs as f64),
+            ("rhs_ms", t_rhs.median_ms),
+            (
+                "overhead_ns_per_step",
+                (t_run.median_ms - t_rhs.median_ms) * 1e6 / steps,
+            ),
+            ("rhs_ns_per_step", t_rhs.median_ms * 1e6 / steps),
+        ],
+    })
+}
+
 /// Runs the suite (module doc) with clock `now` [ms]; the map once, the rest
 /// `repeat` times after a warm-up.
 pub fn suite(repeat: usize, now: &dyn Fn() -> f64) -> Result<Suite, Error> {
@@ -144,6 +213,8 @@ pub fn suite(repeat: usize, now: &dyn Fn() -> f64) -> Result<Suite, Error> {
             ("steps", r.stats.accepted as f64),
         ],
     });
+
+    cases.push(driver_step(&paper, repeat, now)?);
 
     let mut stft = Stft::default();
     let record = r.series.col(paper.spectrum_signal.column()).to_vec();
