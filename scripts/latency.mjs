@@ -7,31 +7,11 @@
 //                  median / 90th percentile / max of N moves; long tasks (> 50 ms)
 //                  seen by a PerformanceObserver during the moves
 //   node scripts/latency.mjs [DIST] [MOVES]
-import { createServer } from 'node:http';
-import { readFile } from 'node:fs/promises';
-import { extname, join, normalize, resolve, dirname } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { createRequire } from 'node:module';
+import { openDist } from './dist_browser.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const { chromium } = createRequire(join(here, 'package.json'))('playwright-core');
 const [distArg, movesArg = '40'] = process.argv.slice(2);
-const dist = resolve(distArg ?? join(here, '../dist'));
 const moves = Number(movesArg);
-const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.css': 'text/css', '.svg': 'image/svg+xml' };
-const server = createServer(async (req, res) => {
-  const rel = normalize(new URL(req.url, 'http://127.0.0.1').pathname.slice(1) || 'index.html');
-  try {
-    res.writeHead(200, { 'content-type': types[extname(rel)] ?? 'application/octet-stream' });
-    res.end(await readFile(join(dist, rel)));
-  } catch { res.writeHead(404); res.end(); }
-});
-await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
-const origin = `http://127.0.0.1:${server.address().port}/`;
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-  args: ['--no-sandbox', '--headless', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
-});
+const { origin, browser, close } = await openDist(distArg);
 const quantile = (xs, q) => { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(q * s.length))]; };
 try {
   for (const view of ['paper', 'friction']) {
@@ -72,6 +52,5 @@ try {
     await page.close();
   }
 } finally {
-  await browser.close();
-  server.close();
+  await close();
 }

@@ -4,29 +4,10 @@
 // page starts), and counts the main thread's long tasks (> 50 ms) while each map runs.
 // Prints one JSON line per worker count.
 //   node scripts/map_bench.mjs DIST [REPEAT] [WORKERS,…] [QUERY] [METRIC]
-import { createServer } from 'node:http';
-import { readFile } from 'node:fs/promises';
-import { extname, join, normalize, resolve, dirname } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { createRequire } from 'node:module';
+import { openDist } from './dist_browser.mjs';
 
-const here = dirname(fileURLToPath(import.meta.url));
-const { chromium } = createRequire(join(here, 'package.json'))('playwright-core');
 const [distArg, repeatArg = '3', countsArg = '1,2,4', queryArg = 'preset=paper-cast-iron&friction_speed=relative', metric = 'amplitude'] = process.argv.slice(2);
-const dist = resolve(distArg ?? join(here, '../dist'));
-const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.css': 'text/css', '.svg': 'image/svg+xml' };
-const server = createServer(async (req, res) => {
-  const rel = normalize(new URL(req.url, 'http://127.0.0.1').pathname.slice(1) || 'index.html');
-  try {
-    res.writeHead(200, { 'content-type': types[extname(rel)] ?? 'application/octet-stream' });
-    res.end(await readFile(join(dist, rel)));
-  } catch { res.writeHead(404); res.end(); }
-});
-await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-  args: ['--no-sandbox', '--headless', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
-});
+const { origin, browser, close } = await openDist(distArg);
 const cellsDone = () => Number(document.querySelector('[data-testid=canvas-stability-map]')?.dataset.cells ?? 0);
 try {
   for (const workers of countsArg.split(',').map(Number)) {
@@ -38,7 +19,7 @@ try {
         .observe({ type: 'longtask', buffered: true });
     }, workers + 1);
     const query = `${queryArg}&view=friction`;
-    await page.goto(`http://127.0.0.1:${server.address().port}/index.html?${query}`, { waitUntil: 'load' });
+    await page.goto(`${origin}index.html?${query}`, { waitUntil: 'load' });
     await page.waitForFunction(() => Number(document.querySelector('[data-testid=canvas-stability-map]')?.dataset.cells ?? 0) >= 1024, null, { timeout: 60000 });
     const runs = [];
     let long = [];
@@ -60,6 +41,5 @@ try {
     await page.close();
   }
 } finally {
-  await browser.close();
-  server.close();
+  await close();
 }

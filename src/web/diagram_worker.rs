@@ -141,9 +141,8 @@ fn stop(w: &Worker) {
     let msg = js_sys::Object::new();
     set(&msg, "gen", &JsValue::from_f64(w.generation as f64));
     set(&msg, "stop", &JsValue::TRUE);
-    if w.spawned.worker.post_message(&msg).is_err() {
-        // A worker that takes no message is as good as gone; the next submit finds out.
-    }
+    // A worker that takes no message is as good as gone; the next submit finds out.
+    let _ = w.spawned.worker.post_message(&msg);
 }
 
 /// Stops the worker and hands the current diagram back to the page.
