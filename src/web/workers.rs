@@ -308,7 +308,8 @@ pub(super) fn submit(task: &MapTask, listener: Listener) -> Option<u64> {
         pool.job = Some(Job {
             generation: pool.generation,
             task: task.to_json(),
-            // About sixteen chunks a worker, for an even share and a smooth progress bar.
+            // total / (16 n) cells a chunk, 1 to 32: on the 32 × 32 map sixteen chunks or
+            // more a worker, for an even share and a smooth progress bar.
             cells: Handout::new(total, (total / (16 * n)).clamp(1, 32)),
             listener,
         });
