@@ -45,8 +45,46 @@ impl DenseStep<'_> {
     }
 
     /// The whole state at `t`.
-    #[inline(always)]
+    ///
+    /// The state sizes of the models (1 to 4) take a copy of their own with the rows'
+    /// offsets fixed: the general loop over five row slices of run-time length spent
+    /// about 70 instructions a sample on its set-up for two components (callgrind, the
+    /// stability map). Each component's arithmetic is the same in every copy.
+    #[inline]
     pub fn eval(&self, t: f64, out: &mut [f64]) {
+        match self.n {
+            1 => self.eval_fixed::<1>(t, out),
+            2 => self.eval_fixed::<2>(t, out),
+            3 => self.eval_fixed::<3>(t, out),
+            4 => self.eval_fixed::<4>(t, out),
+            _ => self.eval_any(t, out),
+        }
+    }
+
+    /// [`DenseStep::eval`] for a state of `N` components.
+    #[inline(always)]
+    fn eval_fixed<const N: usize>(&self, t: f64, out: &mut [f64]) {
+        if out.len() < N || self.rcont.len() < 5 * N {
+            return self.eval_any(t, out);
+        }
+        let r = &self.rcont[..5 * N];
+        let out = &mut out[..N];
+        if t == self.t0 + self.h {
+            for i in 0..N {
+                out[i] = r[i] + r[N + i];
+            }
+            return;
+        }
+        let s = (t - self.t0) / self.h;
+        let s1 = 1.0 - s;
+        for i in 0..N {
+            out[i] = r[i]
+                + s * (r[N + i] + s1 * (r[2 * N + i] + s * (r[3 * N + i] + s1 * r[4 * N + i])));
+        }
+    }
+
+    /// [`DenseStep::eval`] for any state size.
+    fn eval_any(&self, t: f64, out: &mut [f64]) {
         // One division for all components (it was one per component). At the step's
         // end t₀ + h (where the samples of an exact step and most event tests fall) the
         // interpolant is r₀ + r₁, bit for bit what Horner's chain gives at θ = 1, and
@@ -67,6 +105,46 @@ impl DenseStep<'_> {
         let (r3, r4) = rest.split_at(n);
         for (((((o, a), b), c), d), e) in out.iter_mut().zip(r0).zip(r1).zip(r2).zip(r3).zip(r4) {
             *o = a + s * (b + s1 * (c + s * (d + s1 * e)));
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::DenseStep;
+
+    /// The copies for 1 to 4 components give the general loop's numbers bit for bit,
+    /// inside the step and at its end, and write only as far as the shorter of the state
+    /// and the buffer.
+    #[test]
+    fn each_fixed_size_copy_is_the_general_loop_bit_for_bit() {
+        for n in 1..=6 {
+            let rcont: Vec<f64> = (0..5 * n)
+                .map(|k| ((k as f64 + 0.37) * 1.618).sin() * 10f64.powi(k as i32 % 7 - 3))
+                .collect();
+            let step = DenseStep {
+                t0: 0.15,
+                h: 3.7e-5,
+                n,
+                rcont: &rcont,
+            };
+            for t in [0.15, 0.150_01, 0.150_03, 0.15 + 3.7e-5] {
+                for len in [n - 1, n, n + 2] {
+                    let (mut fixed, mut any) = (vec![-7.0; len], vec![-7.0; len]);
+                    step.eval(t, &mut fixed);
+                    step.eval_any(t, &mut any);
+                    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                    assert_eq!(bits(&fixed), bits(&any), "n = {n}, t = {t}, buffer {len}");
+                    assert!(any[n.min(len)..].iter().all(|&x| x == -7.0));
+                    // Inside the step, the per-component form too (at the end it reads
+                    // θ = (t − t₀)/h, which need not round to 1).
+                    if t != step.t1() {
+                        for (i, &x) in any.iter().enumerate().take(n) {
+                            assert_eq!(x.to_bits(), step.component(i, t).to_bits());
+                        }
+                    }
+                }
+            }
         }
     }
 }
