@@ -32,7 +32,9 @@ impl<'m, M: Model + ?Sized> Sink<'m, M> {
         }
     }
 
-    #[inline]
+    /// One sample's row. Inlined into the driver's sample loop, with the append out of
+    /// line: a call per sample cost about 15 instructions of a 30-instruction row.
+    #[inline(always)]
     pub(super) fn push(&mut self, phase: M::Phase, t: f64, y: &[f64]) {
         let width = self.n_out + 2;
         let base = self.rows * width;
@@ -46,6 +48,8 @@ impl<'m, M: Model + ?Sized> Sink<'m, M> {
         }
     }
 
+    #[cold]
+    #[inline(never)]
     fn flush(&mut self) {
         let width = self.n_out + 2;
         self.series

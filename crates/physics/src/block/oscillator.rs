@@ -100,6 +100,44 @@ const STATE_Y: usize = 0;
 const STATE_V: usize = 1;
 
 impl FrictionOscillator {
+    /// Every column of the record ([`Model::output`] without `velocity_only`): kept
+    /// out of line, so that the one-column record's samples inline their own.
+    #[inline(never)]
+    fn full_output(&self, phase: Phase, t: f64, y: &[f64], out: &mut [f64]) {
+        if let FrictionCurve::LuGre(ref l) = self.block.friction {
+            return self.lugre_output(l, t, y, out);
+        }
+        let vw = self.block.wheel.speed_m_s(t);
+        out[0] = y[STATE_Y];
+        out[2] = vw;
+        match phase {
+            Phase::Slip { direction } => {
+                let v = y[STATE_V];
+                // As `block::Series::derive`.
+                let mu = self.sliding_mu(t, v);
+                out[1] = v;
+                out[3] = vw - v;
+                out[4] = mu;
+                out[5] = mu * self.block.normal_force_n * if direction < 0 { -1.0 } else { 1.0 };
+            }
+            Phase::Stick | Phase::Separated => {
+                let r = self.reaction_n(t, y[STATE_Y]);
+                out[1] = vw;
+                out[3] = 0.0;
+                out[4] = if self.block.normal_force_n > 0.0 {
+                    r / self.block.normal_force_n
+                } else {
+                    0.0
+                };
+                out[5] = r;
+            }
+        }
+        if self.track_energy {
+            out[6] = y[2];
+            out[7] = y[3];
+        }
+    }
+
     /// The block at rest, stopping at the first stick (the paper's model); set
     /// `contact` for stick–slip.
     pub fn from_block(b: &Block) -> Self {
@@ -464,38 +502,7 @@ impl Model for FrictionOscillator {
             };
             return;
         }
-        if let FrictionCurve::LuGre(ref l) = self.block.friction {
-            return self.lugre_output(l, t, y, out);
-        }
-        let vw = self.block.wheel.speed_m_s(t);
-        out[0] = y[STATE_Y];
-        out[2] = vw;
-        match phase {
-            Phase::Slip { direction } => {
-                let v = y[STATE_V];
-                // As `block::Series::derive`.
-                let mu = self.sliding_mu(t, v);
-                out[1] = v;
-                out[3] = vw - v;
-                out[4] = mu;
-                out[5] = mu * self.block.normal_force_n * if direction < 0 { -1.0 } else { 1.0 };
-            }
-            Phase::Stick | Phase::Separated => {
-                let r = self.reaction_n(t, y[STATE_Y]);
-                out[1] = vw;
-                out[3] = 0.0;
-                out[4] = if self.block.normal_force_n > 0.0 {
-                    r / self.block.normal_force_n
-                } else {
-                    0.0
-                };
-                out[5] = r;
-            }
-        }
-        if self.track_energy {
-            out[6] = y[2];
-            out[7] = y[3];
-        }
+        self.full_output(phase, t, y, out);
     }
 
     /// The wheel's stop, and with μ at the wheel speed the times it passes a measured
