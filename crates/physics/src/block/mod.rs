@@ -123,6 +123,36 @@ impl Block {
             + 0.0
     }
 
+    /// The amplitude of the vibration over a record: max_k |ẏ_k − v_qs(t_k)| [m/s] over
+    /// the samples (t_k [s], ẏ_k [m/s]) paired in order, 0 for none.
+    /// [`Block::quasi_static_velocity`] bit for bit, with the friction law chosen once
+    /// instead of at every sample.
+    pub fn largest_departure_from_quasi_static(&self, t_s: &[f64], v_m_s: &[f64]) -> f64 {
+        match &self.friction {
+            FrictionCurve::Karwatzki(l) => self.departure(t_s, v_m_s, |v| l.dmu_dv_m_s(v)),
+            FrictionCurve::Constant { .. } => self.departure(t_s, v_m_s, |_| 0.0),
+            other => self.departure(t_s, v_m_s, |v| other.dmu_dv(v)),
+        }
+    }
+
+    /// [`Block::largest_departure_from_quasi_static`] with the law's dμ/dv [s/m] given.
+    #[inline(always)]
+    fn departure(&self, t_s: &[f64], v_m_s: &[f64], dmu_dv: impl Fn(f64) -> f64) -> f64 {
+        t_s.iter()
+            .zip(v_m_s)
+            .map(|(&t, &v)| {
+                let vw = self.wheel.speed_m_s(t);
+                let q = if vw <= 0.0 {
+                    0.0
+                } else {
+                    self.normal_force_n * self.wheel.accel_m_s2(t) * dmu_dv(vw) / self.stiffness_n_m
+                        + 0.0
+                };
+                (v - q).abs()
+            })
+            .fold(0.0, f64::max)
+    }
+
     /// The eigenvalues (re, im) [1/s] of the free block, m λ² + c λ + k = 0.
     pub fn eigenvalues(&self) -> [(f64, f64); 2] {
         let w = (self.stiffness_n_m / self.mass_kg).sqrt();
@@ -427,6 +457,52 @@ mod tests {
         let fd = (f(t + 1e-5) - f(t - 1e-5)) / 2e-5;
         assert!((m.quasi_static_velocity(t) / fd - 1.0).abs() < 1e-6);
         assert_eq!(m.quasi_static_velocity(10.0), 0.0);
+    }
+
+    #[test]
+    fn the_record_s_departure_is_the_per_sample_quasi_static_fold_bit_for_bit() {
+        // Karwatzki's law, a flat one and Stribeck's curve (the general branch), over
+        // a record that runs past the wheel's stop.
+        let laws = [
+            FrictionCurve::Karwatzki(
+                FrictionLaw::Karwatzki {
+                    k: crate::friction::CAST_IRON_K,
+                }
+                .at_force(9.5147),
+            ),
+            FrictionCurve::Constant { mu: 0.35 },
+            FrictionCurve::Stribeck {
+                mu_coulomb: 0.3,
+                mu_static: 0.45,
+                stribeck_speed_m_s: 0.8,
+                exponent: 1.5,
+                viscous_s_m: 0.002,
+            },
+        ];
+        let t: Vec<f64> = (0..40_000).map(|k| k as f64 * 1e-4).collect();
+        let v: Vec<f64> = t
+            .iter()
+            .map(|&t| 1e-3 * (900.0 * t).sin() * (-t).exp())
+            .collect();
+        for friction in laws {
+            let m = Block {
+                friction,
+                normal_force_n: 9514.7,
+                ..constant_force_model(2.0)
+            };
+            let per_sample = t
+                .iter()
+                .zip(&v)
+                .map(|(&t, &v)| (v - m.quasi_static_velocity(t)).abs())
+                .fold(0.0, f64::max);
+            let got = m.largest_departure_from_quasi_static(&t, &v);
+            assert_eq!(got.to_bits(), per_sample.to_bits(), "{:?}", m.friction);
+            assert!(got > 0.0);
+        }
+        assert_eq!(
+            constant_force_model(1.0).largest_departure_from_quasi_static(&[], &[]),
+            0.0
+        );
     }
 
     #[test]

@@ -159,10 +159,7 @@ pub fn metric(s: &Scenario, m: Metric) -> Result<f64, Error> {
             }
             let t = run.series.col(physics::contact::BlockColumn::Time);
             let v = run.series.col(physics::contact::BlockColumn::Ydot);
-            Ok(t.iter()
-                .zip(v)
-                .map(|(&t, &v)| (v - st.model.quasi_static_velocity(t)).abs())
-                .fold(0.0, f64::max))
+            Ok(st.model.largest_departure_from_quasi_static(t, v))
         }
     }
 }
