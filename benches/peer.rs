@@ -1,7 +1,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)] // benchmark set-up: a failure is a failed benchmark
 //! brakevib's DOPRI5 against the `ode_solvers` crate's Dopri5 on the paper's block
 //! problem: same rtol/atol, dense output at the same 10 kHz, and the same accuracy
-//! check (largest deviation of ẏ from a run at rtol = atol = 1e-12, printed before the
+//! check (largest deviation of ẏ from a run at rtol = atol = 1e-14, printed before the
 //! timings). Both solvers are ports of Hairer's DOPRI5 and take the same steps, so the
 //! timings compare the cost per step and of the resampling. Beside them, brakevib's
 //! exact step of the same linear equation (`numerics::ode::exact`, as the event driver
@@ -77,17 +77,22 @@ fn exact_grid(m: &Block, t_end: f64, opts: &numerics::ode::Options) -> (u32, Vec
             },
         )
         .expect("the exact run finishes");
+    // One step per output interval (ρ h ≤ θ at the chain's rtol): each step's end is a
+    // sample. Finer steps would end between the samples, and this record would be wrong.
+    assert_eq!(v.len(), n + 1, "one exact step per output interval");
     v.truncate(n);
     (out.stats.exact_steps, v)
 }
 
 fn reference(m: Block, t_end: f64) -> Vec<f64> {
     // The peer's DOP853 stops on this problem (its stiffness test fires at t ≈ 2 ms even
-    // at tight tolerances), so the reference is brakevib's DOPRI5 at rtol = atol = 1e-12;
-    // scripts/scipy_compare.py checks both against SciPy's DOP853 independently.
+    // at tight tolerances), so the reference is brakevib's DOPRI5 at rtol = atol = 1e-14
+    // (52 727 steps; the peer's own DOPRI5 at rtol 1e-13 lies within 6.4e-13 m/s of it,
+    // so it resolves the exact step's 1.1e-11; the 1e-12 run used before was itself
+    // 5e-11 off); scripts/scipy_compare.py checks both against SciPy's DOP853.
     let opts = numerics::ode::Options {
-        rtol: 1e-12,
-        atol: 1e-12,
+        rtol: 1e-14,
+        atol: 1e-14,
         max_steps: 10_000_000,
         ..numerics::ode::Options::default()
     };
@@ -122,7 +127,15 @@ fn bench(c: &mut Criterion) {
     g.bench_function("brakevib-exact", |b| {
         b.iter(|| exact_grid(&m, t_end, &st.options).1.len())
     });
-    for (rtol, atol) in [(1e-6, 1e-9), (1e-8, 1e-11), (1e-10, 1e-13)] {
+    // Down to the peer's rtol 1e-12, whose error is below the exact step's: equal
+    // accuracy lies between its 1e-11 and 1e-12 rows.
+    for (rtol, atol) in [
+        (1e-6, 1e-9),
+        (1e-8, 1e-11),
+        (1e-10, 1e-13),
+        (1e-11, 1e-14),
+        (1e-12, 1e-15),
+    ] {
         let opts = numerics::ode::Options {
             rtol,
             atol,
