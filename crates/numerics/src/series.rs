@@ -162,8 +162,19 @@ impl<C: Columns> Series<C> {
         if width == 0 {
             return;
         }
+        // Each column grown once, then filled row by row: the `extend` of a mapped
+        // iterator took about 7 instructions a value (callgrind on the stability map),
+        // this half as many.
+        let n = rows.len() / width;
+        if n == 0 {
+            return;
+        }
         for (j, col) in self.data.iter_mut().enumerate().take(width) {
-            col.extend(rows.chunks_exact(width).map(|r| r[j]));
+            let start = col.len();
+            col.resize(start + n, 0.0);
+            for (dst, r) in col[start..].iter_mut().zip(rows.chunks_exact(width)) {
+                *dst = r[j];
+            }
         }
     }
 
@@ -208,6 +219,28 @@ mod tests {
         }
         time: T,
         phase: P
+    }
+
+    #[test]
+    fn rows_appended_in_a_block_are_the_rows_appended_one_by_one() {
+        let cols = || vec![Col::T, Col::Y, Col::P];
+        let (mut block, mut single) = (
+            Series::with_columns(cols(), 8),
+            Series::with_columns(cols(), 8),
+        );
+        let rows: Vec<f64> = (0..21).map(|k| k as f64 * 0.5 - 3.0).collect();
+        // Seven whole rows of three, twice, then nothing, then a short tail that is not
+        // a row.
+        for part in [&rows[..], &rows[..9], &rows[..0], &rows[..2]] {
+            block.push_rows(part, 3);
+            for r in part.chunks_exact(3) {
+                single.push_row(r);
+            }
+        }
+        assert_eq!(block, single);
+        assert_eq!(block.len(), 10);
+        block.push_rows(&rows, 0);
+        assert_eq!(block.len(), 10);
     }
 
     #[test]
