@@ -38,7 +38,7 @@
 //!    Dynamics 16 (1998) 41–54 (switch model).
 
 use super::locate::{self, Arming, Zero};
-use super::sink::Sink;
+use super::sink::{InPhase, Sink};
 use super::system::PhaseSystem;
 use super::{Action, Direction, Event, EventShape, Model};
 use crate::error::{ModelError, OdeError};
@@ -481,12 +481,16 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
                 }
             };
             // next_t = sample_t(next), kept so that each sample costs one division.
-            while next < n_total && next_t <= end {
-                step.eval(next_t, &mut buf);
-                sink.push(phase, next_t, &buf);
-                next += 1;
-                next_t = sample_t(next);
-            }
+            let mut take = InPhase(&mut sink, phase);
+            step.samples(
+                &mut next,
+                &mut next_t,
+                n_total,
+                end,
+                sample_t,
+                &mut buf,
+                &mut take,
+            );
             if found.is_some() {
                 Control::Stop
             } else {

@@ -2,6 +2,7 @@
 //! blocks, so that a sample costs no capacity check per value.
 
 use super::{Model, PhaseCode};
+use crate::ode::Sampled;
 use crate::series::Series;
 
 /// Rows staged before they are written, column by column, into the record.
@@ -60,5 +61,15 @@ impl<'m, M: Model + ?Sized> Sink<'m, M> {
     pub(super) fn finish(mut self) -> Series<M::Column> {
         self.flush();
         self.series
+    }
+}
+
+/// A sink taking the samples of one phase ([`crate::ode::DenseStep::samples`]).
+pub(super) struct InPhase<'s, 'm, M: Model + ?Sized>(pub &'s mut Sink<'m, M>, pub M::Phase);
+
+impl<M: Model + ?Sized> Sampled for InPhase<'_, '_, M> {
+    #[inline(always)]
+    fn sample(&mut self, t: f64, y: &[f64]) {
+        self.0.push(self.1, t, y);
     }
 }

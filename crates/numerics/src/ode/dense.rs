@@ -1,6 +1,13 @@
 //! The dense output of one accepted step: Hairer's `contd5` quartic (Hairer, Nørsett,
 //! Wanner, *Solving ODEs I*, §II.6), evaluated per component or for the whole state.
 
+/// What takes the samples of [`DenseStep::samples`]: a trait rather than a closure, so
+/// that its `sample` can be marked to inline into the loop.
+pub trait Sampled {
+    /// The state `y` at time `t`.
+    fn sample(&mut self, t: f64, y: &[f64]);
+}
+
 /// The continuous solution over one accepted step [t0, t0 + h].
 pub struct DenseStep<'a> {
     /// Start of the step.
@@ -58,6 +65,60 @@ impl DenseStep<'_> {
             3 => self.eval_fixed::<3>(t, out),
             4 => self.eval_fixed::<4>(t, out),
             _ => self.eval_any(t, out),
+        }
+    }
+
+    /// The samples of this step: for each k from `*next` while k < `n_total` and
+    /// `*next_t` ≤ `end`, the state at `*next_t` (as [`DenseStep::eval`] gives it, bit
+    /// for bit) handed to `f`, then `*next_t` = `time(k + 1)`. The state size is matched
+    /// once for the step, not at every sample, and `f` is inlined into the loop.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    pub fn samples(
+        &self,
+        next: &mut usize,
+        next_t: &mut f64,
+        n_total: usize,
+        end: f64,
+        time: impl Fn(usize) -> f64,
+        buf: &mut [f64],
+        f: &mut impl Sampled,
+    ) {
+        let a = (next, next_t, n_total, end, time, buf, f);
+        match self.n {
+            1 => self.samples_by(|s, t, o| s.eval_fixed::<1>(t, o), a),
+            2 => self.samples_by(|s, t, o| s.eval_fixed::<2>(t, o), a),
+            3 => self.samples_by(|s, t, o| s.eval_fixed::<3>(t, o), a),
+            4 => self.samples_by(|s, t, o| s.eval_fixed::<4>(t, o), a),
+            _ => self.samples_by(|s, t, o| s.eval_any(t, o), a),
+        }
+    }
+
+    /// [`DenseStep::samples`] with the evaluation given.
+    #[allow(clippy::type_complexity)]
+    #[inline(always)]
+    fn samples_by<E, T, F>(
+        &self,
+        eval: E,
+        (next, next_t, n_total, end, time, buf, f): (
+            &mut usize,
+            &mut f64,
+            usize,
+            f64,
+            T,
+            &mut [f64],
+            &mut F,
+        ),
+    ) where
+        E: Fn(&Self, f64, &mut [f64]),
+        T: Fn(usize) -> f64,
+        F: Sampled,
+    {
+        while *next < n_total && *next_t <= end {
+            eval(self, *next_t, buf);
+            f.sample(*next_t, buf);
+            *next += 1;
+            *next_t = time(*next);
         }
     }
 
@@ -143,6 +204,53 @@ mod tests {
                             assert_eq!(x.to_bits(), step.component(i, t).to_bits());
                         }
                     }
+                }
+            }
+        }
+    }
+
+    /// The samples of a step are its grid times up to its end and the record's length,
+    /// each the state `eval` gives, and the counter is left at the next sample.
+    #[test]
+    fn a_step_s_samples_are_its_grid_times_evaluated_as_eval_does() {
+        struct Taken(Vec<(f64, Vec<f64>)>);
+        impl super::Sampled for Taken {
+            fn sample(&mut self, t: f64, y: &[f64]) {
+                self.0.push((t, y.to_vec()));
+            }
+        }
+        for n in [2, 5] {
+            let rcont: Vec<f64> = (0..5 * n).map(|k| (k as f64 * 0.7).cos()).collect();
+            let step = DenseStep {
+                t0: 0.1,
+                h: 0.00035,
+                n,
+                rcont: &rcont,
+            };
+            let time = |k: usize| k as f64 / 10_000.0;
+            for (n_total, want) in [(2000, 4), (1003, 3)] {
+                let (mut next, mut next_t) = (1000, time(1000));
+                let mut buf = vec![0.0; n];
+                let mut taken = Taken(Vec::new());
+                step.samples(
+                    &mut next,
+                    &mut next_t,
+                    n_total,
+                    step.t1(),
+                    time,
+                    &mut buf,
+                    &mut taken,
+                );
+                assert_eq!(taken.0.len(), want, "n = {n}, {n_total} samples");
+                assert_eq!((next, next_t), (1000 + want, time(1000 + want)));
+                for (k, (t, y)) in taken.0.iter().enumerate() {
+                    let mut e = vec![0.0; n];
+                    step.eval(*t, &mut e);
+                    assert_eq!(*t, time(1000 + k));
+                    assert_eq!(
+                        y.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                        e.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+                    );
                 }
             }
         }

@@ -30,7 +30,7 @@ pub mod exact;
 pub mod rosenbrock;
 mod tableau;
 
-pub use dense::DenseStep;
+pub use dense::{DenseStep, Sampled};
 pub use tableau::{stability_polynomial, stability_radius, stable_step, A, B, B_HAT, C, D, E};
 
 /// A system of first-order ODEs.
