@@ -140,11 +140,23 @@ pub enum FrictionCurve {
 }
 
 impl FrictionCurve {
-    /// μ [-] at speed `v_m_s` [m/s] (|v| used).
+    /// μ [-] at speed `v_m_s` [m/s] (|v| used). Karwatzki's law and a flat one inline
+    /// where the right-hand side calls this (a call cost about 15 of its 23
+    /// instructions); the other laws are out of line.
     #[inline]
     pub fn mu(&self, v_m_s: f64) -> f64 {
         match *self {
             // 3.6 · v as `block.rs` writes it (same rounding).
+            FrictionCurve::Karwatzki(l) => l.mu(3.6 * v_m_s),
+            FrictionCurve::Constant { mu } => mu,
+            _ => self.mu_out_of_line(v_m_s),
+        }
+    }
+
+    /// [`FrictionCurve::mu`] of every law.
+    #[inline(never)]
+    fn mu_out_of_line(&self, v_m_s: f64) -> f64 {
+        match *self {
             FrictionCurve::Karwatzki(l) => l.mu(3.6 * v_m_s),
             FrictionCurve::Constant { mu } => mu,
             FrictionCurve::Stribeck {
