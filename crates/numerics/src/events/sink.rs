@@ -33,8 +33,8 @@ impl<'m, M: Model + ?Sized> Sink<'m, M> {
         }
     }
 
-    /// One sample's row. Inlined into the driver's sample loop, with the append out of
-    /// line: a call per sample cost about 15 instructions of a 30-instruction row.
+    /// One sample's row, inlined into the driver's sample loop, with the append out of
+    /// line and marked cold (callgrind on the stability map: README, performance).
     #[inline(always)]
     pub(super) fn push(&mut self, phase: M::Phase, t: f64, y: &[f64]) {
         let width = self.n_out + 2;

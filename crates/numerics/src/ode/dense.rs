@@ -54,9 +54,10 @@ impl DenseStep<'_> {
     /// The whole state at `t`.
     ///
     /// The state sizes of the models (1 to 4) take a copy of their own with the rows'
-    /// offsets fixed: the general loop over five row slices of run-time length spent
-    /// about 70 instructions a sample on its set-up for two components (callgrind, the
-    /// stability map). Each component's arithmetic is the same in every copy.
+    /// offsets fixed: the general loop over five row slices of run-time length cost
+    /// about 70 instructions a sample for two components, the copy for two about 40
+    /// (callgrind, the stability map). Each component's arithmetic is the same in every
+    /// copy.
     #[inline]
     pub fn eval(&self, t: f64, out: &mut [f64]) {
         match self.n {

@@ -141,8 +141,9 @@ pub enum FrictionCurve {
 
 impl FrictionCurve {
     /// μ [-] at speed `v_m_s` [m/s] (|v| used). Karwatzki's law and a flat one inline
-    /// where the right-hand side calls this (a call cost about 15 of its 23
-    /// instructions); the other laws are out of line.
+    /// where the right-hand side calls this (the call took 23 instructions, and inlining
+    /// saved about 17 of them: 10.46 G → 10.07 G over the stability map's 22.8 M
+    /// calls); the other laws are out of line.
     #[inline]
     pub fn mu(&self, v_m_s: f64) -> f64 {
         match *self {
