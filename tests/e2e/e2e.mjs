@@ -2,45 +2,23 @@
 // Debian's Chromium through playwright-core (no browser download).
 //
 //   node tests/e2e/e2e.mjs [dist-dir]     (scripts/test.sh runs it after `trunk build`)
-import { createServer } from 'node:http';
-import { readFile, mkdir } from 'node:fs/promises';
-import { extname, join, normalize, resolve, dirname } from 'node:path';
+import { mkdir } from 'node:fs/promises';
+import { join, resolve, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { createRequire } from 'node:module';
+import { openDist } from '../../scripts/dist_browser.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
-const require = createRequire(join(here, '../../scripts/package.json'));
-const { chromium } = require('playwright-core');
 
 const dist = resolve(process.argv[2] ?? join(here, '../../dist'));
 const outDir = join(here, 'out');
 const base = '/some/sub/path/';
-const types = { '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm', '.css': 'text/css', '.svg': 'image/svg+xml' };
-
-const server = createServer(async (req, res) => {
-  const url = new URL(req.url, 'http://127.0.0.1');
-  if (!url.pathname.startsWith(base)) { res.writeHead(404); res.end(); return; }
-  const rel = normalize(url.pathname.slice(base.length) || 'index.html');
-  if (rel.startsWith('..')) { res.writeHead(403); res.end(); return; }
-  try {
-    const body = await readFile(join(dist, rel));
-    res.writeHead(200, { 'content-type': types[extname(rel)] ?? 'application/octet-stream' });
-    res.end(body);
-  } catch { res.writeHead(404); res.end(); }
-});
-await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
-const origin = `http://127.0.0.1:${server.address().port}`;
+const { host: origin, browser, close } = await openDist(dist, { base });
 
 let passed = 0, failed = 0;
 const check = (name, cond, detail = '') => {
   if (cond) { passed++; console.log(`ok   ${name}`); } else { failed++; console.log(`FAIL ${name} ${detail}`); }
 };
 
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-  args: ['--no-sandbox', '--headless', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
-    '--disable-sync', '--no-first-run', '--disable-quic'],
-});
 try {
   const page = await browser.newPage({ viewport: { width: 1400, height: 1000 }, deviceScaleFactor: 2 });
   const problems = [];
@@ -528,8 +506,7 @@ try {
   failed++;
   console.log(`FAIL e2e aborted: ${e.stack ?? e}`);
 } finally {
-  await browser.close();
-  server.close();
+  await close();
 }
 console.log(`e2e: ${passed} passed, ${failed} failed`);
 process.exit(failed === 0 ? 0 : 1);

@@ -113,14 +113,18 @@ impl Block {
     /// ẏ_qs = (dF/dt)/k = −N a μ'(v_wheel)/k (0 once the wheel has stopped). The damping's
     /// lag and the vibration are left out: this is the velocity the block creeps at.
     pub fn quasi_static_velocity(&self, t_s: f64) -> f64 {
+        self.quasi_static_with(t_s, |v| self.friction.dmu_dv(v))
+    }
+
+    /// [`Block::quasi_static_velocity`] with the law's dμ/d|v| [s/m] given.
+    #[inline(always)]
+    fn quasi_static_with(&self, t_s: f64, dmu_dv: impl Fn(f64) -> f64) -> f64 {
         let vw = self.wheel_speed(t_s);
         if vw <= 0.0 {
             return 0.0;
         }
         // + 0: a flat law gives +0, not the −0 of a deceleration times a zero slope.
-        self.normal_force_n * self.wheel.accel_m_s2(t_s) * self.friction.dmu_dv(vw)
-            / self.stiffness_n_m
-            + 0.0
+        self.normal_force_n * self.wheel.accel_m_s2(t_s) * dmu_dv(vw) / self.stiffness_n_m + 0.0
     }
 
     /// The amplitude of the vibration over a record: max_k |ẏ_k − v_qs(t_k)| [m/s] over
@@ -140,16 +144,7 @@ impl Block {
     fn departure(&self, t_s: &[f64], v_m_s: &[f64], dmu_dv: impl Fn(f64) -> f64) -> f64 {
         t_s.iter()
             .zip(v_m_s)
-            .map(|(&t, &v)| {
-                let vw = self.wheel.speed_m_s(t);
-                let q = if vw <= 0.0 {
-                    0.0
-                } else {
-                    self.normal_force_n * self.wheel.accel_m_s2(t) * dmu_dv(vw) / self.stiffness_n_m
-                        + 0.0
-                };
-                (v - q).abs()
-            })
+            .map(|(&t, &v)| (v - self.quasi_static_with(t, &dmu_dv)).abs())
             .fold(0.0, f64::max)
     }
 
