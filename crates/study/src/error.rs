@@ -95,7 +95,7 @@ pub enum ScenarioError {
         item: String,
     },
     /// The friction law leaves (0, 2] within the braking.
-    #[error("the friction law gives μ = {mu:.4} at {v_kmh:.1} km/h and N = {normal_force_kn:.3} kN; μ must stay in (0, 2] from standstill to initial_speed_kmh: with material = custom, raise mu_k5 [km/h] or lower mu_k1 [-] or mu_k4 [km/h]")]
+    #[error("the friction law gives μ = {mu:.4} at {v_kmh:.1} km/h and N = {normal_force_kn:.3} kN; μ must stay in (0, 2] from standstill to initial_speed_kmh: {remedy}")]
     FrictionOutOfRange {
         /// μ found [-].
         mu: f64,
@@ -103,6 +103,10 @@ pub enum ScenarioError {
         v_kmh: f64,
         /// Normal force [kN].
         normal_force_kn: f64,
+        /// What to change, naming `keys`: the keys that set μ(v) of the law's material.
+        remedy: &'static str,
+        /// The keys `remedy` names.
+        keys: &'static [&'static str],
     },
     /// Duration × sample rate is too large a record.
     #[error("duration_s × sample_rate_hz = {samples:.0} samples exceeds the limit of {max}: lower sample_rate_hz [Hz] or duration_s [s]")]
@@ -127,9 +131,19 @@ impl ScenarioError {
             ScenarioError::MountNeedsFreeEnd { .. } => vec!["mount", "boundary"],
             ScenarioError::SolidNotApplicable { key, .. } => vec![*key, "compensator_model"],
             ScenarioError::BothDamping => vec!["damping_ratio", "damping_ns_m"],
-            ScenarioError::FrictionOutOfRange { .. } => vec!["material", "mu_k1", "mu_k4", "mu_k5"],
+            ScenarioError::FrictionOutOfRange { keys, .. } => keys.to_vec(),
             ScenarioError::TooManySamples { .. } => vec!["sample_rate_hz", "duration_s"],
         }
+    }
+}
+
+/// What to change when the solid model fails.
+fn solid_remedy(e: &ModalError) -> &'static str {
+    match e {
+        ModalError::SolidBeyondBeam { .. } => {
+            "lengthen compensator_length_mm [mm] or set compensator_model = beam"
+        }
+        _ => "solid_mesh_mm [mm] sets the mesh; compensator_model = beam avoids the solid",
     }
 }
 
@@ -183,7 +197,7 @@ pub enum Error {
         source: ModalError,
     },
     /// The solid model of the compensator failed.
-    #[error("compensator_model = solid: {source} (solid_mesh_mm [mm] sets the mesh; compensator_model = beam avoids the solid)")]
+    #[error("compensator_model = solid: {source} ({})", solid_remedy(source))]
     Solid {
         /// The solid's failure.
         source: ModalError,
@@ -233,6 +247,9 @@ impl Error {
             Error::Spectrogram { .. } => vec!["spectrogram_window_s", "spectrogram_overlap"],
             Error::Stability { source } => stability_keys(source),
             Error::Modal { .. } => vec!["elements", "boundary"],
+            Error::Solid {
+                source: ModalError::SolidBeyondBeam { .. },
+            } => vec!["compensator_length_mm", "compensator_model"],
             Error::Solid { .. } => vec!["solid_mesh_mm", "compensator_model"],
             Error::RodTipBuckled { .. } => vec!["compensator_axial_force_kn", "mount"],
             Error::ModeCoupling { source } => coupling_keys(source),

@@ -30,6 +30,15 @@ pub enum ModalError {
         /// Allowed range with unit.
         range: String,
     },
+    /// The solid model covers the beam's modes (to say which it confirms), and the
+    /// beam's highest lies beyond the range the solid may search.
+    #[error("the beam's highest mode is at {beam_top_hz:.0} Hz; the solid model, which covers the beam's modes to confirm them, searches up to {max_hz:.0} Hz at most, and a rod this short or stiff lies beyond it")]
+    SolidBeyondBeam {
+        /// The beam's highest mode [Hz].
+        beam_top_hz: f64,
+        /// The solid's largest search limit [Hz].
+        max_hz: f64,
+    },
     /// The solid mesh would need too much memory.
     #[error("a {mesh_mm} mm mesh needs about {entries} stored entries per matrix, more than the {limit} allowed: raise mesh_mm [mm]")]
     SolidTooLarge {

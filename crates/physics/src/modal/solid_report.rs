@@ -222,6 +222,15 @@ pub fn analyse_model(
         // The solid covers at least the beam's range, so that it can say which of the
         // beam's modes it confirms (its Sturm count proves none is missed below it).
         let beam_top_hz = a.modes.iter().map(|m| m.frequency_hz).fold(0.0, f64::max);
+        let max_hz = super::solid::MAX_FREQUENCY_RANGE_HZ.1;
+        if SOLID_BEAM_RANGE_MARGIN * beam_top_hz > max_hz {
+            return Err(ModalError::Solid {
+                source: Box::new(ModalError::SolidBeyondBeam {
+                    beam_top_hz,
+                    max_hz,
+                }),
+            });
+        }
         let input = SolidInput {
             max_frequency_hz: input
                 .max_frequency_hz

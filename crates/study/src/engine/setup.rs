@@ -4,7 +4,11 @@
 use crate::error::{Error, ScenarioError};
 use crate::inputs;
 use crate::results::BlockOneDof;
-use crate::scenario::{Scenario, MAX_SAMPLES};
+use crate::scenario::{Material, Scenario, MAX_SAMPLES};
+
+/// Speeds between standstill and v₀ at which a law that falls and then rises is held
+/// to μ ∈ (0, 2] (its ends are checked too): 255 of them, 0.16 km/h apart at 40 km/h.
+const INTERIOR_SPEEDS: usize = 255;
 use numerics::ode::Options;
 use physics::block::Block;
 use physics::brake::{self, BrakeForces};
@@ -71,15 +75,27 @@ pub(super) fn setup_with(
     }
     let normal_force_kn = s.normal_force_kn.unwrap_or(brake.block_force_actual_kn);
     let curve = inputs::friction_curve(s, normal_force_kn);
-    // μ(v) is monotonic in v at a fixed force (Karwatzki; Stribeck without a viscous
-    // term): its extremes over the braking are at standstill and at the initial speed.
-    for v_kmh in [0.0, s.initial_speed_kmh] {
+    // μ(v) of a Karwatzki law at a fixed force is monotone in v, a flat μ flat, a
+    // table's monotone cubic within its points: the extremes over the braking are at
+    // standstill and at the initial speed. A Stribeck curve with a viscous rise and
+    // LuGre's steady state g(v) + σ₂ |v| fall and then rise, with a maximum near
+    // standstill: they are checked on INTERIOR_SPEEDS speeds in between as well.
+    let rises = match s.material {
+        Material::Stribeck => s.stribeck_viscous_s_m > 0.0,
+        Material::LuGre => s.lugre_sigma2_s_m > 0.0,
+        _ => false,
+    };
+    let interior = if rises { INTERIOR_SPEEDS } else { 0 };
+    let speeds = (1..=interior).map(|j| s.initial_speed_kmh * j as f64 / (interior + 1) as f64);
+    for v_kmh in [0.0, s.initial_speed_kmh].into_iter().chain(speeds) {
         let mu = curve.mu(v_kmh / 3.6);
         if !(mu > 0.0 && mu <= 2.0) {
             return Err(ScenarioError::FrictionOutOfRange {
                 mu,
                 v_kmh,
                 normal_force_kn,
+                remedy: friction_remedy(s.material),
+                keys: friction_keys(s.material),
             }
             .into());
         }
@@ -120,4 +136,39 @@ pub(super) fn setup_with(
         normal_force_kn,
         options,
     })
+}
+
+/// The keys that set μ(v) of `material`, beside `material` itself: those
+/// [`friction_remedy`] names.
+fn friction_keys(material: Material) -> &'static [&'static str] {
+    match material {
+        Material::Custom => &["material", "mu_k1", "mu_k2", "mu_k3", "mu_k4", "mu_k5"],
+        // μ_S and μ_C are in (0, 2] by their ranges: the viscous rise takes μ beyond.
+        Material::Stribeck => &["material", "stribeck_viscous_s_m", "initial_speed_kmh"],
+        // The steady state g(v) + σ₂ |v|, g within the stribeck_* keys' (0, 2].
+        Material::LuGre => &["material", "lugre_sigma2_s_m", "initial_speed_kmh"],
+        Material::CastIron | Material::Composite | Material::Constant | Material::Table => {
+            &["material"]
+        }
+    }
+}
+
+/// What to change when μ(v) of `material` leaves (0, 2].
+fn friction_remedy(material: Material) -> &'static str {
+    match material {
+        Material::Custom => {
+            "with material = custom, raise mu_k5 [km/h] or mu_k3 [kN], or lower mu_k1 [-], mu_k2 [kN] or mu_k4 [km/h]"
+        }
+        Material::Stribeck => {
+            "with material = stribeck, lower stribeck_viscous_s_m [s/m] (μ rises by μ_v |v|) or initial_speed_kmh [km/h]"
+        }
+        Material::LuGre => {
+            "with material = lugre, lower lugre_sigma2_s_m [s/m] (the steady state rises by σ₂ |v|) or initial_speed_kmh [km/h]"
+        }
+        // Eqs. (16)–(17) stay within (0, 0.6], a flat μ and a table's points within
+        // (0, 2] by their keys' ranges: unreachable, named for completeness.
+        Material::CastIron | Material::Composite | Material::Constant | Material::Table => {
+            "choose another material"
+        }
+    }
 }

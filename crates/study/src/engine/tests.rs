@@ -1,4 +1,5 @@
 use super::*;
+use crate::error::ScenarioError;
 
 #[test]
 fn the_estimate_flags_the_runs_that_would_block_a_page() {
@@ -163,5 +164,100 @@ fn the_estimate_knows_lugres_integrator_and_its_laboratory() {
         let again = e.estimate(&s).unwrap();
         assert_eq!(again.laboratory_ms, 0.0);
         assert!(again.native_ms < est.native_ms);
+    }
+}
+
+/// The error of μ beyond (0, 2] for `pairs` on the paper preset: its message, keys and
+/// speed [km/h].
+fn friction_refusal(pairs: &[(&str, &str)]) -> (String, Vec<&'static str>, f64) {
+    let mut s = Scenario::paper_cast_iron();
+    s.apply_pairs(pairs.iter().copied()).unwrap();
+    match Engine::default().run(&s) {
+        Err(e @ Error::Scenario(ScenarioError::FrictionOutOfRange { v_kmh, .. })) => {
+            (e.to_string(), e.keys(), v_kmh)
+        }
+        other => panic!("{pairs:?}: {:?}", other.map(|_| ())),
+    }
+}
+
+#[test]
+fn a_friction_law_beyond_its_range_names_the_keys_of_its_own_material() {
+    // LuGre's steady state g(v) + σ₂ |v|: σ₂ = 1 s/m adds 11 at 40 km/h.
+    let (msg, keys, _) = friction_refusal(&[("material", "lugre"), ("lugre_sigma2_s_m", "1")]);
+    assert!(
+        keys.contains(&"lugre_sigma2_s_m") && !keys.contains(&"mu_k5"),
+        "{keys:?}"
+    );
+    assert!(
+        msg.contains("material = lugre") && !msg.contains("mu_k5"),
+        "{msg}"
+    );
+    // Stribeck's viscous rise.
+    let (msg, keys, _) =
+        friction_refusal(&[("material", "stribeck"), ("stribeck_viscous_s_m", "0.5")]);
+    assert!(keys.contains(&"stribeck_viscous_s_m"), "{keys:?}");
+    assert!(
+        msg.contains("stribeck_viscous_s_m") && !msg.contains("mu_k1"),
+        "{msg}"
+    );
+    // A custom Karwatzki law keeps its coefficients' hint, now with all five.
+    let (msg, keys, _) = friction_refusal(&[("material", "custom"), ("mu_k1", "10")]);
+    assert_eq!(
+        keys,
+        ["material", "mu_k1", "mu_k2", "mu_k3", "mu_k4", "mu_k5"]
+    );
+    for k in keys {
+        assert!(msg.contains(k), "{k}: {msg}");
+    }
+}
+
+#[test]
+fn a_law_that_falls_and_rises_is_held_to_its_range_between_the_ends_too() {
+    // μ = 0.25 + 1.75 exp(−v²) + 0.5 v [v in m/s]: 2 at standstill, 1.81 at 2 km/h,
+    // and 2.03 at 0.2 m/s in between.
+    let (msg, _, v_kmh) = friction_refusal(&[
+        ("material", "stribeck"),
+        ("stribeck_mu_static", "2"),
+        ("stribeck_mu_coulomb", "0.25"),
+        ("stribeck_speed_m_s", "1"),
+        ("stribeck_exponent", "2"),
+        ("stribeck_viscous_s_m", "0.5"),
+        ("initial_speed_kmh", "2"),
+    ]);
+    assert!(v_kmh > 0.0 && v_kmh < 2.0, "{v_kmh}: {msg}");
+    // Without the viscous rise the same curve is monotone and runs.
+    let mut s = Scenario::paper_cast_iron();
+    s.apply_pairs([
+        ("material", "stribeck"),
+        ("stribeck_mu_static", "2"),
+        ("initial_speed_kmh", "2"),
+    ])
+    .unwrap();
+    Engine::default().run(&s).unwrap();
+}
+
+#[test]
+fn a_rod_too_short_for_the_solid_model_is_told_so_in_its_own_keys() {
+    // A 10 mm stub of 30 mm diameter: the beam's modes reach about 380 kHz, beyond the
+    // solid's 200 kHz search. The refusal names the rod, not an internal field.
+    let mut s = Scenario::paper_cast_iron();
+    s.apply_pairs([
+        ("compensator_model", "solid"),
+        ("compensator_length_mm", "10"),
+    ])
+    .unwrap();
+    let e = Engine::default().run(&s).map(|_| ()).unwrap_err();
+    let msg = e.to_string();
+    assert_eq!(
+        e.keys(),
+        ["compensator_length_mm", "compensator_model"],
+        "{msg}"
+    );
+    assert!(
+        !msg.contains("max_frequency_hz") && !msg.contains("solid_mesh_mm"),
+        "{msg}"
+    );
+    for k in e.keys() {
+        assert!(msg.contains(k), "{k}: {msg}");
     }
 }
