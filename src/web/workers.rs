@@ -1,6 +1,7 @@
 //! The map's workers: the page's own wasm module started again in
-//! `navigator.hardwareConcurrency − 1` dedicated workers (at least one), so that the
-//! main thread runs no map cell. A map is a [`study::map::MapTask`] (JSON) cut into
+//! `navigator.hardwareConcurrency − 1` dedicated workers (two on a two-core machine,
+//! one on one core: [`numerics::grid::workers_for`]), so that the main thread runs no
+//! map cell. A map is a [`study::map::MapTask`] (JSON) cut into
 //! chunks of cells; each idle worker is sent the next chunk and sends back its values,
 //! and is then sent the next; a newer map (a new generation) replaces the old one at
 //! once: replies of an older generation are dropped, and no worker is left idle.
@@ -90,11 +91,11 @@ thread_local! {
     static POOL: RefCell<State> = const { RefCell::new(State::Untried) };
 }
 
-/// How many workers this page starts.
+/// How many workers this page starts ([`numerics::grid::workers_for`] of the cores).
 pub(super) fn worker_count() -> usize {
     let cores = web_sys::window().map_or(2.0, |w| w.navigator().hardware_concurrency());
     let cores = if cores.is_finite() { cores as usize } else { 2 };
-    cores.saturating_sub(1).clamp(1, MAX_WORKERS)
+    numerics::grid::workers_for(cores, MAX_WORKERS)
 }
 
 pub(super) fn set(obj: &js_sys::Object, key: &str, value: &JsValue) {

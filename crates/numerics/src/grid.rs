@@ -15,14 +15,15 @@
 //! `budget_cells` cells in order and returns, so a page can run a few cells per
 //! animation frame and stay responsive. Stepping to the end gives the same results as
 //! [`grid`] (the cells are independent, so their order of evaluation cannot matter).
-//! [`Handout`] hands a grid's cells out in chunks to workers that answer in any order.
+//! [`Handout`] hands a grid's cells out in chunks to workers that answer in any order;
+//! [`workers_for`] says how many workers a machine's cores take.
 //!
 //! References:
 //! 1. rayon, data-parallelism library for Rust: `IndexedParallelIterator` and
 //!    `ParallelExtend for Vec` (order-preserving collection).
 
 mod handout;
-pub use handout::Handout;
+pub use handout::{workers_for, Handout};
 
 /// How many progress reports [`grid`] aims at over a whole grid.
 pub const PROGRESS_STEPS: usize = 100;

@@ -10,6 +10,18 @@
 
 use std::ops::Range;
 
+/// How many workers a grid's chunks go to on a machine of `cores` logical cores (the
+/// page's `navigator.hardwareConcurrency`), at most `max_workers`: one per core but the
+/// main thread's, and two on a two-core machine, where the main thread idles while the
+/// cells are computed (measured in the README: the page's 32 × 32 map of full runs in
+/// 0.87–1.39 s with two workers against 1.49–2.52 s with one, frames still 17 ms apart).
+pub fn workers_for(cores: usize, max_workers: usize) -> usize {
+    cores
+        .saturating_sub(1)
+        .max(cores.min(2))
+        .clamp(1, max_workers.max(1))
+}
+
 /// Cells handed out in chunks and filled in any order (module doc).
 #[derive(Clone, Debug)]
 pub struct Handout<T> {
@@ -76,6 +88,14 @@ impl<T: Clone> Handout<T> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_machine_keeps_a_core_for_the_page_but_a_two_core_one_takes_both() {
+        let counts: Vec<usize> = (0..=6).map(|c| workers_for(c, 16)).collect();
+        assert_eq!(counts, [1, 1, 2, 2, 3, 4, 5]);
+        assert_eq!(workers_for(64, 16), 16);
+        assert_eq!(workers_for(8, 0), 1);
+    }
 
     #[test]
     fn chunks_cover_the_grid_once_and_in_order() {
