@@ -1,7 +1,8 @@
 //! LuGre's periodic orbits on a belt: the laboratory stick–slip orbit against a time run,
 //! the monodromy against differences of the return map, the Hopf point against the
 //! cubic and its first orbits against the normal form, stiff bristles against the static
-//! law's closed forms, and random belts with the invariants of every orbit.
+//! law's closed forms, and random belts with the invariants of every orbit (in every
+//! sample of a period along it: the energy balance and the bristles' bound).
 
 use numerics::events::simulate;
 use numerics::ode::Options;
@@ -60,7 +61,9 @@ fn time_run_period(b: &Belt, periods: f64) -> (f64, f64) {
 }
 
 /// Every orbit: it closes, its trivial multiplier is 1, its bristles keep their bound,
-/// and its stability is its multipliers'.
+/// its stability is its multipliers', and one period of the driver from its start comes
+/// back with the block's energy balanced and the bristles in bound in every sample
+/// ([`super::tests::check_period`]).
 fn check_orbit(b: &Belt, o: &Orbit) {
     let l = *b.block.friction.lugre().unwrap();
     let r = &o.revolution;
@@ -81,6 +84,7 @@ fn check_orbit(b: &Belt, o: &Orbit) {
     assert!(o.multipliers[1].abs() >= other.abs());
     assert_eq!(o.stable, o.multipliers[1].abs() < 1.0);
     assert!(r.period_s > 0.0 && r.max_velocity_m_s >= r.min_velocity_m_s);
+    super::tests::check_period(b, r.y0_m, br.z0_m, r.period_s);
 }
 
 #[test]

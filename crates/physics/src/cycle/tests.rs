@@ -1,5 +1,6 @@
 //! Closed forms of the belt's steady states: Popp & Stelter's stick–slip cycle, the
-//! exponential Stribeck law's Hopf speed, the normal form computed here by averaging.
+//! exponential Stribeck law's Hopf speed, the normal form computed here by averaging;
+//! and the invariants of one period along an orbit ([`check_period`]).
 
 use super::continuation::SpecialKind;
 use super::*;
@@ -7,6 +8,98 @@ use crate::block::Block;
 use crate::friction::FrictionCurve;
 use crate::friction::FrictionSpeed;
 use crate::wheel::WheelMotion;
+
+/// Samples of [`check_period`]'s run over one period.
+const PERIOD_SAMPLES: usize = 20_000;
+
+/// One period of the model driver from an orbit's start on the section (y₀, ẏ = 0, the
+/// bristles at z₀ with LuGre), checked on its record alone — its columns, not the
+/// model's equations:
+///
+/// ```text
+/// W_f = ∮ F ẏ dt,  E_c = ∮ c ẏ² dt        trapezoids, split where the phase changes
+/// |W_f − E_c| < 10⁻⁴ ∮ |F ẏ| dt           the block's ½ m ẏ² + ½ k y² returns
+/// (y, ẏ)(T) = (y₀, 0)                     to 10⁻⁶ of the orbit's reach
+/// |z| ≤ g_max/σ₀ in every sample           (LuGre: the bristles' bound)
+/// ```
+/// A wrong period, start or bristle state leaves the block's energy changed over the
+/// period by far more than the trapezoids' error (about 10⁻⁵ of the throughput at a
+/// stick–slip transition, where F jumps).
+pub(crate) fn check_period(b: &Belt, y0_m: f64, z0_m: f64, period_s: f64) {
+    use crate::contact::BlockColumn;
+    let mut osc = b.oscillator();
+    osc.y0_m = y0_m;
+    osc.z0_m = z0_m;
+    let opts = numerics::ode::Options {
+        rtol: 1e-10,
+        atol: 1e-13,
+        max_steps: 5_000_000,
+        ..numerics::ode::Options::default()
+    };
+    let n = PERIOD_SAMPLES as f64;
+    // n + 1 samples: the last at t = T.
+    let run = numerics::events::simulate(&osc, period_s * (1.0 + 1.5 / n), n / period_s, &opts)
+        .unwrap_or_else(|e| panic!("{e} for {b:?}"));
+    let col = |c: BlockColumn| run.series.get(c).unwrap_or_else(|| panic!("no {c:?}"));
+    let (t, y, v, f) = (
+        col(BlockColumn::Time),
+        col(BlockColumn::Y),
+        col(BlockColumn::Ydot),
+        col(BlockColumn::Friction),
+    );
+    let last = run.series.len() - 1;
+    assert_eq!(last, PERIOD_SAMPLES, "{b:?}");
+    let reach = (y0_m - b.equilibrium().displacement_m).abs();
+    assert!(
+        (y[last] - y0_m).abs() < 1e-6 * reach && v[last].abs() < 1e-6 * reach * b.omega_rad_s(),
+        "after T = {period_s} s: ({}, {}) against ({y0_m}, 0) for {b:?}",
+        y[last],
+        v[last]
+    );
+    let c = b.block.damping_ns_m;
+    let changes: Vec<f64> = run
+        .phases
+        .iter()
+        .skip(1)
+        .map(|p| p.start_s)
+        .filter(|&te| te < t[last])
+        .collect();
+    let mut next_change = changes.iter().peekable();
+    let (mut w_f, mut e_c, mut through) = (0.0, 0.0, 0.0);
+    for k in 1..=last {
+        let dt = t[k] - t[k - 1];
+        let mut split = None;
+        while let Some(&&te) = next_change.peek() {
+            if te > t[k] {
+                break;
+            }
+            if te > t[k - 1] {
+                split = Some(te);
+            }
+            next_change.next();
+        }
+        // Across a phase change F jumps: each side of the interval takes its own F.
+        w_f += match split {
+            None => 0.5 * dt * (f[k - 1] * v[k - 1] + f[k] * v[k]),
+            Some(te) => (f[k - 1] * (te - t[k - 1]) + f[k] * (t[k] - te)) * 0.5 * (v[k - 1] + v[k]),
+        };
+        e_c += 0.5 * dt * c * (v[k - 1] * v[k - 1] + v[k] * v[k]);
+        through += 0.5 * dt * ((f[k - 1] * v[k - 1]).abs() + (f[k] * v[k]).abs());
+    }
+    assert!(
+        (w_f - e_c).abs() < 1e-4 * through,
+        "over a period W_f = {w_f:e} J against E_c = {e_c:e} J (throughput {through:e} J) for {b:?}"
+    );
+    if let Some(l) = b.block.friction.lugre() {
+        let bound = l.g_max() / l.sigma0_1_m;
+        let z = col(BlockColumn::Bristle);
+        let worst = z.iter().fold(0.0f64, |a, z| a.max(z.abs()));
+        assert!(
+            worst <= bound * (1.0 + 1e-9),
+            "|z| = {worst:e} m beyond g_max/σ₀ = {bound:e} m for {b:?}"
+        );
+    }
+}
 
 /// Popp & Stelter's oscillator: Coulomb μ_K = 0.3, μ_S = 0.45, no damping.
 pub(crate) fn coulomb(v_b: f64) -> Belt {
@@ -96,6 +189,7 @@ fn popp_stelter_orbit_period_peak_and_multiplier() {
             "{v_b}"
         );
         assert!(orbit.has_stick() && orbit.stable);
+        check_period(&b, orbit.revolution.y0_m, 0.0, orbit.period_s());
         // Zero to round-off: the stick forgets where the orbit started.
         assert!(
             orbit.nontrivial_multiplier.abs() < 1e-12,
@@ -328,6 +422,16 @@ fn stribeck_branch_from_a_subcritical_hopf_to_the_grazing_fold() {
     let (g, f) = (at(SpecialKind::Grazing), at(SpecialKind::Fold));
     assert!(g.len() == 1 && f == g, "{:?}", br.special);
     assert_eq!(br.hysteresis, Some((h.value, g[0])));
+    for p in br.branch.iter().step_by(5) {
+        if p.amplitude_m_s > 0.0 {
+            check_period(
+                &stribeck(p.value),
+                p.section_displacement_m,
+                0.0,
+                p.period_s,
+            );
+        }
+    }
     for p in &br.branch {
         if p.has_stick {
             assert!(
