@@ -5,16 +5,16 @@ use crate::error::{Error, ScenarioError};
 use crate::inputs;
 use crate::results::BlockOneDof;
 use crate::scenario::{Material, Scenario, MAX_SAMPLES};
-
-/// Speeds between standstill and v₀ at which a law that falls and then rises is held
-/// to μ ∈ (0, 2] (its ends are checked too): 255 of them, 0.16 km/h apart at 40 km/h.
-const INTERIOR_SPEEDS: usize = 255;
 use numerics::ode::Options;
 use physics::block::Block;
 use physics::brake::{self, BrakeForces};
 use physics::friction::FrictionSummary;
 use physics::modal::{self, Mount};
 use physics::stopping::{self, Stopping};
+
+/// Speeds between standstill and v₀ at which a law that is not monotone is held
+/// to μ ∈ (0, 2] (its ends are checked too): 255 of them, 0.16 km/h apart at 40 km/h.
+const INTERIOR_SPEEDS: usize = 255;
 
 /// The stages before the ODE: forces, stopping, friction and the block model.
 #[derive(Clone, Debug)]
@@ -78,8 +78,9 @@ pub(super) fn setup_with(
     // μ(v) of a Karwatzki law at a fixed force is monotone in v, a flat μ flat, a
     // table's monotone cubic within its points: the extremes over the braking are at
     // standstill and at the initial speed. A Stribeck curve with a viscous rise and
-    // LuGre's steady state g(v) + σ₂ |v| fall and then rise, with a maximum near
-    // standstill: they are checked on INTERIOR_SPEEDS speeds in between as well.
+    // LuGre's steady state g(v) + σ₂ |v| are not monotone (they can rise from
+    // standstill to a maximum, fall, and rise again): they are checked on
+    // INTERIOR_SPEEDS speeds in between as well.
     let rises = match s.material {
         Material::Stribeck => s.stribeck_viscous_s_m > 0.0,
         Material::LuGre => s.lugre_sigma2_s_m > 0.0,
