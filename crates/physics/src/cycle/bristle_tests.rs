@@ -244,13 +244,7 @@ fn random_lugre_belts_close_on_their_time_runs_orbit() {
     // Belts off the laboratory's scale: masses, springs, loads, bristles and speeds
     // drawn at random; wherever a time run from rest settles on an orbit, the shooting
     // closes it with the time run's period, and every orbit keeps the invariants.
-    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-    let mut next = || {
-        seed ^= seed >> 12;
-        seed ^= seed << 25;
-        seed ^= seed >> 27;
-        (seed.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut next = super::tests::uniform(0x9e37_79b9_7f4a_7c15);
     let mut closed = 0;
     for case in 0..8 {
         let mut between = |lo: f64, hi: f64| lo + (hi - lo) * next();

@@ -19,12 +19,14 @@ const PERIOD_SAMPLES: usize = 20_000;
 /// ```text
 /// W_f = ∮ F ẏ dt,  E_c = ∮ c ẏ² dt        trapezoids, split where the phase changes
 /// |W_f − E_c| < 10⁻⁴ ∮ |F ẏ| dt           the block's ½ m ẏ² + ½ k y² returns
-/// (y, ẏ)(T) = (y₀, 0)                     to 10⁻⁶ of the orbit's reach
+/// y(T) = y₀,  ẏ(T) = 0                    to 10⁻⁶ of the reach u, to 10⁻⁵ u ω
 /// |z| ≤ g_max/σ₀ in every sample           (LuGre: the bristles' bound)
 /// ```
-/// A wrong period, start or bristle state leaves the block's energy changed over the
-/// period by far more than the trapezoids' error (about 10⁻⁵ of the throughput at a
-/// stick–slip transition, where F jumps).
+/// ẏ(T) errs by about ω² u δT where the period errs by δT: 10⁻⁵ u ω allows, on a
+/// near-harmonic orbit (ωT ≈ 2π), the 1.6 · 10⁻⁶ of T to which the branch's periods
+/// are held against time runs (`tests/cycles.rs` holds them to 10⁻⁶). A wrong period, start or bristle state leaves the block's energy
+/// changed over the period by far more than the trapezoids' error (about 10⁻⁵ of the
+/// throughput at a stick–slip transition, where F jumps).
 pub(crate) fn check_period(b: &Belt, y0_m: f64, z0_m: f64, period_s: f64) {
     use crate::contact::BlockColumn;
     let mut osc = b.oscillator();
@@ -51,7 +53,7 @@ pub(crate) fn check_period(b: &Belt, y0_m: f64, z0_m: f64, period_s: f64) {
     assert_eq!(last, PERIOD_SAMPLES, "{b:?}");
     let reach = (y0_m - b.equilibrium().displacement_m).abs();
     assert!(
-        (y[last] - y0_m).abs() < 1e-6 * reach && v[last].abs() < 1e-6 * reach * b.omega_rad_s(),
+        (y[last] - y0_m).abs() < 1e-6 * reach && v[last].abs() < 1e-5 * reach * b.omega_rad_s(),
         "after T = {period_s} s: ({}, {}) against ({y0_m}, 0) for {b:?}",
         y[last],
         v[last]
@@ -98,6 +100,16 @@ pub(crate) fn check_period(b: &Belt, y0_m: f64, z0_m: f64, period_s: f64) {
             worst <= bound * (1.0 + 1e-9),
             "|z| = {worst:e} m beyond g_max/σ₀ = {bound:e} m for {b:?}"
         );
+    }
+}
+
+/// Uniform numbers in [0, 1) from `seed` (xorshift64*), for the random belts.
+pub(crate) fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
+    move || {
+        seed ^= seed >> 12;
+        seed ^= seed << 25;
+        seed ^= seed >> 27;
+        (seed.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
     }
 }
 
@@ -484,4 +496,61 @@ fn a_degenerate_end_of_the_range_starts_the_branch_from_the_other() {
             p.value
         );
     }
+}
+
+#[test]
+fn random_stribeck_belts_balance_their_energy_along_every_orbit() {
+    // Exponential Stribeck belts drawn at random (with c set so that the Hopf speed is
+    // v_S ln(1/f)): along the branch from 0.3 to 3 times the Hopf speed, a period from
+    // every fourth orbit's start closes with the friction's work equal to the damper's.
+    let mut next = uniform(0x5851_f42d_4c95_7f2d);
+    let mut checked = 0;
+    for _ in 0..6 {
+        let mut between = |lo: f64, hi: f64| lo + (hi - lo) * next();
+        let (m, k, n) = (between(0.5, 5.0), between(2e3, 5e5), between(200.0, 5000.0));
+        let (mu_c, drop, v_s) = (between(0.1, 0.4), between(0.05, 0.3), between(0.05, 1.0));
+        let (mu_v, f) = (between(0.0, 0.03), between(0.02, 0.4));
+        let c = (f * drop * n / v_s - n * mu_v).max(0.0);
+        let v_h = v_s * ((drop * n) / (v_s * (c + n * mu_v))).ln();
+        if !(v_h > 0.05) {
+            continue;
+        }
+        let make = move |v_b: f64| {
+            Ok::<_, CycleError>(Belt {
+                block: Block {
+                    mass_kg: m,
+                    damping_ns_m: c,
+                    stiffness_n_m: k,
+                    normal_force_n: n,
+                    friction: FrictionCurve::Stribeck {
+                        mu_coulomb: mu_c,
+                        mu_static: mu_c + drop,
+                        stribeck_speed_m_s: v_s,
+                        exponent: 1.0,
+                        viscous_s_m: mu_v,
+                    },
+                    wheel: WheelMotion::Constant { v_m_s: v_b },
+                    speed: FrictionSpeed::Relative,
+                },
+                static_ratio: 1.0,
+            })
+        };
+        let opts = ContinuationOptions {
+            points: 20,
+            ..ContinuationOptions::default()
+        };
+        let br = continue_branch(&make, 0.3 * v_h, 3.0 * v_h, &opts).unwrap();
+        for p in br
+            .branch
+            .iter()
+            .filter(|p| p.amplitude_m_s > 0.0)
+            .step_by(4)
+        {
+            let b = make(p.value).unwrap();
+            check_period(&b, p.section_displacement_m, 0.0, p.period_s);
+            checked += 1;
+        }
+    }
+    eprintln!("{checked} orbits of random belts checked along their period");
+    assert!(checked >= 10, "{checked} orbits checked");
 }
