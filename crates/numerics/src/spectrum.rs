@@ -224,20 +224,27 @@ impl Analyser {
         self.input.clear();
         self.input.extend_from_slice(x);
         self.input.resize(nfft, 0.0);
-        self.output
-            .resize(plan.complex_len(), Complex::new(0.0, 0.0));
-        self.scratch
-            .resize(plan.get_scratch_len(), Complex::new(0.0, 0.0));
+        // The output and the scratch keep the largest length asked for: the transform
+        // writes every bin it returns, so a switch between the two readings' lengths
+        // fills nothing (growing the output filled 18 600 complex zeros at each switch
+        // on the paper preset: 0.3 M of a stiffness move's 22.5 M instructions).
+        let bins = plan.complex_len();
+        if self.output.len() < bins {
+            self.output.resize(bins, Complex::new(0.0, 0.0));
+        }
+        if self.scratch.len() < plan.get_scratch_len() {
+            self.scratch
+                .resize(plan.get_scratch_len(), Complex::new(0.0, 0.0));
+        }
+        let output = &mut self.output[..bins];
         // Lengths are set from the plan just above, so processing cannot fail.
         if plan
-            .process_with_scratch(&mut self.input, &mut self.output, &mut self.scratch)
+            .process_with_scratch(&mut self.input, output, &mut self.scratch)
             .is_err()
         {
-            self.output
-                .iter_mut()
-                .for_each(|c| *c = Complex::new(0.0, 0.0));
+            output.iter_mut().for_each(|c| *c = Complex::new(0.0, 0.0));
         }
-        &self.output
+        &self.output[..bins]
     }
 
     /// MATLAB-style single-sided amplitude of `x` at `sample_rate_hz`, no window, no
