@@ -3,7 +3,8 @@
 // latency, map_bench, screenshot). The server refuses paths out of DIST (403) and
 // answers a missing file with 404; .js goes as text/javascript, which a module worker
 // needs.
-// The end-to-end test serves it from a sub-path (`base`), as a deployment may.
+// The end-to-end test serves it from a sub-path (`base`), as a deployment may. Also the
+// measures two scripts share: a quantile, and the busy time after a slider move.
 //   const { origin, browser, close } = await openDist(DIST);  …  await close();
 //   openDist(DIST, { base: '/some/sub/path/' }): the page at origin, `host` without it
 import { createServer } from 'node:http';
@@ -42,3 +43,19 @@ export async function openDist(distArg, { base = '/' } = {}) {
     close: async () => { await browser.close(); server.close(); },
   };
 }
+
+// The q-quantile of xs (the element at ⌊q n⌋ of the sorted values).
+export const quantile = (xs, q) => { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(q * s.length))]; };
+
+// One step of the stiffness slider (up or down) and the main thread's busy time after
+// its `input` event [ms]: the event's handler, plus the frame that runs the chain and
+// redraws, up to the first task after it (setTimeout 0).
+export const busyAfterSliderStep = (page, up) => page.evaluate(async (up) => {
+  const el = document.querySelector('[data-testid=slider-stiffness_n_m]');
+  const t0 = performance.now();
+  if (up) el.stepUp(); else el.stepDown();
+  el.dispatchEvent(new Event('input', { bubbles: true }));
+  const handler = performance.now() - t0;
+  const [frame, end] = await new Promise((r) => requestAnimationFrame((ts) => setTimeout(() => r([ts, performance.now()]), 0)));
+  return handler + (end - Math.max(frame, t0 + handler));
+}, up);

@@ -7,12 +7,11 @@
 //                  median / 90th percentile / max of N moves; long tasks (> 50 ms)
 //                  seen by a PerformanceObserver during the moves
 //   node scripts/latency.mjs [DIST] [MOVES]
-import { openDist } from './dist_browser.mjs';
+import { openDist, quantile, busyAfterSliderStep } from './dist_browser.mjs';
 
 const [distArg, movesArg = '40'] = process.argv.slice(2);
 const moves = Number(movesArg);
 const { origin, browser, close } = await openDist(distArg);
-const quantile = (xs, q) => { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(q * s.length))]; };
 try {
   for (const view of ['paper', 'friction']) {
     const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
@@ -32,15 +31,7 @@ try {
     await page.evaluate(() => { window.__long = []; });
     const busy = [];
     for (let i = 0; i < moves; i++) {
-      busy.push(await page.evaluate(async (up) => {
-        const el = document.querySelector('[data-testid=slider-stiffness_n_m]');
-        const t0 = performance.now();
-        if (up) el.stepUp(); else el.stepDown();
-        el.dispatchEvent(new Event('input', { bubbles: true }));
-        const handler = performance.now() - t0;
-        const [frame, end] = await new Promise((r) => requestAnimationFrame((ts) => setTimeout(() => r([ts, performance.now()]), 0)));
-        return handler + (end - Math.max(frame, t0 + handler));
-      }, i % 2 === 0));
+      busy.push(await busyAfterSliderStep(page, i % 2 === 0));
       await page.waitForTimeout(30);
     }
     const long = await page.evaluate(() => window.__long);

@@ -7,7 +7,7 @@
 // JSON line per worker count, with the workers the page started (`new Worker` calls,
 // the diagram's own worker included where the view starts it).
 //   [MOVES=n] node scripts/map_bench.mjs DIST [REPEAT] [WORKERS,…] [QUERY] [METRIC]
-import { openDist } from './dist_browser.mjs';
+import { openDist, quantile, busyAfterSliderStep } from './dist_browser.mjs';
 
 const [distArg, repeatArg = '3', countsArg = '1,2,4', queryArg = 'preset=paper-cast-iron&friction_speed=relative', metric = 'amplitude'] = process.argv.slice(2);
 const { origin, browser, close } = await openDist(distArg);
@@ -15,7 +15,6 @@ const cellsDone = () => Number(document.querySelector('[data-testid=canvas-stabi
 // The smallest core count for which the page starts `workers` workers
 // (numerics::grid::workers_for: cores − 1, and two on two cores).
 const cores = (workers) => (workers <= 1 ? workers : workers + 1);
-const quantile = (xs, q) => { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(q * s.length))]; };
 // The frame gaps' median, 95th percentile and largest [ms].
 const frameGaps = (gaps) => {
   const g = [...gaps].sort((a, b) => a - b);
@@ -69,15 +68,7 @@ try {
         await page.getByTestId('map-metric').selectOption(metric);
         await page.waitForTimeout(300);
       }
-      busy.push(await page.evaluate(async (up) => {
-        const el = document.querySelector('[data-testid=slider-stiffness_n_m]');
-        const t0 = performance.now();
-        if (up) el.stepUp(); else el.stepDown();
-        el.dispatchEvent(new Event('input', { bubbles: true }));
-        const handler = performance.now() - t0;
-        const [frame, end] = await new Promise((r) => requestAnimationFrame((ts) => setTimeout(() => r([ts, performance.now()]), 0)));
-        return handler + (end - Math.max(frame, t0 + handler));
-      }, i % 2 === 0));
+      busy.push(await busyAfterSliderStep(page, i % 2 === 0));
       await page.waitForTimeout(100);
     }
     const moved = busy.length ? { moves_busy_ms: { median: Math.round(quantile(busy, 0.5)), p90: Math.round(quantile(busy, 0.9)), max: Math.round(Math.max(...busy)) } } : {};

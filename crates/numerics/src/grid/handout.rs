@@ -14,7 +14,7 @@ use std::ops::Range;
 /// page's `navigator.hardwareConcurrency`), at most `max_workers`: one per core but the
 /// main thread's, and two on a two-core machine, where the main thread idles while the
 /// cells are computed (measured in the README: the page's 32 × 32 map of full runs in
-/// 0.87–1.39 s with two workers against 1.49–2.52 s with one, frames still 17 ms apart).
+/// 0.87–1.47 s with two workers against 1.49–2.52 s with one, frames still 17 ms apart).
 pub fn workers_for(cores: usize, max_workers: usize) -> usize {
     cores
         .saturating_sub(1)

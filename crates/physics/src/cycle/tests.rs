@@ -25,8 +25,9 @@ const PERIOD_SAMPLES: usize = 20_000;
 /// ẏ(T) errs by about ω² u δT where the period errs by δT: 10⁻⁵ u ω allows, on a
 /// near-harmonic orbit (ωT ≈ 2π), the 1.6 · 10⁻⁶ of T to which the branch's periods
 /// are held against time runs (`tests/cycles.rs` holds them to 10⁻⁶). A wrong period, start or bristle state leaves the block's energy
-/// changed over the period by far more than the trapezoids' error (about 10⁻⁵ of the
-/// throughput at a stick–slip transition, where F jumps).
+/// changed over the period by far more than the trapezoids' error: over the 170 orbits
+/// the tests check, |W_f − E_c| is at most 6.7 · 10⁻⁷ of the throughput on orbits with
+/// a stick (F jumps there) and 2.5 · 10⁻⁷ on the others.
 pub(crate) fn check_period(b: &Belt, y0_m: f64, z0_m: f64, period_s: f64) {
     use crate::contact::BlockColumn;
     let mut osc = b.oscillator();
