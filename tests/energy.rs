@@ -17,7 +17,7 @@
 #![allow(clippy::unwrap_used)] // test code
 
 use physics::contact::BlockColumn;
-use study::scenario::Scenario;
+use study::scenario::{FrictionSpeed, Scenario};
 
 mod common;
 
@@ -135,5 +135,16 @@ fn random_braking_stick_slip_scenarios_balance_their_energy() {
     let mut rng = Rng(0xe4e7_91a5_0c11);
     for case in 0..8 {
         assert_balanced(&random_braking(&mut rng, case));
+    }
+}
+
+#[test]
+fn random_braking_scenarios_with_mu_at_the_wheel_speed_balance_their_energy() {
+    // The paper's model, every law: the same balance with μ read at the wheel speed.
+    let mut rng = Rng(0x3b1d_e0c4_77a9);
+    for case in 0..6 {
+        let mut s = random_braking(&mut rng, case);
+        s.friction_speed = FrictionSpeed::Wheel;
+        assert_balanced(&s);
     }
 }

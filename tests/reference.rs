@@ -15,12 +15,16 @@
 //!                                        rises above μ_s holds the block up to μ(v_w) N)
 //! ```
 //! Checked on the negative-damping preset (the tour's step), the variants of it that
-//! a missed event once corrupted, and random braking stick–slip scenarios: the stick
-//! count, the time stuck and the first stick.
+//! a missed event once corrupted, and random braking scenarios with μ at the relative
+//! speed and at the wheel speed (the paper's model): the stick count, the time stuck
+//! and the first stick, and every sample of the record — y, ẏ, the friction force
+//! (the reaction in stick) and the phase — against the reference's state at the same
+//! instant.
 #![cfg(not(target_arch = "wasm32"))]
 #![allow(clippy::unwrap_used)] // test code
 
-use study::scenario::Scenario;
+use physics::contact::BlockColumn;
+use study::scenario::{FrictionSpeed, Scenario};
 
 mod common;
 
@@ -97,7 +101,53 @@ struct Sticks {
     first_s: Option<f64>,
 }
 
-fn reference(b: &Block, duration_s: f64) -> Sticks {
+/// The reference's state at the chain's sample times, and its phase changes.
+#[derive(Debug, Default)]
+struct Trace {
+    y: Vec<f64>,
+    ydot: Vec<f64>,
+    /// The friction force [N]: d μ(v_s) N in slip, the reaction R in stick.
+    force: Vec<f64>,
+    stick: Vec<bool>,
+    /// The instants [s] at which the phase changed.
+    changes: Vec<f64>,
+}
+
+impl Trace {
+    /// Records the samples at `times[*next..]` up to `until` of the phase `p` that holds
+    /// from (t, x): each one RK4 step of its own from t.
+    #[allow(clippy::too_many_arguments)]
+    fn sample(
+        &mut self,
+        b: &Block,
+        times: &[f64],
+        next: &mut usize,
+        until: f64,
+        p: i8,
+        t: f64,
+        x: [f64; 2],
+    ) {
+        while *next < times.len() && times[*next] <= until {
+            let ts = times[*next];
+            let xs = if ts > t { b.rk4(p, t, x, ts - t) } else { x };
+            let force = if p == 0 {
+                b.reaction(ts, xs[0])
+            } else {
+                let v_w = b.v_w(ts);
+                f64::from(p) * b.law.mu(b.friction_speed(v_w, xs[1])) * b.n
+            };
+            self.y.push(xs[0]);
+            self.ydot.push(xs[1]);
+            self.force.push(force);
+            self.stick.push(p == 0);
+            *next += 1;
+        }
+    }
+}
+
+/// The reference run over `duration_s`: its sticks, and its state at `times` (the
+/// chain's sample times, ascending, within the run).
+fn reference(b: &Block, duration_s: f64, times: &[f64]) -> (Sticks, Trace) {
     let mut t = 0.0;
     let mut x = [0.0, 0.0];
     let mut p: i8 = if b.v0 > 0.0 { 1 } else { b.at_zero(0.0, 0.0) };
@@ -106,6 +156,8 @@ fn reference(b: &Block, duration_s: f64) -> Sticks {
         total_s: 0.0,
         first_s: (p == 0).then_some(0.0),
     };
+    let mut trace = Trace::default();
+    let mut next = 0;
     let mut stick_start = 0.0;
     // Right after a phase change the margin starts at zero.
     let mut fresh = true;
@@ -118,6 +170,7 @@ fn reference(b: &Block, duration_s: f64) -> Sticks {
         let dt = t_next - t;
         let x_next = b.rk4(p, t, x, dt);
         if b.margin(p, t_next, x_next) > 0.0 {
+            trace.sample(b, times, &mut next, t_next, p, t, x);
             t = t_next;
             x = x_next;
             fresh = false;
@@ -143,6 +196,7 @@ fn reference(b: &Block, duration_s: f64) -> Sticks {
             }
         }
         let te = t + hi;
+        trace.sample(b, times, &mut next, te, p, t, x);
         at_once = if lo == 0.0 { at_once + 1 } else { 0 };
         assert!(at_once < 1000, "the reference chatters at t = {te} s");
         let mut xe = b.rk4(p, t, x, hi);
@@ -168,6 +222,9 @@ fn reference(b: &Block, duration_s: f64) -> Sticks {
         if q != 0 {
             xe[1] = b.v_w(te);
         }
+        if q != p {
+            trace.changes.push(te);
+        }
         t = te;
         x = xe;
         p = q;
@@ -176,21 +233,24 @@ fn reference(b: &Block, duration_s: f64) -> Sticks {
     if p == 0 {
         sticks.total_s += duration_s - stick_start;
     }
-    sticks
+    // A last sample that rounding put beyond the run's end.
+    trace.sample(b, times, &mut next, f64::INFINITY, p, t, x);
+    (sticks, trace)
 }
 
-/// The chain's stick figures for `s`.
-fn chain(s: &Scenario) -> Sticks {
+/// The chain's run of `s`: its stick figures and its record.
+fn chain(s: &Scenario) -> (Sticks, study::results::Results) {
     let r = study::run(s).unwrap();
     assert_eq!(
         r.response.events_recovered, 0,
         "the net had to catch an event"
     );
-    Sticks {
+    let sticks = Sticks {
         count: r.response.stick_count,
         total_s: r.response.stick_total_s,
         first_s: r.response.first_stick_s,
-    }
+    };
+    (sticks, r)
 }
 
 /// How closely the chain must follow the reference.
@@ -204,41 +264,123 @@ struct Within {
     floor_s: f64,
     /// First stick [s].
     first_s: f64,
+    /// Every sample's y, ẏ and friction force, relative to the largest magnitude of
+    /// each over the reference's record.
+    state: f64,
+    /// Samples this close [s] to one of the reference's phase changes are left out of
+    /// `state`: there the chain's event, located to its tolerance, may fall on the
+    /// sample's other side.
+    guard_s: f64,
 }
 
 /// At the scenario's rtol 10⁻⁶ (measured: time stuck within 5·10⁻⁴ relative or
 /// 6 µs, first stick within 7 µs where it comes after 1.4 s of growth from the
-/// start-up's ring, which amplifies the solver's error; 10⁻⁷ s on the preset).
+/// start-up's ring, which amplifies the solver's error; 10⁻⁷ s on the preset; the
+/// samples within 4·10⁻⁴ of their ranges, and 1.5·10⁻² on a case that grows for 0.7 s
+/// before its first stick, for the same reason).
 const AT_SCENARIO_RTOL: Within = Within {
     count: 0,
     total: 1e-3,
     floor_s: 0.02,
     first_s: 2e-5,
+    state: 5e-2,
+    guard_s: 5e-5,
 };
-/// At rtol 10⁻¹⁰ (measured: 2·10⁻⁸ and 2·10⁻¹¹ s: the reference's own error).
+/// At rtol 10⁻¹⁰ (measured: 2·10⁻⁸ and 2·10⁻¹¹ s: the reference's own error; the
+/// samples within 3·10⁻⁸ of their ranges, 1.2·10⁻⁶ on the case that grows for 0.7 s).
 const AT_TIGHT_RTOL: Within = Within {
     count: 0,
     total: 1e-6,
     floor_s: 1e-3,
     first_s: 1e-8,
+    state: 1e-5,
+    guard_s: 1e-7,
 };
 
-/// The chain, at the scenario's tolerance and at rtol 10⁻¹⁰, against the reference.
-fn agree(s: &Scenario) {
+/// The largest deviation of the chain's y, ẏ and friction force from the reference's
+/// over the samples not within `guard_s` of a phase change, each relative to the
+/// largest magnitude in the reference's record; and those samples' count. A sample in
+/// a different phase there is a deviation of 1.
+fn deviation(r: &study::results::Results, reference: &Trace, guard_s: f64) -> ([f64; 3], usize) {
+    let col = |c| r.series.col(c);
+    let t = col(BlockColumn::Time);
+    let got = [
+        col(BlockColumn::Y),
+        col(BlockColumn::Ydot),
+        col(BlockColumn::Friction),
+    ];
+    let want = [&reference.y, &reference.ydot, &reference.force];
+    let scale = want.map(|w| w.iter().fold(0.0f64, |a, v| a.max(v.abs())).max(1e-300));
+    let stick = col(BlockColumn::Phase);
+    let mut worst = [0.0f64; 3];
+    let mut compared = 0;
+    for (k, &tk) in t.iter().enumerate() {
+        let i = reference.changes.partition_point(|&c| c < tk - guard_s);
+        if reference.changes.get(i).is_some_and(|&c| c <= tk + guard_s) {
+            continue;
+        }
+        compared += 1;
+        if (stick[k] == 1.0) != reference.stick[k] {
+            worst = [1.0; 3];
+            continue;
+        }
+        for j in 0..3 {
+            worst[j] = worst[j].max((got[j][k] - want[j][k]).abs() / scale[j]);
+        }
+    }
+    (worst, compared)
+}
+
+/// The chain, at the scenario's tolerance and at rtol 10⁻¹⁰, against the reference;
+/// the reference's stick count.
+fn agree(s: &Scenario) -> usize {
     let b = Block::of(s);
-    let reference = reference(&b, s.duration_s.unwrap());
+    let (got, r) = chain(s);
+    let times = r.series.col(BlockColumn::Time).to_vec();
+    let (reference, trace) = reference(&b, s.duration_s.unwrap(), &times);
+    assert_eq!(
+        trace.y.len(),
+        times.len(),
+        "the reference took every sample"
+    );
     let tight = Scenario {
         rtol: 1e-10,
         atol: 1e-13,
         max_steps: 5_000_000,
         ..s.clone()
     };
-    for (what, got, within) in [
-        ("scenario's rtol", chain(s), AT_SCENARIO_RTOL),
+    for (what, (got, r), within) in [
+        ("scenario's rtol", (got, r), AT_SCENARIO_RTOL),
         ("rtol 1e-10", chain(&tight), AT_TIGHT_RTOL),
     ] {
-        eprintln!("{what}: {got:?}, reference {reference:?}");
         let query = s.to_query();
+        assert_eq!(
+            r.series.col(BlockColumn::Time),
+            &times[..],
+            "{what}: the same samples"
+        );
+        let (worst, compared) = deviation(&r, &trace, within.guard_s);
+        eprintln!(
+            "{what}: {got:?}, reference {reference:?}; y, ẏ, F within {:.1e} {:.1e} {:.1e} over {compared} of {} samples ({} changes)",
+            worst[0],
+            worst[1],
+            worst[2],
+            times.len(),
+            trace.changes.len()
+        );
+        assert!(
+            compared
+                + trace.changes.len() * (2 + (2.0 * within.guard_s * s.sample_rate_hz) as usize)
+                >= times.len(),
+            "{what}: the guards left out too many samples ({query})"
+        );
+        for (j, name) in ["y", "ẏ", "F"].iter().enumerate() {
+            assert!(
+                worst[j] <= within.state,
+                "{what}: {name} off the reference by {:.2e} of its range ({query})",
+                worst[j]
+            );
+        }
         assert!(
             got.count.abs_diff(reference.count) <= within.count,
             "{what}: {} sticks, the reference {} ({query})",
@@ -261,11 +403,20 @@ fn agree(s: &Scenario) {
             (a, b) => panic!("{what}: first stick {a:?}, the reference {b:?} ({query})"),
         }
     }
+    reference.count
 }
 
 #[test]
 fn negative_damping_preset_against_the_reference() {
-    agree(&Scenario::negative_damping());
+    assert!(agree(&Scenario::negative_damping()) > 100);
+}
+
+#[test]
+fn the_paper_presets_against_the_reference() {
+    // μ at the wheel speed: the block rings down and does not stick.
+    for s in [Scenario::paper_cast_iron(), Scenario::paper_composite()] {
+        agree(&s);
+    }
 }
 
 #[test]
@@ -302,14 +453,25 @@ fn a_law_rising_above_its_static_limit_at_the_wheel_speed_against_the_reference(
     ] {
         s.set(k, v).unwrap();
     }
-    agree(&s);
-    assert!(chain(&s).count > 2, "the case should stick and slip");
+    assert!(agree(&s) > 2, "the case should stick and slip");
 }
 
 #[test]
 fn random_braking_stick_slip_scenarios_against_the_reference() {
     let mut rng = Rng(0x5eed_b7a4_e001);
-    for case in 0..10 {
-        agree(&random_braking(&mut rng, case));
+    let sticking = (0..10)
+        .filter(|&case| agree(&random_braking(&mut rng, case)) > 1)
+        .count();
+    assert!(sticking >= 6, "{sticking} of 10 cases stick and slip");
+}
+
+#[test]
+fn random_braking_scenarios_with_mu_at_the_wheel_speed_against_the_reference() {
+    // The paper's own model: μ read at the wheel speed, every law.
+    let mut rng = Rng(0x9a9e_7b10_c4d2);
+    for case in 0..6 {
+        let mut s = random_braking(&mut rng, case);
+        s.friction_speed = FrictionSpeed::Wheel;
+        agree(&s);
     }
 }

@@ -233,7 +233,8 @@ impl Rng {
 
 /// Random braking scenarios with μ at the relative speed, in realistic ranges (masses,
 /// stiffnesses, damping, normal forces, speeds and decelerations of tread brakes; every
-/// law), most of which stick and slip; `case` picks the law.
+/// law but LuGre, Stribeck's with its exponent and its viscous rise drawn too), most of
+/// which stick and slip; `case` picks the law.
 pub fn random_braking(rng: &mut Rng, case: usize) -> Scenario {
     let mut s = Scenario::negative_damping();
     s.block_mass_kg = rng.between(0.5, 5.0);
@@ -247,12 +248,13 @@ pub fn random_braking(rng: &mut Rng, case: usize) -> Scenario {
     } else {
         rng.between(1.0, 1.4)
     };
-    s.material = match case % 5 {
+    s.material = match case % 6 {
         0 => Material::CastIron,
         1 => Material::Composite,
         2 => Material::Stribeck,
         3 => Material::Custom,
-        _ => Material::Table,
+        4 => Material::Table,
+        _ => Material::Constant,
     };
     s.stribeck_mu_coulomb = rng.between(0.2, 0.3);
     s.stribeck_mu_static = rng.between(0.35, 0.45);
@@ -265,6 +267,13 @@ pub fn random_braking(rng: &mut Rng, case: usize) -> Scenario {
         rng.between(10.0, 30.0),
     ];
     s.mu_table = random_table(rng, 1.2 * s.initial_speed_kmh);
+    s.stribeck_exponent = rng.between(1.0, 2.5);
+    s.stribeck_viscous_s_m = if rng.next() < 0.5 {
+        0.0
+    } else {
+        rng.between(0.0, 0.03)
+    };
+    s.mu_constant = rng.between(0.2, 0.45);
     let stop = s.initial_speed_kmh / 3.6 / s.deceleration_m_s2.unwrap();
     s.duration_s = Some((stop + 0.2).min(1.5));
     s
