@@ -91,6 +91,38 @@ impl Hermite {
 }
 
 impl Law {
+    /// The scenario's law, the force-dependent ones at `t_kn` [kN].
+    pub fn of(s: &Scenario, t_kn: f64) -> Self {
+        match s.material {
+            Material::CastIron => Law::Karwatzki {
+                k: CAST_IRON_K,
+                t_kn,
+            },
+            Material::Composite => Law::Karwatzki {
+                k: COMPOSITE_K,
+                t_kn,
+            },
+            Material::Custom => Law::Karwatzki {
+                k: s.mu_coefficients,
+                t_kn,
+            },
+            Material::Constant => Law::Constant(s.mu_constant),
+            Material::Stribeck => Law::Stribeck {
+                mu_c: s.stribeck_mu_coulomb,
+                mu_s: s.stribeck_mu_static,
+                v_s: s.stribeck_speed_m_s,
+                delta: s.stribeck_exponent,
+                mu_v: s.stribeck_viscous_s_m,
+            },
+            // Leaked: a test's few tables live as long as the test.
+            Material::Table => Law::Table(Box::leak(Box::new(Hermite::new(
+                s.mu_table.speeds_kmh(),
+                s.mu_table.mus(),
+            )))),
+            Material::LuGre => unimplemented!("LuGre has a reference of its own (tests/lugre.rs)"),
+        }
+    }
+
     pub fn mu(&self, v_m_s: f64) -> f64 {
         let v = v_m_s.abs();
         match *self {
@@ -134,34 +166,7 @@ impl Block {
             Damping::Coefficient(c) => c,
         };
         let t_kn = s.normal_force_kn.unwrap();
-        let law = match s.material {
-            Material::CastIron => Law::Karwatzki {
-                k: CAST_IRON_K,
-                t_kn,
-            },
-            Material::Composite => Law::Karwatzki {
-                k: COMPOSITE_K,
-                t_kn,
-            },
-            Material::Custom => Law::Karwatzki {
-                k: s.mu_coefficients,
-                t_kn,
-            },
-            Material::Constant => Law::Constant(s.mu_constant),
-            Material::Stribeck => Law::Stribeck {
-                mu_c: s.stribeck_mu_coulomb,
-                mu_s: s.stribeck_mu_static,
-                v_s: s.stribeck_speed_m_s,
-                delta: s.stribeck_exponent,
-                mu_v: s.stribeck_viscous_s_m,
-            },
-            // Leaked: a test's few tables live as long as the test.
-            Material::Table => Law::Table(Box::leak(Box::new(Hermite::new(
-                s.mu_table.speeds_kmh(),
-                s.mu_table.mus(),
-            )))),
-            Material::LuGre => unimplemented!("LuGre has a reference of its own (tests/lugre.rs)"),
-        };
+        let law = Law::of(s, t_kn);
         Block {
             m,
             c,
