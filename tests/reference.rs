@@ -457,6 +457,29 @@ fn a_law_rising_above_its_static_limit_at_the_wheel_speed_against_the_reference(
 }
 
 #[test]
+fn a_heavy_block_that_slips_in_the_last_milliseconds_of_the_braking_against_the_reference() {
+    // 1000 kg on 46 N/m, overdamped (ζ = 5.2), μ at the wheel speed: the block sticks
+    // at 2.53 s, and its reaction m dv_w/dt + c v_w + k y passes −μ_s N 11 ms before the
+    // wheel stops at 2.834 s, when m dv_w/dt drops out of it. The block must slip over
+    // those 11 ms (the driver once read the reaction right of the stop at the last step's
+    // end, and kept the stick).
+    let mut s = Scenario::paper_cast_iron();
+    for (k, v) in [
+        ("duration_s", "3"),
+        ("block_mass_kg", "1000"),
+        ("stiffness_n_m", "45.78341077279263"),
+        ("damping_ratio", "5.191001127240358"),
+    ] {
+        s.set(k, v).unwrap();
+    }
+    assert_eq!(
+        agree(&s),
+        2,
+        "the stick, the slip before the stop, the stick after it"
+    );
+}
+
+#[test]
 fn random_braking_stick_slip_scenarios_against_the_reference() {
     let mut rng = Rng(0x5eed_b7a4_e001);
     let sticking = (0..10)

@@ -120,14 +120,39 @@ struct StepContext<'a, 's, M: Model + ?Sized> {
     events: &'a [Event],
     step: &'a DenseStep<'s>,
     opts: &'a Options,
+    /// The latest time [s] at which g's time part is read: just below the segment's end
+    /// where that is a kink (`f64::INFINITY` otherwise). See [`left_of_kink`].
+    t_part_until: f64,
+}
+
+/// How far below a kink κ [s] g's time part is read at the end of the segment that
+/// ends there: 10⁻¹² κ (at least 10⁻¹² s), so that a model reads its left-hand limit.
+///
+/// g may jump at a kink — the stick's reaction R = m dv_w/dt + c v_w + k y loses
+/// m dv_w/dt when the wheel stops — and a model reads its time part on the right of
+/// the stop. Read there, the last step before the stop ended with g already on the
+/// next segment's side: a heavy block whose reaction passed μ_s N in the last
+/// milliseconds of the braking stayed stuck through them (found by the property
+/// tests' invariants: |F| above μ_s N in six samples of a 1000 kg block). The
+/// state is still taken at the step's end; the time part, affine within a segment,
+/// moves by 10⁻¹² of its slope times κ.
+fn left_of_kink(kink_s: f64) -> f64 {
+    kink_s - 1e-12 * kink_s.max(1.0)
 }
 
 impl<M: Model + ?Sized> StepContext<'_, '_, M> {
+    /// The time g is read at for the state at `t` (module doc: the left-hand limit
+    /// at the segment's end).
+    #[inline]
+    fn t_part(&self, t: f64) -> f64 {
+        t.min(self.t_part_until)
+    }
+
     /// g and its noise level ν of event `i` at `t`.
     #[inline]
     fn g_and_noise(&self, i: usize, t: f64, buf: &mut [f64]) -> (f64, f64) {
         self.step.eval(t, buf);
-        let g = self.model.event_value(self.phase, i, t, buf);
+        let g = self.model.event_value(self.phase, i, self.t_part(t), buf);
         (g, locate::noise(&self.events[i].shape, buf, self.opts))
     }
 
@@ -140,7 +165,7 @@ impl<M: Model + ?Sized> StepContext<'_, '_, M> {
         self.step.eval(z.0, buf);
         let mut y = buf.to_vec();
         !matches!(
-            self.model.on_event(self.phase, i, z.0, &mut y),
+            self.model.on_event(self.phase, i, self.t_part(z.0), &mut y),
             Action::Switch(q) if q == self.phase
         )
     }
@@ -149,7 +174,7 @@ impl<M: Model + ?Sized> StepContext<'_, '_, M> {
     #[inline]
     fn h(&self, i: usize, s: f64, t: f64, buf: &mut [f64]) -> f64 {
         self.step.eval(t, buf);
-        s * self.model.event_value(self.phase, i, t, buf)
+        s * self.model.event_value(self.phase, i, self.t_part(t), buf)
     }
 
     /// The earliest zero on [t_from, t₁] over the phase's events (arming those that
@@ -415,6 +440,11 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
             ..*opts
         };
         let sys = PhaseSystem { model, phase };
+        let t_part_until = if seg + 2 < bounds.len() {
+            left_of_kink(t1)
+        } else {
+            f64::INFINITY
+        };
         let mut found: Option<Found<M::Phase>> = None;
         let mut observe = |step: &DenseStep<'_>| {
             let mut t_from = step.t0;
@@ -425,6 +455,7 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
                     events: &events,
                     step,
                     opts,
+                    t_part_until,
                 };
                 // The earliest zero over the events of this phase; else the net (which
                 // a step the fast test cleared for every event passes).
@@ -443,10 +474,10 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
                     break step.t1();
                 };
                 step.eval(te, &mut buf);
-                let g_at = model.event_value(phase, i, te, &buf);
+                let g_at = model.event_value(phase, i, ctx.t_part(te), &buf);
                 let state = buf.clone();
                 let mut y_new = buf.clone();
-                let action = model.on_event(phase, i, te, &mut y_new);
+                let action = model.on_event(phase, i, ctx.t_part(te), &mut y_new);
                 let to = match action {
                     Action::Switch(q) => q,
                     _ => phase,
@@ -540,6 +571,9 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
                 t = t1;
                 seg += 1;
                 handed_off = false;
+                // The kept h at the step's end was read left of the kink; the next
+                // segment's first step reads its own.
+                ends.fill((f64::NAN, 0.0));
             }
             Some(Found::Stop { t: te }) => {
                 stopped_at = Some(te);
