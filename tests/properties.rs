@@ -304,8 +304,33 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
                     "bristles beyond g_max/σ₀, counted by the chain, for {}",
                     s.to_query()
                 );
-            } else if let Err(e) = invariants::check(series, &block) {
-                prop_assert!(false, "block: {} for {}", e, s.to_query());
+            } else {
+                if let Err(e) = invariants::check(series, &block) {
+                    prop_assert!(false, "block: {} for {}", e, s.to_query());
+                }
+                // The forces' sizes, from the law written out independently and the
+                // block the chain reports (its m and k: the mount's; c; the wheel's a).
+                let law = common::block::Law::of(s, rs.normal_force_kn);
+                let mu = |v: f64| law.mu(v);
+                let (m, k) = (
+                    r.compensator.block_model.mass_kg,
+                    r.compensator.block_model.stiffness_n_m,
+                );
+                let (c, a) = (rs.damping_ns_m, rs.deceleration_m_s2);
+                let braking = s.wheel_motion == study::scenario::WheelMode::Braking;
+                let reaction = |_t: f64, v_w: f64, y: f64| {
+                    let a_w = if braking && v_w > 0.0 { -a } else { 0.0 };
+                    let terms = [m * a_w, c * v_w, k * y];
+                    (terms.iter().sum(), terms.iter().map(|x| x.abs()).sum())
+                };
+                let forces = invariants::Forces {
+                    mu: &mu,
+                    at_relative: !wheel_speed,
+                    reaction: Some(&reaction),
+                };
+                if let Err(e) = invariants::check_forces(series, &block, &forces) {
+                    prop_assert!(false, "block: {} for {}", e, s.to_query());
+                }
             }
             if let Some(resp) = r.mode_coupling.as_ref().and_then(|m| m.response.as_ref()) {
                 // The coupled run takes μ at the preload and its own tolerances (the
@@ -323,6 +348,18 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
                 };
                 if let Err(e) = invariants::check(&resp.run.series, &coupled) {
                     prop_assert!(false, "mode coupling: {} for {}", e, s.to_query());
+                }
+                if s.material != study::scenario::Material::LuGre {
+                    let law = common::block::Law::of(s, s.mc_preload_kn);
+                    let mu = |v: f64| law.mu(v);
+                    let forces = invariants::Forces {
+                        mu: &mu,
+                        at_relative: !wheel_speed,
+                        reaction: None,
+                    };
+                    if let Err(e) = invariants::check_forces(&resp.run.series, &coupled, &forces) {
+                        prop_assert!(false, "mode coupling: {} for {}", e, s.to_query());
+                    }
                 }
             }
             prop_assert!(r

@@ -14,6 +14,14 @@
 //! times ν is what a loose atol allows right after a restart at a tangency (measured:
 //! 4.2 ν at atol = 0.023 m/s); a phase the driver got wrong breaks it by orders of
 //! magnitude (10⁹ ν in the bug this guards against).
+//!
+//! With [`Forces`], the sizes too, from the law written out in `common::block` and the
+//! record's own columns:
+//!
+//! ```text
+//! slip:   |F| = μ(v_s) N,  v_s = v_rel or v_w          to 10⁻⁹ μ N
+//! stick:  F = R = m dv_w/dt + c v_w + k y               to 10⁻⁹ of its largest term
+//! ```
 
 use numerics::series::{Columns, Series};
 
@@ -90,6 +98,80 @@ pub fn check<C: Columns>(s: &Series<C>, c: &Contact) -> Result<(), String> {
     }
     Err(format!(
         "{} of {} samples break the contact's invariants, first: {}",
+        bad.len(),
+        s.len(),
+        bad.iter().take(5).cloned().collect::<Vec<_>>().join("; ")
+    ))
+}
+
+/// The force laws a record's friction column must follow, beside [`Contact`]'s bounds.
+pub struct Forces<'a> {
+    /// μ as a function of the speed it is read at [m/s] (the law written out in
+    /// `common::block`, not the model's).
+    pub mu: &'a dyn Fn(f64) -> f64,
+    /// μ is read at v_rel (else at v_w).
+    pub at_relative: bool,
+    /// The stick's reaction R [N] at (t [s], v_w [m/s], y [m]), or `None` where the
+    /// record's model has more coordinates than the 1-DOF block's.
+    pub reaction: Option<&'a dyn Fn(f64, f64, f64) -> (f64, f64)>,
+}
+
+/// Every sample whose friction force is not the law's, as a line of text: |F| = μ(v_s) N
+/// in slip, and F = R in stick, where `forces.reaction` gives R and the size of its
+/// largest term.
+pub fn force_violations<C: Columns>(
+    s: &Series<C>,
+    c: &Contact,
+    forces: &Forces,
+) -> Result<Vec<String>, String> {
+    let t = col(s, "t_s")?;
+    let v_rel = col(s, "v_rel_m_s")?;
+    let f = col(s, "friction_n")?;
+    let phase = col(s, "phase")?;
+    let y = col(s, c.displacement)?;
+    let normal = s.by_name("normal_force_n");
+    let v_wheel = col(s, "v_wheel_m_s")?;
+    let mut out = Vec::new();
+    for k in 0..s.len() {
+        let n = normal.map_or(c.normal_force_n, |col| col[k]);
+        let (want, tol) = if phase[k] == 0.0 {
+            let v_s = if forces.at_relative {
+                v_rel[k]
+            } else {
+                v_wheel[k]
+            };
+            let mu_n = (forces.mu)(v_s) * n;
+            (mu_n, 1e-9 * mu_n)
+        } else if phase[k] == 1.0 {
+            match forces.reaction {
+                Some(r) => {
+                    let (r, size) = r(t[k], v_wheel[k], y[k]);
+                    (r, 1e-9 * size)
+                }
+                None => continue,
+            }
+        } else {
+            continue;
+        };
+        let got = if phase[k] == 0.0 { f[k].abs() } else { f[k] };
+        if (got - want).abs() > tol + 1e-12 {
+            out.push(format!(
+                "t = {} s, phase {}: F = {:e} N, the law's {:e} N",
+                t[k], phase[k], f[k], want
+            ));
+        }
+    }
+    Ok(out)
+}
+
+/// [`force_violations`] as a test failure message (first five and the count).
+pub fn check_forces<C: Columns>(s: &Series<C>, c: &Contact, forces: &Forces) -> Result<(), String> {
+    let bad = force_violations(s, c, forces)?;
+    if bad.is_empty() {
+        return Ok(());
+    }
+    Err(format!(
+        "{} of {} samples have a friction force that is not the law's, first: {}",
         bad.len(),
         s.len(),
         bad.iter().take(5).cloned().collect::<Vec<_>>().join("; ")
