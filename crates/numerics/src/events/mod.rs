@@ -31,6 +31,7 @@
 
 mod driver;
 mod locate;
+mod search;
 mod sink;
 mod system;
 
