@@ -395,8 +395,8 @@ fn at_and_beyond_buckling_the_report_is_typed_and_finite() {
 /// The Euler–Bernoulli field transfer matrix of a uniform segment for the state
 /// (w, w', M = EI w'', Q = EI w''') at circular frequency ω, with the Krylov–Duncan
 /// functions S, T, U, V of βl, β⁴ = ρA ω² / EI.
-fn field(ei: f64, rho_a: f64, len: f64, omega: f64) -> [[f64; 4]; 4] {
-    let b = (rho_a * omega * omega / ei).powf(0.25);
+fn field(ei: f64, rhoa: f64, len: f64, omega: f64) -> [[f64; 4]; 4] {
+    let b = (rhoa * omega * omega / ei).powf(0.25);
     let x = b * len;
     let (ch, sh, c, s) = (x.cosh(), x.sinh(), x.cos(), x.sin());
     let (ks, kt, ku, kv) = (
@@ -435,8 +435,8 @@ fn stepped_det(segs: &[Segment], omega: f64) -> f64 {
     ];
     for s in segs {
         let ei = E_PA * second_moment(s.stiffness_diameter_mm() / 1000.0);
-        let rho_a = RHO * area(s.mass_diameter_mm() / 1000.0);
-        t = mat_mul(&field(ei, rho_a, s.length_mm / 1000.0, omega), &t);
+        let rhoa = RHO * area(s.mass_diameter_mm() / 1000.0);
+        t = mat_mul(&field(ei, rhoa, s.length_mm / 1000.0, omega), &t);
     }
     t[2][2] * t[3][3] - t[2][3] * t[3][2]
 }
@@ -624,4 +624,177 @@ fn the_solid_covers_the_beams_range() {
             .any(|(k, f)| *k == ModeKind::Torsion && (6000.0..7000.0).contains(f)),
         "{kinds:?}"
     );
+}
+
+// ------------------------------------------------------- 5. random rods, every support
+
+/// βL of the first `n` bending modes of a uniform Euler–Bernoulli rod on support `b`:
+/// 1 + cos x cosh x = 0 (clamped–free), sin x = 0 (pinned–pinned),
+/// tan x = tanh x (clamped–pinned), 1 − cos x cosh x = 0 (clamped–clamped).
+fn eb_roots(b: Boundary, n: usize) -> Vec<f64> {
+    let hi = (n as f64 + 1.5) * PI;
+    let r = match b {
+        Boundary::ClampedFree => roots(|x| (1.0 + x.cos() * x.cosh()) / x.cosh(), 0.5, hi, 4000),
+        Boundary::PinnedPinned => (1..=n).map(|k| k as f64 * PI).collect(),
+        Boundary::ClampedPinned => roots(|x| x.sin() - x.cos() * x.tanh(), 0.5, hi, 4000),
+        Boundary::ClampedClamped => roots(|x| (1.0 - x.cos() * x.cosh()) / x.cosh(), 0.5, hi, 4000),
+    };
+    r.into_iter().take(n).collect()
+}
+
+/// The n-th bending frequency [Hz] of a pinned–pinned Timoshenko rod: with w = W sin kx,
+/// φ = Φ cos kx, k = nπ/L, the two equations give
+/// (κGA k² − ρAω²)(ρIω² − EI k² − κGA) + (κGA k)² = 0, a quadratic in ω² whose lower
+/// root is the bending branch (κ = 6(1+ν)/(7+6ν), Cowper's for a solid circle).
+fn timoshenko_pinned_hz(n: usize, d: f64, l: f64, e: f64, rho: f64, nu: f64) -> f64 {
+    let (a, i) = (area(d), second_moment(d));
+    let kga = 6.0 * (1.0 + nu) / (7.0 + 6.0 * nu) * e / (2.0 * (1.0 + nu)) * a;
+    let k = n as f64 * PI / l;
+    // (ρA)(ρI) ω⁴ − [ρA (EI k² + κGA) + ρI κGA k²] ω² + κGA k² EI k² = 0
+    let qa = rho * a * rho * i;
+    let qb = rho * a * (e * i * k * k + kga) + rho * i * kga * k * k;
+    let qc = kga * k * k * e * i * k * k;
+    // The smaller root as the product of the roots over the larger, which keeps its
+    // digits where the two differ by orders of magnitude.
+    let larger = (qb + (qb * qb - 4.0 * qa * qc).sqrt()) / (2.0 * qa);
+    (qc / qa / larger).sqrt() / TAU
+}
+
+/// A small deterministic generator (xorshift64*) for the random rods.
+struct Draw(u64);
+
+impl Draw {
+    fn between(&mut self, lo: f64, hi: f64) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        let u = (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64;
+        lo + (hi - lo) * u
+    }
+}
+
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test)]
+fn random_rods_on_every_support_follow_the_closed_forms() {
+    // Through the whole chain: random diameters, lengths, moduli, densities and Poisson
+    // ratios on the four supports, stubby rods to slender ones. Euler–Bernoulli bending
+    // against its frequency equations; Timoshenko on pinned–pinned against its
+    // quadratic; axial and torsion of the clamped–free and clamped–clamped rods against
+    // (2n − 1) c/4L and n c/2L.
+    let mut draw = Draw(0x0d15_c0de_5eed);
+    for case in 0..16 {
+        let b = BOUNDARIES[case % 4];
+        let (d_mm, l_mm) = (draw.between(10.0, 60.0), draw.between(200.0, 2000.0));
+        let (e_gpa, rho, nu) = (
+            draw.between(70.0, 210.0),
+            draw.between(2700.0, 8000.0),
+            draw.between(0.25, 0.35),
+        );
+        let mut s = Scenario::default();
+        for (k, v) in [
+            ("compensator_diameter_mm", d_mm),
+            ("compensator_length_mm", l_mm),
+            ("youngs_modulus_gpa", e_gpa),
+            ("density_kg_m3", rho),
+            ("poisson_ratio", nu),
+            ("elements", 80.0),
+        ] {
+            s.set(k, &study::scenario::fmt_num(v)).unwrap();
+        }
+        s.boundary = b;
+        // The values as the scenario holds them (the text rounds to 12 digits).
+        let (d, l) = (
+            s.compensator_diameter_mm / 1000.0,
+            s.compensator_length_mm / 1000.0,
+        );
+        let (e, rho, nu) = (s.youngs_modulus_gpa * 1e9, s.density_kg_m3, s.poisson_ratio);
+        let g = e / (2.0 * (1.0 + nu));
+        for theory in [BeamTheory::EulerBernoulli, BeamTheory::Timoshenko] {
+            if theory == BeamTheory::Timoshenko && b != Boundary::PinnedPinned {
+                continue;
+            }
+            s.beam_theory = theory;
+            let r = study::run(&s).unwrap();
+            let of = |kind: ModeKind| -> Vec<f64> {
+                r.modes
+                    .iter()
+                    .filter(|m| m.kind == kind)
+                    .map(|m| m.frequency_hz)
+                    .collect()
+            };
+            let bending = of(ModeKind::Bending);
+            assert!(
+                !bending.is_empty(),
+                "case {case}: no bending mode ({})",
+                s.to_query()
+            );
+            let want: Vec<f64> = match theory {
+                BeamTheory::EulerBernoulli => eb_roots(b, bending.len())
+                    .into_iter()
+                    .map(|x| x * x / (TAU * l * l) * d / 4.0 * (e / rho).sqrt())
+                    .collect(),
+                BeamTheory::Timoshenko => (1..=bending.len())
+                    .map(|n| timoshenko_pinned_hz(n, d, l, e, rho, nu))
+                    .collect(),
+            };
+            // Measured over these rods at 80 elements: Euler–Bernoulli's cubics within
+            // 7·10⁻⁷, Timoshenko's elements within 5.2·10⁻⁴ (second order in the
+            // element length: checked below at twice the elements).
+            let tol = match theory {
+                BeamTheory::EulerBernoulli => 1e-5,
+                BeamTheory::Timoshenko => 1e-3,
+            };
+            if theory == BeamTheory::Timoshenko {
+                let mut fine = s.clone();
+                fine.elements = 2 * s.elements;
+                let rf = study::run(&fine).unwrap();
+                let fine_bending = rf.modes.iter().filter(|m| m.kind == ModeKind::Bending);
+                for (n, (coarse, f)) in bending.iter().zip(fine_bending).enumerate() {
+                    let (dc, df) = (
+                        (coarse / want[n] - 1.0).abs(),
+                        (f.frequency_hz / want[n] - 1.0).abs(),
+                    );
+                    assert!(
+                        df < dc / 3.0 || df < 1e-7,
+                        "case {case}: Timoshenko bending {} off by {dc:e} at {} elements, {df:e} at {}",
+                        n + 1,
+                        s.elements,
+                        fine.elements
+                    );
+                }
+            }
+            for (n, (got, want)) in bending.iter().zip(&want).enumerate() {
+                assert!(
+                    (got / want - 1.0).abs() < tol,
+                    "case {case}, {b:?}, {theory:?}: bending {} at {got} Hz, closed form {want} Hz ({})",
+                    n + 1,
+                    s.to_query()
+                );
+            }
+            // Mode n's frequency [Hz] at wave speed c [m/s] where both ends' conditions
+            // are those of a clamp: fixed–free (2n − 1) c/4L, fixed–fixed n c/2L.
+            let ends: Option<fn(usize, f64, f64) -> f64> = match b {
+                Boundary::ClampedFree => Some(|n, c, l| (2 * n - 1) as f64 * c / (4.0 * l)),
+                Boundary::ClampedClamped => Some(|n, c, l| n as f64 * c / (2.0 * l)),
+                _ => None,
+            };
+            if let Some(f) = ends {
+                for (kind, c) in [
+                    (ModeKind::Axial, (e / rho).sqrt()),
+                    (ModeKind::Torsion, (g / rho).sqrt()),
+                ] {
+                    for (n, got) in of(kind).iter().enumerate() {
+                        let want = f(n + 1, c, l);
+                        // Linear elements: within 2.6·10⁻⁴ at 80 (measured).
+                        assert!(
+                            (got / want - 1.0).abs() < 1e-3,
+                            "case {case}, {b:?}: {kind:?} {} at {got} Hz, closed form {want} Hz ({})",
+                            n + 1,
+                            s.to_query()
+                        );
+                    }
+                }
+            }
+        }
+    }
 }
