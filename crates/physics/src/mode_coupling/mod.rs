@@ -93,7 +93,10 @@
 //! around each, and σ is the least-squares slope of ln |s_peak| against t_peak, over the
 //! peaks whose amplitude is at most [`SMALL_AMPLITUDE_FRACTION`] of the amplitude at
 //! which the model stops being linear (N reaching 0, v_rel reaching 0, or — for a
-//! speed-dependent μ — ẋ reaching the law's decay speed).
+//! speed-dependent μ — ẋ reaching the law's decay speed), and at least
+//! [`FIT_FLOOR_FRACTION`] of the largest peak before them: a decaying mode's peaks
+//! end there, before the solver's noise (a record of 1 s at c_x = c_y = 200 N·s/m,
+//! which decays at exactly −c/2m = −100 1/s, was read as −3.7 1/s from its noise).
 //!
 //! ```
 //! use brakevib_physics::friction::FrictionCurve;
@@ -162,6 +165,10 @@ pub const MU_TOLERANCE: f64 = 1e-8;
 /// The growth-rate fit uses peaks up to this fraction of the amplitude at which the
 /// model stops being linear [-].
 pub const SMALL_AMPLITUDE_FRACTION: f64 = 0.1;
+
+/// The growth-rate fit stops at the first peak below this fraction of the largest
+/// peak before it [-] (the block's ring-down fit stops at the same fraction).
+pub const FIT_FLOOR_FRACTION: f64 = 1e-3;
 
 /// Fewest peaks the growth-rate fit accepts.
 pub const MIN_FIT_PEAKS: usize = 6;

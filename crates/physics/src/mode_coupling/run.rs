@@ -97,17 +97,20 @@ impl CouplingResponse {
 }
 
 /// Least-squares growth rate from the peaks of |s| (module doc): (σ [1/s], peaks used,
-/// time of the last peak [s]).
+/// time of the last peak [s]). The peaks run up to `limit` and down to
+/// [`FIT_FLOOR_FRACTION`] of the largest before them.
 pub(super) fn fit_growth(t: &[f64], s: &[f64], limit: f64) -> (Option<f64>, usize, Option<f64>) {
     let mut pts: Vec<(f64, f64)> = Vec::new();
+    let mut largest = 0.0f64;
     for k in 1..s.len().saturating_sub(1) {
         let (a, b, c) = (s[k - 1].abs(), s[k].abs(), s[k + 1].abs());
         if !(b >= a && b > c && a > 0.0 && c > 0.0) {
             continue;
         }
-        if b > limit {
+        if b > limit || b < FIT_FLOOR_FRACTION * largest {
             break;
         }
+        largest = largest.max(b);
         let (la, lb, lc) = (a.ln(), b.ln(), c.ln());
         let den = la - 2.0 * lb + lc;
         let (off, peak) = if den < 0.0 {

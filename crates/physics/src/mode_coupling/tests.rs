@@ -101,6 +101,52 @@ fn growth_fit_recovers_a_synthetic_envelope() {
 }
 
 #[test]
+fn growth_fit_of_a_decaying_mode_stops_above_the_noise() {
+    // 1 µm decaying at 100 1/s into a noise of 10⁻¹⁵ m: the peaks below 10⁻³ of the
+    // first are left out, and the fit reads the decay, not the noise.
+    let (sigma, w) = (-100.0, 2.0 * std::f64::consts::PI * 150.0);
+    let t: Vec<f64> = (0..20_000).map(|k| k as f64 / 20_000.0).collect();
+    let s: Vec<f64> = t
+        .iter()
+        .enumerate()
+        .map(|(k, &t)| {
+            1e-6 * (sigma * t).exp() * (w * t + 0.3).cos() + 1e-15 * (k as f64 * 1.7).sin()
+        })
+        .collect();
+    let (g, n, end) = fit_growth(&t, &s, 1.0);
+    assert!(n >= MIN_FIT_PEAKS, "{n} peaks");
+    assert!((g.unwrap() - sigma).abs() < 1e-2 * sigma.abs(), "{g:?}");
+    // 10⁻³ of the first peak is reached at ln(10³)/100 s = 69 ms.
+    assert!(end.unwrap() < 0.075, "{end:?}");
+}
+
+#[test]
+fn equal_damping_decays_every_mode_at_minus_c_over_2m_in_the_time_run() {
+    // With c_x = c_y = c and M = m I, C = (c/m) M, so every mode of the linearisation
+    // decays at exactly −c/2m; the time run's fit must read it over a 1 s record,
+    // whose mode has long decayed into the solver's noise by its end.
+    for c in [20.0, 60.0, 200.0, 500.0] {
+        let p = ModeCouplingInput {
+            damping_x_ns_m: c,
+            damping_y_ns_m: c,
+            ..ModeCouplingInput::preset()
+        };
+        let mut run = CouplingRun::new(FrictionCurve::Constant { mu: 0.2 }, 10.0);
+        run.ode.rtol = 1e-6;
+        run.ode.atol = 1e-9;
+        let r = run_response(&p, &run).unwrap();
+        let exact = -c / (2.0 * p.mass_kg);
+        assert!((r.predicted_growth_rate_1_s - exact).abs() < 1e-9 * exact.abs());
+        let got = r.measured_growth_rate_1_s.unwrap();
+        assert!(
+            (got - exact).abs() < 0.02 * exact.abs(),
+            "c = {c} N·s/m: measured {got} 1/s, exact {exact} 1/s ({} peaks)",
+            r.fit_peaks
+        );
+    }
+}
+
+#[test]
 fn run_rejects_bad_settings() {
     let p = ModeCouplingInput::preset();
     let mut r = CouplingRun::new(FrictionCurve::Constant { mu: 0.3 }, 5.0);
