@@ -189,7 +189,9 @@ fn text(r: &Results) -> String {
         rs.spectrum_signal.label(),
         rs.resolution_hz,
         rs.raw_peak_hz,
-        if rs.raw_peak_in_first_bin {
+        if rs.raw_peak_round_off {
+            " (round-off: the signal is constant)"
+        } else if rs.raw_peak_in_first_bin {
             " (bin 1: record-length artifact)"
         } else {
             ""

@@ -227,3 +227,42 @@ fn no_verdict_rests_on_an_unsound_record() {
     let n = notes.iter().find(|n| n.id == "resonance").unwrap();
     assert!(n.text.starts_with("The record is not sound"), "{}", n.text);
 }
+
+#[test]
+fn a_constant_friction_force_has_no_spectral_peak_to_rate() {
+    // μ constant at the wheel's constant speed: the friction force is the same in every
+    // sample, and its raw spectrum's largest bin (10⁻¹⁶ of the level) is round-off — no
+    // frequency for the paper's reading, none for a resonance against a 3.4 Hz mode.
+    let mut s = Scenario::default();
+    s.apply_pairs([
+        ("material", "constant"),
+        ("wheel_motion", "constant"),
+        ("spectrum_signal", "friction-force"),
+        ("compensator_length_mm", "6000"),
+        ("compensator_diameter_mm", "10"),
+    ])
+    .unwrap();
+    let r = run(&s);
+    assert!(r.response.raw_peak_round_off && r.spectrum.peaks.is_empty());
+    assert!(
+        r.excitations.iter().all(|e| !e.is_raw()),
+        "{:?}",
+        r.excitations
+    );
+    assert!(r
+        .resonance
+        .iter()
+        .all(|row| row.verdict != physics::resonance::Verdict::Resonant));
+    assert!(
+        note(&r, "raw-peak").text.contains("round-off"),
+        "{}",
+        note(&r, "raw-peak").text
+    );
+    assert!(note(&r, "resonance").text.contains("holds only round-off"));
+    // The paper's own preset is no such case.
+    assert!(
+        !run(&Scenario::paper_cast_iron())
+            .response
+            .raw_peak_round_off
+    );
+}

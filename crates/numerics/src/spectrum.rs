@@ -30,6 +30,10 @@ pub const MIN_SAMPLES: usize = 16;
 pub const MAX_PEAKS: usize = 3;
 /// Analysed peaks smaller than this fraction of the largest are ignored.
 pub const PEAK_FLOOR: f64 = 0.1;
+/// Amplitudes at or below this fraction of the record's largest magnitude are round-off
+/// [-]: a record that is constant to rounding (a friction force at a constant μ and N)
+/// still has a largest bin above DC, some 10⁻¹⁶ of its level, at no frequency at all.
+pub const ROUND_OFF_FRACTION: f64 = 1e-12;
 
 /// A single-sided amplitude spectrum.
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
@@ -163,6 +167,10 @@ pub struct Reading {
     pub raw_peak: Peak,
     /// The raw peak sits in bin 1: a record-length artifact.
     pub raw_peak_in_first_bin: bool,
+    /// The raw peak holds round-off only (at most [`ROUND_OFF_FRACTION`] of the
+    /// record's largest magnitude): the signal is constant to rounding, and the peak's
+    /// frequency means nothing.
+    pub raw_peak_round_off: bool,
     /// Detrended, Hann-windowed, zero-padded spectrum.
     #[serde(skip)]
     pub analysed: Spectrum,
@@ -281,6 +289,7 @@ impl Analyser {
             |best, (k, &a)| if a > best.1 { (k, a) } else { best },
         );
         let raw_peak = Peak::new(raw.freq_hz(bin), amp, bin, record_s);
+        let round_off = ROUND_OFF_FRACTION * x.iter().fold(0.0f64, |a, v| a.max(v.abs()));
 
         if self.hann.len() != l {
             self.hann = hann_window(l);
@@ -295,7 +304,13 @@ impl Analyser {
             amplitude,
         };
         let min_peak_hz = 2.0 * resolution_hz;
-        let peaks = find_peaks(&analysed, min_peak_hz, 3.0 * resolution_hz, record_s);
+        let peaks = find_peaks(
+            &analysed,
+            min_peak_hz,
+            3.0 * resolution_hz,
+            record_s,
+            round_off,
+        );
 
         Ok(Reading {
             samples: l,
@@ -305,6 +320,7 @@ impl Analyser {
             raw,
             raw_peak,
             raw_peak_in_first_bin: bin == 1,
+            raw_peak_round_off: !(amp > round_off),
             analysed,
             min_peak_hz,
             peaks,
@@ -400,20 +416,28 @@ fn horner(coef: &[f64], s: f64) -> f64 {
     coef.iter().rev().fold(0.0, |acc, ck| acc * s + ck)
 }
 
-/// Local maxima at f ≥ `min_hz`, largest first, at least `separation_hz` apart, refined
-/// by log-parabolic interpolation.
-fn find_peaks(s: &Spectrum, min_hz: f64, separation_hz: f64, record_s: f64) -> Vec<Peak> {
+/// Local maxima at f ≥ `min_hz` and above `round_off`, largest first, at least
+/// `separation_hz` apart, refined by log-parabolic interpolation.
+fn find_peaks(
+    s: &Spectrum,
+    min_hz: f64,
+    separation_hz: f64,
+    record_s: f64,
+    round_off: f64,
+) -> Vec<Peak> {
     let a = &s.amplitude;
     let first = ((min_hz / s.bin_hz).ceil() as usize).max(1);
     let maxima =
         || (first..a.len().saturating_sub(1)).filter(|&k| a[k] > a[k - 1] && a[k] >= a[k + 1]);
     let top = maxima().fold(0.0f64, |t, k| t.max(a[k]));
-    if !(top > 0.0) {
+    if !(top > 0.0 && top > round_off) {
         return Vec::new();
     }
     // Only maxima above the floor can be reported: sorting just those (stably, largest
     // first) gives the same order as sorting all, for a fraction of the work.
-    let mut cands: Vec<usize> = maxima().filter(|&k| a[k] >= PEAK_FLOOR * top).collect();
+    let mut cands: Vec<usize> = maxima()
+        .filter(|&k| a[k] >= PEAK_FLOOR * top && a[k] > round_off)
+        .collect();
     cands.sort_by(|&i, &j| a[j].total_cmp(&a[i]));
     let mut out: Vec<Peak> = Vec::new();
     for k in cands {
@@ -464,6 +488,31 @@ mod tests {
         assert!((r.raw_peak.freq_hz - 1.0 / 2.832).abs() < 1e-9);
         let top = r.peaks.first().map_or(0.0, |p| p.amplitude);
         assert!(top < 1e-9 * 5.0, "detrended ramp leaves {top}");
+    }
+
+    #[test]
+    fn a_record_constant_to_rounding_has_a_raw_peak_of_round_off_and_no_analysed_one() {
+        // A constant force (with a last-bit wobble) and a constant 0: their largest bins
+        // above DC are the transform's rounding; a 10⁻⁹ tone on the same level is not.
+        let fs = 10_000.0;
+        let level = 2854.3;
+        let flat: Vec<f64> = (0..28_320)
+            .map(|i| {
+                if i % 7 == 0 {
+                    level * (1.0 + f64::EPSILON)
+                } else {
+                    level
+                }
+            })
+            .collect();
+        let tone: Vec<f64> = (0..28_320)
+            .map(|i| level + 1e-9 * level * (std::f64::consts::TAU * 50.0 * i as f64 / fs).sin())
+            .collect();
+        for (x, round_off) in [(flat, true), (vec![0.0; 4096], true), (tone, false)] {
+            let r = Analyser::default().analyse(&x, fs).unwrap();
+            assert_eq!(r.raw_peak_round_off, round_off, "{:?}", r.raw_peak);
+            assert_eq!(r.peaks.is_empty(), round_off, "{:?}", r.peaks);
+        }
     }
 
     #[test]

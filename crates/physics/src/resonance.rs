@@ -394,14 +394,18 @@ pub fn excitations(sp: &Reading, natural_frequency_hz: f64) -> Vec<Excitation> {
         }
     }
     out.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
-    out.push(Excitation::new(
-        Source::RawPeak,
-        1,
-        sp.raw_peak.freq_hz,
-        sp.raw_peak.amplitude,
-        1.0,
-        Force::Tangential,
-    ));
+    // A raw peak of round-off (the signal constant to rounding) is no frequency to set
+    // against a mode.
+    if !sp.raw_peak_round_off {
+        out.push(Excitation::new(
+            Source::RawPeak,
+            1,
+            sp.raw_peak.freq_hz,
+            sp.raw_peak.amplitude,
+            1.0,
+            Force::Tangential,
+        ));
+    }
     out
 }
 

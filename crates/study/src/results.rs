@@ -48,6 +48,9 @@ pub struct Response {
     pub raw_peak_hz: f64,
     /// The raw peak is bin 1 (= 1/T): a record-length artifact.
     pub raw_peak_in_first_bin: bool,
+    /// The raw peak holds round-off only: the signal is constant to rounding
+    /// ([`numerics::spectrum::ROUND_OFF_FRACTION`] of its level), so it has no frequency.
+    pub raw_peak_round_off: bool,
     /// Largest analysed peak of the selected signal [Hz], if any.
     pub peak_hz: Option<f64>,
     /// That peak has fewer than five periods in the record (slow drift).

@@ -59,7 +59,9 @@ fn paper(r: &Results) -> Vec<Readout> {
             format!(
                 "{:.4} Hz{}",
                 resp.raw_peak_hz,
-                if resp.raw_peak_in_first_bin {
+                if resp.raw_peak_round_off {
+                    ": round-off"
+                } else if resp.raw_peak_in_first_bin {
                     " = 1/T"
                 } else {
                     ""

@@ -81,6 +81,7 @@ pub(super) fn response(
         resolution_hz: sp.resolution_hz,
         raw_peak_hz: sp.raw_peak.freq_hz,
         raw_peak_in_first_bin: sp.raw_peak_in_first_bin,
+        raw_peak_round_off: sp.raw_peak_round_off,
         peak_hz: sp.peaks.first().map(|p| p.freq_hz),
         peak_is_drift: sp.peaks.first().is_some_and(|p| p.drift),
         min_relative_velocity_m_s: if min_vrel.is_finite() { min_vrel } else { 0.0 },

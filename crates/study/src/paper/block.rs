@@ -171,7 +171,35 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
         sig.last().copied().unwrap_or(0.0),
     );
     let name = signal_name(s.spectrum_signal);
-    notes.push(Note {
+    if sp.raw_peak_round_off {
+        let (lo, hi) = sig
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                (a.min(v), b.max(v))
+            });
+        let level = lo.abs().max(hi.abs());
+        notes.push(Note {
+            id: "raw-peak",
+            title: "The raw spectrum holds only round-off",
+            text: format!(
+                "The {name} is constant to rounding over the record: it stays at {} ({}), \
+                 so its raw FFT has nothing above DC but round-off. Its largest bin there, at {:.4} Hz (bin {}), holds {} — \
+                 {:.0e} of the level: the transform's own rounding. That bin is no frequency: the paper's reading \
+                 has nothing to read here, and neither has the analysed spectrum, which {analysed}.",
+                with_unit(first, unit),
+                if hi == lo {
+                    "every sample the same".to_owned()
+                } else {
+                    format!("its samples differ by at most {:.1e} {unit}", hi - lo)
+                },
+                sp.raw_peak.freq_hz,
+                sp.raw_peak.bin,
+                with_unit(sp.raw_peak.amplitude, unit),
+                sp.raw_peak.amplitude / level.max(f64::MIN_POSITIVE),
+            ),
+        });
+    } else {
+        notes.push(Note {
         id: "raw-peak",
         // The paper's 0.353 Hz is its braking record's bin 1: on a belt, or where the raw
         // peak lies elsewhere, the title does not speak of it.
@@ -195,6 +223,7 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
             )
         },
     });
+    }
     let belt = s.wheel_motion == WheelMode::Constant;
     let step = if belt {
         "the step of friction force when the block, at rest, meets the moving belt"

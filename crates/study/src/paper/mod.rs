@@ -113,7 +113,9 @@ pub fn reproduction(r: &Results) -> Vec<ReproRow> {
     };
     let sp = &r.spectrum;
     rows.push(row("§6, Figs. 13–14", if mat == "composite" { "Dominant frequency (composite)" } else { "Dominant frequency (cast iron)" }, "Hz", paper_hz, sp.raw_peak.freq_hz,
-        if sp.raw_peak_in_first_bin {
+        if sp.raw_peak_round_off {
+            format!("round-off: the {} is constant to rounding, so its raw FFT has no peak (see the note)", signal_name(r.scenario.spectrum_signal))
+        } else if sp.raw_peak_in_first_bin {
             format!("bin 1 of the raw FFT = 1/T = 1/{:.4} s: the record length, not a vibration; the analysed spectrum peaks at {}{}",
                 sp.record_s, r.response.peak_hz.map_or("no frequency".into(), |f| format!("{f:.2} Hz")),
                 if peak_is_ring_down(r) { ", the block's start-up ring-down" } else { "" })

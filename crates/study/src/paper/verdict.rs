@@ -26,6 +26,7 @@ pub(super) fn resonance_note(r: &Results) -> Note {
             "The paper's reading: its {:.4} Hz against mode {} ({}) at {:.1} Hz is {:+.1} % away — {}. ",
             w.excitation_hz, w.mode_index, w.mode_kind, w.mode_hz, w.margin_percent, w.verdict
         ),
+        None if r.spectrum.raw_peak_round_off => "The paper's reading: the raw spectrum holds only round-off (the signal is constant to rounding), so it has no frequency to set against the modes. ".to_owned(),
         None => String::new(),
     };
     let closest = r

@@ -190,7 +190,12 @@ pub(super) fn draw<DB: DrawingBackend>(
                     INK.filled(),
                 )))
                 .map_err(err)?;
-            let tag = if sp.raw_peak_in_first_bin {
+            let tag = if sp.raw_peak_round_off {
+                format!(
+                    " raw peak {:.2} Hz: round-off, the signal is constant",
+                    rp.freq_hz
+                )
+            } else if sp.raw_peak_in_first_bin {
                 format!(" ← raw peak {:.4} Hz = 1/T (bin 1)", rp.freq_hz)
             } else {
                 format!(" raw peak {:.2} Hz", rp.freq_hz)
