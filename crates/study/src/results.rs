@@ -339,7 +339,9 @@ pub struct ModeCouplingReport {
     pub stiffness_matrix_n_m: [[f64; 2]; 2],
     /// Where the two undamped frequencies merge (closed form) [-].
     pub mu_critical_undamped: Option<f64>,
-    /// Where max Re λ first crosses 0 with the damping (bisection to 10⁻⁸) [-],
+    /// Where max Re λ first crosses 0 with the damping (bisection to 10⁻⁸; where the
+    /// growth crosses zero slowly, to 10⁻¹² |λ| over its slope:
+    /// [`physics::mode_coupling::ModeCouplingInput::mu_critical`]) [-],
     /// searched over every μ a scenario accepts (0 to `mu_constant`'s maximum, 2);
     /// `None`: stable throughout.
     pub mu_critical: Option<f64>,

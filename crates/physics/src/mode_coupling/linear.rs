@@ -402,12 +402,19 @@ impl ModeCouplingInput {
 
     /// The smallest μ in [0, `mu_max`] at which max Re λ becomes positive: a scan of
     /// [`MU_SCAN_INTERVALS`] equal intervals for the first grid point with max Re λ >
-    /// [`GROWTH_TOLERANCE`] |λ|, then bisection of that interval to [`MU_TOLERANCE`].
-    /// The bisection tests max Re λ > 0 where the stable end of the interval is damped
-    /// (max Re λ < −[`GROWTH_TOLERANCE`] |λ|: a transversal crossing, found to round-off)
-    /// and keeps the tolerance where it is neutral (no damping, or a mode without a
-    /// damper: there the growth rises as √(μ − μ*), so the tolerance moves the result by
-    /// ~10⁻¹⁸; the round-off of Re λ next to the double root does, by up to a few 10⁻⁹ μ*).
+    /// [`GROWTH_TOLERANCE`] |λ|; back from there over the grid points whose growth is
+    /// already above [`GROWTH_NOISE`] |λ| (a lightly damped block's growth can cross zero
+    /// and stay below the tolerance for a stretch of μ: with c_y = 0.86 N·s/m on 15.7 kg
+    /// it crossed at μ = 0.0048 and passed the tolerance only at 0.021, which was
+    /// reported); then bisection of that interval to [`MU_TOLERANCE`]. The bisection
+    /// tests max Re λ > 0 where the stable end of the interval is damped (max Re λ <
+    /// −[`GROWTH_NOISE`] |λ|: a transversal crossing, found to the round-off of Re λ over
+    /// its slope) and max Re λ > [`GROWTH_NOISE`] |λ| where it is neutral (no damping, or
+    /// a mode without a damper: there the growth rises as √(μ − μ*), so the level moves
+    /// the result by ~10⁻²⁴; the round-off of Re λ next to the double root does, by up to
+    /// a few 10⁻⁹ μ*). A growth that crosses zero slowly at a grid point within that
+    /// level is followed up to it: 10⁻¹² |λ| over its slope (3.4·10⁻³ of the onset in
+    /// the case above, whose growth rises at 1.3·10⁻⁴ 1/s per unit μ).
     /// `None` if every grid point is stable (an instability window narrower than the
     /// grid step can be missed), if `mu_max` is not finite and positive, or if the input
     /// is invalid. Flutter and divergence are both found.
@@ -420,13 +427,16 @@ impl ModeCouplingInput {
         if l.unstable(0.0, GROWTH_TOLERANCE) {
             return Some(0.0);
         }
-        let i = (1..=MU_SCAN_INTERVALS).find(|&i| l.unstable(grid(i), GROWTH_TOLERANCE))?;
+        let mut i = (1..=MU_SCAN_INTERVALS).find(|&i| l.unstable(grid(i), GROWTH_TOLERANCE))?;
+        while i > 1 && l.unstable(grid(i - 1), GROWTH_NOISE) {
+            i -= 1;
+        }
         let (mut lo, mut hi) = (grid(i - 1), grid(i));
         let (re_lo, abs_lo) = l.growth_and_scale(lo);
-        let tolerance = if re_lo < -GROWTH_TOLERANCE * abs_lo {
+        let tolerance = if re_lo < -GROWTH_NOISE * abs_lo {
             0.0
         } else {
-            GROWTH_TOLERANCE
+            GROWTH_NOISE
         };
         while hi - lo > MU_TOLERANCE {
             let mid = 0.5 * (lo + hi);

@@ -150,6 +150,12 @@ pub use run::{run_response, CouplingResponse, CouplingRun};
 /// ~10⁻¹³ |λ| (see [`ModeCouplingInput::mu_critical`]).
 pub const GROWTH_TOLERANCE: f64 = 1e-9;
 
+/// Max Re λ above this fraction of the largest |λ| is growth, not the eigenvalue
+/// solver's round-off (~10⁻¹³ |λ| on a neutral mode) [-]: the level to which
+/// [`ModeCouplingInput::mu_critical`] follows a growth that crossed zero below
+/// [`GROWTH_TOLERANCE`].
+pub const GROWTH_NOISE: f64 = 1e-12;
+
 /// |k12| up to this fraction of k1 + k2 is round-off of the angles and counts as 0 [-].
 pub const COUPLING_ROUND_OFF: f64 = 8.0 * f64::EPSILON;
 

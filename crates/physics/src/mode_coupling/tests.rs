@@ -147,6 +147,71 @@ fn equal_damping_decays_every_mode_at_minus_c_over_2m_in_the_time_run() {
 }
 
 #[test]
+fn a_lightly_damped_onset_is_the_routh_hurwitz_boundary() {
+    // One damper at almost nothing or nothing: past the Routh–Hurwitz boundary the growth
+    // rises so slowly that it stays below GROWTH_TOLERANCE |λ| for a stretch of μ (the
+    // first case's onset was reported at 0.0210, the second's at 0.0281). The boundary
+    // a3 a2 a1 − a4 a1² − a3² a0(μ) = 0, a0 linear in μ, in closed form (module doc).
+    for (m, k1, k2, a1_deg, a2_deg, kc, cx, cy) in [
+        (
+            15.7284,
+            735_799.032,
+            123_841.7644,
+            51.568,
+            170.488,
+            70_298_651.2361,
+            0.0,
+            0.8557,
+        ),
+        (
+            2.8982,
+            402_324.6523,
+            253_568.587,
+            175.344,
+            30.637,
+            2_851_768.2913,
+            0.248,
+            0.0,
+        ),
+    ] {
+        let p = ModeCouplingInput {
+            mass_kg: m,
+            k1_n_m: k1,
+            k2_n_m: k2,
+            alpha1_deg: a1_deg,
+            alpha2_deg: a2_deg,
+            contact_stiffness_n_m: kc,
+            preload_n: 5e3,
+            damping_x_ns_m: cx,
+            damping_y_ns_m: cy,
+        };
+        let (s1, c1) = a1_deg.to_radians().sin_cos();
+        let (s2, c2) = a2_deg.to_radians().sin_cos();
+        let (k11, k12, k22) = (
+            k1 * c1 * c1 + k2 * c2 * c2,
+            k1 * s1 * c1 + k2 * s2 * c2,
+            k1 * s1 * s1 + k2 * s2 * s2,
+        );
+        let (q4, q3) = (m * m, m * (cx + cy));
+        let q2 = m * (k11 + k22 + kc) + cx * cy;
+        let q1 = cx * (k22 + kc) + cy * k11;
+        let a0_at_zero = k11 * (k22 + kc) - k12 * k12;
+        let boundary = ((q3 * q2 * q1 - q4 * q1 * q1) / (q3 * q3) - a0_at_zero) / (kc * k12);
+        // Searched over the slider's span and over every μ a scenario accepts. Measured:
+        // within 1.3·10⁻⁷ of the boundary, and 3.4·10⁻³ where a grid point of the
+        // slider's span falls within 10⁻¹² |λ| of the crossing and the growth, rising at
+        // 1.3·10⁻⁴ 1/s per unit μ, is followed to that level.
+        for mu_max in [0.6, 2.0] {
+            let found = p.mu_critical(mu_max).unwrap();
+            assert!(
+                (found - boundary).abs() < 5e-3 * boundary,
+                "onset {found} searched to {mu_max}, Routh–Hurwitz {boundary}"
+            );
+        }
+    }
+}
+
+#[test]
 fn run_rejects_bad_settings() {
     let p = ModeCouplingInput::preset();
     let mut r = CouplingRun::new(FrictionCurve::Constant { mu: 0.3 }, 5.0);
