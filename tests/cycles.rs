@@ -1,7 +1,9 @@
 //! Periodic orbits and their continuation against independent solutions: every branch
-//! point against a time run of the model driver started on it, every stability verdict
-//! against a run started slightly off it, the hysteresis range against up- and
-//! down-sweeps, on a Stribeck belt, the paper's block frozen on a belt and random belts.
+//! point against a time run of the model driver started on it and against one period of
+//! the independent RK4 reference (`common::rk4`: no brakevib model or solver), every
+//! stability verdict against a run started slightly off it, the hysteresis range against
+//! up- and down-sweeps, on a Stribeck belt, the paper's block frozen on a belt and random
+//! belts.
 #![cfg(not(target_arch = "wasm32"))]
 #![allow(clippy::unwrap_used)] // test code
 
@@ -15,6 +17,8 @@ use physics::wheel::WheelMotion;
 use proptest::prelude::*;
 use study::cycles::{continuation, Request};
 use study::scenario::{KeySpec, Scenario};
+
+mod common;
 
 fn tight() -> Options {
     Options {
@@ -143,6 +147,61 @@ fn check_point(b: &Belt, p: &BranchPoint) {
     }
 }
 
+/// The point's orbit under the independent RK4 reference: one period from (y₀, 0) on the
+/// section comes back to it, y to 10⁻⁶ of the orbit's reach from `y_eq` and ẏ to 10⁻⁵
+/// of the reach times ω (a period δT off leaves ẏ(T) ≈ ω² u δT; the branch holds its
+/// periods to 10⁻⁶ T).
+fn closes_under_rk4(b: &common::block::Block, p: &BranchPoint, y_eq: f64) {
+    if p.amplitude_m_s == 0.0 {
+        return;
+    }
+    let (y0, t) = (p.section_displacement_m, p.period_s);
+    let (_, trace) = common::rk4::reference(b, [y0, 0.0], t, &[t]);
+    let u = (y0 - y_eq).abs();
+    let omega = (b.k / b.m).sqrt();
+    let (dy, dv) = ((trace.y[0] - y0) / u, trace.ydot[0] / (u * omega));
+    eprintln!("RK4 {}: y off by {dy:.1e} u, ẏ by {dv:.1e} u ω", p.value);
+    assert!(
+        dy.abs() < 1e-6 && dv.abs() < 1e-5,
+        "{}: one period of the RK4 reference from y₀ = {y0} m ends {dy:e} u, {dv:e} u ω off",
+        p.value
+    );
+}
+
+/// The reference's block on a belt at `v_b` [m/s] with the exponential Stribeck law of
+/// [`stribeck_belt`].
+#[allow(clippy::too_many_arguments)]
+fn stribeck_reference(
+    m: f64,
+    k: f64,
+    c: f64,
+    n: f64,
+    mu_c: f64,
+    mu_s: f64,
+    v_s: f64,
+    mu_v: f64,
+    v_b: f64,
+) -> common::block::Block {
+    let law = common::block::Law::Stribeck {
+        mu_c,
+        mu_s,
+        v_s,
+        delta: 1.0,
+        mu_v,
+    };
+    common::block::Block {
+        m,
+        c,
+        k,
+        n,
+        v0: v_b,
+        a: 0.0,
+        law,
+        relative: true,
+        mu_static: law.mu(0.0),
+    }
+}
+
 fn every_tenth(points: &[BranchPoint]) -> impl Iterator<Item = &BranchPoint> {
     let step = (points.len() / 10).max(1);
     points.iter().step_by(step).chain(points.last())
@@ -158,7 +217,10 @@ fn stribeck_branch_orbits_and_verdicts_against_time_runs() {
     let br = continue_branch(&make, 0.2, 4.0, &ContinuationOptions::default()).unwrap();
     assert!(br.branch.iter().any(|p| p.has_stick) && br.branch.iter().any(|p| !p.has_stick));
     for p in every_tenth(&br.branch) {
-        check_point(&make(p.value).unwrap(), p);
+        let b = make(p.value).unwrap();
+        check_point(&b, p);
+        let reference = stribeck_reference(1.0, 1e4, 2.0, 1000.0, 0.3, 0.45, 0.25, 0.01, p.value);
+        closes_under_rk4(&reference, p, b.equilibrium().displacement_m);
     }
 }
 
@@ -227,7 +289,19 @@ fn the_papers_block_frozen_on_a_belt_through_the_study_layer() {
     );
     let key = KeySpec::find("initial_speed_kmh").unwrap();
     for p in every_tenth(&c.branch) {
-        check_point(&study::cycles::belt_at(&s, key, p.value).unwrap(), p);
+        let b = study::cycles::belt_at(&s, key, p.value).unwrap();
+        check_point(&b, p);
+        // The reference's block from the scenario's keys, its wheel frozen at the speed.
+        let frozen = Scenario {
+            initial_speed_kmh: p.value,
+            deceleration_m_s2: Some(0.0),
+            ..s.clone()
+        };
+        closes_under_rk4(
+            &common::block::Block::of(&frozen),
+            p,
+            b.equilibrium().displacement_m,
+        );
     }
     let (from, to) = c.hysteresis.map(|r| (r.from, r.to)).unwrap();
     assert!(
@@ -310,7 +384,10 @@ proptest! {
         prop_assert!((br.hopf[0].value - v_h).abs() < 1e-8 * v_h, "{} vs {v_h}", br.hopf[0].value);
         prop_assert_eq!(Some(br.hopf[0].kind), br.hopf[0].branch_kind);
         for p in every_tenth(&br.branch) {
-            check_point(&make(p.value).unwrap(), p);
+            let b = make(p.value).unwrap();
+            check_point(&b, p);
+            let reference = stribeck_reference(m, k, c, n, mu_c, mu_c + drop, v_s, mu_v, p.value);
+            closes_under_rk4(&reference, p, b.equilibrium().displacement_m);
         }
     }
 }

@@ -3,3 +3,4 @@
 
 pub mod block;
 pub mod invariants;
+pub mod rk4;
