@@ -235,6 +235,76 @@ fn the_null_whitelist_matches_whole_paths_only() {
     );
 }
 
+/// The resonance table against its definition, written out here: one row for every
+/// excitation and every mode (but, with the block at the rod's tip, the first bending
+/// mode, which is the block's own vibration); r = f_exc/f_mode, margin = (r − 1)·100 %, amplification
+/// 1/√((1 − r²)² + (2 ζ_c r)²) (capped at 10⁶); a tangential force drives bending modes
+/// only, a normal one axial modes only; resonant within the margin, near it within twice
+/// it, clear beyond; and no raw peak of round-off among the excitations.
+fn resonance_table_holds(s: &Scenario, r: &study::Results) -> Result<(), String> {
+    use physics::modal::ModeKind;
+    use physics::resonance::{Force, Verdict};
+    let ex = &r.excitations;
+    let own = |m: &&physics::modal::Mode| {
+        s.mount == study::scenario::Mount::RodTip && m.kind == ModeKind::Bending && m.order == 1
+    };
+    let checked = r.modes.iter().filter(|m| !own(m)).count();
+    if r.resonance.len() != ex.len() * checked {
+        return Err(format!(
+            "{} rows for {} excitations × {} modes",
+            r.resonance.len(),
+            ex.len(),
+            checked
+        ));
+    }
+    if r.spectrum.raw_peak_round_off && ex.iter().any(|e| e.is_raw()) {
+        return Err("a raw peak of round-off is an excitation".into());
+    }
+    let m = s.resonance_margin_percent;
+    for row in &r.resonance {
+        let (e, mode) = (&ex[row.excitation_index], &r.modes[row.mode_index - 1]);
+        if own(&mode) {
+            return Err(format!(
+                "the block's own mode is checked against itself: {row:?}"
+            ));
+        }
+        let ratio = e.frequency_hz / mode.frequency_hz;
+        let d = ((1.0 - ratio * ratio).powi(2)
+            + (2.0 * s.compensator_damping_ratio * ratio).powi(2))
+        .sqrt();
+        let amplification = (1.0 / d).min(1e6);
+        let driven = match e.force {
+            Force::Tangential => mode.kind == ModeKind::Bending,
+            Force::Normal => mode.kind == ModeKind::Axial,
+        };
+        let margin = (ratio - 1.0) * 100.0;
+        let verdict = if !driven {
+            Verdict::NotDriven
+        } else if margin.abs() <= m {
+            Verdict::Resonant
+        } else if margin.abs() <= 2.0 * m {
+            Verdict::NearMargin
+        } else {
+            Verdict::Clear
+        };
+        let close = |a: f64, b: f64, tol: f64| (a - b).abs() <= tol * b.abs().max(1e-300);
+        let edge = (margin.abs() - m).abs() < 1e-9 || (margin.abs() - 2.0 * m).abs() < 1e-9;
+        if row.excitation_hz != e.frequency_hz
+            || row.mode_hz != mode.frequency_hz
+            || row.mode_kind != mode.kind
+            || !close(row.ratio, ratio, 1e-12)
+            || (row.margin_percent - margin).abs() > 1e-9
+            || !close(row.amplification, amplification, 1e-9)
+            || (row.verdict != verdict && !edge)
+        {
+            return Err(format!(
+                "{row:?} against r = {ratio}, margin {margin} %, amplification {amplification}, {verdict:?}"
+            ));
+        }
+    }
+    Ok(())
+}
+
 fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
     match study::run(s) {
         Ok(r) => {
@@ -361,6 +431,9 @@ fn check_run(s: &Scenario) -> Result<(), TestCaseError> {
                         prop_assert!(false, "mode coupling: {} for {}", e, s.to_query());
                     }
                 }
+            }
+            if let Err(e) = resonance_table_holds(s, &r) {
+                prop_assert!(false, "resonance: {} for {}", e, s.to_query());
             }
             prop_assert!(r
                 .modes
