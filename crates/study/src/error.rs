@@ -108,6 +108,28 @@ pub enum ScenarioError {
         /// The keys `remedy` names.
         keys: &'static [&'static str],
     },
+    /// μ(v), read at the relative speed, rises within a speed the solver does not resolve.
+    #[error("the friction law rises by {height:.3} in μ within {rise_speed_m_s:.2e} m/s, below the {resolution_m_s:.2e} m/s to which the solver follows the slip at rtol = {rtol:e} and atol = {atol:e} (10 (atol + rtol v), v = {v_max_m_s:.3} m/s): its events cannot follow the block held at the rise; lower rtol and atol to at most {rtol_needed:.0e}, or make the rise slower ({remedy})")]
+    FrictionUnresolved {
+        /// How far μ rises above its standstill value [-].
+        height: f64,
+        /// Rise height over the steepest slope [m/s].
+        rise_speed_m_s: f64,
+        /// The slip's resolution 10 (atol + rtol v_max) [m/s].
+        resolution_m_s: f64,
+        /// The speed scale v_max [m/s].
+        v_max_m_s: f64,
+        /// The scenario's rtol [-].
+        rtol: f64,
+        /// The scenario's atol [m, m/s].
+        atol: f64,
+        /// An rtol (and atol) that resolves the rise [-].
+        rtol_needed: f64,
+        /// What to change in the law.
+        remedy: &'static str,
+        /// The law's keys the remedy names.
+        keys: &'static [&'static str],
+    },
     /// Duration × sample rate is too large a record.
     #[error("duration_s × sample_rate_hz = {samples:.0} samples exceeds the limit of {max}: lower sample_rate_hz [Hz] or duration_s [s]")]
     TooManySamples {
@@ -132,6 +154,10 @@ impl ScenarioError {
             ScenarioError::SolidNotApplicable { key, .. } => vec![*key, "compensator_model"],
             ScenarioError::BothDamping => vec!["damping_ratio", "damping_ns_m"],
             ScenarioError::FrictionOutOfRange { keys, .. } => keys.to_vec(),
+            ScenarioError::FrictionUnresolved { keys, .. } => ["rtol", "atol"]
+                .into_iter()
+                .chain(keys.iter().copied())
+                .collect(),
             ScenarioError::TooManySamples { .. } => vec!["sample_rate_hz", "duration_s"],
         }
     }

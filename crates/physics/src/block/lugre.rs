@@ -31,10 +31,7 @@ pub(crate) const STATE_V: usize = 1;
 /// (|w| ≤ g_max), so that one atol suits it whatever σ₀: z itself is micrometres.
 pub(crate) const STATE_Z: usize = 2;
 
-/// A LuGre block is declared stiff where its fastest rate exceeds the block's own by
-/// this factor [-]: DOPRI5 would then take ≥ 30 steps per period of the block for its
-/// stability alone.
-pub const STIFF_RATIO: f64 = 100.0;
+pub use super::stiffness::STIFF_RATIO;
 
 /// ∂ż/∂v_r and ∂ż/∂z at relative speed `v_r` [m/s] and deflection `z` [m], with
 /// g' = dg/d|v| and s = sgn v_r: 1 − σ₀ z s (g − |v_r| g')/g² and −σ₀ |v_r|/g (|v_r| g'
@@ -172,9 +169,7 @@ impl FrictionOscillator {
     }
 
     pub(crate) fn lugre_stiff(&self, l: &LuGre) -> bool {
-        let b = &self.block;
-        let own = (b.stiffness_n_m / b.mass_kg).sqrt() + b.damping_ns_m / b.mass_kg;
-        self.lugre_fastest_rate_1_s(l) > STIFF_RATIO * own
+        self.lugre_fastest_rate_1_s(l) > STIFF_RATIO * self.own_rate_1_s()
     }
 
     pub(crate) fn lugre_events(&self, phase: Phase) -> Vec<Event> {

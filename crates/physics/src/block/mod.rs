@@ -19,6 +19,7 @@
 pub mod lugre;
 pub mod oscillator;
 pub mod stability;
+mod stiffness;
 
 use numerics::error::{ModelError, OdeError};
 use numerics::ode::{OdeSystem, Options};

@@ -562,10 +562,7 @@ impl Model for FrictionOscillator {
     }
 
     fn stiff(&self) -> bool {
-        self.block
-            .friction
-            .lugre()
-            .is_some_and(|l| self.lugre_stiff(l))
+        self.declares_stiff()
     }
 
     /// Slip: u = F = d μ(v_w) N, du/dt = d N μ'(v_w) dv_w/dt. Stick: u = v_w.

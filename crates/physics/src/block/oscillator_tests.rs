@@ -93,3 +93,55 @@ fn the_declared_linear_form_is_the_right_hand_side() {
         }
     }
 }
+
+/// A law read at v_rel that rises steeply makes the block stiff (its slip decays toward
+/// the sliding equilibrium at N μ'/m); the paper's falling laws, a flat one, a law read
+/// at the wheel speed and a Stribeck curve that falls do not.
+#[test]
+fn a_steeply_rising_law_at_the_relative_speed_declares_the_block_stiff() {
+    let stribeck = |mu_static: f64, v_s: f64| FrictionCurve::Stribeck {
+        mu_coulomb: 0.25,
+        mu_static,
+        stribeck_speed_m_s: v_s,
+        exponent: 2.0,
+        viscous_s_m: 0.0,
+    };
+    let cast_iron = FrictionCurve::Karwatzki(
+        FrictionLaw::Karwatzki {
+            k: crate::friction::CAST_IRON_K,
+        }
+        .at_force(9.5147),
+    );
+    for (friction, speed, stiff) in [
+        (stribeck(1e-9, 1e-3), FrictionSpeed::Relative, true),
+        (stribeck(1e-9, 1e-3), FrictionSpeed::Wheel, false),
+        (stribeck(1e-9, 10.0), FrictionSpeed::Relative, false),
+        (stribeck(0.4, 1e-3), FrictionSpeed::Relative, false),
+        (cast_iron, FrictionSpeed::Relative, false),
+        (
+            FrictionCurve::Constant { mu: 0.3 },
+            FrictionSpeed::Relative,
+            false,
+        ),
+    ] {
+        let block = Block {
+            mass_kg: 1.3177,
+            damping_ns_m: 1.22,
+            stiffness_n_m: 711.0,
+            normal_force_n: 9514.7,
+            friction: friction.clone(),
+            wheel: WheelMotion::Braking {
+                v0_m_s: 11.11,
+                deceleration_m_s2: 3.92,
+            },
+            speed,
+        };
+        let o = FrictionOscillator::from_block(&block);
+        assert_eq!(
+            o.stiff(),
+            stiff,
+            "{friction:?} at {speed:?}: {} 1/s",
+            o.sliding_rate_1_s()
+        );
+    }
+}

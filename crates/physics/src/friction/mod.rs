@@ -201,6 +201,57 @@ impl FrictionCurve {
     }
 }
 
+/// Speeds a decade at which [`FrictionCurve::rise`] reads the law.
+const RISE_SPEEDS_PER_DECADE: u32 = 64;
+
+/// Decades below its top speed down to which [`FrictionCurve::rise`] reads the law.
+const RISE_DECADES: u32 = 7;
+
+/// How steeply and how far a law rises with speed over [0, v_max] ([`FrictionCurve::rise`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Rise {
+    /// The largest dμ/d|v| > 0 [s/m] (0 for a law that never rises).
+    pub slope_s_m: f64,
+    /// How far μ climbs above its standstill value, max μ − μ(0) [-].
+    pub height: f64,
+}
+
+impl Rise {
+    /// The speed over which the law makes its rise at its steepest, height / slope
+    /// [m/s] (∞ for a law that never rises).
+    pub fn speed_m_s(&self) -> f64 {
+        if self.slope_s_m > 0.0 {
+            self.height / self.slope_s_m
+        } else {
+            f64::INFINITY
+        }
+    }
+}
+
+impl FrictionCurve {
+    /// How the law rises over [0, `v_max_m_s`]: read at standstill and at 64 log-spaced
+    /// speeds a decade from 10⁻⁷ v_max up, so that a rise within a Stribeck speed of a
+    /// millimetre a second is seen.
+    pub fn rise(&self, v_max_m_s: f64) -> Rise {
+        let n = RISE_DECADES * RISE_SPEEDS_PER_DECADE;
+        let speeds = std::iter::once(0.0).chain((0..=n).map(|i| {
+            let decades = f64::from(n - i) / f64::from(RISE_SPEEDS_PER_DECADE);
+            v_max_m_s * 10f64.powf(-decades)
+        }));
+        let mu0 = self.mu(0.0);
+        speeds.fold(
+            Rise {
+                slope_s_m: 0.0,
+                height: 0.0,
+            },
+            |r, v| Rise {
+                slope_s_m: r.slope_s_m.max(self.dmu_dv(v)).max(0.0),
+                height: r.height.max(self.mu(v) - mu0),
+            },
+        )
+    }
+}
+
 impl FrictionCurve {
     /// Speeds [m/s] where μ's second derivative may jump: a table's points (the closed
     /// forms are smooth for v > 0: none).

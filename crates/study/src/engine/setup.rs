@@ -101,6 +101,7 @@ pub(super) fn setup_with(
             .into());
         }
     }
+    unresolved_rise(s, &curve)?;
     let friction = FrictionSummary::of_curve(&curve, normal_force_kn, s.initial_speed_kmh);
     let spring_mount = BlockOneDof::of(s.block_mass_kg, s.stiffness_n_m);
     let mount = match s.mount {
@@ -151,6 +152,72 @@ fn friction_keys(material: Material) -> &'static [&'static str] {
         Material::CastIron | Material::Composite | Material::Constant | Material::Table => {
             &["material"]
         }
+    }
+}
+
+/// A law read at the relative speed whose rise the solver does not resolve is refused.
+///
+/// The slip's events are located to the solver's error in ẏ, about atol + rtol v, and
+/// the contact's invariants hold to ten times that. A law that rises within less (a
+/// Stribeck curve from μ_S = 10⁻⁹ up to μ_C = 0.25 within v_S = 1 mm/s, at rtol 10⁻³ on a
+/// block at 11 m/s) holds the block in a sliding equilibrium at v_rel ≈ 10⁻⁴ m/s, inside
+/// the events' noise: the integrator's error then carried the block past the wheel with
+/// the friction still pushing it on (found by the property test under a random seed;
+/// 1228 samples against the invariants at rtol 10⁻³ and 10⁻⁴, none at 10⁻⁵).
+fn unresolved_rise(
+    s: &Scenario,
+    curve: &physics::friction::FrictionCurve,
+) -> Result<(), ScenarioError> {
+    if s.friction_speed != physics::friction::FrictionSpeed::Relative
+        || s.material == Material::LuGre
+    {
+        return Ok(());
+    }
+    let v_max = (s.initial_speed_kmh / 3.6)
+        .max(s.initial_velocity_m_s.abs())
+        .max(1e-3);
+    let rise = curve.rise(2.0 * v_max);
+    let resolution = 10.0 * (s.atol + s.rtol * v_max);
+    // A rise of less than 10⁻³ in μ (a table's scatter) holds no block away from the wheel.
+    if rise.height < 1e-3 || rise.speed_m_s() >= resolution {
+        return Ok(());
+    }
+    Err(ScenarioError::FrictionUnresolved {
+        height: rise.height,
+        rise_speed_m_s: rise.speed_m_s(),
+        resolution_m_s: resolution,
+        v_max_m_s: v_max,
+        rtol: s.rtol,
+        atol: s.atol,
+        rtol_needed: rise.speed_m_s() / (20.0 * v_max),
+        remedy: rise_remedy(s.material),
+        keys: rise_keys(s.material),
+    })
+}
+
+/// The keys that set how fast μ(v) of `material` rises.
+fn rise_keys(material: Material) -> &'static [&'static str] {
+    match material {
+        Material::Stribeck => &[
+            "stribeck_speed_m_s",
+            "stribeck_mu_static",
+            "stribeck_mu_coulomb",
+        ],
+        Material::Custom => &["mu_k4", "mu_k5"],
+        Material::Table => &["mu_table"],
+        _ => &["material"],
+    }
+}
+
+/// What to change in `material` to make its rise slower.
+fn rise_remedy(material: Material) -> &'static str {
+    match material {
+        Material::Stribeck => {
+            "with material = stribeck, raise stribeck_speed_m_s [m/s] or bring stribeck_mu_static nearer stribeck_mu_coulomb"
+        }
+        Material::Custom => "with material = custom, raise mu_k5 and mu_k4 [km/h]",
+        Material::Table => "with material = table, spread the mu_table points that rise",
+        _ => "choose another material",
     }
 }
 

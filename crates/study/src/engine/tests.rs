@@ -261,3 +261,39 @@ fn a_rod_too_short_for_the_solid_model_is_told_so_in_its_own_keys() {
         assert!(msg.contains(k), "{k}: {msg}");
     }
 }
+
+/// A law read at v_rel that rises within less than the solver resolves of the slip is
+/// refused with the tolerances and the law's keys to change; at a tolerance that
+/// resolves it, it runs (RODAS4: the block declares itself stiff) with its invariants.
+#[test]
+fn a_rise_the_solver_cannot_follow_is_refused_and_runs_at_a_tolerance_that_can() {
+    let mut s = Scenario::default();
+    s.apply_pairs([
+        ("stiffness_n_m", "711"),
+        ("material", "stribeck"),
+        ("friction_speed", "relative"),
+        ("stribeck_mu_static", "1e-9"),
+        ("stribeck_speed_m_s", "0.001"),
+        ("rtol", "1e-3"),
+    ])
+    .unwrap();
+    let e = crate::run(&s).unwrap_err();
+    assert!(
+        matches!(e, Error::Scenario(ScenarioError::FrictionUnresolved { .. })),
+        "{e}"
+    );
+    let keys = e.keys();
+    for k in ["rtol", "atol", "stribeck_speed_m_s"] {
+        assert!(keys.contains(&k) && e.to_string().contains(k), "{k}: {e}");
+    }
+    s.set("rtol", "1e-5").unwrap();
+    let r = crate::run(&s).unwrap();
+    assert_eq!(r.response.invariant_violations, 0);
+    assert_eq!(r.response.events_recovered, 0);
+    // A rise as fast at rtol 10⁻⁶, the default, runs; a falling law never is refused.
+    s.set("rtol", "1e-6").unwrap();
+    assert!(crate::run(&s).is_ok());
+    s.apply_pairs([("stribeck_mu_static", "0.4"), ("rtol", "1e-3")])
+        .unwrap();
+    assert!(crate::run(&s).is_ok());
+}
