@@ -409,12 +409,14 @@ impl ModeCouplingInput {
     /// reported); then bisection of that interval to [`MU_TOLERANCE`]. The bisection
     /// tests max Re λ > 0 where the stable end of the interval is damped (max Re λ <
     /// −[`GROWTH_NOISE`] |λ|: a transversal crossing, found to the round-off of Re λ over
-    /// its slope) and max Re λ > [`GROWTH_NOISE`] |λ| where it is neutral (no damping, or
-    /// a mode without a damper: there the growth rises as √(μ − μ*), so the level moves
-    /// the result by ~10⁻²⁴; the round-off of Re λ next to the double root does, by up to
-    /// a few 10⁻⁹ μ*). A growth that crosses zero slowly at a grid point within that
-    /// level is followed up to it: 10⁻¹² |λ| over its slope (3.4·10⁻³ of the onset in
-    /// the case above, whose growth rises at 1.3·10⁻⁴ 1/s per unit μ).
+    /// its slope); max Re λ > [`GROWTH_NOISE`] |λ| where it is neutral after the scan
+    /// stepped back (a slow crossing at a grid point within that level, followed up to
+    /// it: 10⁻¹² |λ| over its slope, 3.4·10⁻³ of the onset in the case above, whose
+    /// growth rises at 1.3·10⁻⁴ 1/s per unit μ); and keeps [`GROWTH_TOLERANCE`] where it
+    /// is neutral at the first grid point found (no damping, or a mode without a damper:
+    /// there the growth rises as √(μ − μ*), so the tolerance moves the result by
+    /// ~10⁻¹⁸; the round-off of Re λ next to the double root does, by up to a few
+    /// 10⁻⁹ μ*).
     /// `None` if every grid point is stable (an instability window narrower than the
     /// grid step can be missed), if `mu_max` is not finite and positive, or if the input
     /// is invalid. Flutter and divergence are both found.
@@ -427,16 +429,23 @@ impl ModeCouplingInput {
         if l.unstable(0.0, GROWTH_TOLERANCE) {
             return Some(0.0);
         }
-        let mut i = (1..=MU_SCAN_INTERVALS).find(|&i| l.unstable(grid(i), GROWTH_TOLERANCE))?;
+        let first = (1..=MU_SCAN_INTERVALS).find(|&i| l.unstable(grid(i), GROWTH_TOLERANCE))?;
+        let mut i = first;
         while i > 1 && l.unstable(grid(i - 1), GROWTH_NOISE) {
             i -= 1;
         }
         let (mut lo, mut hi) = (grid(i - 1), grid(i));
         let (re_lo, abs_lo) = l.growth_and_scale(lo);
+        // A neutral end where the scan did not step back is a merge (the growth rises as
+        // √(μ − μ*) and passes the tolerance within the grid step); there the round-off
+        // of Re λ next to the double root passes 10⁻¹² |λ| some 10⁻⁸ μ* early, and the
+        // tolerance keeps the result within a few 10⁻⁹ μ*.
         let tolerance = if re_lo < -GROWTH_NOISE * abs_lo {
             0.0
-        } else {
+        } else if i < first {
             GROWTH_NOISE
+        } else {
+            GROWTH_TOLERANCE
         };
         while hi - lo > MU_TOLERANCE {
             let mid = 0.5 * (lo + hi);
