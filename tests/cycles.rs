@@ -358,7 +358,7 @@ fn a_continuation_refuses_what_it_cannot_follow() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(8))]
+    #![proptest_config(ProptestConfig { cases: 8, failure_persistence: None, ..ProptestConfig::default() })]
 
     /// Random exponential Stribeck belts: the Hopf speed in closed form, every tenth
     /// orbit against the driver, every verdict against a perturbed run.
