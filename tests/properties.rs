@@ -609,6 +609,48 @@ proptest! {
     }
 }
 
+/// Cases the random seeds found, kept whatever seed runs: a Stribeck law read at v_rel
+/// that rises from μ_S ≈ 0 to μ_C within 1 mm/s (refused at rtol 10⁻³, which cannot
+/// resolve it; run at 10⁻⁵ on RODAS4), and the mode-coupling block with LuGre's steady
+/// curve rising from 0.4 to 0.59 within 1 mm/s (DOPRI5 carried it past the tread).
+#[test]
+fn steep_rises_of_mu_found_by_random_seeds_keep_their_invariants() {
+    let cases: [&[(&str, &str)]; 3] = [
+        &[
+            ("stiffness_n_m", "710.848099865355"),
+            ("material", "stribeck"),
+            ("friction_speed", "relative"),
+            ("stribeck_mu_static", "1e-9"),
+            ("stribeck_speed_m_s", "0.001"),
+            ("rtol", "0.001"),
+            ("max_steps", "30000"),
+        ],
+        &[
+            ("stiffness_n_m", "710.848099865355"),
+            ("material", "stribeck"),
+            ("friction_speed", "relative"),
+            ("stribeck_mu_static", "1e-9"),
+            ("stribeck_speed_m_s", "0.001"),
+            ("rtol", "1e-5"),
+            ("max_steps", "30000"),
+        ],
+        &[
+            ("model", "mode-coupling"),
+            ("material", "lugre"),
+            ("stribeck_mu_coulomb", "0.5909729095729261"),
+            ("stribeck_mu_static", "0.4"),
+            ("stribeck_speed_m_s", "0.001"),
+            ("stribeck_exponent", "1"),
+            ("max_steps", "30000"),
+        ],
+    ];
+    for pairs in cases {
+        let mut s = Scenario::default();
+        s.apply_pairs(pairs.iter().copied()).unwrap();
+        check_run(&s).unwrap();
+    }
+}
+
 #[test]
 fn extremes_that_the_random_cases_keep_small_still_end_cleanly() {
     // Extreme stiffness over a long record: the explicit method runs out of budget and

@@ -99,6 +99,23 @@ impl CoupledBlock {
         }
     }
 
+    /// The rate at which a law read at v_rel that rises with speed damps the slip at the
+    /// preload, N₀ max μ'⁺/m [1/s] (0 with μ at the wheel speed), as the 1-DOF block's
+    /// (`block/stiffness.rs`).
+    pub fn sliding_rate_1_s(&self) -> f64 {
+        if self.speed != FrictionSpeed::Relative {
+            return 0.0;
+        }
+        let v_max = 2.0
+            * self
+                .wheel
+                .speed_m_s(0.0)
+                .abs()
+                .max(self.initial[XD].abs())
+                .max(1e-3);
+        self.preload_n * self.friction.rise(v_max).slope_s_m / self.mass_kg
+    }
+
     /// μ_h changes along a braking run (see [`super::FrictionOscillator::hold_varies`]).
     pub fn hold_varies(&self) -> bool {
         let v0 = self.wheel.speed_m_s(0.0);
@@ -172,6 +189,19 @@ impl CoupledBlock {
 impl Model for CoupledBlock {
     type Phase = Phase;
     type Column = CoupledColumn;
+
+    /// Stiff where a law rising with v_rel damps the slip over
+    /// [`crate::block::lugre::STIFF_RATIO`] times the block's own rate √(S/m) + (c_x +
+    /// c_y)/m, S = k11 + k22 + k_c: DOPRI5 then overshot the sliding equilibrium that
+    /// follows every stick (found by the property test under a random seed: LuGre's
+    /// steady curve rising from 0.4 to 0.59 within 1 mm/s carried the block past the
+    /// tread with the friction still pushing it on, in 48 samples).
+    fn stiff(&self) -> bool {
+        let s = self.k11_n_m + self.k22_n_m + self.contact_stiffness_n_m;
+        let own =
+            (s / self.mass_kg).sqrt() + (self.damping_x_ns_m + self.damping_y_ns_m) / self.mass_kg;
+        self.sliding_rate_1_s() > crate::block::lugre::STIFF_RATIO * own
+    }
 
     fn dim(&self) -> usize {
         4
