@@ -763,6 +763,7 @@ fn random_rods_on_every_support_follow_the_closed_forms() {
                     );
                 }
             }
+            assert_eq!(want.len(), bending.len(), "case {case}: closed-form roots");
             for (n, (got, want)) in bending.iter().zip(&want).enumerate() {
                 assert!(
                     (got / want - 1.0).abs() < tol,
@@ -783,6 +784,7 @@ fn random_rods_on_every_support_follow_the_closed_forms() {
                     (ModeKind::Axial, (e / rho).sqrt()),
                     (ModeKind::Torsion, (g / rho).sqrt()),
                 ] {
+                    assert!(!of(kind).is_empty(), "case {case}, {b:?}: no {kind:?} mode");
                     for (n, got) in of(kind).iter().enumerate() {
                         let want = f(n + 1, c, l);
                         // Linear elements: within 2.6·10⁻⁴ at 80 (measured).

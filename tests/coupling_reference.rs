@@ -308,7 +308,7 @@ fn record(s: &Scenario) -> physics::mode_coupling::CouplingResponse {
     mc.response.clone().unwrap()
 }
 
-/// Every sample of the chain's run at the scenario's rtol 10⁻¹⁰ against the reference
+/// Every sample of the chain's run, with rtol set to 10⁻¹⁰, against the reference
 /// (samples within 10⁻⁷ s of one of the reference's phase changes left out); the
 /// reference's count of phase changes.
 fn agree(s: &Scenario) -> usize {
@@ -348,6 +348,10 @@ fn agree(s: &Scenario) -> usize {
     let wheel = col(CoupledColumn::VWheel);
     let phase = col(CoupledColumn::Phase);
     let guard_s = 1e-7;
+    let scale = trace
+        .cols
+        .each_ref()
+        .map(|c| c.iter().fold(1e-300f64, |a, v| a.max(v.abs())));
     let mut worst = [0.0f64; 6];
     let mut compared = 0;
     for (k, &tk) in times.iter().enumerate() {
@@ -367,8 +371,7 @@ fn agree(s: &Scenario) -> usize {
         };
         assert_eq!(phase[k], code, "the phase at {tk} s ({})", s.to_query());
         for j in 0..6 {
-            let scale = trace.cols[j].iter().fold(1e-300f64, |a, v| a.max(v.abs()));
-            worst[j] = worst[j].max((got[j][k] - trace.cols[j][k]).abs() / scale);
+            worst[j] = worst[j].max((got[j][k] - trace.cols[j][k]).abs() / scale[j]);
         }
     }
     eprintln!(
@@ -415,7 +418,7 @@ fn random_coupled(rng: &mut Rng, case: usize) -> Scenario {
         s.friction_speed = FrictionSpeed::Wheel;
     }
     // Every other case flutters: a constant μ above the undamped merging point
-    // μ* = [(k11 − k22 − k_c)²/(4 k21) + k12]/k_c, where the springs have one.
+    // μ* = [(k11 − k22 − k_c)²/(4 k12) + k12]/k_c (k21 = k12), where the springs have one.
     let b = Coupled::of(&s);
     let mu_star = ((b.k11 - b.k22 - b.kc).powi(2) / (4.0 * b.k12) + b.k12) / b.kc;
     if case % 2 == 1 && b.k12 > 0.0 && mu_star < 1.2 {
@@ -429,7 +432,8 @@ fn random_coupled(rng: &mut Rng, case: usize) -> Scenario {
 
 #[test]
 fn the_mode_coupling_preset_against_the_reference() {
-    agree(&Scenario::mode_coupling());
+    // It flutters, sticks and leaves the tread: 163 phase changes in its 1 s.
+    assert!(agree(&Scenario::mode_coupling()) > 100);
 }
 
 #[test]

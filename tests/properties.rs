@@ -260,6 +260,14 @@ fn resonance_table_holds(s: &Scenario, r: &study::Results) -> Result<(), String>
     if r.spectrum.raw_peak_round_off && ex.iter().any(|e| e.is_raw()) {
         return Err("a raw peak of round-off is an excitation".into());
     }
+    let pairs: std::collections::BTreeSet<(usize, usize)> = r
+        .resonance
+        .iter()
+        .map(|row| (row.excitation_index, row.mode_index))
+        .collect();
+    if pairs.len() != r.resonance.len() {
+        return Err("a pair of an excitation and a mode appears twice".into());
+    }
     let m = s.resonance_margin_percent;
     for row in &r.resonance {
         let (e, mode) = (&ex[row.excitation_index], &r.modes[row.mode_index - 1]);

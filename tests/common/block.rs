@@ -114,7 +114,7 @@ impl Law {
                 delta: s.stribeck_exponent,
                 mu_v: s.stribeck_viscous_s_m,
             },
-            // Leaked: a test's few tables live as long as the test.
+            // Leaked: a few hundred bytes a table, for as long as the test process runs.
             Material::Table => Law::Table(Box::leak(Box::new(Hermite::new(
                 s.mu_table.speeds_kmh(),
                 s.mu_table.mus(),

@@ -20,7 +20,7 @@
 //!
 //! ```text
 //! slip:   |F| = μ(v_s) N,  v_s = v_rel or v_w          to 10⁻⁹ μ N
-//! stick:  F = R = m dv_w/dt + c v_w + k y               to 10⁻⁹ of its largest term
+//! stick:  F = R = m dv_w/dt + c v_w + k y               to 10⁻⁹ of its terms' sizes summed
 //! ```
 
 use numerics::series::{Columns, Series};
@@ -117,8 +117,8 @@ pub struct Forces<'a> {
 }
 
 /// Every sample whose friction force is not the law's, as a line of text: |F| = μ(v_s) N
-/// in slip, and F = R in stick, where `forces.reaction` gives R and the size of its
-/// largest term.
+/// in slip, and F = R in stick, where `forces.reaction` gives R and the sum of its terms'
+/// sizes.
 pub fn force_violations<C: Columns>(
     s: &Series<C>,
     c: &Contact,

@@ -109,7 +109,7 @@ pub enum ScenarioError {
         keys: &'static [&'static str],
     },
     /// μ(v), read at the relative speed, rises within a speed the solver does not resolve.
-    #[error("the friction law rises by {height:.3} in μ within {rise_speed_m_s:.2e} m/s, below the {resolution_m_s:.2e} m/s to which the solver follows the slip at rtol = {rtol:e} and atol = {atol:e} (10 (atol + rtol v), v = {v_max_m_s:.3} m/s): its events cannot follow the block held at the rise; lower rtol and atol to at most {rtol_needed:.0e}, or make the rise slower ({remedy})")]
+    #[error("the friction law rises by {height:.3} in μ within {rise_speed_m_s:.2e} m/s, below the {resolution_m_s:.2e} m/s to which the solver follows the slip at rtol = {rtol:e} and atol = {atol:e} (10 (atol + rtol v), v = {v_max_m_s:.3} m/s): its events cannot follow the block held at the rise; lower rtol to at most {rtol_needed:.0e} (and atol with it), or make the rise slower ({remedy})")]
     FrictionUnresolved {
         /// How far μ rises above its standstill value [-].
         height: f64,

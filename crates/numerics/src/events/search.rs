@@ -37,8 +37,8 @@ pub(super) fn left_of_kink(kink_s: f64) -> f64 {
 }
 
 impl<M: Model + ?Sized> StepContext<'_, '_, M> {
-    /// The time g is read at for the state at `t` (module doc: the left-hand limit
-    /// at the segment's end).
+    /// The time g is read at for the state at `t`: the left-hand limit at a segment's
+    /// end that is a kink ([`left_of_kink`]).
     #[inline]
     pub(super) fn t_part(&self, t: f64) -> f64 {
         t.min(self.t_part_until)

@@ -21,6 +21,8 @@ pub mod oscillator;
 pub mod stability;
 mod stiffness;
 
+pub use stiffness::STIFF_RATIO;
+
 use numerics::error::{ModelError, OdeError};
 use numerics::ode::{OdeSystem, Options};
 use numerics::reference::ReferenceRun;

@@ -13,12 +13,13 @@
 //! ```
 //! A law that falls with speed gives a growth, not a decay: DOPRI5's steps follow it for
 //! accuracy, and RODAS4 would not take longer ones. μ' is read by
-//! [`crate::friction::FrictionCurve::rise`] up to 2 v_max (v_max the larger of the
-//! wheel's speed at t = 0 and |ẏ₀|), which sees a rise within a millimetre a second.
+//! [`crate::friction::FrictionCurve::rise`] up to 2 v_max (v_max the largest of the
+//! wheel's speed at t = 0, |ẏ₀| and 1 mm/s), which sees a rise within a millimetre a
+//! second.
 //!
 //! Found by the property test under a random seed: a Stribeck curve from μ_S = 10⁻⁹ up
 //! to μ_C = 0.25 within v_S = 1 mm/s at the relative speed has λ_f = 1.6·10⁶ 1/s against
-//! the block's 23 1/s; DOPRI5 at rtol 10⁻³ and 10⁻⁴ overshot the sliding equilibrium at
+//! the block's own 24 1/s; DOPRI5 at rtol 10⁻³ and 10⁻⁴ overshot the sliding equilibrium at
 //! v_rel ≈ 0⁺ and drove the block past the wheel with the friction still pushing it on
 //! (1228 samples against the contact's invariants, which the chain counted).
 

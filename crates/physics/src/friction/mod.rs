@@ -212,7 +212,8 @@ const RISE_DECADES: u32 = 7;
 pub struct Rise {
     /// The largest dμ/d|v| > 0 [s/m] (0 for a law that never rises).
     pub slope_s_m: f64,
-    /// How far μ climbs above its standstill value, max μ − μ(0) [-].
+    /// How far μ climbs above the lowest value it had at a lower speed,
+    /// max over v of μ(v) − min μ on [0, v] [-].
     pub height: f64,
 }
 
@@ -238,15 +239,19 @@ impl FrictionCurve {
             let decades = f64::from(n - i) / f64::from(RISE_SPEEDS_PER_DECADE);
             v_max_m_s * 10f64.powf(-decades)
         }));
-        let mu0 = self.mu(0.0);
+        let mut low = f64::INFINITY;
         speeds.fold(
             Rise {
                 slope_s_m: 0.0,
                 height: 0.0,
             },
-            |r, v| Rise {
-                slope_s_m: r.slope_s_m.max(self.dmu_dv(v)).max(0.0),
-                height: r.height.max(self.mu(v) - mu0),
+            |r, v| {
+                let mu = self.mu(v);
+                low = low.min(mu);
+                Rise {
+                    slope_s_m: r.slope_s_m.max(self.dmu_dv(v)).max(0.0),
+                    height: r.height.max(mu - low),
+                }
             },
         )
     }

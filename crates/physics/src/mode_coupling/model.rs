@@ -101,7 +101,8 @@ impl CoupledBlock {
 
     /// The rate at which a law read at v_rel that rises with speed damps the slip at the
     /// preload, N₀ max μ'⁺/m [1/s] (0 with μ at the wheel speed), as the 1-DOF block's
-    /// (`block/stiffness.rs`).
+    /// (`block/stiffness.rs`). N = N₀ + k_c y grows as the block flutters into the tread,
+    /// so the rate in the run can be higher: this is a lower bound.
     pub fn sliding_rate_1_s(&self) -> f64 {
         if self.speed != FrictionSpeed::Relative {
             return 0.0;
@@ -191,7 +192,7 @@ impl Model for CoupledBlock {
     type Column = CoupledColumn;
 
     /// Stiff where a law rising with v_rel damps the slip over
-    /// [`crate::block::lugre::STIFF_RATIO`] times the block's own rate √(S/m) + (c_x +
+    /// [`crate::block::STIFF_RATIO`] times the block's own rate √(S/m) + (c_x +
     /// c_y)/m, S = k11 + k22 + k_c: DOPRI5 then overshot the sliding equilibrium that
     /// follows every stick (found by the property test under a random seed: LuGre's
     /// steady curve rising from 0.4 to 0.59 within 1 mm/s carried the block past the
@@ -200,7 +201,7 @@ impl Model for CoupledBlock {
         let s = self.k11_n_m + self.k22_n_m + self.contact_stiffness_n_m;
         let own =
             (s / self.mass_kg).sqrt() + (self.damping_x_ns_m + self.damping_y_ns_m) / self.mass_kg;
-        self.sliding_rate_1_s() > crate::block::lugre::STIFF_RATIO * own
+        self.sliding_rate_1_s() > crate::block::STIFF_RATIO * own
     }
 
     fn dim(&self) -> usize {

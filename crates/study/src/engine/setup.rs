@@ -163,7 +163,9 @@ fn friction_keys(material: Material) -> &'static [&'static str] {
 /// block at 11 m/s) holds the block in a sliding equilibrium at v_rel ≈ 10⁻⁴ m/s, inside
 /// the events' noise: the integrator's error then carried the block past the wheel with
 /// the friction still pushing it on (found by the property test under a random seed;
-/// 1228 samples against the invariants at rtol 10⁻³ and 10⁻⁴, none at 10⁻⁵).
+/// 1228 samples against the invariants at rtol 10⁻³ and 10⁻⁴). At 10⁻⁵, which this
+/// check lets pass, a steep rise makes the block declare itself stiff and `auto` takes
+/// RODAS4, which keeps them; DOPRI5, forced by `integrator = dopri5`, still broke 1229.
 fn unresolved_rise(
     s: &Scenario,
     curve: &physics::friction::FrictionCurve,
@@ -189,10 +191,18 @@ fn unresolved_rise(
         v_max_m_s: v_max,
         rtol: s.rtol,
         atol: s.atol,
-        rtol_needed: rise.speed_m_s() / (20.0 * v_max),
+        rtol_needed: rtol_resolving(rise.speed_m_s(), s.atol, v_max),
         remedy: rise_remedy(s.material),
         keys: rise_keys(s.material),
     })
+}
+
+/// An rtol at which 10 (atol + rtol v_max) is half the rise's speed, rounded down to one
+/// significant digit (at least 10⁻¹³, the key's lower end, where atol alone is too large).
+fn rtol_resolving(rise_speed_m_s: f64, atol: f64, v_max_m_s: f64) -> f64 {
+    let r = ((0.05 * rise_speed_m_s - atol) / v_max_m_s).max(1e-13);
+    let p = 10f64.powf(r.log10().floor());
+    (r / p).floor() * p
 }
 
 /// The keys that set how fast μ(v) of `material` rises.

@@ -282,6 +282,21 @@ fn a_rise_the_solver_cannot_follow_is_refused_and_runs_at_a_tolerance_that_can()
         matches!(e, Error::Scenario(ScenarioError::FrictionUnresolved { .. })),
         "{e}"
     );
+    // The rtol it suggests resolves the rise, on a fast block and on a slow one.
+    for v0 in ["40", "1"] {
+        let mut t = s.clone();
+        t.set("initial_speed_kmh", v0).unwrap();
+        let Err(Error::Scenario(ScenarioError::FrictionUnresolved { rtol_needed, .. })) =
+            crate::run(&t)
+        else {
+            panic!("{v0} km/h at rtol 1e-3 should be refused");
+        };
+        t.rtol = rtol_needed;
+        assert!(
+            crate::run(&t).is_ok(),
+            "{v0} km/h at the suggested rtol {rtol_needed:e}"
+        );
+    }
     let keys = e.keys();
     for k in ["rtol", "atol", "stribeck_speed_m_s"] {
         assert!(keys.contains(&k) && e.to_string().contains(k), "{k}: {e}");

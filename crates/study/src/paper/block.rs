@@ -200,29 +200,29 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
         });
     } else {
         notes.push(Note {
-        id: "raw-peak",
-        // The paper's 0.353 Hz is its braking record's bin 1: on a belt, or where the raw
-        // peak lies elsewhere, the title does not speak of it.
-        title: match (sp.raw_peak_in_first_bin, s.wheel_motion) {
-            (true, WheelMode::Braking) => "Why the paper's 0.353 Hz is 1/T",
-            (true, _) => "Why the raw spectrum peaks at 1/T",
-            (false, _) => "The raw spectrum's peak and the analysed one",
-        },
-        text: if sp.raw_peak_in_first_bin {
-            format!(
-                "The raw FFT of the {name} (no detrend, no window) over T = {:.4} s has its largest bin at bin 1, f = 1/T = {:.4} Hz. \
-                 Over the record the {name} goes from {} to {}; a trend of that size puts its energy into the lowest bins, \
-                 so a peak in bin 1 says how long the record was, not how the block vibrates. \
-                 Detrended and Hann-windowed, the same signal {analysed}.",
-                sp.record_s, sp.raw_peak.freq_hz, with_unit(first, unit), with_unit(last, unit)
-            )
-        } else {
-            format!(
-                "The raw FFT of the {name} peaks at {:.4} Hz (bin {}); the resolution is 1/T = {:.4} Hz. The analysed spectrum {analysed}.",
-                sp.raw_peak.freq_hz, sp.raw_peak.bin, sp.resolution_hz
-            )
-        },
-    });
+            id: "raw-peak",
+            // The paper's 0.353 Hz is its braking record's bin 1: on a belt, or where the raw
+            // peak lies elsewhere, the title does not speak of it.
+            title: match (sp.raw_peak_in_first_bin, s.wheel_motion) {
+                (true, WheelMode::Braking) => "Why the paper's 0.353 Hz is 1/T",
+                (true, _) => "Why the raw spectrum peaks at 1/T",
+                (false, _) => "The raw spectrum's peak and the analysed one",
+            },
+            text: if sp.raw_peak_in_first_bin {
+                format!(
+                    "The raw FFT of the {name} (no detrend, no window) over T = {:.4} s has its largest bin at bin 1, f = 1/T = {:.4} Hz. \
+                     Over the record the {name} goes from {} to {}; a trend of that size puts its energy into the lowest bins, \
+                     so a peak in bin 1 says how long the record was, not how the block vibrates. \
+                     Detrended and Hann-windowed, the same signal {analysed}.",
+                    sp.record_s, sp.raw_peak.freq_hz, with_unit(first, unit), with_unit(last, unit)
+                )
+            } else {
+                format!(
+                    "The raw FFT of the {name} peaks at {:.4} Hz (bin {}); the resolution is 1/T = {:.4} Hz. The analysed spectrum {analysed}.",
+                    sp.raw_peak.freq_hz, sp.raw_peak.bin, sp.resolution_hz
+                )
+            },
+        });
     }
     let belt = s.wheel_motion == WheelMode::Constant;
     let step = if belt {
