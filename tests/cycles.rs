@@ -168,37 +168,38 @@ fn closes_under_rk4(b: &common::block::Block, p: &BranchPoint, y_eq: f64) {
     );
 }
 
-/// The reference's block on a belt at `v_b` [m/s] with the exponential Stribeck law of
-/// [`stribeck_belt`].
-#[allow(clippy::too_many_arguments)]
-fn stribeck_reference(
-    m: f64,
-    k: f64,
-    c: f64,
-    n: f64,
-    mu_c: f64,
-    mu_s: f64,
-    v_s: f64,
-    mu_v: f64,
-    v_b: f64,
-) -> common::block::Block {
+/// The reference's block with the parameters of `b`, a belt at constant speed with an
+/// exponential Stribeck law read at v_rel (as [`stribeck_belt`] makes them): its numbers
+/// only, none of its code.
+fn stribeck_reference(b: &Belt) -> common::block::Block {
+    let blk = &b.block;
+    let FrictionCurve::Stribeck {
+        mu_coulomb,
+        mu_static,
+        stribeck_speed_m_s,
+        exponent,
+        viscous_s_m,
+    } = blk.friction
+    else {
+        panic!("a Stribeck belt: {:?}", blk.friction);
+    };
     let law = common::block::Law::Stribeck {
-        mu_c,
-        mu_s,
-        v_s,
-        delta: 1.0,
-        mu_v,
+        mu_c: mu_coulomb,
+        mu_s: mu_static,
+        v_s: stribeck_speed_m_s,
+        delta: exponent,
+        mu_v: viscous_s_m,
     };
     common::block::Block {
-        m,
-        c,
-        k,
-        n,
-        v0: v_b,
+        m: blk.mass_kg,
+        c: blk.damping_ns_m,
+        k: blk.stiffness_n_m,
+        n: blk.normal_force_n,
+        v0: blk.wheel.speed_m_s(0.0),
         a: 0.0,
         law,
         relative: true,
-        mu_static: law.mu(0.0),
+        mu_static: b.static_ratio * law.mu(0.0),
     }
 }
 
@@ -219,8 +220,7 @@ fn stribeck_branch_orbits_and_verdicts_against_time_runs() {
     for p in every_tenth(&br.branch) {
         let b = make(p.value).unwrap();
         check_point(&b, p);
-        let reference = stribeck_reference(1.0, 1e4, 2.0, 1000.0, 0.3, 0.45, 0.25, 0.01, p.value);
-        closes_under_rk4(&reference, p, b.equilibrium().displacement_m);
+        closes_under_rk4(&stribeck_reference(&b), p, b.equilibrium().displacement_m);
     }
 }
 
@@ -386,8 +386,7 @@ proptest! {
         for p in every_tenth(&br.branch) {
             let b = make(p.value).unwrap();
             check_point(&b, p);
-            let reference = stribeck_reference(m, k, c, n, mu_c, mu_c + drop, v_s, mu_v, p.value);
-            closes_under_rk4(&reference, p, b.equilibrium().displacement_m);
+            closes_under_rk4(&stribeck_reference(&b), p, b.equilibrium().displacement_m);
         }
     }
 }

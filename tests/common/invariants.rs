@@ -92,15 +92,22 @@ pub fn violations<C: Columns>(s: &Series<C>, c: &Contact) -> Result<Vec<String>,
 
 /// The violations of a record as a test failure message (first five and the count).
 pub fn check<C: Columns>(s: &Series<C>, c: &Contact) -> Result<(), String> {
-    let bad = violations(s, c)?;
+    report(
+        &violations(s, c)?,
+        s.len(),
+        "break the contact's invariants",
+    )
+}
+
+/// `bad` samples of `n` as a failure message: their count and the first five.
+fn report(bad: &[String], n: usize, what: &str) -> Result<(), String> {
     if bad.is_empty() {
         return Ok(());
     }
     Err(format!(
-        "{} of {} samples break the contact's invariants, first: {}",
+        "{} of {n} samples {what}, first: {}",
         bad.len(),
-        s.len(),
-        bad.iter().take(5).cloned().collect::<Vec<_>>().join("; ")
+        bad[..bad.len().min(5)].join("; ")
     ))
 }
 
@@ -166,14 +173,9 @@ pub fn force_violations<C: Columns>(
 
 /// [`force_violations`] as a test failure message (first five and the count).
 pub fn check_forces<C: Columns>(s: &Series<C>, c: &Contact, forces: &Forces) -> Result<(), String> {
-    let bad = force_violations(s, c, forces)?;
-    if bad.is_empty() {
-        return Ok(());
-    }
-    Err(format!(
-        "{} of {} samples have a friction force that is not the law's, first: {}",
-        bad.len(),
+    report(
+        &force_violations(s, c, forces)?,
         s.len(),
-        bad.iter().take(5).cloned().collect::<Vec<_>>().join("; ")
-    ))
+        "have a friction force that is not the law's",
+    )
 }
