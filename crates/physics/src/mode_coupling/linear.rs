@@ -410,10 +410,11 @@ impl ModeCouplingInput {
     /// tests max Re λ > 0 where the stable end of the interval is damped (max Re λ <
     /// −[`GROWTH_NOISE`] |λ|: a transversal crossing, found to the round-off of Re λ over
     /// its slope); max Re λ > [`GROWTH_NOISE`] |λ| where it is neutral after the scan
-    /// stepped back (a slow crossing at a grid point within that level, followed up to
-    /// it: 10⁻¹² |λ| over its slope, 3.4·10⁻³ of the onset in the case above, whose
-    /// growth rises at 1.3·10⁻⁴ 1/s per unit μ); and keeps [`GROWTH_TOLERANCE`] where it
-    /// is neutral at the first grid point found (no damping, or a mode without a damper:
+    /// stepped back, or where the grid point below it is damped (a slow crossing at a
+    /// grid point within that level, followed up to it: 10⁻¹² |λ| over its slope,
+    /// 3.4·10⁻³ of the onset in the case above, whose growth rises at 1.3·10⁻⁴ 1/s per
+    /// unit μ); and keeps [`GROWTH_TOLERANCE`] where it is neutral at the first grid
+    /// point found and at the one below (no damping, or a mode without a damper:
     /// there the growth rises as √(μ − μ*), so the tolerance moves the result by
     /// ~10⁻¹⁸; the round-off of Re λ next to the double root does, by up to a few
     /// 10⁻⁹ μ*).
@@ -440,9 +441,16 @@ impl ModeCouplingInput {
         // √(μ − μ*) and passes the tolerance within the grid step); there the round-off
         // of Re λ next to the double root passes 10⁻¹² |λ| some 10⁻⁸ μ* early, and the
         // tolerance keeps the result within a few 10⁻⁹ μ*.
+        // A neutral end with a damped grid point below it is a transversal crossing that
+        // falls on a grid point to round-off (a merge is neutral below μ* as well):
+        // followed to 10⁻¹² |λ| as where the scan stepped back.
+        let damped_below = || {
+            let (re, abs) = l.growth_and_scale(grid(i - 2));
+            re < -GROWTH_NOISE * abs
+        };
         let tolerance = if re_lo < -GROWTH_NOISE * abs_lo {
             0.0
-        } else if i < first {
+        } else if i < first || (i >= 2 && damped_below()) {
             GROWTH_NOISE
         } else {
             GROWTH_TOLERANCE

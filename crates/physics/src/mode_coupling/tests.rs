@@ -208,6 +208,16 @@ fn a_lightly_damped_onset_is_the_routh_hurwitz_boundary() {
                 "onset {found} searched to {mu_max}, Routh–Hurwitz {boundary}"
             );
         }
+        // The span set so that the boundary falls on a grid point: there the growth is
+        // neutral to round-off, as at a merge, but the crossing is transversal.
+        for j in [3, 7, 40] {
+            let mu_max = boundary * MU_SCAN_INTERVALS as f64 / j as f64;
+            let found = p.mu_critical(mu_max).unwrap();
+            assert!(
+                (found - boundary).abs() < 5e-3 * boundary,
+                "onset {found} searched to {mu_max} (grid point {j}), Routh–Hurwitz {boundary}"
+            );
+        }
     }
 }
 
