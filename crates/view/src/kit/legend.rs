@@ -117,17 +117,31 @@ pub(crate) fn clear_corner<DB: DrawingBackend>(
     prefer: Corner,
     st: &Style,
 ) -> Result<Corner, PlotError> {
-    let mut best = (usize::MAX, prefer);
+    Ok(corner_and_hits(root, plot, entries, note, ink, prefer, st)?.0)
+}
+
+/// [`clear_corner`]'s pick and how many lines and markers its box still covers (0: a
+/// clear corner).
+pub(crate) fn corner_and_hits<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    plot: &(std::ops::Range<i32>, std::ops::Range<i32>),
+    entries: &[(&str, RGBColor)],
+    note: Option<&str>,
+    ink: &Ink,
+    prefer: Corner,
+    st: &Style,
+) -> Result<(Corner, usize), PlotError> {
+    let mut best = (prefer, usize::MAX);
     for c in std::iter::once(prefer).chain(Corner::ALL.into_iter().filter(|c| *c != prefer)) {
         let hits = ink.hits(&legend_rect(root, plot, entries, note, c, st)?.inflate(2));
         if hits == 0 {
-            return Ok(c);
+            return Ok((c, 0));
         }
-        if hits < best.0 {
-            best = (hits, c);
+        if hits < best.1 {
+            best = (c, hits);
         }
     }
-    Ok(best.1)
+    Ok(best)
 }
 
 /// A [`legend`] in the corner [`clear_corner`] picks; returns its box [px].
