@@ -169,7 +169,14 @@ fn the_phase_portrait_draws_every_sample_within_a_pixel() {
             let x = RangedCoordf64::from(frame.x.0..frame.x.1);
             let y = RangedCoordf64::from(frame.y.0..frame.y.1);
             let mut worst = (0.0f64, 0usize);
+            // A sample off the axis (a start's transient, `kit::bulk`) is not drawn, the
+            // line cut at the axis's end; there are few.
+            let mut off = 0usize;
             for (i, (&a, &b)) in s.col(xc).iter().zip(s.col(yc)).enumerate() {
+                if !(frame.y.0..=frame.y.1).contains(&(b * yscale)) {
+                    off += 1;
+                    continue;
+                }
                 let p = (
                     f64::from(x.map(&a, (frame.px.0, frame.px.1 - 1))),
                     f64::from(y.map(&(b * yscale), (frame.px.3 - 1, frame.px.2))),
@@ -179,6 +186,10 @@ fn the_phase_portrait_draws_every_sample_within_a_pixel() {
                     worst = (d, i);
                 }
             }
+            assert!(
+                off as f64 <= crate::kit::BULK_TAIL * s.len() as f64,
+                "{name} {xc:?}: {off} samples off the axis"
+            );
             assert!(
                 worst.0 <= 1.0,
                 "{name} {xc:?}: sample {} lies {:.2} px off the drawn path ({points} points in {} lines)",

@@ -20,8 +20,12 @@ pub(super) fn draw<DB: DrawingBackend>(
     let span = st.span(0.0, t.last().copied().unwrap_or(1.0).max(1e-9));
     let k = in_span(t, span);
     let col = |c: BlockColumn| s.col(c).get(k.clone()).unwrap_or(&[]);
-    let (flo, fhi) = range(col(BlockColumn::Friction).iter().copied());
-    let (mlo, mhi) = range(col(BlockColumn::Mu).iter().copied());
+    // Each axis spans its column's bulk (a start's transient runs off it, cut at the
+    // data's top or foot, under the legend's band).
+    let bulk = |c: BlockColumn| range(<[f64; 2]>::from(bulk_span(col(c))).into_iter());
+    let (flo, fhi) = bulk(BlockColumn::Friction);
+    let (mlo, mhi) = bulk(BlockColumn::Mu);
+    let (f_top, m_top) = (fhi, mhi);
     let entries = [("F_u (left axis)", BLUE), ("μ (right axis)", ORANGE)];
     let caption = "Friction force F_u and coefficient μ";
     let plot_h = plot_height(root, caption, &st.font(14.0), st.px(8.0), x_area(st))?;
@@ -41,45 +45,50 @@ pub(super) fn draw<DB: DrawingBackend>(
     shade_sticks(&mut chart, r, flo, fhi)?;
     draw_cursor(&mut chart, st, flo, fhi)?;
     let cols = columns(root);
-    chart
-        .draw_series(LineSeries::new(
-            decimate(
-                col(BlockColumn::Time),
-                col(BlockColumn::Friction),
-                span.0,
-                span.1,
-                cols,
-            ),
-            st.line(BLUE, 1.2),
-        ))
-        .map_err(err)?;
-    chart
-        .draw_secondary_series(LineSeries::new(
-            decimate(
-                col(BlockColumn::Time),
-                col(BlockColumn::Mu),
-                span.0,
-                span.1,
-                cols,
-            ),
-            st.line(ORANGE, 1.2),
-        ))
-        .map_err(err)?;
+    let lines = |c: BlockColumn, lo: f64, hi: f64| {
+        let pts = decimate(col(BlockColumn::Time), col(c), span.0, span.1, cols);
+        clip_y(&pts, lo, hi)
+    };
+    for part in lines(BlockColumn::Friction, flo, f_top) {
+        chart
+            .draw_series(LineSeries::new(part, st.line(BLUE, 1.2)))
+            .map_err(err)?;
+    }
+    for part in lines(BlockColumn::Mu, mlo, m_top) {
+        chart
+            .draw_secondary_series(LineSeries::new(part, st.line(ORANGE, 1.2)))
+            .map_err(err)?;
+    }
     let area = chart.plotting_area().get_pixel_range();
     legend(root, area.clone(), &entries, Corner::UpperLeft, st)?;
     done_time(root, area.0, span)
 }
 
-/// The figure's text alternative: one sentence with the numbers that matter.
+/// The figure's text alternative: one sentence with the numbers that matter. Where a
+/// transient runs off the axis, the numbers are those of the rest of the record, and
+/// the transient is told apart.
 pub(super) fn summary(r: &Results) -> String {
     let s = &r.series;
-    let t_end = s.col(BlockColumn::Time).last().copied().unwrap_or(0.0);
+    let t = s.col(BlockColumn::Time);
+    let (f, mu) = (s.col(BlockColumn::Friction), s.col(BlockColumn::Mu));
+    let t_end = t.last().copied().unwrap_or(0.0);
+    let (f_lo, f_hi) = bulk_span(f);
+    let (m_lo, m_hi) = bulk_span(mu);
+    let (a, b) = range([f_lo, f_hi].into_iter());
+    let lead = match beyond(f, a, b) {
+        Some((n, far)) => format!(
+            "Apart from {n} sample(s) off the axis, up to F = {} N at t = {:.4} s, the",
+            num(f[far]),
+            t.get(far).copied().unwrap_or(f64::NAN)
+        ),
+        None => "The".into(),
+    };
     format!(
-            "The friction force stays within ±{:.0} N and μ between {:.3} and {:.3} over the {t_end:.3} s record.",
-            max_abs(s.col(BlockColumn::Friction)),
-            s.col(BlockColumn::Mu).iter().copied().fold(f64::INFINITY, f64::min),
-            s.col(BlockColumn::Mu).iter().copied().fold(f64::NEG_INFINITY, f64::max),
-        )
+        "{lead} friction force stays within ±{} N and μ between {:.3} and {:.3} over the {t_end:.3} s record.",
+        num(f_lo.abs().max(f_hi.abs())),
+        m_lo,
+        m_hi,
+    )
 }
 
 /// The figure's data as a small table.

@@ -55,10 +55,10 @@ pub(super) fn draw<DB: DrawingBackend>(
     }
     // The operating point's path over the run, one line per phase run, so that no
     // line joins a slip sample to a stick one: stick (the mobilised R/N, anywhere in
-    // ±μ_s) is the stretch at its speed, drawn apart in the stick colour. Samples
-    // beyond the axis (see `mu_axis`) are left out, the line broken there, and the
-    // summary says how far they go.
-    let parts: Vec<(&[(f64, f64)], RGBColor)> = path::runs(phase)
+    // ±μ_s) is the stretch at its speed, drawn apart in the stick colour. A line that
+    // leaves the axis (see `mu_axis`) is cut at its end, and the summary says how far
+    // it goes.
+    let parts: Vec<(Vec<(f64, f64)>, RGBColor)> = path::runs(phase)
         .into_iter()
         .flat_map(|run| {
             let c = if phase.get(run.start) == Some(&1.0) {
@@ -66,11 +66,8 @@ pub(super) fn draw<DB: DrawingBackend>(
             } else {
                 ORANGE
             };
-            trace
-                .get(run)
-                .unwrap_or(&[])
-                .split(|p| !(lo..=hi).contains(&p.1))
-                .filter(|part| !part.is_empty())
+            clip_y(trace.get(run).unwrap_or(&[]), lo, hi)
+                .into_iter()
                 .map(move |part| (part, c))
         })
         .collect();
@@ -91,7 +88,7 @@ pub(super) fn draw<DB: DrawingBackend>(
     for l in laws
         .iter()
         .map(|l| l.0.as_slice())
-        .chain(parts.iter().map(|p| p.0))
+        .chain(parts.iter().map(|p| p.0.as_slice()))
     {
         ink.add(root, &chart, l);
     }
@@ -121,7 +118,7 @@ pub(super) fn draw<DB: DrawingBackend>(
             .map_err(err)?;
     }
     for (part, c) in parts {
-        let drawn = path::thin(&chart, part);
+        let drawn = path::thin(&chart, &part);
         ink.add(root, &chart, &drawn);
         chart
             .draw_series(LineSeries::new(drawn, st.line(c, 1.0)))
@@ -178,10 +175,10 @@ fn laws(r: &Results) -> [Law; 3] {
 
 /// The μ axis [lo, hi] [-]: the laws' curves, every stick sample (|R/N| ≤ μ_s), and
 /// the slip samples, with 5 % to spare. Where the slip samples reach beyond the laws,
-/// only those between the 0.1st and the 99.9th percentile of the slip samples count:
-/// a transient of a few samples would otherwise squeeze the laws into a line (LuGre's
-/// bristles, started from rest on a moving tread, carry σ₁ ż N with ż = v_rel at
-/// first: μ = 31.6 for 0.1 ms on `lugre-stick-slip`, whose law lies within 1–1.5).
+/// their [`bulk_span`] counts: a transient of a few samples would otherwise squeeze the
+/// laws into a line (LuGre's bristles, started from rest on a moving tread, carry
+/// σ₁ ż N with ż = v_rel at first: μ = 31.7 in 3 samples on `lugre-stick-slip`, whose
+/// law lies within 1–1.5).
 fn mu_axis(laws: &[Law], r: &Results) -> (f64, f64) {
     let curves = || laws.iter().flat_map(|(l, _, _)| l.iter().map(|p| p.1));
     let (law_lo, law_hi) = curves()
@@ -196,20 +193,21 @@ fn mu_axis(laws: &[Law], r: &Results) -> (f64, f64) {
         .zip(phase)
         .filter(|(_, &c)| c == 1.0)
         .map(|(m, _)| *m);
-    let mut slip: Vec<f64> = mu
+    let slip: Vec<f64> = mu
         .iter()
         .zip(phase)
-        .filter(|(m, &c)| c != 1.0 && m.is_finite())
+        .filter(|(_, &c)| c != 1.0)
         .map(|(m, _)| *m)
         .collect();
-    let beyond = slip.iter().any(|&m| m < law_lo || m > law_hi);
-    if beyond && slip.len() >= 1000 {
-        let n = slip.len();
-        let (a, b) = (n / 1000, n - 1 - n / 1000);
-        let q_hi = *slip.select_nth_unstable_by(b, f64::total_cmp).1;
-        let q_lo = *slip[..b].select_nth_unstable_by(a, f64::total_cmp).1;
-        slip = vec![q_lo, q_hi];
-    }
+    let beyond_laws = slip
+        .iter()
+        .any(|&m| m.is_finite() && (m < law_lo || m > law_hi));
+    let (slip_lo, slip_hi) = if beyond_laws {
+        bulk_span(&slip)
+    } else {
+        (law_lo, law_hi)
+    };
+    let slip = [slip_lo, slip_hi].into_iter().filter(|v| v.is_finite());
     range(curves().chain(stick).chain(slip))
 }
 
@@ -218,18 +216,9 @@ fn mu_axis(laws: &[Law], r: &Results) -> (f64, f64) {
 fn off_axis(r: &Results) -> Option<(usize, f64, f64)> {
     let (lo, hi) = mu_axis(&laws(r), r);
     let mu = r.series.col(BlockColumn::Mu);
-    let time = r.series.col(BlockColumn::Time);
-    let off: Vec<(f64, f64)> = mu
-        .iter()
-        .zip(time)
-        .filter(|(m, _)| m.is_finite() && !(lo..=hi).contains(*m))
-        .map(|(m, t)| (*m, *t))
-        .collect();
-    let far = off.iter().copied().max_by(|a, b| {
-        let d = |m: f64| (m - hi).max(lo - m);
-        d(a.0).total_cmp(&d(b.0))
-    })?;
-    Some((off.len(), far.0, far.1))
+    let (n, far) = beyond(mu, lo, hi)?;
+    let t = r.series.col(BlockColumn::Time).get(far).copied();
+    Some((n, mu[far], t.unwrap_or(f64::NAN)))
 }
 
 /// The figure's text alternative: one sentence with the numbers that matter, and one
@@ -244,7 +233,7 @@ pub(super) fn summary(r: &Results) -> String {
     );
     if let Some((n, mu, t)) = off_axis(r) {
         s.push_str(&format!(
-            " {n} sample(s) of the operating point lie off the axis, up to μ = {} at t = {:.4} s (not drawn).",
+            " {n} sample(s) of the operating point lie off the axis, up to μ = {} at t = {:.4} s.",
             num(mu),
             t
         ));
@@ -273,6 +262,19 @@ mod tests {
             words.contains("off the axis, up to μ = 31.") && words.contains("at 0.36 km/h"),
             "{words}"
         );
+        // The force's time plot and its phase portrait tell the transient apart too, and
+        // give the rest of the record's numbers.
+        let words = super::super::friction::summary(&r);
+        assert!(
+            words.starts_with("Apart from 3 sample(s) off the axis, up to F = 31.")
+                && words.contains("stays within ±1.4"),
+            "{words}"
+        );
+        let words = super::super::phase_portrait::summary(&r);
+        assert!(
+            words.contains("3 sample(s) of the force lie off its axis"),
+            "{words}"
+        );
         // The paper's run is on its law: every sample is drawn, the axis spans them.
         let p = study::run(&study::Scenario::paper_cast_iron()).unwrap();
         assert_eq!(off_axis(&p), None);
@@ -280,5 +282,11 @@ mod tests {
         let (lo, hi) = mu_axis(&laws(&p), &p);
         let mu = p.series.col(BlockColumn::Mu);
         assert!(mu.iter().all(|m| (lo..=hi).contains(m)));
+        let words = super::super::friction::summary(&p);
+        assert!(
+            words.starts_with("The friction force stays within ±3729.5 N"),
+            "{words}"
+        );
+        assert!(!super::super::phase_portrait::summary(&p).contains("off its axis"));
     }
 }

@@ -3,6 +3,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use crate::kit::table::num;
 use crate::kit::*;
 use crate::kit::{BLUE, RED};
 use study::results::Results;
@@ -56,7 +57,13 @@ pub(super) fn draw<DB: DrawingBackend>(
             .map(|(x, y)| (x * xscale, y * yscale))
             .collect();
         let (xlo, xhi) = range(pts.iter().map(|p| p.0));
-        let (ylo, yhi) = range(pts.iter().map(|p| p.1));
+        // The force's axis spans its bulk: a start's transient runs off it, cut at its
+        // end (the figure's text says how far it goes).
+        let (ylo, yhi) = if k == 0 {
+            range(<[f64; 2]>::from(bulk_span(s.col(ys))).into_iter())
+        } else {
+            range(pts.iter().map(|p| p.1))
+        };
         let mut chart = ChartBuilder::on(area)
             .margin(st.px(8.0))
             .caption(title, st.font(12.0))
@@ -75,11 +82,13 @@ pub(super) fn draw<DB: DrawingBackend>(
         // by a stride), one line per phase run: no line joins slip to stick.
         for run in path::runs(phase) {
             let stick = phase.get(run.start) == Some(&1.0);
-            let drawn = path::thin(&chart, pts.get(run).unwrap_or(&[]));
             let c = if stick { RED } else { BLUE };
-            chart
-                .draw_series(LineSeries::new(drawn, st.line(c, 1.0)))
-                .map_err(err)?;
+            for part in clip_y(pts.get(run).unwrap_or(&[]), ylo, yhi) {
+                let drawn = path::thin(&chart, &part);
+                chart
+                    .draw_series(LineSeries::new(drawn, st.line(c, 1.0)))
+                    .map_err(err)?;
+            }
         }
     }
     done(root)?;
@@ -89,8 +98,21 @@ pub(super) fn draw<DB: DrawingBackend>(
 /// The figure's text alternative: one sentence with the numbers that matter.
 pub(super) fn summary(r: &Results) -> String {
     let s = &r.series;
+    let f = s.col(BlockColumn::Friction);
+    let (lo, hi) = range(<[f64; 2]>::from(bulk_span(f)).into_iter());
+    let off = beyond(f, lo, hi).map_or(String::new(), |(n, far)| {
+        format!(
+            " {n} sample(s) of the force lie off its axis, up to F = {} N at v_rel = {} m/s.",
+            num(f[far]),
+            num(s
+                .col(BlockColumn::VRel)
+                .get(far)
+                .copied()
+                .unwrap_or(f64::NAN))
+        )
+    });
     format!(
-            "The friction force against v_rel (stick is the vertical line at v_rel = 0) and y against ẏ; y spans {:.3} mm.",
+            "The friction force against v_rel (stick is the vertical line at v_rel = 0) and y against ẏ; y spans {:.3} mm.{off}",
             (s.col(BlockColumn::Y).iter().copied().fold(f64::NEG_INFINITY, f64::max)
                 - s.col(BlockColumn::Y).iter().copied().fold(f64::INFINITY, f64::min))
                 * 1e3

@@ -1,11 +1,13 @@
 //! The drawing kit every figure uses: the style (scale, log axis, cursor, time window),
-//! colours, axes, legends that shrink to fit, the label placer, decimation, notes in an
-//! empty plot, and the schematics' sketching primitives.
+//! colours, axes, legends that shrink to fit, the label placer, decimation, axes that a
+//! transient of a few samples does not set, notes in an empty plot, and the
+//! schematics' sketching primitives.
 //!
 //! Long series are decimated per pixel column (the minimum and maximum of the samples
 //! that fall into each column, in the order they occur), so that a 28 000-sample record
 //! costs two points per pixel and its envelope is drawn exactly.
 
+mod bulk;
 pub mod labels;
 mod legend;
 pub mod path;
@@ -15,6 +17,7 @@ pub mod sketch;
 pub mod table;
 pub mod ticks;
 
+pub(crate) use bulk::*;
 pub(crate) use legend::*;
 
 use plotters::chart::DualCoordChartContext;
