@@ -432,7 +432,11 @@ pub(super) fn MapPanel() -> impl IntoView {
             </p>
             <p class="hint">"Click the map to set the two keys to the point under the pointer; or focus it (Tab), move a cell with the arrow keys (Shift: eight) and set it with Enter."</p>
             <div class="field-error">{move || map_error.get().unwrap_or_default()}</div>
-            <super::plots::PlotText figure=Figure::StabilityMap/>
+            {super::plots::alt_and_table(
+                Figure::StabilityMap.id(),
+                move || view.with(|v| v.as_ref().map(|v| plots::map_words(v, &ctx.scenario.read()))).unwrap_or_default(),
+                move || view.with(|v| v.as_ref().map(|v| plots::map_table(v))),
+            )}
         </figure>
     }
 }

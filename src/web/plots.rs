@@ -11,6 +11,7 @@ use plotters::prelude::IntoDrawingArea;
 use super::canvas::Canvas;
 use super::{download_url, Ctx};
 use view::figures::{self, Figure};
+use view::kit::table::DataTable;
 use view::kit::{Style, TimeFrame};
 use view::zoom::TimeWindow;
 
@@ -246,29 +247,39 @@ pub(super) fn Plot(figure: Figure) -> impl IntoView {
 /// its data as a table on request ([`Figure::summary`], [`Figure::table`]).
 #[component]
 pub(super) fn PlotText(figure: Figure) -> impl IntoView {
-    let id = figure.id();
     let ctx = expect_context::<Ctx>();
     let line = move || {
         ctx.out
             .with(|o| o.as_ref().map(|o| figure.summary(&o.results)))
             .unwrap_or_default()
     };
+    let table = move || {
+        ctx.out
+            .with(|o| o.as_ref().map(|o| figure.table(&o.results)))
+    };
+    alt_and_table(figure.id(), line, table)
+}
+
+/// A text alternative `line` and, on request, the data `table` (drawn only while open),
+/// under the test ids `alt-ID`, `data-ID` and `table-ID`.
+pub(super) fn alt_and_table<L, T>(id: &'static str, line: L, table: T) -> impl IntoView
+where
+    L: Fn() -> String + Send + Sync + 'static,
+    T: Fn() -> Option<DataTable> + Send + Sync + 'static,
+{
     let open = RwSignal::new(false);
     view! {
         <p class="alt" id=format!("alt-{id}") data-testid=format!("alt-{id}")>{line}</p>
         <details class="data" on:toggle=move |ev| open.set(event_target::<web_sys::HtmlDetailsElement>(&ev).open())>
             <summary data-testid=format!("data-{id}")>"Data as a table"</summary>
-            {move || open.get().then(|| ctx.out.with(|o| o.as_ref().map(|o| {
-                let t = figure.table(&o.results);
-                view! {
-                    <table data-testid=format!("table-{id}")>
-                        <thead><tr>{t.headers.iter().map(|h| view! { <th scope="col">{h.clone()}</th> }).collect_view()}</tr></thead>
-                        <tbody>{t.rows.iter().map(|row| view! {
-                            <tr>{row.iter().map(|c| view! { <td>{c.clone()}</td> }).collect_view()}</tr>
-                        }).collect_view()}</tbody>
-                    </table>
-                }
-            })))}
+            {move || open.get().then(|| table().map(|t| view! {
+                <table data-testid=format!("table-{id}")>
+                    <thead><tr>{t.headers.iter().map(|h| view! { <th scope="col">{h.clone()}</th> }).collect_view()}</tr></thead>
+                    <tbody>{t.rows.iter().map(|row| view! {
+                        <tr>{row.iter().map(|c| view! { <td>{c.clone()}</td> }).collect_view()}</tr>
+                    }).collect_view()}</tbody>
+                </table>
+            }))}
         </details>
     }
 }

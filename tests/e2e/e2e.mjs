@@ -294,6 +294,10 @@ try {
   const longDuringMap = await page3.evaluate(() => window.__long);
   const mapOn = await page3.getByTestId('canvas-stability-map').getAttribute('data-computed-on');
   check('the map workers computed the cells, not the page', mapOn === 'workers', `computed on ${mapOn}`);
+  // The map's text alternative tells the map shown: its reading, its axes, its cells.
+  const mapAlt = await page3.getByTestId('alt-stability-map').textContent();
+  check('the map\'s text names its reading and its axes',
+    /^Share of the record in stick over Stiffness k \(stiffness_n_m\) \[N\/m\] × Static friction ratio μ_s\/μ\(0\) \(mu_static_ratio\), 32 × 32 cells: from /.test(mapAlt), mapAlt);
   console.log(`note: 32 × 32 stick-fraction map of full runs in ${mapMs} ms on the workers (includes a view switch of ${tabMs} ms); main-thread long tasks meanwhile: ${longDuringMap.length} (longest ${Math.round(Math.max(0, ...longDuringMap))} ms, the view switch included); see scripts/map_bench.mjs for the benchmark`);
   const mapBox = await page3.getByTestId('canvas-stability-map').boundingBox();
   const kBefore = new URL(page3.url()).searchParams.get('stiffness_n_m');

@@ -19,7 +19,7 @@ use serde::{Deserialize, Serialize};
 use crate::engine::setup;
 use crate::error::Error;
 use crate::inputs;
-use crate::scenario::{KeySpec, Kind, Scenario};
+use crate::scenario::{KeySpec, Kind, Material, Scenario};
 use numerics::events as models;
 use numerics::grid as map;
 
@@ -415,11 +415,17 @@ impl MapView {
     }
 }
 
-/// The two keys of the default map of `s`'s model.
+/// The two keys of the default map of `s`'s model: keys that `s` uses, so that the
+/// map changes along both (the mode-coupling map's μ where `material = constant`, its
+/// two dampers where μ comes from a law).
 pub fn axis_keys(s: &Scenario) -> [&'static str; 2] {
+    use crate::scenario::keys::{MAP_AXES, MODE_COUPLING_LAW_MAP_AXES, MODE_COUPLING_MAP_AXES};
     match s.model {
-        crate::scenario::ModelKind::ModeCoupling => crate::scenario::keys::MODE_COUPLING_MAP_AXES,
-        crate::scenario::ModelKind::Block => crate::scenario::keys::MAP_AXES,
+        crate::scenario::ModelKind::ModeCoupling if s.material == Material::Constant => {
+            MODE_COUPLING_MAP_AXES
+        }
+        crate::scenario::ModelKind::ModeCoupling => MODE_COUPLING_LAW_MAP_AXES,
+        crate::scenario::ModelKind::Block => MAP_AXES,
     }
 }
 

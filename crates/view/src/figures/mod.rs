@@ -43,7 +43,9 @@ use study::results::Results;
 
 pub use bifurcation::{braking_envelope, diagram_summary, diagram_view, DiagramFrame, Measure};
 pub use spectrum::spectrum_fmax;
-pub use stability_map::{map_caption, stability_map_view, MapFrame, MAP_CELLS};
+pub use stability_map::{
+    map_caption, map_table, map_words, stability_map_view, MapFrame, MAP_CELLS,
+};
 
 /// A figure of the page.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

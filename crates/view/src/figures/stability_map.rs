@@ -3,6 +3,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use crate::kit::table::num;
 use crate::kit::*;
 use crate::kit::{BLUE, RED};
 use study::results::Results;
@@ -300,5 +301,171 @@ pub(super) fn summary(r: &Results) -> String {
     {
         let [x, y] = study::map::axis_keys(&r.scenario);
         format!("Growth rate σ over {x} × {y}: red where sliding is unstable, blue where it is stable, the boundary σ = 0 drawn, the scenario marked.")
+    }
+}
+
+/// The page's map in words (its text alternative): the reading over which keys, the
+/// cells computed so far, the reading's range, for the growth rate how many cells are
+/// unstable and stable, and any axis the scenario `s` does not use, along which nothing
+/// changes.
+pub fn map_words(view: &study::map::MapView, s: &study::Scenario) -> String {
+    use study::map::Metric;
+    let key = |a: &study::map::Axis| {
+        let unit = if a.key.unit.is_empty() || a.key.unit == "-" {
+            String::new()
+        } else {
+            format!(" [{}]", a.key.unit)
+        };
+        format!("{} ({}){unit}", a.key.label, a.key.key)
+    };
+    let (nx, ny) = (view.x.values.len(), view.y.values.len());
+    let values: Vec<f64> = view.points.iter().filter_map(|p| p.value).collect();
+    let runs_not = view.points.len() - values.len();
+    let what = match view.metric {
+        Metric::Growth => "Growth rate σ",
+        Metric::Amplitude => "Vibration amplitude",
+        Metric::Stick => "Share of the record in stick",
+    };
+    let mut out = format!("{what} over {} × {}", key(&view.x), key(&view.y));
+    if view.is_complete() {
+        out.push_str(&format!(", {nx} × {ny} cells"));
+    } else {
+        out.push_str(&format!(
+            ", {} of {} cells so far",
+            view.points.len(),
+            nx * ny
+        ));
+    }
+    let (lo, hi) = values
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    if lo.is_finite() {
+        let n = |v: f64| num(v).replace('-', "−");
+        out.push_str(&match view.metric {
+            Metric::Growth => {
+                let unstable = values.iter().filter(|&&v| v > 0.0).count();
+                let stable = values.iter().filter(|&&v| v < 0.0).count();
+                format!(
+                    ": σ from {} to {} 1/s; sliding is unstable (red) in {unstable} cells and stable (blue) in {stable}",
+                    n(lo),
+                    n(hi)
+                )
+            }
+            Metric::Amplitude => format!(": from {} to {} m/s", n(lo), n(hi)),
+            Metric::Stick => format!(": from {:.1} % to {:.1} %", lo * 100.0, hi * 100.0),
+        });
+    }
+    if runs_not > 0 {
+        out.push_str(&format!("; {runs_not} cells do not run"));
+    }
+    out.push('.');
+    for a in [&view.x, &view.y].into_iter().filter(|a| !a.key.applies(s)) {
+        out.push_str(&format!(
+            " {} is not used by this scenario: nothing changes along it.",
+            a.key.key
+        ));
+    }
+    out
+}
+
+/// The page's map as a table: a row per value of the y key, a column per value of the
+/// x key, each cell the reading ("–" where it is not computed or does not run).
+pub fn map_table(view: &study::map::MapView) -> crate::kit::table::DataTable {
+    let head = |a: &study::map::Axis| {
+        if a.key.unit.is_empty() || a.key.unit == "-" {
+            a.key.key.to_owned()
+        } else {
+            format!("{} [{}]", a.key.key, a.key.unit)
+        }
+    };
+    let mut headers = vec![format!("{} \\ {}", head(&view.y), head(&view.x))];
+    headers.extend(view.x.values.iter().map(|&v| num(v)));
+    let rows = (0..view.y.values.len())
+        .rev()
+        .map(|iy| {
+            let mut row = vec![num(view.y.values[iy])];
+            row.extend((0..view.x.values.len()).map(|ix| {
+                view.at(ix, iy)
+                    .and_then(|p| p.value)
+                    .map_or("–".to_owned(), num)
+            }));
+            row
+        })
+        .collect();
+    crate::kit::table::DataTable { headers, rows }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use study::map::{axis_keys, axis_named, MapView};
+
+    #[test]
+    fn the_map_in_words_and_as_a_table_is_the_map_shown() {
+        let s = study::Scenario::preset("negative-damping").unwrap();
+        let (x, y) = (
+            axis_named("stiffness_n_m", 4).unwrap(),
+            axis_named("mu_static_ratio", 3).unwrap(),
+        );
+        let full = MapView::quick_growth(&s, x, y);
+        let words = map_words(&full, &s);
+        assert!(
+            words.starts_with("Growth rate σ over Stiffness k (stiffness_n_m) [N/m] × Static friction ratio μ_s/μ(0) (mu_static_ratio), 4 × 3 cells: σ from "),
+            "{words}"
+        );
+        let values: Vec<f64> = full.points.iter().filter_map(|p| p.value).collect();
+        let unstable = values.iter().filter(|&&v| v > 0.0).count();
+        let stable = values.iter().filter(|&&v| v < 0.0).count();
+        assert_eq!(unstable + stable, 12);
+        assert!(
+            words.contains(&format!(
+                "unstable (red) in {unstable} cells and stable (blue) in {stable}."
+            )),
+            "{words}"
+        );
+        // The table: a header row of the x values, a row per y value from the top.
+        let t = map_table(&full);
+        assert_eq!(t.headers.len(), 5);
+        assert_eq!(t.headers[0], "mu_static_ratio \\ stiffness_n_m [N/m]");
+        assert_eq!(t.rows.len(), 3);
+        assert_eq!(t.rows[0][0], num(*full.y.values.last().unwrap()));
+        assert_eq!(t.rows[2][1], num(full.at(0, 0).unwrap().value.unwrap()));
+        // Half computed: the cells so far, and "–" for the rest.
+        let half = MapView {
+            points: full.points[..5].to_vec(),
+            ..full.clone()
+        };
+        assert!(map_words(&half, &s).contains(", 5 of 12 cells so far: σ from "));
+        assert_eq!(map_table(&half).rows[0][4], "–");
+        // A key the scenario does not use is named: nothing changes along it.
+        let mu = axis_named("mu_constant", 3).unwrap();
+        let flat = MapView::quick_growth(&s, mu, full.y.clone());
+        assert!(
+            map_words(&flat, &s)
+                .ends_with(" mu_constant is not used by this scenario: nothing changes along it."),
+            "{}",
+            map_words(&flat, &s)
+        );
+    }
+
+    #[test]
+    fn the_default_mode_coupling_map_moves_keys_the_scenario_uses() {
+        // From the paper's block, the mode-coupling view keeps the cast-iron law: μ comes
+        // from it, and mu_constant does nothing, so the map takes the two dampers.
+        let mut s = study::Scenario::paper_cast_iron();
+        s.model = study::scenario::ModelKind::ModeCoupling;
+        assert_eq!(axis_keys(&s), ["mc_damping_x_ns_m", "mc_damping_y_ns_m"]);
+        let mc = study::Scenario::mode_coupling();
+        assert_eq!(axis_keys(&mc), ["mu_constant", "mc_damping_y_ns_m"]);
+        for s in [s, mc] {
+            for k in axis_keys(&s) {
+                assert!(
+                    study::scenario::KeySpec::find(k).unwrap().applies(&s),
+                    "{k}"
+                );
+            }
+        }
     }
 }

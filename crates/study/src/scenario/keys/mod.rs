@@ -88,6 +88,11 @@ pub const MAP_AXES: [&str; 2] = ["damping_ratio", "normal_force_kn"];
 /// (the damping paradox).
 pub const MODE_COUPLING_MAP_AXES: [&str; 2] = ["mu_constant", "mc_damping_y_ns_m"];
 
+/// The mode-coupling map's default axes where μ comes from a law (`material` other than
+/// `constant`, so `mu_constant` does nothing): the two dampers, whose ratio moves the
+/// onset below or above the law's μ (the damping paradox).
+pub const MODE_COUPLING_LAW_MAP_AXES: [&str; 2] = ["mc_damping_x_ns_m", "mc_damping_y_ns_m"];
+
 /// The two keys that give the block's damping (one or the other, not both).
 pub(super) const DAMPING_KEYS: [&str; 2] = ["damping_ratio", "damping_ns_m"];
 
