@@ -26,6 +26,12 @@ pub(super) fn draw<DB: DrawingBackend>(
         ("f₂ (right axis)", GREEN),
         ("paper: 216.5 / 1298.3 Hz", RED),
     ];
+    let meshes: Vec<f64> = c.iter().map(|p| f64::from(p.elements)).collect();
+    let x_axis = || {
+        (1.0..n_max * 1.2)
+            .log_scale()
+            .with_key_points(meshes.clone())
+    };
     let caption = "Mesh convergence of modes 1 and 2";
     let plot_h = plot_height(root, caption, &st.font(13.0), st.px(8.0), x_area(st))?;
     let a_hi = legend_room(root, &entries, (a_lo, a_hi), plot_h, st)?;
@@ -36,10 +42,12 @@ pub(super) fn draw<DB: DrawingBackend>(
         .x_label_area_size(x_area(st))
         .y_label_area_size(y_area(root, (a_lo, a_hi), st)?)
         .right_y_label_area_size(y_area(root, (b_lo, b_hi), st)?)
-        .build_cartesian_2d((1.0..n_max * 1.2).log_scale(), a_lo..a_hi)
+        .build_cartesian_2d(x_axis(), a_lo..a_hi)
         .map_err(err)?
-        .set_secondary_coord((1.0..n_max * 1.2).log_scale(), b_lo..b_hi);
-    // Label the meshes that were computed (powers of two), not every log tick.
+        .set_secondary_coord(x_axis(), b_lo..b_hi);
+    // Label the meshes that were computed (powers of two), not every log tick: they are
+    // the axis's key points (plotters' own log ticks, 1–9, 10–90, …, left 16, 32 and 64
+    // without a label).
     chart
         .configure_mesh()
         .x_desc("elements (log)")
