@@ -269,12 +269,7 @@ pub(super) fn draw<DB: DrawingBackend>(
     // A map is many runs: the page computes it in its map panel, the command line with
     // `brakevib map`, and both draw it with `stability_map_view`. From one run's
     // results there is only the scenario's own point.
-    let [x, y] = study::map::axis_keys(&r.scenario);
-    note(
-        root,
-        &format!("The stability map over {x} × {y} is computed in the page's map panel, or by `brakevib map`."),
-        st,
-    )
+    note(root, &summary(r), st)
 }
 
 /// Cells along each axis of the page's map.
@@ -296,12 +291,11 @@ pub fn map_caption(s: &study::Scenario, metric: study::map::Metric) -> String {
     }
 }
 
-/// The figure's text alternative: one sentence with the numbers that matter.
+/// The figure's text alternative from one run's results: what [`draw`] says (the page's
+/// map panel has its own, [`map_words`]).
 pub(super) fn summary(r: &Results) -> String {
-    {
-        let [x, y] = study::map::axis_keys(&r.scenario);
-        format!("Growth rate σ over {x} × {y}: red where sliding is unstable, blue where it is stable, the boundary σ = 0 drawn, the scenario marked.")
-    }
+    let [x, y] = study::map::axis_keys(&r.scenario);
+    format!("The stability map over {x} × {y} is computed in the page's map panel, or by `brakevib map`.")
 }
 
 /// The page's map in words (its text alternative): the reading over which keys, the
