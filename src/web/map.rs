@@ -426,7 +426,7 @@ pub(super) fn MapPanel() -> impl IntoView {
                 tabindex="0" aria-keyshortcuts="ArrowLeft ArrowRight ArrowUp ArrowDown Enter"
                 on:focus=on_focus on:blur=move |_| focus.set(None) on:keydown=on_key
                 role="img" aria-label="Stability map; click, or focus it and use the arrow keys and Enter, to set the two keys"
-                aria-describedby="map-cell" on:click=on_click></canvas>
+                aria-describedby="map-cell alt-stability-map" on:click=on_click></canvas>
             <p class="map-cell" id="map-cell" data-testid="map-cell" aria-live="polite" class:hidden=move || focus.get().is_none()>
                 {move || cell_text().unwrap_or_default()}
             </p>

@@ -152,7 +152,7 @@ fn a_lightly_damped_onset_is_the_routh_hurwitz_boundary() {
     // rises so slowly that it stays below GROWTH_TOLERANCE |λ| for a stretch of μ (the
     // first case's onset was reported at 0.0210, the second's at 0.0281). The boundary
     // a3 a2 a1 − a4 a1² − a3² a0(μ) = 0, a0 linear in μ, in closed form (module doc).
-    for (m, k1, k2, a1_deg, a2_deg, kc, cx, cy) in [
+    for (m, k1, k2, a1_deg, a2_deg, kc, cx, cy, tol) in [
         (
             15.7284,
             7.357_990_32e5,
@@ -162,6 +162,7 @@ fn a_lightly_damped_onset_is_the_routh_hurwitz_boundary() {
             7.029_865_123_61e7,
             0.0,
             0.8557,
+            5e-3,
         ),
         (
             2.8982,
@@ -172,6 +173,7 @@ fn a_lightly_damped_onset_is_the_routh_hurwitz_boundary() {
             2.851_768_291_3e6,
             0.248,
             0.0,
+            1e-4,
         ),
     ] {
         let p = ModeCouplingInput {
@@ -200,11 +202,12 @@ fn a_lightly_damped_onset_is_the_routh_hurwitz_boundary() {
         // Searched over the slider's span and over every μ a scenario accepts. Measured:
         // within 1.3·10⁻⁷ of the boundary, and 3.4·10⁻³ where a grid point of the
         // slider's span falls within 10⁻¹² |λ| of the crossing and the growth, rising at
-        // 1.3·10⁻⁴ 1/s per unit μ, is followed to that level.
+        // 1.3·10⁻⁴ 1/s per unit μ, is followed to that level; the second block, with
+        // the boundary on a grid point, within 2.1·10⁻⁵ (held to `tol`).
         for mu_max in [0.6, 2.0] {
             let found = p.mu_critical(mu_max).unwrap();
             assert!(
-                (found - boundary).abs() < 5e-3 * boundary,
+                (found - boundary).abs() < tol * boundary,
                 "onset {found} searched to {mu_max}, Routh–Hurwitz {boundary}"
             );
         }
@@ -214,7 +217,7 @@ fn a_lightly_damped_onset_is_the_routh_hurwitz_boundary() {
             let mu_max = boundary * MU_SCAN_INTERVALS as f64 / j as f64;
             let found = p.mu_critical(mu_max).unwrap();
             assert!(
-                (found - boundary).abs() < 5e-3 * boundary,
+                (found - boundary).abs() < tol * boundary,
                 "onset {found} searched to {mu_max} (grid point {j}), Routh–Hurwitz {boundary}"
             );
         }

@@ -45,18 +45,17 @@ pub(super) fn draw<DB: DrawingBackend>(
         .build_cartesian_2d(x_axis(), a_lo..a_hi)
         .map_err(err)?
         .set_secondary_coord(x_axis(), b_lo..b_hi);
-    // Label the meshes that were computed (powers of two), not every log tick: they are
-    // the axis's key points (plotters' own log ticks, 1–9, 10–90, …, left 16, 32 and 64
-    // without a label).
+    // Label the meshes that were computed, not every log tick: they are the axis's key
+    // points (plotters' own log ticks, 1–9, 10–90, …, left 16, 32 and 64 without a
+    // label; a stepped rod's first mesh is its segment count, 3 or 5).
     chart
         .configure_mesh()
         .x_desc("elements (log)")
         .y_desc("f₁ [Hz]")
         .y_label_formatter(&|v| ticks::Ticks::new(a_lo, a_hi).label(*v))
         .x_label_formatter(&|v| {
-            let n = v.round();
-            if (v - n).abs() < 1e-6 && n >= 1.0 && (n as u64).is_power_of_two() {
-                format!("{n:.0}")
+            if meshes.iter().any(|m| (m - v).abs() < 1e-6) {
+                format!("{v:.0}")
             } else {
                 String::new()
             }

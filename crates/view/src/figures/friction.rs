@@ -22,9 +22,8 @@ pub(super) fn draw<DB: DrawingBackend>(
     let col = |c: BlockColumn| s.col(c).get(k.clone()).unwrap_or(&[]);
     // Each axis spans its column's bulk (a start's transient runs off it, cut at the
     // data's top or foot, under the legend's band).
-    let bulk = |c: BlockColumn| range(<[f64; 2]>::from(bulk_span(col(c))).into_iter());
-    let (flo, fhi) = bulk(BlockColumn::Friction);
-    let (mlo, mhi) = bulk(BlockColumn::Mu);
+    let (flo, fhi) = bulk_axis(col(BlockColumn::Friction));
+    let (mlo, mhi) = bulk_axis(col(BlockColumn::Mu));
     let (f_top, m_top) = (fhi, mhi);
     let entries = [("F_u (left axis)", BLUE), ("μ (right axis)", ORANGE)];
     let caption = "Friction force F_u and coefficient μ";
@@ -72,9 +71,10 @@ pub(super) fn summary(r: &Results) -> String {
     let t = s.col(BlockColumn::Time);
     let (f, mu) = (s.col(BlockColumn::Friction), s.col(BlockColumn::Mu));
     let t_end = t.last().copied().unwrap_or(0.0);
-    let (f_lo, f_hi) = bulk_span(f);
-    let (m_lo, m_hi) = bulk_span(mu);
-    let (a, b) = range([f_lo, f_hi].into_iter());
+    let (a, b) = bulk_axis(f);
+    let (c, d) = bulk_axis(mu);
+    let (f_lo, f_hi) = extremes_within(f, a, b);
+    let (m_lo, m_hi) = extremes_within(mu, c, d);
     let lead = match beyond(f, a, b) {
         Some((n, far)) => format!(
             "Apart from {n} sample(s) off the axis, up to F = {} N at t = {:.4} s, the",

@@ -30,8 +30,7 @@ pub(super) fn draw<DB: DrawingBackend>(
         .zip(r.series.col(BlockColumn::Mu))
         .map(|(v, m)| (v * 3.6, *m))
         .collect();
-    let (lo, hi) = mu_axis(&laws, r);
-    let bottom = lo.min(0.0).max(lo - 0.05);
+    let (bottom, hi) = mu_axis(&laws, r);
     let phase = r.series.col(BlockColumn::Phase);
     // A measured table's own points, where the axis shows them.
     let points: Vec<(f64, f64)> = r
@@ -66,7 +65,7 @@ pub(super) fn draw<DB: DrawingBackend>(
             } else {
                 ORANGE
             };
-            clip_y(trace.get(run).unwrap_or(&[]), lo, hi)
+            clip_y(trace.get(run).unwrap_or(&[]), bottom, hi)
                 .into_iter()
                 .map(move |part| (part, c))
         })
@@ -83,7 +82,8 @@ pub(super) fn draw<DB: DrawingBackend>(
     };
     let mut chart = build(hi)?;
     // Where the laws, the stick band and the paper's two shoes leave no corner of a
-    // small plot free, the axis is raised so that the legend gets a band above them.
+    // small plot free, the axis is raised so that the legend gets a band above them
+    // (a line cut at the data's top stops under it, as in the force's time plot).
     let mut ink = Ink::default();
     for l in laws
         .iter()
@@ -173,8 +173,9 @@ fn laws(r: &Results) -> [Law; 3] {
     ]
 }
 
-/// The μ axis [lo, hi] [-]: the laws' curves, every stick sample (|R/N| ≤ μ_s), and
-/// the slip samples, with 5 % to spare. Where the slip samples reach beyond the laws,
+/// The μ axis [lo, hi] [-] as drawn (below a legend's band): the laws' curves, every
+/// stick sample (|R/N| ≤ μ_s), and the slip samples, with 5 % to spare, its foot at 0
+/// where that is within 0.05 of the data. Where the slip samples reach beyond the laws,
 /// their [`bulk_span`] counts: a transient of a few samples would otherwise squeeze the
 /// laws into a line (LuGre's bristles, started from rest on a moving tread, carry
 /// σ₁ ż N with ż = v_rel at first: μ = 31.7 in 3 samples on `lugre-stick-slip`, whose
@@ -208,7 +209,8 @@ fn mu_axis(laws: &[Law], r: &Results) -> (f64, f64) {
         (law_lo, law_hi)
     };
     let slip = [slip_lo, slip_hi].into_iter().filter(|v| v.is_finite());
-    range(curves().chain(stick).chain(slip))
+    let (lo, hi) = range(curves().chain(stick).chain(slip));
+    (lo.min(0.0).max(lo - 0.05), hi)
 }
 
 /// The operating point's samples beyond the μ axis: (how many, the farthest μ [-], its

@@ -60,7 +60,7 @@ pub(super) fn draw<DB: DrawingBackend>(
         // The force's axis spans its bulk: a start's transient runs off it, cut at its
         // end (the figure's text says how far it goes).
         let (ylo, yhi) = if k == 0 {
-            range(<[f64; 2]>::from(bulk_span(s.col(ys))).into_iter())
+            bulk_axis(&pts.iter().map(|p| p.1).collect::<Vec<_>>())
         } else {
             range(pts.iter().map(|p| p.1))
         };
@@ -99,7 +99,7 @@ pub(super) fn draw<DB: DrawingBackend>(
 pub(super) fn summary(r: &Results) -> String {
     let s = &r.series;
     let f = s.col(BlockColumn::Friction);
-    let (lo, hi) = range(<[f64; 2]>::from(bulk_span(f)).into_iter());
+    let (lo, hi) = bulk_axis(f);
     let off = beyond(f, lo, hi).map_or(String::new(), |(n, far)| {
         format!(
             " {n} sample(s) of the force lie off its axis, up to F = {} N at v_rel = {} m/s.",

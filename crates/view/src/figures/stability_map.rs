@@ -78,16 +78,17 @@ pub(crate) fn cell_edges(u: &[f64]) -> Vec<f64> {
 }
 
 pub(crate) fn axis_title(axis: &study::map::Axis, log: bool) -> String {
-    let unit = if axis.key.unit.is_empty() {
-        "-"
-    } else {
-        axis.key.unit
-    };
     format!(
-        "{} [{unit}]{}",
+        "{} [{}]{}",
         axis.key.label,
+        unit_of(axis).unwrap_or("-"),
         if log { ", log scale" } else { "" }
     )
+}
+
+/// The unit of an axis's key, `None` for a pure number.
+fn unit_of(axis: &study::map::Axis) -> Option<&'static str> {
+    Some(axis.key.unit).filter(|u| !u.is_empty() && *u != "-")
 }
 
 /// The stability map of `view` (any two keys, any metric): cells coloured by the metric
@@ -305,11 +306,7 @@ pub(super) fn summary(r: &Results) -> String {
 pub fn map_words(view: &study::map::MapView, s: &study::Scenario) -> String {
     use study::map::Metric;
     let key = |a: &study::map::Axis| {
-        let unit = if a.key.unit.is_empty() || a.key.unit == "-" {
-            String::new()
-        } else {
-            format!(" [{}]", a.key.unit)
-        };
+        let unit = unit_of(a).map_or(String::new(), |u| format!(" [{u}]"));
         format!("{} ({}){unit}", a.key.label, a.key.key)
     };
     let (nx, ny) = (view.x.values.len(), view.y.values.len());
@@ -341,10 +338,16 @@ pub fn map_words(view: &study::map::MapView, s: &study::Scenario) -> String {
             Metric::Growth => {
                 let unstable = values.iter().filter(|&&v| v > 0.0).count();
                 let stable = values.iter().filter(|&&v| v < 0.0).count();
+                let neutral = values.len() - unstable - stable;
                 format!(
-                    ": σ from {} to {} 1/s; sliding is unstable (red) in {unstable} cells and stable (blue) in {stable}",
+                    ": σ from {} to {} 1/s; sliding is unstable (red) in {unstable} cells and stable (blue) in {stable}{}",
                     n(lo),
-                    n(hi)
+                    n(hi),
+                    if neutral > 0 {
+                        format!(", neutral (σ = 0, blue) in {neutral}")
+                    } else {
+                        String::new()
+                    }
                 )
             }
             Metric::Amplitude => format!(": from {} to {} m/s", n(lo), n(hi)),
@@ -368,11 +371,7 @@ pub fn map_words(view: &study::map::MapView, s: &study::Scenario) -> String {
 /// x key, each cell the reading ("–" where it is not computed or does not run).
 pub fn map_table(view: &study::map::MapView) -> crate::kit::table::DataTable {
     let head = |a: &study::map::Axis| {
-        if a.key.unit.is_empty() || a.key.unit == "-" {
-            a.key.key.to_owned()
-        } else {
-            format!("{} [{}]", a.key.key, a.key.unit)
-        }
+        unit_of(a).map_or(a.key.key.to_owned(), |u| format!("{} [{u}]", a.key.key))
     };
     let mut headers = vec![format!("{} \\ {}", head(&view.y), head(&view.x))];
     headers.extend(view.x.values.iter().map(|&v| num(v)));

@@ -18,6 +18,28 @@ pub(crate) const BULK_STRETCH: f64 = 3.0;
 /// Fewest values of which any are set aside [-].
 pub(crate) const BULK_MIN: usize = 1000;
 
+// `bulk_span`'s one-pass test (a tail's share in the top and in the bottom third of the
+// range) proves the bulk spans at least 1/3 of the range: it decides only for a stretch
+// of 3 or more.
+const _: () = assert!(BULK_STRETCH >= 3.0);
+
+/// The axis [lo, hi] of `vals`: their [`bulk_span`] with 5 % to spare (see
+/// [`super::range`]).
+pub(crate) fn bulk_axis(vals: &[f64]) -> (f64, f64) {
+    super::range(<[f64; 2]>::from(bulk_span(vals)).into_iter())
+}
+
+/// The least and the largest of the finite `vals` within [`lo`, `hi`] (`(∞, −∞)` for
+/// none): what a record's text gives where a transient runs off the axis.
+pub(crate) fn extremes_within(vals: &[f64], lo: f64, hi: f64) -> (f64, f64) {
+    vals.iter()
+        .copied()
+        .filter(|v| (lo..=hi).contains(v))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        })
+}
+
 /// The span [lo, hi] of the finite `vals` an axis must show (unpadded; `(∞, −∞)` for
 /// none): their whole range, or — where there are at least [`BULK_MIN`] and the whole
 /// range is more than [`BULK_STRETCH`] times theirs — that of the values between the
