@@ -281,3 +281,44 @@ fn a_measured_table_s_points_are_drawn_over_the_operating_point_s_path() {
         faults_of("table", &rec)
     );
 }
+
+/// No two tick labels of a figure overlap, on a desktop plot and on a phone's short
+/// one (a 370 × 250 px canvas at twice the type): a fixed count of eleven labels
+/// piled up the phone's block-velocity axis.
+#[test]
+fn no_two_tick_labels_overlap() {
+    let mut faults = Vec::new();
+    for (name, r) in presets() {
+        for f in Figure::ALL {
+            for (size, scale) in [((800, 400), 1.0), ((640, 360), 1.0), ((740, 500), 2.0)] {
+                let st = Style {
+                    scale,
+                    ..Style::default()
+                };
+                let (rec, _) = record_styled(f, &r, size, &st);
+                let ticks: Vec<&crate::kit::record::Txt> = rec
+                    .texts
+                    .iter()
+                    .filter(|t| {
+                        (t.size - TICK_PT * scale).abs() < 1e-9
+                            && t.text.trim().parse::<f64>().is_ok()
+                    })
+                    .collect();
+                for (i, a) in ticks.iter().enumerate() {
+                    if let Some(b) = ticks[i + 1..].iter().find(|b| a.rect.overlaps(&b.rect)) {
+                        faults.push(format!(
+                            "{name} {} at {size:?} ×{scale}: tick labels {:?} {:?} and {:?} {:?} overlap",
+                            f.id(),
+                            a.text,
+                            a.rect,
+                            b.text,
+                            b.rect
+                        ));
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    assert!(faults.is_empty(), "{}", faults.join("\n"));
+}

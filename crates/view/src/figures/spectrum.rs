@@ -105,15 +105,24 @@ pub(super) fn draw<DB: DrawingBackend>(
     };
     macro_rules! draw_body {
         ($chart:ident, $ylo:expr, $yhi:expr) => {{
+            let (nx, ny) = label_counts(&$chart, st)?;
+            let (xr, yr) = ($chart.x_range(), $chart.y_range());
+            let (tx, ty) = (
+                ticks::Ticks::with_labels(xr.start, xr.end, nx),
+                ticks::Ticks::with_labels(yr.start, yr.end, ny),
+            );
             $chart
                 .configure_mesh()
+                .x_labels(nx)
+                .y_labels(ny)
                 .x_desc("f [Hz]")
                 .y_desc(format!("amplitude [{}]", r.scenario.spectrum_signal.unit()))
+                .x_label_formatter(&|v| tx.label(*v))
                 .y_label_formatter(&|v| {
                     if st.log_amplitude {
                         format!("{v:.0e}")
                     } else {
-                        format!("{v:.3}")
+                        ty.label(*v)
                     }
                 })
                 .label_style(st.font(TICK_PT))

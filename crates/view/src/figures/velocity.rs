@@ -99,13 +99,23 @@ pub(super) fn draw<DB: DrawingBackend>(
 pub(super) fn summary(r: &Results) -> String {
     let s = &r.series;
     let t_end = s.col(BlockColumn::Time).last().copied().unwrap_or(0.0);
+    let vw = s.col(BlockColumn::VWheel);
+    let (v0, v1) = (
+        vw.first().copied().unwrap_or(0.0),
+        vw.last().copied().unwrap_or(0.0),
+    );
+    // A belt (or a wheel held at its speed) does not slow: say so, not "from 0.10 to
+    // 0.10 m/s".
+    let wheel = if vw.iter().all(|&v| v == v0) {
+        format!("the tread runs at {} m/s", num(v0))
+    } else {
+        format!("the wheel slows from {v0:.2} to {v1:.2} m/s")
+    };
     format!(
-            "Over {t_end:.3} s the wheel slows from {:.2} to {:.2} m/s; the block's velocity ẏ reaches {:.3} m/s at most; {}.",
-            s.col(BlockColumn::VWheel).first().copied().unwrap_or(0.0),
-            s.col(BlockColumn::VWheel).last().copied().unwrap_or(0.0),
-            max_abs(s.col(BlockColumn::Ydot)),
-            stick_words(r)
-        )
+        "Over {t_end:.3} s {wheel}; the block's velocity ẏ reaches {:.3} m/s at most; {}.",
+        max_abs(s.col(BlockColumn::Ydot)),
+        stick_words(r)
+    )
 }
 
 /// The figure's data as a small table.

@@ -241,10 +241,13 @@ where
     Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
 {
     let (xr, yr) = (chart.x_range(), chart.y_range());
-    let tx = ticks::Ticks::new(xr.start, xr.end);
-    let ty = ticks::Ticks::new(yr.start, yr.end);
+    let (nx, ny) = label_counts(chart, st)?;
+    let tx = ticks::Ticks::with_labels(xr.start, xr.end, nx);
+    let ty = ticks::Ticks::with_labels(yr.start, yr.end, ny);
     chart
         .configure_mesh()
+        .x_labels(nx)
+        .y_labels(ny)
         .x_desc(x_desc)
         .y_desc(y_desc)
         .x_label_formatter(&|v| tx.label(*v))
@@ -254,6 +257,35 @@ where
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(err)
+}
+
+/// How many tick labels the plot of `chart` takes across and up: as many as fit its
+/// width with one font size between the widest of them (as the default count would
+/// write them), and its height at [`ticks::Y_LABEL_PITCH`] font sizes each.
+pub(crate) fn label_counts<DB, X, Y>(
+    chart: &ChartContext<'_, DB, Cartesian2d<X, Y>>,
+    st: &Style,
+) -> Result<(usize, usize), PlotError>
+where
+    DB: DrawingBackend,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    use plotters::coord::types::RangedCoordf64;
+    let area = chart.plotting_area();
+    let (w, h) = area.dim_in_pixel();
+    let font = st.font(TICK_PT);
+    let em = TICK_PT * st.scale;
+    let xr = chart.x_range();
+    let t = ticks::Ticks::new(xr.start, xr.end);
+    let mut widest = 0u32;
+    for v in RangedCoordf64::from(xr).key_points(ticks::MAX_TICKS - 1) {
+        widest = widest.max(area.estimate_text_size(&t.label(v), &font).map_err(err)?.0);
+    }
+    Ok((
+        ticks::label_count(w, f64::from(widest) + em),
+        ticks::label_count(h, ticks::Y_LABEL_PITCH * em),
+    ))
 }
 
 /// The right-hand axis of a plot with two value axes, its labels as [`axes`] writes
@@ -270,9 +302,12 @@ where
     Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
 {
     let yr = chart.borrow_secondary().y_range();
-    let ty = ticks::Ticks::new(yr.start, yr.end);
+    let h = chart.plotting_area().dim_in_pixel().1;
+    let ny = ticks::label_count(h, ticks::Y_LABEL_PITCH * TICK_PT * st.scale);
+    let ty = ticks::Ticks::with_labels(yr.start, yr.end, ny);
     chart
         .configure_secondary_axes()
+        .y_labels(ny)
         .y_desc(y_desc)
         .y_label_formatter(&|v| ty.label(*v))
         .label_style(st.font(TICK_PT))

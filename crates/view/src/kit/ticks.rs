@@ -26,9 +26,27 @@ pub struct Ticks {
     exponent: Option<i32>,
 }
 
+/// Pitch of a y axis's tick labels [font sizes]: a label is one font size high, and
+/// half as much again keeps two apart.
+pub const Y_LABEL_PITCH: f64 = 1.5;
+
+/// How many tick labels an axis `room_px` long takes where each needs `each_px`: at
+/// least 2, at most plotters' default of 11 (which a phone's short plot at twice the
+/// type had piled on top of each other).
+pub fn label_count(room_px: u32, each_px: f64) -> usize {
+    let n = f64::from(room_px) / each_px.max(1.0);
+    (n.floor() as usize).clamp(2, MAX_TICKS - 1)
+}
+
 impl Ticks {
-    /// The formatter for an axis from `lo` to `hi`.
+    /// The formatter for an axis from `lo` to `hi` with plotters' default label count.
     pub fn new(lo: f64, hi: f64) -> Self {
+        Self::with_labels(lo, hi, MAX_TICKS - 1)
+    }
+
+    /// The formatter for an axis from `lo` to `hi` with at most `labels` labels
+    /// (plotters' `x_labels`, `y_labels`): its step is then at least span / (labels + 1).
+    pub fn with_labels(lo: f64, hi: f64, labels: usize) -> Self {
         let span = (hi - lo).abs();
         let magnitude = lo.abs().max(hi.abs());
         if !(span > 0.0 && span.is_finite() && magnitude.is_finite()) {
@@ -37,8 +55,8 @@ impl Ticks {
                 exponent: None,
             };
         }
-        // The smallest step plotters may choose: 1, 2 or 5 × 10ᵏ ≥ span / MAX_TICKS.
-        let least = span / MAX_TICKS as f64;
+        // The smallest step plotters may choose: 1, 2 or 5 × 10ᵏ ≥ span / (labels + 1).
+        let least = span / (labels.max(1) + 1) as f64;
         let k = least.log10().floor();
         let step_exp = [1.0, 2.0, 5.0, 10.0]
             .iter()
