@@ -282,11 +282,13 @@ fn a_measured_table_s_points_are_drawn_over_the_operating_point_s_path() {
     );
 }
 
-/// No two tick labels of a figure overlap, on a desktop plot and on a phone's short
-/// one (a 370 × 250 px canvas at twice the type): a fixed count of eleven labels
-/// piled up the phone's block-velocity axis.
+/// No two texts of the tick labels' type overlap — the tick labels, and the labels of
+/// the spectrum's peaks — on a desktop plot and on a phone's (a 370 × 250 px canvas at
+/// twice the type): a fixed count of eleven labels piled up a phone's velocity axis,
+/// and a belt's raw and analysed peaks, both at 3.00 Hz, wrote their labels over each
+/// other.
 #[test]
-fn no_two_tick_labels_overlap() {
+fn no_two_labels_of_the_tick_type_overlap() {
     let mut faults = Vec::new();
     for (name, r) in presets() {
         for f in Figure::ALL {
@@ -300,8 +302,7 @@ fn no_two_tick_labels_overlap() {
                     .texts
                     .iter()
                     .filter(|t| {
-                        (t.size - TICK_PT * scale).abs() < 1e-9
-                            && t.text.trim().parse::<f64>().is_ok()
+                        (t.size - TICK_PT * scale).abs() < 1e-9 && !t.text.trim().is_empty()
                     })
                     .collect();
                 for (i, a) in ticks.iter().enumerate() {

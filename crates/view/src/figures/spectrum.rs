@@ -209,13 +209,31 @@ pub(super) fn draw<DB: DrawingBackend>(
             } else {
                 format!(" raw peak {:.2} Hz", rp.freq_hz)
             };
-            $chart
-                .draw_series(std::iter::once(Text::new(
-                    tag,
-                    (rp.freq_hz, rp.amplitude.max(floor)),
-                    st.font(11.0),
-                )))
-                .map_err(err)?;
+            // Where both peaks lie together (a belt's stick–slip: both at its 3.00 Hz),
+            // the raw peak's label goes a line below the analysed one's, not over it.
+            let font = st.font(11.0);
+            let at = |f: f64, a: f64, text: &str| {
+                let (x, y) = $chart.backend_coord(&(f, a.max(floor)));
+                let (w, h) = root.estimate_text_size(text, &font).unwrap_or((0, 0));
+                crate::kit::labels::Rect::at(x, y, w as i32, h as i32)
+            };
+            let raw_box = at(rp.freq_hz, rp.amplitude, &tag);
+            let clash = sp.peaks.first().is_some_and(|p| {
+                let text = format!(" analysed peak {:.2} Hz", p.freq_hz);
+                at(p.freq_hz, p.amplitude, &text).overlaps(&raw_box)
+            });
+            let base = root.get_base_pixel();
+            let below = if clash {
+                raw_box.height() + st.px(2.0) as i32
+            } else {
+                0
+            };
+            root.draw(&Text::new(
+                tag,
+                (raw_box.x0 - base.0, raw_box.y0 - base.1 + below),
+                font.clone(),
+            ))
+            .map_err(err)?;
             if let Some(words) = modes_beyond(r, fmax).map(|(n, f)| beyond_words(n, f)) {
                 let area = $chart.plotting_area().get_pixel_range();
                 let font = st.font(10.0).color(&RED);

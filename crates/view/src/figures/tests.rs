@@ -553,8 +553,14 @@ fn every_figure_has_a_summary_with_numbers_and_a_table() {
 fn the_velocity_text_says_whether_the_tread_slows() {
     let belt = study::run(&study::Scenario::preset("belt-stick-slip").unwrap()).unwrap();
     let words = Figure::Velocity.summary(&belt);
-    assert!(words.starts_with("Over 2.000 s the tread runs at 0.1 m/s;"), "{words}");
+    assert!(
+        words.starts_with("Over 2.000 s the tread runs at 0.1 m/s;"),
+        "{words}"
+    );
     let paper = study::run(&study::Scenario::paper_cast_iron()).unwrap();
     let words = Figure::Velocity.summary(&paper);
-    assert!(words.starts_with("Over 2.832 s the wheel slows from 11.11 to 0.01 m/s;"), "{words}");
+    assert!(
+        words.starts_with("Over 2.832 s the wheel slows from 11.11 to 0.01 m/s;"),
+        "{words}"
+    );
 }
