@@ -138,13 +138,13 @@ pub(super) fn summary(r: &Results) -> String {
         Some(l) => {
             let b = &l.break_away.points;
             format!(
-                "LuGre at N = {:.4e} N: presliding moves the body {:.3e} m under 0.95 F_S; the break-away force goes from {:.4e} N to {:.4e} N as the rate rises from {:.3e} to {:.3e} N/s; the frictional-lag loops open with the frequency.",
-                l.normal_force_n,
-                l.presliding.peak_displacement_m,
-                b.first().map_or(0.0, |p| p.force_n),
-                b.last().map_or(0.0, |p| p.force_n),
-                b.first().map_or(0.0, |p| p.rate_n_s),
-                b.last().map_or(0.0, |p| p.rate_n_s),
+                "LuGre at N = {} N: presliding moves the body {} m under 0.95 F_S; the break-away force goes from {} N to {} N as the rate rises from {} to {} N/s; the frictional-lag loops open with the frequency.",
+                num(l.normal_force_n),
+                num(l.presliding.peak_displacement_m),
+                num(b.first().map_or(0.0, |p| p.force_n)),
+                num(b.last().map_or(0.0, |p| p.force_n)),
+                num(b.first().map_or(0.0, |p| p.rate_n_s)),
+                num(b.last().map_or(0.0, |p| p.rate_n_s)),
             )
         }
     }

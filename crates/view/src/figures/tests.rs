@@ -564,3 +564,15 @@ fn the_velocity_text_says_whether_the_tread_slows() {
         "{words}"
     );
 }
+
+#[test]
+fn the_lugre_laboratory_text_writes_plain_numbers() {
+    let r = study::run(&study::Scenario::preset("lugre-stick-slip").unwrap()).unwrap();
+    let words = Figure::LuGreLab.summary(&r);
+    // It wrote "N = 1.0000e0 N" and "from 1.4967e0 N".
+    assert!(
+        words.starts_with("LuGre at N = 1 N: presliding moves the body 0.0000448"),
+        "{words}"
+    );
+    assert!(!words.contains("e0 "), "{words}");
+}
