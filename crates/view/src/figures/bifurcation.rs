@@ -166,7 +166,7 @@ pub fn diagram_view<DB: DrawingBackend>(
     let yhi = yhi + 0.08 * (yhi - ylo);
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
-        .caption(caption, st.font(13.0))
+        .caption(caption, caption_font(root, caption, 13.0, st))
         .x_label_area_size(x_area(st))
         .y_label_area_size(y_area(root, (ylo, yhi), st)?)
         .build_cartesian_2d(xlo..xhi, ylo..yhi)

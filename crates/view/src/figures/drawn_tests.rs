@@ -323,3 +323,39 @@ fn no_two_labels_of_the_tick_type_overlap() {
     }
     assert!(faults.is_empty(), "{}", faults.join("\n"));
 }
+
+/// No text runs past a canvas's left or right edge, on a desktop plot or on a phone's
+/// (the spectrum's caption ran past both on a 370 px wide phone).
+#[test]
+fn no_text_runs_past_the_canvas() {
+    let mut faults = Vec::new();
+    for (name, r) in presets() {
+        for f in Figure::ALL {
+            for (size, scale) in [((800, 400), 1.0), ((640, 360), 1.0), ((740, 500), 2.0)] {
+                let st = Style {
+                    scale,
+                    ..Style::default()
+                };
+                let (rec, _) = record_styled(f, &r, size, &st);
+                if let Some(t) = rec
+                    .texts
+                    .iter()
+                    // The recorder's 0.6 font sizes a character err wide: a label
+                    // centred on an axis's last tick may pass the edge by 0.1 of one.
+                    .find(|t| {
+                        let slack = (0.1 * t.size).ceil() as i32;
+                        t.rect.x0 < -slack || t.rect.x1 > size.0 as i32 + slack
+                    })
+                {
+                    faults.push(format!(
+                        "{name} {} at {size:?} ×{scale}: {:?} at {:?}",
+                        f.id(),
+                        t.text,
+                        t.rect
+                    ));
+                }
+            }
+        }
+    }
+    assert!(faults.is_empty(), "{}", faults.join("\n"));
+}

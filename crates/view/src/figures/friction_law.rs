@@ -70,11 +70,12 @@ pub(super) fn draw<DB: DrawingBackend>(
                 .map(move |part| (part, c))
         })
         .collect();
+    let caption = format!("Friction law μ(v) at N = {t:.4} kN");
     let build = |top: f64| {
         root.fill(&WHITE).map_err(err)?;
         ChartBuilder::on(root)
             .margin(st.px(8.0))
-            .caption(format!("Friction law μ(v) at N = {t:.4} kN"), st.font(13.0))
+            .caption(&caption, caption_font(root, &caption, 13.0, st))
             .x_label_area_size(x_area(st))
             .y_label_area_size(y_area(root, (bottom, top), st)?)
             .build_cartesian_2d(0.0..vmax, bottom..top)

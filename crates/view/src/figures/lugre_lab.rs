@@ -24,7 +24,7 @@ fn panel<DB: DrawingBackend>(
     let (ylo, yhi) = range(lines.iter().flat_map(|l| l.0.iter().map(|p| p.1)));
     let mut chart = ChartBuilder::on(area)
         .margin(st.px(8.0))
-        .caption(title, st.font(12.0))
+        .caption(title, caption_font(area, title, 12.0, st))
         .x_label_area_size(x_area(st))
         .y_label_area_size(y_area(area, (ylo, yhi), st)?)
         .build_cartesian_2d(xlo..xhi, ylo..yhi)

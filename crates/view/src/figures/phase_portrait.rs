@@ -66,7 +66,7 @@ pub(super) fn draw<DB: DrawingBackend>(
         };
         let mut chart = ChartBuilder::on(area)
             .margin(st.px(8.0))
-            .caption(title, st.font(12.0))
+            .caption(title, caption_font(area, title, 12.0, st))
             .x_label_area_size(x_area(st))
             .y_label_area_size(y_area(area, (ylo, yhi), st)?)
             .build_cartesian_2d(xlo..xhi, ylo..yhi)

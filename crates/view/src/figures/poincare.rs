@@ -34,6 +34,9 @@ pub fn section_points(r: &Results) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// The plot's caption.
+const CAPTION: &str = "Poincaré section: y at each ẏ = 0 ↓, against the one before";
+
 /// (19) The return map of the section's points, coloured from the run's start (dark)
 /// to its end (bright).
 pub(super) fn draw<DB: DrawingBackend>(
@@ -57,10 +60,7 @@ pub(super) fn draw<DB: DrawingBackend>(
     let (lo, hi) = range(mm.iter().flat_map(|p| [p.0, p.1]));
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
-        .caption(
-            "Poincaré section: y at each ẏ = 0 ↓, against the one before",
-            st.font(13.0),
-        )
+        .caption(CAPTION, caption_font(root, CAPTION, 13.0, st))
         .x_label_area_size(x_area(st))
         .y_label_area_size(y_area(root, (lo, hi), st)?)
         .build_cartesian_2d(lo..hi, lo..hi)

@@ -39,17 +39,15 @@ pub(super) fn draw<DB: DrawingBackend>(
         .collect();
     let (xlo, xhi) = range(all.iter().map(|p| p.0).chain([0.0]));
     let (ylo, yhi) = range(all.iter().map(|p| p.1));
+    let caption = format!(
+        "Root locus over μ — μ_crit = {} (undamped {})",
+        mc.mu_critical.map_or("none".into(), |m| format!("{m:.4}")),
+        mc.mu_critical_undamped
+            .map_or("none".into(), |m| format!("{m:.4}"))
+    );
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
-        .caption(
-            format!(
-                "Root locus over μ — μ_crit = {} (undamped {})",
-                mc.mu_critical.map_or("none".into(), |m| format!("{m:.4}")),
-                mc.mu_critical_undamped
-                    .map_or("none".into(), |m| format!("{m:.4}"))
-            ),
-            st.font(13.0),
-        )
+        .caption(&caption, caption_font(root, &caption, 13.0, st))
         .x_label_area_size(x_area(st))
         .y_label_area_size(y_area(root, (ylo, yhi), st)?)
         .build_cartesian_2d(xlo..xhi, ylo..yhi)

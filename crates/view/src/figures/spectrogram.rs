@@ -48,16 +48,14 @@ pub(super) fn draw<DB: DrawingBackend>(
         .copied()
         .unwrap_or(0.0);
     let (t0, t1) = st.span(0.0, record_s.max(g.times_s[frames - 1] + 0.5 * g.hop_s));
+    let caption = format!(
+        "Spectrogram of the {} — window {:.0} ms, 80 dB scale",
+        r.scenario.spectrum_signal.label(),
+        g.window_s * 1e3
+    );
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
-        .caption(
-            format!(
-                "Spectrogram of the {} — window {:.0} ms, 80 dB scale",
-                r.scenario.spectrum_signal.label(),
-                g.window_s * 1e3
-            ),
-            st.font(13.0),
-        )
+        .caption(&caption, caption_font(root, &caption, 13.0, st))
         .x_label_area_size(x_area(st))
         .y_label_area_size(y_area(root, (0.0, f_top), st)?)
         .build_cartesian_2d(t0..t1, 0.0..f_top)

@@ -92,11 +92,17 @@ pub(super) fn draw<DB: DrawingBackend>(
         ("analysed (detrend, Hann, padded)", BLUE),
         ("compensator modes ± margin", RED),
     ];
-    let plot_h = plot_height(root, &title, &st.font(13.0), st.px(8.0), x_area(st))?;
+    let plot_h = plot_height(
+        root,
+        &title,
+        &caption_font(root, &title, 13.0, st),
+        st.px(8.0),
+        x_area(st),
+    )?;
     let mut builder = ChartBuilder::on(root);
     builder
         .margin(st.px(8.0))
-        .caption(title, st.font(13.0))
+        .caption(&title, caption_font(root, &title, 13.0, st))
         .x_label_area_size(x_area(st))
         .y_label_area_size(st.px(56.0));
     let floor = top * 1e-7;
@@ -148,12 +154,21 @@ pub(super) fn draw<DB: DrawingBackend>(
                 $chart
                     .draw_series(std::iter::once(PathElement::new(line, st.line(RED, 1.0))))
                     .map_err(err)?;
-                $chart
-                    .draw_series(std::iter::once(Text::new(
-                        format!("mode {} {:.0} Hz", m.index, m.frequency_hz),
-                        (m.frequency_hz, $yhi),
-                        st.font(10.0).color(&RED),
-                    )))
+                // Right of its line, or left of it where it would run past the plot.
+                let words = format!("mode {} {:.0} Hz", m.index, m.frequency_hz);
+                let font = st.font(10.0).color(&RED);
+                let (x, y) = $chart.backend_coord(&(m.frequency_hz, $yhi));
+                let w = root
+                    .estimate_text_size(&words, &font)
+                    .map_or(0, |(w, _)| w as i32);
+                let right = $chart.plotting_area().get_pixel_range().0.end;
+                let x = if x + w > right {
+                    x - w - st.px(2.0) as i32
+                } else {
+                    x
+                };
+                let base = root.get_base_pixel();
+                root.draw(&Text::new(words, (x - base.0, y - base.1), font))
                     .map_err(err)?;
             }
             let (raw, ana) = (clamp(raw), clamp(ana));

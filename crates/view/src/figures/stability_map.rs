@@ -128,7 +128,7 @@ pub fn stability_map_view<DB: DrawingBackend>(
     let (fx, fy) = (fmt_axis(logx), fmt_axis(logy));
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
-        .caption(caption, st.font(13.0))
+        .caption(caption, caption_font(root, caption, 13.0, st))
         .x_label_area_size(x_area(st))
         .y_label_area_size(st.px(56.0))
         .build_cartesian_2d(ulo..uhi, wlo..whi)

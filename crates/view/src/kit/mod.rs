@@ -203,6 +203,26 @@ pub fn decimate(x: &[f64], y: &[f64], x0: f64, x1: f64, columns: usize) -> Vec<(
     out
 }
 
+/// A caption's font: `size` [px at scale 1], made smaller — to 0.6 of it at most —
+/// where the caption `text` would be wider than `area` within its margins (on a phone
+/// the spectrum's caption ran past both edges of its canvas).
+pub(crate) fn caption_font<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    text: &str,
+    size: f64,
+    st: &Style,
+) -> TextStyle<'static> {
+    let font = st.font(size);
+    let room = f64::from(area.dim_in_pixel().0) - 2.0 * f64::from(st.px(8.0));
+    let wide = area
+        .estimate_text_size(text, &font)
+        .map_or(0.0, |(w, _)| f64::from(w));
+    if wide <= room || wide <= 0.0 {
+        return font;
+    }
+    st.font(size * (room / wide).max(0.6))
+}
+
 /// Height [px] of an x axis's label area: the ticks, a row of tick labels and, in a
 /// row of its own below them, the axis title.
 pub(crate) fn x_area(st: &Style) -> u32 {
@@ -381,12 +401,31 @@ pub(crate) fn note<DB: DrawingBackend>(
     text: &str,
     st: &Style,
 ) -> Result<Drawn, PlotError> {
-    root.draw(&Text::new(
-        text.to_owned(),
-        (st.px(12.0) as i32, st.px(20.0) as i32),
-        st.font(12.0),
-    ))
-    .map_err(err)?;
+    // Word-wrapped to the canvas's width (on a phone one line ran past its edge).
+    let font = st.font(12.0);
+    let (x0, room) = (
+        st.px(12.0) as i32,
+        root.dim_in_pixel().0 as i32 - 2 * st.px(12.0) as i32,
+    );
+    let fits = |line: &str| {
+        root.estimate_text_size(line, &font)
+            .map_or(true, |(w, _)| w as i32 <= room)
+    };
+    let mut lines: Vec<String> = Vec::new();
+    for word in text.split_whitespace() {
+        match lines.last_mut() {
+            Some(line) if fits(&format!("{line} {word}")) => {
+                line.push(' ');
+                line.push_str(word);
+            }
+            _ => lines.push(word.to_owned()),
+        }
+    }
+    for (i, line) in lines.into_iter().enumerate() {
+        let y = st.px(20.0) as i32 + i as i32 * st.px(17.0) as i32;
+        root.draw(&Text::new(line, (x0, y), font.clone()))
+            .map_err(err)?;
+    }
     done(root)
 }
 
