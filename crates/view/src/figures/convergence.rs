@@ -54,11 +54,14 @@ pub(super) fn draw<DB: DrawingBackend>(
     // Label the meshes that were computed, not every log tick: they are the axis's key
     // points (plotters' own log ticks, 1–9, 10–90, …, left 16, 32 and 64 without a
     // label; a stepped rod's first mesh is its segment count, 3 or 5).
+    let ny = label_counts(&chart, st)?.1;
+    let ty = ticks::Ticks::with_labels(a_lo, a_hi, ny);
     chart
         .configure_mesh()
+        .y_labels(ny)
         .x_desc("elements (log)")
         .y_desc("f₁ [Hz]")
-        .y_label_formatter(&|v| ticks::Ticks::new(a_lo, a_hi).label(*v))
+        .y_label_formatter(&|v| ty.label(*v))
         .x_label_formatter(&|v| {
             if meshes.iter().any(|m| (m - v).abs() < 1e-6) {
                 format!("{v:.0}")

@@ -3,6 +3,9 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+/// The lower panel's caption.
+const NORMAL: &str = "Normal force N = max(0, N₀ + k_c y)";
+
 use crate::kit::table::*;
 use crate::kit::*;
 use crate::kit::{BLUE, GREEN};
@@ -69,7 +72,7 @@ pub(super) fn draw<DB: DrawingBackend>(
     let (nlo, nhi) = range(col(CoupledColumn::Normal).iter().copied());
     let mut chart = ChartBuilder::on(&halves[1])
         .margin(st.px(8.0))
-        .caption("Normal force N = max(0, N₀ + k_c y)", st.font(12.0))
+        .caption(NORMAL, caption_font(&halves[1], NORMAL, 12.0, st))
         .x_label_area_size(x_area(st))
         .y_label_area_size(y_area(root, (nlo, nhi), st)?)
         .build_cartesian_2d(t0..t1, nlo..nhi)

@@ -282,6 +282,33 @@ fn a_measured_table_s_points_are_drawn_over_the_operating_point_s_path() {
     );
 }
 
+/// Every preset's results, and the paper's block with the solid compensator model
+/// (whose figures no preset draws).
+fn layout_cases() -> Vec<(&'static str, Results)> {
+    let mut solid = study::Scenario::paper_cast_iron();
+    solid.compensator_model = study::scenario::CompensatorModel::Solid;
+    let mut cases = presets();
+    cases.push(("paper-solid", study::run(&solid).unwrap()));
+    cases
+}
+
+/// The sizes [px] and styles the layout tests draw at: two desktop plots, with the
+/// spectrum's amplitude on a log and on a linear axis, and a phone's 370 × 250 px
+/// canvas at twice the type.
+fn layout_styles() -> Vec<((u32, u32), Style)> {
+    let st = |scale: f64, log_amplitude: bool| Style {
+        scale,
+        log_amplitude,
+        ..Style::default()
+    };
+    vec![
+        ((800, 400), st(1.0, true)),
+        ((800, 400), st(1.0, false)),
+        ((640, 360), st(1.0, true)),
+        ((740, 500), st(2.0, false)),
+    ]
+}
+
 /// No two texts of the tick labels' type overlap — the tick labels, and the labels of
 /// the spectrum's peaks — on a desktop plot and on a phone's (a 370 × 250 px canvas at
 /// twice the type): a fixed count of eleven labels piled up a phone's velocity axis,
@@ -290,13 +317,10 @@ fn a_measured_table_s_points_are_drawn_over_the_operating_point_s_path() {
 #[test]
 fn no_two_labels_of_the_tick_type_overlap() {
     let mut faults = Vec::new();
-    for (name, r) in presets() {
+    for (name, r) in layout_cases() {
         for f in Figure::ALL {
-            for (size, scale) in [((800, 400), 1.0), ((640, 360), 1.0), ((740, 500), 2.0)] {
-                let st = Style {
-                    scale,
-                    ..Style::default()
-                };
+            for (size, st) in layout_styles() {
+                let scale = st.scale;
                 let (rec, _) = record_styled(f, &r, size, &st);
                 let ticks: Vec<&crate::kit::record::Txt> = rec
                     .texts
@@ -324,18 +348,15 @@ fn no_two_labels_of_the_tick_type_overlap() {
     assert!(faults.is_empty(), "{}", faults.join("\n"));
 }
 
-/// No text runs past a canvas's left or right edge, on a desktop plot or on a phone's
-/// (the spectrum's caption ran past both on a 370 px wide phone).
+/// No text runs past a canvas's edges, on a desktop plot or on a phone's (the
+/// spectrum's caption ran past both sides on a 370 px wide phone).
 #[test]
 fn no_text_runs_past_the_canvas() {
     let mut faults = Vec::new();
-    for (name, r) in presets() {
+    for (name, r) in layout_cases() {
         for f in Figure::ALL {
-            for (size, scale) in [((800, 400), 1.0), ((640, 360), 1.0), ((740, 500), 2.0)] {
-                let st = Style {
-                    scale,
-                    ..Style::default()
-                };
+            for (size, st) in layout_styles() {
+                let scale = st.scale;
                 let (rec, _) = record_styled(f, &r, size, &st);
                 if let Some(t) = rec
                     .texts
@@ -344,7 +365,10 @@ fn no_text_runs_past_the_canvas() {
                     // centred on an axis's last tick may pass the edge by 0.1 of one.
                     .find(|t| {
                         let slack = (0.1 * t.size).ceil() as i32;
-                        t.rect.x0 < -slack || t.rect.x1 > size.0 as i32 + slack
+                        t.rect.x0 < -slack
+                            || t.rect.x1 > size.0 as i32 + slack
+                            || t.rect.y0 < 0
+                            || t.rect.y1 > size.1 as i32
                     })
                 {
                     faults.push(format!(

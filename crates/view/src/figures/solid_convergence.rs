@@ -20,15 +20,16 @@ pub(super) fn draw<DB: DrawingBackend>(
         return Ok(Drawn::default());
     };
     let (title, body) = root.split_vertically(st.px(22.0));
+    let caption = format!(
+        "Solid model: mesh convergence down to h = {} mm ({} DOF)",
+        fmt_mm(sr.mesh_mm),
+        sr.dof
+    );
     title
         .draw(&Text::new(
-            format!(
-                "Solid model: mesh convergence down to h = {} mm ({} DOF)",
-                fmt_mm(sr.mesh_mm),
-                sr.dof
-            ),
+            caption.clone(),
             (st.px(8.0) as i32, st.px(4.0) as i32),
-            st.font(13.0),
+            caption_font(root, &caption, 13.0, st),
         ))
         .map_err(err)?;
     let panels = body.split_evenly((1, 3));
@@ -74,7 +75,7 @@ pub(super) fn draw<DB: DrawingBackend>(
             .map_err(err)?;
         chart
             .configure_mesh()
-            .x_desc("h [mm] (log)")
+            .x_desc("h [mm]")
             .y_desc(y_desc)
             .x_labels(4)
             .y_labels(4)
@@ -105,8 +106,9 @@ pub(super) fn draw<DB: DrawingBackend>(
         if beam.is_some() {
             entries.push(("beam", RED));
         }
+        // The plotting area's pixels are the root's (a panel's own origin is not 0).
         legend(
-            panel,
+            root,
             chart.plotting_area().get_pixel_range(),
             &entries,
             Corner::UpperRight,

@@ -47,11 +47,12 @@ pub(super) fn draw<DB: DrawingBackend>(
         mm(scale_m)
     );
     let (title, body) = root.split_vertically(st.px(22.0));
+    let font = caption_font(root, &caption, 13.0, st);
     title
         .draw(&Text::new(
             caption,
             (st.px(8.0) as i32, st.px(4.0) as i32),
-            st.font(13.0),
+            font,
         ))
         .map_err(err)?;
     let (left, right) = body.split_horizontally(body.dim_in_pixel().0 / 2);
@@ -136,7 +137,7 @@ pub(super) fn draw<DB: DrawingBackend>(
         .y_label_area_size(y_area(root, (y_lo, y_hi), st)?)
         .build_cartesian_2d(x_lo..x_hi, y_lo..y_hi)
         .map_err(err)?;
-    axes(&mut chart, "z + y/2 [mm] (oblique)", "x + 0.35 y [mm]", st)?;
+    axes(&mut chart, "z + y/2 [mm]", "x + 0.35 y [mm]", st)?;
     for l in lines {
         chart
             .draw_series(LineSeries::new(l, st.line(BLUE, 1.0)))

@@ -198,13 +198,6 @@ pub(super) fn draw<DB: DrawingBackend>(
                         BLUE.filled(),
                     )))
                     .map_err(err)?;
-                $chart
-                    .draw_series(std::iter::once(Text::new(
-                        format!(" analysed peak {:.2} Hz", p.freq_hz),
-                        (p.freq_hz, p.amplitude.max(floor)),
-                        st.font(11.0).color(&BLUE),
-                    )))
-                    .map_err(err)?;
             }
             let rp = &sp.raw_peak;
             $chart
@@ -224,28 +217,51 @@ pub(super) fn draw<DB: DrawingBackend>(
             } else {
                 format!(" raw peak {:.2} Hz", rp.freq_hz)
             };
-            // Where both peaks lie together (a belt's stick–slip: both at its 3.00 Hz),
-            // the raw peak's label goes a line below the analysed one's, not over it.
+            // The peaks' labels, right of their markers, kept inside the plot (above the
+            // marker where a peak lies at the axis's foot, as a linear amplitude's does);
+            // where both peaks lie together (a belt's stick–slip: both at its 3.00 Hz),
+            // the raw peak's label goes a line below the analysed one's, or above it.
             let font = st.font(11.0);
+            let plot = $chart.plotting_area().get_pixel_range();
+            let gap = st.px(2.0) as i32;
             let at = |f: f64, a: f64, text: &str| {
                 let (x, y) = $chart.backend_coord(&(f, a.max(floor)));
                 let (w, h) = root.estimate_text_size(text, &font).unwrap_or((0, 0));
-                crate::kit::labels::Rect::at(x, y, w as i32, h as i32)
+                let mut b = crate::kit::labels::Rect::at(x, y, w as i32, h as i32);
+                if b.y1 > plot.1.end {
+                    b = b.shift(0, -(b.height() + 3 * gap));
+                }
+                if b.x1 > plot.0.end {
+                    b = b.shift(plot.0.end - b.x1, 0);
+                }
+                b
             };
-            let raw_box = at(rp.freq_hz, rp.amplitude, &tag);
-            let clash = sp.peaks.first().is_some_and(|p| {
-                let text = format!(" analysed peak {:.2} Hz", p.freq_hz);
-                at(p.freq_hz, p.amplitude, &text).overlaps(&raw_box)
-            });
             let base = root.get_base_pixel();
-            let below = if clash {
-                raw_box.height() + st.px(2.0) as i32
-            } else {
-                0
-            };
+            let analysed = sp.peaks.first().map(|p| {
+                let text = format!(" analysed peak {:.2} Hz", p.freq_hz);
+                (at(p.freq_hz, p.amplitude, &text), text)
+            });
+            let mut raw_box = at(rp.freq_hz, rp.amplitude, &tag);
+            if let Some((a, text)) = &analysed {
+                if a.overlaps(&raw_box) {
+                    let h = raw_box.height();
+                    let dy = if a.y1 + gap + h <= plot.1.end {
+                        a.y1 + gap - raw_box.y0
+                    } else {
+                        a.y0 - gap - h - raw_box.y0
+                    };
+                    raw_box = raw_box.shift(0, dy);
+                }
+                root.draw(&Text::new(
+                    text.clone(),
+                    (a.x0 - base.0, a.y0 - base.1),
+                    font.clone().color(&BLUE),
+                ))
+                .map_err(err)?;
+            }
             root.draw(&Text::new(
                 tag,
-                (raw_box.x0 - base.0, raw_box.y0 - base.1 + below),
+                (raw_box.x0 - base.0, raw_box.y0 - base.1),
                 font.clone(),
             ))
             .map_err(err)?;

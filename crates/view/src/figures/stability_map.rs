@@ -133,8 +133,11 @@ pub fn stability_map_view<DB: DrawingBackend>(
         .y_label_area_size(st.px(56.0))
         .build_cartesian_2d(ulo..uhi, wlo..whi)
         .map_err(err)?;
+    let (lx, ly) = label_counts(&chart, st)?;
     chart
         .configure_mesh()
+        .x_labels(lx)
+        .y_labels(ly)
         .x_desc(axis_title(&view.x, logx))
         .y_desc(axis_title(&view.y, logy))
         .x_label_formatter(&fx)

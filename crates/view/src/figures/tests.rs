@@ -276,7 +276,7 @@ fn the_solid_plots_draw_the_solid_or_say_why_not() {
     let r = study::run(&s).unwrap();
     let svg = svg_of("solid-convergence", &r);
     for l in [
-        "h [mm] (log)",
+        "h [mm]",
         "f bending [Hz]",
         "f torsion [Hz]",
         "f axial [Hz]",

@@ -203,7 +203,7 @@ pub fn decimate(x: &[f64], y: &[f64], x0: f64, x1: f64, columns: usize) -> Vec<(
     out
 }
 
-/// A caption's font: `size` [px at scale 1], made smaller — to 0.6 of it at most —
+/// A caption's font: `size` [px at scale 1], made smaller — to half of it at most —
 /// where the caption `text` would be wider than `area` within its margins (on a phone
 /// the spectrum's caption ran past both edges of its canvas).
 pub(crate) fn caption_font<DB: DrawingBackend>(
@@ -220,7 +220,7 @@ pub(crate) fn caption_font<DB: DrawingBackend>(
     if wide <= room || wide <= 0.0 {
         return font;
     }
-    st.font(size * (room / wide).max(0.6))
+    st.font(size * (room / wide).max(0.5))
 }
 
 /// Height [px] of an x axis's label area: the ticks, a row of tick labels and, in a
@@ -302,8 +302,12 @@ where
     for v in RangedCoordf64::from(xr).key_points(ticks::MAX_TICKS - 1) {
         widest = widest.max(area.estimate_text_size(&t.label(v), &font).map_err(err)?.0);
     }
+    // plotters may take a step just over span / (n + 1) for n labels, which sets them
+    // w / (n + 1) apart: one label fewer than fit keeps each its room.
     Ok((
-        ticks::label_count(w, f64::from(widest) + em),
+        ticks::label_count(w, f64::from(widest) + em)
+            .saturating_sub(1)
+            .max(2),
         ticks::label_count(h, ticks::Y_LABEL_PITCH * em),
     ))
 }

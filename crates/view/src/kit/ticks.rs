@@ -115,7 +115,7 @@ mod tests {
 
     /// The labels plotters' own ticks get on an axis over [`lo`, `hi`].
     fn labels(lo: f64, hi: f64, n: usize) -> Vec<String> {
-        let t = Ticks::new(lo, hi);
+        let t = Ticks::with_labels(lo, hi, n);
         RangedCoordf64::from(lo..hi)
             .key_points(n)
             .into_iter()
@@ -140,9 +140,10 @@ mod tests {
             (1e-3, 1.9e-3),
         ];
         for (lo, hi) in cases {
-            for n in [4, 6, 10, 11] {
+            for n in 2..=11 {
                 let l = labels(lo, hi, n);
-                assert!(l.len() >= 2, "{lo}..{hi}: {l:?}");
+                // plotters may give two or three labels' room a single tick.
+                assert!(l.len() >= 2 || n < 4, "{lo}..{hi} ({n}): {l:?}");
                 assert!(
                     l.windows(2).all(|w| w[0] != w[1]),
                     "{lo}..{hi} ({n}): {l:?}"
