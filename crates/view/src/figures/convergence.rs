@@ -33,18 +33,13 @@ pub(super) fn draw<DB: DrawingBackend>(
             .with_key_points(meshes.clone())
     };
     let caption = "Mesh convergence of modes 1 and 2";
-    let plot_h = plot_height(
-        root,
-        caption,
-        &caption_font(root, caption, 13.0, st),
-        st.px(8.0),
-        x_area(st),
-    )?;
+    let cap_font = caption_font(root, caption, 13.0, st);
+    let plot_h = plot_height(root, caption, &cap_font, st.px(8.0), x_area(st))?;
     let a_hi = legend_room(root, &entries, (a_lo, a_hi), plot_h, st)?;
     let b_hi = legend_room(root, &entries, (b_lo, b_hi), plot_h, st)?;
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
-        .caption(caption, caption_font(root, caption, 13.0, st))
+        .caption(caption, cap_font.clone())
         .x_label_area_size(x_area(st))
         .y_label_area_size(y_area(root, (a_lo, a_hi), st)?)
         .right_y_label_area_size(y_area(root, (b_lo, b_hi), st)?)

@@ -42,17 +42,12 @@ pub(super) fn draw<DB: DrawingBackend>(
     let (lo, hi) = range(x.iter().chain(&y).copied());
     let entries = [("x tangential", BLUE), ("y normal", ORANGE)];
     let caption = "Displacements from the disturbance";
-    let plot_h = plot_height(
-        &halves[0],
-        caption,
-        &caption_font(&halves[0], caption, 12.0, st),
-        st.px(8.0),
-        x_area(st),
-    )?;
+    let cap_font = caption_font(&halves[0], caption, 12.0, st);
+    let plot_h = plot_height(&halves[0], caption, &cap_font, st.px(8.0), x_area(st))?;
     let hi = legend_room(root, &entries, (lo, hi), plot_h, st)?;
     let mut chart = ChartBuilder::on(&halves[0])
         .margin(st.px(8.0))
-        .caption(caption, caption_font(&halves[0], caption, 12.0, st))
+        .caption(caption, cap_font.clone())
         .x_label_area_size(x_area(st))
         .y_label_area_size(y_area(root, (lo, hi), st)?)
         .build_cartesian_2d(t0..t1, lo..hi)

@@ -309,6 +309,29 @@ fn layout_styles() -> Vec<((u32, u32), Style)> {
     ]
 }
 
+/// The first fault `check` finds in each figure of every [`layout_cases`] drawn at
+/// every [`layout_styles`] (given the record, the type's scale and the canvas's size
+/// [px]), named by case,
+/// figure and size.
+fn layout_faults(check: impl Fn(&Record, f64, (u32, u32)) -> Option<String>) -> Vec<String> {
+    let mut faults = Vec::new();
+    for (name, r) in layout_cases() {
+        for f in Figure::ALL {
+            for (size, st) in layout_styles() {
+                let (rec, _) = record_styled(f, &r, size, &st);
+                if let Some(fault) = check(&rec, st.scale, size) {
+                    faults.push(format!(
+                        "{name} {} at {size:?} ×{}: {fault}",
+                        f.id(),
+                        st.scale
+                    ));
+                }
+            }
+        }
+    }
+    faults
+}
+
 /// No two texts of the tick labels' type overlap — the tick labels, and the labels of
 /// the spectrum's peaks — on a desktop plot and on a phone's (a 370 × 250 px canvas at
 /// twice the type): a fixed count of eleven labels piled up a phone's velocity axis,
@@ -316,35 +339,20 @@ fn layout_styles() -> Vec<((u32, u32), Style)> {
 /// other.
 #[test]
 fn no_two_labels_of_the_tick_type_overlap() {
-    let mut faults = Vec::new();
-    for (name, r) in layout_cases() {
-        for f in Figure::ALL {
-            for (size, st) in layout_styles() {
-                let scale = st.scale;
-                let (rec, _) = record_styled(f, &r, size, &st);
-                let ticks: Vec<&crate::kit::record::Txt> = rec
-                    .texts
-                    .iter()
-                    .filter(|t| {
-                        (t.size - TICK_PT * scale).abs() < 1e-9 && !t.text.trim().is_empty()
-                    })
-                    .collect();
-                for (i, a) in ticks.iter().enumerate() {
-                    if let Some(b) = ticks[i + 1..].iter().find(|b| a.rect.overlaps(&b.rect)) {
-                        faults.push(format!(
-                            "{name} {} at {size:?} ×{scale}: tick labels {:?} {:?} and {:?} {:?} overlap",
-                            f.id(),
-                            a.text,
-                            a.rect,
-                            b.text,
-                            b.rect
-                        ));
-                        break;
-                    }
-                }
-            }
-        }
-    }
+    let faults = layout_faults(|rec, scale, _| {
+        let ticks: Vec<&crate::kit::record::Txt> = rec
+            .texts
+            .iter()
+            .filter(|t| (t.size - TICK_PT * scale).abs() < 1e-9 && !t.text.trim().is_empty())
+            .collect();
+        ticks.iter().enumerate().find_map(|(i, a)| {
+            let b = ticks[i + 1..].iter().find(|b| a.rect.overlaps(&b.rect))?;
+            Some(format!(
+                "tick labels {:?} {:?} and {:?} {:?} overlap",
+                a.text, a.rect, b.text, b.rect
+            ))
+        })
+    });
     assert!(faults.is_empty(), "{}", faults.join("\n"));
 }
 
@@ -352,34 +360,17 @@ fn no_two_labels_of_the_tick_type_overlap() {
 /// spectrum's caption ran past both sides on a 370 px wide phone).
 #[test]
 fn no_text_runs_past_the_canvas() {
-    let mut faults = Vec::new();
-    for (name, r) in layout_cases() {
-        for f in Figure::ALL {
-            for (size, st) in layout_styles() {
-                let scale = st.scale;
-                let (rec, _) = record_styled(f, &r, size, &st);
-                if let Some(t) = rec
-                    .texts
-                    .iter()
-                    // The recorder's 0.6 font sizes a character err wide: a label
-                    // centred on an axis's last tick may pass the edge by 0.1 of one.
-                    .find(|t| {
-                        let slack = (0.1 * t.size).ceil() as i32;
-                        t.rect.x0 < -slack
-                            || t.rect.x1 > size.0 as i32 + slack
-                            || t.rect.y0 < 0
-                            || t.rect.y1 > size.1 as i32
-                    })
-                {
-                    faults.push(format!(
-                        "{name} {} at {size:?} ×{scale}: {:?} at {:?}",
-                        f.id(),
-                        t.text,
-                        t.rect
-                    ));
-                }
-            }
-        }
-    }
+    let faults = layout_faults(|rec, _, (w, h)| {
+        let (w, h) = (w as i32, h as i32);
+        rec.texts
+            .iter()
+            // The recorder's 0.6 font sizes a character err wide: a label centred on
+            // an axis's last tick may pass the edge by 0.1 of one.
+            .find(|t| {
+                let slack = (0.1 * t.size).ceil() as i32;
+                t.rect.x0 < -slack || t.rect.x1 > w + slack || t.rect.y0 < 0 || t.rect.y1 > h
+            })
+            .map(|t| format!("{:?} at {:?}", t.text, t.rect))
+    });
     assert!(faults.is_empty(), "{}", faults.join("\n"));
 }

@@ -27,18 +27,13 @@ pub(super) fn draw<DB: DrawingBackend>(
     let (f_top, m_top) = (fhi, mhi);
     let entries = [("F_u (left axis)", BLUE), ("μ (right axis)", ORANGE)];
     let caption = "Friction force F_u and coefficient μ";
-    let plot_h = plot_height(
-        root,
-        caption,
-        &caption_font(root, caption, 14.0, st),
-        st.px(8.0),
-        x_area(st),
-    )?;
+    let cap_font = caption_font(root, caption, 14.0, st);
+    let plot_h = plot_height(root, caption, &cap_font, st.px(8.0), x_area(st))?;
     let fhi = legend_room(root, &entries, (flo, fhi), plot_h, st)?;
     let mhi = legend_room(root, &entries, (mlo, mhi), plot_h, st)?;
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
-        .caption(caption, caption_font(root, caption, 14.0, st))
+        .caption(caption, cap_font.clone())
         .x_label_area_size(x_area(st))
         .y_label_area_size(y_area(root, (flo, fhi), st)?)
         .right_y_label_area_size(y_area(root, (mlo, mhi), st)?)

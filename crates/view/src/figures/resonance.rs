@@ -70,17 +70,12 @@ pub(super) fn draw<DB: DrawingBackend>(
     );
     // The mode lines span the plot's width, so the legend gets a band of its own above
     // the harmonics (and the mode labels hang from the lines' tops, beside it).
-    let plot_h = plot_height(
-        root,
-        &caption,
-        &caption_font(root, &caption, 13.0, st),
-        st.px(8.0),
-        x_area(st),
-    )?;
+    let cap_font = caption_font(root, &caption, 13.0, st);
+    let plot_h = plot_height(root, &caption, &cap_font, st.px(8.0), x_area(st))?;
     let top = legend_room(root, &entries, (0.0, 5.0), plot_h, st)?;
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
-        .caption(&caption, caption_font(root, &caption, 13.0, st))
+        .caption(&caption, cap_font.clone())
         .x_label_area_size(x_area(st))
         .y_label_area_size(y_area(root, (0.0, 5.0), st)?)
         .build_cartesian_2d((lo..hi).log_scale(), 0.0..top)

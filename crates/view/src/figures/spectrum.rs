@@ -92,17 +92,12 @@ pub(super) fn draw<DB: DrawingBackend>(
         ("analysed (detrend, Hann, padded)", BLUE),
         ("compensator modes ± margin", RED),
     ];
-    let plot_h = plot_height(
-        root,
-        &title,
-        &caption_font(root, &title, 13.0, st),
-        st.px(8.0),
-        x_area(st),
-    )?;
+    let cap_font = caption_font(root, &title, 13.0, st);
+    let plot_h = plot_height(root, &title, &cap_font, st.px(8.0), x_area(st))?;
     let mut builder = ChartBuilder::on(root);
     builder
         .margin(st.px(8.0))
-        .caption(&title, caption_font(root, &title, 13.0, st))
+        .caption(&title, cap_font.clone())
         .x_label_area_size(x_area(st))
         .y_label_area_size(st.px(56.0));
     let floor = top * 1e-7;

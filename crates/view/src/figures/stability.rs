@@ -35,17 +35,12 @@ pub(super) fn draw<DB: DrawingBackend>(
         "Growth rate σ(t) of sliding — {:.1} e-folds in the stop",
         stab.e_folds
     );
-    let plot_h = plot_height(
-        root,
-        &caption,
-        &caption_font(root, &caption, 13.0, st),
-        st.px(8.0),
-        x_area(st),
-    )?;
+    let cap_font = caption_font(root, &caption, 13.0, st);
+    let plot_h = plot_height(root, &caption, &cap_font, st.px(8.0), x_area(st))?;
     let hi = legend_room(root, &entries, (lo, hi), plot_h, st)?;
     let mut chart = ChartBuilder::on(root)
         .margin(st.px(8.0))
-        .caption(&caption, caption_font(root, &caption, 13.0, st))
+        .caption(&caption, cap_font.clone())
         .x_label_area_size(x_area(st))
         .y_label_area_size(y_area(root, (lo, hi), st)?)
         .build_cartesian_2d(span.0..span.1, lo..hi)

@@ -51,20 +51,15 @@ pub(super) fn draw<DB: DrawingBackend>(
         } else {
             "Block velocity ẏ"
         };
-        let plot_h = plot_height(
-            half,
-            caption,
-            &caption_font(half, caption, 12.0, st),
-            st.px(6.0),
-            x_area(st),
-        )?;
+        let cap_font = caption_font(half, caption, 12.0, st);
+        let plot_h = plot_height(half, caption, &cap_font, st.px(6.0), x_area(st))?;
         // The first stick's marker stops at the data's top: the room above is the
         // legend's, and a late stick would otherwise run through it.
         let data_hi = hi;
         let hi = legend_room(root, &entries, (lo, hi), plot_h, st)?;
         let mut chart = ChartBuilder::on(half)
             .margin(st.px(6.0))
-            .caption(caption, caption_font(half, caption, 12.0, st))
+            .caption(caption, cap_font.clone())
             .x_label_area_size(x_area(st))
             .y_label_area_size(y_area(root, (lo, hi), st)?)
             .build_cartesian_2d(span.0..span.1, lo..hi)
