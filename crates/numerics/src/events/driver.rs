@@ -4,7 +4,7 @@
 //! segments  [0, κ₁], [κ₁, κ₂], …, [κ_m, T)      κ = the model's kinks in (0, T)
 //! in each, DOPRI5 [1] on y' = f_p(t, y); after every accepted step [t₀, t₀+h]:
 //!   for each event i of phase p, h_i(t) = s_i · g_i(t, y_dense(t)):
-//!     armed:    prove the step free of zeros, or probe, guard and bisect   (locate.rs)
+//!     armed:    prove the step free of zeros, or probe, guard and bracket  (locate.rs)
 //!     disarmed: scan 64 probes; arm where h > ν, or fire where h < −ν first
 //!   the earliest zero fires: Switch(q) → restart at t_e in phase q with a fresh
 //!   initial step, Stop → end the run, Record → note it and go on
@@ -26,7 +26,7 @@
 //! With a model whose events never fire before a stop, the driver takes exactly the
 //! steps of `block::simulate` and samples the same values (the friction oscillator's
 //! `Contact::StopAtStick` relies on it): the zero-free test, the quarter probes and
-//! the bisection are those of `block.rs`, the guard only adds probes.
+//! the bracketing are those of `block.rs`, the guard only adds probes.
 //!
 //! References:
 //! 1. E. Hairer, S. P. Nørsett, G. Wanner, *Solving Ordinary Differential Equations I*,
@@ -69,7 +69,7 @@ impl<P> PhaseInterval<P> {
 pub struct EventRecord<P> {
     /// Located time [s] (the upper end of the final bracket, where s·g ≤ 0).
     pub t_s: f64,
-    /// Width of the final bisection bracket [s].
+    /// Width of the final bracket [s] (one ulp, or 0 where g was at zero).
     pub bracket_s: f64,
     /// Event name.
     pub name: &'static str,

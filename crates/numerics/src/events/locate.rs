@@ -9,7 +9,7 @@
 //!   1. zero-free if min(h(t₀), h(t₁)) > B, B = Σ |w_j| chord_deviation_bound(j)
 //!   2. else probe the quarters; split a quarter [a, b] with no sign change while
 //!      min(h(a), h(b)) ≤ 2 B L² (L = (b − a)/h, |d²h/dθ²| ≤ 16 B)
-//!   3. bisect the first bracket h(lo) > 0 ≥ h(hi) to one ulp                [2]
+//!   3. close the first bracket h(lo) > 0 ≥ h(hi) to one ulp (Illinois)     [2, 3]
 //! disarmed (right after a restart, where g is at zero):
 //!   probe the step at 64 points; arm at the first probe with h > ν and continue
 //!   as armed from there — but a probe with h < −ν before that means the state has
@@ -32,6 +32,8 @@
 //!    2nd ed., Springer 1993, §II.6 (dense output).
 //! 2. L. F. Shampine, I. Gladwell, R. W. Brankin, "Reliable solution of special event
 //!    location problems for ODEs", ACM TOMS 17 (1991) 11–25.
+//! 3. M. Dowell, P. Jarratt, "A modified regula falsi method for computing the root
+//!    of an equation", BIT 11 (1971) 168–174 (the Illinois method).
 
 use super::{Direction, EventShape};
 use crate::ode::{DenseStep, Options};
@@ -48,17 +50,60 @@ const GUARD_BUDGET: usize = 256;
 /// One event's zero in a step: (time, bracket width).
 pub(super) type Zero = (f64, f64);
 
-/// Bisection of h on [lo, hi] with h(lo) > 0 ≥ h(hi), to one ulp.
-pub(super) fn bisect(h: &mut dyn FnMut(f64) -> f64, mut lo: f64, mut hi: f64) -> Zero {
-    for _ in 0..200 {
+/// One end of a bracket: (t, h(t)).
+pub(super) type End = (f64, f64);
+
+/// The zero of h on [lo, hi], h(lo) > 0 ≥ h(hi), bracketed to one ulp: the upper
+/// end of the last bracket and its width. Illinois false position [3] — the secant
+/// of the bracket's ends, the value kept at an end that stays twice halved — with a
+/// bisection wherever two steps have not halved the bracket, so that it never takes
+/// more than about three times bisection's evaluations, and on a smooth h about a
+/// quarter of them (10 against 40 at a brake's events). Every point it keeps is
+/// evaluated: h(lo) > 0 ≥ h(hi) holds throughout, as in bisection.
+pub(super) fn bracket(h: &mut dyn FnMut(f64) -> f64, lo: End, hi: End) -> Zero {
+    let ((mut lo, mut h_lo), (mut hi, mut h_hi)) = (lo, hi);
+    // Which end the last point replaced (+1 lo, −1 hi) and the width to halve.
+    let mut last = 0i8;
+    let mut width = hi - lo;
+    let mut unhalved = 0u8;
+    for _ in 0..400 {
         let mid = 0.5 * (lo + hi);
         if mid <= lo || mid >= hi {
             break;
         }
-        if h(mid) > 0.0 {
-            lo = mid;
+        let x = if unhalved >= 2 {
+            mid
         } else {
-            hi = mid;
+            // h_lo > 0 ≥ h_hi: the secant's root lies in [lo, hi]; at an end (a
+            // fraction rounded to 0 or 1) the point next to it closes the bracket.
+            let x = lo + h_lo / (h_lo - h_hi) * (hi - lo);
+            if x.is_nan() {
+                mid
+            } else {
+                x.clamp(lo.next_up(), hi.next_down())
+            }
+        };
+        let hx = h(x);
+        if hx > 0.0 {
+            lo = x;
+            h_lo = hx;
+            if last == 1 {
+                h_hi *= 0.5;
+            }
+            last = 1;
+        } else {
+            hi = x;
+            h_hi = hx;
+            if last == -1 {
+                h_lo *= 0.5;
+            }
+            last = -1;
+        }
+        if hi - lo <= 0.5 * width {
+            width = hi - lo;
+            unhalved = 0;
+        } else {
+            unhalved += 1;
         }
     }
     (hi, hi - lo)
@@ -76,7 +121,7 @@ fn guard(
     step_h: f64,
     bound: f64,
     budget: &mut usize,
-) -> Option<(f64, f64)> {
+) -> Option<(End, End)> {
     let l = (b - a) / step_h;
     if ha.min(hb) > 2.0 * bound * l * l || *budget == 0 {
         return None;
@@ -88,7 +133,7 @@ fn guard(
     *budget -= 1;
     let hm = h(mid);
     if hm <= 0.0 {
-        return Some((a, mid));
+        return Some(((a, ha), (mid, hm)));
     }
     guard(h, a, mid, ha, hm, step_h, bound, budget)
         .or_else(|| guard(h, mid, b, hm, hb, step_h, bound, budget))
@@ -122,11 +167,11 @@ pub(super) fn locate(
         let b = a0 + (t1 - a0) * p as f64 / probes as f64;
         let hb = h(b);
         if hb <= 0.0 {
-            return Some(bisect(h, a, b));
+            return Some(bracket(h, (a, ha), (b, hb)));
         }
         if let Some(bd) = bound {
             if let Some((lo, hi)) = guard(h, a, b, ha, hb, step.h, bd, &mut budget) {
-                return Some(bisect(h, lo, hi));
+                return Some(bracket(h, lo, hi));
             }
         }
         a = b;
@@ -201,10 +246,11 @@ pub(super) fn scan_disarmed(
                     let (gt, nt) = g(t);
                     s * gt + nt
                 };
-                let z = if shifted(lo) <= 0.0 {
+                let h_lo = shifted(lo);
+                let z = if h_lo <= 0.0 {
                     (lo, 0.0)
                 } else {
-                    bisect(&mut shifted, lo, hi)
+                    bracket(&mut shifted, (lo, h_lo), (hi, s * gp + nu))
                 };
                 if fires(z) {
                     return Arming::Fired(z);
@@ -279,6 +325,86 @@ mod tests {
             scan_disarmed(&mut g, Direction::Falling, 0.5, 1.0, &mut |_| false),
             Arming::Quiet
         ));
+    }
+
+    /// Closes [lo, hi] with `h` and checks the result's contract: h > 0 one ulp below
+    /// the returned time and h ≤ 0 at it. Returns the time and the evaluations.
+    fn closed(h: &dyn Fn(f64) -> f64, lo: f64, hi: f64) -> (f64, usize) {
+        let mut count = 0;
+        let mut counted = |t: f64| {
+            count += 1;
+            h(t)
+        };
+        let (t, width) = bracket(&mut counted, (lo, h(lo)), (hi, h(hi)));
+        assert!(t > lo && t <= hi, "{t} outside ({lo}, {hi}]");
+        assert_eq!(width, t - t.next_down(), "not closed to one ulp at {t}");
+        assert!(
+            h(t.next_down()) > 0.0 && h(t) <= 0.0,
+            "no sign change at {t}"
+        );
+        (t, count)
+    }
+
+    /// Evaluations plain bisection takes to close [lo, hi] to one ulp about `root`.
+    fn bisection_count(lo: f64, hi: f64, root: f64) -> usize {
+        let (mut lo, mut hi, mut n) = (lo, hi, 0);
+        loop {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                return n;
+            }
+            if mid < root {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+            n += 1;
+        }
+    }
+
+    #[test]
+    fn a_smooth_zero_is_closed_to_one_ulp_in_a_fraction_of_bisections_evaluations() {
+        // A brake's event on a step: ẏ − v_w on a quartic, here cos t − t on a step
+        // of 3·10⁻⁴ s around its zero 0.739085133215161.
+        let root = 0.739_085_133_215_160_6;
+        let h = |t: f64| t.cos() - t;
+        for (lo, hi) in [(0.7389, 0.7392), (0.5, 1.0), (root - 1e-9, root + 3e-4)] {
+            let (t, n) = closed(&h, lo, hi);
+            assert!((t - root).abs() <= 4.0 * f64::EPSILON, "{t}");
+            assert!(n <= 16, "{n} evaluations on [{lo}, {hi}]");
+            assert!(3 * n <= bisection_count(lo, hi, root), "{n}");
+        }
+    }
+
+    #[test]
+    fn hard_zeros_are_closed_within_three_times_bisections_evaluations() {
+        let r = 0.3;
+        let jump = |t: f64| if t < r { 1.0 } else { -1.0 };
+        let flat = |t: f64| (r - t).powi(9);
+        let plateau = |t: f64| (r - t).max(0.0);
+        let lopsided = |t: f64| if t < r { 1e-300 } else { r - t - 1.0 };
+        // Rounding noise about the zero of a line: several sign changes an ulp apart.
+        let noisy = |t: f64| (r - t) + 1e-15 * ((t * 1e17).sin());
+        let cases: [(&str, &dyn Fn(f64) -> f64); 5] = [
+            ("jump", &jump),
+            ("flat", &flat),
+            ("plateau", &plateau),
+            ("lopsided", &lopsided),
+            ("noisy", &noisy),
+        ];
+        for (name, h) in cases {
+            let (t, n) = closed(h, 0.0, 1.0);
+            assert!((t - r).abs() < 1e-13, "{name}: {t}");
+            let bisection = bisection_count(0.0, 1.0, r);
+            assert!(
+                n <= 3 * bisection,
+                "{name}: {n} evaluations, bisection {bisection}"
+            );
+        }
+        // A zero at the upper end, h(hi) = 0 exactly: the end itself, if h > 0 below.
+        let (t, n) = closed(&|t: f64| 1.0 - t, 0.0, 1.0);
+        assert_eq!(t, 1.0);
+        assert!(n <= 3, "{n}");
     }
 
     #[test]

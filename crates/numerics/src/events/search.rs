@@ -204,16 +204,17 @@ impl<M: Model + ?Sized> StepContext<'_, '_, M> {
 }
 
 /// The first zero of h on [a, b] with h(a) > 0 ≥ h(b), by probing at 64 points
-/// and bisecting the first bracket.
+/// and closing the first bracket.
 fn first_sign_change(h: &mut dyn FnMut(f64) -> f64, a: f64, b: f64) -> Zero {
     const PROBES: usize = 64;
-    let mut lo = a;
+    let mut lo = (a, h(a));
     for p in 1..=PROBES {
         let tp = a + (b - a) * p as f64 / PROBES as f64;
-        if h(tp) <= 0.0 {
-            return locate::bisect(h, lo, tp);
+        let hp = h(tp);
+        if hp <= 0.0 {
+            return locate::bracket(h, lo, (tp, hp));
         }
-        lo = tp;
+        lo = (tp, hp);
     }
     (b, 0.0)
 }
