@@ -70,8 +70,9 @@ pub struct CouplingResponse {
     pub predicted_growth_rate_1_s: f64,
     /// |Im λ|/2π of that mode [Hz].
     pub predicted_frequency_hz: f64,
-    /// Growth rate fitted to the envelope while the amplitude is small [1/s] (module
-    /// doc); `None` with fewer than [`MIN_FIT_PEAKS`] peaks in the window.
+    /// Growth rate fitted to the envelope while the amplitude is small and the block
+    /// still in its first phase, before it first sticks or leaves the tread [1/s]
+    /// (module doc); `None` with fewer than [`MIN_FIT_PEAKS`] peaks in the window.
     pub measured_growth_rate_1_s: Option<f64>,
     /// Peaks used by the fit.
     pub fit_peaks: usize,
@@ -258,12 +259,15 @@ pub fn run_response(
     } else {
         (series.col(CoupledColumn::Y), y_eq)
     };
-    let dev: Vec<f64> = signal.iter().map(|v| v - eq).collect();
-    let (measured, fit_peaks, fit_end_s) = fit_growth(
-        series.col(CoupledColumn::Time),
-        &dev,
-        SMALL_AMPLITUDE_FRACTION * a_lin,
-    );
+    // The linearisation holds until the first phase change at the latest: a stick or
+    // a flight ends it whatever the amplitude (a braked wheel's v_w falls below the
+    // limit taken at t = 0 above, so the block may stick at a smaller amplitude).
+    let t = series.col(CoupledColumn::Time);
+    let linear_until_s = out.phases.first().map_or(f64::INFINITY, |p| p.end_s);
+    let n = t.partition_point(|&tk| tk < linear_until_s);
+    let dev: Vec<f64> = signal[..n].iter().map(|v| v - eq).collect();
+    let (measured, fit_peaks, fit_end_s) =
+        fit_growth(&t[..n], &dev, SMALL_AMPLITUDE_FRACTION * a_lin);
 
     Ok(CouplingResponse {
         equilibrium_x_m: x_eq,

@@ -242,3 +242,42 @@ fn run_rejects_bad_settings() {
         Err(ModeCouplingError::OutOfRange { field: "mu", .. })
     ));
 }
+
+#[test]
+fn the_growth_fit_ends_where_the_block_first_sticks() {
+    // A braked wheel: the amplitude limit is set from v_w(0), but the wheel slows and
+    // the block sticks at 0.271 s at a smaller amplitude. With μ constant the slip is
+    // linear until then, so the fit must read Re λ; taking in the peaks of the stick
+    // near standstill it read 2.76 1/s for 6.47.
+    let p = ModeCouplingInput {
+        mass_kg: 1.2144,
+        k1_n_m: 2_746_952.6,
+        k2_n_m: 1_533_036.0,
+        alpha1_deg: 40.34,
+        alpha2_deg: 130.934,
+        contact_stiffness_n_m: 1_622_427.6,
+        preload_n: 3559.0,
+        damping_x_ns_m: 56.201,
+        damping_y_ns_m: 8.71,
+    };
+    let mut run = CouplingRun::new(FrictionCurve::Constant { mu: 0.7527 }, 0.0);
+    run.wheel = WheelMotion::Braking {
+        v0_m_s: 3.995 / 3.6,
+        deceleration_m_s2: 4.084,
+    };
+    run.duration_s = 0.445;
+    run.ode.rtol = 1e-11;
+    let r = run_response(&p, &run).unwrap();
+    let stick = r.first_stick_s.unwrap();
+    assert!((stick - 0.2711).abs() < 1e-3, "first stick at {stick} s");
+    assert!(r.fit_end_s.unwrap() < stick);
+    let (want, got) = (
+        r.predicted_growth_rate_1_s,
+        r.measured_growth_rate_1_s.unwrap(),
+    );
+    assert!((want - 6.4744).abs() < 1e-3, "{want}");
+    assert!(
+        (got - want).abs() < 0.01 * want,
+        "measured {got} 1/s, Re λ {want} 1/s"
+    );
+}
