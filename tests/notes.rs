@@ -266,3 +266,38 @@ fn a_constant_friction_force_has_no_spectral_peak_to_rate() {
             .raw_peak_round_off
     );
 }
+
+#[test]
+fn a_record_too_short_for_the_natural_frequency_lists_none() {
+    // The paper's block (f_n = 112.7 Hz) over 1–10 ms at 1 MHz: fewer than five of its
+    // periods, and the line within 2/T of f_n was the window's, reported as "f_n" at
+    // 173, 519 and 1551 Hz and set against the rod's modes. Over 0.1 s (11 periods) a
+    // listed f_n must lie within the line tolerance of the model's own.
+    use physics::resonance::Source;
+    for duration_s in [0.001, 0.003, 0.01, 0.1] {
+        let mut s = Scenario::preset("paper-cast-iron").unwrap();
+        s.set("sample_rate_hz", "1000000").unwrap();
+        s.set("duration_s", &duration_s.to_string()).unwrap();
+        let r = run(&s);
+        let f_n = r.response.natural_frequency_hz;
+        for e in r
+            .excitations
+            .iter()
+            .filter(|e| e.source == Source::BlockNatural)
+        {
+            assert!(f_n * duration_s >= 5.0, "T = {duration_s} s: {e}");
+            let tol = 2.0 / duration_s + 0.005 * f_n;
+            assert!(
+                (e.frequency_hz - f_n).abs() <= tol,
+                "T = {duration_s} s: {e}"
+            );
+        }
+        let text = &note(&r, "resonance").text;
+        let short = f_n * duration_s < 5.0;
+        assert_eq!(short, text.contains("too short to resolve it"), "{text}");
+        assert!(
+            !short || !text.contains("block natural frequency f_n"),
+            "{text}"
+        );
+    }
+}

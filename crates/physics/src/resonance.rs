@@ -23,7 +23,8 @@
 //!   no line, and is not listed. Nonlinear models (μ at v_rel, stick–slip) make real
 //!   ones, and they pass;
 //! * the block's natural frequency f_n under the same rule, unless an analysed peak
-//!   already stands there;
+//!   already stands there, and only where the record holds at least five of its
+//!   periods (a shorter one cannot resolve f_n: the line nearest it is the window's);
 //! * the raw spectrum's largest bin, the paper's reading, with its raw amplitude.
 //!
 //! Drift peaks (fewer than five periods in the record: the braking's slow trend) and
@@ -46,7 +47,7 @@ use serde::Serialize;
 use std::fmt;
 
 use crate::modal::{Mode, ModeKind};
-use numerics::spectrum::Reading;
+use numerics::spectrum::{Reading, DRIFT_PERIODS};
 
 /// The assumed modal damping ratio of the compensator rod [-].
 ///
@@ -378,11 +379,17 @@ pub fn excitations(sp: &Reading, natural_frequency_hz: f64) -> Vec<Excitation> {
     let is_harmonic = fundamentals
         .iter()
         .any(|&(_, f0)| harmonic_of(sp, fn_hz, f0).is_some());
-    if !taken(&out, fn_hz) && !is_harmonic {
+    // A record of fewer than DRIFT_PERIODS periods of f_n cannot resolve it: the
+    // tolerance 2/T then spans f_n several times over, and the line within it is the
+    // window's or the transient's own (a 10 ms record put "f_n" at 173 Hz for 113).
+    let resolved = |f: f64| f * sp.record_s >= DRIFT_PERIODS;
+    if !taken(&out, fn_hz) && !is_harmonic && resolved(fn_hz) {
         let line = sp
             .analysed
             .line_near(fn_hz, line_tolerance_hz(sp, fn_hz), sp.record_s);
-        if let Some(l) = line.filter(|l| rel(l.amplitude) >= MIN_RELATIVE_AMPLITUDE) {
+        if let Some(l) =
+            line.filter(|l| rel(l.amplitude) >= MIN_RELATIVE_AMPLITUDE && resolved(l.freq_hz))
+        {
             out.push(Excitation::new(
                 Source::BlockNatural,
                 1,

@@ -75,6 +75,14 @@ pub(super) fn resonance_note(r: &Results) -> Note {
     } else {
         text += &format!("Harmonics measured: {}.", harmonics.join("; "));
     }
+    let periods = rs.natural_frequency_hz * r.spectrum.record_s;
+    if periods < numerics::spectrum::DRIFT_PERIODS {
+        text += &format!(
+            " The record holds {periods:.1} periods of f_n = {:.1} Hz, fewer than {:.0}: too short to resolve it, so f_n is not read from the spectrum and no verdict sets it against the modes (a longer duration_s would).",
+            rs.natural_frequency_hz,
+            numerics::spectrum::DRIFT_PERIODS
+        );
+    }
     let undriven: Vec<String> = r
         .modes
         .iter()
