@@ -131,12 +131,12 @@ impl ModelError {
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SpectrumError {
     /// Too few samples.
-    #[error("the record has {samples} samples ({duration_s:.6} s of sliding); a spectrum needs at least {min}")]
+    #[error("a spectrum needs at least {min} samples ({:.6} s of record at {sample_rate_hz} Hz), and the record has {samples}", *min as f64 / sample_rate_hz)]
     TooShort {
         /// Samples available.
         samples: usize,
-        /// Length of the record [s].
-        duration_s: f64,
+        /// Sample rate [Hz].
+        sample_rate_hz: f64,
         /// Samples needed.
         min: usize,
     },

@@ -274,7 +274,7 @@ impl Analyser {
         if l < MIN_SAMPLES {
             return Err(SpectrumError::TooShort {
                 samples: l,
-                duration_s: record_s,
+                sample_rate_hz,
                 min: MIN_SAMPLES,
             });
         }
