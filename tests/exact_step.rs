@@ -151,3 +151,32 @@ fn auto_takes_the_exact_step_where_it_is_the_cheaper() {
     let (e, d) = steps(&stiff);
     assert!(e > 0 && d == 0, "stiff: {e} exact, {d} DOPRI5");
 }
+
+#[test]
+fn auto_gives_a_run_to_dopri5_where_the_exact_steps_sub_steps_use_the_budget() {
+    // A block of a milligram rings at 129 kHz, far above the 10 kHz samples, so auto
+    // takes the exact step; its 3567 short slips each restart the ring, which needs
+    // many sub-steps of every output interval: 1.9 M where DOPRI5 takes 74 000 steps.
+    // The run failed on the default budget of 200 000, reporting 6282 steps.
+    let mut s = Scenario::preset("paper-cast-iron").unwrap();
+    s.set("block_mass_kg", "1e-6").unwrap();
+    let r = study::run(&s).unwrap();
+    let rs = &r.response;
+    let t = rs.exact_switch_s.expect("the run was redone with DOPRI5");
+    assert!(t > 0.0 && t < rs.end_time_s, "{t}");
+    assert_eq!((rs.exact_steps, rs.exact_substeps), (0, 0));
+    assert!(rs.steps_accepted + rs.steps_rejected < s.max_steps);
+    assert!(rs.invariant_violations == 0 && rs.events_recovered == 0);
+    assert!(r.notes.iter().any(|n| n.id == "exact-gave-way"));
+    // The same record as DOPRI5's own run, bit for bit.
+    let mut d = s.clone();
+    d.integrator = Integrator::Dopri5;
+    let rd = study::run(&d).unwrap();
+    assert_eq!(worst(&r.series, &rd.series, BlockColumn::Ydot), 0.0);
+    // The exact step forced fails, and its error says what spent the budget and
+    // which key to change.
+    s.integrator = Integrator::Exact;
+    let e = study::run(&s).unwrap_err().to_string();
+    assert!(e.contains("of them the exact step's sub-steps"), "{e}");
+    assert!(e.contains("set integrator = dopri5"), "{e}");
+}

@@ -119,6 +119,7 @@ const NULLABLE: &[&str] = &[
     "/response/peak_hz",
     "/response/stiff_since_s",
     "/response/stiff_switch_s",
+    "/response/exact_switch_s",
     "/response/ring_down",
     "/response/ring_down/decay_time_s",
     "/response/ring_down/decay_time_model_s",

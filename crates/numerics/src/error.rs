@@ -9,11 +9,15 @@ use thiserror::Error;
 pub enum OdeError {
     /// The step budget was used up.
     #[error(
-        "the ODE solver used its budget of {max_steps} steps at t = {t_s:.6} s of {t_end_s:.6} s"
+        "the ODE solver used its budget of {max_steps} steps at t = {t_s:.6} s of {t_end_s:.6} s{}",
+        substeps_share(*exact_substeps)
     )]
     StepBudget {
         /// Budget.
         max_steps: u32,
+        /// Of the budget, the exact step's sub-steps: the steps beyond one per output
+        /// interval where the block's own frequency is far above the sample rate [-].
+        exact_substeps: u32,
         /// Time reached [s].
         t_s: f64,
         /// Intended end time [s].
@@ -56,10 +60,22 @@ impl OdeError {
     /// The error of one segment of a run that restarts (at events or kinks) restated
     /// for the whole run: the step budget and the end time are the run's, and the
     /// stiffness dates from when the run first detected it (`stiff_since_s`).
-    pub fn for_whole_run(self, max_steps: u32, t_end_s: f64, stiff_since_s: Option<f64>) -> Self {
+    /// `exact_substeps` are those of the run's earlier segments.
+    pub fn for_whole_run(
+        self,
+        max_steps: u32,
+        t_end_s: f64,
+        stiff_since_s: Option<f64>,
+        exact_substeps: u32,
+    ) -> Self {
         match self {
-            OdeError::StepBudget { t_s, .. } => OdeError::StepBudget {
+            OdeError::StepBudget {
+                t_s,
+                exact_substeps: here,
+                ..
+            } => OdeError::StepBudget {
                 max_steps,
+                exact_substeps: exact_substeps + here,
                 t_s,
                 t_end_s,
             },
@@ -77,6 +93,15 @@ impl OdeError {
             },
             other => other,
         }
+    }
+}
+
+/// What of a used budget went to the exact step's sub-steps, for the message.
+fn substeps_share(exact_substeps: u32) -> String {
+    if exact_substeps == 0 {
+        String::new()
+    } else {
+        format!(" ({exact_substeps} of them the exact step's sub-steps of output intervals)")
     }
 }
 

@@ -134,7 +134,7 @@ pub fn simulate_to_root<S: OdeSystem + ?Sized>(
             }
         });
         let outcome = outcome
-            .map_err(|e| e.for_whole_run(opts.max_steps, duration_s, stats.stiff_since_s))?;
+            .map_err(|e| e.for_whole_run(opts.max_steps, duration_s, stats.stiff_since_s, 0))?;
         stats.add(outcome.stats);
         budget.max_steps = opts
             .max_steps

@@ -395,6 +395,9 @@ fn field_keys(field: &str) -> Vec<&'static str> {
 /// What to change when the ODE solver fails, naming the keys.
 pub fn ode_remedy(e: &OdeError) -> &'static str {
     match e {
+        OdeError::StepBudget { exact_substeps, .. } if *exact_substeps > 0 => {
+            "set integrator = dopri5 (the exact step needs many sub-steps of each output interval where the block rings far above sample_rate_hz), raise max_steps, or shorten duration_s"
+        }
         OdeError::StepBudget { .. } => "raise max_steps, loosen rtol/atol, or shorten duration_s",
         OdeError::StepSizeUnderflow { .. } => {
             "loosen rtol, lower stiffness_n_m [N/m] or raise block_mass_kg [kg]"
@@ -411,6 +414,9 @@ pub fn ode_remedy(e: &OdeError) -> &'static str {
 
 fn ode_keys(e: &OdeError) -> &'static [&'static str] {
     match e {
+        OdeError::StepBudget { exact_substeps, .. } if *exact_substeps > 0 => {
+            &["integrator", "max_steps", "duration_s"]
+        }
         OdeError::StepBudget { .. } => &["max_steps", "rtol", "atol", "duration_s"],
         OdeError::StepSizeUnderflow { .. } => &["rtol", "stiffness_n_m", "block_mass_kg"],
         OdeError::Stiff { .. } => &["stiffness_n_m", "block_mass_kg", "duration_s", "max_steps"],

@@ -96,6 +96,12 @@ pub struct Response {
     pub rhs_evaluations: u32,
     /// Exact steps of the phases the model declares linear (no RHS, no rejection).
     pub exact_steps: u32,
+    /// Of the exact steps, those beyond one per output interval (the step budget
+    /// counts them) [-].
+    pub exact_substeps: u32,
+    /// Where the exact step, taken by `integrator = auto`, had used the step budget in
+    /// sub-steps and the run was redone with DOPRI5, if it was [s].
+    pub exact_switch_s: Option<f64>,
     /// Phase changes the event search missed and the driver's invariant net caught
     /// (located on the dense output and fired late) [-]; 0 on a sound run.
     pub events_recovered: u32,

@@ -106,6 +106,10 @@ pub struct Run<P, C: Columns> {
     /// Where DOPRI5, held by its stability limit, had used the step budget [s], if it
     /// did and the run was redone with RODAS4 ([`super::simulate`]).
     pub stiff_switch_s: Option<f64>,
+    /// Where the exact step, taken by the automatic choice, had used the step budget
+    /// in sub-steps [s], if it did and the run was redone with DOPRI5
+    /// ([`super::simulate`]).
+    pub exact_switch_s: Option<f64>,
     /// The integrator of the phases not taken by exact steps.
     pub method: Method,
 }
@@ -178,6 +182,7 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
             stopped: true,
             events_recovered: 0,
             stiff_switch_s: None,
+            exact_switch_s: None,
             method: opts.method,
         });
     }
@@ -218,6 +223,7 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
         if used >= opts.max_steps {
             return Err(OdeError::StepBudget {
                 max_steps: opts.max_steps,
+                exact_substeps: stats.exact_substeps,
                 t_s: t,
                 t_end_s: duration_s,
             }
@@ -344,8 +350,14 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
             }
             None => ode::integrate(&sys, t, &y, t1, &budget, &mut observe),
         };
-        let outcome = outcome
-            .map_err(|e| e.for_whole_run(opts.max_steps, duration_s, stats.stiff_since_s))?;
+        let outcome = outcome.map_err(|e| {
+            e.for_whole_run(
+                opts.max_steps,
+                duration_s,
+                stats.stiff_since_s,
+                stats.exact_substeps,
+            )
+        })?;
         stats.add(outcome.stats);
         match found {
             None if outcome.t < t1 => {
@@ -407,6 +419,7 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
         stopped: stopped_at.is_some(),
         events_recovered: recovered,
         stiff_switch_s: None,
+        exact_switch_s: None,
         method: opts.method,
     })
 }

@@ -205,6 +205,13 @@ pub trait Model {
 /// RODAS4's. Every run DOPRI5 finishes is DOPRI5's, so nothing changes where it copes.
 /// A model that declares itself stiff ([`Model::stiff`]) is given to RODAS4 at once
 /// under the automatic choice ([`Run::method`] says which integrator ran).
+///
+/// Likewise, where the automatic choice took exact steps and they used the budget in
+/// sub-steps ([`OdeError::StepBudget`] with `exact_substeps` > 0: a block whose own
+/// frequency is far above the sample rate, restarted by many short slips, each output
+/// interval of which needs many sub-steps to follow its ring), the run is done again
+/// with DOPRI5 in every phase, the exact step's premise (that it is the cheaper) having
+/// failed; the record says where ([`Run::exact_switch_s`]).
 pub fn simulate<M: Model + ?Sized>(
     model: &M,
     duration_s: f64,
@@ -219,8 +226,35 @@ pub fn simulate<M: Model + ?Sized>(
         };
         return driver::simulate_with(model, duration_s, sample_rate_hz, &stiff);
     }
+    match or_rodas4(model, duration_s, sample_rate_hz, opts, auto) {
+        Err(ModelError::Ode(OdeError::StepBudget {
+            exact_substeps,
+            t_s,
+            ..
+        })) if auto && exact_substeps > 0 => {
+            let dopri5 = Options {
+                linear: LinearStep::Dopri5,
+                ..*opts
+            };
+            let mut run = or_rodas4(model, duration_s, sample_rate_hz, &dopri5, true)?;
+            run.exact_switch_s = Some(t_s);
+            Ok(run)
+        }
+        r => r,
+    }
+}
+
+/// The driver's run at `opts`, done again with RODAS4 where `stiff_redo` allows it and
+/// DOPRI5 used its budget held by its stability limit.
+fn or_rodas4<M: Model + ?Sized>(
+    model: &M,
+    duration_s: f64,
+    sample_rate_hz: f64,
+    opts: &Options,
+    stiff_redo: bool,
+) -> Result<Run<M::Phase, M::Column>, ModelError> {
     match driver::simulate_with(model, duration_s, sample_rate_hz, opts) {
-        Err(ModelError::Ode(OdeError::Stiff { t_s, .. })) if auto => {
+        Err(ModelError::Ode(OdeError::Stiff { t_s, .. })) if stiff_redo => {
             let stiff = Options {
                 method: Method::Rodas4,
                 ..*opts

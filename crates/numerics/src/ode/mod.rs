@@ -331,6 +331,7 @@ where
                 },
                 None => OdeError::StepBudget {
                     max_steps: opts.max_steps,
+                    exact_substeps: 0,
                     t_s: t,
                     t_end_s: t_end,
                 },

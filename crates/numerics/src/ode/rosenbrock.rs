@@ -187,6 +187,7 @@ where
         if stats.accepted + stats.rejected >= opts.max_steps {
             return Err(OdeError::StepBudget {
                 max_steps: opts.max_steps,
+                exact_substeps: 0,
                 t_s: t,
                 t_end_s: t_end,
             });

@@ -106,6 +106,8 @@ pub(super) fn response(
         steps_rejected: motion.stats.rejected,
         rhs_evaluations: motion.stats.rhs_evaluations,
         exact_steps: motion.stats.exact_steps,
+        exact_substeps: motion.stats.exact_substeps,
+        exact_switch_s: motion.exact_switch_s,
         events_recovered: motion.events_recovered,
         invariant_violations: block.violations,
         samples: series.len(),

@@ -411,6 +411,20 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
             ),
         });
     }
+    if let Some(t) = rs.exact_switch_s {
+        notes.push(Note {
+            id: "exact-gave-way",
+            title: "The exact step gave way to DOPRI5",
+            text: format!(
+                "integrator = auto takes the exact propagator where the block rings far above the sample rate (f_n = {:.0} Hz at f_s = {:.0} Hz), as it is then the cheaper. Here each slip restarts the ring, and an output interval needs many sub-steps to follow it: by t = {t:.4} s they had used the budget of {} steps, so the run was done again with DOPRI5 in every phase: {} steps ({} rejected). Set integrator = dopri5 to take it at once.",
+                rs.natural_frequency_hz,
+                s.sample_rate_hz,
+                s.max_steps,
+                rs.steps_accepted + rs.steps_rejected,
+                rs.steps_rejected
+            ),
+        });
+    }
     if let Some(t) = rs.stiff_switch_s {
         notes.push(Note {
             id: "stiff",
@@ -455,8 +469,17 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
             id: "solver",
             title: "How the block's equation was solved",
             text: format!(
-                "Where Eq. (8) is linear — sliding with μ at the wheel speed (or a μ that does not depend on speed), and sticking — the driver advanced it with the exact propagator of m ÿ + c ẏ + k y = F(t): {} steps{rest}. The record there is the exact solution of the equation with F(t) replaced by cubics that follow it to 1 % of a DOPRI5 step's error, so it does not carry DOPRI5's error of about rtol = {:.0e}. Set integrator = dopri5 to compare.",
-                rs.exact_steps, s.rtol
+                "Where Eq. (8) is linear — sliding with μ at the wheel speed (or a μ that does not depend on speed), and sticking — the driver advanced it with the exact propagator of m ÿ + c ẏ + k y = F(t): {} steps{}{rest}. The record there is the exact solution of the equation with F(t) replaced by cubics that follow it to 1 % of a DOPRI5 step's error, so it does not carry DOPRI5's error of about rtol = {:.0e}. Set integrator = dopri5 to compare.",
+                rs.exact_steps,
+                if rs.exact_substeps > 0 {
+                    format!(
+                        " and {} sub-steps where an output interval needed more than one (the step budget max_steps = {} counts these)",
+                        rs.exact_substeps, s.max_steps
+                    )
+                } else {
+                    String::new()
+                },
+                s.rtol
             ),
         });
     } else if rs.rodas4 {

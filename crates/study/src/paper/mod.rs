@@ -32,6 +32,7 @@ pub const NOTE_IDS: &[&str] = &[
     "damping-assumed",
     "nyquist",
     "stiff",
+    "exact-gave-way",
     "solver",
     "mu-table",
     "lugre",

@@ -361,14 +361,18 @@ impl ExactStepper {
                     }
                     let parts = 1usize << m;
                     if parts > 1 {
-                        stats.exact_substeps += (parts - 1) as u32;
-                        if stats.exact_substeps > opts.max_steps {
+                        // The level is refused before it would pass the budget, so
+                        // the error's count stays within it.
+                        let more = (parts - 1) as u32;
+                        if stats.exact_substeps.saturating_add(more) > opts.max_steps {
                             return Err(OdeError::StepBudget {
                                 max_steps: opts.max_steps,
+                                exact_substeps: stats.exact_substeps,
                                 t_s: t,
                                 t_end_s: t_end,
                             });
                         }
+                        stats.exact_substeps += more;
                     }
                     let tau = nominal / parts as f64;
                     // Φ, G over τ, τ/2 and τ/4: levels m, m + 1 and m + 2.
