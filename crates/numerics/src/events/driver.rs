@@ -114,6 +114,48 @@ pub struct Run<P, C: Columns> {
     pub method: Method,
 }
 
+/// What the driver keeps of a phase it has been in: the model's events of that phase,
+/// and the index of its exact stepper where the model declares the phase linear.
+struct PhaseSet<P> {
+    phase: P,
+    events: Vec<super::Event>,
+    stepper: Option<usize>,
+}
+
+/// The index of `phase`'s set in `sets`, asked of the model the first time (its exact
+/// stepper, where `exact` allows one, shared with any phase of the same linear
+/// equations).
+fn phase_set<M: Model + ?Sized>(
+    model: &M,
+    sets: &mut Vec<PhaseSet<M::Phase>>,
+    steppers: &mut Vec<ExactStepper>,
+    phase: M::Phase,
+    exact: bool,
+) -> usize {
+    if let Some(i) = sets.iter().position(|s| s.phase == phase) {
+        return i;
+    }
+    let stepper = exact
+        .then(|| model.linear(phase))
+        .flatten()
+        .filter(|l| ExactStepper::takes(l.dim()))
+        .map(
+            |lin| match steppers.iter().position(|s| *s.phase() == lin) {
+                Some(i) => i,
+                None => {
+                    steppers.push(ExactStepper::new(lin));
+                    steppers.len() - 1
+                }
+            },
+        );
+    sets.push(PhaseSet {
+        phase,
+        events: model.events(phase),
+        stepper,
+    });
+    sets.len() - 1
+}
+
 /// What the observer found in a step.
 enum Found<P> {
     Switch { t: f64, y: Vec<f64>, to: P },
@@ -201,15 +243,20 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
     let mut next = 0usize;
     let mut next_t = 0.0;
     let mut phase_start = 0.0;
-    let mut events = model.events(phase);
-    let mut arms: Vec<Arm> = vec![None; events.len()];
-    let mut ends: Vec<(f64, f64)> = vec![(f64::NAN, 0.0); events.len()];
+    // Each phase's events, and its exact stepper, are asked of the model once a run:
+    // a stick–slip record changes phase hundreds of times.
+    let mut phase_sets: Vec<PhaseSet<M::Phase>> = Vec::new();
+    let mut steppers: Vec<ExactStepper> = Vec::new();
+    let exact = opts.linear != LinearStep::Dopri5;
+    let mut cur = phase_set(model, &mut phase_sets, &mut steppers, phase, exact);
+    let mut arms: Vec<Arm> = vec![None; phase_sets[cur].events.len()];
+    let mut ends: Vec<(f64, f64)> = vec![(f64::NAN, 0.0); arms.len()];
     let mut buf = vec![0.0; n];
+    let scratch = std::cell::RefCell::new(vec![0.0; n]);
     let mut t = 0.0;
     let mut seg = 0usize;
     let mut stopped_at: Option<f64> = None;
     let mut recovered = 0u32;
-    let mut steppers: Vec<ExactStepper> = Vec::new();
     let mut handed_off = false;
 
     while seg + 1 < bounds.len() {
@@ -239,6 +286,7 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
         } else {
             f64::INFINITY
         };
+        let events = &phase_sets[cur].events;
         let mut found: Option<Found<M::Phase>> = None;
         let mut observe = |step: &DenseStep<'_>| {
             let mut t_from = step.t0;
@@ -246,9 +294,10 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
                 let ctx = StepContext {
                     model,
                     phase,
-                    events: &events,
+                    events,
                     step,
                     opts,
+                    scratch: &scratch,
                     t_part_until,
                 };
                 // The earliest zero over the events of this phase; else the net (which
@@ -327,18 +376,10 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
         let linear = match opts.linear {
             LinearStep::Dopri5 => None,
             _ if handed_off => None,
-            _ => model.linear(phase).filter(|l| ExactStepper::takes(l.dim())),
+            _ => phase_sets[cur].stepper,
         };
-        let stepper = linear.and_then(|lin| {
-            let i = match steppers.iter().position(|s| *s.phase() == lin) {
-                Some(i) => i,
-                None => {
-                    steppers.push(ExactStepper::new(lin));
-                    steppers.len() - 1
-                }
-            };
-            let pays = steppers[i].pays(opts, sample_rate_hz);
-            (opts.linear == LinearStep::Exact || pays).then_some(i)
+        let stepper = linear.filter(|&i| {
+            opts.linear == LinearStep::Exact || steppers[i].pays(opts, sample_rate_hz)
         });
         let outcome = match stepper {
             Some(i) => {
@@ -390,9 +431,12 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
                 }
                 phase = to;
                 handed_off = false;
-                events = model.events(phase);
-                arms = vec![None; events.len()];
-                ends = vec![(f64::NAN, 0.0); events.len()];
+                cur = phase_set(model, &mut phase_sets, &mut steppers, phase, exact);
+                let count = phase_sets[cur].events.len();
+                arms.clear();
+                arms.resize(count, None);
+                ends.clear();
+                ends.resize(count, (f64::NAN, 0.0));
                 y = ye;
                 t = te;
             }

@@ -16,6 +16,9 @@ pub(super) struct StepContext<'a, 's, M: Model + ?Sized> {
     pub(super) events: &'a [Event],
     pub(super) step: &'a DenseStep<'s>,
     pub(super) opts: &'a Options,
+    /// A state-sized buffer the arming scan and the net evaluate into (the caller's
+    /// `buf` is the located zero's), kept by the driver for the whole run.
+    pub(super) scratch: &'a std::cell::RefCell<Vec<f64>>,
     /// The latest time [s] at which g's time part is read: just below the segment's end
     /// where that is a kink (`f64::INFINITY` otherwise). See [`left_of_kink`].
     pub(super) t_part_until: f64,
@@ -58,10 +61,10 @@ impl<M: Model + ?Sized> StepContext<'_, '_, M> {
         if !self.events[i].boundary {
             return false;
         }
+        // The model may project the state in `buf`, which the caller evaluates anew.
         self.step.eval(z.0, buf);
-        let mut y = buf.to_vec();
         !matches!(
-            self.model.on_event(self.phase, i, self.t_part(z.0), &mut y),
+            self.model.on_event(self.phase, i, self.t_part(z.0), buf),
             Action::Switch(q) if q == self.phase
         )
     }
@@ -98,7 +101,7 @@ impl<M: Model + ?Sized> StepContext<'_, '_, M> {
                 Some(s) => (s, t_from),
                 None => {
                     clear = false;
-                    let scratch = std::cell::RefCell::new(buf.to_vec());
+                    let scratch = self.scratch;
                     let mut g = |t: f64| self.g_and_noise(i, t, &mut scratch.borrow_mut());
                     let mut fires = |z: Zero| self.changes_phase(i, z, &mut scratch.borrow_mut());
                     match locate::scan_disarmed(&mut g, ev.direction, t_from, t1, &mut fires) {
@@ -176,7 +179,7 @@ impl<M: Model + ?Sized> StepContext<'_, '_, M> {
             let Some(tf) = t_fail else { continue };
             // Where it fired on [t_from, tf]: as if disarmed there, with h(t_from)
             // on the phase's side or within the band.
-            let scratch = std::cell::RefCell::new(buf.to_vec());
+            let scratch = self.scratch;
             let mut g = |t: f64| self.g_and_noise(i, t, &mut scratch.borrow_mut());
             let mut fires = |z: Zero| self.changes_phase(i, z, &mut scratch.borrow_mut());
             let direction = if s > 0.0 {

@@ -293,7 +293,14 @@ where
     let mut ysti = B::zeros(n);
     // k[0] … k[6] are the stage derivatives k1 … k7 of dopri5.f.
     let mut k: [B; 7] = std::array::from_fn(|_| B::zeros(n));
-    let mut rcont = vec![0.0; 5 * n];
+    // The dense output's coefficients: on the stack for up to four states.
+    let (mut rcont_small, mut rcont_large) = ([0.0; 20], Vec::new());
+    let rcont: &mut [f64] = if 5 * n <= rcont_small.len() {
+        &mut rcont_small[..5 * n]
+    } else {
+        rcont_large.resize(5 * n, 0.0);
+        &mut rcont_large
+    };
     let mut stats = Stats::default();
 
     let mut t = t0;
@@ -478,12 +485,7 @@ where
             // FSAL: k7 becomes k1.
             k.swap(0, 6);
             std::mem::swap(&mut y, &mut y1_buf);
-            let step = DenseStep {
-                t0: t,
-                h,
-                n,
-                rcont: &rcont,
-            };
+            let step = DenseStep { t0: t, h, n, rcont };
             let control = observer(&step);
             t = t_new;
             if y.s().iter().any(|v| !v.is_finite()) {
