@@ -224,6 +224,33 @@ pub(crate) fn place_labels(items: &[LabelBox], bounds: Rect, avoid: &[Rect]) -> 
     Layout { boxes }
 }
 
+/// `text` in lines that each `fits`: broken between words, and inside a word only where
+/// the word alone is too wide for a line (cut where the next character would not fit;
+/// a line keeps at least one character).
+pub(crate) fn wrap(text: &str, fits: impl Fn(&str) -> bool) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    for word in text.split_whitespace() {
+        if let Some(line) = lines.last_mut() {
+            let joined = format!("{line} {word}");
+            if fits(&joined) {
+                *line = joined;
+                continue;
+            }
+        }
+        let mut piece = String::new();
+        for c in word.chars() {
+            piece.push(c);
+            if piece.chars().count() > 1 && !fits(&piece) {
+                piece.pop();
+                lines.push(std::mem::take(&mut piece));
+                piece.push(c);
+            }
+        }
+        lines.push(piece);
+    }
+    lines
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -354,5 +381,20 @@ mod tests {
         ];
         checked(&wild, bounds, &[]);
         checked(&wild, Rect::new(0, 0, 0, 0), &[]);
+    }
+
+    #[test]
+    fn text_wraps_between_words_and_cuts_only_a_word_too_wide_for_a_line() {
+        let fits = |s: &str| s.chars().count() <= 10;
+        assert_eq!(
+            wrap("no data in this range", fits),
+            ["no data in", "this range"]
+        );
+        let lines = wrap("a verylongwordthatdoesnotfit b", fits);
+        assert_eq!(lines, ["a", "verylongwo", "rdthatdoes", "notfit b"]);
+        assert!(lines.iter().all(|l| fits(l)));
+        // Nothing fits: one character a line, nothing lost.
+        assert_eq!(wrap("ab c", |_: &str| false), ["a", "b", "c"]);
+        assert!(wrap("  ", fits).is_empty());
     }
 }

@@ -405,7 +405,8 @@ pub(crate) fn note<DB: DrawingBackend>(
     text: &str,
     st: &Style,
 ) -> Result<Drawn, PlotError> {
-    // Word-wrapped to the canvas's width (on a phone one line ran past its edge).
+    // Word-wrapped to the canvas's width (on a phone one line ran past its edge), a
+    // word wider than the canvas cut.
     let font = st.font(12.0);
     let (x0, room) = (
         st.px(12.0) as i32,
@@ -415,17 +416,7 @@ pub(crate) fn note<DB: DrawingBackend>(
         root.estimate_text_size(line, &font)
             .map_or(true, |(w, _)| w as i32 <= room)
     };
-    let mut lines: Vec<String> = Vec::new();
-    for word in text.split_whitespace() {
-        match lines.last_mut() {
-            Some(line) if fits(&format!("{line} {word}")) => {
-                line.push(' ');
-                line.push_str(word);
-            }
-            _ => lines.push(word.to_owned()),
-        }
-    }
-    for (i, line) in lines.into_iter().enumerate() {
+    for (i, line) in labels::wrap(text, fits).into_iter().enumerate() {
         let y = st.px(20.0) as i32 + i as i32 * st.px(17.0) as i32;
         root.draw(&Text::new(line, (x0, y), font.clone()))
             .map_err(err)?;
