@@ -175,6 +175,23 @@ fn the_paper_preset_stays_linear_in_its_notes() {
 }
 
 #[test]
+fn a_stick_at_the_end_of_the_stop_leaves_the_run_linear_in_every_note() {
+    // A stiffer, lighter block (an independent reviewer's case) sticks once, 4 ms
+    // before the wheel stops, at 0.016 m/s: the end of the stop, as the stick note
+    // says. The block-frequency note called the run nonlinear for that stick.
+    let mut s = Scenario::paper_cast_iron();
+    s.set("stiffness_n_m", "132390.3").unwrap();
+    s.set("block_mass_kg", "1.3422").unwrap();
+    s.set("damping_ratio", "0.0456").unwrap();
+    let r = run(&s);
+    assert!(r.response.sticks && !r.response.sticks_while_turning);
+    let text = &note(&r, "block-frequency").text;
+    assert!(text.contains("Eq. (8) is linear"), "{text}");
+    assert!(!text.contains("sticks 1 time"), "{text}");
+    assert!(note(&r, "stick").text.contains("end of the stop"));
+}
+
+#[test]
 fn a_verdict_within_twice_the_margin_is_near_it() {
     // negative-damping's ×2 harmonic at 217 Hz is −13.2 % from the rod's 250 Hz.
     let r = run(&Scenario::negative_damping());

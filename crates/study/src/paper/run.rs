@@ -30,7 +30,14 @@ pub(super) fn nonlinear_because(r: &Results) -> Option<String> {
             "μ is taken at v_rel, so the block's own motion changes its friction force".to_owned(),
         );
     }
-    match count(PhaseKind::Stick, false) {
+    // A stick that is the end of the stop (the wheel within twice the quasi-static
+    // speed, as `sticks_while_turning` reads it) is no stick while the wheel moves.
+    let sticks = if r.response.sticks_while_turning {
+        count(PhaseKind::Stick, false)
+    } else {
+        0
+    };
+    match sticks {
         0 => {}
         n => why.push(format!(
             "the block sticks {n} time{} while the {} moves",
