@@ -216,6 +216,9 @@ fn the_amplitude_reading_records_the_full_records_velocity_bit_for_bit() {
             metric(s, Metric::Amplitude).unwrap().to_bits(),
             want.to_bits()
         );
+        // And the run's own reading of it: a cell reads back against a run.
+        let r = study::run(s).unwrap();
+        assert_eq!(r.response.vibration_amplitude_m_s.to_bits(), want.to_bits());
     }
     assert!(sticking >= 3, "stick–slip runs among the cases: {sticking}");
 }

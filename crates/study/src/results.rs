@@ -59,6 +59,10 @@ pub struct Response {
     pub min_relative_velocity_m_s: f64,
     /// Largest |ẏ| over the run [m/s].
     pub max_block_velocity_m_s: f64,
+    /// Largest |ẏ − ẏ_qs(t)| over the run [m/s]: the block's vibration about its
+    /// quasi-static creep ẏ_qs = N a μ'(v_w)/k, the stability map's amplitude reading
+    /// (`max_block_velocity_m_s` also holds the creep).
+    pub vibration_amplitude_m_s: f64,
     /// When v_rel is least [s].
     pub min_relative_velocity_time_s: f64,
     /// v_rel reached zero at least once: with `contact = stick-slip` the block then

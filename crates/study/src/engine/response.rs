@@ -86,6 +86,7 @@ pub(super) fn response(
         peak_is_drift: sp.peaks.first().is_some_and(|p| p.drift),
         min_relative_velocity_m_s: if min_vrel.is_finite() { min_vrel } else { 0.0 },
         max_block_velocity_m_s: max_v,
+        vibration_amplitude_m_s: m.largest_departure_from_quasi_static(t_s, ydot),
         min_relative_velocity_time_s: min_at,
         sticks: stick_time_s.is_some(),
         stick_time_s,

@@ -353,7 +353,16 @@ pub fn map_words(view: &study::map::MapView, s: &study::Scenario) -> String {
                     }
                 )
             }
-            Metric::Amplitude => format!(": from {} to {} m/s", n(lo), n(hi)),
+            Metric::Amplitude => format!(
+                ": {}, from {} to {} m/s",
+                if s.model == study::scenario::ModelKind::ModeCoupling {
+                    "the largest |ẋ| of each run"
+                } else {
+                    "the largest departure of ẏ from its quasi-static creep in each run"
+                },
+                n(lo),
+                n(hi)
+            ),
             Metric::Stick => format!(": from {:.1} % to {:.1} %", lo * 100.0, hi * 100.0),
         });
     }
