@@ -357,6 +357,37 @@ fn a_continuation_refuses_what_it_cannot_follow() {
     assert!(err.keys().contains(&"mu_k5"), "{err}: {:?}", err.keys());
 }
 
+#[test]
+fn a_range_of_stable_sliding_says_so_rather_than_blame_the_shooting() {
+    // An independent reviewer's belt: a falling table law, but damping enough that
+    // sliding is stable from 0.5 to 122.6 km/h, and time runs decay to it. The end
+    // said "the time run's orbit does not close under shooting".
+    let mut s = Scenario::preset("paper-cast-iron").unwrap();
+    for (k, v) in [
+        ("material", "table"),
+        ("friction_speed", "relative"),
+        ("wheel_motion", "constant"),
+        ("block_mass_kg", "3.59559"),
+        ("stiffness_n_m", "37518.59891"),
+        ("damping_ratio", "0.01811"),
+        ("normal_force_kn", "0.4456"),
+        (
+            "mu_table",
+            "0:0.4478,5:0.4195,15:0.3843,30:0.3428,60:0.2872,100:0.2643,160:0.2484",
+        ),
+    ] {
+        s.set(k, v).unwrap();
+    }
+    let c = continuation(
+        &s,
+        &Request::parse("initial_speed_kmh=0.5:122.64", 10).unwrap(),
+    )
+    .unwrap();
+    let end = &c.end;
+    assert!(c.branch.is_empty() && c.hopf.is_none(), "{end}");
+    assert!(end.contains("steady sliding is stable"), "{end}");
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 8, failure_persistence: None, ..ProptestConfig::default() })]
 

@@ -217,8 +217,15 @@ fn run_start(tr: &mut Tracer<'_>, at_lo: bool, out: &mut Branch) -> Result<State
         "no Hopf point in the range, and a time run from the start settles on no orbit round steady sliding",
     )?;
     let y_eq = b.equilibrium().displacement_m;
-    let o = find_orbit(&b, y, &tr.opts.cycle)
-        .map_err(|_| "the time run's orbit does not close under shooting")?;
+    // Where sliding is stable the run's last turning point is most likely its decay
+    // towards sliding, not an orbit that shooting failed to close.
+    let o = find_orbit(&b, y, &tr.opts.cycle).map_err(|_| {
+        if b.equilibrium().stable {
+            "no Hopf point in the range, and steady sliding is stable at its ends: the time run from the start decays towards it and closes on no orbit"
+        } else {
+            "the time run's orbit does not close under shooting"
+        }
+    })?;
     tr.revolutions += o.iterations;
     let u = o.revolution.y0_m - y_eq;
     if o.has_stick() {
