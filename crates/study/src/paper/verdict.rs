@@ -41,7 +41,8 @@ pub(super) fn resonance_note(r: &Results) -> Note {
         .min_by(|a, b| a.margin_percent.abs().total_cmp(&b.margin_percent.abs()));
     match closest {
         Some(w) => text += &format!(
-            "The measured reading: of the block's own vibration the closest pair of a force and a mode it can drive is {} at {:.1} Hz ({} of the strongest peak) and mode {} ({}) at {:.1} Hz: {:+.1} % apart, {}; amplification {:.2} with the compensator's assumed damping ζ_c = {}. ",
+            "The measured reading: of the peaks in the analysed spectrum of the {}, the closest pair of a force and a mode it can drive is {} at {:.1} Hz ({} of the strongest peak) and mode {} ({}) at {:.1} Hz: {:+.1} % apart, {}; amplification {:.2} with the compensator's assumed damping ζ_c = {}. ",
+            physics::choice::Choice::label(s.spectrum_signal),
             w.excitation, w.excitation_hz, pct(w), w.mode_index, w.mode_kind, w.mode_hz, w.margin_percent,
             match w.verdict {
                 Verdict::Resonant => format!("resonant at the ±{m:.0} % margin"),
