@@ -131,12 +131,14 @@ pub enum ScenarioError {
         keys: &'static [&'static str],
     },
     /// Duration × sample rate is too large a record.
-    #[error("duration_s × sample_rate_hz = {samples:.0} samples exceeds the limit of {max}: lower sample_rate_hz [Hz] or duration_s [s]")]
+    #[error("duration_s{} × sample_rate_hz = {samples:.0} samples exceeds the limit of {max}: lower sample_rate_hz [Hz] or duration_s [s]", auto_duration_s.map_or(String::new(), |t| format!(" (auto: the braking time v₀/a, {t:.1} s)")))]
     TooManySamples {
         /// Samples requested.
         samples: f64,
         /// The limit.
         max: usize,
+        /// The duration `auto` gave, where it was auto [s].
+        auto_duration_s: Option<f64>,
     },
 }
 

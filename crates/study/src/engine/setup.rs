@@ -70,6 +70,7 @@ pub(super) fn setup_with(
         return Err(ScenarioError::TooManySamples {
             samples: n,
             max: MAX_SAMPLES,
+            auto_duration_s: s.duration_s.is_none().then_some(duration_s),
         }
         .into());
     }

@@ -312,3 +312,24 @@ fn a_rise_the_solver_cannot_follow_is_refused_and_runs_at_a_tolerance_that_can()
         .unwrap();
     assert!(crate::run(&s).is_ok());
 }
+
+#[test]
+fn a_record_too_long_from_an_auto_duration_says_what_auto_made_it() {
+    // A heavy train braked on its brake force: duration_s = auto is its braking time,
+    // 1473 s, which the error blamed on duration_s as if the user had typed it.
+    let mut s = Scenario::paper_cast_iron();
+    s.apply_pairs([
+        ("stopping_basis", "brake-force"),
+        ("deceleration_m_s2", "auto"),
+        ("duration_s", "auto"),
+        ("vehicle_mass_kg", "10000000"),
+    ])
+    .unwrap();
+    let e = crate::run(&s).unwrap_err().to_string();
+    assert!(e.contains("(auto: the braking time v₀/a, 1472.9 s)"), "{e}");
+    // A typed duration is named as typed.
+    s.set("duration_s", "100").unwrap();
+    s.set("sample_rate_hz", "20000").unwrap();
+    let e = crate::run(&s).unwrap_err().to_string();
+    assert!(e.starts_with("duration_s × sample_rate_hz"), "{e}");
+}

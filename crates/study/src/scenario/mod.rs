@@ -294,6 +294,7 @@ impl Scenario {
                 return Err(ScenarioError::TooManySamples {
                     samples: n,
                     max: MAX_SAMPLES,
+                    auto_duration_s: None,
                 });
             }
         }
