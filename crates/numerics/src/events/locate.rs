@@ -80,7 +80,9 @@ pub(super) fn bracket(h: &mut dyn FnMut(f64) -> f64, lo: End, hi: End) -> Zero {
             if x.is_nan() {
                 mid
             } else {
-                x.clamp(lo.next_up(), hi.next_down())
+                // max/min, not clamp: no panic whatever the ends (a float lies
+                // strictly between them here, so the bounds are in order).
+                x.max(lo.next_up()).min(hi.next_down())
             }
         };
         let hx = h(x);

@@ -231,8 +231,9 @@ impl ExactStepper {
         let mut x: [f64; N] = std::array::from_fn(|i| y0[i]);
         let mut t = t0;
         // The segment's ends are read from inside (a kink of u, such as the wheel
-        // stopping, sits on one).
-        let inside = |t: f64| forcing(t.clamp(t0.next_up(), t_end.next_down()));
+        // stopping, sits on one); max/min, as clamp would panic on a span of under
+        // two ulps (the driver gives none).
+        let inside = |t: f64| forcing(t.max(t0.next_up()).min(t_end.next_down()));
         let mut ua = inside(t0);
         // Output intervals per forcing step, and the level m (2^m emitted steps per
         // output interval) the last interval needed.
