@@ -124,22 +124,31 @@ fn timed<T>(
 }
 
 /// The driver's cost per step beside the right-hand side, on the map's kind of run:
-/// the centre cell of map-32x32 (the paper's stop, μ at v_rel, stick–slip), recording
-/// ẏ alone as the amplitude reading does. The same number of right-hand sides as the
-/// run took is timed alone, at states along the record in slip, and the rest of the
-/// run's time (steps, events, the 10 kHz samples) is shared out over its steps.
+/// the centre cell of map-32x32 (the paper's stop, μ at v_rel, stick–slip), its
+/// samples reduced to the amplitude as they come, as the amplitude reading runs it. The
+/// same number of right-hand sides as the run took is timed alone, at states along its
+/// record (ẏ alone, run once) in slip, and the rest of the run's time (steps, events,
+/// the 10 kHz samples) is shared out over its steps.
 fn driver_step(paper: &Scenario, repeat: usize, now: &dyn Fn() -> f64) -> Result<Case, Error> {
     let mut base = paper.clone();
     base.set("friction_speed", "relative")?;
     let (x, y) = study::default_axes(&base, 32).ok_or(Error::NoMapAxes)?;
     let cell = study::point_scenario(&base, &x, x.values[16], &y, y.values[16])?;
     let st = setup(&cell)?;
-    // As the amplitude reading runs it: ẏ alone recorded.
     let mut osc = inputs::oscillator(&cell, &st.model);
-    osc.velocity_only = true;
-    let (t_run, r) = timed(repeat, now, || {
-        models::simulate(&osc, st.duration_s, cell.sample_rate_hz, &st.options).map_err(Error::from)
+    let (t_run, _) = timed(repeat, now, || {
+        let mut amplitude = physics::block::Departure::new(&osc);
+        models::simulate_into(
+            &osc,
+            st.duration_s,
+            cell.sample_rate_hz,
+            &st.options,
+            &mut amplitude,
+        )?;
+        Ok(std::hint::black_box(amplitude.largest_m_s()))
     })?;
+    osc.velocity_only = true;
+    let r = models::simulate(&osc, st.duration_s, cell.sample_rate_hz, &st.options)?;
     // States to evaluate the right-hand side at: the record's ẏ, y from its integral.
     let (ts, vs) = (
         r.series.col(BlockColumn::Time),

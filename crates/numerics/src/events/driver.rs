@@ -38,7 +38,7 @@
 //!    Dynamics 16 (1998) 41–54 (switch model).
 
 use super::search::{left_of_kink, Arm, StepContext};
-use super::sink::{InPhase, Sink};
+use super::sink::{Cursor, Take};
 use super::system::PhaseSystem;
 use super::{Action, Model};
 use crate::error::{ModelError, OdeError};
@@ -162,15 +162,15 @@ enum Found<P> {
     Stop { t: f64 },
 }
 
-/// Integrates `model` over [0, `duration_s`), sampled at `sample_rate_hz` [Hz], across
-/// its events, with `opts.method` where it takes no exact step. `opts.max_steps` bounds
-/// the steps of the whole run.
-pub(super) fn simulate_with<M: Model + ?Sized>(
+/// The record's columns (time, the model's, the phase code), its number of rows and
+/// the model's number of columns, for a run of `duration_s` [s] sampled at
+/// `sample_rate_hz` [Hz]; an error naming the field where either is out of range.
+#[allow(clippy::type_complexity)]
+pub(super) fn shape<M: Model + ?Sized>(
     model: &M,
     duration_s: f64,
     sample_rate_hz: f64,
-    opts: &Options,
-) -> Result<Run<M::Phase, M::Column>, ModelError> {
+) -> Result<(Vec<M::Column>, usize, usize), ModelError> {
     if !(duration_s > 0.0 && duration_s.is_finite()) {
         return Err(ModelError::OutOfRange {
             field: "duration_s",
@@ -185,6 +185,25 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
             range: "finite and > 0 Hz",
         });
     }
+    let n_total = (duration_s * sample_rate_hz + 1e-9).floor().max(1.0) as usize;
+    let mut columns = vec![M::Column::TIME];
+    columns.extend(model.columns());
+    let n_out = columns.len() - 1;
+    columns.push(M::Column::PHASE);
+    Ok((columns, n_total, n_out))
+}
+
+/// Integrates `model` over [0, `duration_s`), sampled at `sample_rate_hz` [Hz], across
+/// its events, with `opts.method` where it takes no exact step. `opts.max_steps` bounds
+/// the steps of the whole run. The samples go to `sink`, made for the record's
+/// [`shape`] (called first: it checks the duration and the rate).
+pub(super) fn simulate_with<M: Model + ?Sized>(
+    model: &M,
+    duration_s: f64,
+    sample_rate_hz: f64,
+    opts: &Options,
+    sink: &mut dyn Take<M>,
+) -> Result<Run<M::Phase, M::Column>, ModelError> {
     model.validate()?;
     let n = model.dim();
     let mut y = model.initial_state();
@@ -195,13 +214,13 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
         });
     }
 
-    let n_total = (duration_s * sample_rate_hz + 1e-9).floor().max(1.0) as usize;
-    let sample_t = |k: usize| k as f64 / sample_rate_hz;
-    let mut columns = vec![M::Column::TIME];
-    columns.extend(model.columns());
-    let n_out = columns.len() - 1;
-    columns.push(M::Column::PHASE);
-    let mut sink = Sink::new(model, Series::with_columns(columns, n_total), n_out);
+    let (_, n_total, _) = shape(model, duration_s, sample_rate_hz)?;
+    let mut cursor = Cursor {
+        next: 0,
+        next_t: 0.0,
+        n_total,
+        sample_rate_hz,
+    };
 
     let start = model.start(&mut y);
     let mut phase = start.phase;
@@ -240,8 +259,6 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
     bounds.extend(kinks);
     bounds.push(duration_s);
 
-    let mut next = 0usize;
-    let mut next_t = 0.0;
     let mut phase_start = 0.0;
     // Each phase's events, and its exact stepper, are asked of the model once a run:
     // a stick–slip record changes phase hundreds of times.
@@ -354,17 +371,7 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
                     }
                 }
             };
-            // next_t = sample_t(next), kept so that each sample costs one division.
-            let mut take = InPhase(&mut sink, phase);
-            step.samples(
-                &mut next,
-                &mut next_t,
-                n_total,
-                end,
-                sample_t,
-                &mut buf,
-                &mut take,
-            );
+            sink.step(step, phase, &mut cursor, end, &mut buf);
             if found.is_some() {
                 Control::Stop
             } else {
@@ -443,10 +450,10 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
         }
     }
     // The end point of the last step may sit a rounding error below the last sample.
-    while stopped_at.is_none() && next < n_total && sample_t(next) < duration_s {
-        let ts = sample_t(next);
+    while stopped_at.is_none() && cursor.next < n_total && cursor.time(cursor.next) < duration_s {
+        let ts = cursor.time(cursor.next);
         sink.push(phase, ts, &y);
-        next += 1;
+        cursor.next += 1;
     }
     let end_time_s = stopped_at.unwrap_or(duration_s);
     phases.push(PhaseInterval {

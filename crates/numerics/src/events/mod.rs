@@ -40,7 +40,7 @@ pub use driver::{EventRecord, PhaseInterval, Run};
 use crate::error::{ModelError, OdeError};
 pub use crate::ode::exact::LinearPhase;
 use crate::ode::{LinearStep, Method, Options};
-use crate::series::Columns;
+use crate::series::{Columns, Series};
 
 /// A model's discrete state as its record's phase column writes it.
 pub trait PhaseCode: Copy + Eq + std::fmt::Debug {
@@ -218,15 +218,63 @@ pub fn simulate<M: Model + ?Sized>(
     sample_rate_hz: f64,
     opts: &Options,
 ) -> Result<Run<M::Phase, M::Column>, ModelError> {
+    auto_choice(model, opts, &mut |o: &Options| {
+        let (columns, rows, n_out) = driver::shape(model, duration_s, sample_rate_hz)?;
+        let mut sink = sink::Sink::new(model, Series::with_columns(columns, rows), n_out);
+        driver::simulate_with(model, duration_s, sample_rate_hz, o, &mut sink)
+    })
+}
+
+/// A reduction of a run's samples, taken as the driver makes them instead of being
+/// written into the run's record ([`simulate_into`]): a reading that needs one number
+/// of a record skips writing the record and reading it back.
+pub trait Record<M: Model + ?Sized> {
+    /// Forgets every sample taken: called before each attempt of the run, as the
+    /// automatic choice may do a run again with another integrator.
+    fn restart(&mut self);
+    /// The sample at `t_s` [s] (the times and the states of [`simulate`]'s record, bit
+    /// for bit) of the state `y` [state units] in `phase`.
+    fn sample(&mut self, phase: M::Phase, t_s: f64, y: &[f64]);
+}
+
+/// [`simulate`] with the samples handed to `record` in time order rather than written:
+/// the run's `series` has the model's columns and no rows.
+pub fn simulate_into<M: Model + ?Sized, R: Record<M>>(
+    model: &M,
+    duration_s: f64,
+    sample_rate_hz: f64,
+    opts: &Options,
+    record: &mut R,
+) -> Result<Run<M::Phase, M::Column>, ModelError> {
+    auto_choice(model, opts, &mut |o: &Options| {
+        record.restart();
+        let (columns, _, _) = driver::shape(model, duration_s, sample_rate_hz)?;
+        let mut sink = sink::Forward {
+            record: &mut *record,
+            columns,
+        };
+        driver::simulate_with(model, duration_s, sample_rate_hz, o, &mut sink)
+    })
+}
+
+/// One run of the driver at the options given.
+type Attempt<'a, P, C> = dyn FnMut(&Options) -> Result<Run<P, C>, ModelError> + 'a;
+
+/// The driver's `attempt` at `opts` under [`simulate`]'s automatic choice.
+fn auto_choice<M: Model + ?Sized>(
+    model: &M,
+    opts: &Options,
+    attempt: &mut Attempt<'_, M::Phase, M::Column>,
+) -> Result<Run<M::Phase, M::Column>, ModelError> {
     let auto = opts.linear == LinearStep::Auto && opts.method == Method::Dopri5;
     if auto && model.stiff() {
         let stiff = Options {
             method: Method::Rodas4,
             ..*opts
         };
-        return driver::simulate_with(model, duration_s, sample_rate_hz, &stiff);
+        return attempt(&stiff);
     }
-    match or_rodas4(model, duration_s, sample_rate_hz, opts, auto) {
+    match or_rodas4(opts, auto, attempt) {
         Err(ModelError::Ode(OdeError::StepBudget {
             exact_substeps,
             t_s,
@@ -236,7 +284,7 @@ pub fn simulate<M: Model + ?Sized>(
                 linear: LinearStep::Dopri5,
                 ..*opts
             };
-            let mut run = or_rodas4(model, duration_s, sample_rate_hz, &dopri5, true)?;
+            let mut run = or_rodas4(&dopri5, true, attempt)?;
             run.exact_switch_s = Some(t_s);
             Ok(run)
         }
@@ -244,22 +292,20 @@ pub fn simulate<M: Model + ?Sized>(
     }
 }
 
-/// The driver's run at `opts`, done again with RODAS4 where `stiff_redo` allows it and
-/// DOPRI5 used its budget held by its stability limit.
-fn or_rodas4<M: Model + ?Sized>(
-    model: &M,
-    duration_s: f64,
-    sample_rate_hz: f64,
+/// The driver's `attempt` at `opts`, done again with RODAS4 where `stiff_redo` allows
+/// it and DOPRI5 used its budget held by its stability limit.
+fn or_rodas4<P, C: Columns>(
     opts: &Options,
     stiff_redo: bool,
-) -> Result<Run<M::Phase, M::Column>, ModelError> {
-    match driver::simulate_with(model, duration_s, sample_rate_hz, opts) {
+    attempt: &mut Attempt<'_, P, C>,
+) -> Result<Run<P, C>, ModelError> {
+    match attempt(opts) {
         Err(ModelError::Ode(OdeError::Stiff { t_s, .. })) if stiff_redo => {
             let stiff = Options {
                 method: Method::Rodas4,
                 ..*opts
             };
-            let mut run = driver::simulate_with(model, duration_s, sample_rate_hz, &stiff)?;
+            let mut run = attempt(&stiff)?;
             run.stiff_switch_s = Some(t_s);
             Ok(run)
         }

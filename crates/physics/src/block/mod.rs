@@ -16,11 +16,13 @@
 //! force (no self-excitation). With μ at v_rel, linearising F_u about steady sliding
 //! adds −N dμ/dv to the damping: sliding is unstable where c < N |dμ/dv|.
 
+mod departure;
 pub mod lugre;
 pub mod oscillator;
 pub mod stability;
 mod stiffness;
 
+pub use departure::Departure;
 pub use stiffness::STIFF_RATIO;
 
 use numerics::error::{ModelError, OdeError};
@@ -135,20 +137,22 @@ impl Block {
     /// [`Block::quasi_static_velocity`] bit for bit, with the friction law chosen once
     /// instead of at every sample.
     pub fn largest_departure_from_quasi_static(&self, t_s: &[f64], v_m_s: &[f64]) -> f64 {
-        match &self.friction {
-            FrictionCurve::Karwatzki(l) => self.departure(t_s, v_m_s, |v| l.dmu_dv_m_s(v)),
-            FrictionCurve::Constant { .. } => self.departure(t_s, v_m_s, |_| 0.0),
-            other => self.departure(t_s, v_m_s, |v| other.dmu_dv(v)),
-        }
-    }
-
-    /// [`Block::largest_departure_from_quasi_static`] with the law's dμ/dv [s/m] given.
-    #[inline(always)]
-    fn departure(&self, t_s: &[f64], v_m_s: &[f64], dmu_dv: impl Fn(f64) -> f64) -> f64 {
         t_s.iter()
             .zip(v_m_s)
-            .map(|(&t, &v)| (v - self.quasi_static_with(t, &dmu_dv)).abs())
+            .map(|(&t, &v)| self.departure_m_s(t, v))
             .fold(0.0, f64::max)
+    }
+
+    /// One sample's |ẏ − v_qs(t)| [m/s] at `t_s` [s], ẏ = `v_m_s` [m/s]
+    /// ([`Block::quasi_static_velocity`] bit for bit, the common laws' slope inlined).
+    #[inline(always)]
+    pub fn departure_m_s(&self, t_s: f64, v_m_s: f64) -> f64 {
+        let v_qs = match &self.friction {
+            FrictionCurve::Karwatzki(l) => self.quasi_static_with(t_s, |v| l.dmu_dv_m_s(v)),
+            FrictionCurve::Constant { .. } => self.quasi_static_with(t_s, |_| 0.0),
+            other => self.quasi_static_with(t_s, |v| other.dmu_dv(v)),
+        };
+        (v_m_s - v_qs).abs()
     }
 
     /// The eigenvalues (re, im) [1/s] of the free block, m λ² + c λ + k = 0.

@@ -153,6 +153,17 @@ impl FrictionOscillator {
         }
     }
 
+    /// The block's velocity ẏ [m/s] at `t_s` [s] as the record's column writes it from
+    /// the state `y` in `phase`: held at v_w in stick (where the state's ẏ is not
+    /// integrated), the state's own in slip and for LuGre.
+    #[inline(always)]
+    pub fn recorded_velocity_m_s(&self, phase: Phase, t_s: f64, y: &[f64]) -> f64 {
+        match (phase, &self.block.friction) {
+            (_, FrictionCurve::LuGre(_)) | (Phase::Slip { .. }, _) => y[STATE_V],
+            (Phase::Stick | Phase::Separated, _) => self.block.wheel.speed_m_s(t_s),
+        }
+    }
+
     /// Static coefficient μ_s [-] (μ(0) for `StopAtStick`).
     pub fn static_mu(&self) -> f64 {
         let ratio = match self.contact {
@@ -495,11 +506,7 @@ impl Model for FrictionOscillator {
     #[inline]
     fn output(&self, phase: Phase, t: f64, y: &[f64], out: &mut [f64]) {
         if self.velocity_only {
-            // ẏ as the full record below writes it: held at v_w in stick.
-            out[0] = match (phase, &self.block.friction) {
-                (_, FrictionCurve::LuGre(_)) | (Phase::Slip { .. }, _) => y[STATE_V],
-                (Phase::Stick | Phase::Separated, _) => self.block.wheel.speed_m_s(t),
-            };
+            out[0] = self.recorded_velocity_m_s(phase, t, y);
             return;
         }
         self.full_output(phase, t, y, out);

@@ -135,31 +135,32 @@ pub fn metric(s: &Scenario, m: Metric) -> Result<f64, Error> {
                 .map(|r| r.max_growth_rate_1_s)
                 .map_err(Error::from)
         }
-        Metric::Amplitude | Metric::Stick => {
+        Metric::Stick => {
             // The share in stick comes from the phases alone: one sample for the whole
-            // record then (the steps and the events do not depend on the sampling, which
+            // record (the steps and the events do not depend on the sampling, which
             // reads the dense output), instead of ten thousand a second.
-            let rate_hz = if m == Metric::Stick {
-                1.0 / st.duration_s
-            } else {
-                s.sample_rate_hz
-            };
-            // The amplitude reads ẏ alone: a record of that one column.
-            let mut model = inputs::oscillator(s, &st.model);
-            model.velocity_only = m == Metric::Amplitude;
-            let run = models::simulate(&model, st.duration_s, rate_hz, &st.options)?;
-            if m == Metric::Stick {
-                let stick: f64 = run
-                    .phases
-                    .iter()
-                    .filter(|p| p.kind == physics::contact::Phase::Stick)
-                    .map(|p| p.duration_s())
-                    .fold(0.0, |a, d| a + d);
-                return Ok(stick / run.end_time_s.max(1e-300));
-            }
-            let t = run.series.col(physics::contact::BlockColumn::Time);
-            let v = run.series.col(physics::contact::BlockColumn::Ydot);
-            Ok(st.model.largest_departure_from_quasi_static(t, v))
+            let model = inputs::oscillator(s, &st.model);
+            let run = models::simulate(&model, st.duration_s, 1.0 / st.duration_s, &st.options)?;
+            let stick: f64 = run
+                .phases
+                .iter()
+                .filter(|p| p.kind == physics::contact::Phase::Stick)
+                .map(|p| p.duration_s())
+                .fold(0.0, |a, d| a + d);
+            Ok(stick / run.end_time_s.max(1e-300))
+        }
+        Metric::Amplitude => {
+            // The amplitude is reduced as the samples come: no record is written.
+            let model = inputs::oscillator(s, &st.model);
+            let mut amplitude = physics::block::Departure::new(&model);
+            models::simulate_into(
+                &model,
+                st.duration_s,
+                s.sample_rate_hz,
+                &st.options,
+                &mut amplitude,
+            )?;
+            Ok(amplitude.largest_m_s())
         }
     }
 }
