@@ -318,3 +318,148 @@ fn a_record_too_short_for_the_natural_frequency_lists_none() {
         );
     }
 }
+
+/// `base` with the settings `pairs` ("key=value" separated by spaces), as the CLI's
+/// `--set` takes them.
+fn with(base: Scenario, pairs: &str) -> Scenario {
+    let mut s = base;
+    for kv in pairs.split_whitespace() {
+        let (k, v) = kv.split_once('=').unwrap();
+        s.set(k, v).unwrap();
+    }
+    s
+}
+
+#[test]
+fn a_slow_peak_on_a_belt_is_not_called_the_drift_of_a_braking() {
+    // The LuGre block's stick–slip cycle on a belt: 6.4 s in a 30 s record, 4.7 periods.
+    let r = run(&Scenario::lugre_stick_slip());
+    let t = &note(&r, "raw-peak").text;
+    assert!(r.spectrum.peaks[0].drift, "the test needs a slow peak");
+    assert!(!t.contains("drift of the braking"), "{t}");
+    assert!(
+        t.contains("on a belt nothing drifts") && t.contains("stick–slip cycle"),
+        "{t}"
+    );
+    // A slow peak at the block's own frequency, in a record of four of its periods.
+    let short = with(
+        Scenario::paper_cast_iron(),
+        "block_mass_kg=0.8952 stiffness_n_m=10809.1 material=stribeck stribeck_speed_m_s=2.9329 \
+         friction_speed=relative sample_rate_hz=1000 duration_s=0.238",
+    );
+    let r = run(&short);
+    let t = &note(&r, "raw-peak").text;
+    assert!(r.spectrum.peaks[0].drift, "the test needs a slow peak");
+    assert!(t.contains("near the block's own frequency"), "{t}");
+    assert!(!t.contains("not a vibration"), "{t}");
+}
+
+#[test]
+fn an_overdamped_block_is_not_said_to_vibrate_and_its_rate_is_its_slow_root() {
+    let r = run(&with(Scenario::paper_cast_iron(), "damping_ratio=2"));
+    let f = &note(&r, "block-frequency").text;
+    assert!(
+        f.contains("does not vibrate") && f.contains("no damped frequency"),
+        "{f}"
+    );
+    assert!(!f.contains("vibrates at this frequency"), "{f}");
+    let st = &note(&r, "stability").text;
+    let (z, w) = (
+        2.0f64,
+        r.response.natural_frequency_hz * std::f64::consts::TAU,
+    );
+    let slow = -w * (z - (z * z - 1.0).sqrt());
+    assert!(st.contains("ζ − √(ζ² − 1)"), "{st}");
+    assert!(
+        st.contains(&format!("= {slow:.2} 1/s")),
+        "{slow:.2} in {st}"
+    );
+    assert!(!st.contains("−c/(2m)"), "{st}");
+}
+
+#[test]
+fn an_undamped_ring_neither_dies_away_nor_grows() {
+    let r = run(&with(Scenario::paper_cast_iron(), "damping_ratio=0"));
+    let n = note(&r, "ring-down");
+    assert_eq!(n.title, "The start-up vibration holds", "{}", n.text);
+    for phrase in ["dies away", "grows:", "nonlinearity's"] {
+        assert!(!n.text.contains(phrase), "{phrase:?} in {}", n.text);
+    }
+}
+
+#[test]
+fn reversals_without_a_stick_are_not_one_way_sliding_and_a_set_start_is_named() {
+    let s = with(
+        Scenario::paper_cast_iron(),
+        "block_mass_kg=0.2388 stiffness_n_m=2555533.9 normal_force_kn=0.1037 material=constant \
+         mu_constant=0.49 friction_speed=wheel mu_static_ratio=1.071 contact=stick-slip \
+         sample_rate_hz=2000 initial_displacement_m=-0.00913 initial_velocity_m_s=1.932 \
+         wheel_motion=constant initial_speed_kmh=3.581 duration_s=1.69",
+    );
+    let r = run(&s);
+    assert!(r.response.min_relative_velocity_m_s < 0.0 && r.response.stick_count == 0);
+    let t = &note(&r, "stick").text;
+    assert!(
+        t.contains("never rests at zero") && t.contains("reverse slip"),
+        "{t}"
+    );
+    assert!(!t.contains("stays above"), "{t}");
+    let ring = &note(&r, "ring-down").text;
+    assert!(
+        ring.contains("moving at 1.932 m/s") && !ring.contains("at rest"),
+        "{ring}"
+    );
+}
+
+#[test]
+fn a_stick_before_one_e_fold_of_growth_is_laid_to_the_start_up() {
+    let s = with(
+        Scenario::paper_cast_iron(),
+        "block_mass_kg=0.4564 stiffness_n_m=18612.1 normal_force_kn=1.1773 friction_speed=relative \
+         mu_static_ratio=1.045 contact=stick-slip sample_rate_hz=2000 initial_speed_kmh=16.8 \
+         braking_efficiency=0.65 adhesion_limit=0.09",
+    );
+    let r = run(&s);
+    let stab = r.stability.as_ref().unwrap();
+    let first = r.response.first_stick_s.unwrap();
+    assert!(stab.max_growth_rate_1_s > 0.0 && stab.max_growth_rate_1_s * first < 1.0);
+    let t = &note(&r, "stability").text;
+    assert!(t.contains("before the growth could matter"), "{t}");
+    assert!(!t.contains("grew until"), "{t}");
+}
+
+#[test]
+fn a_growth_rate_of_round_off_is_no_verdict() {
+    // A Stribeck law far below its speed at the record's speeds: dμ/dv ≈ e^(−(v/v_S)^δ)
+    // underflows, and σ is positive by a hair.
+    let s = with(
+        Scenario::paper_cast_iron(),
+        "block_mass_kg=0.0684 stiffness_n_m=52893.1 damping_ratio=0 material=stribeck \
+         stribeck_mu_coulomb=0.433 stribeck_mu_static=0.661 stribeck_speed_m_s=2.4998 \
+         stribeck_exponent=2.82 friction_speed=relative mu_static_ratio=2.041 contact=stick-slip \
+         sample_rate_hz=5000 initial_speed_kmh=55.3 deceleration_m_s2=0.338 duration_s=0.191",
+    );
+    let r = run(&s);
+    let stab = r.stability.as_ref().unwrap();
+    assert!(
+        stab.max_growth_rate_1_s > 0.0 && stab.e_folds < 1e-6,
+        "{stab:?}"
+    );
+    let t = &note(&r, "stability").text;
+    assert!(t.contains("neutral in effect"), "{t}");
+    assert!(
+        !t.contains("Sliding is unstable") && !t.contains("grew until"),
+        "{t}"
+    );
+}
+
+#[test]
+fn the_wheel_speed_reading_on_a_belt_speaks_of_a_constant_force_and_the_switches() {
+    let r = run(&Scenario::belt_stick_slip());
+    let t = &note(&r, "negative-damping").text;
+    assert!(
+        t.contains("constant force") && !t.contains("slowly rising"),
+        "{t}"
+    );
+    assert!(t.contains("still nonlinear"), "{t}");
+}

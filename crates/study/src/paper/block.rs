@@ -2,9 +2,9 @@
 //! vibration, negative damping and stability, stick and slip, the stopping, and what
 //! is assumed.
 
-use super::run::{nonlinear_because, surface};
+use super::run::{nonlinear_because, reversals, surface};
 use super::{kmh, Results};
-use crate::results::{Note, PhaseKind};
+use crate::results::Note;
 use crate::scenario::{Choice, Damping, FrictionSpeed, SpectrumSignal, WheelMode};
 
 pub(super) fn signal_name(s: SpectrumSignal) -> &'static str {
@@ -52,95 +52,6 @@ pub(super) fn peak_is_ring_down(r: &Results) -> bool {
     }
 }
 
-/// Stability of steady sliding, frozen at each speed of the run, and what the run did.
-fn stability_note(r: &Results, stab: &physics::block::stability::Stability) -> Note {
-    let s = &r.scenario;
-    if s.material == crate::scenario::Material::LuGre {
-        return super::lugre::stability_note(r, stab);
-    }
-    let rs = &r.response;
-    let belt = s.wheel_motion == WheelMode::Constant;
-    let unstable: f64 = stab
-        .unstable_intervals
-        .iter()
-        .map(|i| i.end_s - i.start_s)
-        // From +0: an empty f64 `sum()` is −0, which prints as "-0.000".
-        .fold(0.0, |a, d| a + d);
-    let moving = |t: f64| rs.wheel_stop_s.is_none_or(|stop| t < stop);
-    let sticks: Vec<f64> = r
-        .phases
-        .iter()
-        .filter(|p| p.kind == PhaseKind::Stick && moving(p.start_s))
-        .map(|p| p.start_s)
-        .collect();
-    let (title, text) = match crate::inputs::friction_speed(s) {
-        FrictionSpeed::Wheel => (
-            if belt { "Stability of steady sliding on the belt" } else { "Stability of sliding along the stop" },
-            format!(
-                "With μ at the wheel speed the block's motion does not change μ, so the friction adds no damping: the growth rate is \
-                 σ = −c/(2m) = {:.2} 1/s {}, and sliding is {} whatever the slope of μ(v). Set friction_speed = relative to let the slope act.",
-                stab.max_growth_rate_1_s,
-                if belt { "at the belt speed" } else { "all along the stop" },
-                if stab.max_growth_rate_1_s < 0.0 { "stable" } else { "neutral (no damping)" }
-            ),
-        ),
-        FrictionSpeed::Relative => {
-            let linear = if belt {
-                format!(
-                    "At the belt speed {:.3} m/s the block is m ÿ + (c + N dμ/dv) ẏ + k y = 0 about steady sliding: c + N dμ/dv = {:.1} N·s/m, \
-                     σ = {:.3} 1/s, so steady sliding is {}.",
-                    s.initial_speed_kmh / 3.6,
-                    stab.effective_damping_start_ns_m,
-                    stab.growth_rate_start_1_s,
-                    if stab.growth_rate_start_1_s > 0.0 { "unstable" } else { "stable" }
-                )
-            } else {
-                format!(
-                    "Frozen at each speed of the stop, the block is m ÿ + (c + N dμ/dv) ẏ + k y = 0: σ = {:.2} 1/s at the start, {:.2} 1/s at \
-                     standstill (c + N dμ/dv = {:.1} and {:.1} N·s/m).{}",
-                    stab.growth_rate_start_1_s,
-                    stab.growth_rate_standstill_1_s,
-                    stab.effective_damping_start_ns_m,
-                    stab.effective_damping_standstill_ns_m,
-                    if unstable > 0.0 {
-                        format!(
-                            " Sliding is unstable for {unstable:.3} s of the record, where a small vibration grows by e^{:.1} by the \
-                             frozen-coefficient count — a linear figure that holds while the vibration is small and says nothing once the motion \
-                             saturates in stick or reversal.",
-                            stab.e_folds
-                        )
-                    } else {
-                        " Sliding is stable all along the stop.".to_owned()
-                    }
-                )
-            };
-            let outcome = match (sticks.first(), stab.max_growth_rate_1_s > 0.0) {
-                (Some(&t), false) => format!(
-                    " Yet the block sticks {} times, first at t = {t:.4} s: steady sliding is stable all along, so no small vibration grew — the \
-                     start-up's finite disturbance reached a coexisting stick–slip cycle that the linearisation cannot see. That verdict depends on \
-                     the start: a gentler one may slide on.",
-                    sticks.len()
-                ),
-                (Some(&t), true) => format!(
-                    " In the run the vibration grew until the block first stuck at t = {t:.4} s; from there stick–slip bounds it ({} stick phases).",
-                    sticks.len()
-                ),
-                (None, true) => " In the run it did not grow to a stick.".to_owned(),
-                (None, false) => String::new(),
-            };
-            (
-                if belt { "Stability of steady sliding on the belt" } else { "Stability of sliding along the stop" },
-                linear + &outcome,
-            )
-        }
-    };
-    Note {
-        id: "stability",
-        title,
-        text,
-    }
-}
-
 /// The block's notes with the current numbers, in the order of the chain.
 pub(super) fn notes(r: &Results) -> Vec<Note> {
     let s = &r.scenario;
@@ -148,6 +59,7 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
     let sp = &r.spectrum;
     let fr = &r.friction;
     let mut notes = Vec::new();
+    let belt = s.wheel_motion == WheelMode::Constant;
     let ring = peak_is_ring_down(r);
     let ring_words = if ring {
         " — the block's start-up ring-down (see \"The start-up ring-down\")"
@@ -155,14 +67,51 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
         ""
     };
 
+    let near = |a: f64, b: f64| (a - b).abs() <= 2.0 * sp.resolution_hz;
+    let sticks_turning = if rs.sticks_while_turning {
+        rs.stick_count
+    } else {
+        0
+    };
     let analysed = match sp.peaks.first() {
         None => "finds no peak above 2/T".to_owned(),
-        Some(p) if p.drift => format!(
-            "peaks at {:.2} Hz, only {:.1} periods in the record: the slow drift of the braking, not a vibration{}",
-            p.freq_hz,
-            p.periods_in_record,
-            sp.peaks.iter().find(|q| !q.drift).map_or(String::new(), |q| format!(" (the largest vibration peak is at {:.2} Hz)", q.freq_hz))
-        ),
+        Some(p) if p.drift => {
+            let times = |n: usize| format!("{n} time{}", if n == 1 { "" } else { "s" });
+            let what = if near(p.freq_hz, rs.natural_frequency_hz) {
+                format!(
+                    "near the block's own frequency (f_n = {:.2} Hz), a record too short to resolve it as a line",
+                    rs.natural_frequency_hz
+                )
+            } else if belt {
+                format!(
+                    "too few to read as a line; on a belt nothing drifts with a braking, so it is a slow motion of the block's own{}",
+                    if sticks_turning > 0 {
+                        format!(": it sticks {} in the record, and a stick–slip cycle this slow would have its fundamental here", times(sticks_turning))
+                    } else {
+                        String::new()
+                    }
+                )
+            } else if sticks_turning > 0 {
+                format!(
+                    "the slow drift of the braking, or a stick–slip cycle that slow (the block sticks {} in the record)",
+                    times(sticks_turning)
+                )
+            } else {
+                "the slow drift of the braking, not a vibration".to_owned()
+            };
+            format!(
+                "peaks at {:.2} Hz, only {:.1} periods in the record: {what}{}",
+                p.freq_hz,
+                p.periods_in_record,
+                sp.peaks
+                    .iter()
+                    .find(|q| !q.drift)
+                    .map_or(String::new(), |q| format!(
+                        " (the largest peak with five periods or more is at {:.2} Hz)",
+                        q.freq_hz
+                    ))
+            )
+        }
         Some(p) => format!("peaks at {:.2} Hz{ring_words}", p.freq_hz),
     };
     let (sig, unit) = signal_series(r);
@@ -224,7 +173,7 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
             },
         });
     }
-    let belt = s.wheel_motion == WheelMode::Constant;
+    let overdamped = rs.damping_ratio >= 1.0;
     let step = if belt {
         "the step of friction force when the block, at rest, meets the moving belt"
     } else {
@@ -234,14 +183,25 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
         id: "block-frequency",
         title: "The block's own frequency",
         text: format!(
-            "√(k/m)/2π = √({:.4e} N/m / {:.4} kg)/2π = {:.2} Hz (damped: {:.2} Hz){}. {}",
-            r.compensator.block_model.stiffness_n_m, r.compensator.block_model.mass_kg, rs.natural_frequency_hz, rs.damped_frequency_hz,
+            "√(k/m)/2π = √({:.4e} N/m / {:.4} kg)/2π = {:.2} Hz ({}){}. {}",
+            r.compensator.block_model.stiffness_n_m, r.compensator.block_model.mass_kg, rs.natural_frequency_hz,
+            if overdamped {
+                format!("overdamped, ζ = {:.3} ≥ 1: no damped frequency", rs.damping_ratio)
+            } else {
+                format!("damped: {:.2} Hz", rs.damped_frequency_hz)
+            },
             if s.mount == physics::modal::Mount::RodTip {
                 ", the coupled mode's modal stiffness and mass with the block at the rod's tip"
             } else {
                 ""
             },
             match nonlinear_because(r) {
+                None if overdamped => format!(
+                    "With μ at the wheel speed and one slip direction throughout, Eq. (8) is linear, and with ζ ≥ 1 the block does not vibrate: \
+                     after {step} it creeps to its deflection without ringing, and makes no harmonics. A peak in its spectrum is the \
+                     record's trend and its leakage, not a frequency of the block's{}.",
+                    if belt { "" } else { " (the force here is a slow ramp)" }
+                ),
                 None => format!(
                     "With μ at the wheel speed and one slip direction throughout, Eq. (8) is linear: the block vibrates at this frequency alone, \
                      excited by {step}, and makes no harmonics — a linear oscillator responds only at its own frequency and at the frequencies \
@@ -257,10 +217,16 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
     });
     if let Some(rd) = rs.ring_down {
         let amp = sp.peaks.first().map(|p| with_unit(p.amplitude, unit));
-        let start = if belt {
-            "The block starts at rest on the moving belt, so friction acts on it as a step at t = 0"
-        } else {
-            "The brake force is applied as a step at t = 0"
+        let at_rest = s.initial_velocity_m_s == 0.0 && s.initial_displacement_m == 0.0;
+        let start = match (belt, at_rest) {
+            (true, true) => "The block starts at rest on the moving belt, so friction acts on it as a step at t = 0".to_owned(),
+            (false, true) => "The brake force is applied as a step at t = 0".to_owned(),
+            (_, false) => format!(
+                "The block starts displaced by {:.3e} m and moving at {:.3} m/s, and {} at t = 0",
+                s.initial_displacement_m,
+                s.initial_velocity_m_s,
+                if belt { "friction acts on it as a step" } else { "the brake force is applied as a step" }
+            ),
         };
         let window = rs.first_stick_s.map_or(String::new(), |t| {
             format!(", fitted before the first stick at t = {t:.4} s")
@@ -277,7 +243,18 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
              envelope rate {:.3} 1/s over {} half swings",
             rd.initial_amplitude_m_s, rd.largest_swing_m_s, rd.envelope_rate_1_s, rd.swings
         );
+        let fitted_s = rs.first_stick_s.unwrap_or(rs.end_time_s).min(rs.end_time_s);
         let (title, text) = match (rd.decay_time_s, rd.decay_time_model_s) {
+            _ if (rd.envelope_rate_1_s * fitted_s).abs() < 0.05 => (
+                "The start-up vibration holds",
+                format!(
+                    "{start}, so the block starts vibrating at {:.2} Hz. {measured}, against {model}: over the {fitted_s:.4} s fitted the \
+                     envelope changes by less than 5 % (e^{:.3}), so this record shows neither a ring-down nor a growth{}.",
+                    rd.frequency_hz,
+                    rd.envelope_rate_1_s * fitted_s,
+                    if rd.model_rate_1_s == 0.0 { " — as the model, with no damping, says" } else { "" }
+                ),
+            ),
             (Some(tau), model_tau) => (
                 "The start-up ring-down",
                 format!(
@@ -320,10 +297,14 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
         title: "When a falling μ–v curve acts as negative damping",
         text: match crate::inputs::friction_speed(s) {
             FrictionSpeed::Wheel => format!(
-                "μ is evaluated at the wheel speed (the paper's §5.1): the block's motion does not change μ, so the equation is a linear \
-                 oscillator under a slowly rising force and nothing feeds the vibration. With μ at the relative speed, the slope would add \
+                "μ is evaluated at the wheel speed (the paper's §5.1): the block's motion does not change μ, so in slip the equation is a \
+                 linear oscillator under a {} force and the friction law feeds no vibration{}. With μ at the relative speed, the slope would add \
                  N dμ/dv to the damping, that is, take away −N dμ/dv = {:.0} N·s/m at {} km/h and {:.0} N·s/m at standstill (positive where μ \
                  falls with speed), against c = {c:.1} N·s/m.",
+                if belt { "constant" } else { "slowly rising" },
+                nonlinear_because(r).map_or(String::new(), |why| format!(
+                    " (the run is still nonlinear: {why}, switches the linear equation does not have)"
+                )),
                 fr.negative_damping_start_ns_m, kmh(s.initial_speed_kmh), fr.negative_damping_standstill_ns_m
             ),
             FrictionSpeed::Relative => format!(
@@ -335,7 +316,7 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
         },
     });
     if let Some(stab) = r.stability.as_ref() {
-        notes.push(stability_note(r, stab));
+        notes.push(super::stability::stability_note(r, stab));
     }
     let ms = |dt: f64| format!("{:.2} ms", dt * 1e3);
     let qs = format!("{:.2} mm/s", rs.quasi_static_velocity_m_s * 1e3);
@@ -371,6 +352,13 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
                      t = {stop:.5} s, after the record's end. Near the wheel's stop v_rel reaches zero when the wheel's speed falls to the block's \
                      quasi-static velocity ({qs} here): that would be the end of the stop, not a stick.",
                     rs.min_relative_velocity_m_s * 1e3, rs.min_relative_velocity_time_s, ms(stop - rs.min_relative_velocity_time_s)
+                ),
+                _ if rs.min_relative_velocity_m_s < 0.0 => format!(
+                    "The block never sticks, but it does not slide one way: v_rel changes sign as the slip reverses ({} reverse slip{}), \
+                     down to {:.2} mm/s at t = {:.5} s, and never rests at zero.",
+                    reversals(r),
+                    if reversals(r) == 1 { "" } else { "s" },
+                    rs.min_relative_velocity_m_s * 1e3, rs.min_relative_velocity_time_s
                 ),
                 _ => format!(
                     "The block slides throughout the record: v_rel stays above {:.2} mm/s (its least, at t = {:.5} s).",

@@ -1,6 +1,7 @@
 //! The notes of a LuGre run: the model and what brakevib calls stick, the laboratory
 //! experiments' readings, and the stability of sliding linearised with the bristles.
 
+use super::run::negligible_rate;
 use super::Results;
 use crate::results::Note;
 use physics::block::stability::Stability;
@@ -69,7 +70,8 @@ pub(super) fn stability_note(r: &Results, stab: &Stability) -> Note {
     // The static curve's reading at the start, for comparison.
     let c_static = b.damping_ns_m + n * (law.dg_dv(v0) + law.sigma2_s_m);
     let bristle_damping = n * law.sigma1_s_m * bb;
-    let negative = stab.max_growth_rate_1_s > 0.0;
+    let neutral = negligible_rate(stab.max_growth_rate_1_s, b.end_time_s);
+    let negative = stab.max_growth_rate_1_s > 0.0 && !neutral;
     Note {
         id: "stability",
         title: "Stability of steady sliding, with the bristles",
@@ -78,14 +80,21 @@ pub(super) fn stability_note(r: &Results, stab: &Stability) -> Note {
              At the start (v = {v0:.3} m/s, a = {a:.3e} 1/s) σ = {:.3} 1/s, where the steady-state curve alone would give c + N μ_ss' = {c_static:.1} N·s/m. \
              {}Along the run σ reaches {:.3e} 1/s at t = {:.4} s{}.",
             stab.growth_rate_start_1_s,
-            if bristle_damping < 0.0 {
+            // Below 10⁻¹² of the critical damping it is round-off, no negative damping.
+            if bristle_damping < -1e-12 * b.critical_damping_ns_m {
                 format!("Where g falls, the bristle damping adds N σ₁ b = {bristle_damping:.3e} N·s/m at the start: a falling g turns σ₁ into a negative damping of the fast bristle mode as well as of the block (Olsson et al. 1998 let σ₁ fall with speed for this reason). ")
             } else {
                 String::new()
             },
             stab.max_growth_rate_1_s,
             stab.max_growth_rate_t_s,
-            if negative { ": steady sliding is unstable there, and the run shows what becomes of it" } else { ": steady sliding is stable all along" }
+            if negative {
+                ": steady sliding is unstable there, and the run shows what becomes of it"
+            } else if neutral && stab.max_growth_rate_1_s > 0.0 {
+                ": positive, but over the record a vibration would grow by less than 10⁻⁶ (round-off, or g's slope vanishing far from v_S): neutral in effect"
+            } else {
+                ": steady sliding is stable all along"
+            }
         ),
     }
 }

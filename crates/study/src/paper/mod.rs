@@ -10,6 +10,7 @@ mod block;
 mod compensator;
 mod lugre;
 mod run;
+mod stability;
 mod verdict;
 
 use crate::results::{Computed as Results, Note, ReproRow};

@@ -18,12 +18,6 @@ pub(super) fn surface(r: &Results) -> &'static str {
 /// the wheel's stop ends the stop; it does not make the stop nonlinear.
 pub(super) fn nonlinear_because(r: &Results) -> Option<String> {
     let moving = |t: f64| r.response.wheel_stop_s.is_none_or(|stop| t < stop);
-    let count = |kind: PhaseKind, reverse: bool| {
-        r.phases
-            .iter()
-            .filter(|p| p.kind == kind && moving(p.start_s) && (!reverse || p.direction < 0))
-            .count()
-    };
     let mut why = Vec::new();
     if crate::inputs::friction_speed(&r.scenario) == FrictionSpeed::Relative {
         why.push(
@@ -33,7 +27,10 @@ pub(super) fn nonlinear_because(r: &Results) -> Option<String> {
     // A stick that is the end of the stop (the wheel within twice the quasi-static
     // speed, as `sticks_while_turning` reads it) is no stick while the wheel moves.
     let sticks = if r.response.sticks_while_turning {
-        count(PhaseKind::Stick, false)
+        r.phases
+            .iter()
+            .filter(|p| p.kind == PhaseKind::Stick && moving(p.start_s))
+            .count()
     } else {
         0
     };
@@ -45,7 +42,7 @@ pub(super) fn nonlinear_because(r: &Results) -> Option<String> {
             surface(r)
         )),
     }
-    match count(PhaseKind::Slip, true) {
+    match reversals(r) {
         0 => {}
         n => why.push(format!(
             "the slip reverses {n} time{}, flipping the friction force",
@@ -53,4 +50,21 @@ pub(super) fn nonlinear_because(r: &Results) -> Option<String> {
         )),
     }
     (!why.is_empty()).then(|| why.join("; "))
+}
+
+/// The slip phases in the reverse direction (v_rel < 0) that start while the surface
+/// moves: how often the slip reverses.
+pub(super) fn reversals(r: &Results) -> usize {
+    let moving = |t: f64| r.response.wheel_stop_s.is_none_or(|stop| t < stop);
+    r.phases
+        .iter()
+        .filter(|p| p.kind == PhaseKind::Slip && moving(p.start_s) && p.direction < 0)
+        .count()
+}
+
+/// A growth rate σ [1/s] that grows or shrinks a vibration by less than 10⁻⁶ over a
+/// record of `record_s` [s] is no verdict: round-off, or an exponentially small slope
+/// (a Stribeck law far above its speed), neither of which a run can show.
+pub(super) fn negligible_rate(sigma_1_s: f64, record_s: f64) -> bool {
+    (sigma_1_s * record_s).abs() < 1e-6
 }
