@@ -463,3 +463,24 @@ fn the_wheel_speed_reading_on_a_belt_speaks_of_a_constant_force_and_the_switches
     );
     assert!(t.contains("still nonlinear"), "{t}");
 }
+
+#[test]
+fn a_stick_within_a_sample_of_the_wheels_stop_is_the_stop() {
+    // A table law flat near standstill (ẏ_qs = 0 there): v_rel reaches zero 0.3 ns before
+    // the wheel stops, at a wheel speed far below what it loses in one sample interval.
+    let s = with(
+        Scenario::paper_cast_iron(),
+        "block_mass_kg=1.6815 stiffness_n_m=416907.9 damping_ratio=0.2 normal_force_kn=0.1726 \
+         material=table mu_table=60:0.499,62:0.456,94:0.369,123:0.182,128:0.16 \
+         friction_speed=relative mu_static_ratio=1 contact=stick-slip sample_rate_hz=2000 \
+         initial_speed_kmh=87.9 deceleration_m_s2=9.57 duration_s=5.211",
+    );
+    let r = run(&s);
+    let (stick, stop) = (r.response.first_stick_s.unwrap(), r.response.wheel_stop_s.unwrap());
+    assert!(stop - stick < 1.0 / s.sample_rate_hz, "the test needs a stick at the stop");
+    assert!(!r.response.sticks_while_turning);
+    assert!(note(&r, "stick").text.contains("the end of the stop"));
+    let st = &note(&r, "stability").text;
+    assert!(!st.contains("sticks"), "{st}");
+    assert!(!note(&r, "block-frequency").text.contains("sticks"));
+}

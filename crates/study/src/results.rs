@@ -78,9 +78,10 @@ pub struct Response {
     /// The wheel's speed at the first stick [m/s].
     pub wheel_speed_at_first_stick_m_s: Option<f64>,
     /// v_rel reached zero while the wheel still turned faster than twice the block's
-    /// quasi-static velocity: the vibration, not the end of the stop, brought the block
-    /// to the wheel's speed. (At the end of every stop v_rel reaches zero when the
-    /// wheel's speed falls to the block's quasi-static velocity: that is not a stick.)
+    /// quasi-static velocity and than the speed it loses in one sample interval, a/f_s:
+    /// the vibration, not the end of the stop, brought the block to the wheel's speed.
+    /// (At the end of every stop v_rel reaches zero when the wheel's speed falls to the
+    /// block's quasi-static velocity: that is not a stick.)
     pub sticks_while_turning: bool,
     /// The block's quasi-static velocity ẏ_qs where v_rel is least or reaches zero [m/s].
     pub quasi_static_velocity_m_s: f64,

@@ -60,7 +60,12 @@ pub(super) fn response(
         .map_or(0.0, |(i, _)| t_s.get(i).copied().unwrap_or(0.0));
     let at = stick_time_s.unwrap_or(min_at);
     let qs = m.quasi_static_velocity(at);
-    let sticks_while_turning = stick_time_s.is_some_and(|t| m.wheel_speed(t) > 2.0 * qs.abs());
+    // The wheel's speed lost in one sample interval [m/s]: a stick that close to the stop
+    // is the stop as the record sees it (with a flat law ẏ_qs = 0, and a stick 0.3 ns
+    // before the stop would otherwise count as one while the wheel turns).
+    let one_sample_m_s = -m.wheel.accel_m_s2(0.0) / s.sample_rate_hz;
+    let sticks_while_turning =
+        stick_time_s.is_some_and(|t| m.wheel_speed(t) > (2.0 * qs.abs()).max(one_sample_m_s));
     let eig = m.eigenvalues();
     let stability_h_lambda = ode::stability_radius(eig[0].1.abs().atan2(eig[0].0));
     Response {

@@ -2,7 +2,7 @@
 //! vibration, negative damping and stability, stick and slip, the stopping, and what
 //! is assumed.
 
-use super::run::{nonlinear_because, reversals, surface};
+use super::run::{nonlinear_because, reversals, sticks_while_moving, surface};
 use super::{kmh, Results};
 use crate::results::Note;
 use crate::scenario::{Choice, Damping, FrictionSpeed, SpectrumSignal, WheelMode};
@@ -36,8 +36,9 @@ fn with_unit(v: f64, unit: &str) -> String {
 /// frequency while the velocity record shows a decaying ring.
 pub(super) fn peak_is_ring_down(r: &Results) -> bool {
     let rs = &r.response;
-    // Only a vibration that dies away is a ring-down: no stick, and sliding stable.
-    let decays = rs.stick_count == 0
+    // Only a vibration that dies away is a ring-down: no stick while the wheel turns
+    // (a stick at the stop ends the record's ring, not its decay), and sliding stable.
+    let decays = (rs.stick_count == 0 || !rs.sticks_while_turning)
         && r.stability
             .as_ref()
             .is_none_or(|st| st.max_growth_rate_1_s < 0.0);
@@ -330,8 +331,17 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
         title: if belt { "Sliding and sticking on the belt" } else { "Sliding, sticking, and the wheel's stop" },
         text: match rs.stick_time_s {
             Some(t) if rs.sticks_while_turning && stick_slip => format!(
-                "Stick–slip: v_rel first reached zero at t = {t:.5} s while the {} moved at {:.3} m/s, and the contact could carry the force (static μ_s = {:.3} × μ(0)), so the block stuck. It sticks {} times, {:.4} s in all ({:.1} % of the record). In stick the friction force is the contact's reaction, not μN.",
-                surface(r), rs.wheel_speed_at_first_stick_m_s.unwrap_or(0.0), s.mu_static_ratio, rs.stick_count, rs.stick_total_s,
+                "Stick–slip: v_rel first reached zero at t = {t:.5} s while the {} moved at {:.3} m/s, and the contact could carry the force (static μ_s = {:.3} × μ(0)), so the block stuck. It sticks {}, {:.4} s in all ({:.1} % of the record). In stick the friction force is the contact's reaction, not μN.",
+                surface(r), rs.wheel_speed_at_first_stick_m_s.unwrap_or(0.0), s.mu_static_ratio,
+                match (sticks_while_moving(r), rs.stick_count) {
+                    (m, n) if m == n => format!("{n} time{}", if n == 1 { "" } else { "s" }),
+                    (m, n) => format!(
+                        "{m} time{} while the wheel turns and {} on the stopped wheel",
+                        if m == 1 { "" } else { "s" },
+                        n - m.min(n)
+                    ),
+                },
+                rs.stick_total_s,
                 100.0 * rs.stick_total_s / rs.end_time_s.max(1e-12)
             ),
             Some(t) if rs.sticks_while_turning => format!(

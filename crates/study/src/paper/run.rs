@@ -17,7 +17,6 @@ pub(super) fn surface(r: &Results) -> &'static str {
 /// the wheel speed, one slip direction, no stick while the surface moves). A stick at
 /// the wheel's stop ends the stop; it does not make the stop nonlinear.
 pub(super) fn nonlinear_because(r: &Results) -> Option<String> {
-    let moving = |t: f64| r.response.wheel_stop_s.is_none_or(|stop| t < stop);
     let mut why = Vec::new();
     if crate::inputs::friction_speed(&r.scenario) == FrictionSpeed::Relative {
         why.push(
@@ -27,10 +26,7 @@ pub(super) fn nonlinear_because(r: &Results) -> Option<String> {
     // A stick that is the end of the stop (the wheel within twice the quasi-static
     // speed, as `sticks_while_turning` reads it) is no stick while the wheel moves.
     let sticks = if r.response.sticks_while_turning {
-        r.phases
-            .iter()
-            .filter(|p| p.kind == PhaseKind::Stick && moving(p.start_s))
-            .count()
+        sticks_while_moving(r)
     } else {
         0
     };
@@ -50,6 +46,15 @@ pub(super) fn nonlinear_because(r: &Results) -> Option<String> {
         )),
     }
     (!why.is_empty()).then(|| why.join("; "))
+}
+
+/// The stick phases that start while the surface moves.
+pub(super) fn sticks_while_moving(r: &Results) -> usize {
+    let moving = |t: f64| r.response.wheel_stop_s.is_none_or(|stop| t < stop);
+    r.phases
+        .iter()
+        .filter(|p| p.kind == PhaseKind::Stick && moving(p.start_s))
+        .count()
 }
 
 /// The slip phases in the reverse direction (v_rel < 0) that start while the surface

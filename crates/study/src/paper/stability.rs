@@ -25,7 +25,7 @@ pub(super) fn stability_note(r: &Results, stab: &physics::block::stability::Stab
     let sticks: Vec<f64> = r
         .phases
         .iter()
-        .filter(|p| p.kind == PhaseKind::Stick && moving(p.start_s))
+        .filter(|p| p.kind == PhaseKind::Stick && moving(p.start_s) && rs.sticks_while_turning)
         .map(|p| p.start_s)
         .collect();
     let (title, text) = match crate::inputs::friction_speed(s) {
