@@ -352,6 +352,12 @@ fn a_slow_peak_on_a_belt_is_not_called_the_drift_of_a_braking() {
     assert!(r.spectrum.peaks[0].drift, "the test needs a slow peak");
     assert!(t.contains("near the block's own frequency"), "{t}");
     assert!(!t.contains("not a vibration"), "{t}");
+    // Its second harmonic is a peak of the spectrum: no note may say nothing forces 2 f_n.
+    let h2 = 2.0 * r.response.natural_frequency_hz;
+    let tol = 2.0 * r.spectrum.resolution_hz + 0.005 * h2;
+    assert!(r.excitations.iter().any(|e| (e.frequency_hz - h2).abs() <= tol));
+    let res = &note(&r, "resonance").text;
+    assert!(!res.contains("puts no force there") && res.contains("has a force at 2 f_n"), "{res}");
 }
 
 #[test]
@@ -476,8 +482,14 @@ fn a_stick_within_a_sample_of_the_wheels_stop_is_the_stop() {
          initial_speed_kmh=87.9 deceleration_m_s2=9.57 duration_s=5.211",
     );
     let r = run(&s);
-    let (stick, stop) = (r.response.first_stick_s.unwrap(), r.response.wheel_stop_s.unwrap());
-    assert!(stop - stick < 1.0 / s.sample_rate_hz, "the test needs a stick at the stop");
+    let (stick, stop) = (
+        r.response.first_stick_s.unwrap(),
+        r.response.wheel_stop_s.unwrap(),
+    );
+    assert!(
+        stop - stick < 1.0 / s.sample_rate_hz,
+        "the test needs a stick at the stop"
+    );
     assert!(!r.response.sticks_while_turning);
     assert!(note(&r, "stick").text.contains("the end of the stop"));
     let st = &note(&r, "stability").text;

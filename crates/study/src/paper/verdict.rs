@@ -67,11 +67,28 @@ pub(super) fn resonance_note(r: &Results) -> Note {
         })
         .collect();
     let h2 = 2.0 * rs.natural_frequency_hz;
-    if harmonics.is_empty() {
+    // A measured force at 2 f_n, listed as a peak of its own (its fundamental, with fewer
+    // than five periods in the record, is no excitation to be a harmonic of).
+    let at_h2 = r
+        .excitations
+        .iter()
+        .find(|e| (e.frequency_hz - h2).abs() <= 2.0 * r.spectrum.resolution_hz + 0.005 * h2);
+    let linear = super::run::nonlinear_because(r).is_none();
+    if let (true, Some(e)) = (harmonics.is_empty(), at_h2) {
         text += &format!(
-            "No harmonic stands above the spectrum's leakage floor{}: 2 f_n = {h2:.1} Hz lies {:+.1} % from the paper's own 216.5 Hz, but the model puts no force there, so that closeness is no resonance.",
-            if super::run::nonlinear_because(r).is_none() { " (the run is linear and makes none)" } else { "" },
-            (h2 / 216.5 - 1.0) * 100.0
+            "No peak is listed as a harmonic, yet the spectrum has a force at 2 f_n = {h2:.1} Hz ({:+.1} % from the paper's own 216.5 Hz): \
+             {} at {:.1} Hz, {:.3} % of the strongest peak, set against the modes above as any measured force.",
+            (h2 / 216.5 - 1.0) * 100.0,
+            e.label,
+            e.frequency_hz,
+            e.relative_amplitude * 100.0
+        );
+    } else if harmonics.is_empty() {
+        text += &format!(
+            "No harmonic stands above the spectrum's leakage floor{}: 2 f_n = {h2:.1} Hz lies {:+.1} % from the paper's own 216.5 Hz, but {} puts no force there, so that closeness is no resonance.",
+            if linear { " (the run is linear and makes none)" } else { "" },
+            (h2 / 216.5 - 1.0) * 100.0,
+            if linear { "the model" } else { "the run" }
         );
     } else {
         text += &format!("Harmonics measured: {}.", harmonics.join("; "));
