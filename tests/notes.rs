@@ -355,9 +355,15 @@ fn a_slow_peak_on_a_belt_is_not_called_the_drift_of_a_braking() {
     // Its second harmonic is a peak of the spectrum: no note may say nothing forces 2 f_n.
     let h2 = 2.0 * r.response.natural_frequency_hz;
     let tol = 2.0 * r.spectrum.resolution_hz + 0.005 * h2;
-    assert!(r.excitations.iter().any(|e| (e.frequency_hz - h2).abs() <= tol));
+    assert!(r
+        .excitations
+        .iter()
+        .any(|e| (e.frequency_hz - h2).abs() <= tol));
     let res = &note(&r, "resonance").text;
-    assert!(!res.contains("puts no force there") && res.contains("has a force at 2 f_n"), "{res}");
+    assert!(
+        !res.contains("puts no force there") && res.contains("has a force at 2 f_n"),
+        "{res}"
+    );
 }
 
 #[test]
@@ -495,4 +501,19 @@ fn a_stick_within_a_sample_of_the_wheels_stop_is_the_stop() {
     let st = &note(&r, "stability").text;
     assert!(!st.contains("sticks"), "{st}");
     assert!(!note(&r, "block-frequency").text.contains("sticks"));
+}
+
+#[test]
+fn positive_ends_do_not_hide_an_unstable_middle_and_lugre_sticks_are_reconciled() {
+    // The LuGre brake: a Stribeck curve with δ = 2 has dμ/dv = 0 at 40 km/h and at rest.
+    let r = run(&Scenario::preset("lugre-brake").unwrap());
+    let stab = r.stability.as_ref().unwrap();
+    assert!(stab.max_growth_rate_1_s > 0.0);
+    let t = &note(&r, "negative-damping").text;
+    assert!(t.contains("Both ends are positive, but in between"), "{t}");
+    // Stable sliding on the belt, and yet stick–slip: the LuGre note says why.
+    let r = run(&Scenario::lugre_stick_slip());
+    assert!(r.stability.as_ref().unwrap().max_growth_rate_1_s < 0.0 && r.response.stick_count > 0);
+    let t = &note(&r, "stability").text;
+    assert!(t.contains("Yet the run sticks") && t.contains("coexisting stick–slip cycle"), "{t}");
 }

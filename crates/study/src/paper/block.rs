@@ -311,8 +311,26 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
             FrictionSpeed::Relative => format!(
                 "μ is evaluated at v_rel: linearised, the friction adds N dμ/dv to the damping (a falling μ takes damping away). Effective damping \
                  c + N dμ/dv = {:.1} N·s/m at {} km/h and {:.1} N·s/m at standstill (c = {c:.1} N·s/m). Where it is negative, steady sliding is \
-                 unstable and the vibration grows.",
-                c - fr.negative_damping_start_ns_m, kmh(s.initial_speed_kmh), c - fr.negative_damping_standstill_ns_m
+                 unstable and the vibration grows.{}",
+                c - fr.negative_damping_start_ns_m, kmh(s.initial_speed_kmh), c - fr.negative_damping_standstill_ns_m,
+                // Both ends positive can hide a negative middle (a Stribeck law with δ > 1
+                // has dμ/dv = 0 at either end).
+                match r.stability.as_ref() {
+                    Some(st) if st.max_growth_rate_1_s > 0.0
+                        && c - fr.negative_damping_start_ns_m > 0.0
+                        && c - fr.negative_damping_standstill_ns_m > 0.0 =>
+                        format!(
+                            " Both ends are positive, but in between {}: σ reaches {:.1} 1/s at t = {:.4} s (the stability note).",
+                            // LuGre's σ is its bristles' cubic's, not this static reading's.
+                            if s.material == crate::scenario::Material::LuGre {
+                                "the linearisation with the bristles finds sliding unstable"
+                            } else {
+                                "it is negative"
+                            },
+                            st.max_growth_rate_1_s, st.max_growth_rate_t_s
+                        ),
+                    _ => String::new(),
+                }
             ),
         },
     });

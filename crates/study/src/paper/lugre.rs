@@ -78,7 +78,7 @@ pub(super) fn stability_note(r: &Results, stab: &Stability) -> Note {
         text: format!(
             "Linearised about steady sliding with its bristle state, the block is a cubic m λ³ + (m a + c + N σ₂ + N σ₁ b) λ² + (a (c + N σ₂) + N σ₀ b + k) λ + k a = 0, a = σ₀ v/g the bristles' rate and b = v g'/g. \
              At the start (v = {v0:.3} m/s, a = {a:.3e} 1/s) σ = {:.3} 1/s, where the steady-state curve alone would give c + N μ_ss' = {c_static:.1} N·s/m. \
-             {}Along the run σ reaches {:.3e} 1/s at t = {:.4} s{}.",
+             {}Along the run σ reaches {:.3e} 1/s at t = {:.4} s{}.{}",
             stab.growth_rate_start_1_s,
             // Below 10⁻¹² of the critical damping it is round-off, no negative damping.
             if bristle_damping < -1e-12 * b.critical_damping_ns_m {
@@ -94,6 +94,14 @@ pub(super) fn stability_note(r: &Results, stab: &Stability) -> Note {
                 ": positive, but over the record a vibration would grow by less than 10⁻⁶ (round-off, or g's slope vanishing far from v_S): neutral in effect"
             } else {
                 ": steady sliding is stable all along"
+            },
+            match b.stick_count {
+                n if n > 0 && !negative => format!(
+                    " Yet the run sticks {n} time{} (|v_rel| < 0.1 v_S): no small vibration grew, so the start-up's finite disturbance reached a \
+                     coexisting stick–slip cycle that the linearisation cannot see.",
+                    if n == 1 { "" } else { "s" }
+                ),
+                _ => String::new(),
             }
         ),
     }
