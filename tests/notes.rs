@@ -515,5 +515,8 @@ fn positive_ends_do_not_hide_an_unstable_middle_and_lugre_sticks_are_reconciled(
     let r = run(&Scenario::lugre_stick_slip());
     assert!(r.stability.as_ref().unwrap().max_growth_rate_1_s < 0.0 && r.response.stick_count > 0);
     let t = &note(&r, "stability").text;
-    assert!(t.contains("Yet the run sticks") && t.contains("coexisting stick–slip cycle"), "{t}");
+    assert!(
+        t.contains("Yet the run sticks") && t.contains("coexisting stick–slip cycle"),
+        "{t}"
+    );
 }

@@ -265,9 +265,12 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
                     model_tau.map_or(" — it says sliding does not decay there, so the decay is the nonlinearity's".to_owned(), |t| format!(", τ₀ = {t:.4} s")),
                     match (ring, amp) {
                         (true, Some(a)) => format!(
-                            "The analysed spectrum's peak at {:.2} Hz is this ring-down. Its Hann window is nearly zero over the first τ, so the peak's \
-                             tone-corrected amplitude ({a}) says where the block rings, not how strongly: the real swing is {:.3} m/s.",
-                            rs.peak_hz.unwrap_or(0.0), rd.largest_swing_m_s
+                            "The analysed spectrum's peak at {:.2} Hz is this ring-down. Its Hann window weighs the first τ by at most {:.2} (1 at \
+                             mid-record), so the peak's tone-corrected amplitude ({a}) says where the block rings, not how strongly: the real swing is {:.3} m/s.",
+                            rs.peak_hz.unwrap_or(0.0),
+                            // The periodic Hann window at t = τ of the record T.
+                            0.5 * (1.0 - (std::f64::consts::TAU * (tau / sp.record_s).min(0.5)).cos()),
+                            rd.largest_swing_m_s
                         ),
                         _ => "The analysed spectrum's largest peak is not this ring-down.".to_owned(),
                     }
