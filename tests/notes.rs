@@ -520,3 +520,23 @@ fn positive_ends_do_not_hide_an_unstable_middle_and_lugre_sticks_are_reconciled(
         "{t}"
     );
 }
+
+#[test]
+fn a_decay_faster_than_the_models_over_reverse_slips_is_laid_to_them() {
+    let s = with(
+        Scenario::belt_stick_slip(),
+        "block_mass_kg=38.815 stiffness_n_m=36342155.7 damping_ratio=0.001 material=constant \
+         mu_constant=0.148 mu_table=95:0.427,117:0.421,119:0.353,168:0.326,175:0.293,195:0.189,199:0.115 \
+         friction_speed=wheel mu_static_ratio=1.457 contact=stick-slip spectrum_signal=friction-force \
+         sample_rate_hz=5000 initial_displacement_m=0.00429 initial_speed_kmh=0.324 duration_s=1.888",
+    );
+    let r = run(&s);
+    let rd = r.response.ring_down.unwrap();
+    let (tau, tau0) = (rd.decay_time_s.unwrap(), rd.decay_time_model_s.unwrap());
+    assert!(tau < 0.5 * tau0, "{tau} against {tau0}");
+    let t = &note(&r, "ring-down").text;
+    assert!(
+        t.contains("reverse slips") && t.contains("Coulomb friction"),
+        "{t}"
+    );
+}

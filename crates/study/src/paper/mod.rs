@@ -9,6 +9,7 @@
 mod block;
 mod compensator;
 mod lugre;
+mod ring_down;
 mod run;
 mod stability;
 mod verdict;
