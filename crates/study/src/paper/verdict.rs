@@ -21,7 +21,14 @@ pub(super) fn resonance_note(r: &Results) -> Note {
                 .is_some_and(|e| e.is_raw())
         })
         .min_by(|a, b| a.margin_percent.abs().total_cmp(&b.margin_percent.abs()));
-    let mut text = match raw {
+    // The table reads the one-mass block's record, whatever model the scenario shows.
+    let whose = if s.model == crate::scenario::ModelKind::ModeCoupling {
+        "These readings are the one-mass block's (its record and its spectrum), not the mode-coupling model's run, which has notes of its own. "
+    } else {
+        ""
+    };
+    let mut text = whose.to_owned()
+        + &match raw {
         Some(w) => format!(
             "The paper's reading: its {:.4} Hz against mode {} ({}) at {:.1} Hz is {:+.1} % away — {}. ",
             w.excitation_hz, w.mode_index, w.mode_kind, w.mode_hz, w.margin_percent, w.verdict
