@@ -545,7 +545,10 @@ fn a_decay_faster_than_the_models_over_reverse_slips_is_laid_to_them() {
 fn the_resonance_note_of_the_mode_coupling_preset_says_whose_spectrum_it_reads() {
     let r = run(&Scenario::preset("mode-coupling").unwrap());
     let t = &note(&r, "resonance").text;
-    assert!(t.starts_with("These readings are the one-mass block's"), "{t}");
+    assert!(
+        t.starts_with("These readings are the one-mass block's"),
+        "{t}"
+    );
     let r = run(&Scenario::paper_cast_iron());
     assert!(!note(&r, "resonance").text.contains("one-mass block's"));
 }

@@ -302,18 +302,18 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
                 if stick_slip { " The block then rests on the stopped wheel." } else { " The run ends there." }
             ),
             None => match rs.wheel_stop_s {
-                Some(stop) if stop > rs.end_time_s => format!(
-                    "The block slides throughout the record: v_rel stays above {:.2} mm/s (its least, at t = {:.5} s), {} before the wheel stops at \
-                     t = {stop:.5} s, after the record's end. Near the wheel's stop v_rel reaches zero when the wheel's speed falls to the block's \
-                     quasi-static velocity ({qs} here): that would be the end of the stop, not a stick.",
-                    rs.min_relative_velocity_m_s * 1e3, rs.min_relative_velocity_time_s, ms(stop - rs.min_relative_velocity_time_s)
-                ),
                 _ if rs.min_relative_velocity_m_s < 0.0 => format!(
                     "The block never sticks, but it does not slide one way: v_rel changes sign as the slip reverses ({} reverse slip{}), \
                      down to {:.2} mm/s at t = {:.5} s, and never rests at zero.",
                     reversals(r),
                     if reversals(r) == 1 { "" } else { "s" },
                     rs.min_relative_velocity_m_s * 1e3, rs.min_relative_velocity_time_s
+                ),
+                Some(stop) if stop > rs.end_time_s => format!(
+                    "The block slides throughout the record: v_rel stays above {:.2} mm/s (its least, at t = {:.5} s), {} before the wheel stops at \
+                     t = {stop:.5} s, after the record's end. Near the wheel's stop v_rel reaches zero when the wheel's speed falls to the block's \
+                     quasi-static velocity ({qs} here): that would be the end of the stop, not a stick.",
+                    rs.min_relative_velocity_m_s * 1e3, rs.min_relative_velocity_time_s, ms(stop - rs.min_relative_velocity_time_s)
                 ),
                 _ => format!(
                     "The block slides throughout the record: v_rel stays above {:.2} mm/s (its least, at t = {:.5} s).",

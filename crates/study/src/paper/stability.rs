@@ -6,6 +6,28 @@ use super::Results;
 use crate::results::{Note, PhaseKind};
 use crate::scenario::{FrictionSpeed, WheelMode};
 
+/// ∫₀ᵗ max(σ, 0) dτ [-], the frozen-coefficient growth by `t_s` [s]: the trapezoid rule
+/// over the report's σ samples (evenly spaced over the record), the last piece cut at t.
+fn growth_until(stab: &physics::block::stability::Stability, t_s: f64) -> f64 {
+    if stab.sigma.len() < 2 {
+        return stab.max_growth_rate_1_s.max(0.0) * t_s;
+    }
+    stab.sigma
+        .windows(2)
+        .filter(|w| w[0].t_s < t_s)
+        .map(|w| {
+            let (a, b) = (&w[0], &w[1]);
+            let end = b.t_s.min(t_s);
+            let at_end = if b.t_s > a.t_s {
+                a.sigma_1_s + (b.sigma_1_s - a.sigma_1_s) * (end - a.t_s) / (b.t_s - a.t_s)
+            } else {
+                b.sigma_1_s
+            };
+            0.5 * (a.sigma_1_s.max(0.0) + at_end.max(0.0)) * (end - a.t_s)
+        })
+        .fold(0.0, |acc, x| acc + x)
+}
+
 /// Stability of steady sliding, frozen at each speed of the run, and what the run did.
 pub(super) fn stability_note(r: &Results, stab: &physics::block::stability::Stability) -> Note {
     let s = &r.scenario;
@@ -106,12 +128,12 @@ pub(super) fn stability_note(r: &Results, stab: &physics::block::stability::Stab
                     sticks.len(),
                     if stab.max_growth_rate_1_s > 0.0 { "neutral or stable" } else { "stable" }
                 ),
-                // At most e^(σ_max t) of growth by the first stick: below one e-fold the
+                // The frozen-coefficient growth by the first stick: below one e-fold the
                 // start-up, not the growth, took the block to stick.
-                (Some(&t), true) if stab.max_growth_rate_1_s * t < 1.0 => format!(
-                    " The block first stuck at t = {t:.4} s, before the growth could matter (at most e^{:.2} by then, at the largest σ): the \
-                     start-up took it to stick, and stick–slip goes on from there ({} stick phases).",
-                    stab.max_growth_rate_1_s * t,
+                (Some(&t), true) if growth_until(stab, t) < 1.0 => format!(
+                    " The block first stuck at t = {t:.4} s, before the growth could matter (about e^{:.2} by then by the frozen-coefficient \
+                     count): the start-up took it to stick, and stick–slip goes on from there ({} stick phases).",
+                    growth_until(stab, t),
                     sticks.len()
                 ),
                 (Some(&t), true) => format!(
