@@ -2,7 +2,7 @@
 //! vibration, negative damping and stability, stick and slip, the stopping, and what
 //! is assumed.
 
-use super::run::{nonlinear_because, reversals, sticks_while_moving, surface};
+use super::run::{nonlinear_because, reversals, sticks_while_moving, surface, with_unit};
 use super::{kmh, Results};
 use crate::results::Note;
 use crate::scenario::{Choice, Damping, FrictionSpeed, SpectrumSignal, WheelMode};
@@ -15,21 +15,6 @@ pub(super) fn signal_name(s: SpectrumSignal) -> &'static str {
 fn signal_series(r: &Results) -> (&[f64], &'static str) {
     let signal = r.scenario.spectrum_signal;
     (r.series.col(signal.column()), signal.unit())
-}
-
-/// A value with its unit, to 4 significant figures.
-pub(super) fn with_unit(v: f64, unit: &str) -> String {
-    let mag = if v == 0.0 {
-        0.0
-    } else {
-        v.abs().log10().floor()
-    };
-    if !(-3.0..=5.0).contains(&mag) {
-        format!("{v:.3e} {unit}")
-    } else {
-        let decimals = (3.0 - mag).max(0.0) as usize;
-        format!("{v:.decimals$} {unit}")
-    }
 }
 
 /// The analysed peak is the block's start-up ring-down: a peak within 2 % of the damped

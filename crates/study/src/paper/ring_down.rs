@@ -1,7 +1,7 @@
 //! The note on the block's start-up vibration: the ring the step of friction force
 //! starts, its envelope measured from the record against the model's rate.
 
-use super::block::with_unit;
+use super::run::with_unit;
 use super::Results;
 use crate::results::{Note, PhaseKind};
 use crate::scenario::{FrictionSpeed, WheelMode};

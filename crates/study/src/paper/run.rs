@@ -1,5 +1,5 @@
-//! What the run did, in the words the notes share: the surface the block rubs on, and
-//! whether the run is linear.
+//! What the run did, in the words the notes share: the surface the block rubs on,
+//! whether the run is linear, how it sticks and reverses, and a value with its unit.
 
 use super::Results;
 use crate::results::PhaseKind;
@@ -72,4 +72,19 @@ pub(super) fn reversals(r: &Results) -> usize {
 /// (a Stribeck law far above its speed), neither of which a run can show.
 pub(super) fn negligible_rate(sigma_1_s: f64, record_s: f64) -> bool {
     (sigma_1_s * record_s).abs() < 1e-6
+}
+
+/// A value with its unit, to 4 significant figures.
+pub(super) fn with_unit(v: f64, unit: &str) -> String {
+    let mag = if v == 0.0 {
+        0.0
+    } else {
+        v.abs().log10().floor()
+    };
+    if !(-3.0..=5.0).contains(&mag) {
+        format!("{v:.3e} {unit}")
+    } else {
+        let decimals = (3.0 - mag).max(0.0) as usize;
+        format!("{v:.decimals$} {unit}")
+    }
 }
