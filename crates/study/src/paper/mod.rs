@@ -201,6 +201,8 @@ mod note_id_tests {
             include_str!("lugre.rs"),
             include_str!("verdict.rs"),
             include_str!("run.rs"),
+            include_str!("stability.rs"),
+            include_str!("ring_down.rs"),
         ]
         .concat();
         let set: Vec<&str> = src
