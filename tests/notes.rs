@@ -552,3 +552,27 @@ fn the_resonance_note_of_the_mode_coupling_preset_says_whose_spectrum_it_reads()
     let r = run(&Scenario::paper_cast_iron());
     assert!(!note(&r, "resonance").text.contains("one-mass block's"));
 }
+
+#[test]
+fn the_blocks_own_ring_is_not_a_harmonic_of_a_lower_peak() {
+    // A linear run of 0.138 s: the trend's leakage peaks near f_n/5, and the ring at
+    // f_d = 231.5 Hz was listed as its fifth harmonic beside a note saying a linear
+    // oscillator makes none.
+    let s = with(
+        Scenario::paper_cast_iron(),
+        "block_mass_kg=0.3982 stiffness_n_m=877529.6 damping_ratio=0.2 material=constant \
+         mu_constant=0.484 friction_speed=wheel contact=stop-at-stick sample_rate_hz=2000 \
+         initial_speed_kmh=100.5 deceleration_m_s2=0.833 duration_s=0.138",
+    );
+    let r = run(&s);
+    let f_d = r.response.damped_frequency_hz;
+    let ring = r
+        .excitations
+        .iter()
+        .find(|e| (e.frequency_hz - f_d).abs() < 0.02 * f_d)
+        .expect("the ring is an excitation");
+    assert_eq!(ring.harmonic, 1, "{}", ring.label);
+    assert!(note(&r, "block-frequency").text.contains("is linear"));
+    let t = &note(&r, "resonance").text;
+    assert!(!t.contains("Harmonics measured"), "{t}");
+}

@@ -315,7 +315,8 @@ fn harmonic_of(sp: &Reading, f: f64, f0: f64) -> Option<u32> {
 }
 
 /// The measured excitations (see [`physics::resonance`] for the rule). Analysed peaks
-/// that are harmonics of a lower analysed peak are listed as that peak's harmonics.
+/// that are harmonics of a lower analysed peak are listed as that peak's harmonics, but for
+/// one at the block's own frequency f_n: that is its ring.
 pub fn excitations(sp: &Reading, natural_frequency_hz: f64) -> Vec<Excitation> {
     let top = sp.peaks.first().map_or(0.0, |p| p.amplitude);
     let rel = |a: f64| if top > 0.0 { a / top } else { 0.0 };
@@ -338,8 +339,12 @@ pub fn excitations(sp: &Reading, natural_frequency_hz: f64) -> Vec<Excitation> {
         if taken(&out, p.freq_hz) {
             continue;
         }
+        // A peak at the block's own frequency is its ring, not a harmonic of a lower
+        // peak (a short record's trend leakage at f_n/5 made f_n "×5" of it).
+        let own = (p.freq_hz - natural_frequency_hz).abs() <= line_tolerance_hz(sp, p.freq_hz);
         let base = fundamentals
             .iter()
+            .filter(|_| !own)
             .find_map(|&(src, f0)| harmonic_of(sp, p.freq_hz, f0).map(|h| (src, h)));
         let (source, h) = base.unwrap_or((Source::AnalysedPeak { rank }, 1));
         if h == 1 {
