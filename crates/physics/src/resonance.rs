@@ -303,7 +303,7 @@ pub fn table(
 
 /// Half-width of the window in which a line is looked for at `f_hz` [Hz]: the Hann
 /// main lobe's 2/T plus 0.5 % of f for the spread of the fundamental's estimate.
-fn line_tolerance_hz(sp: &Reading, f_hz: f64) -> f64 {
+pub fn line_tolerance_hz(sp: &Reading, f_hz: f64) -> f64 {
     2.0 * sp.resolution_hz + 0.005 * f_hz
 }
 

@@ -165,7 +165,6 @@ enum Found<P> {
 /// The record's columns (time, the model's, the phase code), its number of rows and
 /// the model's number of columns, for a run of `duration_s` [s] sampled at
 /// `sample_rate_hz` [Hz]; an error naming the field where either is out of range.
-#[allow(clippy::type_complexity)]
 pub(super) fn shape<M: Model + ?Sized>(
     model: &M,
     duration_s: f64,
@@ -195,13 +194,14 @@ pub(super) fn shape<M: Model + ?Sized>(
 
 /// Integrates `model` over [0, `duration_s`), sampled at `sample_rate_hz` [Hz], across
 /// its events, with `opts.method` where it takes no exact step. `opts.max_steps` bounds
-/// the steps of the whole run. The samples go to `sink`, made for the record's
-/// [`shape`] (called first: it checks the duration and the rate).
+/// the steps of the whole run. The `n_total` samples go to `sink`, both made from the
+/// record's [`shape`] (called first: it checks the duration and the rate).
 pub(super) fn simulate_with<M: Model + ?Sized>(
     model: &M,
     duration_s: f64,
     sample_rate_hz: f64,
     opts: &Options,
+    n_total: usize,
     sink: &mut dyn Take<M>,
 ) -> Result<Run<M::Phase, M::Column>, ModelError> {
     model.validate()?;
@@ -214,7 +214,6 @@ pub(super) fn simulate_with<M: Model + ?Sized>(
         });
     }
 
-    let (_, n_total, _) = shape(model, duration_s, sample_rate_hz)?;
     let mut cursor = Cursor {
         next: 0,
         next_t: 0.0,

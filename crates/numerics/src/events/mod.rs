@@ -221,7 +221,7 @@ pub fn simulate<M: Model + ?Sized>(
     auto_choice(model, opts, &mut |o: &Options| {
         let (columns, rows, n_out) = driver::shape(model, duration_s, sample_rate_hz)?;
         let mut sink = sink::Sink::new(model, Series::with_columns(columns, rows), n_out);
-        driver::simulate_with(model, duration_s, sample_rate_hz, o, &mut sink)
+        driver::simulate_with(model, duration_s, sample_rate_hz, o, rows, &mut sink)
     })
 }
 
@@ -248,12 +248,12 @@ pub fn simulate_into<M: Model + ?Sized, R: Record<M>>(
 ) -> Result<Run<M::Phase, M::Column>, ModelError> {
     auto_choice(model, opts, &mut |o: &Options| {
         record.restart();
-        let (columns, _, _) = driver::shape(model, duration_s, sample_rate_hz)?;
+        let (columns, rows, _) = driver::shape(model, duration_s, sample_rate_hz)?;
         let mut sink = sink::Forward {
             record: &mut *record,
             columns,
         };
-        driver::simulate_with(model, duration_s, sample_rate_hz, o, &mut sink)
+        driver::simulate_with(model, duration_s, sample_rate_hz, o, rows, &mut sink)
     })
 }
 

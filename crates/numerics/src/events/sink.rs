@@ -32,7 +32,8 @@ pub(super) trait Take<M: Model + ?Sized> {
     /// The sample at `t` [s] of the state `y` in `phase`.
     fn push(&mut self, phase: M::Phase, t: f64, y: &[f64]);
     /// The samples at the cursor's times up to `end` [s] of `step`'s dense output, in
-    /// `phase` (`buf` the state's room).
+    /// `phase` (`buf` the state's room). Provided, so that each taker gets the loop with
+    /// its own [`Take::push`] inlined.
     fn step(
         &mut self,
         step: &DenseStep<'_>,
@@ -40,31 +41,20 @@ pub(super) trait Take<M: Model + ?Sized> {
         cursor: &mut Cursor,
         end: f64,
         buf: &mut [f64],
-    );
+    ) {
+        let rate = cursor.sample_rate_hz;
+        step.samples(
+            &mut cursor.next,
+            &mut cursor.next_t,
+            cursor.n_total,
+            end,
+            |k| k as f64 / rate,
+            buf,
+            &mut InPhase::<Self, M> { take: self, phase },
+        );
+    }
     /// The run's series: the record, or its columns with no rows.
     fn finish(&mut self) -> Series<M::Column>;
-}
-
-/// [`Take::step`] for a taker whose [`Take::push`] is inlined into the loop.
-#[inline(always)]
-fn step_samples<M: Model + ?Sized, T: Take<M>>(
-    take: &mut T,
-    step: &DenseStep<'_>,
-    phase: M::Phase,
-    cursor: &mut Cursor,
-    end: f64,
-    buf: &mut [f64],
-) {
-    let rate = cursor.sample_rate_hz;
-    step.samples(
-        &mut cursor.next,
-        &mut cursor.next_t,
-        cursor.n_total,
-        end,
-        |k| k as f64 / rate,
-        buf,
-        &mut InPhase::<T, M> { take, phase },
-    );
 }
 
 /// Rows staged before they are written, column by column, into the record.
@@ -122,17 +112,6 @@ impl<M: Model + ?Sized> Take<M> for Sink<'_, M> {
         }
     }
 
-    fn step(
-        &mut self,
-        step: &DenseStep<'_>,
-        phase: M::Phase,
-        cursor: &mut Cursor,
-        end: f64,
-        buf: &mut [f64],
-    ) {
-        step_samples(self, step, phase, cursor, end, buf);
-    }
-
     fn finish(&mut self) -> Series<M::Column> {
         self.flush();
         std::mem::replace(&mut self.series, Series::with_columns(Vec::new(), 0))
@@ -152,29 +131,18 @@ impl<M: Model + ?Sized, R: Record<M>> Take<M> for Forward<'_, R, M::Column> {
         self.record.sample(phase, t, y);
     }
 
-    fn step(
-        &mut self,
-        step: &DenseStep<'_>,
-        phase: M::Phase,
-        cursor: &mut Cursor,
-        end: f64,
-        buf: &mut [f64],
-    ) {
-        step_samples(self, step, phase, cursor, end, buf);
-    }
-
     fn finish(&mut self) -> Series<M::Column> {
         Series::with_columns(std::mem::take(&mut self.columns), 0)
     }
 }
 
 /// The samples of one phase handed to a taker ([`crate::ode::DenseStep::samples`]).
-struct InPhase<'s, T, M: Model + ?Sized> {
+struct InPhase<'s, T: ?Sized, M: Model + ?Sized> {
     take: &'s mut T,
     phase: M::Phase,
 }
 
-impl<T: Take<M>, M: Model + ?Sized> Sampled for InPhase<'_, T, M> {
+impl<T: Take<M> + ?Sized, M: Model + ?Sized> Sampled for InPhase<'_, T, M> {
     #[inline(always)]
     fn sample(&mut self, t: f64, y: &[f64]) {
         self.take.push(self.phase, t, y);

@@ -229,6 +229,7 @@ pub(super) fn notes(r: &Results) -> Vec<Note> {
                 // has dμ/dv = 0 at either end).
                 match r.stability.as_ref() {
                     Some(st) if st.max_growth_rate_1_s > 0.0
+                        && !super::run::negligible_rate(st.max_growth_rate_1_s, rs.end_time_s)
                         && c - fr.negative_damping_start_ns_m > 0.0
                         && c - fr.negative_damping_standstill_ns_m > 0.0 =>
                         format!(

@@ -76,10 +76,9 @@ pub(super) fn resonance_note(r: &Results) -> Note {
     let h2 = 2.0 * rs.natural_frequency_hz;
     // A measured force at 2 f_n, listed as a peak of its own (its fundamental, with fewer
     // than five periods in the record, is no excitation to be a harmonic of).
-    let at_h2 = r
-        .excitations
-        .iter()
-        .find(|e| (e.frequency_hz - h2).abs() <= 2.0 * r.spectrum.resolution_hz + 0.005 * h2);
+    let at_h2 = r.excitations.iter().find(|e| {
+        (e.frequency_hz - h2).abs() <= physics::resonance::line_tolerance_hz(&r.spectrum, h2)
+    });
     let linear = super::run::nonlinear_because(r).is_none();
     if let (true, Some(e)) = (harmonics.is_empty(), at_h2) {
         text += &format!(
